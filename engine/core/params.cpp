@@ -1,0 +1,447 @@
+// Parameter table, TOML loading with validation, overrides and the resolved-file writer.
+#include "core/params.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <mutex>
+#include <sstream>
+#include <toml++/toml.h>
+
+#include "core/error.hpp"
+
+namespace bs {
+
+namespace {
+
+std::string fmt_real(double v) {
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  if (std::isnan(v)) return "nan";
+  char buf[64];
+  auto res = std::to_chars(buf, buf + sizeof buf, v);  // shortest round-trip form
+  std::string s(buf, res.ptr);
+  if (s.find_first_of(".eE") == std::string::npos) s += ".0";
+  return s;
+}
+
+std::string fmt_limit(double v) {
+  if (v <= -1e299) return "-inf";
+  if (v >= 1e299) return "inf";
+  return fmt_real(v);
+}
+
+size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      size_t sub = prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, sub});
+    }
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+const char* kind_name(ParamKind k) {
+  switch (k) {
+    case ParamKind::Real: return "a number";
+    case ParamKind::Int: return "an integer";
+    case ParamKind::Bool: return "true or false";
+    case ParamKind::Choice: return "one of the listed strings";
+    case ParamKind::Text: return "a string";
+    case ParamKind::Vec: return "an array of numbers";
+    case ParamKind::Mat3: return "a 3x3 array of numbers";
+    case ParamKind::Depth: return "\"infinite\" or a number";
+  }
+  return "?";
+}
+
+std::string where(const std::string& source, const toml::source_region& r) {
+  std::string s = source;
+  if (r.begin.line > 0) s += ":" + std::to_string(r.begin.line);
+  return s;
+}
+
+// Convert a TOML node to a value for `spec`, or throw with a message naming `loc`.
+ParamValue convert(const ParamSpec& spec, const toml::node& node, const std::string& loc) {
+  auto type_error = [&]() -> InputError {
+    return InputError(loc + ": " + spec.key + " must be " + kind_name(spec.kind) + " (" +
+                      spec.range_text() + ")");
+  };
+  auto number = [&](const toml::node& n) -> double {
+    if (n.is_integer()) return static_cast<double>(n.as_integer()->get());
+    if (n.is_floating_point()) return n.as_floating_point()->get();
+    throw type_error();
+  };
+  switch (spec.kind) {
+    case ParamKind::Real: return number(node);
+    case ParamKind::Depth:
+      if (node.is_string()) {
+        if (node.as_string()->get() == "infinite") return std::numeric_limits<double>::infinity();
+        throw type_error();
+      }
+      return number(node);
+    case ParamKind::Int:
+      if (!node.is_integer()) throw type_error();
+      return static_cast<std::int64_t>(node.as_integer()->get());
+    case ParamKind::Bool:
+      if (!node.is_boolean()) throw type_error();
+      return node.as_boolean()->get();
+    case ParamKind::Choice:
+    case ParamKind::Text:
+      if (!node.is_string()) throw type_error();
+      return std::string(node.as_string()->get());
+    case ParamKind::Vec: {
+      const toml::array* arr = node.as_array();
+      if (!arr || static_cast<int>(arr->size()) != spec.length) throw type_error();
+      std::vector<double> v;
+      for (const auto& e : *arr) v.push_back(number(e));
+      return v;
+    }
+    case ParamKind::Mat3: {
+      const toml::array* arr = node.as_array();
+      if (!arr || arr->size() != 3) throw type_error();
+      std::vector<double> v;
+      for (const auto& row : *arr) {
+        const toml::array* r = row.as_array();
+        if (!r || r->size() != 3) throw type_error();
+        for (const auto& e : *r) v.push_back(number(e));
+      }
+      return v;
+    }
+  }
+  throw type_error();
+}
+
+void validate(const ParamSpec& spec, const ParamValue& v, const std::string& loc) {
+  auto range_error = [&](const std::string& shown) {
+    return InputError(loc + ": " + spec.key + " = " + shown + " is out of range; allowed: " +
+                      spec.range_text());
+  };
+  auto check = [&](double x) {
+    if (std::isnan(x) || x < spec.min || x > spec.max) throw range_error(fmt_real(x));
+  };
+  switch (spec.kind) {
+    case ParamKind::Real: check(std::get<double>(v)); break;
+    case ParamKind::Depth: {
+      double d = std::get<double>(v);
+      if (!std::isinf(d) || d < 0) check(d);
+      break;
+    }
+    case ParamKind::Int: {
+      auto i = std::get<std::int64_t>(v);
+      if (static_cast<double>(i) < spec.min || static_cast<double>(i) > spec.max)
+        throw range_error(std::to_string(i));
+      break;
+    }
+    case ParamKind::Choice: {
+      const auto& s = std::get<std::string>(v);
+      if (std::find(spec.choices.begin(), spec.choices.end(), s) == spec.choices.end())
+        throw range_error("\"" + s + "\"");
+      break;
+    }
+    case ParamKind::Vec:
+    case ParamKind::Mat3:
+      for (double x : std::get<std::vector<double>>(v)) check(x);
+      break;
+    default: break;
+  }
+}
+
+void walk(const toml::table& tbl, const std::string& prefix, const ParamTable& table,
+          const std::string& source, ParamSet& out) {
+  for (auto&& [k, node] : tbl) {
+    std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+    std::string loc = where(source, k.source());
+    const ParamSpec* spec = table.find(key);
+    if (spec) {
+      ParamValue v = convert(*spec, node, loc);
+      out.set(key, v, loc);
+      continue;
+    }
+    if (node.is_table() && table.is_section(key)) {
+      walk(*node.as_table(), key, table, source, out);
+      continue;
+    }
+    std::string msg = loc + ": unknown " + std::string(node.is_table() ? "section [" : "key '") +
+                      key + (node.is_table() ? "]" : "'");
+    std::string best = table.closest(key);
+    if (!best.empty()) msg += " (did you mean '" + best + "'?)";
+    throw InputError(msg);
+  }
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------- ParamSpec
+
+std::string ParamSpec::section() const {
+  auto p = key.rfind('.');
+  return p == std::string::npos ? std::string() : key.substr(0, p);
+}
+
+std::string ParamSpec::name() const {
+  auto p = key.rfind('.');
+  return p == std::string::npos ? key : key.substr(p + 1);
+}
+
+std::string ParamSpec::range_text() const {
+  std::string u = unit.empty() ? "" : " " + unit;
+  switch (kind) {
+    case ParamKind::Real:
+    case ParamKind::Int:
+      return "[" + fmt_limit(min) + ", " + fmt_limit(max) + "]" + u;
+    case ParamKind::Depth:
+      return "\"infinite\" or [" + fmt_limit(min) + ", " + fmt_limit(max) + "]" + u;
+    case ParamKind::Bool: return "true or false";
+    case ParamKind::Choice: {
+      std::string s;
+      for (size_t i = 0; i < choices.size(); ++i) s += (i ? ", \"" : "\"") + choices[i] + "\"";
+      return s;
+    }
+    case ParamKind::Text: return "a string";
+    case ParamKind::Vec:
+      return std::to_string(length) + " numbers, each in [" + fmt_limit(min) + ", " +
+             fmt_limit(max) + "]" + u;
+    case ParamKind::Mat3: return "3x3 numbers, each in [" + fmt_limit(min) + ", " + fmt_limit(max) + "]" + u;
+  }
+  return "";
+}
+
+// ---------------------------------------------------------------------------- ParamTable
+
+void ParamTable::add(ParamSpec spec) {
+  if (index_.count(spec.key)) throw std::logic_error("parameter declared twice: " + spec.key);
+  index_[spec.key] = specs_.size();
+  specs_.push_back(std::move(spec));
+}
+
+const ParamSpec* ParamTable::find(const std::string& key) const {
+  auto it = index_.find(key);
+  return it == index_.end() ? nullptr : &specs_[it->second];
+}
+
+bool ParamTable::is_section(const std::string& prefix) const {
+  std::string p = prefix + ".";
+  return std::any_of(specs_.begin(), specs_.end(),
+                     [&](const ParamSpec& s) { return s.key.compare(0, p.size(), p) == 0; });
+}
+
+std::string ParamTable::closest(const std::string& key) const {
+  std::string best;
+  size_t best_d = std::numeric_limits<size_t>::max();
+  for (const auto& s : specs_) {
+    size_t d = edit_distance(key, s.key);
+    // Also compare the last component alone (a right name in the wrong section).
+    auto dot = key.rfind('.');
+    std::string last = dot == std::string::npos ? key : key.substr(dot + 1);
+    d = std::min(d, edit_distance(last, s.name()) + 1);
+    if (d < best_d) {
+      best_d = d;
+      best = s.key;
+    }
+  }
+  return best_d <= std::max<size_t>(3, key.size() / 3) ? best : std::string();
+}
+
+const ParamTable& ParamTable::global() {
+  static ParamTable table = [] {
+    ParamTable t;
+    declare_core_params(t);
+    declare_hydro_params(t);
+    declare_render_params(t);
+    return t;
+  }();
+  return table;
+}
+
+// ---------------------------------------------------------------------------- ParamSet
+
+ParamSet::ParamSet(const ParamTable& table) : table_(&table) {
+  for (const auto& s : table.all()) {
+    values_[s.key] = s.def;
+    origins_[s.key] = "default";
+  }
+}
+
+ParamSet ParamSet::load_file(const std::string& path, const ParamTable& table) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open scenario file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return load_string(ss.str(), path, table);
+}
+
+ParamSet ParamSet::load_string(const std::string& text, const std::string& source,
+                               const ParamTable& table) {
+  ParamSet set(table);
+  toml::table doc;
+  try {
+    doc = toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    throw InputError(where(source, e.source()) + ": TOML syntax error: " +
+                     std::string(e.description()));
+  }
+  walk(doc, "", table, source, set);
+  return set;
+}
+
+void ParamSet::apply_override(const std::string& assignment) {
+  auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError("--set " + assignment + ": expected section.key=value");
+  std::string key = assignment.substr(0, eq);
+  std::string val = assignment.substr(eq + 1);
+  const ParamSpec* spec = table_->find(key);
+  std::string loc = "--set " + assignment;
+  if (!spec) {
+    std::string msg = loc + ": unknown key '" + key + "'";
+    std::string best = table_->closest(key);
+    if (!best.empty()) msg += " (did you mean '" + best + "'?)";
+    throw InputError(msg);
+  }
+  toml::table doc;
+  try {
+    doc = toml::parse("v = " + val, "--set");
+  } catch (const toml::parse_error&) {
+    bool stringy = spec->kind == ParamKind::Choice || spec->kind == ParamKind::Text ||
+                   spec->kind == ParamKind::Depth;
+    if (!stringy || val.empty() || val.find_first_of("\"'\n") != std::string::npos)
+      throw InputError(loc + ": value is not valid TOML (strings need quotes); allowed: " +
+                       spec->range_text());
+    doc = toml::table{{"v", val}};  // bare word for a string parameter
+  }
+  const toml::node* node = doc.get("v");
+  set(key, convert(*spec, *node, loc), loc);
+}
+
+void ParamSet::set(const std::string& key, const ParamValue& v, const std::string& origin) {
+  const ParamSpec& spec = spec_or_throw(key);
+  // Accept an integer where a real is declared (scripts pass Python ints).
+  ParamValue val = v;
+  if ((spec.kind == ParamKind::Real || spec.kind == ParamKind::Depth) &&
+      std::holds_alternative<std::int64_t>(v))
+    val = static_cast<double>(std::get<std::int64_t>(v));
+  if (val.index() != spec.def.index())
+    throw InputError(origin + ": " + key + " must be " + kind_name(spec.kind) + " (" +
+                     spec.range_text() + ")");
+  if (spec.kind == ParamKind::Vec &&
+      static_cast<int>(std::get<std::vector<double>>(val).size()) != spec.length)
+    throw InputError(origin + ": " + key + " needs " + std::to_string(spec.length) + " numbers");
+  if (spec.kind == ParamKind::Mat3 && std::get<std::vector<double>>(val).size() != 9)
+    throw InputError(origin + ": " + key + " needs a 3x3 array");
+  validate(spec, val, origin);
+  values_[key] = val;
+  origins_[key] = origin;
+}
+
+const ParamSpec& ParamSet::spec_or_throw(const std::string& key) const {
+  const ParamSpec* s = table_->find(key);
+  if (!s) {
+    std::string msg = "unknown parameter '" + key + "'";
+    std::string best = table_->closest(key);
+    if (!best.empty()) msg += " (did you mean '" + best + "'?)";
+    throw InputError(msg);
+  }
+  return *s;
+}
+
+const ParamValue& ParamSet::value(const std::string& key) const {
+  spec_or_throw(key);
+  return values_.at(key);
+}
+
+double ParamSet::real(const std::string& key) const { return std::get<double>(value(key)); }
+std::int64_t ParamSet::integer(const std::string& key) const {
+  return std::get<std::int64_t>(value(key));
+}
+bool ParamSet::flag(const std::string& key) const { return std::get<bool>(value(key)); }
+const std::string& ParamSet::text(const std::string& key) const {
+  return std::get<std::string>(value(key));
+}
+const std::vector<double>& ParamSet::vec(const std::string& key) const {
+  return std::get<std::vector<double>>(value(key));
+}
+std::string ParamSet::origin(const std::string& key) const { return origins_.at(key); }
+bool ParamSet::is_default(const std::string& key) const { return origins_.at(key) == "default"; }
+
+std::string ParamSet::format_value(const ParamSpec& spec, const ParamValue& v) {
+  std::ostringstream o;
+  switch (spec.kind) {
+    case ParamKind::Real: o << fmt_real(std::get<double>(v)); break;
+    case ParamKind::Depth: {
+      double d = std::get<double>(v);
+      if (std::isinf(d)) o << "\"infinite\"";
+      else o << fmt_real(d);
+      break;
+    }
+    case ParamKind::Int: o << std::get<std::int64_t>(v); break;
+    case ParamKind::Bool: o << (std::get<bool>(v) ? "true" : "false"); break;
+    case ParamKind::Choice:
+    case ParamKind::Text: {
+      o << '"';
+      for (char c : std::get<std::string>(v)) {
+        if (c == '"' || c == '\\') o << '\\';
+        o << c;
+      }
+      o << '"';
+      break;
+    }
+    case ParamKind::Vec: {
+      const auto& a = std::get<std::vector<double>>(v);
+      o << "[";
+      for (size_t i = 0; i < a.size(); ++i) o << (i ? ", " : "") << fmt_real(a[i]);
+      o << "]";
+      break;
+    }
+    case ParamKind::Mat3: {
+      const auto& a = std::get<std::vector<double>>(v);
+      o << "[";
+      for (int r = 0; r < 3; ++r) {
+        o << (r ? ", [" : "[");
+        for (int c = 0; c < 3; ++c) o << (c ? ", " : "") << fmt_real(a[3 * r + c]);
+        o << "]";
+      }
+      o << "]";
+      break;
+    }
+  }
+  return o.str();
+}
+
+std::string ParamSet::to_toml() const {
+  std::ostringstream o;
+  o << "# buoyscope resolved scenario: every parameter, defaults included.\n"
+       "# Loading this file reproduces the run exactly.\n";
+  // Group by section in declaration order of first appearance.
+  std::vector<std::string> sections;
+  for (const auto& s : table_->all())
+    if (std::find(sections.begin(), sections.end(), s.section()) == sections.end())
+      sections.push_back(s.section());
+  for (const auto& sec : sections) {
+    o << "\n[" << sec << "]\n";
+    for (const auto& s : table_->all()) {
+      if (s.section() != sec) continue;
+      o << s.name() << " = " << format_value(s, values_.at(s.key));
+      o << "  # " << (s.unit.empty() ? "" : "[" + s.unit + "] ") << s.help << "\n";
+    }
+  }
+  return o.str();
+}
+
+void ParamSet::write_file(const std::string& path) const {
+  std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError(path + ": cannot write");
+    out << to_toml();
+    if (!out) throw InputError(path + ": write failed");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw InputError(path + ": cannot write");
+}
+
+}  // namespace bs

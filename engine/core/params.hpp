@@ -1,0 +1,111 @@
+// The one parameter table: every tunable value is declared once (name, unit, default, range,
+// help). Scenario files, `--set` overrides, the resolved-file writer, the script API and the
+// ImGui panel all read these declarations (docs/architecture.md, "Parameters").
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace bs {
+
+enum class ParamKind {
+  Real,      // double within [min, max]
+  Int,       // integer within [min, max]
+  Bool,      //
+  Choice,    // string from a fixed list
+  Text,      // free string (file names, folders)
+  Vec,       // array of `length` reals, each within [min, max]
+  Mat3,      // 3x3 array of reals
+  Depth,     // "infinite" or a real within [min, max]
+};
+
+// double for Real/Depth (+inf = "infinite"), int64 for Int, bool, string for Choice/Text,
+// vector<double> for Vec (length n) and Mat3 (row-major, 9 values).
+using ParamValue = std::variant<double, std::int64_t, bool, std::string, std::vector<double>>;
+
+struct ParamSpec {
+  std::string key;  // "section.name" (sections may nest: "render.camera.azimuth_deg")
+  ParamKind kind = ParamKind::Real;
+  std::string unit;  // "" for dimensionless
+  ParamValue def;
+  double min = -1e300;
+  double max = 1e300;
+  std::vector<std::string> choices;  // Choice only
+  int length = 0;                    // Vec only
+  std::string help;
+
+  std::string section() const;  // everything before the last '.'
+  std::string name() const;     // after the last '.'
+  std::string range_text() const;
+};
+
+class ParamTable {
+ public:
+  void add(ParamSpec spec);
+  const ParamSpec* find(const std::string& key) const;
+  const std::vector<ParamSpec>& all() const { return specs_; }
+  bool is_section(const std::string& prefix) const;
+  // Closest declared key by edit distance (for "did you mean").
+  std::string closest(const std::string& key) const;
+
+  // The table with every buoyscope parameter (built once).
+  static const ParamTable& global();
+
+ private:
+  std::vector<ParamSpec> specs_;
+  std::map<std::string, size_t> index_;
+};
+
+// Modules declare their parameters here; ParamTable::global() calls each once.
+void declare_core_params(ParamTable& t);
+void declare_hydro_params(ParamTable& t);
+void declare_render_params(ParamTable& t);
+
+// A complete set of values (every key of the table has one), with where each came from.
+class ParamSet {
+ public:
+  explicit ParamSet(const ParamTable& table = ParamTable::global());
+
+  // Read a TOML scenario file; values not in the file keep their defaults. Throws InputError
+  // naming the file, line, key and allowed range.
+  static ParamSet load_file(const std::string& path, const ParamTable& table = ParamTable::global());
+  static ParamSet load_string(const std::string& toml_text, const std::string& source_name,
+                              const ParamTable& table = ParamTable::global());
+
+  // `key=value` with TOML value syntax (bare words accepted for string parameters).
+  void apply_override(const std::string& assignment);
+  // Set one value (validated against the declaration); origin is used in messages.
+  void set(const std::string& key, const ParamValue& v, const std::string& origin = "api");
+  void set_real(const std::string& key, double v, const std::string& origin = "api") {
+    set(key, ParamValue(v), origin);
+  }
+
+  double real(const std::string& key) const;
+  std::int64_t integer(const std::string& key) const;
+  bool flag(const std::string& key) const;
+  const std::string& text(const std::string& key) const;
+  const std::vector<double>& vec(const std::string& key) const;
+  const ParamValue& value(const std::string& key) const;
+  std::string origin(const std::string& key) const;
+  bool is_default(const std::string& key) const;
+  const ParamTable& table() const { return *table_; }
+
+  // Every value, defaults included, as a TOML document that load_string() reads back exactly.
+  std::string to_toml() const;
+  void write_file(const std::string& path) const;
+
+  // The value formatted in TOML syntax.
+  static std::string format_value(const ParamSpec& spec, const ParamValue& v);
+
+ private:
+  const ParamSpec& spec_or_throw(const std::string& key) const;
+  const ParamTable* table_;
+  std::map<std::string, ParamValue> values_;
+  std::map<std::string, std::string> origins_;
+};
+
+}  // namespace bs

@@ -1,0 +1,76 @@
+// The one interface through which every hydrodynamic model talks to the 7-DOF dynamics
+// (ARCHITECTURE.md lesson 2). A model receives body kinematics and time (and, if it has one,
+// its own continuous state, e.g. free-surface unknowns) and returns a wrench plus an added-mass
+// matrix that the dynamics moves to the left-hand side. Models never touch the rigid-body state.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "core/types.hpp"
+
+namespace bs {
+
+struct Model;
+struct FrameSnapshot;
+
+// Body kinematics handed to hydrodynamics. Body frame = hull frame; origin = body origin.
+struct BodyKinematics {
+  double t = 0;
+  Vec3 position = Vec3::Zero();  // body origin, inertial
+  Quat orientation = Quat::Identity();
+  Mat3 R = Mat3::Identity();     // body -> inertial
+  Vec3 v = Vec3::Zero();         // body-frame velocity of the origin (u, v, w)
+  Vec3 w = Vec3::Zero();         // body-frame angular velocity (p, q, r)
+};
+
+struct HydroOutput {
+  // Force and moment about the body origin, body frame: everything except -A * nudot.
+  Vec6 wrench = Vec6::Zero();
+  // Added mass (body frame, about the body origin) moved to the left-hand side.
+  Mat6 added_mass = Mat6::Zero();
+  // Parts of the wrench, for energy bookkeeping and diagnostics (all body frame).
+  Vec6 wrench_hydrostatic = Vec6::Zero();
+  Vec6 wrench_froude_krylov = Vec6::Zero();
+  Vec6 wrench_damping = Vec6::Zero();  // radiation damping and viscous drag
+  double wetted_area = 0;
+  double displaced_volume = 0;
+};
+
+// Hull motion imposed by a model that does not integrate the hull (Ch. 2 "prescribed" model).
+struct PrescribedMotion {
+  Vec3 position = Vec3::Zero();
+  Quat orientation = Quat::Identity();
+  Vec3 v = Vec3::Zero(), w = Vec3::Zero();        // body-frame velocities
+  Vec3 v_dot = Vec3::Zero(), w_dot = Vec3::Zero();  // body-frame derivatives of v and w
+};
+
+class HydroModel {
+ public:
+  virtual ~HydroModel() = default;
+  virtual std::string name() const = 0;
+
+  // Size of the model's own continuous state (integrated with the body; 0 for most models).
+  virtual int state_size() const { return 0; }
+  virtual void initial_state(double* /*y*/) const {}
+
+  // Evaluate loads. `y` and `ydot` have state_size() entries (may be null when 0).
+  virtual void evaluate(const BodyKinematics& body, const double* y, HydroOutput& out,
+                        double* ydot) = 0;
+
+  // Called once after every accepted step (caches, grid moves); default does nothing.
+  virtual void on_step_accepted(const BodyKinematics& /*body*/, double* /*y*/) {}
+
+  // Models that impose the hull motion instead of integrating it.
+  virtual bool prescribes_hull() const { return false; }
+  virtual PrescribedMotion prescribed(double /*t*/) const { return {}; }
+
+  // Add model-specific data (free-surface nodes, wetted panels) to a render snapshot.
+  virtual void fill_snapshot(const BodyKinematics& /*body*/, const double* /*y*/,
+                             FrameSnapshot& /*snap*/) const {}
+};
+
+// Creates the model named by hydro.model. Throws InputError for an unknown or unusable model.
+std::unique_ptr<HydroModel> make_hydro_model(const Model& model);
+
+}  // namespace bs

@@ -1,0 +1,85 @@
+// The immutable model of a run (ARCHITECTURE.md lesson 1): every parameter resolved into typed
+// values, built once from a validated ParamSet, passed as const for the whole run.
+#pragma once
+
+#include <string>
+
+#include "core/params.hpp"
+#include "core/types.hpp"
+#include "physics/waves.hpp"
+
+namespace bs {
+
+enum class PtoType { Hysteresis, Linear, None };
+enum class Integrator { AB4, RK4 };
+
+struct HullProps {
+  std::string shape;  // "hemisphere" | "mesh"
+  double radius = 0.25, freeboard = 0.1;
+  std::string file;
+  double mass = 0;
+  Vec3 cg = Vec3::Zero();
+  Mat3 inertia_cg = Mat3::Zero();  // about the CG, body axes
+};
+
+struct PendulumProps {
+  bool enabled = true;
+  double mass = 1.0, arm = 0.2;
+  Vec3 pivot = Vec3::Zero();
+  double plane_angle = 0;  // rad
+  Mat3 plane = Mat3::Identity();  // Rx(plane_angle)
+  double initial_angle = 0, initial_rate = 0;
+
+  // r_m = pivot + arm * Rx(plane) [cos e, sin e, 0] and its derivatives in eta7.
+  Vec3 position(double eta7) const;
+  Vec3 d_position(double eta7) const;
+  Vec3 axis() const { return plane.col(2); }  // plane normal, body frame
+};
+
+struct PtoProps {
+  PtoType type = PtoType::Hysteresis;
+  double torque = 0, damping = 0;
+};
+
+struct ExternalLoad {
+  Vec3 force = Vec3::Zero(), moment = Vec3::Zero();
+  double omega = 0;
+  bool active() const { return force.squaredNorm() + moment.squaredNorm() > 0; }
+  Vec6 at(double t) const;
+};
+
+struct Model {
+  ParamSet params;
+  std::string source;  // scenario file path (for messages)
+  double gravity = 9.81, rho = 1000, depth = INFINITY;
+  WaveSpec wave_spec;
+  Waves waves;
+  HullProps hull;
+  PendulumProps pendulum;
+  PtoProps pto;
+  ExternalLoad external;
+  std::string hydro_model;
+  double pitch_phase_lag = 0;  // rad, prescribed model
+  // Initial state.
+  Vec3 init_position = Vec3::Zero(), init_euler = Vec3::Zero(), init_velocity = Vec3::Zero(),
+       init_angular_velocity = Vec3::Zero();
+  // Solver and output.
+  double duration = 0, dt = 0, output_rate = 20;
+  Integrator integrator = Integrator::AB4;
+  std::string output_dir;
+  // Tracer markers.
+  int marker_count = 0;
+  double marker_spacing = 0.2;
+  Vec2 marker_start = Vec2::Zero();
+
+  double total_mass() const { return hull.mass + (pendulum.enabled ? pendulum.mass : 0.0); }
+
+  // Validates cross-parameter rules; throws InputError naming the keys.
+  static Model build(const ParamSet& params, const std::string& source = "scenario");
+};
+
+// Quaternion from roll, pitch, yaw (3-2-1: R = Rz(yaw) Ry(pitch) Rx(roll)) and back.
+Quat quat_from_euler(double roll, double pitch, double yaw);
+Vec3 euler_from_quat(const Quat& q);
+
+}  // namespace bs

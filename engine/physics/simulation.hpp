@@ -1,0 +1,117 @@
+// A run: immutable Model + mutable State + workspace (ARCHITECTURE.md lesson 1). Integrates the
+// 7-DOF dynamics, the hydro model's own state and the tracer markers with AB4 (RK4 start) or RK4,
+// handles clutch stick/slip as a hybrid system with located switching times, and gives the
+// state at any time inside the last step by cubic Hermite interpolation (exact-time sampling).
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "physics/dynamics.hpp"
+#include "physics/hydro_model.hpp"
+#include "physics/model.hpp"
+#include "physics/snapshot.hpp"
+
+namespace bs {
+
+enum class ClutchMode { Free, Locked, Slipping };
+
+// Everything that changes during a run. Saving and restoring a State reproduces a run exactly
+// (the AB4 history is part of it).
+struct State {
+  double t = 0;
+  VecX y;  // packed integration vector, layout in StateLayout
+  ClutchMode mode = ClutchMode::Free;
+  int slip_dir = 0;  // +1 / -1 while slipping
+  std::vector<VecX> history;  // AB4 derivative history, newest last
+  long step = 0;
+};
+
+// Offsets into State::y.
+struct StateLayout {
+  static constexpr int X = 0, Q = 3, V = 7, W = 10, ETA = 13, ETA_DOT = 14, E_PTO = 15,
+                       W_EXT = 16, W_HYDRO = 17, W_DAMP = 18, HYDRO = 19;
+};
+
+// One sampled output row (all quantities at exactly time t).
+struct Sample {
+  double t = 0;
+  Vec3 position = Vec3::Zero();
+  Quat q = Quat::Identity();
+  Vec3 euler = Vec3::Zero();  // roll, pitch, yaw (3-2-1)
+  Vec3 v = Vec3::Zero(), w = Vec3::Zero();
+  double eta7 = 0, eta7_dot = 0;
+  double pto_torque = 0, pto_power = 0, energy_absorbed = 0;
+  double work_external = 0, work_hydro = 0, work_damping = 0;
+  double wave_elevation = 0;
+  std::vector<Vec3> markers;
+};
+
+class Simulation {
+ public:
+  explicit Simulation(std::shared_ptr<const Model> model);
+  // With a hydro model supplied by the caller (tests, custom models).
+  Simulation(std::shared_ptr<const Model> model, std::unique_ptr<HydroModel> hydro);
+  ~Simulation();
+
+  const Model& model() const { return *model_; }
+  const State& state() const { return state_; }
+  void set_state(const State& s) { state_ = s; segments_.clear(); }
+  HydroModel& hydro() { return *hydro_; }
+  const Dynamics& dynamics() const { return dyn_; }
+  double time() const { return state_.t; }
+  double dt() const { return dt_; }
+
+  // Advance one solver step (possibly split at clutch switching times).
+  void step();
+  // Step until time() >= t_end - eps; calls on_sample for every multiple of 1/rate in
+  // (time(), t_end] (and for time() itself when include_start). rate <= 0: no samples.
+  void advance_to(double t_end, double rate, const std::function<void(const Sample&)>& on_sample,
+                  bool include_start = false);
+
+  // The state at time t inside the last accepted step (or now), interpolated.
+  Sample sample_at(double t) const;
+  Sample sample_now() const;
+  // Render snapshot at time t inside the last step (same interpolation).
+  FrameSnapshot snapshot_at(double t) const;
+
+  // Helpers on packed vectors.
+  BodyKinematics kinematics(double t, const VecX& y) const;
+  double clutch_torque_needed(double t, const VecX& y);  // torque that would hold eta7_dot = 0
+
+  // Mechanical energy of hull + pendulum (kinetic + gravitational potential).
+  double mechanical_energy(const VecX& y) const;
+
+ private:
+  struct Segment {
+    double t0, t1;
+    VecX y0, f0, y1, f1;
+    double torque0, torque1;
+  };
+  struct Eval {
+    VecX f;
+    double pto_torque = 0;
+    double hold_torque = 0;
+  };
+
+  void init();
+  Eval derivative(double t, const VecX& y, ClutchMode mode, int dir);
+  VecX rk4(double t, const VecX& y, double h, ClutchMode mode, int dir);
+  void normalize(VecX& y) const;
+  void apply_prescribed(double t, VecX& y) const;
+  VecX interpolate(double t, double* torque) const;
+  Sample make_sample(double t, const VecX& y, double torque) const;
+  void commit(double t0, const VecX& y0, const Eval& e0, double t1, const VecX& y1, const Eval& e1);
+
+  std::shared_ptr<const Model> model_;
+  std::unique_ptr<HydroModel> hydro_;
+  Dynamics dyn_;
+  State state_;
+  double dt_;
+  int n_hydro_ = 0, marker_offset_ = 0, n_ = 0;
+  std::vector<Segment> segments_;  // pieces of the last accepted step
+  std::shared_ptr<SurfaceMesh> hull_mesh_;
+};
+
+}  // namespace bs

@@ -1,0 +1,27 @@
+# Test tiers (ARCHITECTURE.md lesson 7): one GoogleTest executable per engine layer, tests
+# mirroring source files. Long validations carry the ctest label "validate" (scripts/validate);
+# everything else runs in scripts/test.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# buoyscope_add_test_dir(NAME DIR LIBS...): every *.cpp in DIR becomes one executable NAME.
+function(buoyscope_add_test_dir name dir)
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  add_executable(${name} ${srcs})
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main buoyscope_warnings)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    BUOYSCOPE_SOURCE_DIR="${BUOYSCOPE_SOURCE_DIR}"
+    BUOYSCOPE_BINARY_DIR="${CMAKE_BINARY_DIR}"
+    BUOYSCOPE_REFERENCE_DIR="${BUOYSCOPE_SOURCE_DIR}/../shared/reference")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit")
+endfunction()
+
+buoyscope_add_test_dir(test_physics physics buoyscope::physics)
+add_subdirectory(cli)
+
+foreach(layer hydro bim render capture ui script)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
+    add_subdirectory(${layer})
+  endif()
+endforeach()
