@@ -1,0 +1,24 @@
+// Procedural hull surface: hemisphere of radius R (centre = body origin) with a vertical
+// cylindrical topside of height `freeboard` and a flat deck, as outward-oriented polygons
+// (quads and pole/deck triangles). Hydro models panel it; the renderer draws its triangles.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "core/types.hpp"
+#include "physics/snapshot.hpp"
+
+namespace bs {
+
+struct HullSurface {
+  std::vector<Vec3> vertices;            // body frame
+  std::vector<std::vector<int>> faces;   // counter-clockwise seen from outside (outward normal)
+  SurfaceMesh triangles() const;         // fan triangulation of every face
+};
+
+// radial = sections around the vertical axis, vertical = bands from the keel to the equator;
+// the topside gets bands of about the same height, the deck rings of about the same width.
+HullSurface make_hemisphere_hull(double radius, double freeboard, int radial, int vertical);
+
+}  // namespace bs
