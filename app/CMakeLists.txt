@@ -11,4 +11,5 @@ foreach(lib buoyscope_hydro buoyscope_bim buoyscope_render buoyscope_capture buo
     target_compile_definitions(buoyscope PRIVATE HAVE_${def}=1)
   endif()
 endforeach()
+target_compile_definitions(buoyscope PRIVATE BUOYSCOPE_SOURCE_DIR="${BUOYSCOPE_SOURCE_DIR}")
 set_target_properties(buoyscope PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

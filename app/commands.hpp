@@ -28,12 +28,12 @@ struct Register {
 class Args {
  public:
   Args(const std::string& command, const std::vector<std::string>& argv);
-  bool flag(const std::string& name);                      // --name
+  bool flag(const std::string& name);                         // --name
   std::optional<std::string> value(const std::string& name);  // --name V or --name=V
   std::vector<std::string> values(const std::string& name);   // repeated
   std::optional<double> number(const std::string& name, double min, double max);
   std::optional<long> integer(const std::string& name, long min, long max);
-  std::string positional(const std::string& what);            // required
+  std::string positional(const std::string& what);  // required
   std::optional<std::string> optional_positional();
   void finish();  // throws on anything left over
   bool wants_help() const { return help_; }

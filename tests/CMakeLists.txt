@@ -3,13 +3,14 @@
 # everything else runs in scripts/test.
 find_package(GTest REQUIRED)
 include(GoogleTest)
+set(BUOYSCOPE_TESTS_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
-# buoyscope_add_test_dir(NAME DIR LIBS...): every *.cpp in DIR becomes one executable NAME.
+# buoyscope_add_test_dir(NAME DIR LIBS...): every *.cpp in tests/DIR becomes one executable NAME.
 function(buoyscope_add_test_dir name dir)
-  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  file(GLOB srcs CONFIGURE_DEPENDS ${BUOYSCOPE_TESTS_DIR}/${dir}/*.cpp)
   add_executable(${name} ${srcs})
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main buoyscope_warnings)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(${name} PRIVATE ${BUOYSCOPE_TESTS_DIR})
   target_compile_definitions(${name} PRIVATE
     BUOYSCOPE_SOURCE_DIR="${BUOYSCOPE_SOURCE_DIR}"
     BUOYSCOPE_BINARY_DIR="${CMAKE_BINARY_DIR}"

@@ -71,7 +71,8 @@ void declare_core_params(ParamTable& t) {
   real(t, "output.rate_hz", "Hz", 20.0, 0.01, 1e5, "time-series sampling rate");
 
   integer(t, "markers.count", 0, 0, 10000, "number of floating tracer markers (Sec. 5.3)");
-  real(t, "markers.spacing", "m", 0.2, 1e-6, 1e4, "spacing of the markers along the wave direction");
+  real(t, "markers.spacing", "m", 0.2, 1e-6, 1e4,
+       "spacing of the markers along the wave direction");
   vec(t, "markers.start", "m", {-2.0, 0.0}, -1e6, 1e6, "horizontal position of the first marker");
 }
 

@@ -1,6 +1,8 @@
 // Parameter table, TOML loading with validation, overrides and the resolved-file writer.
 #include "core/params.hpp"
 
+#include <toml++/toml.h>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -8,7 +10,6 @@
 #include <limits>
 #include <mutex>
 #include <sstream>
-#include <toml++/toml.h>
 
 #include "core/error.hpp"
 
@@ -48,14 +49,22 @@ size_t edit_distance(const std::string& a, const std::string& b) {
 
 const char* kind_name(ParamKind k) {
   switch (k) {
-    case ParamKind::Real: return "a number";
-    case ParamKind::Int: return "an integer";
-    case ParamKind::Bool: return "true or false";
-    case ParamKind::Choice: return "one of the listed strings";
-    case ParamKind::Text: return "a string";
-    case ParamKind::Vec: return "an array of numbers";
-    case ParamKind::Mat3: return "a 3x3 array of numbers";
-    case ParamKind::Depth: return "\"infinite\" or a number";
+    case ParamKind::Real:
+      return "a number";
+    case ParamKind::Int:
+      return "an integer";
+    case ParamKind::Bool:
+      return "true or false";
+    case ParamKind::Choice:
+      return "one of the listed strings";
+    case ParamKind::Text:
+      return "a string";
+    case ParamKind::Vec:
+      return "an array of numbers";
+    case ParamKind::Mat3:
+      return "a 3x3 array of numbers";
+    case ParamKind::Depth:
+      return "\"infinite\" or a number";
   }
   return "?";
 }
@@ -78,7 +87,8 @@ ParamValue convert(const ParamSpec& spec, const toml::node& node, const std::str
     throw type_error();
   };
   switch (spec.kind) {
-    case ParamKind::Real: return number(node);
+    case ParamKind::Real:
+      return number(node);
     case ParamKind::Depth:
       if (node.is_string()) {
         if (node.as_string()->get() == "infinite") return std::numeric_limits<double>::infinity();
@@ -119,14 +129,16 @@ ParamValue convert(const ParamSpec& spec, const toml::node& node, const std::str
 
 void validate(const ParamSpec& spec, const ParamValue& v, const std::string& loc) {
   auto range_error = [&](const std::string& shown) {
-    return InputError(loc + ": " + spec.key + " = " + shown + " is out of range; allowed: " +
-                      spec.range_text());
+    return InputError(loc + ": " + spec.key + " = " + shown +
+                      " is out of range; allowed: " + spec.range_text());
   };
   auto check = [&](double x) {
     if (std::isnan(x) || x < spec.min || x > spec.max) throw range_error(fmt_real(x));
   };
   switch (spec.kind) {
-    case ParamKind::Real: check(std::get<double>(v)); break;
+    case ParamKind::Real:
+      check(std::get<double>(v));
+      break;
     case ParamKind::Depth: {
       double d = std::get<double>(v);
       if (!std::isinf(d) || d < 0) check(d);
@@ -148,7 +160,8 @@ void validate(const ParamSpec& spec, const ParamValue& v, const std::string& loc
     case ParamKind::Mat3:
       for (double x : std::get<std::vector<double>>(v)) check(x);
       break;
-    default: break;
+    default:
+      break;
   }
 }
 
@@ -197,17 +210,20 @@ std::string ParamSpec::range_text() const {
       return "[" + fmt_limit(min) + ", " + fmt_limit(max) + "]" + u;
     case ParamKind::Depth:
       return "\"infinite\" or [" + fmt_limit(min) + ", " + fmt_limit(max) + "]" + u;
-    case ParamKind::Bool: return "true or false";
+    case ParamKind::Bool:
+      return "true or false";
     case ParamKind::Choice: {
       std::string s;
       for (size_t i = 0; i < choices.size(); ++i) s += (i ? ", \"" : "\"") + choices[i] + "\"";
       return s;
     }
-    case ParamKind::Text: return "a string";
+    case ParamKind::Text:
+      return "a string";
     case ParamKind::Vec:
       return std::to_string(length) + " numbers, each in [" + fmt_limit(min) + ", " +
              fmt_limit(max) + "]" + u;
-    case ParamKind::Mat3: return "3x3 numbers, each in [" + fmt_limit(min) + ", " + fmt_limit(max) + "]" + u;
+    case ParamKind::Mat3:
+      return "3x3 numbers, each in [" + fmt_limit(min) + ", " + fmt_limit(max) + "]" + u;
   }
   return "";
 }
@@ -281,10 +297,10 @@ ParamSet ParamSet::load_string(const std::string& text, const std::string& sourc
   ParamSet set(table);
   toml::table doc;
   try {
-    doc = toml::parse(text, source);
+    doc = toml::parse(std::string_view(text), std::string_view(source));
   } catch (const toml::parse_error& e) {
-    throw InputError(where(source, e.source()) + ": TOML syntax error: " +
-                     std::string(e.description()));
+    throw InputError(where(source, e.source()) +
+                     ": TOML syntax error: " + std::string(e.description()));
   }
   walk(doc, "", table, source, set);
   return set;
@@ -306,13 +322,14 @@ void ParamSet::apply_override(const std::string& assignment) {
   }
   toml::table doc;
   try {
-    doc = toml::parse("v = " + val, "--set");
+    const std::string doc_text = "v = " + val;
+    doc = toml::parse(std::string_view(doc_text), std::string_view("--set"));
   } catch (const toml::parse_error&) {
     bool stringy = spec->kind == ParamKind::Choice || spec->kind == ParamKind::Text ||
                    spec->kind == ParamKind::Depth;
     if (!stringy || val.empty() || val.find_first_of("\"'\n") != std::string::npos)
-      throw InputError(loc + ": value is not valid TOML (strings need quotes); allowed: " +
-                       spec->range_text());
+      throw InputError(
+          loc + ": value is not valid TOML (strings need quotes); allowed: " + spec->range_text());
     doc = toml::table{{"v", val}};  // bare word for a string parameter
   }
   const toml::node* node = doc.get("v");
@@ -355,32 +372,48 @@ const ParamValue& ParamSet::value(const std::string& key) const {
   return values_.at(key);
 }
 
-double ParamSet::real(const std::string& key) const { return std::get<double>(value(key)); }
+double ParamSet::real(const std::string& key) const {
+  return std::get<double>(value(key));
+}
 std::int64_t ParamSet::integer(const std::string& key) const {
   return std::get<std::int64_t>(value(key));
 }
-bool ParamSet::flag(const std::string& key) const { return std::get<bool>(value(key)); }
+bool ParamSet::flag(const std::string& key) const {
+  return std::get<bool>(value(key));
+}
 const std::string& ParamSet::text(const std::string& key) const {
   return std::get<std::string>(value(key));
 }
 const std::vector<double>& ParamSet::vec(const std::string& key) const {
   return std::get<std::vector<double>>(value(key));
 }
-std::string ParamSet::origin(const std::string& key) const { return origins_.at(key); }
-bool ParamSet::is_default(const std::string& key) const { return origins_.at(key) == "default"; }
+std::string ParamSet::origin(const std::string& key) const {
+  return origins_.at(key);
+}
+bool ParamSet::is_default(const std::string& key) const {
+  return origins_.at(key) == "default";
+}
 
 std::string ParamSet::format_value(const ParamSpec& spec, const ParamValue& v) {
   std::ostringstream o;
   switch (spec.kind) {
-    case ParamKind::Real: o << fmt_real(std::get<double>(v)); break;
+    case ParamKind::Real:
+      o << fmt_real(std::get<double>(v));
+      break;
     case ParamKind::Depth: {
       double d = std::get<double>(v);
-      if (std::isinf(d)) o << "\"infinite\"";
-      else o << fmt_real(d);
+      if (std::isinf(d))
+        o << "\"infinite\"";
+      else
+        o << fmt_real(d);
       break;
     }
-    case ParamKind::Int: o << std::get<std::int64_t>(v); break;
-    case ParamKind::Bool: o << (std::get<bool>(v) ? "true" : "false"); break;
+    case ParamKind::Int:
+      o << std::get<std::int64_t>(v);
+      break;
+    case ParamKind::Bool:
+      o << (std::get<bool>(v) ? "true" : "false");
+      break;
     case ParamKind::Choice:
     case ParamKind::Text: {
       o << '"';

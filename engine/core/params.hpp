@@ -13,14 +13,14 @@
 namespace bs {
 
 enum class ParamKind {
-  Real,      // double within [min, max]
-  Int,       // integer within [min, max]
-  Bool,      //
-  Choice,    // string from a fixed list
-  Text,      // free string (file names, folders)
-  Vec,       // array of `length` reals, each within [min, max]
-  Mat3,      // 3x3 array of reals
-  Depth,     // "infinite" or a real within [min, max]
+  Real,    // double within [min, max]
+  Int,     // integer within [min, max]
+  Bool,    //
+  Choice,  // string from a fixed list
+  Text,    // free string (file names, folders)
+  Vec,     // array of `length` reals, each within [min, max]
+  Mat3,    // 3x3 array of reals
+  Depth,   // "infinite" or a real within [min, max]
 };
 
 // double for Real/Depth (+inf = "infinite"), int64 for Int, bool, string for Choice/Text,
@@ -72,7 +72,8 @@ class ParamSet {
 
   // Read a TOML scenario file; values not in the file keep their defaults. Throws InputError
   // naming the file, line, key and allowed range.
-  static ParamSet load_file(const std::string& path, const ParamTable& table = ParamTable::global());
+  static ParamSet load_file(const std::string& path,
+                            const ParamTable& table = ParamTable::global());
   static ParamSet load_string(const std::string& toml_text, const std::string& source_name,
                               const ParamTable& table = ParamTable::global());
 

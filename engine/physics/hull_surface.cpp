@@ -34,8 +34,7 @@ HullSurface make_hemisphere_hull(double R, double freeboard, int radial, int ver
   bool closed_top = ndeck > 0;
   if (!closed_top) {
     // Open hemisphere (no freeboard): close it with a flat lid at the equator.
-    for (int i = 1; i < vertical; ++i)
-      profile.push_back({R * (1.0 - double(i) / vertical), 0.0});
+    for (int i = 1; i < vertical; ++i) profile.push_back({R * (1.0 - double(i) / vertical), 0.0});
   }
 
   // Vertices: keel pole, then `radial` points per ring, then the top pole.
@@ -44,13 +43,15 @@ HullSurface make_hemisphere_hull(double R, double freeboard, int radial, int ver
   for (int r = 1; r <= nring; ++r)
     for (int j = 0; j < radial; ++j) {
       double phi = 2 * kPi * j / radial;
-      h.vertices.push_back(Vec3(profile[r].first * std::cos(phi),
-                                profile[r].first * std::sin(phi), profile[r].second));
+      h.vertices.push_back(Vec3(profile[r].first * std::cos(phi), profile[r].first * std::sin(phi),
+                                profile[r].second));
     }
   double ztop = closed_top ? freeboard : 0.0;
   h.vertices.push_back(Vec3(0, 0, ztop));
   const int top = static_cast<int>(h.vertices.size()) - 1;
-  auto idx = [&](int ring, int j) { return 1 + (ring - 1) * radial + ((j % radial) + radial) % radial; };
+  auto idx = [&](int ring, int j) {
+    return 1 + (ring - 1) * radial + ((j % radial) + radial) % radial;
+  };
 
   // Keel triangles: outward normal points down (-z), so go clockwise seen from above.
   for (int j = 0; j < radial; ++j) h.faces.push_back({0, idx(1, j + 1), idx(1, j)});

@@ -12,9 +12,9 @@
 namespace bs {
 
 struct HullSurface {
-  std::vector<Vec3> vertices;            // body frame
-  std::vector<std::vector<int>> faces;   // counter-clockwise seen from outside (outward normal)
-  SurfaceMesh triangles() const;         // fan triangulation of every face
+  std::vector<Vec3> vertices;           // body frame
+  std::vector<std::vector<int>> faces;  // counter-clockwise seen from outside (outward normal)
+  SurfaceMesh triangles() const;        // fan triangulation of every face
 };
 
 // radial = sections around the vertical axis, vertical = bands from the keel to the equator;

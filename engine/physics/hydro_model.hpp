@@ -19,9 +19,9 @@ struct BodyKinematics {
   double t = 0;
   Vec3 position = Vec3::Zero();  // body origin, inertial
   Quat orientation = Quat::Identity();
-  Mat3 R = Mat3::Identity();     // body -> inertial
-  Vec3 v = Vec3::Zero();         // body-frame velocity of the origin (u, v, w)
-  Vec3 w = Vec3::Zero();         // body-frame angular velocity (p, q, r)
+  Mat3 R = Mat3::Identity();  // body -> inertial
+  Vec3 v = Vec3::Zero();      // body-frame velocity of the origin (u, v, w)
+  Vec3 w = Vec3::Zero();      // body-frame angular velocity (p, q, r)
 };
 
 struct HydroOutput {
@@ -41,7 +41,7 @@ struct HydroOutput {
 struct PrescribedMotion {
   Vec3 position = Vec3::Zero();
   Quat orientation = Quat::Identity();
-  Vec3 v = Vec3::Zero(), w = Vec3::Zero();        // body-frame velocities
+  Vec3 v = Vec3::Zero(), w = Vec3::Zero();          // body-frame velocities
   Vec3 v_dot = Vec3::Zero(), w_dot = Vec3::Zero();  // body-frame derivatives of v and w
 };
 

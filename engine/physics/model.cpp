@@ -34,10 +34,13 @@ Vec3 euler_from_quat(const Quat& q) {
   return Vec3(roll, pitch, yaw);
 }
 
-static Vec3 v3(const std::vector<double>& a) { return Vec3(a[0], a[1], a[2]); }
+static Vec3 v3(const std::vector<double>& a) {
+  return Vec3(a[0], a[1], a[2]);
+}
 
 Model Model::build(const ParamSet& p, const std::string& source) {
-  Model m{p};
+  Model m;
+  m.params = p;
   m.source = source;
   m.gravity = p.real("environment.gravity");
   m.rho = p.real("environment.water_density");
@@ -75,11 +78,11 @@ Model Model::build(const ParamSet& p, const std::string& source) {
       throw InputError(source + ": hull.inertia must be symmetric");
     Eigen::SelfAdjointEigenSolver<Mat3> es(inertia);
     Vec3 ev = es.eigenvalues();
-    if (ev.minCoeff() <= 0)
-      throw InputError(source + ": hull.inertia must be positive definite");
+    if (ev.minCoeff() <= 0) throw InputError(source + ": hull.inertia must be positive definite");
     // Triangle inequality of principal moments (a physical body).
     if (ev(0) + ev(1) < ev(2) * (1 - 1e-9))
-      throw InputError(source + ": hull.inertia violates the triangle inequality of principal moments");
+      throw InputError(source +
+                       ": hull.inertia violates the triangle inequality of principal moments");
   }
   m.hull.inertia_cg = inertia;
 
@@ -108,8 +111,9 @@ Model Model::build(const ParamSet& p, const std::string& source) {
   m.hydro_model = p.text("hydro.model");
   m.pitch_phase_lag = p.real("hydro.pitch_phase_lag_deg") * kDegToRad;
   if (m.hydro_model == "prescribed" && !m.pendulum.enabled)
-    throw InputError(source + ": hydro.model = \"prescribed\" integrates only the pendulum; "
-                              "set pendulum.enabled = true");
+    throw InputError(source +
+                     ": hydro.model = \"prescribed\" integrates only the pendulum; "
+                     "set pendulum.enabled = true");
 
   m.init_position = v3(p.vec("initial.position"));
   m.init_euler = v3(p.vec("initial.euler_deg")) * kDegToRad;

@@ -26,7 +26,7 @@ struct PendulumProps {
   bool enabled = true;
   double mass = 1.0, arm = 0.2;
   Vec3 pivot = Vec3::Zero();
-  double plane_angle = 0;  // rad
+  double plane_angle = 0;         // rad
   Mat3 plane = Mat3::Identity();  // Rx(plane_angle)
   double initial_angle = 0, initial_rate = 0;
 

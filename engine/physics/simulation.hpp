@@ -23,15 +23,16 @@ struct State {
   double t = 0;
   VecX y;  // packed integration vector, layout in StateLayout
   ClutchMode mode = ClutchMode::Free;
-  int slip_dir = 0;  // +1 / -1 while slipping
-  std::vector<VecX> history;  // AB4 derivative history, newest last
+  int slip_dir = 0;           // +1 / -1 while slipping
+  std::vector<VecX> history;  // derivatives at the last grid points, newest (= now) last
+  double pto_torque = 0;      // PTO torque at the current state
   long step = 0;
 };
 
 // Offsets into State::y.
 struct StateLayout {
-  static constexpr int X = 0, Q = 3, V = 7, W = 10, ETA = 13, ETA_DOT = 14, E_PTO = 15,
-                       W_EXT = 16, W_HYDRO = 17, W_DAMP = 18, HYDRO = 19;
+  static constexpr int X = 0, Q = 3, V = 7, W = 10, ETA = 13, ETA_DOT = 14, E_PTO = 15, W_EXT = 16,
+                       W_HYDRO = 17, W_DAMP = 18, HYDRO = 19;
 };
 
 // One sampled output row (all quantities at exactly time t).
@@ -57,7 +58,11 @@ class Simulation {
 
   const Model& model() const { return *model_; }
   const State& state() const { return state_; }
-  void set_state(const State& s) { state_ = s; segments_.clear(); }
+  void set_state(const State& s) {
+    state_ = s;
+    segments_.clear();
+    next_k_ = -1;
+  }
   HydroModel& hydro() { return *hydro_; }
   const Dynamics& dynamics() const { return dyn_; }
   double time() const { return state_.t; }
@@ -65,8 +70,9 @@ class Simulation {
 
   // Advance one solver step (possibly split at clutch switching times).
   void step();
-  // Step until time() >= t_end - eps; calls on_sample for every multiple of 1/rate in
-  // (time(), t_end] (and for time() itself when include_start). rate <= 0: no samples.
+  // Step until time() >= t_end - eps; calls on_sample(sample_at(k / rate)) for every k / rate
+  // up to t_end not yet emitted (consecutive calls with the same rate continue the sequence;
+  // the first call starts after time(), or at it when include_start). rate <= 0: no samples.
   void advance_to(double t_end, double rate, const std::function<void(const Sample&)>& on_sample,
                   bool include_start = false);
 
@@ -112,6 +118,8 @@ class Simulation {
   int n_hydro_ = 0, marker_offset_ = 0, n_ = 0;
   std::vector<Segment> segments_;  // pieces of the last accepted step
   std::shared_ptr<SurfaceMesh> hull_mesh_;
+  double sample_rate_ = 0;
+  long next_k_ = -1;
 };
 
 }  // namespace bs

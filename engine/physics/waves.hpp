@@ -19,18 +19,18 @@ struct WaveSpec {
 
 // Everything about the incident field at one point and time.
 struct WavePoint {
-  double phi = 0;     // velocity potential
-  double phi_t = 0;   // d phi / dt
-  double phi_tt = 0;  // d2 phi / dt2
-  Vec3 vel = Vec3::Zero();     // grad phi
-  Vec3 vel_t = Vec3::Zero();   // d(grad phi)/dt (local acceleration)
-  Mat3 hess = Mat3::Zero();    // grad grad phi (symmetric, trace 0)
-  double phi_zz = 0;           // d2 phi / dz2 (= hess(2,2))
+  double phi = 0;             // velocity potential
+  double phi_t = 0;           // d phi / dt
+  double phi_tt = 0;          // d2 phi / dt2
+  Vec3 vel = Vec3::Zero();    // grad phi
+  Vec3 vel_t = Vec3::Zero();  // d(grad phi)/dt (local acceleration)
+  Mat3 hess = Mat3::Zero();   // grad grad phi (symmetric, trace 0)
+  double phi_zz = 0;          // d2 phi / dz2 (= hess(2,2))
 };
 
 struct WaveSurface {
-  double eta = 0;    // elevation
-  double eta_t = 0;  // d eta / dt
+  double eta = 0;            // elevation
+  double eta_t = 0;          // d eta / dt
   Vec2 grad = Vec2::Zero();  // (d eta/dx, d eta/dy)
 };
 
@@ -60,13 +60,17 @@ class Waves {
   double ramp(double t) const;
   double ramp_dot(double t) const;
   double ramp_ddot(double t) const;
-  double phase(double x, double y, double t) const { return k_ * (dir_.x() * x + dir_.y() * y) - omega_ * t; }
+  double phase(double x, double y, double t) const {
+    return k_ * (dir_.x() * x + dir_.y() * y) - omega_ * t;
+  }
 
   WaveSurface surface(double x, double y, double t) const;
   double elevation(double x, double y, double t) const;
   WavePoint at(const Vec3& p, double t) const;
   // Linear dynamic pressure -rho phi_t.
-  double dynamic_pressure(const Vec3& p, double t, double rho) const { return -rho * at(p, t).phi_t; }
+  double dynamic_pressure(const Vec3& p, double t, double rho) const {
+    return -rho * at(p, t).phi_t;
+  }
 
   // Wave number from the dispersion relation w^2 = g k tanh(k h) (Newton iteration).
   static double solve_dispersion(double omega, double g, double depth);

@@ -1,0 +1,109 @@
+// `buoyscope ch2-map`: the Chapter 2 study with the prescribed hull motion - mean power over a
+// grid of pitch phase lag and wave frequency, and bifurcation data over frequency, as CSV.
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "commands.hpp"
+#include "core/error.hpp"
+#include "physics/ch2_study.hpp"
+
+namespace bs::app {
+namespace {
+
+const char* kHelp =
+    "usage: buoyscope ch2-map [SCENARIO.toml] [--set k=v]... [--out DIR]\n"
+    "                         [--lags-deg A:B:STEP] [--freqs-hz A:B:STEP] [--periods N]\n"
+    "                         [--steps-per-period N] [--bif-freqs-hz A:B:STEP]\n"
+    "                         [--bif-angles A,B,...] [--bif-periods N] [--bif-transient N]\n\n"
+    "Chapter 2 study (prescribed hull motion, linear-damper PTO). Default scenario:\n"
+    "assets/scenarios/prescribed-ch2.toml next to the executable's source tree.\n"
+    "Writes DIR/power_map.csv (lag_deg,frequency_hz,mean_power_w; mean power = energy absorbed\n"
+    "over the simulated N periods / time) and DIR/bifurcation.csv\n"
+    "(frequency_hz,initial_angle,period_index,eta7_dot: pendulum rate sampled once per forcing\n"
+    "period after the transient periods). Defaults: lags 0:180:15, freqs 0.5:1.5:0.05,\n"
+    "10 periods, 1000 steps per period (as in Ch. 2), bifurcation 0.5:1.5:0.02, angles\n"
+    "0.5,1.5,2.5, 120 periods of which 60 transient.\n";
+
+std::vector<double> range_list(const std::string& opt, const std::string& s) {
+  std::vector<double> out;
+  double a, b, st;
+  char c1, c2;
+  std::istringstream in(s);
+  if ((in >> a >> c1 >> b >> c2 >> st) && c1 == ':' && c2 == ':' && in.eof()) {
+    if (st <= 0 || b < a) throw InputError(opt + " " + s + ": need A <= B and STEP > 0");
+    for (int i = 0;; ++i) {
+      double x = a + i * st;
+      if (x > b + 1e-9 * std::abs(st)) break;
+      out.push_back(x);
+      if (out.size() > 100000) throw InputError(opt + " " + s + ": too many values");
+    }
+    return out;
+  }
+  std::istringstream in2(s);
+  std::string item;
+  while (std::getline(in2, item, ',')) {
+    char* end = nullptr;
+    double x = std::strtod(item.c_str(), &end);
+    if (item.empty() || *end) throw InputError(opt + " " + s + ": expected A:B:STEP or A,B,...");
+    out.push_back(x);
+  }
+  if (out.empty()) throw InputError(opt + ": empty list");
+  return out;
+}
+
+int run(const std::vector<std::string>& argv) {
+  Args args("ch2-map", argv);
+  auto sets = args.values("--set");
+  std::string dir = args.value("--out").value_or("captures/ch2-map");
+  auto lags = range_list("--lags-deg", args.value("--lags-deg").value_or("0:180:15"));
+  auto freqs = range_list("--freqs-hz", args.value("--freqs-hz").value_or("0.5:1.5:0.05"));
+  auto bfreqs = range_list("--bif-freqs-hz", args.value("--bif-freqs-hz").value_or("0.5:1.5:0.02"));
+  auto bangles = range_list("--bif-angles", args.value("--bif-angles").value_or("0.5,1.5,2.5"));
+  Ch2Options opt;
+  opt.periods = static_cast<int>(args.integer("--periods", 1, 100000).value_or(10));
+  opt.steps_per_period =
+      static_cast<int>(args.integer("--steps-per-period", 10, 100000).value_or(1000));
+  opt.bif_periods = static_cast<int>(args.integer("--bif-periods", 2, 100000).value_or(120));
+  opt.bif_transient = static_cast<int>(args.integer("--bif-transient", 0, 100000).value_or(60));
+  if (opt.bif_transient >= opt.bif_periods)
+    throw InputError("--bif-transient must be smaller than --bif-periods");
+  std::string scenario = args.optional_positional().value_or(
+      std::string(BUOYSCOPE_SOURCE_DIR) + "/assets/scenarios/prescribed-ch2.toml");
+  args.finish();
+  for (double f : freqs)
+    if (f <= 0) throw InputError("--freqs-hz: frequencies must be > 0");
+  for (double f : bfreqs)
+    if (f <= 0) throw InputError("--bif-freqs-hz: frequencies must be > 0");
+
+  ParamSet base = load_scenario(scenario, sets);
+  make_dir(dir);
+  auto map = ch2_power_map(base, lags, freqs, opt);
+  std::ostringstream pm;
+  pm << "lag_deg,frequency_hz,mean_power_w\n";
+  char line[128];
+  for (const auto& p : map) {
+    std::snprintf(line, sizeof line, "%.6g,%.6g,%.9g\n", p.lag_deg, p.frequency_hz, p.mean_power);
+    pm << line;
+  }
+  write_text_atomic(dir + "/power_map.csv", pm.str());
+  std::cerr << "wrote " << dir << "/power_map.csv (" << map.size() << " points)\n";
+
+  auto bif = ch2_bifurcation(base, bfreqs, bangles, opt);
+  std::ostringstream bf;
+  bf << "frequency_hz,initial_angle,period_index,eta7_dot\n";
+  for (const auto& p : bif) {
+    std::snprintf(line, sizeof line, "%.6g,%.6g,%d,%.9g\n", p.frequency_hz, p.initial_angle,
+                  p.period_index, p.eta7_dot);
+    bf << line;
+  }
+  write_text_atomic(dir + "/bifurcation.csv", bf.str());
+  std::cerr << "wrote " << dir << "/bifurcation.csv (" << bif.size() << " samples)\n";
+  return 0;
+}
+
+Register reg({"ch2-map", "Ch. 2 prescribed-motion study: power map and bifurcation CSV", kHelp,
+              run});
+
+}  // namespace
+}  // namespace bs::app

@@ -1,0 +1,78 @@
+// `buoyscope simulate`: run a scenario, write timeseries.csv, summary.json and
+// scenario.resolved.toml into the output folder.
+#include <cmath>
+#include <iostream>
+
+#include "commands.hpp"
+#include "core/error.hpp"
+#include "physics/analysis.hpp"
+#include "physics/simulation.hpp"
+#include "run_io.hpp"
+
+namespace bs::app {
+namespace {
+
+const char* kHelp =
+    "usage: buoyscope simulate SCENARIO.toml [--set section.key=value]... [--out DIR]\n"
+    "                          [--duration T]\n\n"
+    "Simulates the scenario and writes into DIR (default: output.dir of the scenario):\n"
+    "  timeseries.csv          t,x,y,z,qw,qx,qy,qz,roll,pitch,yaw,u,v,w,p,q,r,eta7,eta7_dot,\n"
+    "                          pto_torque,pto_power,energy_absorbed,wave_elevation\n"
+    "                          sampled at exact multiples of 1/output.rate_hz\n"
+    "  summary.json            mean power (and the window used), energy absorbed, drift speed,\n"
+    "                          pitch/heave amplitude, encounter frequency, Stokes drift, tracer\n"
+    "                          drift, wave power per metre, capture-width ratio\n"
+    "  scenario.resolved.toml  every parameter; loading it reproduces the run exactly\n\n"
+    "options:\n"
+    "  --set k=v      override a parameter (TOML value syntax: --set waves.amplitude=0.03,\n"
+    "                 --set hydro.model='\"prescribed\"'); repeatable\n"
+    "  --out DIR      output folder\n"
+    "  --duration T   simulated time in seconds (overrides solver.duration)\n";
+
+int run(const std::vector<std::string>& argv) {
+  Args args("simulate", argv);
+  auto sets = args.values("--set");
+  auto out = args.value("--out");
+  auto duration = args.number("--duration", 0.0, 1e6);
+  std::string scenario = args.positional("SCENARIO");
+  args.finish();
+
+  ParamSet params = load_scenario(scenario, sets);
+  if (duration) params.set("solver.duration", *duration, "--duration");
+  if (out) params.set("output.dir", *out, "--out");
+  auto model = std::make_shared<const Model>(Model::build(params, scenario));
+  const std::string dir = model->output_dir;
+  make_dir(dir);
+
+  Simulation sim(model);
+  RunAnalysis analysis(*model, model->duration);
+  TimeseriesWriter ts(dir + "/timeseries.csv");
+  Progress progress("simulate", model->duration);
+  auto on_sample = [&](const Sample& s) {
+    ts.write(s);
+    analysis.add(s);
+    progress.update(s.t);
+  };
+  const auto& win = analysis.window();
+  sim.advance_to(win.t0, model->output_rate, on_sample, true);
+  const Sample s0 = sim.sample_at(win.t0);
+  sim.advance_to(model->duration, model->output_rate, on_sample);
+  const Sample s1 = sim.sample_at(model->duration);
+  for (double x : {s1.position.norm(), s1.eta7_dot, s1.energy_absorbed})
+    if (!std::isfinite(x))
+      throw InputError(scenario + ": the simulation diverged (non-finite state at t = " +
+                       std::to_string(sim.time()) + " s); try a smaller solver.dt");
+  analysis.set_window_ends(s0, s1);
+  progress.finish();
+  ts.finish();
+  write_text_atomic(dir + "/summary.json", analysis.json());
+  params.write_file(dir + "/scenario.resolved.toml");
+  std::cout << analysis.json();
+  std::cerr << "wrote " << dir << "/timeseries.csv, summary.json, scenario.resolved.toml\n";
+  return 0;
+}
+
+Register reg({"simulate", "run a scenario: time series, summary, resolved scenario", kHelp, run});
+
+}  // namespace
+}  // namespace bs::app

@@ -1,0 +1,142 @@
+// Run summary; see analysis.hpp.
+#include "physics/analysis.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <sstream>
+
+namespace bs {
+
+AnalysisWindow AnalysisWindow::for_model(const Model& m, double duration) {
+  AnalysisWindow w;
+  const double T = m.waves.period();
+  const double start_min = std::max(m.waves.ramp_time(), 0.5 * duration);
+  const int n = static_cast<int>(std::floor((duration - start_min) / T + 1e-9));
+  w.t1 = duration;
+  if (n >= 1) {
+    w.periods = n;
+    w.t0 = duration - n * T;
+  } else {
+    w.periods = 0;
+    w.t0 = 0;
+  }
+  return w;
+}
+
+RunAnalysis::RunAnalysis(const Model& m, double duration)
+    : m_(&m), win_(AnalysisWindow::for_model(m, duration)), duration_(duration) {}
+
+void RunAnalysis::add(const Sample& s) {
+  if (s.t >= win_.t0 - 1e-12 && s.t <= win_.t1 + 1e-12) {
+    times_.push_back(s.t);
+    pitch_.push_back(s.euler.y());
+    heave_.push_back(s.position.z());
+  }
+  energy_end_ = std::max(energy_end_, s.energy_absorbed);
+}
+
+void RunAnalysis::set_window_ends(const Sample& s0, const Sample& s1) {
+  s0_ = s0;
+  s1_ = s1;
+  have_ends_ = true;
+}
+
+static double half_range(const std::vector<double>& v) {
+  if (v.empty()) return 0;
+  auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+  return 0.5 * (*hi - *lo);
+}
+
+double RunAnalysis::mean_power() const {
+  const double dt = win_.t1 - win_.t0;
+  if (!have_ends_ || dt <= 0) return 0;
+  return (s1_.energy_absorbed - s0_.energy_absorbed) / dt;
+}
+
+double RunAnalysis::drift_speed() const {
+  const double dt = win_.t1 - win_.t0;
+  if (!have_ends_ || dt <= 0) return 0;
+  const Vec2 d = m_->waves.direction();
+  const Vec3 dx = s1_.position - s0_.position;
+  return (dx.x() * d.x() + dx.y() * d.y()) / dt;
+}
+
+double RunAnalysis::pitch_amplitude() const {
+  return half_range(pitch_);
+}
+double RunAnalysis::heave_amplitude() const {
+  return half_range(heave_);
+}
+
+double RunAnalysis::tracer_drift() const {
+  const double dt = win_.t1 - win_.t0;
+  if (!have_ends_ || dt <= 0 || s0_.markers.empty()) return 0;
+  const Vec2 d = m_->waves.direction();
+  double sum = 0;
+  for (size_t i = 0; i < s0_.markers.size(); ++i) {
+    const Vec3 dx = s1_.markers[i] - s0_.markers[i];
+    sum += dx.x() * d.x() + dx.y() * d.y();
+  }
+  return sum / (static_cast<double>(s0_.markers.size()) * dt);
+}
+
+double RunAnalysis::encounter_frequency_hz() const {
+  // w_e = w - k U (U = drift along the wave direction).
+  return (m_->waves.omega() - m_->waves.k() * drift_speed()) / (2 * kPi);
+}
+
+std::string RunAnalysis::json() const {
+  const Model& m = *m_;
+  const double pw = m.waves.power_per_metre(m.rho);
+  const double P = mean_power();
+  const double diameter = 2 * m.hull.radius;
+  auto num = [](double x) {
+    if (!std::isfinite(x)) return std::string("null");
+    char b[64];
+    std::snprintf(b, sizeof b, "%.10g", x);
+    return std::string(b);
+  };
+  // Measured pitch frequency from mean up-crossings in the window.
+  double f_pitch = 0;
+  if (pitch_.size() > 4) {
+    double mean = 0;
+    for (double p : pitch_) mean += p;
+    mean /= static_cast<double>(pitch_.size());
+    std::vector<double> ups;
+    for (size_t i = 1; i < pitch_.size(); ++i)
+      if (pitch_[i - 1] < mean && pitch_[i] >= mean) {
+        const double f = (mean - pitch_[i - 1]) / (pitch_[i] - pitch_[i - 1]);
+        ups.push_back(times_[i - 1] + f * (times_[i] - times_[i - 1]));
+      }
+    if (ups.size() >= 2) f_pitch = (ups.size() - 1) / (ups.back() - ups.front());
+  }
+  std::ostringstream o;
+  o << "{\n";
+  o << "  \"hydro_model\": \"" << m.hydro_model << "\",\n";
+  o << "  \"duration_s\": " << num(duration_) << ",\n";
+  o << "  \"window\": {\"t0_s\": " << num(win_.t0) << ", \"t1_s\": " << num(win_.t1)
+    << ", \"wave_periods\": " << win_.periods << "},\n";
+  o << "  \"mean_power_w\": " << num(P) << ",\n";
+  o << "  \"energy_absorbed_j\": " << num(have_ends_ ? s1_.energy_absorbed : energy_end_) << ",\n";
+  o << "  \"drift_speed_m_s\": " << num(drift_speed()) << ",\n";
+  o << "  \"pitch_amplitude_rad\": " << num(pitch_amplitude()) << ",\n";
+  o << "  \"heave_amplitude_m\": " << num(heave_amplitude()) << ",\n";
+  o << "  \"pitch_rao_rad_per_rad\": "
+    << num(m.waves.enabled() ? pitch_amplitude() / (m.waves.k() * m.waves.amplitude()) : 0.0)
+    << ",\n";
+  o << "  \"heave_rao_m_per_m\": "
+    << num(m.waves.enabled() ? heave_amplitude() / m.waves.amplitude() : 0.0) << ",\n";
+  o << "  \"wave_frequency_hz\": " << num(m.wave_spec.frequency_hz) << ",\n";
+  o << "  \"wavelength_m\": " << num(m.waves.wavelength()) << ",\n";
+  o << "  \"encounter_frequency_hz\": " << num(encounter_frequency_hz()) << ",\n";
+  o << "  \"pitch_frequency_measured_hz\": " << num(f_pitch) << ",\n";
+  o << "  \"stokes_drift_m_s\": " << num(m.waves.stokes_drift(0.0)) << ",\n";
+  if (m.marker_count > 0) o << "  \"tracer_drift_m_s\": " << num(tracer_drift()) << ",\n";
+  o << "  \"wave_power_per_metre_w_m\": " << num(pw) << ",\n";
+  o << "  \"capture_width_ratio\": " << num(pw > 0 ? P / (pw * diameter) : 0.0) << ",\n";
+  o << "  \"hull_diameter_m\": " << num(diameter) << "\n";
+  o << "}\n";
+  return o.str();
+}
+
+}  // namespace bs

@@ -1,0 +1,50 @@
+// Run summary: mean absorbed power over an integer number of wave periods after the start ramp,
+// drift speed, motion amplitudes, encounter frequency, Stokes drift, tracer drift, wave power
+// and capture-width ratio (docs/physics.md "Summary quantities").
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "physics/model.hpp"
+#include "physics/simulation.hpp"
+
+namespace bs {
+
+// The analysis window [t0, t1]: the last whole wave periods in the second half of the run and
+// after the ramp; the whole run when no full period fits (then `periods` = 0).
+struct AnalysisWindow {
+  double t0 = 0, t1 = 0;
+  int periods = 0;
+  static AnalysisWindow for_model(const Model& m, double duration);
+};
+
+class RunAnalysis {
+ public:
+  RunAnalysis(const Model& m, double duration);
+  const AnalysisWindow& window() const { return win_; }
+  // Feed every output sample (any order of calls within the run).
+  void add(const Sample& s);
+  // Exact states at the window ends (Simulation::sample_at(t0), sample_at(t1)).
+  void set_window_ends(const Sample& s0, const Sample& s1);
+  // Summary as a JSON object text.
+  std::string json() const;
+
+  double mean_power() const;
+  double drift_speed() const;  // along the wave direction
+  double pitch_amplitude() const;
+  double heave_amplitude() const;
+  double tracer_drift() const;
+  double encounter_frequency_hz() const;
+
+ private:
+  const Model* m_;
+  AnalysisWindow win_;
+  Sample s0_, s1_;
+  bool have_ends_ = false;
+  std::vector<double> pitch_, heave_, times_;
+  double energy_end_ = 0;
+  double duration_;
+};
+
+}  // namespace bs

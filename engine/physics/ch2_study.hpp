@@ -1,0 +1,39 @@
+// Chapter 2 study with the prescribed-motion model: mean absorbed power over a grid of pitch
+// phase lag and wave frequency, and bifurcation data (pendulum rate sampled once per forcing
+// period after transients) over frequency.
+#pragma once
+
+#include <vector>
+
+#include "core/params.hpp"
+
+namespace bs {
+
+struct Ch2Options {
+  int periods = 10;             // simulated wave periods per grid point (power map)
+  int steps_per_period = 1000;  // Ch. 2 used T/1000
+  int bif_periods = 120;        // simulated periods per bifurcation frequency
+  int bif_transient = 60;       // periods discarded before sampling
+  int threads = 2;
+};
+
+struct Ch2PowerPoint {
+  double lag_deg, frequency_hz, mean_power;
+};
+struct Ch2BifPoint {
+  double frequency_hz, initial_angle;
+  int period_index;
+  double eta7_dot;
+};
+
+// Mean power = energy absorbed / simulated time, for one (lag, frequency).
+double ch2_mean_power(const ParamSet& base, double lag_deg, double frequency_hz,
+                      const Ch2Options& opt);
+std::vector<Ch2PowerPoint> ch2_power_map(const ParamSet& base, const std::vector<double>& lags_deg,
+                                         const std::vector<double>& freqs_hz,
+                                         const Ch2Options& opt);
+std::vector<Ch2BifPoint> ch2_bifurcation(const ParamSet& base, const std::vector<double>& freqs_hz,
+                                         const std::vector<double>& initial_angles,
+                                         const Ch2Options& opt);
+
+}  // namespace bs

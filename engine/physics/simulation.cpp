@@ -1,0 +1,454 @@
+// Time integration of the coupled system; see simulation.hpp and docs/physics.md
+// "Time integration" and "Clutch stick/slip".
+#include "physics/simulation.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "core/error.hpp"
+#include "physics/hull_surface.hpp"
+
+namespace bs {
+
+using L = StateLayout;
+
+namespace {
+Quat quat_of(const VecX& y) {
+  return Quat(y[L::Q], y[L::Q + 1], y[L::Q + 2], y[L::Q + 3]);
+}
+constexpr int kMaxEventsPerStep = 8;
+}  // namespace
+
+Simulation::Simulation(std::shared_ptr<const Model> model)
+    : Simulation(model, make_hydro_model(*model)) {}
+
+Simulation::Simulation(std::shared_ptr<const Model> model, std::unique_ptr<HydroModel> hydro)
+    : model_(std::move(model)), hydro_(std::move(hydro)), dyn_(*model_), dt_(model_->dt) {
+  init();
+}
+
+Simulation::~Simulation() = default;
+
+void Simulation::init() {
+  const Model& m = *model_;
+  n_hydro_ = hydro_->state_size();
+  marker_offset_ = L::HYDRO + n_hydro_;
+  n_ = marker_offset_ + 3 * m.marker_count;
+  VecX y = VecX::Zero(n_);
+  y.segment<3>(L::X) = m.init_position;
+  Quat q = quat_from_euler(m.init_euler.x(), m.init_euler.y(), m.init_euler.z());
+  y.segment<4>(L::Q) << q.w(), q.x(), q.y(), q.z();
+  y.segment<3>(L::V) = m.init_velocity;
+  y.segment<3>(L::W) = m.init_angular_velocity;
+  if (dyn_.has_pendulum()) {
+    y[L::ETA] = m.pendulum.initial_angle;
+    y[L::ETA_DOT] = m.pendulum.initial_rate;
+  }
+  if (n_hydro_ > 0) hydro_->initial_state(y.data() + L::HYDRO);
+  const Vec2 d = m.waves.direction();
+  for (int i = 0; i < m.marker_count; ++i) {
+    Vec2 p = m.marker_start + i * m.marker_spacing * d;
+    y.segment<3>(marker_offset_ + 3 * i) = Vec3(p.x(), p.y(), m.waves.elevation(p.x(), p.y(), 0));
+  }
+  apply_prescribed(0.0, y);
+  state_ = State{};
+  state_.t = 0;
+  state_.y = y;
+  state_.mode = ClutchMode::Free;
+  if (dyn_.has_pendulum() && m.pto.type == PtoType::Hysteresis) {
+    if (y[L::ETA_DOT] != 0) {
+      state_.mode = ClutchMode::Slipping;
+      state_.slip_dir = y[L::ETA_DOT] > 0 ? 1 : -1;
+    } else {
+      double tn = clutch_torque_needed(0.0, y);
+      if (std::abs(tn) <= m.pto.torque) {
+        state_.mode = ClutchMode::Locked;
+      } else {
+        state_.mode = ClutchMode::Slipping;
+        state_.slip_dir = tn > 0 ? -1 : 1;
+      }
+    }
+  }
+  if (m.hull.shape == "hemisphere")
+    hull_mesh_ = std::make_shared<SurfaceMesh>(
+        make_hemisphere_hull(m.hull.radius, m.hull.freeboard, 32, 16).triangles());
+  segments_.clear();
+  state_.pto_torque = derivative(0.0, state_.y, state_.mode, state_.slip_dir).pto_torque;
+}
+
+BodyKinematics Simulation::kinematics(double t, const VecX& y) const {
+  BodyKinematics b;
+  b.t = t;
+  b.position = y.segment<3>(L::X);
+  b.orientation = quat_of(y).normalized();
+  b.R = b.orientation.toRotationMatrix();
+  b.v = y.segment<3>(L::V);
+  b.w = y.segment<3>(L::W);
+  return b;
+}
+
+void Simulation::apply_prescribed(double t, VecX& y) const {
+  if (!hydro_->prescribes_hull()) return;
+  PrescribedMotion pm = hydro_->prescribed(t);
+  y.segment<3>(L::X) = pm.position;
+  y.segment<4>(L::Q) << pm.orientation.w(), pm.orientation.x(), pm.orientation.y(),
+      pm.orientation.z();
+  y.segment<3>(L::V) = pm.v;
+  y.segment<3>(L::W) = pm.w;
+}
+
+void Simulation::normalize(VecX& y) const {
+  y.segment<4>(L::Q).normalize();
+}
+
+Simulation::Eval Simulation::derivative(double t, const VecX& y, ClutchMode mode, int dir) {
+  const Model& m = *model_;
+  Eval e;
+  e.f = VecX::Zero(n_);
+  const bool prescribed = hydro_->prescribes_hull();
+  PrescribedMotion pm;
+  VecX yy;
+  const VecX* yp = &y;
+  if (prescribed) {
+    pm = hydro_->prescribed(t);
+    yy = y;
+    apply_prescribed(t, yy);
+    yp = &yy;
+  }
+  const BodyKinematics kin = kinematics(t, *yp);
+  HydroOutput hy;
+  hydro_->evaluate(kin, n_hydro_ ? yp->data() + L::HYDRO : nullptr, hy,
+                   n_hydro_ ? e.f.data() + L::HYDRO : nullptr);
+
+  Vec7 nu;
+  nu << kin.v, kin.w, (*yp)[L::ETA_DOT];
+  const double eta = (*yp)[L::ETA];
+  Mat7 M;
+  Vec7 h;
+  dyn_.terms(eta, nu, M, h);
+  M.topLeftCorner<6, 6>() += hy.added_mass;
+  Vec7 Q = dyn_.gravity(kin.R, eta);
+  const Vec6 fext = m.external.at(t);
+  Q.head<6>() += hy.wrench + fext;
+
+  Vec7 nud = Vec7::Zero();
+  double T = 0;  // PTO torque on the pendulum (relative to the hull)
+  const bool pend = dyn_.has_pendulum();
+  if (pend && mode != ClutchMode::Locked) {
+    if (m.pto.type == PtoType::Linear) T = -m.pto.damping * nu(6);
+    if (m.pto.type == PtoType::Hysteresis) T = -m.pto.torque * dir;
+  }
+  if (prescribed) {
+    nud.head<3>() = pm.v_dot;
+    nud.segment<3>(3) = pm.w_dot;
+    if (pend) {
+      const double rhs = Q(6) - h(6) - M.row(6).head<6>().dot(nud.head<6>());
+      if (mode == ClutchMode::Locked) {
+        e.hold_torque = -rhs;
+        T = e.hold_torque;
+      } else {
+        nud(6) = (rhs + T) / M(6, 6);
+      }
+    }
+  } else if (!pend || mode == ClutchMode::Locked) {
+    // Pendulum fixed relative to the hull: 6x6 system, then the torque that holds it.
+    const Vec6 rhs = Q.head<6>() - h.head<6>();
+    nud.head<6>() = M.topLeftCorner<6, 6>().partialPivLu().solve(rhs);
+    if (pend) {
+      e.hold_torque = M.row(6).head<6>().dot(nud.head<6>()) + h(6) - Q(6);
+      T = e.hold_torque;
+    }
+  } else {
+    Vec7 rhs = Q - h;
+    rhs(6) += T;
+    nud = M.partialPivLu().solve(rhs);
+  }
+  e.pto_torque = T;
+
+  const Quat q = kin.orientation;
+  const Quat qd_half(0, 0.5 * kin.w.x(), 0.5 * kin.w.y(), 0.5 * kin.w.z());
+  const Quat qd = q * qd_half;  // qdot = 1/2 q (0, w_body)
+  e.f.segment<3>(L::X) = kin.R * kin.v;
+  e.f.segment<4>(L::Q) << qd.w(), qd.x(), qd.y(), qd.z();
+  e.f.segment<3>(L::V) = nud.head<3>();
+  e.f.segment<3>(L::W) = nud.segment<3>(3);
+  e.f[L::ETA] = pend ? nu(6) : 0.0;
+  e.f[L::ETA_DOT] = pend ? nud(6) : 0.0;
+  e.f[L::E_PTO] = pend ? -T * nu(6) : 0.0;
+  const Vec6 nu6 = nu.head<6>();
+  e.f[L::W_EXT] = fext.dot(nu6);
+  e.f[L::W_HYDRO] = (hy.wrench - hy.added_mass * nud.head<6>()).dot(nu6);
+  e.f[L::W_DAMP] = hy.wrench_damping.dot(nu6);
+  for (int i = 0; i < m.marker_count; ++i) {
+    const Vec3 p = y.segment<3>(marker_offset_ + 3 * i);
+    e.f.segment<3>(marker_offset_ + 3 * i) = m.waves.at(p, t).vel;
+  }
+  return e;
+}
+
+double Simulation::clutch_torque_needed(double t, const VecX& y) {
+  VecX y0 = y;
+  y0[L::ETA_DOT] = 0.0;
+  return derivative(t, y0, ClutchMode::Locked, 0).hold_torque;
+}
+
+VecX Simulation::rk4(double t, const VecX& y, double h, ClutchMode mode, int dir) {
+  const VecX k1 = derivative(t, y, mode, dir).f;
+  VecX y2 = y + 0.5 * h * k1;
+  const VecX k2 = derivative(t + 0.5 * h, y2, mode, dir).f;
+  VecX y3 = y + 0.5 * h * k2;
+  const VecX k3 = derivative(t + 0.5 * h, y3, mode, dir).f;
+  VecX y4 = y + h * k3;
+  const VecX k4 = derivative(t + h, y4, mode, dir).f;
+  VecX out = y + h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
+  normalize(out);
+  apply_prescribed(t + h, out);
+  return out;
+}
+
+void Simulation::commit(double t0, const VecX& y0, const Eval& e0, double t1, const VecX& y1,
+                        const Eval& e1) {
+  segments_.push_back(Segment{t0, t1, y0, e0.f, y1, e1.f, e0.pto_torque, e1.pto_torque});
+}
+
+void Simulation::step() {
+  const Model& m = *model_;
+  const double h = dt_;
+  const double t_end = state_.t + h;
+  segments_.clear();
+  double t = state_.t;
+  VecX y = state_.y;
+  ClutchMode mode = state_.mode;
+  int dir = state_.slip_dir;
+  Eval e_t;
+  if (!state_.history.empty()) {
+    e_t.f = state_.history.back();  // f at the current state, kept from the last step
+    e_t.pto_torque = state_.pto_torque;
+    e_t.hold_torque = state_.pto_torque;
+  } else {
+    e_t = derivative(t, y, mode, dir);
+  }
+  const bool hysteresis = dyn_.has_pendulum() && m.pto.type == PtoType::Hysteresis;
+  int events = 0;
+  bool full_step = true;
+
+  while (t < t_end - 1e-12 * h) {
+    const double hh = t_end - t;
+    VecX y1;
+    const auto& H = state_.history;
+    if (m.integrator == Integrator::AB4 && full_step && H.size() >= 4) {
+      // y_{n+1} = y_n + h/24 (55 f_n - 59 f_{n-1} + 37 f_{n-2} - 9 f_{n-3})
+      const size_t n = H.size();
+      y1 = y + hh / 24.0 * (55.0 * H[n - 1] - 59.0 * H[n - 2] + 37.0 * H[n - 3] - 9.0 * H[n - 4]);
+      normalize(y1);
+      apply_prescribed(t + hh, y1);
+    } else {
+      y1 = rk4(t, y, hh, mode, dir);
+    }
+    Eval e1 = derivative(t + hh, y1, mode, dir);
+
+    // Clutch events: slipping rate crosses zero, or the holding torque exceeds the clutch.
+    auto event_fn = [&](const VecX& yy, const Eval& ee) -> double {
+      if (mode == ClutchMode::Slipping) return yy[L::ETA_DOT] * dir;
+      return m.pto.torque - std::abs(ee.hold_torque);
+    };
+    const bool event = hysteresis && events < kMaxEventsPerStep && mode != ClutchMode::Free &&
+                       event_fn(y1, e1) < 0;
+    if (!event) {
+      commit(t, y, e_t, t + hh, y1, e1);
+      t += hh;
+      y = y1;
+      e_t = e1;
+      break;
+    }
+    // Locate the switching time tau in (0, hh] (Illinois regula falsi on RK4 sub-steps).
+    double a = 0, b = hh;
+    double fa = std::max(event_fn(y, e_t), 1e-300), fb = event_fn(y1, e1);
+    int side = 0;
+    VecX yc = y1;
+    Eval ec = e1;
+    double c = b;
+    for (int it = 0; it < 40; ++it) {
+      c = (a * fb - b * fa) / (fb - fa);
+      if (!(c > a && c < b)) c = 0.5 * (a + b);
+      yc = rk4(t, y, c, mode, dir);
+      ec = derivative(t + c, yc, mode, dir);
+      const double fc = event_fn(yc, ec);
+      if (fc < 0) {
+        b = c;
+        fb = fc;
+        if (side == -1) fa *= 0.5;
+        side = -1;
+      } else {
+        a = c;
+        fa = fc;
+        if (side == 1) fb *= 0.5;
+        side = 1;
+      }
+      if (b - a < 1e-10 * h || std::abs(fc) < 1e-13 * (1 + m.pto.torque)) break;
+    }
+    // Commit up to the switch, then change mode.
+    commit(t, y, e_t, t + c, yc, ec);
+    t += c;
+    y = yc;
+    ++events;
+    if (mode == ClutchMode::Slipping) {
+      y[L::ETA_DOT] = 0.0;
+      const double tn = clutch_torque_needed(t, y);
+      if (std::abs(tn) <= m.pto.torque) {
+        mode = ClutchMode::Locked;
+        dir = 0;
+      } else {
+        dir = tn > 0 ? -1 : 1;
+      }
+    } else {
+      const double tn = ec.hold_torque;
+      mode = ClutchMode::Slipping;
+      dir = tn > 0 ? -1 : 1;
+    }
+    e_t = derivative(t, y, mode, dir);
+    state_.history.clear();
+    full_step = false;
+  }
+  if (!full_step) state_.history.clear();
+  state_.t = t_end;
+  state_.y = y;
+  state_.mode = mode;
+  state_.slip_dir = dir;
+  state_.history.push_back(e_t.f);
+  if (state_.history.size() > 4) state_.history.erase(state_.history.begin());
+  state_.pto_torque = e_t.pto_torque;
+  ++state_.step;
+  hydro_->on_step_accepted(kinematics(state_.t, state_.y),
+                           n_hydro_ ? state_.y.data() + L::HYDRO : nullptr);
+}
+
+VecX Simulation::interpolate(double t, double* torque) const {
+  if (segments_.empty() || t >= segments_.back().t1) {
+    if (torque) *torque = state_.pto_torque;
+    return state_.y;
+  }
+  const Segment* s = &segments_.front();
+  for (const auto& seg : segments_)
+    if (t <= seg.t1) {
+      s = &seg;
+      break;
+    }
+  const double h = s->t1 - s->t0;
+  if (h <= 0 || t <= s->t0) {
+    if (torque) *torque = s->torque0;
+    return s->y0;
+  }
+  const double u = (t - s->t0) / h, u2 = u * u, u3 = u2 * u;
+  const double h00 = 2 * u3 - 3 * u2 + 1, h10 = u3 - 2 * u2 + u, h01 = -2 * u3 + 3 * u2,
+               h11 = u3 - u2;
+  VecX y = h00 * s->y0 + h10 * h * s->f0 + h01 * s->y1 + h11 * h * s->f1;
+  y.segment<4>(L::Q).normalize();
+  if (torque) *torque = (1 - u) * s->torque0 + u * s->torque1;
+  return y;
+}
+
+Sample Simulation::make_sample(double t, const VecX& y, double torque) const {
+  const Model& m = *model_;
+  Sample s;
+  s.t = t;
+  s.position = y.segment<3>(L::X);
+  s.q = quat_of(y).normalized();
+  s.euler = euler_from_quat(s.q);
+  s.v = y.segment<3>(L::V);
+  s.w = y.segment<3>(L::W);
+  s.eta7 = y[L::ETA];
+  s.eta7_dot = y[L::ETA_DOT];
+  s.pto_torque = dyn_.has_pendulum() ? torque : 0.0;
+  s.pto_power = -s.pto_torque * s.eta7_dot;
+  s.energy_absorbed = y[L::E_PTO];
+  s.work_external = y[L::W_EXT];
+  s.work_hydro = y[L::W_HYDRO];
+  s.work_damping = y[L::W_DAMP];
+  s.wave_elevation = m.waves.elevation(s.position.x(), s.position.y(), t);
+  for (int i = 0; i < m.marker_count; ++i)
+    s.markers.push_back(y.segment<3>(marker_offset_ + 3 * i));
+  return s;
+}
+
+Sample Simulation::sample_at(double t) const {
+  double torque = 0;
+  VecX y = interpolate(t, &torque);
+  return make_sample(t, y, torque);
+}
+
+Sample Simulation::sample_now() const {
+  return make_sample(state_.t, state_.y, state_.pto_torque);
+}
+
+void Simulation::advance_to(double t_end, double rate,
+                            const std::function<void(const Sample&)>& on_sample,
+                            bool include_start) {
+  const double eps = 1e-9 * dt_;
+  if (rate > 0 && (rate != sample_rate_ || next_k_ < 0)) {
+    sample_rate_ = rate;
+    const double x = state_.t * rate;
+    next_k_ = include_start ? static_cast<long>(std::ceil(x - 1e-9))
+                            : static_cast<long>(std::floor(x + 1e-9)) + 1;
+  }
+  // Samples due inside the last step (or now), up to t_end: t_k = k / rate exactly.
+  auto emit = [&] {
+    if (rate <= 0 || !on_sample) return;
+    while (next_k_ / rate <= std::min(state_.t, t_end) + eps) {
+      on_sample(sample_at(next_k_ / rate));
+      ++next_k_;
+    }
+  };
+  emit();
+  while (state_.t < t_end - eps) {
+    step();
+    emit();
+  }
+}
+
+double Simulation::mechanical_energy(const VecX& y) const {
+  const BodyKinematics kin = kinematics(0, y);
+  Vec7 nu;
+  nu << kin.v, kin.w, y[L::ETA_DOT];
+  return dyn_.kinetic_energy(y[L::ETA], nu) + dyn_.potential_energy(kin.position, kin.R, y[L::ETA]);
+}
+
+FrameSnapshot Simulation::snapshot_at(double t) const {
+  const Model& m = *model_;
+  double torque = 0;
+  const VecX y = interpolate(t, &torque);
+  FrameSnapshot s;
+  s.t = t;
+  const BodyKinematics kin = kinematics(t, y);
+  s.position = kin.position;
+  s.orientation = kin.orientation;
+  s.hull = hull_mesh_;
+  s.hull_radius = m.hull.radius;
+  s.pendulum = dyn_.has_pendulum();
+  if (s.pendulum) {
+    s.pendulum_pivot = kin.position + kin.R * m.pendulum.pivot;
+    s.pendulum_bob = kin.position + kin.R * m.pendulum.position(y[L::ETA]);
+    s.pendulum_axis = kin.R * m.pendulum.axis();
+    s.pendulum_mass = m.pendulum.mass;
+  }
+  s.eta7 = y[L::ETA];
+  s.eta7_dot = y[L::ETA_DOT];
+  s.waves.amplitude = m.waves.amplitude() * m.waves.ramp(t);
+  s.waves.k = m.waves.k();
+  s.waves.omega = m.waves.omega();
+  s.waves.direction = m.waves.direction();
+  s.waves.t = t;
+  for (int i = 0; i < m.marker_count; ++i)
+    s.markers.push_back(y.segment<3>(marker_offset_ + 3 * i));
+  s.wave_frequency_hz = m.wave_spec.frequency_hz;
+  s.wave_amplitude = m.waves.amplitude();
+  s.clutch_torque = m.pto.type == PtoType::Hysteresis ? m.pto.torque : 0.0;
+  s.pto_power = s.pendulum ? -torque * y[L::ETA_DOT] : 0.0;
+  s.energy_absorbed = y[L::E_PTO];
+  s.mean_power = t > 0 ? y[L::E_PTO] / t : 0.0;
+  s.hydro_model = hydro_->name();
+  hydro_->fill_snapshot(kin, n_hydro_ ? y.data() + L::HYDRO : nullptr, s);
+  return s;
+}
+
+}  // namespace bs

@@ -1,0 +1,101 @@
+// Unit tests for engine/core/params: loading, validation messages, overrides, resolved round trip.
+#include "core/params.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+#include "core/error.hpp"
+
+using namespace bs;
+
+namespace {
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(Params, DefaultsForEveryKey) {
+  ParamSet p;
+  EXPECT_DOUBLE_EQ(p.real("waves.frequency_hz"), 0.9);
+  EXPECT_EQ(p.text("pto.type"), "hysteresis");
+  EXPECT_TRUE(std::isinf(p.real("environment.depth")));
+  EXPECT_TRUE(p.is_default("hull.radius"));
+}
+
+TEST(Params, LoadsValuesAndNestedSections) {
+  auto p = ParamSet::load_string(
+      "[waves]\nfrequency_hz = 1\namplitude = 0.05\n"
+      "[environment]\ndepth = 3.5\n[hull]\ncg = [0, 0, -0.04]\n",
+      "t.toml");
+  EXPECT_DOUBLE_EQ(p.real("waves.frequency_hz"), 1.0);  // integer accepted for a real
+  EXPECT_DOUBLE_EQ(p.real("environment.depth"), 3.5);
+  EXPECT_DOUBLE_EQ(p.vec("hull.cg")[2], -0.04);
+  EXPECT_EQ(p.origin("waves.amplitude"), "t.toml:3");
+}
+
+TEST(Params, UnknownKeySuggestsClosest) {
+  auto msg = error_of([] { ParamSet::load_string("[waves]\nfrequncy_hz = 1\n", "bad.toml"); });
+  EXPECT_NE(msg.find("bad.toml:2"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("did you mean 'waves.frequency_hz'"), std::string::npos) << msg;
+  msg = error_of([] { ParamSet::load_string("[wavez]\nfrequency_hz = 1\n", "bad.toml"); });
+  EXPECT_NE(msg.find("unknown section [wavez]"), std::string::npos) << msg;
+}
+
+TEST(Params, OutOfRangeNamesRange) {
+  auto msg = error_of([] { ParamSet::load_string("[waves]\nfrequency_hz = 50\n", "r.toml"); });
+  EXPECT_NE(msg.find("r.toml:2"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("waves.frequency_hz"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("[0.01, 20.0] Hz"), std::string::npos) << msg;
+}
+
+TEST(Params, WrongTypeAndBadChoice) {
+  auto msg = error_of([] { ParamSet::load_string("[waves]\namplitude = \"big\"\n", "w.toml"); });
+  EXPECT_NE(msg.find("must be a number"), std::string::npos) << msg;
+  msg = error_of([] { ParamSet::load_string("[pto]\ntype = \"magic\"\n", "w.toml"); });
+  EXPECT_NE(msg.find("\"hysteresis\", \"linear\", \"none\""), std::string::npos) << msg;
+  msg = error_of([] { ParamSet::load_string("[hull]\ncg = [1, 2]\n", "w.toml"); });
+  EXPECT_NE(msg.find("hull.cg"), std::string::npos) << msg;
+  msg = error_of([] { ParamSet::load_string("[waves\n", "syntax.toml"); });
+  EXPECT_NE(msg.find("syntax.toml:1"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("TOML syntax error"), std::string::npos) << msg;
+}
+
+TEST(Params, OverridesUseTomlSyntax) {
+  ParamSet p;
+  p.apply_override("waves.amplitude=0.05");
+  p.apply_override("hydro.model=\"prescribed\"");
+  p.apply_override("pto.type=linear");  // bare word for a string parameter
+  p.apply_override("environment.depth=\"infinite\"");
+  p.apply_override("hull.cg=[0, 0, -0.03]");
+  EXPECT_DOUBLE_EQ(p.real("waves.amplitude"), 0.05);
+  EXPECT_EQ(p.text("hydro.model"), "prescribed");
+  EXPECT_EQ(p.text("pto.type"), "linear");
+  EXPECT_DOUBLE_EQ(p.vec("hull.cg")[2], -0.03);
+  EXPECT_NE(error_of([&] { p.apply_override("waves.amplitude=-1"); }).find("out of range"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { p.apply_override("waves.amplitud=1"); }).find("did you mean"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { p.apply_override("waves.amplitude"); }).find("section.key=value"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { p.apply_override("waves.amplitude=abc"); }).find("not valid TOML"),
+            std::string::npos);
+}
+
+TEST(Params, ResolvedFileRoundTripsExactly) {
+  ParamSet p;
+  p.apply_override("waves.frequency_hz=0.7123456789012345");
+  p.apply_override("environment.depth=12.25");
+  p.apply_override("hull.inertia=[[1,0,0],[0,2,0],[0,0,2.5]]");
+  ParamSet q = ParamSet::load_string(p.to_toml(), "resolved");
+  for (const auto& s : p.table().all())
+    EXPECT_EQ(ParamSet::format_value(s, p.value(s.key)), ParamSet::format_value(s, q.value(s.key)))
+        << s.key;
+  EXPECT_EQ(p.real("waves.frequency_hz"), q.real("waves.frequency_hz"));
+}
