@@ -16,6 +16,10 @@ option(BUOYSCOPE_BUILD_BENCH "Build the benchmarks" ON)
 # Warnings for our own targets only (third-party headers are included as SYSTEM).
 add_library(buoyscope_warnings INTERFACE)
 target_compile_options(buoyscope_warnings INTERFACE -Wall -Wextra -Wpedantic)
+# GCC 12 reports a false -Wrestrict inside libstdc++'s std::string (GCC bug 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(buoyscope_warnings INTERFACE -Wno-restrict)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(tomlplusplus REQUIRED)

@@ -359,6 +359,9 @@ Sample Simulation::make_sample(double t, const VecX& y, double torque) const {
   s.w = y.segment<3>(L::W);
   s.eta7 = y[L::ETA];
   s.eta7_dot = y[L::ETA_DOT];
+  // Linear damper: exact from the interpolated rate; clutch: constant while slipping, the
+  // holding torque (interpolated) while locked.
+  if (m.pto.type == PtoType::Linear) torque = -m.pto.damping * s.eta7_dot;
   s.pto_torque = dyn_.has_pendulum() ? torque : 0.0;
   s.pto_power = -s.pto_torque * s.eta7_dot;
   s.energy_absorbed = y[L::E_PTO];

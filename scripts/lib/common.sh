@@ -1,0 +1,42 @@
+# Shared by scripts/demo, scripts/test, scripts/validate, scripts/bench: install missing Debian
+# packages (idempotent, quiet when nothing is missing) and configure + build (Release).
+set -euo pipefail
+
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+BUILD="${BUOYSCOPE_BUILD_DIR:-$ROOT/build}"
+
+# Every Debian package the project needs, by layer.
+BUOYSCOPE_PACKAGES=(
+  # build + core physics + tests
+  cmake g++ make pkg-config libeigen3-dev libtomlplusplus-dev libgtest-dev libassimp-dev
+  # dense linear algebra baseline (BIM benchmark)
+  liblapacke-dev libopenblas-dev
+  # renderer and capture
+  libosmesa6-dev libglfw3-dev libimgui-dev libstb-dev python3-glad libpng-dev
+  libavcodec-dev libavformat-dev libswscale-dev libavutil-dev ffmpeg
+  # scripting and plots
+  pybind11-dev python3-dev python3-numpy python3-matplotlib
+  # real-window explorer test
+  xvfb xdotool
+)
+
+install_deps() {
+  local missing=()
+  for p in "${BUOYSCOPE_PACKAGES[@]}"; do
+    if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+      missing+=("$p")
+    fi
+  done
+  if [ ${#missing[@]} -eq 0 ]; then return 0; fi
+  echo "installing missing Debian packages: ${missing[*]}"
+  local SUDO=""
+  if [ "$(id -u)" != 0 ]; then SUDO="sudo"; fi
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+}
+
+build_project() {
+  cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 >"$BUILD.configure.log" 2>&1 \
+    || { cat "$BUILD.configure.log"; echo "configure failed" >&2; exit 1; }
+  cmake --build "$BUILD" -j"$(nproc)"
+}

@@ -1,0 +1,92 @@
+// Tests of the Chapter 2 prescribed-motion model (engine/physics/hydro_basic, ch2_study):
+// prescribed kinematics are consistent (velocities = derivatives of positions), eq. 2.5 (zero
+// pitch lag cancels the surge and gravity excitation: far less power than with a 90 degree lag),
+// and the power-map CSV for the Ch. 2 parameters (1 kg, 0.25 m) is produced.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "physics/ch2_study.hpp"
+#include "physics/hydro_basic.hpp"
+#include "test_util.hpp"
+
+using namespace bs;
+using namespace bs::test;
+
+TEST(Prescribed, VelocitiesAreDerivativesOfPositions) {
+  ParamSet p = scenario("prescribed-ch2.toml");
+  p.set("waves.ramp_periods", 2.0);
+  p.set("waves.direction_deg", 30.0);
+  auto m = model_of(p);
+  PrescribedModel pm(*m);
+  const double h = 1e-6;
+  for (double t : {0.3, 1.1, 2.9, 5.0}) {
+    auto a = pm.prescribed(t - h), b = pm.prescribed(t + h), c = pm.prescribed(t);
+    const Vec3 Xd = (b.position - a.position) / (2 * h);
+    EXPECT_LT((c.orientation.toRotationMatrix() * c.v - Xd).norm(), 1e-7);
+    // Body angular velocity from the quaternion rate: w = 2 q* qdot.
+    Quat qd;
+    qd.coeffs() = (b.orientation.coeffs() - a.orientation.coeffs()) / (2 * h);
+    const Quat wq = c.orientation.conjugate() * qd;
+    EXPECT_LT((2 * wq.vec() - c.w).norm(), 1e-7);
+    EXPECT_LT(((b.v - a.v) / (2 * h) - c.v_dot).norm(), 1e-6);
+    EXPECT_LT(((b.w - a.w) / (2 * h) - c.w_dot).norm(), 1e-6);
+  }
+  // Heave follows the wave with RAO 1 after the ramp; pitch amplitude is k a.
+  auto s = pm.prescribed(10.0);
+  EXPECT_NEAR(s.position.z(), m->waves.elevation(0, 0, 10.0), 1e-12);
+}
+
+TEST(Prescribed, ZeroPitchLagGivesFarLessPowerThanNinety) {
+  // Eq. 2.5: in phase, gravity and surge cancel along body x to first order in ka; what is
+  // left is O(ka) smaller (heave at 2w, centripetal). Steepness ka = 0.05 at every frequency.
+  ParamSet p = scenario("prescribed-ch2.toml");
+  Ch2Options opt;  // 10 periods at T/1000
+  for (double f : {0.7, 0.9, 1.1}) {
+    const double k = std::pow(2 * kPi * f, 2) / 9.81;
+    p.set("waves.amplitude", 0.05 / k);
+    const double p0 = ch2_mean_power(p, 0.0, f, opt);
+    const double p90 = ch2_mean_power(p, 90.0, f, opt);
+    std::printf("f = %.2f Hz, ka = 0.05: mean power lag 0: %.3e W, lag 90: %.3e W\n", f, p0, p90);
+    EXPECT_LT(p0, 0.05 * p90) << f;
+  }
+}
+
+TEST(Prescribed, PowerMapCsvForCh2Parameters) {
+  ParamSet p = scenario("prescribed-ch2.toml");
+  ASSERT_DOUBLE_EQ(p.real("pendulum.mass"), 1.0);
+  ASSERT_DOUBLE_EQ(p.real("pendulum.arm_length"), 0.25);
+  std::vector<double> lags, freqs;
+  for (int i = 0; i <= 6; ++i) lags.push_back(30.0 * i);
+  for (int i = 0; i <= 6; ++i) freqs.push_back(0.6 + 0.1 * i);
+  Ch2Options opt;  // 10 periods at T/1000, as in Ch. 2
+  auto map = ch2_power_map(p, lags, freqs, opt);
+  ASSERT_EQ(map.size(), 49u);
+  const std::string dir = std::string(BUOYSCOPE_SOURCE_DIR) + "/captures/test-output/ch2";
+  std::filesystem::create_directories(dir);
+  std::ofstream out(dir + "/power_map.csv");
+  out << "lag_deg,frequency_hz,mean_power_w\n";
+  double best = 0, at_zero = 0;
+  for (const auto& pt : map) {
+    out << pt.lag_deg << "," << pt.frequency_hz << "," << pt.mean_power << "\n";
+    EXPECT_GE(pt.mean_power, 0.0);
+    best = std::max(best, pt.mean_power);
+    if (pt.lag_deg == 0.0) at_zero = std::max(at_zero, pt.mean_power);
+  }
+  out.close();
+  EXPECT_TRUE(std::filesystem::file_size(dir + "/power_map.csv") > 500);
+  EXPECT_LT(at_zero, 0.2 * best);
+}
+
+TEST(Prescribed, BifurcationSamplesOncePerPeriod) {
+  ParamSet p = scenario("prescribed-ch2.toml");
+  Ch2Options opt;
+  opt.steps_per_period = 200;
+  opt.bif_periods = 30;
+  opt.bif_transient = 20;
+  auto pts = ch2_bifurcation(p, {0.8, 1.0}, {1.0}, opt);
+  ASSERT_EQ(pts.size(), 20u);
+  EXPECT_EQ(pts.front().period_index, 21);
+  EXPECT_EQ(pts[9].period_index, 30);
+}
