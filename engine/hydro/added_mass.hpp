@@ -1,0 +1,62 @@
+// Source-panel boundary-value problems on a set of wet polygons and the infinite-frequency added
+// mass (the dissertation's impulsive problem, eq. 4.17) of the instantaneous wetted surface.
+//   phi(x) = sum_j sigma_j [ I_j(x) - I_j'(x) ]      (I_j' : panel j mirrored in the image plane)
+//   dphi/dn(c_i) = sum_j D_ij sigma_j = b_i            (collocation at the panel centroids)
+// The negative image makes phi = 0 on the image plane (the free surface for the impulsive
+// problem); without an image the fluid is unbounded. Unit-velocity problems b = n_k
+// (n_1..3 = n, n_4..6 = (x - origin) x n, n out of the body) share one LU factorization (Eigen);
+//   m_kl = -rho int_S phi_l n_k dS   (6 x 6, about `origin`, in the frame of the panels).
+// The BIM reuses SourceProblem with its own right-hand sides (docs/physics.md "Added mass").
+// Checked against: sphere in unbounded fluid (0.5 rho V), floating hemisphere heave
+// (0.5 rho 2/3 pi a^3, Hulme's ka -> inf limit), symmetry and invariance (tests/hydro).
+#pragma once
+
+#include <Eigen/LU>
+
+#include "core/types.hpp"
+#include "hydro/clip.hpp"
+
+namespace bs::hydro {
+
+struct InfluenceOptions {
+  double far_factor = 5.0;  // monopole beyond far_factor x panel diameter
+  bool image = false;       // negative image in the plane (point, normal)
+  Vec3 image_point = Vec3::Zero();
+  Vec3 image_normal = Vec3::UnitZ();
+};
+
+class SourceProblem {
+ public:
+  // Assemble S (potential) and D (normal velocity) at the centroids of `wet`, factorize D.
+  void build(const WetSurface& wet, const InfluenceOptions& opt);
+  int size() const { return static_cast<int>(S_.rows()); }
+  const MatX& S() const { return S_; }
+  const MatX& D() const { return D_; }
+  // Source strengths for prescribed normal velocities (one column per problem).
+  MatX solve(const MatX& normal_velocity) const { return lu_.solve(normal_velocity); }
+  // Potential at the centroids for those strengths.
+  MatX potential(const MatX& sigma) const { return S_ * sigma; }
+
+ private:
+  MatX S_, D_;
+  Eigen::PartialPivLU<MatX> lu_;
+};
+
+// Generalized normals (N x 6) at the centroids of `wet`, moments about `origin`.
+MatX generalized_normals(const WetSurface& wet, const Vec3& origin);
+
+struct AddedMassResult {
+  Mat6 matrix = Mat6::Zero();  // symmetrized: (M + M^T) / 2
+  Mat6 raw = Mat6::Zero();     // as computed from the discrete problem
+  double asymmetry = 0;        // |M - M^T| / |M| (Frobenius)
+  int panels = 0;
+};
+
+// Added mass of `wet` (panels in some frame; origin and image in that frame).
+AddedMassResult added_mass(const WetSurface& wet, const Vec3& origin, double rho,
+                           const InfluenceOptions& opt);
+
+// Express a 6x6 matrix given in inertial axes (about the body origin) in body axes.
+Mat6 to_body_axes(const Mat6& inertial, const Mat3& R);
+
+}  // namespace bs::hydro

@@ -1,0 +1,42 @@
+// Viscous drag on the wetted surface; see drag.hpp.
+#include "hydro/drag.hpp"
+
+namespace bs::hydro {
+
+double projected_area(const WetSurface& wet, const Vec3& e) {
+  double front = 0, back = 0;
+  for (const auto& g : wet.geom) {
+    double c = g.normal.dot(e) * g.area;
+    (c > 0 ? front : back) += std::abs(c);
+  }
+  return std::max(front, back);
+}
+
+DragResult viscous_drag(const WetSurface& wet, const Vec3& origin, const Vec3& v_origin,
+                        const Vec3& w, const Waves* waves, double t, const DragOptions& opt) {
+  DragResult r;
+  double area = 0;
+  Vec3 c = Vec3::Zero();
+  for (const auto& g : wet.geom) {
+    area += g.area;
+    c += g.area * g.centroid;
+  }
+  if (area <= 0) return r;
+  c /= area;
+  r.centroid = c;
+  Vec3 u0 = (waves && waves->enabled()) ? waves->at(c, t).vel : Vec3::Zero();
+  Vec3 ur = v_origin + w.cross(c - origin) - u0;
+  r.relative_velocity = ur;
+  double speed = ur.norm();
+  if (speed > 0) {
+    r.projected_area = projected_area(wet, ur / speed);
+    Vec3 F = -0.5 * opt.rho * opt.cd * r.projected_area * speed * ur;
+    r.wrench.head<3>() = F;
+    r.wrench.tail<3>() = (c - origin).cross(F);
+  }
+  const double Rw = std::sqrt(area / (2 * kPi));
+  r.wrench.tail<3>() += -0.5 * opt.rho * opt.c_rot * std::pow(Rw, 5) * w.norm() * w;
+  return r;
+}
+
+}  // namespace bs::hydro

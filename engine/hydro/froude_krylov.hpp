@@ -1,0 +1,37 @@
+// Body-exact hydrostatic + Froude-Krylov loads (eq. 4.16): the incident-wave pressure
+//   p = p_HS + p_FK,  p_HS = -rho g z,  p_FK = -rho (d phi0/dt + 1/2 |grad phi0|^2)
+// integrated over the wet polygons (clipped at z = eta0(x, y, t)) with a triangle rule:
+//   F = -int p n dS,  M = -int p (x - origin) x n dS   (n out of the body).
+// Checked against: Archimedes (closed wet volume), the linear heave Froude-Krylov force on the
+// fixed hemisphere by independent axisymmetric quadrature (tests/hydro/test_froude_krylov.cpp).
+#pragma once
+
+#include <functional>
+
+#include "core/types.hpp"
+#include "hydro/clip.hpp"
+#include "physics/waves.hpp"
+
+namespace bs::hydro {
+
+struct PressureLoads {
+  Vec6 hydrostatic = Vec6::Zero();    // from -rho g z
+  Vec6 froude_krylov = Vec6::Zero();  // from the incident dynamic pressure
+  Vec6 total() const { return hydrostatic + froude_krylov; }
+};
+
+struct IncidentPressureOptions {
+  double rho = 1000, g = 9.81;
+  bool quadratic = true;  // include -rho/2 |grad phi0|^2
+  int degree = 2;         // triangle rule degree (1, 2 or 5)
+};
+
+// Loads on `wet` (inertial frame) about `origin`, inertial axes.
+PressureLoads incident_pressure_loads(const WetSurface& wet, const Waves& waves, double t,
+                                      const Vec3& origin, const IncidentPressureOptions& opt);
+
+// Any pressure field p(x) integrated the same way.
+Vec6 integrate_pressure(const WetSurface& wet, const std::function<double(const Vec3&)>& p,
+                        const Vec3& origin, int degree);
+
+}  // namespace bs::hydro

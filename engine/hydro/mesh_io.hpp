@@ -1,0 +1,32 @@
+// Hull meshes from files (STL, OBJ, PLY, glTF and anything else assimp 5 reads): scene flattened
+// with node transforms, vertices welded across meshes, points/lines dropped, then
+// x_body = scale * x_file + offset. load_hull_mesh() also checks the mesh (closed, consistently
+// oriented, no degenerate faces) and throws InputError naming the file and the faces; a closed
+// mesh with every face inward is flipped (reported). Writers for OBJ and ASCII STL.
+// Checked against: round trips of the procedural hull and broken meshes (tests/hydro).
+#pragma once
+
+#include <string>
+
+#include "hydro/panels.hpp"
+
+namespace bs::hydro {
+
+struct LoadedMesh {
+  PanelMesh mesh;
+  MeshCheck check;
+  bool flipped = false;  // faces were inward and have been reversed
+  int source_meshes = 0;
+};
+
+// Reads and transforms; does not check.
+PanelMesh read_mesh(const std::string& path, double scale = 1.0,
+                    const Vec3& offset = Vec3::Zero());
+// Reads, transforms and checks; throws InputError for unusable meshes.
+LoadedMesh load_hull_mesh(const std::string& path, double scale = 1.0,
+                          const Vec3& offset = Vec3::Zero());
+
+void write_obj(const PanelMesh& m, const std::string& path);
+void write_stl(const PanelMesh& m, const std::string& path);  // ASCII, fan-triangulated
+
+}  // namespace bs::hydro
