@@ -18,7 +18,8 @@ void SourceProblem::build(const WetSurface& wet, const InfluenceOptions& opt) {
     mirror.resize(wet.points.size());
     for (size_t i = 0; i < wet.points.size(); ++i) mirror[i] = reflect(wet.points[i]);
     mgeom.resize(N);
-    for (int j = 0; j < N; ++j) mgeom[j] = polygon_geometry(mirror.data() + wet.start[j], wet.size(j));
+    for (int j = 0; j < N; ++j)
+      mgeom[j] = polygon_geometry(mirror.data() + wet.start[j], wet.size(j));
   }
   for (int j = 0; j < N; ++j) {
     const Vec3* pj = wet.poly(j);
@@ -31,8 +32,8 @@ void SourceProblem::build(const WetSurface& wet, const InfluenceOptions& opt) {
       double s = f.phi, d = f.grad.dot(gi.normal);
       if (i == j) d = -2 * kPi;  // limit on the fluid (+n) side; in-plane part vanishes
       if (opt.image) {
-        Influence fm = source_panel(mirror.data() + wet.start[j], nj, mgeom[j], gi.centroid,
-                                    opt.far_factor);
+        Influence fm =
+            source_panel(mirror.data() + wet.start[j], nj, mgeom[j], gi.centroid, opt.far_factor);
         s -= fm.phi;
         d -= fm.grad.dot(gi.normal);
       }

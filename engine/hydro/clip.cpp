@@ -48,7 +48,9 @@ Vec3 crossing(const Vec3& a, double sa, const Vec3& b, double sb, const Level& L
   return a + t * (b - a);
 }
 // Exact zeros count as wet (a vertex on the surface belongs to the wet side).
-inline bool wet(double s) { return s <= 0; }
+inline bool wet(double s) {
+  return s <= 0;
+}
 }  // namespace
 
 int clip_polygon(const Vec3* v, const double* s, int n, const Level& L, std::vector<Vec3>& out,
@@ -127,7 +129,8 @@ void clip_mesh(const std::vector<Vec3>& vertices, const std::vector<std::vector<
     out.start.push_back(static_cast<int>(out.points.size()));
     out.face.push_back(fi);
     out.geom.push_back(g);
-    out.cut.push_back(m != n || !std::all_of(ps.begin(), ps.end(), [](double x) { return x <= 0; }));
+    out.cut.push_back(m != n ||
+                      !std::all_of(ps.begin(), ps.end(), [](double x) { return x <= 0; }));
   }
 }
 

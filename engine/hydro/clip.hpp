@@ -54,11 +54,11 @@ class WaveLevel final : public Level {
 
 // Wet polygons of a clipped mesh, stored flat.
 struct WetSurface {
-  std::vector<Vec3> points;             // vertices of all polygons, concatenated
-  std::vector<int> start{0};            // polygon k uses points[start[k], start[k+1])
-  std::vector<int> face;                // source face of polygon k
-  std::vector<PanelGeom> geom;          // geometry of polygon k
-  std::vector<unsigned char> cut;       // 1 when polygon k was split by the surface
+  std::vector<Vec3> points;                    // vertices of all polygons, concatenated
+  std::vector<int> start{0};                   // polygon k uses points[start[k], start[k+1])
+  std::vector<int> face;                       // source face of polygon k
+  std::vector<PanelGeom> geom;                 // geometry of polygon k
+  std::vector<unsigned char> cut;              // 1 when polygon k was split by the surface
   std::vector<std::array<Vec3, 2>> waterline;  // cut segments along the wet boundaries
 
   int count() const { return static_cast<int>(face.size()); }

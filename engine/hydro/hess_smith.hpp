@@ -27,8 +27,7 @@ Influence source_panel_exact(const Vec3* v, int n, const PanelGeom& g, const Vec
 
 // Exact inside far_factor x diameter of the centroid, monopole A/r beyond (far_factor <= 0:
 // always exact).
-Influence source_panel(const Vec3* v, int n, const PanelGeom& g, const Vec3& x,
-                       double far_factor);
+Influence source_panel(const Vec3* v, int n, const PanelGeom& g, const Vec3& x, double far_factor);
 
 // Point source of unit strength at xi: phi = 1/r.
 inline Influence point_source(const Vec3& xi, const Vec3& x) {

@@ -9,8 +9,7 @@ namespace bs::hydro {
 
 void declare_params(ParamTable& t) {
   using namespace decl;
-  integer(t, "hull.radial_sections", 16, 3, 1024,
-          "panels around the vertical axis (Sec. 4.6: 16)");
+  integer(t, "hull.radial_sections", 16, 3, 1024, "panels around the vertical axis (Sec. 4.6: 16)");
   integer(t, "hull.vertical_sections", 9, 1, 512,
           "panel bands from the keel to the equator (Sec. 4.6: 9)");
   choice(t, "hull.panel_fit", "equal-volume", {"equal-volume", "inscribed"},

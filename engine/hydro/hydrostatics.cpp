@@ -85,7 +85,10 @@ Equilibrium equilibrium_heave(const PanelMesh& hull, const Mat3& R, const Vec3& 
     double awp = 0;
     double f = volume(z, &awp) - target;  // decreasing in z
     if (std::abs(f) <= 1e-13 * target) break;
-    if (f > 0) lo = z; else hi = z;
+    if (f > 0)
+      lo = z;
+    else
+      hi = z;
     double zn = awp > 0 ? z + f / awp : 0.5 * (lo + hi);
     if (!(zn > lo && zn < hi)) zn = 0.5 * (lo + hi);
     if (std::abs(zn - z) < 1e-14 * (zmax - zmin)) {

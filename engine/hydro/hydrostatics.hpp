@@ -17,8 +17,8 @@ namespace bs::hydro {
 
 struct Hydrostatics {
   double volume = 0, wetted_area = 0, waterplane_area = 0;
-  Vec3 buoyancy_centre = Vec3::Zero();      // inertial
-  Vec2 waterplane_centroid = Vec2::Zero();  // inertial
+  Vec3 buoyancy_centre = Vec3::Zero();        // inertial
+  Vec2 waterplane_centroid = Vec2::Zero();    // inertial
   double wp_ixx = 0, wp_iyy = 0, wp_ixy = 0;  // int y'^2, int x'^2, int x'y' dA about O
   Mat6 stiffness = Mat6::Zero();              // C, about O, inertial axes
 };
@@ -31,8 +31,8 @@ Hydrostatics calm_water_hydrostatics(const WetSurface& wet, const Vec3& origin, 
 // Heave of the body origin (the rest of the pose fixed) at which rho V = mass in calm water.
 // Throws InputError when the hull cannot carry the mass (fully submerged or zero).
 struct Equilibrium {
-  double heave = 0;   // body origin z at equilibrium
-  double draft = 0;   // depth of the lowest hull point below the waterline
+  double heave = 0;  // body origin z at equilibrium
+  double draft = 0;  // depth of the lowest hull point below the waterline
   int iterations = 0;
 };
 Equilibrium equilibrium_heave(const PanelMesh& hull_body, const Mat3& R, const Vec3& position,

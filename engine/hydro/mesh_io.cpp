@@ -21,9 +21,9 @@ PanelMesh read_mesh(const std::string& path, double scale, const Vec3& offset) {
   }
   Assimp::Importer imp;
   imp.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-  const aiScene* sc = imp.ReadFile(path, aiProcess_PreTransformVertices |
-                                             aiProcess_JoinIdenticalVertices |
-                                             aiProcess_SortByPType);
+  const aiScene* sc =
+      imp.ReadFile(path, aiProcess_PreTransformVertices | aiProcess_JoinIdenticalVertices |
+                             aiProcess_SortByPType);
   if (!sc || !sc->mRootNode)
     throw InputError(path + ": cannot read the mesh: " + imp.GetErrorString());
   std::vector<Vec3> raw;
@@ -37,7 +37,8 @@ PanelMesh read_mesh(const std::string& path, double scale, const Vec3& offset) {
       const aiFace& f = am->mFaces[fi];
       if (f.mNumIndices < 3) continue;
       std::vector<int> ids;
-      for (unsigned k = 0; k < f.mNumIndices; ++k) ids.push_back(base + static_cast<int>(f.mIndices[k]));
+      for (unsigned k = 0; k < f.mNumIndices; ++k)
+        ids.push_back(base + static_cast<int>(f.mIndices[k]));
       faces.push_back(std::move(ids));
     }
   }
@@ -61,7 +62,8 @@ PanelMesh read_mesh(const std::string& path, double scale, const Vec3& offset) {
       for (int dy = -1; dy <= 1 && found < 0; ++dy)
         for (int dz = -1; dz <= 1 && found < 0; ++dz) {
           auto it = grid.find({key[0] + dx, key[1] + dy, key[2] + dz});
-          if (it != grid.end() && (m.vertices[it->second] - raw[i]).norm() <= tol) found = it->second;
+          if (it != grid.end() && (m.vertices[it->second] - raw[i]).norm() <= tol)
+            found = it->second;
         }
     if (found < 0) {
       found = static_cast<int>(m.vertices.size());

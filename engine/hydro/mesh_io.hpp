@@ -20,8 +20,7 @@ struct LoadedMesh {
 };
 
 // Reads and transforms; does not check.
-PanelMesh read_mesh(const std::string& path, double scale = 1.0,
-                    const Vec3& offset = Vec3::Zero());
+PanelMesh read_mesh(const std::string& path, double scale = 1.0, const Vec3& offset = Vec3::Zero());
 // Reads, transforms and checks; throws InputError for unusable meshes.
 LoadedMesh load_hull_mesh(const std::string& path, double scale = 1.0,
                           const Vec3& offset = Vec3::Zero());

@@ -51,9 +51,9 @@ struct TriRule {
 };
 const TriRule& rule(int degree) {
   static const TriRule r1{{{1.0 / 3, 1.0 / 3, 1.0 / 3}}, {1.0}};
-  static const TriRule r2{{{2.0 / 3, 1.0 / 6, 1.0 / 6}, {1.0 / 6, 2.0 / 3, 1.0 / 6},
-                           {1.0 / 6, 1.0 / 6, 2.0 / 3}},
-                          {1.0 / 3, 1.0 / 3, 1.0 / 3}};
+  static const TriRule r2{
+      {{2.0 / 3, 1.0 / 6, 1.0 / 6}, {1.0 / 6, 2.0 / 3, 1.0 / 6}, {1.0 / 6, 1.0 / 6, 2.0 / 3}},
+      {1.0 / 3, 1.0 / 3, 1.0 / 3}};
   static const TriRule r5 = [] {
     TriRule r;
     const double s15 = std::sqrt(15.0);
@@ -224,8 +224,8 @@ PanelMesh make_uv_sphere(double R, int nphi, int ntheta, const Vec3& c) {
     double th = kPi - kPi * i / ntheta;
     for (int j = 0; j < nphi; ++j) {
       double ph = 2 * kPi * j / nphi;
-      m.vertices.push_back(c + R * Vec3(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph),
-                                        std::cos(th)));
+      m.vertices.push_back(
+          c + R * Vec3(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)));
     }
   }
   m.vertices.push_back(c + Vec3(0, 0, R));
@@ -235,7 +235,8 @@ PanelMesh make_uv_sphere(double R, int nphi, int ntheta, const Vec3& c) {
   for (int r = 1; r + 1 < ntheta; ++r)
     for (int j = 0; j < nphi; ++j)
       m.faces.push_back({idx(r, j), idx(r, j + 1), idx(r + 1, j + 1), idx(r + 1, j)});
-  for (int j = 0; j < nphi; ++j) m.faces.push_back({idx(ntheta - 1, j), idx(ntheta - 1, j + 1), top});
+  for (int j = 0; j < nphi; ++j)
+    m.faces.push_back({idx(ntheta - 1, j), idx(ntheta - 1, j + 1), top});
   return m;
 }
 

@@ -61,8 +61,7 @@ HullSurface make_hemisphere_hull(double R, double freeboard, int radial, int ver
   bool closed_top = ndeck > 0;
   if (!closed_top) {
     // Open hemisphere (no freeboard): close it with a flat lid at the equator.
-    for (int i = 1; i < vertical; ++i)
-      profile.push_back({R * (1.0 - double(i) / vertical), 0.0});
+    for (int i = 1; i < vertical; ++i) profile.push_back({R * (1.0 - double(i) / vertical), 0.0});
   }
 
   // Ring polygons with the area of their circles (EqualVolume).
@@ -81,7 +80,9 @@ HullSurface make_hemisphere_hull(double R, double freeboard, int radial, int ver
   double ztop = closed_top ? freeboard : 0.0;
   h.vertices.push_back(Vec3(0, 0, ztop));
   const int top = static_cast<int>(h.vertices.size()) - 1;
-  auto idx = [&](int ring, int j) { return 1 + (ring - 1) * radial + ((j % radial) + radial) % radial; };
+  auto idx = [&](int ring, int j) {
+    return 1 + (ring - 1) * radial + ((j % radial) + radial) % radial;
+  };
 
   // Keel triangles: outward normal points down (-z), so go clockwise seen from above.
   for (int j = 0; j < radial; ++j) h.faces.push_back({0, idx(1, j + 1), idx(1, j)});
