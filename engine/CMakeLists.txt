@@ -25,3 +25,9 @@ foreach(layer render capture ui script)
     add_subdirectory(${layer})
   endif()
 endforeach()
+
+# bim/: dense LU and BLAS-3 kernels of the boundary integral method from Debian's LAPACKE and
+# OpenBLAS (liblapacke-dev, libopenblas-dev).
+find_library(BUOYSCOPE_LAPACKE_LIB lapacke REQUIRED)
+find_library(BUOYSCOPE_OPENBLAS_LIB openblas REQUIRED)
+target_link_libraries(buoyscope_physics PRIVATE ${BUOYSCOPE_LAPACKE_LIB} ${BUOYSCOPE_OPENBLAS_LIB})

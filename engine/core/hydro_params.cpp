@@ -5,14 +5,18 @@
 
 namespace bs {
 
+void declare_bim_params(ParamTable& t);  // core/bim_params.cpp
+
 void declare_hydro_params(ParamTable& t) {
   using namespace decl;
-  choice(t, "hydro.model", "none", {"none", "prescribed", "froude-krylov"},
+  choice(t, "hydro.model", "none", {"none", "prescribed", "froude-krylov", "weak-scatterer"},
          "hydrodynamic model: none (vacuum + gravity + external load), prescribed (Ch. 2), "
-         "froude-krylov (body-exact hydrostatics + Froude-Krylov, panel added mass, drag)");
+         "froude-krylov (body-exact hydrostatics + Froude-Krylov, panel added mass, drag), "
+         "weak-scatterer (Ch. 4 desingularized BIM with weak-scatterer free surface)");
   real(t, "hydro.pitch_phase_lag_deg", "deg", 90.0, -360.0, 360.0,
        "prescribed model: lag of hull pitch behind the wave slope");
   hydro::declare_params(t);
+  declare_bim_params(t);
 }
 
 }  // namespace bs

@@ -1,0 +1,66 @@
+// Linear-algebra engine of the BIM (docs/physics.md "Weak-scatterer BIM: linear algebra"):
+// one dense influence matrix, a block of right-hand sides (the fourteen problems of Sec. 4.5 and
+// the memory-rate problem) solved together with BLAS-3 kernels.
+//   DenseLU       LAPACKE dgetrf / dgetrs (OpenBLAS), all right-hand sides in one dgetrs call.
+//   ReusedSolver  keeps the LU of an earlier matrix A0 and solves A X = B for the current A by
+//                 block defect correction  X <- X + A0^-1 (B - A X)  (one dgemm + one dgetrs per
+//                 sweep) warm-started from the last solution; it factorizes A afresh when the
+//                 residual does not fall below the tolerance within max_iterations sweeps.
+// Checked against: Eigen's PartialPivLU on random and BIM-like matrices (tests/bim/test_linalg).
+#pragma once
+
+#include <vector>
+
+#include "core/types.hpp"
+
+namespace bs::bim {
+
+class DenseLU {
+ public:
+  // Factorize a copy of A (square). Throws std::runtime_error when A is singular.
+  void factor(const MatX& A);
+  bool empty() const { return n_ == 0; }
+  int size() const { return n_; }
+  // Overwrites B (n x m) with A^-1 B.
+  void solve_in_place(MatX& B) const;
+
+ private:
+  int n_ = 0;
+  MatX lu_;
+  std::vector<int> ipiv_;
+};
+
+struct SolveStats {
+  long solves = 0, factorizations = 0, sweeps = 0;
+  double last_residual = 0;
+};
+
+class ReusedSolver {
+ public:
+  // reuse = false: factorize every call (the dense-LU baseline).
+  ReusedSolver(bool reuse = true, double tol = 1e-9, int max_iterations = 8)
+      : reuse_(reuse), tol_(tol), max_it_(max_iterations) {}
+  // Solve A X = B. X holds the warm start on entry (same shape as B, or empty for none) and
+  // the solution on return. unchanged = true promises that A is the matrix of the previous
+  // call (then the stored factorization, when it is of A, solves directly).
+  void solve(const MatX& A, const MatX& B, MatX& X, bool unchanged = false);
+  // Forget the stored factorization (e.g. when the unknowns are renumbered).
+  void reset() {
+    lu_ = DenseLU();
+    lu_current_ = false;
+  }
+  const SolveStats& stats() const { return stats_; }
+
+ private:
+  bool reuse_;
+  double tol_;
+  int max_it_;
+  DenseLU lu_;
+  bool lu_current_ = false;  // the factorization is of the last matrix passed
+  SolveStats stats_;
+};
+
+// C = alpha A B + beta C with OpenBLAS dgemm (column-major Eigen matrices).
+void gemm(double alpha, const MatX& A, const MatX& B, double beta, MatX& C);
+
+}  // namespace bs::bim

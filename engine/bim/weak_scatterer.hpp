@@ -1,0 +1,150 @@
+// The weak-scatterer desingularized boundary integral method of Ch. 4 (docs/physics.md
+// "Weak-scatterer BIM"). Unknowns: simple Rankine sources L_d above the free-surface nodes
+// (which sit on the incident surface z = eta0) and constant-strength Hess-Smith source panels on
+// the instantaneous wetted hull (clipped at z = eta0). Each evaluation:
+//   1. geometry: wet panels, active nodes, node/source positions at time t;
+//   2. one influence matrix (potential rows on the free surface, normal-velocity rows on the
+//      body) and 14 right-hand sides solved together: memory (diffraction + radiation memory:
+//      phi_M = Phi on the free surface, dphi_M/dn = -dphi0/dn on the hull), impulsive
+//      (psi = 0 on the free surface, dpsi/dn = V.n), 6 unit impulsive problems (eq. 4.17) and 6
+//      rotational-coupling problems (body condition (W x n, W x (r x n) + V x n), eq. 4.18);
+//   3. free-surface rates from the weak-scatterer kinematic and dynamic conditions (eq. 4.10 /
+//      4.13) on the moving grid (node velocity (U, eta0_t + U . grad eta0)) with beach damping;
+//   4. a 15th right-hand side for d phi_M / dt (free surface: from step 3; hull: the time
+//      derivative of the body condition, incident-field terms) and the loads (eq. 4.16, 4.19).
+// The state is (eta1, Phi) at every grid node; inactive nodes (inside the waterline) are frozen.
+// Checked against: Cauchy-Poisson spreading of a Gaussian hump, beach reflection, Hulme's heave
+// added mass and damping, Haskind's relation, Nemoh values (tests/bim).
+#pragma once
+
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "bim/grid.hpp"
+#include "bim/linalg.hpp"
+#include "core/types.hpp"
+#include "hydro/clip.hpp"
+#include "hydro/panels.hpp"
+#include "physics/waves.hpp"
+
+namespace bs::bim {
+
+struct BimOptions {
+  double rho = 1000, g = 9.81;
+  GridSpec grid;
+  double far_factor = 4.0;        // body panels: monopole beyond this many diameters
+  double waterplane_margin = 0.5;  // of the local node spacing
+  bool reuse = true;
+  double tol = 1e-9;
+  int max_iterations = 8;
+  bool incident_terms = true;
+  bool added_mass_rate = true;
+  // Loads that the forced-motion tools may switch off.
+  bool drag = true;
+  double drag_cd = 0.5, drag_rot = 0.016;
+  bool fk_quadratic = true;
+  int quadrature_degree = 2;
+};
+
+// Body pose and velocities, inertial axes.
+struct BodyState {
+  double t = 0;
+  Vec3 x = Vec3::Zero();  // body origin
+  Mat3 R = Mat3::Identity();
+  Vec3 V = Vec3::Zero();  // velocity of the origin
+  Vec3 W = Vec3::Zero();  // angular velocity
+};
+
+// Loads about the body origin, inertial axes. The impulsive acceleration term is NOT in any of
+// the vectors: it is -added_mass * nudot (inertial axes), for the left-hand side.
+struct BimLoads {
+  Vec6 hydrostatic = Vec6::Zero();
+  Vec6 froude_krylov = Vec6::Zero();
+  Vec6 memory = Vec6::Zero();      // -int (p_MEM) n, p_MEM = -rho (phi_M,t + grad phi0.grad phi_M)
+  Vec6 coupling = Vec6::Zero();    // b nu (eq. 4.18) from the rotational-coupling problems
+  Vec6 impulsive_incident = Vec6::Zero();  // -int (-rho grad phi0 . grad psi) n
+  Vec6 added_mass_rate = Vec6::Zero();     // -(dA/dt)_body nu (wetted-surface change)
+  Vec6 drag = Vec6::Zero();
+  Mat6 added_mass = Mat6::Zero();  // inertial axes about the origin (eq. 4.17, symmetrized)
+  Mat6 added_mass_raw = Mat6::Zero();
+  Vec6 coupling_reciprocal = Vec6::Zero();  // rho int psi c dS: same as `coupling` by Green
+  double wetted_area = 0, volume = 0;
+  Vec6 total() const {
+    return hydrostatic + froude_krylov + memory + coupling + impulsive_incident +
+           added_mass_rate + drag;
+  }
+};
+
+struct BimTimings {
+  double geometry = 0, assembly = 0, solve = 0, free_surface = 0, loads = 0;
+  long evaluations = 0;
+};
+
+class WeakScatterer {
+ public:
+  // hull: body-frame panels (null: free surface only). waves: incident field (may be off).
+  WeakScatterer(const BimOptions& opt, const Waves& waves, const hydro::PanelMesh* hull);
+
+  int state_size() const { return 2 * grid_.size(); }
+  const FreeSurfaceGrid& grid() const { return grid_; }
+  const BimOptions& options() const { return opt_; }
+  const Waves& waves() const { return waves_; }
+
+  // Set the active mask for a pose (call once before the first evaluate and after every
+  // accepted step through accept()).
+  void update_mask(const BodyState& b);
+  // Rates of the state y (eta1 at nodes, then Phi) and the loads at the body state b.
+  void evaluate(const BodyState& b, const double* y, double* ydot, BimLoads* loads);
+  // After an accepted step: record the added mass for its rate, move the mask, seed nodes that
+  // became active from their active neighbours.
+  void accept(const BodyState& b, double* y);
+
+  const ReusedSolver& solver() const { return solver_; }
+  const BimTimings& timings() const { return timings_; }
+  void reset_timings() { timings_ = {}; }
+
+  // Last evaluation, for snapshots and diagnostics.
+  const std::vector<char>& active() const { return active_; }
+  const std::vector<Vec3>& nodes() const { return node_; }      // all grid nodes, inertial
+  const std::vector<Vec3>& sources() const { return source_; }  // all source points
+  const hydro::WetSurface& wet() const { return wet_; }
+  const std::vector<double>& panel_pressure() const { return pressure_; }  // total, Pa
+  int unknowns() const { return nf_ + nb_; }
+  int active_nodes() const { return nf_; }
+
+ private:
+  void geometry(const BodyState& b);
+  void assemble();
+
+  BimOptions opt_;
+  Waves waves_;
+  FreeSurfaceGrid grid_;
+  std::unique_ptr<hydro::PanelMesh> hull_;
+  std::vector<char> active_;
+  std::vector<int> fs_index_;  // active node -> grid node
+  int nf_ = 0, nb_ = 0;
+  // Geometry of the current evaluation.
+  std::vector<Vec3> node_, source_, hull_pts_;
+  hydro::WetSurface wet_;
+  std::vector<Vec3> wl_centre_unused_;
+  // Matrices: A (N x N), Gz (nf x N) vertical velocity at nodes, Pb (nb x N) potential at
+  // centroids, Gb[3] (nb x N) gradient at centroids.
+  MatX A_, Gz_, Pb_, Gb_[3];
+  ReusedSolver solver_;
+  MatX X_, Xt_;  // warm starts
+  int last_n_ = -1;
+  // Geometry of the last assembly (assembly is skipped when nothing moved).
+  bool assembled_ = false;
+  Vec3 asm_x_ = Vec3::Zero();
+  Mat3 asm_R_ = Mat3::Identity();
+  std::vector<char> asm_active_;
+  std::vector<double> pressure_;
+  // Added-mass rate (body axes) from the last two accepted steps.
+  Mat6 Ab_prev_ = Mat6::Zero(), Ab_last_ = Mat6::Zero(), Ab_now_ = Mat6::Zero();
+  double t_prev_ = 0, t_last_ = 0;
+  int accepted_ = 0;
+  BimTimings timings_;
+};
+
+}  // namespace bs::bim

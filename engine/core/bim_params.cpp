@@ -1,0 +1,46 @@
+// Declarations of the [hydro.bim] parameters of the weak-scatterer boundary integral method
+// (engine/bim; docs/physics.md "Weak-scatterer BIM"). Called from declare_hydro_params.
+#include "core/param_decl.hpp"
+
+namespace bs {
+
+void declare_bim_params(ParamTable& t) {
+  using namespace decl;
+  integer(t, "hydro.bim.nodes_per_wavelength", 30, 4, 400,
+          "free-surface nodes per incident wavelength in the inner region (Sec. 4.5: 30)");
+  real(t, "hydro.bim.inner_radius", "wavelengths", 1.0, 0.1, 50.0,
+       "half-width of the uniform inner free-surface region, in wavelengths");
+  real(t, "hydro.bim.beach_width", "wavelengths", 1.0, 0.0, 50.0,
+       "width of the numerical beach outside the inner region, in wavelengths");
+  real(t, "hydro.bim.beach_stretch", "", 1.08, 1.0, 2.0,
+       "growth ratio of successive node spacings in the beach");
+  real(t, "hydro.bim.beach_damping", "", 1.0, 0.0, 100.0,
+       "peak Newtonian damping in the beach, as a multiple of the wave frequency "
+       "(nu rises quadratically from 0 at the inner radius)");
+  real(t, "hydro.bim.desing_ld", "", 1.0, 0.01, 100.0,
+       "desingularization factor l_d in L_d = l_d h_ref (D_m / h_ref)^alpha");
+  real(t, "hydro.bim.desing_alpha", "", 1.0, 0.0, 1.0,
+       "desingularization exponent alpha (D_m = sqrt of the local node area)");
+  real(t, "hydro.bim.desing_ref", "m", 1.0, 1e-6, 1e6,
+       "reference length h_ref that makes D_m dimensionless in the desingularization law");
+  real(t, "hydro.bim.waterplane_margin", "", 0.5, 0.0, 5.0,
+       "free-surface nodes closer than this many local spacings to the waterline are left out");
+  real(t, "hydro.bim.far_field_factor", "", 4.0, 0.0, 1000.0,
+       "body source panels act as point sources beyond this many panel diameters");
+  choice(t, "hydro.bim.solver", "reuse", {"reuse", "dense-lu"},
+         "linear solve each evaluation: reuse (last LU preconditions a block defect-correction "
+         "iteration warm-started from the last solution; refactor when it stalls) or dense-lu "
+         "(factorize every evaluation)");
+  real(t, "hydro.bim.solver_tolerance", "", 1e-9, 1e-15, 1e-2,
+       "reuse solver: relative residual at which the iteration stops");
+  integer(t, "hydro.bim.solver_max_iterations", 8, 1, 200,
+          "reuse solver: iterations before the matrix is factorized afresh");
+  flag(t, "hydro.bim.incident_terms", true,
+       "keep the incident-wave coupling terms of the weak-scatterer free-surface conditions "
+       "(eq. 4.10/4.13); off gives the classical linear conditions on z = eta0");
+  flag(t, "hydro.bim.added_mass_rate", true,
+       "include -(dA/dt) nu from the change of the wetted surface (backward difference over "
+       "accepted steps)");
+}
+
+}  // namespace bs

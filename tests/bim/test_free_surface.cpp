@@ -1,0 +1,75 @@
+// Free surface alone (no body): an initial Gaussian hump spreading in calm deep water, against
+// the linear Cauchy-Poisson solution evaluated by quadrature (bim_util.hpp). Small grid.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "bim/bim_util.hpp"
+#include "bim/forced.hpp"
+
+namespace bs::bim {
+namespace {
+
+struct HumpResult {
+  double max_err = 0, peak = 0;
+};
+
+HumpResult run_hump(const GridSpec& gs, double s, double dt, double t_end,
+                    const std::vector<double>& radii, bool print) {
+  BimOptions o;
+  o.grid = gs;
+  WeakScatterer bim(o, Waves(), nullptr);
+  auto motion = [](double t) {
+    ForcedState m;
+    m.body.t = t;
+    return m;
+  };
+  ForcedRun run(bim, motion, dt);
+  const FreeSurfaceGrid& g = bim.grid();
+  const double A = 0.01;
+  for (int k = 0; k < g.size(); ++k)
+    run.state()(k) = A * std::exp(-g.offset(k).squaredNorm() / (s * s));
+  // Nodes nearest to the requested radii along +x.
+  std::vector<int> probe;
+  for (double r : radii) {
+    int best = 0;
+    for (int k = 0; k < g.size(); ++k)
+      if ((g.offset(k) - Vec2(r, 0)).norm() < (g.offset(best) - Vec2(r, 0)).norm()) best = k;
+    probe.push_back(best);
+  }
+  HumpResult res;
+  res.peak = A;
+  const int steps = static_cast<int>(std::round(t_end / dt));
+  for (int n = 0; n <= steps; ++n) {
+    const double t = run.time();
+    for (size_t p = 0; p < probe.size(); ++p) {
+      const double r = g.offset(probe[p]).norm();
+      const double ref = test::cauchy_poisson(r, t, A, s, 9.81);
+      const double got = run.state()(probe[p]);
+      res.max_err = std::max(res.max_err, std::abs(got - ref));
+      if (print && n % 10 == 0)
+        std::printf("t %.2f r %.3f bim %+.5f ref %+.5f\n", t, r, got, ref);
+    }
+    if (n < steps) run.step();
+  }
+  return res;
+}
+
+TEST(FreeSurface, GaussianHumpFollowsCauchyPoisson) {
+  GridSpec gs;
+  gs.spacing = 0.1;
+  gs.inner_half = 1.5;
+  gs.beach_width = 1.0;
+  gs.stretch = 1.1;
+  gs.damping_peak = 4.0;
+  gs.ld = 1.0;
+  gs.alpha = 1.0;
+  gs.ref = 1.0;
+  HumpResult r = run_hump(gs, 0.4, 0.02, 1.2, {0.0, 0.3, 0.6}, true);
+  std::printf("max error %.3g of peak %.3g (%.2f %%)\n", r.max_err, r.peak,
+              100 * r.max_err / r.peak);
+  EXPECT_LT(r.max_err, 0.05 * r.peak);
+}
+
+}  // namespace
+}  // namespace bs::bim
