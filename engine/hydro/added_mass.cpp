@@ -30,7 +30,10 @@ void SourceProblem::build(const WetSurface& wet, const InfluenceOptions& opt) {
       Influence f = i == j ? source_panel_exact(pj, nj, gj, gi.centroid)
                            : source_panel(pj, nj, gj, gi.centroid, opt.far_factor);
       double s = f.phi, d = f.grad.dot(gi.normal);
-      if (i == j) d = -2 * kPi;  // limit on the fluid (+n) side; in-plane part vanishes
+      if (i == j) {
+        d = -2 * kPi;  // limit on the fluid (+n) side; in-plane part vanishes
+        if (opt.face_curvature) d -= 0.5 * (*opt.face_curvature)[wet.face[i]] * f.phi;
+      }
       if (opt.image) {
         Influence fm =
             source_panel(mirror.data() + wet.start[j], nj, mgeom[j], gi.centroid, opt.far_factor);

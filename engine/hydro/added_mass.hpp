@@ -2,6 +2,8 @@
 // mass (the dissertation's impulsive problem, eq. 4.17) of the instantaneous wetted surface.
 //   phi(x) = sum_j sigma_j [ I_j(x) - I_j'(x) ]      (I_j' : panel j mirrored in the image plane)
 //   dphi/dn(c_i) = sum_j D_ij sigma_j = b_i            (collocation at the panel centroids)
+//   D_ii = -2 pi - (H_i / 2) int_{S_i} dS / r          (flat self panel + the leading curvature
+//   term of the true curved patch, H = mean curvature; without it the error is O(h))
 // The negative image makes phi = 0 on the image plane (the free surface for the impulsive
 // problem); without an image the fluid is unbounded. Unit-velocity problems b = n_k
 // (n_1..3 = n, n_4..6 = (x - origin) x n, n out of the body) share one LU factorization (Eigen);
@@ -23,6 +25,9 @@ struct InfluenceOptions {
   bool image = false;       // negative image in the plane (point, normal)
   Vec3 image_point = Vec3::Zero();
   Vec3 image_normal = Vec3::UnitZ();
+  // Mean curvature of the surface at each hull face (indexed by WetSurface::face), for the
+  // curvature term of the self-influence; empty = flat panels only.
+  const std::vector<double>* face_curvature = nullptr;
 };
 
 class SourceProblem {

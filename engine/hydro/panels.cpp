@@ -203,6 +203,38 @@ MeshCheck check_mesh(const PanelMesh& m, double area_tol) {
   return r;
 }
 
+std::vector<double> face_mean_curvature(const PanelMesh& m, double crease_deg) {
+  const int F = m.face_count();
+  std::vector<PanelGeom> g(F);
+  for (int f = 0; f < F; ++f) {
+    std::vector<Vec3> poly;
+    for (int id : m.faces[f]) poly.push_back(m.vertices[id]);
+    g[f] = polygon_geometry(poly);
+  }
+  std::map<std::pair<int, int>, std::vector<int>> edges;  // undirected edge -> faces
+  for (int f = 0; f < F; ++f) {
+    const auto& fc = m.faces[f];
+    for (size_t i = 0; i < fc.size(); ++i) {
+      int a = fc[i], b = fc[(i + 1) % fc.size()];
+      edges[{std::min(a, b), std::max(a, b)}].push_back(f);
+    }
+  }
+  std::vector<double> H(F, 0.0);
+  const double crease = crease_deg * kPi / 180.0;
+  for (const auto& [e, fs] : edges) {
+    if (fs.size() != 2) continue;
+    const PanelGeom &g1 = g[fs[0]], &g2 = g[fs[1]];
+    double th = std::atan2(g1.normal.cross(g2.normal).norm(), g1.normal.dot(g2.normal));
+    if (th > crease) continue;
+    if ((g2.centroid - g1.centroid).dot(g2.normal - g1.normal) < 0) th = -th;  // concave
+    const double w = 0.25 * (m.vertices[e.first] - m.vertices[e.second]).norm() * th;
+    H[fs[0]] += w;
+    H[fs[1]] += w;
+  }
+  for (int f = 0; f < F; ++f) H[f] = g[f].area > 0 ? H[f] / g[f].area : 0.0;
+  return H;
+}
+
 void flip_faces(PanelMesh& m) {
   for (auto& f : m.faces) std::reverse(f.begin(), f.end());
 }

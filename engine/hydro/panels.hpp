@@ -63,6 +63,11 @@ struct MeshCheck {
 // `area_tol`: faces with area below area_tol * (bounding-box diagonal)^2 are degenerate.
 MeshCheck check_mesh(const PanelMesh& m, double area_tol = 1e-12);
 
+// Mean curvature H = (k1 + k2) / 2 of each face (positive where convex seen from outside),
+// from the dihedral angles of its edges: int H dA ~ sum_e l_e theta_e / 2, each edge shared
+// half-and-half by its two faces. Edges sharper than `crease_deg` are creases and count zero.
+std::vector<double> face_mean_curvature(const PanelMesh& m, double crease_deg = 60.0);
+
 // Reverse every face (inward <-> outward).
 void flip_faces(PanelMesh& m);
 

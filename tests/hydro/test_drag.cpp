@@ -1,0 +1,48 @@
+// Viscous drag: projected areas of the wet hemisphere bowl (pi a^2 vertically, pi a^2 / 2
+// horizontally) and the force and moment formulas evaluated by hand.
+#include <gtest/gtest.h>
+
+#include "hydro/drag.hpp"
+#include "hydro/hull.hpp"
+#include "hydro/util.hpp"
+
+using namespace bs;
+using namespace bs::hydro;
+
+TEST(Drag, ProjectedAreaOfWetHemisphere) {
+  const double a = 0.25;
+  WetSurface w = test::wet_surface(hemisphere_panels(a, 0.1, 32, 18, true), Mat3::Identity(),
+                                   Vec3::Zero(), PlaneLevel());
+  EXPECT_NEAR(projected_area(w, Vec3::UnitZ()), kPi * a * a, 1e-9);
+  EXPECT_NEAR(projected_area(w, -Vec3::UnitZ()), kPi * a * a, 1e-9);
+  EXPECT_NEAR(projected_area(w, Vec3::UnitX()), 0.5 * kPi * a * a, 0.01 * kPi * a * a);
+  EXPECT_NEAR(projected_area(w, Vec3(1, 1, 0).normalized()), 0.5 * kPi * a * a, 0.01 * kPi * a * a);
+  PanelMesh b = test::box(Vec3(-1, -2, -3), Vec3(1, 2, 3));
+  EXPECT_NEAR(projected_area(test::all_panels(b), Vec3(1, 0, 0)), 24, 1e-12);
+}
+
+TEST(Drag, ForceAndMoment) {
+  const double a = 0.25, rho = 1000;
+  WetSurface w = test::wet_surface(hemisphere_panels(a, 0.1, 16, 9, true), Mat3::Identity(),
+                                   Vec3::Zero(), PlaneLevel());
+  DragOptions o;
+  // Heave down at 0.3 m/s, no rotation: F = +1/2 rho Cd pi a^2 U^2 (up), no moment.
+  DragResult r = viscous_drag(w, Vec3::Zero(), Vec3(0, 0, -0.3), Vec3::Zero(), nullptr, 0, o);
+  EXPECT_NEAR(r.wrench(2), 0.5 * rho * 0.5 * kPi * a * a * 0.09, 1e-9);
+  EXPECT_LT(r.wrench.tail<3>().norm(), 1e-12);
+  // Pure pitch rate q about the origin: the wetted centroid (below the origin) moves in +x,
+  // so the drag pushes -x there and the moment opposes q; plus the rotational term.
+  const double q = 2.0;
+  r = viscous_drag(w, Vec3::Zero(), Vec3::Zero(), Vec3(0, q, 0), nullptr, 0, o);
+  const double zc = r.centroid.z();
+  EXPECT_LT(zc, -0.1);
+  const double u = -q * zc;  // (w x c).x = q c_z ... sign: (0,q,0) x (0,0,zc) = (q zc, 0, 0)
+  EXPECT_NEAR(r.relative_velocity.x(), q * zc, 1e-12);
+  const double Ap = projected_area(w, Vec3(-1, 0, 0));
+  double Fx = -0.5 * rho * 0.5 * Ap * u * (q * zc);
+  EXPECT_NEAR(r.wrench(0), Fx, 1e-9);
+  double Rw5 = std::pow(w.area() / (2 * kPi), 2.5);
+  double My = zc * Fx - 0.5 * rho * 0.016 * Rw5 * q * q;
+  EXPECT_NEAR(r.wrench(4), My, 1e-9);
+  EXPECT_LT(r.wrench(4), 0);
+}
