@@ -49,6 +49,10 @@ int run(const std::vector<std::string>& argv) {
   TimeseriesWriter ts(dir + "/timeseries.csv");
   Progress progress("simulate", model->duration);
   auto on_sample = [&](const Sample& s) {
+    if (!std::isfinite(s.position.squaredNorm() + s.q.coeffs().squaredNorm() + s.eta7_dot +
+                       s.energy_absorbed))
+      throw InputError(scenario + ": the simulation diverged (non-finite state at t = " +
+                       std::to_string(s.t) + " s); try a smaller solver.dt");
     ts.write(s);
     analysis.add(s);
     progress.update(s.t);
@@ -58,10 +62,6 @@ int run(const std::vector<std::string>& argv) {
   const Sample s0 = sim.sample_at(win.t0);
   sim.advance_to(model->duration, model->output_rate, on_sample);
   const Sample s1 = sim.sample_at(model->duration);
-  for (double x : {s1.position.norm(), s1.eta7_dot, s1.energy_absorbed})
-    if (!std::isfinite(x))
-      throw InputError(scenario + ": the simulation diverged (non-finite state at t = " +
-                       std::to_string(sim.time()) + " s); try a smaller solver.dt");
   analysis.set_window_ends(s0, s1);
   progress.finish();
   ts.finish();
