@@ -18,13 +18,13 @@
 namespace bs::bim {
 
 struct GridSpec {
-  double spacing = 0.064;       // inner spacing, m
-  double near_spacing = 0;      // spacing at the centre (<= 0 or >= spacing: uniform)
-  double near_stretch = 1.15;   // growth ratio from near_spacing to spacing
-  double inner_half = 1.9;      // half-width of the inner region, m
-  double beach_width = 1.9;     // m
-  double stretch = 1.08;        // beach spacing growth ratio
-  double damping_peak = 5.6;    // nu_max, 1/s
+  double spacing = 0.064;             // inner spacing, m
+  double near_spacing = 0;            // spacing at the centre (<= 0 or >= spacing: uniform)
+  double near_stretch = 1.15;         // growth ratio from near_spacing to spacing
+  double inner_half = 1.9;            // half-width of the inner region, m
+  double beach_width = 1.9;           // m
+  double stretch = 1.08;              // beach spacing growth ratio
+  double damping_peak = 5.6;          // nu_max, 1/s
   double ld = 1, alpha = 1, ref = 1;  // desingularization law
 };
 

@@ -20,11 +20,11 @@ double seconds_since(Clock::time_point t0) {
 
 WeakScatterer::WeakScatterer(const BimOptions& opt, const Waves& waves,
                              const hydro::PanelMesh* hull)
-    : opt_(opt),
-      waves_(waves),
-      grid_(opt.grid),
-      solver_(opt.reuse, opt.tol, opt.max_iterations) {
-  if (hull) hull_ = std::make_unique<hydro::PanelMesh>(*hull);
+    : opt_(opt), waves_(waves), grid_(opt.grid), solver_(opt.reuse, opt.tol, opt.max_iterations) {
+  if (hull) {
+    hull_ = std::make_unique<hydro::PanelMesh>(*hull);
+    curvature_ = hydro::face_mean_curvature(*hull_);
+  }
   active_.assign(grid_.size(), 1);
   node_.assign(grid_.size(), Vec3::Zero());
   source_.assign(grid_.size(), Vec3::Zero());
@@ -104,7 +104,8 @@ void WeakScatterer::assemble() {
     const hydro::PanelGeom& g = wet_.geom[q];
     const int col = nf_ + q;
     for (int i = 0; i < nf_; ++i) {
-      const hydro::Influence f = hydro::source_panel(v, nv, g, node_[fs_index_[i]], opt_.far_factor);
+      const hydro::Influence f =
+          hydro::source_panel(v, nv, g, node_[fs_index_[i]], opt_.far_factor);
       A_(i, col) = f.phi;
       Gz_(i, col) = f.grad.z();
     }
@@ -114,7 +115,9 @@ void WeakScatterer::assemble() {
       if (p == q) {
         f = hydro::source_panel_exact(v, nv, g, gp.centroid);
         // On the fluid (+n) side: normal part -2 pi, in-plane part as computed.
-        f.grad = f.grad - f.grad.dot(gp.normal) * gp.normal - 2 * kPi * gp.normal;
+        // Curvature term of the true curved patch (as in hydro/added_mass.hpp).
+        const double dn = -2 * kPi - 0.5 * curvature_[wet_.face[p]] * f.phi;
+        f.grad = f.grad - f.grad.dot(gp.normal) * gp.normal + dn * gp.normal;
       } else {
         f = hydro::source_panel(v, nv, g, gp.centroid, opt_.far_factor);
       }
@@ -135,8 +138,8 @@ void WeakScatterer::evaluate(const BodyState& b, const double* y, double* ydot, 
   timings_.geometry += seconds_since(t0);
   t0 = Clock::now();
   // Calm water and an unmoved body: the matrix of the last evaluation is still exact.
-  const bool same = assembled_ && !waves_.enabled() && b.x == asm_x_ && b.R == asm_R_ &&
-                    active_ == asm_active_;
+  const bool same =
+      assembled_ && !waves_.enabled() && b.x == asm_x_ && b.R == asm_R_ && active_ == asm_active_;
   if (!same) {
     assemble();
     assembled_ = true;
@@ -233,8 +236,7 @@ void WeakScatterer::evaluate(const BodyState& b, const double* y, double* ydot, 
   for (int p = 0; p < nb_; ++p) {
     const Vec3 c = wet_.geom[p].centroid, n = wet_.geom[p].normal, r = c - b.x;
     const Vec3 Vp = b.V + b.W.cross(r);
-    rhs_t(nf_ + p) =
-        -n.dot(wp[p].vel_t) - n.dot(wp[p].hess * Vp) - b.W.cross(n).dot(wp[p].vel);
+    rhs_t(nf_ + p) = -n.dot(wp[p].vel_t) - n.dot(wp[p].hess * Vp) - b.W.cross(n).dot(wp[p].vel);
   }
   MatX Bt = rhs_t;
   solver_.solve(A_, Bt, Xt_, true);

@@ -33,7 +33,7 @@ namespace bs::bim {
 struct BimOptions {
   double rho = 1000, g = 9.81;
   GridSpec grid;
-  double far_factor = 4.0;        // body panels: monopole beyond this many diameters
+  double far_factor = 4.0;         // body panels: monopole beyond this many diameters
   double waterplane_margin = 0.5;  // of the local node spacing
   bool reuse = true;
   double tol = 1e-9;
@@ -61,8 +61,8 @@ struct BodyState {
 struct BimLoads {
   Vec6 hydrostatic = Vec6::Zero();
   Vec6 froude_krylov = Vec6::Zero();
-  Vec6 memory = Vec6::Zero();      // -int (p_MEM) n, p_MEM = -rho (phi_M,t + grad phi0.grad phi_M)
-  Vec6 coupling = Vec6::Zero();    // b nu (eq. 4.18) from the rotational-coupling problems
+  Vec6 memory = Vec6::Zero();    // -int (p_MEM) n, p_MEM = -rho (phi_M,t + grad phi0.grad phi_M)
+  Vec6 coupling = Vec6::Zero();  // b nu (eq. 4.18) from the rotational-coupling problems
   Vec6 impulsive_incident = Vec6::Zero();  // -int (-rho grad phi0 . grad psi) n
   Vec6 added_mass_rate = Vec6::Zero();     // -(dA/dt)_body nu (wetted-surface change)
   Vec6 drag = Vec6::Zero();
@@ -71,8 +71,8 @@ struct BimLoads {
   Vec6 coupling_reciprocal = Vec6::Zero();  // rho int psi c dS: same as `coupling` by Green
   double wetted_area = 0, volume = 0;
   Vec6 total() const {
-    return hydrostatic + froude_krylov + memory + coupling + impulsive_incident +
-           added_mass_rate + drag;
+    return hydrostatic + froude_krylov + memory + coupling + impulsive_incident + added_mass_rate +
+           drag;
   }
 };
 
@@ -121,6 +121,7 @@ class WeakScatterer {
   Waves waves_;
   FreeSurfaceGrid grid_;
   std::unique_ptr<hydro::PanelMesh> hull_;
+  std::vector<double> curvature_;  // mean curvature per hull face (self-influence term)
   std::vector<char> active_;
   std::vector<int> fs_index_;  // active node -> grid node
   int nf_ = 0, nb_ = 0;

@@ -10,6 +10,9 @@ void declare_bim_params(ParamTable& t) {
           "free-surface nodes per incident wavelength in the inner region (Sec. 4.5: 30)");
   real(t, "hydro.bim.inner_radius", "wavelengths", 1.0, 0.1, 50.0,
        "half-width of the uniform inner free-surface region, in wavelengths");
+  real(t, "hydro.bim.near_spacing", "hull radii", 0.0, 0.0, 10.0,
+       "node spacing at the grid centre, in hull radii, growing geometrically to the inner "
+       "spacing (0 = uniform inner spacing, as in Sec. 4.5)");
   real(t, "hydro.bim.beach_width", "wavelengths", 1.0, 0.0, 50.0,
        "width of the numerical beach outside the inner region, in wavelengths");
   real(t, "hydro.bim.beach_stretch", "", 1.08, 1.0, 2.0,

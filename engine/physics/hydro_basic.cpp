@@ -1,6 +1,7 @@
 // "none" and "prescribed" hydro models and the model factory.
 #include "physics/hydro_basic.hpp"
 
+#include "bim/bim_model.hpp"
 #include "core/error.hpp"
 
 namespace bs {
@@ -46,6 +47,7 @@ PrescribedMotion PrescribedModel::prescribed(double t) const {
 std::unique_ptr<HydroModel> make_hydro_model(const Model& m) {
   if (m.hydro_model == "none") return std::make_unique<VacuumModel>();
   if (m.hydro_model == "prescribed") return std::make_unique<PrescribedModel>(m);
+  if (m.hydro_model == "weak-scatterer") return bim::make_weak_scatterer_model(m);
   throw InputError(m.source + ": hydro.model = \"" + m.hydro_model + "\" is not available");
 }
 

@@ -12,6 +12,7 @@ namespace {
 
 struct HumpResult {
   double max_err = 0, peak = 0;
+  std::vector<double> err_at, ref_max_at;  // per probe: max |bim - ref|, max |ref|
 };
 
 HumpResult run_hump(const GridSpec& gs, double s, double dt, double t_end,
@@ -39,6 +40,8 @@ HumpResult run_hump(const GridSpec& gs, double s, double dt, double t_end,
   }
   HumpResult res;
   res.peak = A;
+  res.err_at.assign(probe.size(), 0.0);
+  res.ref_max_at.assign(probe.size(), 0.0);
   const int steps = static_cast<int>(std::round(t_end / dt));
   for (int n = 0; n <= steps; ++n) {
     const double t = run.time();
@@ -47,8 +50,9 @@ HumpResult run_hump(const GridSpec& gs, double s, double dt, double t_end,
       const double ref = test::cauchy_poisson(r, t, A, s, 9.81);
       const double got = run.state()(probe[p]);
       res.max_err = std::max(res.max_err, std::abs(got - ref));
-      if (print && n % 10 == 0)
-        std::printf("t %.2f r %.3f bim %+.5f ref %+.5f\n", t, r, got, ref);
+      res.err_at[p] = std::max(res.err_at[p], std::abs(got - ref));
+      res.ref_max_at[p] = std::max(res.ref_max_at[p], t > 0.3 ? std::abs(ref) : 0.0);
+      if (print && n % 25 == 0) std::printf("t %.2f r %.3f bim %+.5f ref %+.5f\n", t, r, got, ref);
     }
     if (n < steps) run.step();
   }
@@ -69,6 +73,27 @@ TEST(FreeSurface, GaussianHumpFollowsCauchyPoisson) {
   std::printf("max error %.3g of peak %.3g (%.2f %%)\n", r.max_err, r.peak,
               100 * r.max_err / r.peak);
   EXPECT_LT(r.max_err, 0.05 * r.peak);
+}
+
+// The beach: run long enough for the whole outgoing wave system to reach the beach and any
+// reflection to come back; the departure from the unbounded-domain solution at probes in the
+// inner region, relative to the outgoing amplitude there, bounds the reflection from above
+// (it also contains the discretization error measured by the test above).
+TEST(FreeSurface, BeachReflectsLittle) {
+  GridSpec gs;
+  gs.spacing = 0.1;
+  gs.inner_half = 1.2;
+  gs.beach_width = getenv("BW") ? atof(getenv("BW")) : 1.2;
+  gs.stretch = getenv("ST") ? atof(getenv("ST")) : 1.08;
+  gs.damping_peak = getenv("DP") ? atof(getenv("DP")) : 4.0;
+  HumpResult r = run_hump(gs, getenv("SS") ? atof(getenv("SS")) : 0.4, 0.02, 5.0, {0.8, 1.0},
+                          getenv("BIM_PRINT") != nullptr);
+  for (size_t p = 0; p < r.err_at.size(); ++p) {
+    const double ratio = r.err_at[p] / r.ref_max_at[p];
+    std::printf("probe %zu: max |bim - unbounded| %.3g, outgoing max %.3g, ratio %.2f %%\n", p,
+                r.err_at[p], r.ref_max_at[p], 100 * ratio);
+    EXPECT_LT(ratio, 0.05);
+  }
 }
 
 }  // namespace

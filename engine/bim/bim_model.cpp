@@ -1,0 +1,142 @@
+// The "weak-scatterer" HydroModel; see bim_model.hpp.
+#include "bim/bim_model.hpp"
+
+#include "bim/studies.hpp"
+#include "bim/weak_scatterer.hpp"
+#include "core/error.hpp"
+#include "hydro/added_mass.hpp"
+#include "hydro/hull.hpp"
+#include "physics/model.hpp"
+#include "physics/snapshot.hpp"
+
+namespace bs::bim {
+namespace {
+
+BodyState body_state(const BodyKinematics& k) {
+  BodyState b;
+  b.t = k.t;
+  b.x = k.position;
+  b.R = k.R;
+  b.V = k.R * k.v;
+  b.W = k.R * k.w;
+  return b;
+}
+
+Vec6 to_body(const Vec6& f, const Mat3& R) {
+  Vec6 o;
+  o << R.transpose() * f.head<3>(), R.transpose() * f.tail<3>();
+  return o;
+}
+
+class WeakScattererModel final : public HydroModel {
+ public:
+  explicit WeakScattererModel(const Model& m) {
+    const ParamSet& p = m.params;
+    hydro::HullPanels hp = hydro::build_hull_panels(p, m.source);
+    StudyConfig c;
+    c.radius = m.hull.radius;
+    c.rho = m.rho;
+    c.g = m.gravity;
+    apply_params(p, c);
+    if (std::isfinite(m.depth))
+      throw InputError(m.source +
+                       ": hydro.model = \"weak-scatterer\" needs deep water "
+                       "(waves.depth = inf); the BIM has no bottom boundary");
+    // Grid spacing from the incident wave frequency (calm water: the scenario's frequency).
+    const double omega = 2 * kPi * m.wave_spec.frequency_hz;
+    BimOptions o = make_options(c, omega);
+    o.drag = true;
+    o.drag_cd = p.real("hydro.drag_cd");
+    o.drag_rot = p.real("hydro.drag_rotation");
+    o.fk_quadratic = p.flag("hydro.fk_quadratic");
+    o.quadrature_degree = static_cast<int>(p.integer("hydro.quadrature_degree"));
+    o.incident_terms = p.flag("hydro.bim.incident_terms");
+    o.added_mass_rate = p.flag("hydro.bim.added_mass_rate");
+    bim_ = std::make_unique<WeakScatterer>(o, m.waves, &hp.mesh);
+    if (bim_->grid().size() > 40000)
+      throw InputError(m.source + ": [hydro.bim] gives " + std::to_string(bim_->grid().size()) +
+                       " free-surface nodes (more than 40000); lower nodes_per_wavelength, "
+                       "inner_radius or beach_width");
+  }
+  std::string name() const override { return "weak-scatterer"; }
+  int state_size() const override { return bim_->state_size(); }
+  void initial_state(double* y) const override {
+    for (int i = 0; i < bim_->state_size(); ++i) y[i] = 0;
+  }
+
+  void evaluate(const BodyKinematics& k, const double* y, HydroOutput& out, double* ydot) override {
+    const BodyState b = body_state(k);
+    if (!masked_) {
+      bim_->update_mask(b);
+      masked_ = true;
+    }
+    BimLoads L;
+    bim_->evaluate(b, y, ydot, &L);
+    out = HydroOutput{};
+    out.wrench = to_body(L.total(), k.R);
+    out.added_mass = hydro::to_body_axes(L.added_mass, k.R);
+    out.wrench_hydrostatic = to_body(L.hydrostatic, k.R);
+    out.wrench_froude_krylov = to_body(L.froude_krylov, k.R);
+    out.wrench_damping = to_body(L.drag, k.R);
+    out.wetted_area = L.wetted_area;
+    out.displaced_volume = L.volume;
+  }
+
+  void on_step_accepted(const BodyKinematics& k, double* y) override {
+    const BodyState b = body_state(k);
+    if (!masked_) {
+      bim_->update_mask(b);
+      masked_ = true;
+    }
+    bim_->accept(b, y);
+  }
+
+  void fill_snapshot(const BodyKinematics& k, const double* y, FrameSnapshot& s) const override {
+    const FreeSurfaceGrid& g = bim_->grid();
+    const Waves& w = bim_->waves();
+    FreeSurfaceSnapshot& fs = s.free_surface;
+    const int n = g.n1(), N = g.size();
+    fs.nx = n;
+    fs.ny = n;
+    fs.nodes.resize(N);
+    fs.sources.resize(N);
+    fs.disturbance_eta.assign(y, y + N);
+    fs.disturbance_phi.assign(y + N, y + 2 * N);
+    const std::vector<char>& act = bim_->active();
+    for (int i = 0; i < N; ++i) {
+      const Vec2 p = k.position.head<2>() + g.offset(i);
+      fs.nodes[i] = Vec3(p.x(), p.y(), w.elevation(p.x(), p.y(), k.t));
+      fs.sources[i] = fs.nodes[i] + Vec3(0, 0, g.desing(i));
+      if (!act[i]) fs.disturbance_eta[i] = fs.disturbance_phi[i] = 0;
+    }
+    fs.triangles.clear();
+    for (int j = 0; j + 1 < n; ++j)
+      for (int i = 0; i + 1 < n; ++i) {
+        const int a = g.index(i, j), b = g.index(i + 1, j), c = g.index(i + 1, j + 1),
+                  d = g.index(i, j + 1);
+        if (act[a] && act[b] && act[c]) fs.triangles.push_back({a, b, c});
+        if (act[a] && act[c] && act[d]) fs.triangles.push_back({a, c, d});
+      }
+    const hydro::WetSurface& wet = bim_->wet();
+    const std::vector<double>& pr = bim_->panel_pressure();
+    s.wetted.clear();
+    for (int p = 0; p < wet.count(); ++p) {
+      WettedPanel wp;
+      wp.polygon = wet.polygon(p);
+      wp.pressure = p < static_cast<int>(pr.size()) ? pr[p] : 0.0;
+      s.wetted.push_back(std::move(wp));
+    }
+  }
+
+ private:
+  std::unique_ptr<WeakScatterer> bim_;
+  bool masked_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<HydroModel> make_weak_scatterer_model(const Model& m) {
+  return std::make_unique<WeakScattererModel>(m);
+}
+
+}  // namespace bs::bim

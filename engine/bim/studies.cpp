@@ -1,0 +1,197 @@
+// Forced radiation and fixed-body diffraction runs of the hemisphere; see studies.hpp.
+#include "bim/studies.hpp"
+
+#include <chrono>
+#include <stdexcept>
+
+#include "bim/forced.hpp"
+#include "hydro/hull.hpp"
+
+namespace bs::bim {
+
+void apply_params(const ParamSet& p, StudyConfig& c) {
+  c.radial = static_cast<int>(p.integer("hull.radial_sections"));
+  c.vertical = static_cast<int>(p.integer("hull.vertical_sections"));
+  c.nodes_per_wavelength = static_cast<int>(p.integer("hydro.bim.nodes_per_wavelength"));
+  c.inner_radius = p.real("hydro.bim.inner_radius");
+  c.beach_width = p.real("hydro.bim.beach_width");
+  c.beach_stretch = p.real("hydro.bim.beach_stretch");
+  c.beach_damping = p.real("hydro.bim.beach_damping");
+  c.near_spacing = p.real("hydro.bim.near_spacing") * c.radius;
+  c.ld = p.real("hydro.bim.desing_ld");
+  c.alpha = p.real("hydro.bim.desing_alpha");
+  c.ld_ref = p.real("hydro.bim.desing_ref");
+  c.waterplane_margin = p.real("hydro.bim.waterplane_margin");
+  c.far_field_factor = p.real("hydro.bim.far_field_factor");
+  c.reuse = p.text("hydro.bim.solver") == "reuse";
+  c.tol = p.real("hydro.bim.solver_tolerance");
+  c.max_iterations = static_cast<int>(p.integer("hydro.bim.solver_max_iterations"));
+}
+
+BimOptions make_options(const StudyConfig& c, double omega) {
+  BimOptions o;
+  o.rho = c.rho;
+  o.g = c.g;
+  const double lambda = 2 * kPi * c.g / (omega * omega);
+  GridSpec& gs = o.grid;
+  gs.spacing = lambda / c.nodes_per_wavelength;
+  gs.near_spacing = c.near_spacing;
+  gs.near_stretch = c.near_stretch;
+  gs.inner_half = std::max(c.inner_radius * lambda, c.radius + 4 * gs.spacing);
+  gs.beach_width = c.beach_width * lambda;
+  gs.stretch = c.beach_stretch;
+  gs.damping_peak = c.beach_damping * omega;
+  gs.ld = c.ld;
+  gs.alpha = c.alpha;
+  gs.ref = c.ld_ref;
+  o.far_factor = c.far_field_factor;
+  o.waterplane_margin = c.waterplane_margin;
+  o.reuse = c.reuse;
+  o.tol = c.tol;
+  o.max_iterations = c.max_iterations;
+  o.drag = false;
+  return o;
+}
+
+namespace {
+using Clock = std::chrono::steady_clock;
+
+hydro::PanelMesh hull_of(const StudyConfig& c) {
+  return hydro::hemisphere_panels(c.radius, c.freeboard, c.radial, c.vertical, true);
+}
+}  // namespace
+
+RadiationResult run_radiation(const StudyConfig& c, const std::string& mode, double ka,
+                              double amplitude) {
+  int dof;
+  if (mode == "surge")
+    dof = 0;
+  else if (mode == "heave")
+    dof = 2;
+  else if (mode == "pitch")
+    dof = 4;
+  else
+    throw std::runtime_error("radiation: unknown mode " + mode);
+  const auto t_start = Clock::now();
+  const double omega = std::sqrt(ka * c.g / c.radius), T = 2 * kPi / omega;
+  BimOptions o = make_options(c, omega);
+  hydro::PanelMesh hull = hull_of(c);
+  WeakScatterer bim(o, Waves(), &hull);
+  const double Tr = c.ramp_periods * T;
+  auto motion = [&](double t) {
+    ForcedState m;
+    m.body.t = t;
+    double rd, rdd;
+    const double r = start_ramp(t, Tr, &rd, &rdd);
+    const double s = std::sin(omega * t), co = std::cos(omega * t);
+    const double q = amplitude * r * s;
+    const double qd = amplitude * (rd * s + r * omega * co);
+    const double qdd = amplitude * (rdd * s + 2 * rd * omega * co - r * omega * omega * s);
+    if (dof < 3) {
+      m.body.x(dof) = q;
+      m.body.V(dof) = qd;
+      m.accel(dof) = qdd;
+    } else {
+      m.body.R = Eigen::AngleAxisd(q, Vec3::UnitY()).toRotationMatrix();
+      m.body.W.y() = qd;
+      m.accel(4) = qdd;
+    }
+    return m;
+  };
+  const double dt = T / c.steps_per_period;
+  ForcedRun run(bim, motion, dt);
+  const int steps = c.periods * c.steps_per_period;
+  const double t_fit = (c.periods - c.fit_periods) * T;
+  std::vector<double> ts, fs;
+  double ainf_sum = 0;
+  int ainf_n = 0;
+  RadiationResult res;
+  for (int n = 0; n <= steps; ++n) {
+    run.step();
+    const double t = run.loads_time();
+    if (t >= t_fit - 1e-9 * T) {
+      const BimLoads& L = run.loads();
+      const ForcedState& m = run.motion_at_loads();
+      const Vec6 f = L.total() - L.hydrostatic - L.added_mass * m.accel;
+      ts.push_back(t);
+      fs.push_back(f(dof));
+      ainf_sum += L.added_mass(dof, dof);
+      ++ainf_n;
+    }
+    if (n == 0) {
+      res.unknowns = bim.unknowns();
+      res.body_panels = bim.wet().count();
+      res.fs_nodes = bim.active_nodes();
+    }
+  }
+  const Vec2 ab = fourier_fit(ts, fs, omega);
+  // F = A q w^2 sin - B q w cos.
+  res.ka = ka;
+  res.omega = omega;
+  res.A = ab(1) / (amplitude * omega * omega);
+  res.B = -ab(0) / (amplitude * omega);
+  const double a = c.radius;
+  const double norm = c.rho * 2.0 / 3.0 * kPi * a * a * a * (dof >= 3 ? a * a : 1.0);
+  res.added_mass = res.A / norm;
+  res.damping = res.B / (norm * omega);
+  res.added_mass_inf = ainf_n ? ainf_sum / ainf_n / norm : 0.0;
+  res.timings = bim.timings();
+  res.solver = bim.solver().stats();
+  res.wall_s = std::chrono::duration<double>(Clock::now() - t_start).count();
+  return res;
+}
+
+DiffractionResult run_diffraction(const StudyConfig& c, double ka, double H) {
+  const auto t_start = Clock::now();
+  const double omega = std::sqrt(ka * c.g / c.radius), T = 2 * kPi / omega;
+  BimOptions o = make_options(c, omega);
+  WaveSpec ws;
+  ws.frequency_hz = omega / (2 * kPi);
+  ws.amplitude = H;
+  ws.ramp_periods = c.ramp_periods;
+  ws.gravity = c.g;
+  Waves waves(ws);
+  hydro::PanelMesh hull = hull_of(c);
+  WeakScatterer bim(o, waves, &hull);
+  auto motion = [](double t) {
+    ForcedState m;
+    m.body.t = t;
+    return m;
+  };
+  const double dt = T / c.steps_per_period;
+  ForcedRun run(bim, motion, dt);
+  const int steps = c.periods * c.steps_per_period;
+  const double t_fit = (c.periods - c.fit_periods) * T;
+  std::vector<double> ts, f1, f3, k1, k3;
+  DiffractionResult res;
+  for (int n = 0; n <= steps; ++n) {
+    run.step();
+    const double t = run.loads_time();
+    if (n == 0) res.unknowns = bim.unknowns();
+    if (t < t_fit - 1e-9 * T) continue;
+    const BimLoads& L = run.loads();
+    const Vec6 fk = L.hydrostatic + L.froude_krylov;
+    const Vec6 f = fk + L.memory + L.impulsive_incident + L.coupling;
+    ts.push_back(t);
+    f1.push_back(f(0));
+    f3.push_back(f(2));
+    k1.push_back(fk(0));
+    k3.push_back(fk(2));
+  }
+  auto amp_phase = [&](const std::vector<double>& f, double& amp, double& ph) {
+    const Vec2 ab = fourier_fit(ts, f, omega);
+    amp = std::hypot(ab(0), ab(1)) / H;
+    ph = std::atan2(ab(1), ab(0)) / kDegToRad;
+  };
+  double dummy;
+  res.ka = ka;
+  res.omega = omega;
+  amp_phase(f3, res.heave_amp, res.heave_phase_deg);
+  amp_phase(f1, res.surge_amp, res.surge_phase_deg);
+  amp_phase(k3, res.heave_fk_amp, dummy);
+  amp_phase(k1, res.surge_fk_amp, dummy);
+  res.wall_s = std::chrono::duration<double>(Clock::now() - t_start).count();
+  return res;
+}
+
+}  // namespace bs::bim

@@ -1,0 +1,69 @@
+// Radiation and diffraction studies of the floating hemisphere with the weak-scatterer BIM
+// (the `radiation` and `diffraction` commands and the validation tests):
+//   radiation: forced sinusoidal motion x_j = A r(t) sin(w t) in calm water (r: start ramp over
+//     ramp_periods); F_rad = total - hydrostatic (body exact) - A_inf(t) accel, fitted over the
+//     last fit_periods periods as F_rad = -A_jj x_j'' - B_jj x_j';  normalized as Hulme:
+//     A / (rho 2/3 pi a^3), B / (rho 2/3 pi a^3 w) (translations; pitch uses a^5).
+//   diffraction: the hemisphere fixed at its calm-water pose in regular waves of amplitude H;
+//     exciting force F_exc = Froude-Krylov + memory (+ impulsive-incident) in heave and surge,
+//     amplitude per unit wave amplitude and phase (deg) relative to the crest at the origin:
+//     F = |X| H cos(w t - phase).
+// docs/physics.md "Weak-scatterer BIM"; docs/validation.md for the checks.
+#pragma once
+
+#include <string>
+
+#include "bim/weak_scatterer.hpp"
+#include "core/params.hpp"
+
+namespace bs::bim {
+
+struct StudyConfig {
+  double radius = 1.0, freeboard = 0.4;
+  int radial = 16, vertical = 9;
+  double rho = 1000, g = 9.81;
+  // Free-surface grid in wavelengths of the forcing frequency.
+  int nodes_per_wavelength = 30;
+  double inner_radius = 1.0, beach_width = 1.0, beach_stretch = 1.08, beach_damping = 1.0;
+  double near_spacing = 0;  // m at the centre (0: uniform inner spacing)
+  double near_stretch = 1.15;
+  double ld = 1, alpha = 1, ld_ref = 1;
+  double waterplane_margin = 0.5, far_field_factor = 4;
+  bool reuse = true;
+  double tol = 1e-9;
+  int max_iterations = 8;
+  int steps_per_period = 100;
+  int periods = 8, fit_periods = 3, ramp_periods = 2;
+};
+
+// Reads the [hydro.bim] parameters and hull panelling from a ParamSet (radius etc. are left to
+// the caller).
+void apply_params(const ParamSet& p, StudyConfig& c);
+// BIM options for forcing frequency omega.
+BimOptions make_options(const StudyConfig& c, double omega);
+
+struct RadiationResult {
+  double ka = 0, omega = 0;
+  double added_mass = 0, damping = 0;  // normalized (Hulme)
+  double A = 0, B = 0;                 // dimensional
+  double added_mass_inf = 0;           // impulsive (infinite-frequency) part, normalized
+  int unknowns = 0, body_panels = 0, fs_nodes = 0;
+  double wall_s = 0;
+  BimTimings timings;
+  SolveStats solver;
+};
+// mode: "heave", "surge" or "pitch"; amplitude in m (rad for pitch).
+RadiationResult run_radiation(const StudyConfig& c, const std::string& mode, double ka,
+                              double amplitude);
+
+struct DiffractionResult {
+  double ka = 0, omega = 0;
+  double heave_amp = 0, heave_phase_deg = 0;  // |X3| per unit wave amplitude (N/m), phase
+  double surge_amp = 0, surge_phase_deg = 0;
+  double heave_fk_amp = 0, surge_fk_amp = 0;  // Froude-Krylov part alone
+  int unknowns = 0;
+  double wall_s = 0;
+};
+DiffractionResult run_diffraction(const StudyConfig& c, double ka, double wave_amplitude);
+
+}  // namespace bs::bim
