@@ -34,7 +34,11 @@ class WeakScattererModel final : public HydroModel {
     const ParamSet& p = m.params;
     hydro::HullPanels hp = hydro::build_hull_panels(p, m.source);
     StudyConfig c;
-    c.radius = m.hull.radius;
+    // Grid hole: the largest horizontal distance of an underwater hull vertex from the axis.
+    c.radius = 0;
+    for (const Vec3& v : hp.mesh.vertices)
+      if (v.z() <= 1e-9) c.radius = std::max(c.radius, v.head<2>().norm());
+    if (!(c.radius > 0)) c.radius = m.hull.radius;
     c.rho = m.rho;
     c.g = m.gravity;
     apply_params(p, c);
@@ -95,9 +99,9 @@ class WeakScattererModel final : public HydroModel {
     const FreeSurfaceGrid& g = bim_->grid();
     const Waves& w = bim_->waves();
     FreeSurfaceSnapshot& fs = s.free_surface;
-    const int n = g.n1(), N = g.size();
-    fs.nx = n;
-    fs.ny = n;
+    const int N = g.size();
+    fs.nx = g.nx();
+    fs.ny = g.ny();
     fs.nodes.resize(N);
     fs.sources.resize(N);
     fs.disturbance_eta.assign(y, y + N);
@@ -110,13 +114,10 @@ class WeakScattererModel final : public HydroModel {
       if (!act[i]) fs.disturbance_eta[i] = fs.disturbance_phi[i] = 0;
     }
     fs.triangles.clear();
-    for (int j = 0; j + 1 < n; ++j)
-      for (int i = 0; i + 1 < n; ++i) {
-        const int a = g.index(i, j), b = g.index(i + 1, j), c = g.index(i + 1, j + 1),
-                  d = g.index(i, j + 1);
-        if (act[a] && act[b] && act[c]) fs.triangles.push_back({a, b, c});
-        if (act[a] && act[c] && act[d]) fs.triangles.push_back({a, c, d});
-      }
+    for (const auto& c : g.cells()) {
+      if (act[c[0]] && act[c[1]] && act[c[2]]) fs.triangles.push_back({c[0], c[1], c[2]});
+      if (act[c[0]] && act[c[2]] && act[c[3]]) fs.triangles.push_back({c[0], c[2], c[3]});
+    }
     const hydro::WetSurface& wet = bim_->wet();
     const std::vector<double>& pr = bim_->panel_pressure();
     s.wetted.clear();

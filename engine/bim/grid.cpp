@@ -6,78 +6,121 @@
 
 namespace bs::bim {
 
-FreeSurfaceGrid::FreeSurfaceGrid(const GridSpec& s) : spec_(s) {
-  if (!(s.spacing > 0) || !(s.inner_half > 0)) throw std::runtime_error("grid: bad spacing");
-  // Positive half axis.
-  std::vector<double> half;
-  double x = 0, h = s.spacing;
+namespace {
+// Positions from x0 outward: graded start, uniform inner region, stretched beach.
+std::vector<double> ray(const GridSpec& s, double x0, double h0) {
+  std::vector<double> out;
+  double x = x0, h = h0;
   const bool graded = s.near_spacing > 0 && s.near_spacing < s.spacing;
-  if (graded) h = s.near_spacing;
-  x = 0.5 * h;
-  half.push_back(x);
-  while (x < s.inner_half - 1e-12 * s.spacing) {
-    if (graded && h < s.spacing) h = std::min(s.spacing, h * std::max(1.0, s.near_stretch));
+  out.push_back(x);
+  while (x < s.inner_half - 1e-9 * s.spacing) {
     x += h;
-    half.push_back(x);
+    out.push_back(x);
+    if (graded && h < s.spacing) h = std::min(s.spacing, h * std::max(1.0, s.near_stretch));
   }
   const double outer = s.inner_half + s.beach_width;
   h = s.spacing;
-  while (x < outer - 1e-12 * s.spacing) {
+  while (x < outer - 1e-9 * s.spacing) {
     h *= s.stretch;
     x += h;
-    half.push_back(x);
+    out.push_back(x);
   }
-  axis_.clear();
-  for (auto it = half.rbegin(); it != half.rend(); ++it) axis_.push_back(-*it);
-  for (double v : half) axis_.push_back(v);
-  const int n = n1();
-  width_.assign(n, 0);
+  return out;
+}
+std::vector<double> widths(const std::vector<double>& a) {
+  const int n = static_cast<int>(a.size());
+  std::vector<double> w(n, 0);
   for (int i = 0; i < n; ++i) {
-    double lo = i > 0 ? 0.5 * (axis_[i] - axis_[i - 1]) : 0.0;
-    double hi = i + 1 < n ? 0.5 * (axis_[i + 1] - axis_[i]) : 0.0;
-    if (i == 0) lo = hi;
-    if (i + 1 == n) hi = lo;
-    width_[i] = lo + hi;
+    double lo = i > 0 ? 0.5 * (a[i] - a[i - 1]) : -1;
+    double hi = i + 1 < n ? 0.5 * (a[i + 1] - a[i]) : -1;
+    if (lo < 0) lo = hi;
+    if (hi < 0) hi = lo;
+    w[i] = lo + hi;
+  }
+  return w;
+}
+}  // namespace
+
+FreeSurfaceGrid::FreeSurfaceGrid(const GridSpec& s) : spec_(s) {
+  if (!(s.spacing > 0) || !(s.inner_half > 0) || s.hole_radius < 0)
+    throw std::runtime_error("free-surface grid: spacing and inner radius must be > 0");
+  const bool graded = s.near_spacing > 0 && s.near_spacing < s.spacing;
+  const double h0 = graded ? s.near_spacing : s.spacing;
+  if (s.kind == GridKind::Cartesian) {
+    std::vector<double> half = ray(s, 0.5 * h0, h0);
+    ax_.clear();
+    for (auto it = half.rbegin(); it != half.rend(); ++it) ax_.push_back(-*it);
+    for (double v : half) ax_.push_back(v);
+    nx_ = ny_ = static_cast<int>(ax_.size());
+    const std::vector<double> w = widths(ax_);
+    off_.resize(size());
+    area_.resize(size());
+    for (int k = 0; k < size(); ++k) {
+      off_[k] = Vec2(ax_[ix(k)], ax_[iy(k)]);
+      area_[k] = w[ix(k)] * w[iy(k)];
+    }
+    outer_ = ax_.back();
+  } else {
+    if (!(s.hole_radius < s.inner_half))
+      throw std::runtime_error("free-surface grid: hole radius must be below the inner radius");
+    ax_ = ray(s, s.hole_radius, h0);
+    nx_ = static_cast<int>(ax_.size());
+    ny_ = std::max(8, static_cast<int>(std::round(2 * kPi * s.inner_half / s.spacing)));
+    const double dth = 2 * kPi / ny_;
+    std::vector<double> w = widths(ax_);
+    w[0] = 0.5 * (ax_[1] - ax_[0]);  // the first ring owns only the strip outside it
+    off_.resize(size());
+    area_.resize(size());
+    for (int k = 0; k < size(); ++k) {
+      const double r = ax_[ix(k)], th = dth * iy(k);
+      off_[k] = Vec2(r * std::cos(th), r * std::sin(th));
+      const double rc = ix(k) == 0 ? r + 0.25 * w[0] : r;
+      area_[k] = rc * dth * w[ix(k)];
+    }
+    outer_ = ax_.back();
   }
   nu_.assign(size(), 0);
   ld_.assign(size(), 0);
   for (int k = 0; k < size(); ++k) {
-    const double r = offset(k).norm();
+    const double r = off_[k].norm();
     if (s.beach_width > 0 && r > s.inner_half) {
       const double q = std::min(1.0, (r - s.inner_half) / s.beach_width);
       nu_[k] = s.damping_peak * q * q;
     }
-    const double dm = std::sqrt(area(k));
+    const double dm = std::sqrt(area_[k]);
     ld_[k] = s.ld * s.ref * std::pow(dm / s.ref, s.alpha);
   }
 }
 
-double FreeSurfaceGrid::derivative(const double* f, const std::vector<char>& active, int k,
-                                   int dim) const {
-  const int n = n1();
+double FreeSurfaceGrid::d_axis(const double* f, const std::vector<char>& active, int k,
+                               int dim) const {
+  const bool periodic = dim == 1 && kind() == GridKind::Polar;
+  const int n = dim == 0 ? nx_ : ny_;
   const int i = dim == 0 ? ix(k) : iy(k);
-  auto at = [&](int m) { return dim == 0 ? index(m, iy(k)) : index(ix(k), m); };
-  auto ok = [&](int m) { return m >= 0 && m < n && active[at(m)]; };
-  const double* a = axis_.data();
+  auto wrap = [&](int m) { return periodic ? (m % n + n) % n : m; };
+  auto at = [&](int m) { return dim == 0 ? index(wrap(m), iy(k)) : index(ix(k), wrap(m)); };
+  auto ok = [&](int m) { return (periodic || (m >= 0 && m < n)) && active[at(m)]; };
+  const double dth = 2 * kPi / ny_;
+  auto pos = [&](int m) { return periodic ? m * dth : (dim == 0 ? ax_[m] : ax_[m]); };
   const bool L = ok(i - 1), R = ok(i + 1);
   if (L && R) {
-    const double h1 = a[i] - a[i - 1], h2 = a[i + 1] - a[i];
+    const double h1 = pos(i) - pos(i - 1), h2 = pos(i + 1) - pos(i);
     return -h2 / (h1 * (h1 + h2)) * f[at(i - 1)] + (h2 - h1) / (h1 * h2) * f[k] +
            h1 / (h2 * (h1 + h2)) * f[at(i + 1)];
   }
   if (R) {
-    const double h1 = a[i + 1] - a[i];
+    const double h1 = pos(i + 1) - pos(i);
     if (ok(i + 2)) {
-      const double h2 = a[i + 2] - a[i + 1];
+      const double h2 = pos(i + 2) - pos(i + 1);
       return -(2 * h1 + h2) / (h1 * (h1 + h2)) * f[k] + (h1 + h2) / (h1 * h2) * f[at(i + 1)] -
              h1 / (h2 * (h1 + h2)) * f[at(i + 2)];
     }
     return (f[at(i + 1)] - f[k]) / h1;
   }
   if (L) {
-    const double h1 = a[i] - a[i - 1];
+    const double h1 = pos(i) - pos(i - 1);
     if (ok(i - 2)) {
-      const double h2 = a[i - 1] - a[i - 2];
+      const double h2 = pos(i - 1) - pos(i - 2);
       return (2 * h1 + h2) / (h1 * (h1 + h2)) * f[k] - (h1 + h2) / (h1 * h2) * f[at(i - 1)] +
              h1 / (h2 * (h1 + h2)) * f[at(i - 2)];
     }
@@ -89,8 +132,29 @@ double FreeSurfaceGrid::derivative(const double* f, const std::vector<char>& act
 void FreeSurfaceGrid::gradient(const double* f, const std::vector<char>& active,
                                std::vector<Vec2>& g) const {
   g.assign(size(), Vec2::Zero());
-  for (int k = 0; k < size(); ++k)
-    if (active[k]) g[k] = Vec2(derivative(f, active, k, 0), derivative(f, active, k, 1));
+  for (int k = 0; k < size(); ++k) {
+    if (!active[k]) continue;
+    const double a = d_axis(f, active, k, 0), b = d_axis(f, active, k, 1);
+    if (kind() == GridKind::Cartesian) {
+      g[k] = Vec2(a, b);
+    } else {
+      const double r = ax_[ix(k)], th = 2 * kPi / ny_ * iy(k);
+      const Vec2 er(std::cos(th), std::sin(th)), et(-std::sin(th), std::cos(th));
+      g[k] = a * er + (b / r) * et;
+    }
+  }
+}
+
+std::vector<std::array<int, 4>> FreeSurfaceGrid::cells() const {
+  std::vector<std::array<int, 4>> c;
+  const bool polar = kind() == GridKind::Polar;
+  const int jmax = polar ? ny_ : ny_ - 1;
+  for (int j = 0; j < jmax; ++j)
+    for (int i = 0; i + 1 < nx_; ++i) {
+      const int j1 = polar ? (j + 1) % ny_ : j + 1;
+      c.push_back({index(i, j), index(i + 1, j), index(i + 1, j1), index(i, j1)});
+    }
+  return c;
 }
 
 int FreeSurfaceGrid::mask(const Vec2& centre, const std::vector<std::array<Vec3, 2>>& wl,

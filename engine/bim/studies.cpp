@@ -17,6 +17,7 @@ void apply_params(const ParamSet& p, StudyConfig& c) {
   c.beach_width = p.real("hydro.bim.beach_width");
   c.beach_stretch = p.real("hydro.bim.beach_stretch");
   c.beach_damping = p.real("hydro.bim.beach_damping");
+  c.polar = p.text("hydro.bim.grid") == "polar";
   c.near_spacing = p.real("hydro.bim.near_spacing") * c.radius;
   c.ld = p.real("hydro.bim.desing_ld");
   c.alpha = p.real("hydro.bim.desing_alpha");
@@ -35,7 +36,10 @@ BimOptions make_options(const StudyConfig& c, double omega) {
   const double lambda = 2 * kPi * c.g / (omega * omega);
   GridSpec& gs = o.grid;
   gs.spacing = lambda / c.nodes_per_wavelength;
+  gs.kind = c.polar ? GridKind::Polar : GridKind::Cartesian;
   gs.near_spacing = c.near_spacing;
+  const double h0 = c.near_spacing > 0 && c.near_spacing < gs.spacing ? c.near_spacing : gs.spacing;
+  gs.hole_radius = c.hole_radius >= 0 ? c.hole_radius : c.radius + 0.5 * h0;
   gs.near_stretch = c.near_stretch;
   gs.inner_half = std::max(c.inner_radius * lambda, c.radius + 4 * gs.spacing);
   gs.beach_width = c.beach_width * lambda;

@@ -25,7 +25,9 @@ struct StudyConfig {
   // Free-surface grid in wavelengths of the forcing frequency.
   int nodes_per_wavelength = 30;
   double inner_radius = 1.0, beach_width = 1.0, beach_stretch = 1.08, beach_damping = 1.0;
-  double near_spacing = 0;  // m at the centre (0: uniform inner spacing)
+  bool polar = true;        // polar grid around the body (else cartesian)
+  double near_spacing = 0;  // m next to the body (0: uniform inner spacing)
+  double hole_radius = -1;  // polar: first ring radius (< 0: radius + half the first spacing)
   double near_stretch = 1.15;
   double ld = 1, alpha = 1, ld_ref = 1;
   double waterplane_margin = 0.5, far_field_factor = 4;

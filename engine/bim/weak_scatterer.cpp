@@ -319,7 +319,8 @@ void WeakScatterer::accept(const BodyState& b, double* y) {
   if (!hull_) return;
   const std::vector<char> old = active_;
   update_mask(b);
-  const int Nn = grid_.size(), n = grid_.n1();
+  const int Nn = grid_.size(), nx = grid_.nx(), ny = grid_.ny();
+  const bool polar = grid_.kind() == GridKind::Polar;
   for (int k = 0; k < Nn; ++k) {
     if (!active_[k] || old[k]) continue;
     // Newly wet node: average of its previously active neighbours (zero when none).
@@ -328,8 +329,10 @@ void WeakScatterer::accept(const BodyState& b, double* y) {
     const int i = grid_.ix(k), j = grid_.iy(k);
     for (int dj = -1; dj <= 1; ++dj)
       for (int di = -1; di <= 1; ++di) {
-        const int ii = i + di, jj = j + dj;
-        if ((di == 0 && dj == 0) || ii < 0 || jj < 0 || ii >= n || jj >= n) continue;
+        const int ii = i + di;
+        int jj = j + dj;
+        if (polar) jj = (jj + ny) % ny;
+        if ((di == 0 && dj == 0) || ii < 0 || jj < 0 || ii >= nx || jj >= ny) continue;
         const int m = grid_.index(ii, jj);
         if (old[m] && active_[m]) {
           se += y[m];

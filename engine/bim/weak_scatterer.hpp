@@ -111,6 +111,7 @@ class WeakScatterer {
   const hydro::WetSurface& wet() const { return wet_; }
   const std::vector<double>& panel_pressure() const { return pressure_; }  // total, Pa
   int unknowns() const { return nf_ + nb_; }
+  const MatX& influence() const { return A_; }  // matrix of the last evaluation
   int active_nodes() const { return nf_; }
 
  private:

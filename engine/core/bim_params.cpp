@@ -8,11 +8,14 @@ void declare_bim_params(ParamTable& t) {
   using namespace decl;
   integer(t, "hydro.bim.nodes_per_wavelength", 30, 4, 400,
           "free-surface nodes per incident wavelength in the inner region (Sec. 4.5: 30)");
+  choice(t, "hydro.bim.grid", "polar", {"polar", "cartesian"},
+         "free-surface grid layout: polar (rings around the body axis from just outside the "
+         "hull, finest along the waterline) or cartesian (tensor product)");
   real(t, "hydro.bim.inner_radius", "wavelengths", 1.0, 0.1, 50.0,
        "half-width of the uniform inner free-surface region, in wavelengths");
   real(t, "hydro.bim.near_spacing", "hull radii", 0.0, 0.0, 10.0,
-       "node spacing at the grid centre, in hull radii, growing geometrically to the inner "
-       "spacing (0 = uniform inner spacing, as in Sec. 4.5)");
+       "radial node spacing next to the hull (cartesian: at the centre), in hull radii, "
+       "growing geometrically to the inner spacing (0 = uniform inner spacing, as in Sec. 4.5)");
   real(t, "hydro.bim.beach_width", "wavelengths", 1.0, 0.0, 50.0,
        "width of the numerical beach outside the inner region, in wavelengths");
   real(t, "hydro.bim.beach_stretch", "", 1.08, 1.0, 2.0,

@@ -1,0 +1,152 @@
+// Free-surface grid: symmetric stretched axis, beach damping profile, desingularization law,
+// finite-difference derivatives of a quadratic (exact for the three-point formulas) and the
+// waterplane mask of a circular waterline.
+#include <gtest/gtest.h>
+
+#include "bim/grid.hpp"
+
+namespace bs::bim {
+namespace {
+
+GridSpec spec() {
+  GridSpec s;
+  s.spacing = 0.1;
+  s.inner_half = 0.6;
+  s.beach_width = 0.5;
+  s.stretch = 1.1;
+  s.damping_peak = 3.0;
+  s.ld = 1.5;
+  s.alpha = 0.5;
+  s.ref = 2.0;
+  return s;
+}
+
+TEST(Grid, AxisIsSymmetricUniformInsideAndStretchedInTheBeach) {
+  FreeSurfaceGrid g(spec());
+  const int n = g.nx();
+  ASSERT_EQ(g.ny(), n);
+  std::vector<double> a(n);
+  for (int i = 0; i < n; ++i) a[i] = g.offset(g.index(i, 0)).x();
+  ASSERT_EQ(n % 2, 0);
+  for (int i = 0; i < n; ++i) EXPECT_NEAR(a[i], -a[n - 1 - i], 1e-12);
+  // Inner spacing.
+  EXPECT_NEAR(a[n / 2 + 1] - a[n / 2], 0.1, 1e-12);
+  // Beach spacing grows by the ratio.
+  const double h1 = a[n - 1] - a[n - 2], h2 = a[n - 2] - a[n - 3];
+  EXPECT_NEAR(h1 / h2, 1.1, 1e-9);
+  EXPECT_GE(g.outer_radius(), 0.6 + 0.5 - 1e-9);
+}
+
+TEST(Grid, DampingIsZeroInsideAndQuadraticInTheBeach) {
+  FreeSurfaceGrid g(spec());
+  for (int k = 0; k < g.size(); ++k) {
+    const double r = g.offset(k).norm();
+    double q = std::clamp((r - 0.6) / 0.5, 0.0, 1.0);
+    EXPECT_NEAR(g.damping(k), 3.0 * q * q, 1e-12);
+    const double ld = 1.5 * 2.0 * std::sqrt(std::sqrt(g.area(k)) / 2.0);
+    EXPECT_NEAR(g.desing(k), ld, 1e-12);
+  }
+}
+
+TEST(Grid, GradientIsExactForQuadraticsWithHoles) {
+  FreeSurfaceGrid g(spec());
+  std::vector<double> f(g.size());
+  for (int k = 0; k < g.size(); ++k) {
+    const Vec2 p = g.offset(k);
+    f[k] = 1 + 2 * p.x() - 3 * p.y() + 0.5 * p.x() * p.x() + 0.25 * p.y() * p.y();
+  }
+  std::vector<char> active(g.size(), 1);
+  // A hole in the middle: one-sided second-order formulas next to it.
+  for (int k = 0; k < g.size(); ++k)
+    if (g.offset(k).norm() < 0.22) active[k] = 0;
+  std::vector<Vec2> grad;
+  g.gradient(f.data(), active, grad);
+  for (int k = 0; k < g.size(); ++k) {
+    if (!active[k]) continue;
+    const Vec2 p = g.offset(k);
+    // (This hole leaves every active node two neighbours on at least one side, so all the
+    // formulas used are the second-order ones, exact for quadratics.)
+    EXPECT_NEAR(grad[k].x(), 2 + p.x(), 1e-9) << k;
+    EXPECT_NEAR(grad[k].y(), -3 + 0.5 * p.y(), 1e-9) << k;
+  }
+}
+
+TEST(Grid, PolarRingsAndGradient) {
+  GridSpec s = spec();
+  s.kind = GridKind::Polar;
+  s.hole_radius = 0.25;
+  s.near_spacing = 0.03;
+  s.near_stretch = 1.2;
+  FreeSurfaceGrid g(s);
+  EXPECT_EQ(g.ny(), static_cast<int>(std::round(2 * kPi * 0.6 / 0.1)));
+  EXPECT_NEAR(g.offset(0).norm(), 0.25, 1e-12);
+  EXPECT_NEAR(g.offset(1).norm() - g.offset(0).norm(), 0.03, 1e-12);
+  // Ring areas add up to the annulus (first ring: the strip outside it only).
+  double A = 0;
+  for (int k = 0; k < g.size(); ++k) A += g.area(k);
+  const double r0 = 0.25, r1 = g.outer_radius();
+  const double rl = g.offset(g.nx() - 2).norm();
+  const double outer_edge = r1 + 0.5 * (r1 - rl);
+  EXPECT_NEAR(A, kPi * (outer_edge * outer_edge - r0 * r0), 0.01 * A);
+  // Gradient of a smooth field: second-order convergence (errors fall ~4x when the spacings
+  // are halved).
+  auto grad_error = [](GridSpec sp) {
+    FreeSurfaceGrid gg(sp);
+    std::vector<double> f(gg.size());
+    for (int k = 0; k < gg.size(); ++k) {
+      const Vec2 p = gg.offset(k);
+      f[k] = std::sin(2 * p.x()) + p.y() * p.y();
+    }
+    std::vector<char> active(gg.size(), 1);
+    std::vector<Vec2> grad;
+    gg.gradient(f.data(), active, grad);
+    double err = 0;
+    for (int k = 0; k < gg.size(); ++k) {
+      const Vec2 p = gg.offset(k);
+      if (p.norm() > 0.6) continue;
+      err = std::max(err, (grad[k] - Vec2(2 * std::cos(2 * p.x()), 2 * p.y())).norm());
+    }
+    return err;
+  };
+  const double e1 = grad_error(s);
+  GridSpec s2 = s;
+  s2.spacing /= 2;
+  s2.near_spacing /= 2;
+  const double e2 = grad_error(s2);
+  EXPECT_LT(e1, 0.03);
+  EXPECT_GT(e1 / e2, 3.0) << e1 << " " << e2;
+}
+
+TEST(Grid, MaskRemovesTheWaterplaneAndAMargin) {
+  FreeSurfaceGrid g(spec());
+  std::vector<std::array<Vec3, 2>> wl;
+  const Vec2 c(0.03, -0.02);
+  const double R = 0.25;
+  const int m = 32;
+  for (int i = 0; i < m; ++i) {
+    const double a0 = 2 * kPi * i / m, a1 = 2 * kPi * (i + 1) / m;
+    wl.push_back({Vec3(c.x() + R * std::cos(a0), c.y() + R * std::sin(a0), 0),
+                  Vec3(c.x() + R * std::cos(a1), c.y() + R * std::sin(a1), 0)});
+  }
+  std::vector<char> active;
+  const Vec2 centre(0.01, 0.0);
+  int n = g.mask(centre, wl, 0.5, active);
+  int count = 0;
+  for (int k = 0; k < g.size(); ++k) {
+    const Vec2 p = centre + g.offset(k);
+    const double d = (p - c).norm();
+    const double reach = 0.5 * std::sqrt(g.area(k));
+    if (d < R * std::cos(kPi / m) - 1e-9) {
+      EXPECT_FALSE(active[k]) << "inside " << k;
+    }
+    if (d > R + reach + 1e-9) {
+      EXPECT_TRUE(active[k]) << "outside " << k;
+    }
+    count += active[k];
+  }
+  EXPECT_EQ(n, count);
+  EXPECT_LT(n, g.size());
+}
+
+}  // namespace
+}  // namespace bs::bim

@@ -1,0 +1,79 @@
+// Linear-algebra engine: LAPACKE LU and the reused-factorization solver against Eigen's
+// PartialPivLU on random, diagonally weighted matrices (BIM-like) with many right-hand sides.
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+
+#include "bim/linalg.hpp"
+
+namespace bs::bim {
+namespace {
+
+MatX test_matrix(int n, unsigned seed, double perturb) {
+  std::srand(seed);
+  MatX A = MatX::Random(n, n) * 0.3;
+  A.diagonal().array() += 4.0;
+  if (perturb > 0) {
+    std::srand(seed + 99);
+    A += perturb * MatX::Random(n, n);
+  }
+  return A;
+}
+
+TEST(Linalg, DenseLUMatchesEigen) {
+  const int n = 120;
+  MatX A = test_matrix(n, 3, 0), B = MatX::Random(n, 14);
+  DenseLU lu;
+  lu.factor(A);
+  MatX X = B;
+  lu.solve_in_place(X);
+  MatX Xe = Eigen::PartialPivLU<MatX>(A).solve(B);
+  EXPECT_LT((X - Xe).norm() / Xe.norm(), 1e-12);
+}
+
+TEST(Linalg, SingularMatrixIsReported) {
+  MatX A = MatX::Zero(4, 4);
+  DenseLU lu;
+  EXPECT_THROW(lu.factor(A), std::runtime_error);
+}
+
+TEST(Linalg, ReusedSolverConvergesOnNearbyMatrixWithoutRefactoring) {
+  const int n = 150;
+  MatX A0 = test_matrix(n, 5, 0), B = MatX::Random(n, 14);
+  ReusedSolver s(true, 1e-11, 10);
+  MatX X;
+  s.solve(A0, B, X);
+  EXPECT_EQ(s.stats().factorizations, 1);
+  // A slightly changed matrix: solved by defect correction with the old LU.
+  MatX A1 = test_matrix(n, 5, 1e-3);
+  s.solve(A1, B, X);
+  EXPECT_EQ(s.stats().factorizations, 1);
+  EXPECT_GT(s.stats().sweeps, 0);
+  MatX Xe = Eigen::PartialPivLU<MatX>(A1).solve(B);
+  EXPECT_LT((X - Xe).norm() / Xe.norm(), 1e-9);
+  // A very different matrix: the solver factorizes afresh and is still exact.
+  MatX A2 = test_matrix(n, 7, 0);
+  s.solve(A2, B, X);
+  EXPECT_EQ(s.stats().factorizations, 2);
+  Xe = Eigen::PartialPivLU<MatX>(A2).solve(B);
+  EXPECT_LT((X - Xe).norm() / Xe.norm(), 1e-12);
+}
+
+TEST(Linalg, DenseModeFactorizesEveryCall) {
+  const int n = 40;
+  MatX A = test_matrix(n, 11, 0), B = MatX::Random(n, 3);
+  ReusedSolver s(false);
+  MatX X;
+  for (int i = 0; i < 3; ++i) s.solve(A, B, X);
+  EXPECT_EQ(s.stats().factorizations, 3);
+}
+
+TEST(Linalg, GemmMatchesEigen) {
+  MatX A = MatX::Random(30, 20), B = MatX::Random(20, 7), C = MatX::Random(30, 7);
+  MatX ref = 2.0 * A * B - 0.5 * C;
+  gemm(2.0, A, B, -0.5, C);
+  EXPECT_LT((C - ref).norm(), 1e-12 * ref.norm());
+}
+
+}  // namespace
+}  // namespace bs::bim
