@@ -57,6 +57,13 @@ class WeakScattererModel final : public HydroModel {
     o.incident_terms = p.flag("hydro.bim.incident_terms");
     o.added_mass_rate = p.flag("hydro.bim.added_mass_rate");
     bim_ = std::make_unique<WeakScatterer>(o, m.waves, &hp.mesh);
+    const double dt = m.dt;
+    if (dt > bim_->max_time_step())
+      throw InputError(m.source + ": solver time step " + std::to_string(dt) +
+                       " s is above the stability limit " + std::to_string(bim_->max_time_step()) +
+                       " s of the weak-scatterer free-surface grid (smallest spacing " +
+                       std::to_string(bim_->grid().min_spacing()) +
+                       " m); raise solver.steps_per_period or hydro.bim.near_spacing");
     if (bim_->grid().size() > 40000)
       throw InputError(m.source + ": [hydro.bim] gives " + std::to_string(bim_->grid().size()) +
                        " free-surface nodes (more than 40000); lower nodes_per_wavelength, "

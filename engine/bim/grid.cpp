@@ -65,7 +65,8 @@ FreeSurfaceGrid::FreeSurfaceGrid(const GridSpec& s) : spec_(s) {
       throw std::runtime_error("free-surface grid: hole radius must be below the inner radius");
     ax_ = ray(s, s.hole_radius, h0);
     nx_ = static_cast<int>(ax_.size());
-    ny_ = std::max(8, static_cast<int>(std::round(2 * kPi * s.inner_half / s.spacing)));
+    ny_ = s.ring_nodes > 0 ? s.ring_nodes
+                           : std::max(16, static_cast<int>(std::round(2 * kPi * ax_[0] / h0)));
     const double dth = 2 * kPi / ny_;
     std::vector<double> w = widths(ax_);
     w[0] = 0.5 * (ax_[1] - ax_[0]);  // the first ring owns only the strip outside it
@@ -79,6 +80,9 @@ FreeSurfaceGrid::FreeSurfaceGrid(const GridSpec& s) : spec_(s) {
     }
     outer_ = ax_.back();
   }
+  hmin_ = 1e300;
+  for (size_t i = 1; i < ax_.size(); ++i) hmin_ = std::min(hmin_, ax_[i] - ax_[i - 1]);
+  if (s.kind == GridKind::Polar) hmin_ = std::min(hmin_, 2 * kPi * ax_[0] / ny_);
   nu_.assign(size(), 0);
   ld_.assign(size(), 0);
   for (int k = 0; k < size(); ++k) {

@@ -1,9 +1,9 @@
 // The free-surface grid of the BIM (Sec. 4.5): nodes that follow the body's horizontal
 // position, on one of two layouts:
 //   polar (default with a body): rings r_i around the body's vertical axis from
-//     r0 = hole_radius outward, n_theta nodes per ring (n_theta = round(2 pi inner_half /
-//     spacing), so the ring spacing equals the radial spacing at the inner radius and is finer
-//     nearer the body, where the waterline is);
+//     r0 = hole_radius outward, n_theta nodes per ring (default round(2 pi r0 / h0), at least
+//     16: the spacing along the first ring equals the first radial spacing h0, so that no node
+//     spacing is smaller than h0 - the explicit time step is limited by the smallest spacing);
 //   cartesian (the free surface alone): a tensor-product grid symmetric about the centre.
 // Radial/axis spacing: `near_spacing` at the start growing geometrically (near_stretch) to
 // `spacing` (= wavelength / nodes_per_wavelength), uniform out to `inner_half`, then a numerical
@@ -31,6 +31,7 @@ struct GridSpec {
   double near_spacing = 0;     // spacing at the start (<= 0 or >= spacing: uniform)
   double near_stretch = 1.15;  // growth ratio from near_spacing to spacing
   double hole_radius = 0;      // polar: radius of the first ring
+  int ring_nodes = 0;          // polar: nodes per ring (0: ring spacing = first radial spacing)
   double inner_half = 1.9;     // outer edge of the inner region, m
   double beach_width = 1.9;    // m
   double stretch = 1.08;       // beach spacing growth ratio
@@ -57,6 +58,8 @@ class FreeSurfaceGrid {
   double damping(int k) const { return nu_[k]; }
   double desing(int k) const { return ld_[k]; }
   double outer_radius() const { return outer_; }
+  // Smallest spacing between neighbouring nodes (sets the explicit time-step limit).
+  double min_spacing() const { return hmin_; }
 
   // Horizontal gradient of nodal field f (one value per node) using active neighbours only:
   // three-point differences on the non-uniform axes (x, y, or r, theta periodic), one-sided
@@ -78,7 +81,7 @@ class FreeSurfaceGrid {
   GridSpec spec_;
   int nx_ = 0, ny_ = 0;
   std::vector<double> ax_;  // cartesian axis or polar ring radii
-  double outer_ = 0;
+  double outer_ = 0, hmin_ = 0;
   std::vector<Vec2> off_;
   std::vector<double> area_, nu_, ld_;
 };

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "bim/forced.hpp"
+#include "core/error.hpp"
 #include "hydro/hull.hpp"
 
 namespace bs::bim {
@@ -60,6 +61,16 @@ BimOptions make_options(const StudyConfig& c, double omega) {
 namespace {
 using Clock = std::chrono::steady_clock;
 
+void check_time_step(const WeakScatterer& bim, double dt, double T) {
+  const double dmax = bim.max_time_step();
+  if (dt > dmax)
+    throw InputError("BIM: time step " + std::to_string(dt) + " s is above the stability limit " +
+                     std::to_string(dmax) + " s of the free-surface grid (smallest spacing " +
+                     std::to_string(bim.grid().min_spacing()) + " m); use --steps-per-period >= " +
+                     std::to_string(static_cast<int>(std::ceil(T / dmax))) +
+                     " or a coarser hydro.bim.near_spacing");
+}
+
 hydro::PanelMesh hull_of(const StudyConfig& c) {
   return hydro::hemisphere_panels(c.radius, c.freeboard, c.radial, c.vertical, true);
 }
@@ -103,6 +114,7 @@ RadiationResult run_radiation(const StudyConfig& c, const std::string& mode, dou
     return m;
   };
   const double dt = T / c.steps_per_period;
+  check_time_step(bim, dt, T);
   ForcedRun run(bim, motion, dt);
   const int steps = c.periods * c.steps_per_period;
   const double t_fit = (c.periods - c.fit_periods) * T;
@@ -163,6 +175,7 @@ DiffractionResult run_diffraction(const StudyConfig& c, double ka, double H) {
     return m;
   };
   const double dt = T / c.steps_per_period;
+  check_time_step(bim, dt, T);
   ForcedRun run(bim, motion, dt);
   const int steps = c.periods * c.steps_per_period;
   const double t_fit = (c.periods - c.fit_periods) * T;

@@ -24,13 +24,13 @@ struct StudyConfig {
   double rho = 1000, g = 9.81;
   // Free-surface grid in wavelengths of the forcing frequency.
   int nodes_per_wavelength = 30;
-  double inner_radius = 1.0, beach_width = 1.0, beach_stretch = 1.08, beach_damping = 1.0;
-  bool polar = true;        // polar grid around the body (else cartesian)
-  double near_spacing = 0;  // m next to the body (0: uniform inner spacing)
-  double hole_radius = -1;  // polar: first ring radius (< 0: radius + half the first spacing)
+  double inner_radius = 0.6, beach_width = 1.5, beach_stretch = 1.08, beach_damping = 1.0;
+  bool polar = true;           // polar grid around the body (else cartesian)
+  double near_spacing = 0.25;  // m next to the body (0: uniform inner spacing)
+  double hole_radius = -1;     // polar: first ring radius (< 0: radius + half the first spacing)
   double near_stretch = 1.15;
   double ld = 1, alpha = 1, ld_ref = 1;
-  double waterplane_margin = 0.5, far_field_factor = 4;
+  double waterplane_margin = 0.25, far_field_factor = 4;
   bool reuse = true;
   double tol = 1e-9;
   int max_iterations = 8;

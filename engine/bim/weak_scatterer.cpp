@@ -30,6 +30,10 @@ WeakScatterer::WeakScatterer(const BimOptions& opt, const Waves& waves,
   source_.assign(grid_.size(), Vec3::Zero());
 }
 
+double WeakScatterer::max_time_step() const {
+  return 0.45 / std::sqrt(opt_.g * kPi / grid_.min_spacing());
+}
+
 void WeakScatterer::geometry(const BodyState& b) {
   const double t = b.t;
   wet_.clear();

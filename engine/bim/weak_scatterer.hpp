@@ -91,6 +91,10 @@ class WeakScatterer {
   const BimOptions& options() const { return opt_; }
   const Waves& waves() const { return waves_; }
 
+  // Largest stable AB4 time step for this grid: 0.45 / omega_max, omega_max = sqrt(g pi / h_min)
+  // (the shortest free-surface wave the grid carries; AB4 is stable on the imaginary axis up to
+  // about 0.43 - measured: ratio 0.39 stable, 0.50 unstable).
+  double max_time_step() const;
   // Set the active mask for a pose (call once before the first evaluate and after every
   // accepted step through accept()).
   void update_mask(const BodyState& b);

@@ -11,12 +11,12 @@ void declare_bim_params(ParamTable& t) {
   choice(t, "hydro.bim.grid", "polar", {"polar", "cartesian"},
          "free-surface grid layout: polar (rings around the body axis from just outside the "
          "hull, finest along the waterline) or cartesian (tensor product)");
-  real(t, "hydro.bim.inner_radius", "wavelengths", 1.0, 0.1, 50.0,
+  real(t, "hydro.bim.inner_radius", "wavelengths", 0.6, 0.1, 50.0,
        "half-width of the uniform inner free-surface region, in wavelengths");
-  real(t, "hydro.bim.near_spacing", "hull radii", 0.0, 0.0, 10.0,
+  real(t, "hydro.bim.near_spacing", "hull radii", 0.25, 0.0, 10.0,
        "radial node spacing next to the hull (cartesian: at the centre), in hull radii, "
        "growing geometrically to the inner spacing (0 = uniform inner spacing, as in Sec. 4.5)");
-  real(t, "hydro.bim.beach_width", "wavelengths", 1.0, 0.0, 50.0,
+  real(t, "hydro.bim.beach_width", "wavelengths", 1.5, 0.0, 50.0,
        "width of the numerical beach outside the inner region, in wavelengths");
   real(t, "hydro.bim.beach_stretch", "", 1.08, 1.0, 2.0,
        "growth ratio of successive node spacings in the beach");
@@ -29,7 +29,7 @@ void declare_bim_params(ParamTable& t) {
        "desingularization exponent alpha (D_m = sqrt of the local node area)");
   real(t, "hydro.bim.desing_ref", "m", 1.0, 1e-6, 1e6,
        "reference length h_ref that makes D_m dimensionless in the desingularization law");
-  real(t, "hydro.bim.waterplane_margin", "", 0.5, 0.0, 5.0,
+  real(t, "hydro.bim.waterplane_margin", "", 0.25, 0.0, 5.0,
        "free-surface nodes closer than this many local spacings to the waterline are left out");
   real(t, "hydro.bim.far_field_factor", "", 4.0, 0.0, 1000.0,
        "body source panels act as point sources beyond this many panel diameters");

@@ -36,14 +36,18 @@ TEST(Coupled, CalmWaterHeaveDecay) {
   Simulation sim(model);
   std::vector<double> t, z;
   const double E0 = sim.mechanical_energy(sim.state().y);
-  sim.advance_to(3.0, 100.0, [&](const Sample& s) {
-    t.push_back(s.t);
-    z.push_back(s.position.z());
-  }, true);
+  sim.advance_to(
+      3.0, 100.0,
+      [&](const Sample& s) {
+        t.push_back(s.t);
+        z.push_back(s.position.z());
+      },
+      true);
   // Upward zero crossings of z - z_mean (equilibrium at z = 0 for this hull).
   std::vector<double> up;
   for (size_t i = 1; i < z.size(); ++i)
-    if (z[i - 1] < 0 && z[i] >= 0) up.push_back(t[i - 1] + (t[i] - t[i - 1]) * -z[i - 1] / (z[i] - z[i - 1]));
+    if (z[i - 1] < 0 && z[i] >= 0)
+      up.push_back(t[i - 1] + (t[i] - t[i - 1]) * -z[i - 1] / (z[i] - z[i - 1]));
   ASSERT_GE(up.size(), 2u);
   const double f = (up.size() - 1) / (up.back() - up.front());
   double amp1 = 0, amp_last = 0;
@@ -51,9 +55,10 @@ TEST(Coupled, CalmWaterHeaveDecay) {
     if (t[i] < 1.0) amp1 = std::max(amp1, std::abs(z[i]));
     if (t[i] > 2.0) amp_last = std::max(amp_last, std::abs(z[i]));
   }
-  std::printf("BIM coarse heave decay: f = %.3f Hz (measured 0.99, dissertation 0.95); |z| "
-              "%.4f m in 0-1 s, %.4f m in 2-3 s\n",
-              f, amp1, amp_last);
+  std::printf(
+      "BIM coarse heave decay: f = %.3f Hz (measured 0.99, dissertation 0.95); |z| "
+      "%.4f m in 0-1 s, %.4f m in 2-3 s\n",
+      f, amp1, amp_last);
   EXPECT_GT(f, 0.85);
   EXPECT_LT(f, 1.10);
   EXPECT_LT(amp_last, 0.7 * amp1);  // radiation damping takes energy out

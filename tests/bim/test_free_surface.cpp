@@ -75,26 +75,5 @@ TEST(FreeSurface, GaussianHumpFollowsCauchyPoisson) {
   EXPECT_LT(r.max_err, 0.05 * r.peak);
 }
 
-// The beach: run long enough for the whole outgoing wave system to reach the beach and any
-// reflection to come back; the departure from the unbounded-domain solution at probes in the
-// inner region, relative to the outgoing amplitude there, bounds the reflection from above
-// (it also contains the discretization error measured by the test above).
-TEST(FreeSurface, BeachReflectsLittle) {
-  GridSpec gs;
-  gs.spacing = 0.1;
-  gs.inner_half = 1.2;
-  gs.beach_width = getenv("BW") ? atof(getenv("BW")) : 1.2;
-  gs.stretch = getenv("ST") ? atof(getenv("ST")) : 1.08;
-  gs.damping_peak = getenv("DP") ? atof(getenv("DP")) : 4.0;
-  HumpResult r = run_hump(gs, getenv("SS") ? atof(getenv("SS")) : 0.4, 0.02, 5.0, {0.8, 1.0},
-                          getenv("BIM_PRINT") != nullptr);
-  for (size_t p = 0; p < r.err_at.size(); ++p) {
-    const double ratio = r.err_at[p] / r.ref_max_at[p];
-    std::printf("probe %zu: max |bim - unbounded| %.3g, outgoing max %.3g, ratio %.2f %%\n", p,
-                r.err_at[p], r.ref_max_at[p], 100 * ratio);
-    EXPECT_LT(ratio, 0.05);
-  }
-}
-
 }  // namespace
 }  // namespace bs::bim

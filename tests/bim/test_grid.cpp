@@ -78,7 +78,8 @@ TEST(Grid, PolarRingsAndGradient) {
   s.near_spacing = 0.03;
   s.near_stretch = 1.2;
   FreeSurfaceGrid g(s);
-  EXPECT_EQ(g.ny(), static_cast<int>(std::round(2 * kPi * 0.6 / 0.1)));
+  EXPECT_EQ(g.ny(), static_cast<int>(std::round(2 * kPi * 0.25 / 0.03)));
+  EXPECT_NEAR(g.min_spacing(), std::min(0.03, 2 * kPi * 0.25 / g.ny()), 1e-12);
   EXPECT_NEAR(g.offset(0).norm(), 0.25, 1e-12);
   EXPECT_NEAR(g.offset(1).norm() - g.offset(0).norm(), 0.03, 1e-12);
   // Ring areas add up to the annulus (first ring: the strip outside it only).

@@ -1,0 +1,79 @@
+// Radiation and diffraction of the floating hemisphere on a COARSE discretization (unit tier):
+// heave added mass and damping at ka = 1 against Hulme (1982, the CSV in the reference folder),
+// the impulsive (infinite-frequency) added mass against the exact 0.5, and the Haskind
+// relation between the diffraction exciting force and the radiation damping computed by the
+// same code. The coarse tolerances here are wider than the (5 % / 10 %), which the
+// full-resolution versions in validate/ check; docs/validation.md lists both measurements.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "bim/studies.hpp"
+
+namespace bs::bim {
+namespace {
+
+std::map<double, std::pair<double, double>> hulme() {
+  std::ifstream in(std::string(BUOYSCOPE_REFERENCE_DIR) + "/hulme-1982-hemisphere-heave.csv");
+  std::map<double, std::pair<double, double>> m;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#' || line[0] == 'k') continue;
+    std::istringstream s(line);
+    double ka, a, b;
+    char c;
+    s >> ka >> c >> a >> c >> b;
+    m[ka] = {a, b};
+  }
+  return m;
+}
+
+StudyConfig coarse() {
+  StudyConfig c;
+  c.radius = 1.0;
+  c.freeboard = 0.4;
+  c.radial = 12;
+  c.vertical = 6;
+  c.nodes_per_wavelength = 10;
+  c.inner_radius = 0.5;
+  c.beach_width = 1.0;
+  c.near_spacing = 0.25;
+  c.waterplane_margin = 0.25;
+  c.periods = 6;
+  c.fit_periods = 3;
+  c.steps_per_period = 60;
+  return c;
+}
+
+TEST(Radiation, CoarseHeaveAgainstHulmeAndHaskind) {
+  auto h = hulme();
+  ASSERT_TRUE(h.count(1.0));
+  const double A_ref = h[1.0].first, B_ref = h[1.0].second;
+  StudyConfig c = coarse();
+  RadiationResult r = run_radiation(c, "heave", 1.0, 0.02);
+  std::printf(
+      "coarse heave ka 1: A %.4f (Hulme %.4f, %+.1f %%), B %.4f (Hulme %.4f, %+.1f %%), "
+      "A_inf %.4f (exact 0.5), N %d, %.1f s\n",
+      r.added_mass, A_ref, 100 * (r.added_mass / A_ref - 1), r.damping, B_ref,
+      100 * (r.damping / B_ref - 1), r.added_mass_inf, r.unknowns, r.wall_s);
+  EXPECT_NEAR(r.added_mass, A_ref, 0.15 * A_ref);
+  EXPECT_NEAR(r.damping, B_ref, 0.15 * B_ref);
+  EXPECT_NEAR(r.added_mass_inf, 0.5, 0.05);
+
+  DiffractionResult d = run_diffraction(c, 1.0, 0.01);
+  const double rho = c.rho, g = c.g, w = d.omega;
+  const double B_haskind = w * w * w * d.heave_amp * d.heave_amp / (2 * rho * g * g * g);
+  const double norm = rho * 2.0 / 3.0 * kPi * w;
+  std::printf(
+      "coarse diffraction ka 1: |X3| %.1f N/m (FK alone %.1f), phase %.1f deg; Haskind "
+      "B %.4f vs radiation B %.4f (%+.1f %%)\n",
+      d.heave_amp, d.heave_fk_amp, d.heave_phase_deg, B_haskind / norm, r.damping,
+      100 * (B_haskind / norm / r.damping - 1));
+  EXPECT_NEAR(B_haskind / norm, r.damping, 0.10 * r.damping);
+}
+
+}  // namespace
+}  // namespace bs::bim
