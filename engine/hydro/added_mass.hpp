@@ -21,7 +21,7 @@
 namespace bs::hydro {
 
 struct InfluenceOptions {
-  double far_factor = 5.0;  // monopole beyond far_factor x panel diameter
+  double far_factor = 3.0;  // monopole beyond far_factor x panel diameter
   bool image = false;       // negative image in the plane (point, normal)
   Vec3 image_point = Vec3::Zero();
   Vec3 image_normal = Vec3::UnitZ();

@@ -33,12 +33,12 @@ inline void declare_params(ParamTable& t) {
   vec(t, "hydro.damping", "SI", B, -1e12, 1e12,
       "linear radiation damping matrix B (6x6 row-major, body frame, about the body origin): "
       "F = -B nu");
-  integer(t, "hydro.added_mass_interval", 1, 0, 1000000,
+  integer(t, "hydro.added_mass_interval", 10, 0, 1000000,
           "recompute the added mass every N steps (0 = once, at the start)");
   choice(t, "hydro.added_mass_plane", "local-tangent", {"local-tangent", "mean-surface"},
          "phi = 0 plane of the impulsive problem: tangent plane of the incident surface at the "
          "body origin, or z = 0");
-  real(t, "hydro.far_field_factor", "", 5.0, 0.0, 1000.0,
+  real(t, "hydro.far_field_factor", "", 3.0, 0.0, 1000.0,
        "source panels act as point sources beyond this many panel diameters (0 = always exact)");
   integer(t, "hydro.quadrature_degree", 2, 1, 5,
           "pressure quadrature on each triangle: 1 centroid, 2 three-point, >= 3 seven-point "

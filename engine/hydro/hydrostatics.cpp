@@ -16,7 +16,7 @@ Hydrostatics calm_water_hydrostatics(const WetSurface& wet, const Vec3& O, doubl
     const Vec3& n = wet.geom[k].normal;
     h.wetted_area += wet.geom[k].area;
     q.clear();
-    polygon_quadrature(wet.poly(k), wet.size(k), 2, q);
+    polygon_quadrature(wet.poly(k), wet.size(k), n, 2, q);
     for (const auto& p : q) {
       const double nz = n.z() * p.w;
       const Vec3 d = p.x - O;

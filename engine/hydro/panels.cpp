@@ -76,11 +76,16 @@ const TriRule& rule(int degree) {
 
 void polygon_quadrature(const Vec3* v, int n, int degree, std::vector<QuadPoint>& out) {
   if (n < 3) return;
+  polygon_quadrature(v, n, polygon_geometry(v, n).normal, degree, out);
+}
+
+void polygon_quadrature(const Vec3* v, int n, const Vec3& normal, int degree,
+                        std::vector<QuadPoint>& out) {
+  if (n < 3) return;
   const TriRule& r = rule(degree);
-  const PanelGeom g = polygon_geometry(v, n);
   for (int i = 1; i + 1 < n; ++i) {
     const Vec3 &a = v[0], &b = v[i], &c = v[i + 1];
-    double area = 0.5 * (b - a).cross(c - a).dot(g.normal);
+    double area = 0.5 * (b - a).cross(c - a).dot(normal);
     if (area == 0) continue;
     for (size_t k = 0; k < r.w.size(); ++k)
       out.push_back({r.bary[k][0] * a + r.bary[k][1] * b + r.bary[k][2] * c, r.w[k] * area});

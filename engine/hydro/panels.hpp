@@ -42,6 +42,9 @@ struct QuadPoint {
 // Fan triangulation from vertex 0 with a triangle rule exact to `degree` (1: centroid, 2: three
 // points, 5: seven-point Radon rule). Appends to `out`. Exact for convex planar polygons.
 void polygon_quadrature(const Vec3* v, int n, int degree, std::vector<QuadPoint>& out);
+// The same with the polygon's unit normal already known.
+void polygon_quadrature(const Vec3* v, int n, const Vec3& normal, int degree,
+                        std::vector<QuadPoint>& out);
 
 // Volume integrals of a closed, outward-oriented polyhedral surface.
 struct VolumeProps {

@@ -2,6 +2,7 @@
 #include "physics/hydro_basic.hpp"
 
 #include "core/error.hpp"
+#include "hydro/fk_model.hpp"
 
 namespace bs {
 
@@ -46,6 +47,7 @@ PrescribedMotion PrescribedModel::prescribed(double t) const {
 std::unique_ptr<HydroModel> make_hydro_model(const Model& m) {
   if (m.hydro_model == "none") return std::make_unique<VacuumModel>();
   if (m.hydro_model == "prescribed") return std::make_unique<PrescribedModel>(m);
+  if (m.hydro_model == "froude-krylov") return std::make_unique<hydro::FroudeKrylovModel>(m);
   throw InputError(m.source + ": hydro.model = \"" + m.hydro_model + "\" is not available");
 }
 

@@ -1,0 +1,42 @@
+// Free-decay analysis: damped frequency from the zero crossings of x(t) - x_eq (linear
+// interpolation, mean half-period), logarithmic decrement from successive same-sign peaks
+// (parabolic interpolation), damping ratio zeta = delta / sqrt(4 pi^2 + delta^2) and undamped
+// natural frequency f_n = f_d / sqrt(1 - zeta^2). run_decay() releases the hull from an initial
+// heave / pitch / roll offset in calm water and analyses the response.
+// Checked against: synthetic damped sinusoids (tests/hydro/test_decay.cpp) and Case III.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/params.hpp"
+
+namespace bs::hydro {
+
+struct DecayResult {
+  double damped_frequency_hz = 0, natural_frequency_hz = 0, damping_ratio = 0;
+  double log_decrement = 0;
+  int zero_crossings = 0, peaks = 0;
+  double equilibrium = 0, initial_offset = 0;
+  std::vector<double> crossing_times, peak_values;
+};
+
+// `min_fraction`: crossings/peaks are used while the envelope is above this fraction of the
+// first peak (later ones drown in drag nonlinearity and round-off).
+DecayResult analyze_decay(const std::vector<double>& t, const std::vector<double>& x,
+                          double equilibrium, double min_fraction = 0.02);
+
+enum class DecayMode { Heave, Pitch, Roll };
+
+struct DecayRun {
+  DecayResult result;
+  std::vector<double> t, x;  // the analysed signal (m or rad)
+  std::string mode;
+};
+
+// Waves off, the hull displaced by `amplitude` (m for heave, rad for pitch/roll) from its
+// scenario initial pose (heave: from the calm-water equilibrium), simulated for `duration`.
+DecayRun run_decay(const ParamSet& scenario, const std::string& source, DecayMode mode,
+                   double amplitude, double duration, double rate_hz = 400.0);
+
+}  // namespace bs::hydro

@@ -1,0 +1,145 @@
+// The "froude-krylov" hydro model; see fk_model.hpp.
+#include "hydro/fk_model.hpp"
+
+#include <algorithm>
+
+#include "physics/snapshot.hpp"
+
+namespace bs::hydro {
+
+FkOptions FkOptions::from(const Model& m) {
+  const ParamSet& p = m.params;
+  FkOptions o;
+  o.rho = m.rho;
+  o.g = m.gravity;
+  o.pressure.rho = m.rho;
+  o.pressure.g = m.gravity;
+  o.pressure.quadratic = p.flag("hydro.fk_quadratic");
+  o.pressure.degree = static_cast<int>(p.integer("hydro.quadrature_degree"));
+  o.drag.rho = m.rho;
+  o.drag.cd = p.real("hydro.drag_cd");
+  o.drag.c_rot = p.real("hydro.drag_rotation");
+  const auto& B = p.vec("hydro.damping");
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) o.damping(i, j) = B[6 * i + j];
+  o.added_mass_interval = static_cast<int>(p.integer("hydro.added_mass_interval"));
+  o.tangent_plane = p.text("hydro.added_mass_plane") == "local-tangent";
+  o.far_factor = p.real("hydro.far_field_factor");
+  return o;
+}
+
+FroudeKrylovModel::FroudeKrylovModel(const Model& m)
+    : FroudeKrylovModel(m, build_hull_panels(m.params, m.source), FkOptions::from(m)) {}
+
+FroudeKrylovModel::FroudeKrylovModel(const Model& m, HullPanels hull, const FkOptions& opt)
+    : waves_(m.waves), hull_(std::move(hull)), opt_(opt) {
+  curvature_ = face_mean_curvature(hull_.mesh);
+  init_.t = 0;
+  init_.position = m.init_position;
+  init_.orientation = quat_from_euler(m.init_euler.x(), m.init_euler.y(), m.init_euler.z());
+  init_.R = init_.orientation.toRotationMatrix();
+}
+
+void FroudeKrylovModel::initial_state(double* y) const {
+  Eigen::Map<Mat6> A(y);
+  A = compute_added_mass(init_).matrix;
+  y[36] = 0;
+}
+
+void FroudeKrylovModel::wet_surface(const BodyKinematics& b, WetSurface& wet) const {
+  transform_points(hull_.mesh.vertices, b.R, b.position, pts_);
+  clip_mesh(pts_, hull_.mesh.faces, WaveLevel(waves_, b.t), wet);
+}
+
+AddedMassResult FroudeKrylovModel::compute_added_mass(const BodyKinematics& b) const {
+  // The impulsive problem's free surface: a plane through the incident surface above the origin.
+  Vec3 p0(b.position.x(), b.position.y(), 0.0), n = Vec3::UnitZ();
+  if (opt_.tangent_plane && waves_.enabled()) {
+    WaveSurface s = waves_.surface(b.position.x(), b.position.y(), b.t);
+    p0.z() = s.eta;
+    n = Vec3(-s.grad.x(), -s.grad.y(), 1.0).normalized();
+  }
+  PlaneLevel plane(p0, n);
+  transform_points(hull_.mesh.vertices, b.R, b.position, pts_);
+  WetSurface wet;
+  clip_mesh(pts_, hull_.mesh.faces, plane, wet);
+  InfluenceOptions io;
+  io.far_factor = opt_.far_factor;
+  io.image = true;
+  io.image_point = p0;
+  io.image_normal = n;
+  io.face_curvature = &curvature_;
+  AddedMassResult r = added_mass(wet, b.position, opt_.rho, io);
+  r.matrix = to_body_axes(r.matrix, b.R);
+  r.raw = to_body_axes(r.raw, b.R);
+  return r;
+}
+
+void FroudeKrylovModel::evaluate(const BodyKinematics& b, const double* y, HydroOutput& out,
+                                 double* ydot) {
+  out = HydroOutput{};
+  if (ydot) std::fill(ydot, ydot + state_size(), 0.0);
+  if (y) {
+    A_ = Eigen::Map<const Mat6>(y);
+  } else if (!have_A_) {
+    A_ = compute_added_mass(b).matrix;
+    have_A_ = true;
+    ++updates_;
+  }
+  wet_surface(b, wet_);
+  const Mat3 Rt = b.R.transpose();
+  auto to_body = [&](const Vec6& f) {
+    Vec6 r;
+    r << Rt * f.head<3>(), Rt * f.tail<3>();
+    return r;
+  };
+  PressureLoads L = incident_pressure_loads(wet_, waves_, b.t, b.position, opt_.pressure);
+  out.wrench_hydrostatic = to_body(L.hydrostatic);
+  out.wrench_froude_krylov = to_body(L.froude_krylov);
+  DragResult d = viscous_drag(wet_, b.position, b.R * b.v, b.R * b.w, &waves_, b.t, opt_.drag);
+  Vec6 nu;
+  nu << b.v, b.w;
+  out.wrench_damping = to_body(d.wrench) - opt_.damping * nu;
+  // Kirchhoff force of the added mass: -C_A(nu) nu with the momenta (P, H) = A nu.
+  const Vec6 ph = A_ * nu;
+  Vec6 kirch;
+  kirch << -b.w.cross(ph.head<3>()), -b.v.cross(ph.head<3>()) - b.w.cross(ph.tail<3>());
+  out.wrench = out.wrench_hydrostatic + out.wrench_froude_krylov + out.wrench_damping + kirch;
+  out.added_mass = A_;
+  out.wetted_area = wet_.area();
+  // Displaced volume: buoyancy-equivalent volume of the hydrostatic force.
+  out.displaced_volume = L.hydrostatic(2) / (opt_.rho * opt_.g);
+}
+
+void FroudeKrylovModel::on_step_accepted(const BodyKinematics& b, double* y) {
+  if (!y) return;
+  y[36] += 1;
+  const long steps = std::lround(y[36]);
+  if (opt_.added_mass_interval > 0 && steps % opt_.added_mass_interval == 0) {
+    Eigen::Map<Mat6> A(y);
+    A = compute_added_mass(b).matrix;
+    ++updates_;
+  }
+}
+
+void FroudeKrylovModel::fill_snapshot(const BodyKinematics& b, const double*,
+                                      FrameSnapshot& snap) const {
+  WetSurface wet;
+  wet_surface(b, wet);
+  snap.wetted.clear();
+  for (int k = 0; k < wet.count(); ++k) {
+    WettedPanel p;
+    p.polygon = wet.polygon(k);
+    const Vec3& c = wet.geom[k].centroid;
+    double pr = -opt_.rho * opt_.g * c.z();
+    if (waves_.enabled()) {
+      WavePoint w = waves_.at(c, b.t);
+      pr -= opt_.rho * w.phi_t;
+      if (opt_.pressure.quadratic) pr -= 0.5 * opt_.rho * w.vel.squaredNorm();
+    }
+    p.pressure = pr;
+    snap.wetted.push_back(std::move(p));
+  }
+}
+
+}  // namespace bs::hydro

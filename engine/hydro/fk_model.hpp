@@ -1,0 +1,69 @@
+// The "froude-krylov" hydro model: the hull panels clipped each evaluation at the incident wave
+// surface z = eta0(x, y, t) at the current pose; body-exact hydrostatic + Froude-Krylov pressure
+// (eq. 4.16 without the disturbance potentials) integrated on the wet part; infinite-frequency
+// added mass of the wetted hull from source panels with phi = 0 on the local free-surface plane
+// (eq. 4.17, on the left-hand side, refreshed every hydro.added_mass_interval steps) with its
+// Kirchhoff (rotational coupling) force -C_A(nu) nu; linear radiation damping -B nu; viscous
+// drag (drag.hpp). Diffraction and wave memory are the BIM's (issue 6). docs/physics.md
+// "Froude-Krylov model". Checked against: hydrostatics, added mass and FK tests (tests/hydro),
+// Case III free decay and regular-wave response (tests/hydro/test_fk_model.cpp).
+#pragma once
+
+#include "hydro/added_mass.hpp"
+#include "hydro/clip.hpp"
+#include "hydro/drag.hpp"
+#include "hydro/froude_krylov.hpp"
+#include "hydro/hull.hpp"
+#include "physics/hydro_model.hpp"
+#include "physics/model.hpp"
+
+namespace bs::hydro {
+
+struct FkOptions {
+  double rho = 1000, g = 9.81;
+  IncidentPressureOptions pressure;
+  DragOptions drag;
+  Mat6 damping = Mat6::Zero();  // body frame, about the origin
+  int added_mass_interval = 1;  // steps; 0 = once
+  bool tangent_plane = true;    // phi = 0 plane: local tangent of eta0 (else z = 0)
+  double far_factor = 3.0;
+  static FkOptions from(const Model& m);
+};
+
+class FroudeKrylovModel final : public HydroModel {
+ public:
+  explicit FroudeKrylovModel(const Model& m);
+  FroudeKrylovModel(const Model& m, HullPanels hull, const FkOptions& opt);
+  std::string name() const override { return "froude-krylov"; }
+  // Own state: the current added mass (36, column-major) and the accepted-step counter, so that
+  // a saved State reproduces the run bit for bit (both have zero time derivative).
+  int state_size() const override { return 37; }
+  void initial_state(double* y) const override;
+  void evaluate(const BodyKinematics& body, const double* y, HydroOutput& out,
+                double* ydot) override;
+  void on_step_accepted(const BodyKinematics& body, double* y) override;
+  void fill_snapshot(const BodyKinematics& body, const double* y,
+                     FrameSnapshot& snap) const override;
+
+  // Added mass (body frame, about the origin) of the wetted hull at this pose and time.
+  AddedMassResult compute_added_mass(const BodyKinematics& body) const;
+  const HullPanels& hull() const { return hull_; }
+  const WetSurface& last_wet_surface() const { return wet_; }
+  int added_mass_updates() const { return updates_; }
+
+ private:
+  void wet_surface(const BodyKinematics& body, WetSurface& wet) const;
+
+  Waves waves_;
+  BodyKinematics init_;
+  HullPanels hull_;
+  std::vector<double> curvature_;
+  FkOptions opt_;
+  Mat6 A_ = Mat6::Zero();  // used when evaluate() is called without a state (tools, tests)
+  bool have_A_ = false;
+  int updates_ = 0;
+  WetSurface wet_;
+  mutable std::vector<Vec3> pts_;
+};
+
+}  // namespace bs::hydro
