@@ -3,6 +3,7 @@
 // "froude-krylov" against real time on one core. Target (issue 3): >= 20x real time.
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <memory>
 
 #include "core/params.hpp"
@@ -51,7 +52,7 @@ int main(int argc, char** argv) {
                 fk.last_wet_surface().count());
   }
   // Default scenario, 60 s, for a few added-mass intervals.
-  std::vector<long> intervals = {1, 5, 20, 0};
+  std::vector<long> intervals = {1, 10, 0};
   if (argc > 1) intervals = {std::atol(argv[1])};
   for (long iv : intervals) {
     ParamSet p = base;
@@ -59,12 +60,14 @@ int main(int argc, char** argv) {
     auto model = std::make_shared<const Model>(Model::build(p, scenario));
     Simulation sim(model);
     auto t0 = Clock::now();
+    const std::clock_t c0 = std::clock();
     sim.advance_to(model->duration, 0.0, [](const Sample&) {});
-    double wall = seconds(t0);
+    const double wall = seconds(t0), cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
     std::printf(
         "default scenario, froude-krylov, added_mass_interval %ld: %.1f s simulated in "
-        "%.2f s wall = %.1fx real time (%ld steps)\n",
-        iv, model->duration, wall, model->duration / wall, sim.state().step);
+        "%.2f s wall / %.2f s CPU = %.1fx real time by wall, %.1fx by CPU (%ld steps)\n",
+        iv, model->duration, wall, cpu, model->duration / wall, model->duration / cpu,
+        sim.state().step);
   }
   return 0;
 }

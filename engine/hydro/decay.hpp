@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/params.hpp"
+#include "core/types.hpp"
 
 namespace bs::hydro {
 

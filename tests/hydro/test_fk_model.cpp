@@ -1,0 +1,105 @@
+// The "froude-krylov" model coupled to the 7-DOF dynamics on the shipped Case III scenario:
+// free-decay frequencies inside the experimental bands (FACTS.md: pitch 0.79-0.81 Hz with the
+// calibrated gyration radius, heave 0.95-0.99 Hz), the hull settling with the waterline at the
+// equator, and the regular-wave pitch response peaking near the pitch natural frequency.
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "hydro/decay.hpp"
+#include "hydro/fk_model.hpp"
+#include "physics/analysis.hpp"
+#include "physics/simulation.hpp"
+
+using namespace bs;
+using namespace bs::hydro;
+
+namespace {
+const std::string kCase3 =
+    std::string(BUOYSCOPE_SOURCE_DIR) + "/assets/scenarios/case3-no-pendulum.toml";
+}
+
+TEST(FkModel, CaseThreeDecayFrequenciesInBands) {
+  ParamSet p = ParamSet::load_file(kCase3);
+  ASSERT_EQ(p.text("hydro.model"), "froude-krylov");
+  DecayRun heave = run_decay(p, kCase3, DecayMode::Heave, 0.03, 8.0);
+  DecayRun pitch = run_decay(p, kCase3, DecayMode::Pitch, 0.1, 8.0);
+  DecayRun roll = run_decay(p, kCase3, DecayMode::Roll, 0.1, 8.0);
+  std::printf(
+      "Case III decay: heave %.4f Hz (zeta %.4f), pitch %.4f Hz (zeta %.5f), roll %.4f Hz\n",
+      heave.result.damped_frequency_hz, heave.result.damping_ratio,
+      pitch.result.damped_frequency_hz, pitch.result.damping_ratio,
+      roll.result.damped_frequency_hz);
+  EXPECT_GE(heave.result.damped_frequency_hz, 0.95);
+  EXPECT_LE(heave.result.damped_frequency_hz, 0.99);
+  EXPECT_GE(pitch.result.damped_frequency_hz, 0.79);
+  EXPECT_LE(pitch.result.damped_frequency_hz, 0.81);
+  EXPECT_NEAR(roll.result.damped_frequency_hz, pitch.result.damped_frequency_hz, 1e-3);
+  EXPECT_GT(heave.result.damping_ratio, 0.03);  // Hulme damping + drag
+  EXPECT_GE(pitch.result.zero_crossings, 10);
+}
+
+TEST(FkModel, CaseThreeSettlesWithWaterlineAtEquator) {
+  ParamSet p = ParamSet::load_file(kCase3);
+  p.set("waves.type", std::string("none"));
+  p.set("initial.position", std::vector<double>{0, 0, 0.02});
+  p.set("solver.dt", 0.0125);
+  auto model = std::make_shared<const Model>(Model::build(p, kCase3));
+  Simulation sim(model);
+  sim.advance_to(25.0, 0, nullptr);
+  const double z = sim.sample_now().position.z();
+  std::printf("Case III after 25 s of heave decay from +2 cm: z = %.3e m\n", z);
+  EXPECT_LT(std::abs(z), 1e-3);
+}
+
+TEST(FkModel, PitchResponsePeaksNearNaturalFrequency) {
+  ParamSet p = ParamSet::load_file(kCase3);
+  const double fn = run_decay(p, kCase3, DecayMode::Pitch, 0.1, 8.0).result.damped_frequency_hz;
+  double best = 0, f_best = 0, fe_best = 0, rao_lo = 0, rao_hi = 0;
+  for (double f : {0.65, 0.72, 0.78, 0.82, 0.88, 1.0}) {
+    ParamSet q = p;
+    q.set("waves.frequency_hz", f);
+    q.set("waves.amplitude", 0.031);
+    q.set("solver.duration", 30.0);
+    auto model = std::make_shared<const Model>(Model::build(q, kCase3));
+    Simulation sim(model);
+    RunAnalysis a(*model, model->duration);
+    auto on = [&](const Sample& s) { a.add(s); };
+    sim.advance_to(a.window().t0, model->output_rate, on, true);
+    const Sample s0 = sim.sample_at(a.window().t0);
+    sim.advance_to(model->duration, model->output_rate, on);
+    a.set_window_ends(s0, sim.sample_at(model->duration));
+    const double rao = a.pitch_amplitude() / (model->waves.k() * model->waves.amplitude());
+    std::printf("f %.2f Hz: pitch RAO %.3f, drift %.4f m/s, encounter %.3f Hz\n", f, rao,
+                a.drift_speed(), a.encounter_frequency_hz());
+    if (f == 0.65) rao_lo = rao;
+    if (f == 1.0) rao_hi = rao;
+    if (rao > best) {
+      best = rao;
+      f_best = f;
+      fe_best = a.encounter_frequency_hz();
+    }
+  }
+  std::printf("peak at %.2f Hz (encounter %.3f Hz), pitch natural frequency %.3f Hz\n", f_best,
+              fe_best, fn);
+  EXPECT_NEAR(fe_best, fn, 0.05);
+  EXPECT_GT(best, 1.5 * rao_lo);
+  EXPECT_GT(best, 1.5 * rao_hi);
+}
+
+TEST(FkModel, StateRestoreReproducesRunAndAddedMassUpdates) {
+  ParamSet p = ParamSet::load_file(kCase3);
+  p.set("hydro.added_mass_interval", std::int64_t(7));
+  auto model = std::make_shared<const Model>(Model::build(p, kCase3));
+  Simulation a(model);
+  a.advance_to(4.0, 0, nullptr);
+  const State saved = a.state();
+  a.advance_to(6.0, 0, nullptr);
+  Simulation b(model);
+  b.set_state(saved);
+  b.advance_to(6.0, 0, nullptr);
+  EXPECT_TRUE((a.state().y.array() == b.state().y.array()).all());
+  auto* fk = dynamic_cast<FroudeKrylovModel*>(&a.hydro());
+  ASSERT_NE(fk, nullptr);
+  EXPECT_EQ(fk->added_mass_updates(), static_cast<int>(a.state().step / 7));
+}
