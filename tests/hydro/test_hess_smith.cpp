@@ -84,6 +84,27 @@ TEST(HessSmith, NormalVelocityJumpsByFourPi) {
   EXPECT_NEAR(p0, p1, 1e-6);
 }
 
+TEST(HessSmith, FarFieldSwitchErrorAtDefault) {
+  // At the default switch (3 diameters, hydro.far_field_factor) the monopole is within 0.5 %
+  // (potential) and 1.5 % (velocity) in the worst of 200 directions (measured 0.39 %, 1.24 %;
+  // its effect on the hemisphere's A33 is 0.05 %).
+  std::vector<Vec3> v = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0)};
+  PanelGeom g = polygon_geometry(v);
+  double ep = 0, eg = 0;
+  for (int k = 0; k < 200; ++k) {
+    Vec3 dir = Vec3(std::cos(0.7 * k), std::sin(1.3 * k), std::cos(2.1 * k)).normalized();
+    Vec3 x = g.centroid + 3.01 * g.diameter * dir;
+    Influence e = source_panel_exact(v.data(), 4, g, x);
+    Influence f = source_panel(v.data(), 4, g, x, 3.0);
+    ep = std::max(ep, std::abs(f.phi - e.phi) / e.phi);
+    eg = std::max(eg, (f.grad - e.grad).norm() / e.grad.norm());
+  }
+  std::printf("monopole at 3 diameters: max error potential %.3f %%, velocity %.3f %%\n", 100 * ep,
+              100 * eg);
+  EXPECT_LT(ep, 5e-3);
+  EXPECT_LT(eg, 1.5e-2);
+}
+
 TEST(HessSmith, FarFieldSwitchError) {
   std::vector<Vec3> v = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0)};
   PanelGeom g = polygon_geometry(v);
