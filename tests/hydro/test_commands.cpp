@@ -1,0 +1,93 @@
+// The `hydrostatics` and `decay` commands end to end: JSON values against closed forms, and bad
+// input (mesh, mode, model) answered with exit code 2 and a message naming the problem.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <string>
+
+#include "core/types.hpp"
+#include "hydro/hull.hpp"
+#include "hydro/mesh_io.hpp"
+
+using namespace bs;
+namespace fs = std::filesystem;
+
+namespace {
+struct Result {
+  int code = -1;
+  std::string out;
+};
+Result run(const std::string& args) {
+  const std::string cmd = std::string(BUOYSCOPE_BINARY_DIR) + "/buoyscope " + args + " 2>&1";
+  Result r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
+  int st = pclose(p);
+  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+double number(const std::string& json, const std::string& key) {
+  std::smatch m;
+  std::regex re("\"" + key + "\": ([-+0-9.eE]+)");
+  if (!std::regex_search(json, m, re)) return NAN;
+  return std::stod(m[1]);
+}
+const std::string kCase3 =
+    std::string(BUOYSCOPE_SOURCE_DIR) + "/assets/scenarios/case3-no-pendulum.toml";
+}  // namespace
+
+TEST(Commands, HydrostaticsOfCaseThree) {
+  Result r = run("hydrostatics " + kCase3);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const double a = 0.25, V = 2.0 / 3 * kPi * a * a * a;
+  EXPECT_NEAR(number(r.out, "displaced_volume"), V, 1e-9);
+  EXPECT_NEAR(number(r.out, "C33"), 1000 * 9.81 * kPi * a * a, 0.01 * 1926.2);
+  EXPECT_NEAR(number(r.out, "C55"), 32.7249 * 9.81 * 0.05, 0.01 * 16.05);
+  EXPECT_NEAR(number(r.out, "heave"), 0.0, 1e-3);
+  EXPECT_NE(r.out.find("\"added_mass_inf\""), std::string::npos);
+  // A pitched initial pose is evaluated as given.
+  r = run("hydrostatics " + kCase3 + " --set initial.euler_deg=[0,5,0]");
+  ASSERT_EQ(r.code, 0) << r.out;
+}
+
+TEST(Commands, HydrostaticsRejectsBadMesh) {
+  fs::path d = fs::path(BUOYSCOPE_BINARY_DIR) / "test-output" / "hydro_cmd";
+  fs::create_directories(d);
+  hydro::PanelMesh h = hydro::hemisphere_panels(0.25, 0.1, 8, 4, true);
+  h.faces.pop_back();
+  hydro::write_obj(h, (d / "open.obj").string());
+  Result r = run("hydrostatics " + kCase3 + " --set hull.shape='\"mesh\"' --set hull.file='\"" +
+                 (d / "open.obj").string() + "\"'");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("not closed"), std::string::npos) << r.out;
+  r = run("hydrostatics " + kCase3 + " --set hull.shape='\"mesh\"' --set hull.file='\"" +
+          (d / "nope.stl").string() + "\"'");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("cannot open"), std::string::npos) << r.out;
+  r = run("hydrostatics " + kCase3 + " --set hull.radial_sections=2");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("hull.radial_sections"), std::string::npos) << r.out;
+}
+
+TEST(Commands, DecayArgumentsAndOutput) {
+  Result r = run("decay " + kCase3 + " --mode heave --duration 6");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const double f = number(r.out, "damped_frequency_hz");
+  EXPECT_GT(f, 0.95);
+  EXPECT_LT(f, 0.99);
+  r = run("decay " + kCase3 + " --mode surge");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("heave, pitch, roll"), std::string::npos) << r.out;
+  r = run("decay " + kCase3);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("--mode"), std::string::npos) << r.out;
+  r = run("decay " + kCase3 + " --mode pitch --set hydro.model='\"none\"'");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("froude-krylov"), std::string::npos) << r.out;
+}
