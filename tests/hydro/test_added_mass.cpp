@@ -59,7 +59,7 @@ TEST(AddedMass, FloatingHemisphereHeave) {
               0.5 * A(2, 2) / ref, 100 * e16, asym);
   std::printf("  A11 = %.4f, A15 = %.4e (x rho 2/3 pi a^3 [a])\n", 0.5 * A(0, 0) / ref,
               0.5 * A(0, 4) / ref / 0.25);
-  // Measured 2.4 % at 16 x 9 (the issue asks 2 %: a known shortfall, docs/validation.md);
+  // Measured 2.35 % at 16 x 9 (the issue asks 2 %: a known shortfall, docs/validation.md);
   // first-order convergence under refinement.
   EXPECT_LT(e16, 0.025);
   EXPECT_LT(asym, 0.01);
