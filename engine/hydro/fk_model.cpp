@@ -34,6 +34,13 @@ FroudeKrylovModel::FroudeKrylovModel(const Model& m)
 FroudeKrylovModel::FroudeKrylovModel(const Model& m, HullPanels hull, const FkOptions& opt)
     : waves_(m.waves), hull_(std::move(hull)), opt_(opt) {
   curvature_ = face_mean_curvature(hull_.mesh);
+  if (hull_.from_file) {
+    auto sm = std::make_shared<SurfaceMesh>();
+    sm->vertices = hull_.mesh.vertices;
+    for (const auto& f : hull_.mesh.faces)
+      for (size_t i = 1; i + 1 < f.size(); ++i) sm->triangles.push_back({f[0], f[i], f[i + 1]});
+    drawn_ = sm;
+  }
   init_.t = 0;
   init_.position = m.init_position;
   init_.orientation = quat_from_euler(m.init_euler.x(), m.init_euler.y(), m.init_euler.z());
@@ -124,6 +131,7 @@ void FroudeKrylovModel::on_step_accepted(const BodyKinematics& b, double* y) {
 
 void FroudeKrylovModel::fill_snapshot(const BodyKinematics& b, const double*,
                                       FrameSnapshot& snap) const {
+  if (!snap.hull && drawn_) snap.hull = drawn_;
   WetSurface wet;
   wet_surface(b, wet);
   snap.wetted.clear();

@@ -9,6 +9,8 @@
 // Case III free decay and regular-wave response (tests/hydro/test_fk_model.cpp).
 #pragma once
 
+#include <memory>
+
 #include "hydro/added_mass.hpp"
 #include "hydro/clip.hpp"
 #include "hydro/drag.hpp"
@@ -16,6 +18,7 @@
 #include "hydro/hull.hpp"
 #include "physics/hydro_model.hpp"
 #include "physics/model.hpp"
+#include "physics/snapshot.hpp"
 
 namespace bs::hydro {
 
@@ -64,6 +67,7 @@ class FroudeKrylovModel final : public HydroModel {
   int updates_ = 0;
   WetSurface wet_;
   mutable std::vector<Vec3> pts_;
+  std::shared_ptr<const SurfaceMesh> drawn_;  // mesh hulls: the file's triangles for rendering
 };
 
 }  // namespace bs::hydro
