@@ -103,3 +103,20 @@ TEST(FkModel, StateRestoreReproducesRunAndAddedMassUpdates) {
   ASSERT_NE(fk, nullptr);
   EXPECT_EQ(fk->added_mass_updates(), static_cast<int>(a.state().step / 7));
 }
+
+TEST(FkModel, SnapshotCarriesWettedPanelsAndPressures) {
+  ParamSet p = ParamSet::load_file(kCase3);
+  p.set("waves.type", std::string("none"));
+  auto model = std::make_shared<const Model>(Model::build(p, kCase3));
+  Simulation sim(model);
+  sim.step();
+  FrameSnapshot s = sim.snapshot_at(sim.time());
+  ASSERT_FALSE(s.wetted.empty());
+  double area = 0;
+  for (const auto& w : s.wetted) {
+    hydro::PanelGeom g = hydro::polygon_geometry(w.polygon);
+    area += g.area;
+    EXPECT_NEAR(w.pressure, -1000 * 9.81 * g.centroid.z(), 1e-6);
+  }
+  EXPECT_NEAR(area, 2 * kPi * 0.0625, 0.01 * 2 * kPi * 0.0625);  // wet hemisphere 2 pi a^2
+}
