@@ -2,6 +2,7 @@
 #include "hydro/hess_smith.hpp"
 
 #include <algorithm>
+#include <vector>
 
 namespace bs::hydro {
 
@@ -17,9 +18,19 @@ Influence source_panel_exact(const Vec3* v, int n, const PanelGeom& g, const Vec
     z = eps;
   }
   constexpr int kMax = 64;
-  Vec3 R[kMax];
-  double r[kMax];
-  const int m = std::min(n, kMax);
+  Vec3 Rs[kMax];
+  double rs[kMax];
+  std::vector<Vec3> Rv;
+  std::vector<double> rv;
+  Vec3* R = Rs;
+  double* r = rs;
+  if (n > kMax) {  // large polygons (mesh n-gons): heap buffers
+    Rv.resize(n);
+    rv.resize(n);
+    R = Rv.data();
+    r = rv.data();
+  }
+  const int m = n;
   for (int k = 0; k < m; ++k) {
     R[k] = v[k] - x;
     r[k] = R[k].norm();

@@ -94,6 +94,21 @@ LoadedMesh load_hull_mesh(const std::string& path, double scale, const Vec3& off
     flip_faces(r.mesh);
     r.flipped = true;
   }
+  if (r.check.max_nonplanarity > 1e-6) {
+    std::vector<std::vector<int>> faces;
+    for (const auto& f : r.mesh.faces) {
+      std::vector<Vec3> poly;
+      for (int id : f) poly.push_back(r.mesh.vertices[id]);
+      PanelGeom g = polygon_geometry(poly);
+      if (f.size() > 3 && polygon_nonplanarity(poly, g) > 1e-6 * g.diameter) {
+        for (size_t i = 1; i + 1 < f.size(); ++i) faces.push_back({f[0], f[i], f[i + 1]});
+        ++r.split_faces;
+      } else {
+        faces.push_back(f);
+      }
+    }
+    r.mesh.faces = std::move(faces);
+  }
   return r;
 }
 

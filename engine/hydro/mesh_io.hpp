@@ -2,7 +2,8 @@
 // with node transforms, vertices welded across meshes, points/lines dropped, then
 // x_body = scale * x_file + offset. load_hull_mesh() also checks the mesh (closed, consistently
 // oriented, no degenerate faces) and throws InputError naming the file and the faces; a closed
-// mesh with every face inward is flipped (reported). Writers for OBJ and ASCII STL.
+// mesh with every face inward is flipped, non-planar faces (out of plane by more than 1e-6 of
+// their diameter) are split into triangles (both reported). Writers for OBJ and ASCII STL.
 // Checked against: round trips of the procedural hull and broken meshes (tests/hydro).
 #pragma once
 
@@ -16,6 +17,7 @@ struct LoadedMesh {
   PanelMesh mesh;
   MeshCheck check;
   bool flipped = false;  // faces were inward and have been reversed
+  int split_faces = 0;   // non-planar faces split into triangles (flat panels need planar faces)
   int source_meshes = 0;
 };
 

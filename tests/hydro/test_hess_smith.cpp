@@ -126,3 +126,23 @@ TEST(HessSmith, PointSource) {
   EXPECT_DOUBLE_EQ(p.phi, 0.5);
   EXPECT_NEAR(p.grad.z(), -0.25, 1e-15);
 }
+
+TEST(HessSmith, LargePolygonEqualsSumOfItsTriangles) {
+  const int n = 90;  // beyond the stack buffer of 64 vertices
+  std::vector<Vec3> v;
+  for (int i = 0; i < n; ++i)
+    v.push_back(Vec3(std::cos(2 * kPi * i / n), 0.7 * std::sin(2 * kPi * i / n), 0));
+  PanelGeom g = polygon_geometry(v);
+  for (Vec3 x : {Vec3(0.2, 0.1, 0.3), Vec3(1.5, 0.4, -0.2), Vec3(0.1, -0.2, 0.0)}) {
+    Influence all = source_panel_exact(v.data(), n, g, x);
+    Influence sum;
+    for (int i = 1; i + 1 < n; ++i) {
+      std::vector<Vec3> t = {v[0], v[i], v[i + 1]};
+      Influence f = source_panel_exact(t.data(), 3, polygon_geometry(t), x);
+      sum.phi += f.phi;
+      sum.grad += f.grad;
+    }
+    EXPECT_NEAR(all.phi, sum.phi, 1e-9 * std::abs(sum.phi));
+    EXPECT_LT((all.grad - sum.grad).norm(), 1e-6 * sum.grad.norm());
+  }
+}

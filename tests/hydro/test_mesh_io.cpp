@@ -73,6 +73,39 @@ TEST(MeshIo, ObjAndStlMatchProceduralHull) {
   EXPECT_NEAR(volume_properties(mi.mesh).volume, vref, 1e-6 * vref);
 }
 
+TEST(MeshIo, NonPlanarFacesAreSplitAndLargePolygonsWork) {
+  fs::path d = tmpdir();
+  // A cube whose top quad is warped (one corner raised) and whose bottom is one 80-gon fan-free
+  // polygon: a prism over a regular 80-gon.
+  const int n = 80;
+  PanelMesh m;
+  for (int i = 0; i < n; ++i) {
+    double a = 2 * kPi * i / n;
+    m.vertices.push_back(Vec3(std::cos(a), std::sin(a), -1));
+  }
+  for (int i = 0; i < n; ++i) {
+    double a = 2 * kPi * i / n;
+    m.vertices.push_back(Vec3(std::cos(a), std::sin(a), i == 0 ? 0.05 : 0.0));
+  }
+  std::vector<int> bottom, top;
+  for (int i = 0; i < n; ++i) {
+    bottom.push_back(n - 1 - i);
+    top.push_back(n + i);
+  }
+  m.faces.push_back(bottom);
+  m.faces.push_back(top);
+  for (int i = 0; i < n; ++i) m.faces.push_back({i, (i + 1) % n, n + (i + 1) % n, n + i});
+  write_obj(m, (d / "prism.obj").string());
+  LoadedMesh lm = load_hull_mesh((d / "prism.obj").string());
+  EXPECT_GE(lm.split_faces, 1);  // the warped top and the two warped side quads
+  EXPECT_LT(check_mesh(lm.mesh).max_nonplanarity, 1e-9);
+  // Hydrostatic force of the submerged prism = rho g V (divergence theorem, exact).
+  const double V = volume_properties(lm.mesh).volume;
+  WetSurface w = test::wet_surface(lm.mesh, Mat3::Identity(), Vec3(0, 0, -3), PlaneLevel());
+  PressureLoads L = incident_pressure_loads(w, Waves(), 0, Vec3::Zero(), IncidentPressureOptions{});
+  EXPECT_NEAR(L.hydrostatic(2), 1000 * 9.81 * V, 1e-9 * 1000 * 9.81 * V);
+}
+
 TEST(MeshIo, BrokenMeshesAreRejected) {
   fs::path d = tmpdir();
   PanelMesh h = hemisphere_panels(0.25, 0.1, 16, 9, true);
