@@ -3,6 +3,7 @@
 
 #include "bim/bim_model.hpp"
 #include "core/error.hpp"
+#include "hydro/fk_model.hpp"
 
 namespace bs {
 
@@ -47,6 +48,7 @@ PrescribedMotion PrescribedModel::prescribed(double t) const {
 std::unique_ptr<HydroModel> make_hydro_model(const Model& m) {
   if (m.hydro_model == "none") return std::make_unique<VacuumModel>();
   if (m.hydro_model == "prescribed") return std::make_unique<PrescribedModel>(m);
+  if (m.hydro_model == "froude-krylov") return std::make_unique<hydro::FroudeKrylovModel>(m);
   if (m.hydro_model == "weak-scatterer") return bim::make_weak_scatterer_model(m);
   throw InputError(m.source + ": hydro.model = \"" + m.hydro_model + "\" is not available");
 }
