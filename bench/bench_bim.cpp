@@ -5,7 +5,8 @@
 // next to one OpenBLAS dgetrf (LAPACKE) and one Eigen PartialPivLU of the same matrix. Then
 // the reference run (Case I, 0.9 Hz, 3.2 cm, Tp/100, 16 x 9 panels, 30 nodes per wavelength)
 // through bs::Simulation for --ref-seconds of simulated time (default 3), extrapolated to 60 s.
-// usage: bench_bim [--npw LIST] [--steps N] [--ref-seconds S]
+// usage: bench_bim [--npw LIST] [--steps N] [--tol T] [--iterations K] [--ref-seconds S]
+// (--tol, --iterations: the reuse solver's tolerance and GMRES iterations, defaults 1e-9, 8)
 #include <Eigen/LU>
 #include <chrono>
 #include <cstdio>
@@ -34,12 +35,17 @@ struct Split {
   long factorizations = 0, sweeps = 0;
 };
 
+static double g_tol = 1e-9;
+static int g_iter = 8;
+
 static Split measure(int npw, bool reuse, int steps, MatX* matrix) {
   bim::StudyConfig c;
   c.radius = 0.25;
   c.freeboard = 0.10;
   c.nodes_per_wavelength = npw;
   c.reuse = reuse;
+  c.tol = g_tol;
+  c.max_iterations = g_iter;
   const double omega = 2 * kPi * 0.9;
   bim::BimOptions o = bim::make_options(c, omega);
   WaveSpec ws;
@@ -90,10 +96,16 @@ int main(int argc, char** argv) {
       npws = argv[++i];
     else if (!std::strcmp(argv[i], "--steps") && i + 1 < argc)
       steps = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--tol") && i + 1 < argc)
+      g_tol = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--iterations") && i + 1 < argc)
+      g_iter = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--ref-seconds") && i + 1 < argc)
       ref_seconds = std::atof(argv[++i]);
     else {
-      std::fprintf(stderr, "usage: bench_bim [--npw LIST] [--steps N] [--ref-seconds S]\n");
+      std::fprintf(stderr,
+                   "usage: bench_bim [--npw LIST] [--steps N] [--tol T] [--iterations K] "
+                   "[--ref-seconds S]\n");
       return 2;
     }
   }

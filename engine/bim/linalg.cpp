@@ -67,23 +67,72 @@ void ReusedSolver::solve(const MatX& A, const MatX& B, MatX& X, bool unchanged) 
     stats_.last_residual = 0;
     return;
   }
-  // Block defect correction preconditioned by the stored LU, from the warm start X.
+  // GMRES on the left-preconditioned system LU0^-1 A x = LU0^-1 b, all right-hand sides in
+  // lockstep so that every iteration is one dgemm + one multi-column dgetrs (BLAS-3), started
+  // from the warm start X; then the true residual decides (refactorize when above tol).
+  const int n = static_cast<int>(B.rows()), m = static_cast<int>(B.cols());
+  const int kmax = std::max(1, max_it_);
   const double bnorm = std::max(B.norm(), 1e-300);
-  MatX R(B.rows(), B.cols());
-  double prev = 0;
-  for (int it = 0; it <= max_it_; ++it) {
-    R = B;
-    gemm(-1.0, A, X, 1.0, R);
-    const double res = R.norm() / bnorm;
+  MatX R = B;
+  gemm(-1.0, A, X, 1.0, R);
+  double res = R.norm() / bnorm;
+  if (res <= tol_) {
     stats_.last_residual = res;
-    if (res <= tol_) return;
-    // Stalled or too slow: factorize the current matrix.
-    if (it == max_it_ || (it > 0 && res > 0.5 * prev)) break;
-    prev = res;
-    lu_.solve_in_place(R);
-    X += R;
-    ++stats_.sweeps;
+    return;
   }
+  lu_.solve_in_place(R);
+  std::vector<MatX> V;
+  V.reserve(kmax + 1);
+  VecX beta = R.colwise().norm().transpose();
+  for (int c = 0; c < m; ++c)
+    if (beta(c) > 0) R.col(c) /= beta(c);
+  V.push_back(R);
+  std::vector<MatX> H(m, MatX::Zero(kmax + 1, kmax));
+  MatX W(n, m);
+  int k = 0;
+  std::vector<VecX> y(m);
+  for (; k < kmax; ++k) {
+    W.setZero();
+    gemm(1.0, A, V[k], 0.0, W);
+    lu_.solve_in_place(W);
+    ++stats_.sweeps;
+    for (int c = 0; c < m; ++c) {
+      for (int i = 0; i <= k; ++i) {
+        const double h = V[i].col(c).dot(W.col(c));
+        H[c](i, k) = h;
+        W.col(c) -= h * V[i].col(c);
+      }
+      const double h = W.col(c).norm();
+      H[c](k + 1, k) = h;
+      if (h > 0) W.col(c) /= h;
+    }
+    V.push_back(W);
+    // Least-squares estimate of every column's preconditioned residual.
+    double worst = 0;
+    for (int c = 0; c < m; ++c) {
+      if (beta(c) == 0) {
+        y[c] = VecX::Zero(k + 1);
+        continue;
+      }
+      MatX Hk = H[c].topLeftCorner(k + 2, k + 1);
+      VecX g = VecX::Zero(k + 2);
+      g(0) = beta(c);
+      y[c] = Hk.colPivHouseholderQr().solve(g);
+      worst = std::max(worst, (Hk * y[c] - g).norm() / beta(c));
+    }
+    if (worst <= 0.1 * tol_) {
+      ++k;
+      break;
+    }
+  }
+  const int used = std::min(k, kmax);
+  for (int c = 0; c < m; ++c)
+    for (int i = 0; i < used; ++i) X.col(c) += y[c](i) * V[i].col(c);
+  R = B;
+  gemm(-1.0, A, X, 1.0, R);
+  res = R.norm() / bnorm;
+  stats_.last_residual = res;
+  if (res <= tol_) return;
   lu_.factor(A);
   lu_current_ = true;
   ++stats_.factorizations;

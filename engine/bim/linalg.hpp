@@ -3,9 +3,10 @@
 // the memory-rate problem) solved together with BLAS-3 kernels.
 //   DenseLU       LAPACKE dgetrf / dgetrs (OpenBLAS), all right-hand sides in one dgetrs call.
 //   ReusedSolver  keeps the LU of an earlier matrix A0 and solves A X = B for the current A by
-//                 block defect correction  X <- X + A0^-1 (B - A X)  (one dgemm + one dgetrs per
-//                 sweep) warm-started from the last solution; it factorizes A afresh when the
-//                 residual does not fall below the tolerance within max_iterations sweeps.
+//                 GMRES on A0^-1 A X = A0^-1 B, all columns in lockstep (one dgemm + one
+//                 multi-column dgetrs per iteration), warm-started from the last solution; it
+//                 factorizes A afresh when the true residual is above the tolerance after
+//                 max_iterations iterations.
 // Checked against: Eigen's PartialPivLU on random and BIM-like matrices (tests/bim/test_linalg).
 #pragma once
 

@@ -31,7 +31,7 @@ struct StudyConfig {
   double near_stretch = 1.15;
   double ld = 1, alpha = 1, ld_ref = 1;
   double waterplane_margin = 0.25, far_field_factor = 4;
-  bool reuse = true;
+  bool reuse = false;  // dense LU every evaluation (measured faster, docs/validation.md)
   double tol = 1e-9;
   int max_iterations = 8;
   int steps_per_period = 100;

@@ -33,14 +33,14 @@ void declare_bim_params(ParamTable& t) {
        "free-surface nodes closer than this many local spacings to the waterline are left out");
   real(t, "hydro.bim.far_field_factor", "", 4.0, 0.0, 1000.0,
        "body source panels act as point sources beyond this many panel diameters");
-  choice(t, "hydro.bim.solver", "reuse", {"reuse", "dense-lu"},
-         "linear solve each evaluation: reuse (last LU preconditions a block defect-correction "
-         "iteration warm-started from the last solution; refactor when it stalls) or dense-lu "
+  choice(t, "hydro.bim.solver", "dense-lu", {"dense-lu", "reuse"},
+         "linear solve each evaluation: reuse (the last LU preconditions lockstep GMRES "
+         "warm-started from the last solution; refactor when it does not converge) or dense-lu "
          "(factorize every evaluation)");
   real(t, "hydro.bim.solver_tolerance", "", 1e-9, 1e-15, 1e-2,
        "reuse solver: relative residual at which the iteration stops");
   integer(t, "hydro.bim.solver_max_iterations", 8, 1, 200,
-          "reuse solver: iterations before the matrix is factorized afresh");
+          "reuse solver: GMRES iterations before the matrix is factorized afresh");
   flag(t, "hydro.bim.incident_terms", true,
        "keep the incident-wave coupling terms of the weak-scatterer free-surface conditions "
        "(eq. 4.10/4.13); off gives the classical linear conditions on z = eta0");
