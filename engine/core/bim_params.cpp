@@ -24,7 +24,8 @@ void declare_bim_params(ParamTable& t) {
        "peak Newtonian damping in the beach, as a multiple of the wave frequency "
        "(nu rises quadratically from 0 at the inner radius)");
   real(t, "hydro.bim.desing_ld", "", 1.0, 0.01, 100.0,
-       "desingularization factor l_d in L_d = l_d h_ref (D_m / h_ref)^alpha");
+       "desingularization factor l_d in L_d = l_d h_ref (D_m / h_ref)^alpha (below 1 the "
+       "free-surface error grows: 25 % at 0.5 in the hump test)");
   real(t, "hydro.bim.desing_alpha", "", 1.0, 0.0, 1.0,
        "desingularization exponent alpha (D_m = sqrt of the local node area)");
   real(t, "hydro.bim.desing_ref", "m", 1.0, 1e-6, 1e6,

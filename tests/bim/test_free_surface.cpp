@@ -75,5 +75,30 @@ TEST(FreeSurface, GaussianHumpFollowsCauchyPoisson) {
   EXPECT_LT(r.max_err, 0.05 * r.peak);
 }
 
+// Desingularization law L_d = l_d h_ref (D_m / h_ref)^alpha: the hump error for a range of l_d
+// at alpha = 1 and for the Cao et al. form alpha = 1/2 (h_ref = 1 m). Evidence for the default
+// (l_d = 1, alpha = 1); every setting in the usual range must stay within the 5 % tolerance.
+// (l_d = 0.5 was measured at 25 % of the peak: sources too close to the nodes; docs/validation.)
+TEST(FreeSurface, DesingularizationStudy) {
+  struct Case {
+    double ld, alpha;
+  };
+  for (Case c : {Case{1.0, 1.0}, Case{2.0, 1.0}, Case{1.0, 0.5}}) {
+    GridSpec gs;
+    gs.spacing = 0.1;
+    gs.inner_half = 1.5;
+    gs.beach_width = 1.0;
+    gs.stretch = 1.1;
+    gs.damping_peak = 4.0;
+    gs.ld = c.ld;
+    gs.alpha = c.alpha;
+    gs.ref = 1.0;
+    HumpResult r = run_hump(gs, 0.4, 0.02, 1.2, {0.0, 0.3, 0.6}, false);
+    std::printf("l_d %.2f alpha %.2f (L_d = %.3f m at D_m = 0.1 m): max error %.2f %% of peak\n",
+                c.ld, c.alpha, c.ld * std::pow(0.1, c.alpha), 100 * r.max_err / r.peak);
+    EXPECT_LT(r.max_err, 0.05 * r.peak);
+  }
+}
+
 }  // namespace
 }  // namespace bs::bim
