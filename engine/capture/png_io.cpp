@@ -1,0 +1,88 @@
+// PNG writing/reading with libpng (see png_io.hpp).
+#include "capture/png_io.hpp"
+
+#include <png.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <vector>
+
+#include "core/error.hpp"
+
+namespace bs::capture {
+
+namespace {
+struct File {
+  std::FILE* f = nullptr;
+  ~File() {
+    if (f) std::fclose(f);
+  }
+};
+}  // namespace
+
+void write_png(const std::string& path, const render::Image& img, bool keep_alpha) {
+  if (img.empty()) throw InputError(path + ": cannot write an empty image");
+  const std::string tmp = path + ".tmp";
+  File file;
+  file.f = std::fopen(tmp.c_str(), "wb");
+  if (!file.f) throw InputError(path + ": cannot write: " + std::strerror(errno));
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!png || !info) {
+    png_destroy_write_struct(&png, &info);
+    throw InputError(path + ": libpng cannot start");
+  }
+  const int channels = keep_alpha ? 4 : 3;
+  std::vector<png_byte> row(static_cast<size_t>(img.width) * channels);
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    std::fclose(file.f);
+    file.f = nullptr;
+    std::remove(tmp.c_str());
+    throw InputError(path + ": libpng write error");
+  }
+  png_init_io(png, file.f);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(img.width), static_cast<png_uint_32>(img.height),
+               8, keep_alpha ? PNG_COLOR_TYPE_RGBA : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_compression_level(png, 6);
+  png_set_filter(png, 0, PNG_FILTER_SUB | PNG_FILTER_UP | PNG_FILTER_PAETH);
+  png_write_info(png, info);
+  for (int y = 0; y < img.height; ++y) {
+    const std::uint8_t* src = img.pixel(0, y);
+    for (int x = 0; x < img.width; ++x)
+      for (int c = 0; c < channels; ++c) row[static_cast<size_t>(x * channels + c)] = src[x * 4 + c];
+    png_write_row(png, row.data());
+  }
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  const bool ok = std::fclose(file.f) == 0;
+  file.f = nullptr;
+  if (!ok) {
+    std::remove(tmp.c_str());
+    throw InputError(path + ": write failed (disk full?)");
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw InputError(path + ": cannot rename the temporary file: " + ec.message());
+}
+
+render::Image read_png(const std::string& path) {
+  png_image im;
+  std::memset(&im, 0, sizeof im);
+  im.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&im, path.c_str()))
+    throw InputError(path + ": cannot read PNG (" + im.message + ")");
+  im.format = PNG_FORMAT_RGBA;
+  render::Image img(static_cast<int>(im.width), static_cast<int>(im.height));
+  if (!png_image_finish_read(&im, nullptr, img.rgba.data(), 0, nullptr)) {
+    std::string msg = im.message;
+    png_image_free(&im);
+    throw InputError(path + ": cannot decode PNG (" + msg + ")");
+  }
+  return img;
+}
+
+}  // namespace bs::capture

@@ -1,0 +1,64 @@
+// Small RAII helpers over GL objects: shader programs built from the embedded shaders/ sources
+// (common.glsl prepended), and vertex buffers with interleaved float attributes.
+#pragma once
+
+#include <glad/gl.h>
+
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "render/camera.hpp"
+
+namespace bs::render {
+
+// Source text of shaders/NAME, embedded at build time (nullptr when unknown).
+const char* embedded_shader(const std::string& name);
+
+class Program {
+ public:
+  Program() = default;
+  Program(const std::string& vert, const std::string& frag);  // file names in shaders/
+  ~Program();
+  Program(Program&& o) noexcept;
+  Program& operator=(Program&& o) noexcept;
+  Program(const Program&) = delete;
+  Program& operator=(const Program&) = delete;
+
+  void use() const { glUseProgram(id_); }
+  GLint loc(const char* name);
+  void set(const char* name, int v) { glUniform1i(loc(name), v); }
+  void set(const char* name, float v) { glUniform1f(loc(name), v); }
+  void set(const char* name, double v) { glUniform1f(loc(name), static_cast<float>(v)); }
+  void set(const char* name, const Vec3& v);
+  void set(const char* name, const Vec2& v);
+  void set(const char* name, float x, float y, float z, float w);
+  void set(const char* name, const Mat4f& m);
+  void set(const char* name, const Eigen::Matrix3f& m);
+  void set_array(const char* name, const float* v, int n) { glUniform1fv(loc(name), n, v); }
+
+ private:
+  GLuint id_ = 0;
+  std::unordered_map<std::string, GLint> locs_;
+};
+
+// Vertex array with one interleaved float buffer and an optional index buffer.
+class Mesh {
+ public:
+  // layout: components per attribute, attribute i at location i.
+  explicit Mesh(std::vector<int> layout = {3, 3});
+  ~Mesh();
+  Mesh(const Mesh&) = delete;
+  Mesh& operator=(const Mesh&) = delete;
+
+  void upload(const std::vector<float>& vertices, const std::vector<unsigned>& indices = {});
+  void draw(GLenum mode) const;
+  int vertex_count() const { return vertex_count_; }
+
+ private:
+  GLuint vao_ = 0, vbo_ = 0, ebo_ = 0;
+  std::vector<int> layout_;
+  int stride_ = 0, vertex_count_ = 0, index_count_ = 0;
+};
+
+}  // namespace bs::render

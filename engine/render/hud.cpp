@@ -1,0 +1,88 @@
+// HUD overlay with Dear ImGui (see hud.hpp).
+#include "render/hud.hpp"
+
+#include <glad/gl.h>
+#include <imgui.h>
+#include <imgui_impl_opengl3.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace bs::render {
+
+Hud::Hud() {
+  IMGUI_CHECKVERSION();
+  ImGuiContext* prev = ImGui::GetCurrentContext();
+  ctx_ = ImGui::CreateContext();
+  ImGui::SetCurrentContext(ctx_);
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;
+  io.LogFilename = nullptr;
+  ImGui::StyleColorsDark();
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+  ImGui::SetCurrentContext(prev);
+}
+
+Hud::~Hud() {
+  ImGuiContext* prev = ImGui::GetCurrentContext();
+  ImGui::SetCurrentContext(ctx_);
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui::DestroyContext(ctx_);
+  if (prev != ctx_) ImGui::SetCurrentContext(prev);
+}
+
+void Hud::layout(const FrameSnapshot& s, int width, int height) {
+  ImGuiIO& io = ImGui::GetIO();
+  io.DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));
+  io.DeltaTime = 1.0f / 30.0f;
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui::NewFrame();
+  const float pad = 0.6f * font_px_;
+  ImGui::SetNextWindowPos(ImVec2(pad, pad));
+  ImGui::SetNextWindowBgAlpha(0.55f);
+  ImGui::Begin("buoyscope", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                   ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoSavedSettings |
+                   ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav);
+  ImGui::Text("t        %8.2f s", s.t);
+  if (s.wave_frequency_hz > 0)
+    ImGui::Text("waves    %8.3f Hz  a = %.1f mm", s.wave_frequency_hz, 1000 * s.wave_amplitude);
+  else
+    ImGui::Text("waves        none");
+  ImGui::Text("clutch   %8.3f N m", s.clutch_torque);
+  ImGui::Text("PTO      %8.3f W", s.pto_power);
+  ImGui::Text("mean     %8.3f W", s.mean_power);
+  ImGui::Text("energy   %8.2f J", s.energy_absorbed);
+  if (!s.hydro_model.empty()) ImGui::Text("hydro    %s", s.hydro_model.c_str());
+  ImGui::End();
+}
+
+void Hud::draw(const FrameSnapshot& s, int width, int height) {
+  ImGuiContext* prev = ImGui::GetCurrentContext();
+  ImGui::SetCurrentContext(ctx_);
+  // Font size follows the image height (13 px at 540 lines); rebuilt when it changes.
+  const float px = std::max(13.0f, std::round(13.0f * static_cast<float>(height) / 540.0f));
+  if (px != font_px_) {
+    font_px_ = px;
+    ImGuiIO& io = ImGui::GetIO();
+    io.Fonts->Clear();
+    ImFontConfig cfg;
+    cfg.SizePixels = px;
+    io.Fonts->AddFontDefault(&cfg);
+    ImGui_ImplOpenGL3_DestroyFontsTexture();
+    ImGui_ImplOpenGL3_CreateFontsTexture();
+    ImGui::GetStyle() = ImGuiStyle();
+    ImGui::StyleColorsDark();
+    ImGui::GetStyle().ScaleAllSizes(px / 13.0f);
+    ImGui::GetStyle().WindowRounding = 0.4f * px;
+  }
+  layout(s, width, height);  // warm-up pass: sizes the auto-fit window
+  ImGui::EndFrame();
+  layout(s, width, height);
+  ImGui::Render();
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  ImGui::SetCurrentContext(prev);
+}
+
+}  // namespace bs::render

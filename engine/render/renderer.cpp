@@ -1,0 +1,644 @@
+// Scene drawing from a FrameSnapshot (see renderer.hpp for the pass order).
+#include "render/renderer.hpp"
+
+#include <glad/gl.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+#include "render/gl_context.hpp"
+#include "render/gl_util.hpp"
+#include "render/hud.hpp"
+
+namespace bs::render {
+
+RenderOptions RenderOptions::from_params(const ParamSet& p, double hull_radius) {
+  RenderOptions o;
+  o.width = static_cast<int>(p.integer("render.width"));
+  o.height = static_cast<int>(p.integer("render.height"));
+  o.msaa = static_cast<int>(p.integer("render.msaa"));
+  o.hud = p.flag("render.hud");
+  o.hull_style = p.text("render.hull_style");
+  o.wireframe = p.flag("render.wireframe");
+  o.surface_half_width = p.real("render.surface_half_width");
+  o.surface_cells = static_cast<int>(p.integer("render.surface_cells"));
+  o.camera = camera_from_params(p, hull_radius);
+  return o;
+}
+
+namespace {
+
+constexpr int kProfile = 48;  // must match shaders/common.glsl
+const Vec3 kSunDir = Vec3(std::cos(45 * kDegToRad) * std::cos(-150 * kDegToRad),
+                          std::cos(45 * kDegToRad) * std::sin(-150 * kDegToRad),
+                          std::sin(45 * kDegToRad));
+
+void push(std::vector<float>& v, const Vec3& a) {
+  v.push_back(static_cast<float>(a.x()));
+  v.push_back(static_cast<float>(a.y()));
+  v.push_back(static_cast<float>(a.z()));
+}
+
+// Unit sphere (lat-long) and unit cylinder (radius 1, z from 0 to 1, with caps): pos + normal.
+void make_sphere(Mesh& m, int slices, int stacks) {
+  std::vector<float> v;
+  std::vector<unsigned> idx;
+  for (int i = 0; i <= stacks; ++i) {
+    const double th = kPi * i / stacks;
+    for (int j = 0; j <= slices; ++j) {
+      const double ph = 2 * kPi * j / slices;
+      const Vec3 n(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th));
+      push(v, n);
+      push(v, n);
+    }
+  }
+  for (int i = 0; i < stacks; ++i)
+    for (int j = 0; j < slices; ++j) {
+      const unsigned a = static_cast<unsigned>(i * (slices + 1) + j), b = a + slices + 1;
+      idx.insert(idx.end(), {a, b, a + 1, a + 1, b, b + 1});
+    }
+  m.upload(v, idx);
+}
+
+void make_cylinder(Mesh& m, int slices) {
+  std::vector<float> v;
+  std::vector<unsigned> idx;
+  for (int j = 0; j <= slices; ++j) {
+    const double ph = 2 * kPi * j / slices;
+    const Vec3 n(std::cos(ph), std::sin(ph), 0);
+    push(v, Vec3(n.x(), n.y(), 0));
+    push(v, n);
+    push(v, Vec3(n.x(), n.y(), 1));
+    push(v, n);
+  }
+  for (int j = 0; j < slices; ++j) {
+    const unsigned a = static_cast<unsigned>(2 * j);
+    idx.insert(idx.end(), {a, a + 2, a + 1, a + 1, a + 2, a + 3});
+  }
+  for (int cap = 0; cap < 2; ++cap) {
+    const double z = cap;
+    const Vec3 n(0, 0, cap ? 1 : -1);
+    const unsigned c = static_cast<unsigned>(v.size() / 6);
+    push(v, Vec3(0, 0, z));
+    push(v, n);
+    for (int j = 0; j <= slices; ++j) {
+      const double ph = 2 * kPi * j / slices;
+      push(v, Vec3(std::cos(ph), std::sin(ph), z));
+      push(v, n);
+    }
+    for (int j = 0; j < slices; ++j) {
+      const unsigned a = c + 1 + static_cast<unsigned>(j);
+      if (cap)
+        idx.insert(idx.end(), {c, a, a + 1});
+      else
+        idx.insert(idx.end(), {c, a + 1, a});
+    }
+  }
+  m.upload(v, idx);
+}
+
+// Hull triangles with normals averaged over faces within 40 degrees of each other (keeps the
+// deck edge sharp, the hemisphere smooth). One vertex per triangle corner.
+std::vector<float> hull_vertices(const SurfaceMesh& mesh) {
+  const size_t nt = mesh.triangles.size();
+  std::vector<Vec3> fn(nt);
+  std::vector<double> area(nt);
+  std::vector<std::vector<int>> around(mesh.vertices.size());
+  for (size_t t = 0; t < nt; ++t) {
+    const auto& tri = mesh.triangles[t];
+    const Vec3 c = (mesh.vertices[tri[1]] - mesh.vertices[tri[0]])
+                       .cross(mesh.vertices[tri[2]] - mesh.vertices[tri[0]]);
+    area[t] = c.norm();
+    fn[t] = area[t] > 0 ? Vec3(c / area[t]) : Vec3(Vec3::UnitZ());
+    for (int k = 0; k < 3; ++k) around[tri[k]].push_back(static_cast<int>(t));
+  }
+  const double crease = std::cos(40 * kDegToRad);
+  std::vector<float> v;
+  v.reserve(nt * 18);
+  for (size_t t = 0; t < nt; ++t)
+    for (int k = 0; k < 3; ++k) {
+      const int vi = mesh.triangles[t][k];
+      Vec3 n = Vec3::Zero();
+      for (int o : around[vi])
+        if (fn[o].dot(fn[t]) >= crease) n += area[o] * fn[o];
+      n = n.norm() > 0 ? Vec3(n.normalized()) : fn[t];
+      push(v, mesh.vertices[vi]);
+      push(v, n);
+    }
+  return v;
+}
+
+// Largest horizontal radius of the hull at kProfile body heights (slices of the triangles),
+// used by the shaders to keep water out of the hull.
+struct HullProfile {
+  double zmin = 0, zmax = 0;
+  std::array<float, kProfile> r{};
+};
+
+HullProfile hull_profile(const SurfaceMesh& mesh) {
+  HullProfile p;
+  p.zmin = 1e300;
+  p.zmax = -1e300;
+  for (const auto& v : mesh.vertices) {
+    p.zmin = std::min(p.zmin, v.z());
+    p.zmax = std::max(p.zmax, v.z());
+  }
+  if (!(p.zmax > p.zmin)) return p;
+  for (int i = 0; i < kProfile; ++i) {
+    const double z = p.zmin + (p.zmax - p.zmin) * i / (kProfile - 1);
+    double r = 0;
+    for (const auto& tri : mesh.triangles)
+      for (int k = 0; k < 3; ++k) {
+        const Vec3& a = mesh.vertices[tri[k]];
+        const Vec3& b = mesh.vertices[tri[(k + 1) % 3]];
+        if ((a.z() - z) * (b.z() - z) > 0) continue;
+        const double s = a.z() == b.z() ? 0.0 : (z - a.z()) / (b.z() - a.z());
+        const Vec3 q = a + s * (b - a);
+        r = std::max(r, q.head<2>().norm());
+        if (a.z() == b.z()) r = std::max(r, b.head<2>().norm());
+      }
+    p.r[static_cast<size_t>(i)] = static_cast<float>(r);
+  }
+  return p;
+}
+
+Mat4f translate_rotate(const Vec3& t, const Mat3& R) {
+  Mat4f m = Mat4f::Identity();
+  m.block<3, 3>(0, 0) = R.cast<float>();
+  m.block<3, 1>(0, 3) = t.cast<float>();
+  return m;
+}
+
+}  // namespace
+
+struct Renderer::Impl {
+  Program sky{"sky.vert", "sky.frag"};
+  Program lit{"lit.vert", "lit.frag"};
+  Program water{"water.vert", "water.frag"};
+  Program line{"line.vert", "line.frag"};
+  Mesh sphere, cylinder, hull;
+  Mesh near{{3, 3, 1}}, far{{3, 3, 1}};
+  Mesh wire{{3}}, nodes{{3}}, sources{{3}};
+  GLuint empty_vao = 0;
+  const SurfaceMesh* hull_key = nullptr;
+  std::shared_ptr<const SurfaceMesh> hull_hold;
+  HullProfile profile;
+  std::unique_ptr<Hud> hud;
+  // Far-field cache key.
+  std::vector<float> far_key;
+
+  Impl() {
+    make_sphere(sphere, 32, 16);
+    make_cylinder(cylinder, 24);
+    glGenVertexArrays(1, &empty_vao);
+  }
+  ~Impl() { glDeleteVertexArrays(1, &empty_vao); }
+
+  void set_common(Program& p, const FrameSnapshot& s, const View& v, bool hull_clip) {
+    p.use();
+    p.set("u_eye", v.eye);
+    p.set("u_sun_dir", kSunDir);
+    p.set("u_fog_distance", std::max(90.0, 40.0 * (v.eye - v.target).norm()));
+    p.set("u_wave_amp", s.waves.amplitude);
+    p.set("u_wave_k", s.waves.k);
+    p.set("u_wave_omega", s.waves.omega);
+    p.set("u_wave_t", s.waves.t);
+    p.set("u_wave_dir", s.waves.direction);
+    p.set("u_hull_clip", hull_clip && s.hull ? 1 : 0);
+    if (s.hull) {
+      p.set("u_hull_rot_t", Eigen::Matrix3f(s.orientation.toRotationMatrix().transpose().cast<float>()));
+      p.set("u_hull_pos", s.position);
+      p.set("u_hull_zmin", profile.zmin);
+      p.set("u_hull_zmax", profile.zmax);
+      p.set_array("u_hull_profile[0]", profile.r.data(), kProfile);
+    }
+  }
+
+  void draw_lit(const Mesh& m, const Mat4f& model, const Vec3& color, float alpha, float shininess) {
+    lit.set("u_model", model);
+    Eigen::Matrix3f nm = model.block<3, 3>(0, 0).inverse().transpose();
+    lit.set("u_normal_matrix", nm);
+    lit.set("u_color", static_cast<float>(color.x()), static_cast<float>(color.y()),
+            static_cast<float>(color.z()), alpha);
+    lit.set("u_shininess", shininess);
+    m.draw(GL_TRIANGLES);
+  }
+
+  void draw_cylinder(const Vec3& a, const Vec3& b, double r, const Vec3& color) {
+    const Vec3 d = b - a;
+    const double len = d.norm();
+    if (len <= 0) return;
+    const Vec3 z = d / len;
+    const Vec3 x = (std::abs(z.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY()).cross(z).normalized();
+    const Vec3 y = z.cross(x);
+    Mat3 B;
+    B.col(0) = x * r;
+    B.col(1) = y * r;
+    B.col(2) = z * len;
+    draw_lit(cylinder, translate_rotate(a, B), color, 1.0f, 48.0f);
+  }
+
+  void draw_sphere(const Vec3& c, double r, const Vec3& color) {
+    draw_lit(sphere, translate_rotate(c, Mat3::Identity() * r), color, 1.0f, 64.0f);
+  }
+
+  void update_hull(const FrameSnapshot& s) {
+    if (s.hull.get() == hull_key) return;
+    hull_key = s.hull.get();
+    hull_hold = s.hull;
+    if (!s.hull) return;
+    hull.upload(hull_vertices(*s.hull));
+    profile = hull_profile(*s.hull);
+  }
+
+  // Near-field surface (snapshot free surface or incident grid), its wireframe/points, and the
+  // far field from the near field's boundary loop outward.
+  void build_surface(const FrameSnapshot& s, const RenderOptions& o, Vec2& centre) {
+    std::vector<float> v, lines, pts, src;
+    std::vector<unsigned> idx;
+    std::vector<Vec2> loop;  // boundary, counter-clockwise
+    const double R = s.hull_radius > 0 ? s.hull_radius : 0.25;
+    const auto& fs = s.free_surface;
+    if (!fs.nodes.empty()) {
+      const size_t n = fs.nodes.size();
+      std::vector<Vec3> p(n), nrm(n, Vec3::Zero());
+      for (size_t i = 0; i < n; ++i) {
+        const double de = i < fs.disturbance_eta.size() ? fs.disturbance_eta[i] : 0.0;
+        p[i] = fs.nodes[i] + Vec3(0, 0, de);
+      }
+      std::vector<std::array<int, 3>> tris = fs.triangles;
+      if (tris.empty() && fs.nx > 1 && fs.ny > 1)
+        for (int j = 0; j + 1 < fs.ny; ++j)
+          for (int i = 0; i + 1 < fs.nx; ++i) {
+            const int a = j * fs.nx + i;
+            tris.push_back({a, a + 1, a + fs.nx + 1});
+            tris.push_back({a, a + fs.nx + 1, a + fs.nx});
+          }
+      for (const auto& t : tris) {
+        const Vec3 c = (p[t[1]] - p[t[0]]).cross(p[t[2]] - p[t[0]]);
+        const Vec3 up = c.z() < 0 ? Vec3(-c) : c;
+        for (int k = 0; k < 3; ++k) nrm[t[k]] += up;
+      }
+      Vec2 lo(1e300, 1e300), hi(-1e300, -1e300);
+      for (size_t i = 0; i < n; ++i) {
+        push(v, p[i]);
+        push(v, nrm[i].norm() > 0 ? Vec3(nrm[i].normalized()) : Vec3(Vec3::UnitZ()));
+        v.push_back(static_cast<float>(p[i].z()));
+        push(pts, p[i] + Vec3(0, 0, 1e-3 * R));
+        lo = lo.cwiseMin(p[i].head<2>());
+        hi = hi.cwiseMax(p[i].head<2>());
+      }
+      std::map<std::pair<int, int>, bool> edges;
+      for (const auto& t : tris) {
+        for (int k = 0; k < 3; ++k) {
+          idx.push_back(static_cast<unsigned>(t[k]));
+          int a = t[k], b = t[(k + 1) % 3];
+          if (a > b) std::swap(a, b);
+          if (edges.emplace(std::make_pair(a, b), true).second) {
+            push(lines, p[a]);
+            push(lines, p[b]);
+          }
+        }
+      }
+      for (const auto& q : fs.sources) push(src, q);
+      centre = 0.5 * (lo + hi);
+      const int m = 64;
+      for (int side = 0; side < 4; ++side)
+        for (int i = 0; i < m; ++i) {
+          const double f = static_cast<double>(i) / m;
+          const Vec2 c[4] = {{lo.x(), lo.y()}, {hi.x(), lo.y()}, {hi.x(), hi.y()}, {lo.x(), hi.y()}};
+          loop.push_back(c[side] + f * (c[(side + 1) % 4] - c[side]));
+        }
+    } else {
+      const double lambda = s.waves.k > 0 ? 2 * kPi / s.waves.k : 4 * R;
+      const double L = o.surface_half_width > 0 ? o.surface_half_width
+                                                : std::max(4 * R, 0.5 * lambda);
+      const int nc = std::max(2, o.surface_cells);
+      const double h = 2 * L / nc;
+      // Fixed Eulerian grid: centre snapped to the cell size under the hull.
+      centre = Vec2(std::round(s.position.x() / h) * h, std::round(s.position.y() / h) * h);
+      const int n = nc + 1;
+      std::vector<Vec3> p(static_cast<size_t>(n) * n);
+      for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+          const double x = centre.x() - L + i * h, y = centre.y() - L + j * h;
+          const double arg = s.waves.k * (s.waves.direction.x() * x + s.waves.direction.y() * y) -
+                             s.waves.omega * s.waves.t;
+          const double eta = s.waves.amplitude * std::cos(arg);
+          const Vec2 g = -s.waves.amplitude * s.waves.k * std::sin(arg) * s.waves.direction;
+          const Vec3 q(x, y, eta);
+          p[static_cast<size_t>(j * n + i)] = q;
+          push(v, q);
+          push(v, Vec3(-g.x(), -g.y(), 1).normalized());
+          v.push_back(static_cast<float>(eta));
+          push(pts, q + Vec3(0, 0, 1e-3 * R));
+        }
+      for (int j = 0; j < nc; ++j)
+        for (int i = 0; i < nc; ++i) {
+          const unsigned a = static_cast<unsigned>(j * n + i);
+          idx.insert(idx.end(), {a, a + 1, a + n + 1, a, a + n + 1, a + n});
+        }
+      for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+          const auto& a = p[static_cast<size_t>(j * n + i)];
+          if (i + 1 < n) {
+            push(lines, a);
+            push(lines, p[static_cast<size_t>(j * n + i + 1)]);
+          }
+          if (j + 1 < n) {
+            push(lines, a);
+            push(lines, p[static_cast<size_t>((j + 1) * n + i)]);
+          }
+        }
+      auto at = [&](int i, int j) { return p[static_cast<size_t>(j * n + i)].head<2>(); };
+      for (int i = 0; i < nc; ++i) loop.push_back(at(i, 0));
+      for (int j = 0; j < nc; ++j) loop.push_back(at(nc, j));
+      for (int i = nc; i > 0; --i) loop.push_back(at(i, nc));
+      for (int j = nc; j > 0; --j) loop.push_back(at(0, j));
+    }
+    near.upload(v, idx);
+    wire.upload(lines);
+    nodes.upload(pts);
+    sources.upload(src);
+
+    // Far field: rings scaled geometrically from the boundary loop out to ~3 km.
+    std::vector<float> key;
+    for (const auto& q : loop) {
+      key.push_back(static_cast<float>(q.x()));
+      key.push_back(static_cast<float>(q.y()));
+    }
+    if (key == far_key) return;
+    far_key = key;
+    const size_t m = loop.size();
+    double r0 = 1e300;
+    for (const auto& q : loop) r0 = std::min(r0, (q - centre).norm());
+    const double g = 1.0 + 2 * kPi / static_cast<double>(m);
+    const int rings = static_cast<int>(std::ceil(std::log(3000.0 / std::max(r0, 1e-3)) / std::log(g)));
+    std::vector<float> fv;
+    std::vector<unsigned> fi;
+    double scale = 1;
+    for (int r = 0; r <= rings; ++r) {
+      for (size_t j = 0; j < m; ++j) {
+        const Vec2 q = centre + (loop[j] - centre) * scale;
+        push(fv, Vec3(q.x(), q.y(), 0));
+        push(fv, Vec3::UnitZ());
+        fv.push_back(0);
+      }
+      scale *= g;
+    }
+    for (int r = 0; r < rings; ++r)
+      for (size_t j = 0; j < m; ++j) {
+        const unsigned a = static_cast<unsigned>(r * m + j);
+        const unsigned b = static_cast<unsigned>(r * m + (j + 1) % m);
+        fi.insert(fi.end(), {a, b, b + static_cast<unsigned>(m), a, b + static_cast<unsigned>(m),
+                             a + static_cast<unsigned>(m)});
+      }
+    far.upload(fv, fi);
+  }
+
+  void draw(const FrameSnapshot& s, const View& view, const RenderOptions& o, int w, int h) {
+    update_hull(s);
+    glViewport(0, 0, w, h);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_BLEND);
+    glDisable(GL_SCISSOR_TEST);
+    glDepthMask(GL_TRUE);
+    glClearColor(0, 0, 0, 1);
+    glClearDepth(1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    const Mat4f vp = view.view_proj();
+    const double R = s.hull_radius > 0 ? s.hull_radius : 0.25;
+
+    // Sky and deep-sea background.
+    glDisable(GL_DEPTH_TEST);
+    set_common(sky, s, view, false);
+    sky.set("u_inv_view_proj", Mat4f(vp.inverse()));
+    glBindVertexArray(empty_vao);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(0);
+
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);
+
+    // Pendulum (shaft, hub, arm, bob) and tracer markers.
+    set_common(lit, s, view, false);
+    lit.set("u_view_proj", vp);
+    lit.set("u_cut", 0);
+    lit.set("u_wet_tint", 0);
+    lit.set("u_wet_pass", 0);
+    lit.set("u_color_inside", Vec3(0.3, 0.3, 0.3));
+    if (s.pendulum) {
+      const Vec3 ax = s.pendulum_axis.normalized();
+      draw_cylinder(s.pendulum_pivot - 0.25 * R * ax, s.pendulum_pivot + 0.65 * R * ax, 0.035 * R,
+                    Vec3(0.55, 0.57, 0.60));
+      draw_sphere(s.pendulum_pivot, 0.07 * R, Vec3(0.35, 0.36, 0.40));
+      draw_cylinder(s.pendulum_pivot, s.pendulum_bob, 0.025 * R, Vec3(0.70, 0.72, 0.75));
+      const double rb = std::cbrt(3 * std::max(s.pendulum_mass, 0.0) / (4 * kPi * 7850.0));
+      draw_sphere(s.pendulum_bob, std::clamp(rb, 0.08 * R, 0.3 * R), Vec3(0.80, 0.10, 0.06));
+    }
+    for (const auto& m : s.markers) draw_sphere(m, 0.06 * R, Vec3(0.95, 0.60, 0.05));
+
+    // Hull.
+    const bool transparent = o.hull_style == "transparent";
+    auto hull_pass = [&](int wet_pass, float alpha) {
+      if (!s.hull) return;
+      lit.set("u_wet_tint", 1);
+      lit.set("u_wet_pass", wet_pass);
+      lit.set("u_color_wet", Vec3(0.45, 0.09, 0.06));
+      lit.set("u_color_inside", Vec3(0.50, 0.50, 0.48));
+      const Mat4f model = translate_rotate(s.position, s.orientation.toRotationMatrix());
+      const Vec3 topside(0.78, 0.78, 0.74);
+      if (alpha < 1) {
+        glEnable(GL_BLEND);
+        glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+        glDepthMask(GL_FALSE);
+        glEnable(GL_CULL_FACE);
+        glCullFace(GL_FRONT);
+        draw_lit(hull, model, topside, alpha, 32.0f);
+        glCullFace(GL_BACK);
+        draw_lit(hull, model, topside, alpha, 32.0f);
+        glDisable(GL_CULL_FACE);
+        glDepthMask(GL_TRUE);
+        glDisable(GL_BLEND);
+      } else {
+        draw_lit(hull, model, topside, 1.0f, 32.0f);
+      }
+      lit.set("u_wet_tint", 0);
+      lit.set("u_wet_pass", 0);
+      lit.set("u_cut", 0);
+    };
+    if (transparent) {
+      hull_pass(1, 0.38f);
+    } else {
+      if (o.hull_style == "cutaway") {
+        const Vec3 to_eye = (view.eye - s.position).normalized();
+        lit.set("u_cut", 1);
+        lit.set("u_cut_center", s.position);
+        lit.set("u_cut_dir", to_eye);
+        lit.set("u_cut_cos", std::cos(50 * kDegToRad));
+      }
+      hull_pass(0, 1.0f);
+    }
+
+    // Water: near field coloured by elevation, far field to the horizon.
+    Vec2 centre;
+    build_surface(s, o, centre);
+    const double scale = std::max({s.wave_amplitude, s.waves.amplitude, 0.05 * R});
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(1.0f, 1.0f);
+    set_common(water, s, view, true);
+    water.set("u_view_proj", vp);
+    water.set("u_analytic", 0);
+    water.set("u_color_by_elevation", 1);
+    water.set("u_elev_scale", scale);
+    water.set("u_alpha", 0.62f);
+    near.draw(GL_TRIANGLES);
+    const double lambda = s.waves.k > 0 ? 2 * kPi / s.waves.k : 1.0;
+    water.set("u_analytic", 1);
+    water.set("u_color_by_elevation", 0);
+    water.set("u_grid_center", centre);
+    water.set("u_fade_start", 5 * lambda);
+    water.set("u_fade_end", 10 * lambda);
+    water.set("u_alpha", 0.80f);
+    far.draw(GL_TRIANGLES);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+
+    // Source mesh: wireframe, nodes and source points.
+    if (o.wireframe) {
+      glDepthMask(GL_FALSE);
+      set_common(line, s, view, true);
+      line.set("u_view_proj", vp);
+      line.set("u_round", 0);
+      line.set("u_color", 0.85f, 0.93f, 1.0f, 0.30f);
+      wire.draw(GL_LINES);
+      glEnable(GL_PROGRAM_POINT_SIZE);
+      line.set("u_round", 1);
+      line.set("u_point_size", static_cast<float>(std::max(2.0, h / 260.0)));
+      line.set("u_color", 0.95f, 0.98f, 1.0f, 0.75f);
+      nodes.draw(GL_POINTS);
+      line.set("u_point_size", static_cast<float>(std::max(3.0, h / 200.0)));
+      line.set("u_color", 1.0f, 0.45f, 0.15f, 0.9f);
+      sources.draw(GL_POINTS);
+      glDisable(GL_PROGRAM_POINT_SIZE);
+      glDepthMask(GL_TRUE);
+    }
+    glDisable(GL_BLEND);
+
+    if (transparent) {
+      set_common(lit, s, view, false);
+      hull_pass(2, 0.38f);
+    }
+
+    if (o.hud) {
+      if (!hud) hud = std::make_unique<Hud>();
+      hud->draw(s, w, h);
+    }
+  }
+};
+
+Renderer::Renderer() : impl_(std::make_unique<Impl>()) {}
+Renderer::~Renderer() = default;
+
+void Renderer::draw(const FrameSnapshot& s, const RenderOptions& o, int w, int h) {
+  draw(s, make_view(o.camera, s.position, w, h, s.hull_radius), o, w, h);
+}
+
+void Renderer::draw(const FrameSnapshot& s, const View& v, const RenderOptions& o, int w, int h) {
+  impl_->draw(s, v, o, w, h);
+}
+
+OffscreenTarget::OffscreenTarget(int width, int height, int samples)
+    : w_(width), h_(height), samples_(samples), requested_(samples) {
+  GLint max_samples = 1;
+  glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+  samples_ = std::clamp(samples, 1, std::max(1, static_cast<int>(max_samples)));
+  glGenFramebuffers(1, &fbo_ms_);
+  glGenRenderbuffers(1, &color_ms_);
+  glGenRenderbuffers(1, &depth_ms_);
+  glBindRenderbuffer(GL_RENDERBUFFER, color_ms_);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_ > 1 ? samples_ : 0, GL_RGBA8, w_, h_);
+  glBindRenderbuffer(GL_RENDERBUFFER, depth_ms_);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_ > 1 ? samples_ : 0,
+                                   GL_DEPTH24_STENCIL8, w_, h_);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_ms_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_ms_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth_ms_);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw std::runtime_error("OpenGL: multisampled framebuffer incomplete");
+  glGenFramebuffers(1, &fbo_);
+  glGenRenderbuffers(1, &color_);
+  glBindRenderbuffer(GL_RENDERBUFFER, color_);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w_, h_);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw std::runtime_error("OpenGL: resolve framebuffer incomplete");
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+OffscreenTarget::~OffscreenTarget() {
+  glDeleteFramebuffers(1, &fbo_ms_);
+  glDeleteFramebuffers(1, &fbo_);
+  glDeleteRenderbuffers(1, &color_ms_);
+  glDeleteRenderbuffers(1, &depth_ms_);
+  glDeleteRenderbuffers(1, &color_);
+}
+
+void OffscreenTarget::bind() {
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_ms_);
+  glViewport(0, 0, w_, h_);
+}
+
+void OffscreenTarget::read(Image& out) {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_ms_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo_);
+  glBlitFramebuffer(0, 0, w_, h_, 0, 0, w_, h_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+  if (out.width != w_ || out.height != h_) out = Image(w_, h_);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, w_, h_, GL_RGBA, GL_UNSIGNED_BYTE, out.rgba.data());
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  // GL rows are bottom-up.
+  const size_t row = static_cast<size_t>(w_) * 4;
+  std::vector<std::uint8_t> tmp(row);
+  for (int y = 0; y < h_ / 2; ++y) {
+    std::uint8_t* a = &out.rgba[static_cast<size_t>(y) * row];
+    std::uint8_t* b = &out.rgba[static_cast<size_t>(h_ - 1 - y) * row];
+    std::copy(a, a + row, tmp.data());
+    std::copy(b, b + row, a);
+    std::copy(tmp.data(), tmp.data() + row, b);
+  }
+}
+
+struct FrameRenderer::Impl {
+  OsMesaContext ctx;
+  Renderer renderer;
+  std::unique_ptr<OffscreenTarget> target;
+};
+
+FrameRenderer::FrameRenderer() : impl_(std::make_unique<Impl>()) {}
+FrameRenderer::~FrameRenderer() = default;
+
+std::string FrameRenderer::context_description() const { return impl_->ctx.description(); }
+
+void FrameRenderer::render(const FrameSnapshot& s, const RenderOptions& o, Image& out) {
+  impl_->ctx.make_current();
+  auto& t = impl_->target;
+  if (!t || t->width() != o.width || t->height() != o.height || t->requested_samples() != o.msaa)
+    t = std::make_unique<OffscreenTarget>(o.width, o.height, o.msaa);
+  t->bind();
+  impl_->renderer.draw(s, o, o.width, o.height);
+  t->read(out);
+}
+
+Image FrameRenderer::render(const FrameSnapshot& s, const RenderOptions& o) {
+  Image img;
+  render(s, o, img);
+  return img;
+}
+
+}  // namespace bs::render

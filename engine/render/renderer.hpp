@@ -1,0 +1,86 @@
+// The scene renderer: draws one FrameSnapshot (and nothing else) with OpenGL 3.3 core into the
+// currently bound framebuffer. Context creation is elsewhere (gl_context.hpp), so the explorer's
+// GLFW window and the headless OSMesa path share this code.
+//
+// Draw order (chosen for correct blending without sorting): sky -> pendulum and markers (opaque)
+// -> hull (opaque/cut-away, or its wetted part when transparent) -> water near field and far field
+// (translucent) -> source-mesh wireframe and points -> dry hull part (transparent style) -> HUD.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "core/params.hpp"
+#include "physics/snapshot.hpp"
+#include "render/camera.hpp"
+#include "render/image.hpp"
+
+namespace bs::render {
+
+struct RenderOptions {
+  int width = 1280, height = 720;
+  int msaa = 4;
+  bool hud = true;
+  std::string hull_style = "cutaway";  // cutaway | transparent | opaque
+  bool wireframe = true;
+  double surface_half_width = 0;  // 0 = max(4 R, wavelength / 2)
+  int surface_cells = 48;
+  CameraSpec camera;
+
+  // [render] and [render.camera] of a scenario (hull_radius scales the camera presets).
+  static RenderOptions from_params(const ParamSet& p, double hull_radius);
+};
+
+class Hud;
+
+class Renderer {
+ public:
+  Renderer();  // needs a current context with GL loaded (load_gl)
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Draw the scene and (when o.hud) the overlay into the bound framebuffer, viewport w x h.
+  void draw(const FrameSnapshot& s, const RenderOptions& o, int w, int h);
+  void draw(const FrameSnapshot& s, const View& v, const RenderOptions& o, int w, int h);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Multisampled colour+depth framebuffer with a single-sample resolve target and readback.
+class OffscreenTarget {
+ public:
+  OffscreenTarget(int width, int height, int samples);
+  ~OffscreenTarget();
+  OffscreenTarget(const OffscreenTarget&) = delete;
+  OffscreenTarget& operator=(const OffscreenTarget&) = delete;
+  void bind();                       // draw into it
+  void read(Image& out);             // resolve, read back, flip rows to top-down
+  int width() const { return w_; }
+  int height() const { return h_; }
+  int samples() const { return samples_; }
+  int requested_samples() const { return requested_; }
+
+ private:
+  unsigned fbo_ms_ = 0, color_ms_ = 0, depth_ms_ = 0, fbo_ = 0, color_ = 0;
+  int w_, h_, samples_, requested_;
+};
+
+// Headless renderer: an OSMesa context, the Renderer and an offscreen target sized on demand.
+class FrameRenderer {
+ public:
+  FrameRenderer();
+  ~FrameRenderer();
+  // Render one frame at o.width x o.height.
+  void render(const FrameSnapshot& s, const RenderOptions& o, Image& out);
+  Image render(const FrameSnapshot& s, const RenderOptions& o);
+  std::string context_description() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace bs::render

@@ -1,0 +1,67 @@
+// Shared declarations, prepended to every buoyscope shader after the #version line.
+// Colours are linear; finish() applies fog and the display gamma.
+uniform vec3 u_eye;
+uniform vec3 u_sun_dir;  // unit vector toward the sun
+uniform float u_fog_distance;
+
+// Incident wave (FrameSnapshot::waves): eta = a cos(k d.x - w t).
+uniform float u_wave_amp;
+uniform float u_wave_k;
+uniform float u_wave_omega;
+uniform float u_wave_t;
+uniform vec2 u_wave_dir;
+
+// Hull interior as a body of revolution r(z) (no water or mesh lines drawn inside the hull).
+const int kProfile = 48;
+uniform int u_hull_clip;
+uniform mat3 u_hull_rot_t;  // inertial -> body
+uniform vec3 u_hull_pos;
+uniform float u_hull_zmin;
+uniform float u_hull_zmax;
+uniform float u_hull_profile[kProfile];
+
+const vec3 kSun = vec3(1.0, 0.93, 0.82) * 2.6;
+const vec3 kHorizon = vec3(0.62, 0.72, 0.82);
+const vec3 kZenith = vec3(0.12, 0.30, 0.62);
+const vec3 kDeep = vec3(0.012, 0.05, 0.10);
+
+float wave_phase(vec2 p) { return u_wave_k * dot(u_wave_dir, p) - u_wave_omega * u_wave_t; }
+float wave_eta(vec2 p) { return u_wave_amp * cos(wave_phase(p)); }
+vec2 wave_grad(vec2 p) { return -u_wave_amp * u_wave_k * sin(wave_phase(p)) * u_wave_dir; }
+
+bool inside_hull(vec3 p) {
+  if (u_hull_clip == 0) return false;
+  vec3 b = u_hull_rot_t * (p - u_hull_pos);
+  if (b.z <= u_hull_zmin || b.z >= u_hull_zmax) return false;
+  float s = (b.z - u_hull_zmin) / (u_hull_zmax - u_hull_zmin) * float(kProfile - 1);
+  int i = int(floor(s));
+  int j = min(i + 1, kProfile - 1);
+  float r = mix(u_hull_profile[i], u_hull_profile[j], s - float(i));
+  return length(b.xy) < r * 0.995;
+}
+
+vec3 sky_color(vec3 dir) {
+  vec3 c;
+  if (dir.z >= 0.0) {
+    c = mix(kHorizon, kZenith, pow(dir.z, 0.55));
+  } else {
+    c = mix(kHorizon * 0.55, kDeep, pow(-dir.z, 0.35));
+  }
+  float s = max(dot(dir, u_sun_dir), 0.0);
+  c += kSun * (0.9 * pow(s, 900.0) + 0.05 * pow(s, 12.0));
+  return c;
+}
+
+// Light from the sky dome and the sun for a surface with normal n.
+vec3 ambient(vec3 n) { return mix(vec3(0.10, 0.12, 0.14), vec3(0.42, 0.50, 0.62), 0.5 + 0.5 * n.z); }
+
+vec3 fog(vec3 c, vec3 p) {
+  float d = length(p - u_eye) / u_fog_distance;
+  float f = 1.0 - exp(-d * d);
+  return mix(c, kHorizon, clamp(f, 0.0, 1.0));
+}
+
+vec4 finish(vec3 c, float alpha) {
+  vec3 mapped = c / (1.0 + 0.25 * c);  // soft shoulder against clipping of highlights
+  return vec4(pow(clamp(mapped, 0.0, 1.0), vec3(1.0 / 2.2)), alpha);
+}

@@ -1,0 +1,44 @@
+// Water shading: colour by elevation (near field), Fresnel reflection of the sky, sun glint,
+// partial transparency so the submerged hull and pendulum show through.
+uniform int u_analytic;
+uniform int u_color_by_elevation;
+uniform float u_elev_scale;  // elevation mapped to the ends of the colour ramp
+uniform float u_alpha;
+in vec3 v_world;
+in vec3 v_normal;
+in float v_elev;
+in float v_amp;
+out vec4 frag;
+
+vec3 ramp(float s) {  // s in [-1, 1]: trough deep blue -> mid teal -> crest pale cyan
+  vec3 lo = vec3(0.010, 0.045, 0.20);
+  vec3 mid = vec3(0.020, 0.20, 0.33);
+  vec3 hi = vec3(0.30, 0.62, 0.62);
+  return s < 0.0 ? mix(mid, lo, -s) : mix(mid, hi, s);
+}
+
+void main() {
+  if (inside_hull(v_world)) discard;
+  vec3 n;
+  if (u_analytic == 1) {
+    // Per-fragment normal of the incident wave, faded where a pixel spans a large phase range.
+    float aa = clamp(1.0 - fwidth(wave_phase(v_world.xy)) / 2.0, 0.0, 1.0);
+    n = normalize(vec3(-wave_grad(v_world.xy) * v_amp * aa, 1.0));
+  } else {
+    n = normalize(v_normal);
+  }
+  vec3 v = normalize(u_eye - v_world);
+  if (dot(n, v) < 0.0) n = -n;
+  float cosv = max(dot(n, v), 0.0);
+  float fres = 0.02 + 0.98 * pow(1.0 - cosv, 5.0);
+  vec3 base = u_color_by_elevation == 1 ? ramp(clamp(v_elev / u_elev_scale, -1.0, 1.0))
+                                        : vec3(0.018, 0.12, 0.22);
+  float diff = max(dot(n, u_sun_dir), 0.0);
+  vec3 body = base * (0.55 * ambient(n) + 0.45 * kSun * diff);
+  vec3 refl = sky_color(reflect(-v, n));
+  vec3 h = normalize(v + u_sun_dir);
+  vec3 glint = kSun * pow(max(dot(n, h), 0.0), 400.0) * 1.2;
+  vec3 c = mix(body, refl, fres * 0.85) + glint;
+  float alpha = mix(u_alpha, 1.0, fres);
+  frag = finish(fog(c, v_world), alpha);
+}

@@ -1,0 +1,31 @@
+// Water surface. Near field: positions, normals and elevations from the snapshot (CPU).
+// Far field (u_analytic = 1): incident elevation evaluated here, faded out where the mesh can
+// no longer resolve the wavelength.
+layout(location = 0) in vec3 a_pos;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in float a_elev;
+uniform mat4 u_view_proj;
+uniform int u_analytic;
+uniform vec2 u_grid_center;
+uniform float u_fade_start;
+uniform float u_fade_end;
+out vec3 v_world;
+out vec3 v_normal;
+out float v_elev;
+out float v_amp;  // remaining fraction of the wave (far field)
+void main() {
+  vec3 p = a_pos;
+  vec3 n = a_normal;
+  float e = a_elev;
+  v_amp = 1.0;
+  if (u_analytic == 1) {
+    v_amp = 1.0 - smoothstep(u_fade_start, u_fade_end, length(p.xy - u_grid_center));
+    e = wave_eta(p.xy) * v_amp;
+    p.z = e;
+    n = vec3(0.0, 0.0, 1.0);
+  }
+  v_world = p;
+  v_normal = n;
+  v_elev = e;
+  gl_Position = u_view_proj * vec4(p, 1.0);
+}
