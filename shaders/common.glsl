@@ -45,7 +45,7 @@ vec3 sky_color(vec3 dir) {
   if (dir.z >= 0.0) {
     c = mix(kHorizon, kZenith, pow(dir.z, 0.55));
   } else {
-    c = mix(kHorizon * 0.55, kDeep, pow(-dir.z, 0.35));
+    c = mix(kHorizon, kDeep, pow(-dir.z, 0.25));
   }
   float s = max(dot(dir, u_sun_dir), 0.0);
   c += kSun * (0.9 * pow(s, 900.0) + 0.05 * pow(s, 12.0));

@@ -10,12 +10,16 @@ uniform int u_cut;       // 1: discard the wedge around u_cut_dir
 uniform vec3 u_cut_center;
 uniform vec3 u_cut_dir;
 uniform float u_cut_cos;
+uniform int u_cut_deck;  // 1: also discard everything above the body's z = 0 (views from above)
 uniform float u_shininess;
 in vec3 v_world;
 in vec3 v_normal;
 out vec4 frag;
 void main() {
-  if (u_cut == 1 && dot(normalize(v_world - u_cut_center), u_cut_dir) > u_cut_cos) discard;
+  if (u_cut == 1) {
+    if (dot(normalize(v_world - u_cut_center), u_cut_dir) > u_cut_cos) discard;
+    if (u_cut_deck == 1 && (u_hull_rot_t * (v_world - u_hull_pos)).z > 0.0) discard;
+  }
   bool wet = v_world.z < wave_eta(v_world.xy);
   if (u_wet_pass == 1 && !wet) discard;
   if (u_wet_pass == 2 && wet) discard;

@@ -11,9 +11,9 @@ in float v_amp;
 out vec4 frag;
 
 vec3 ramp(float s) {  // s in [-1, 1]: trough deep blue -> mid teal -> crest pale cyan
-  vec3 lo = vec3(0.010, 0.045, 0.20);
-  vec3 mid = vec3(0.020, 0.20, 0.33);
-  vec3 hi = vec3(0.30, 0.62, 0.62);
+  vec3 lo = vec3(0.004, 0.020, 0.13);
+  vec3 mid = vec3(0.010, 0.090, 0.20);
+  vec3 hi = vec3(0.12, 0.50, 0.52);
   return s < 0.0 ? mix(mid, lo, -s) : mix(mid, hi, s);
 }
 
@@ -31,13 +31,15 @@ void main() {
   if (dot(n, v) < 0.0) n = -n;
   float cosv = max(dot(n, v), 0.0);
   float fres = 0.02 + 0.98 * pow(1.0 - cosv, 5.0);
-  vec3 base = u_color_by_elevation == 1 ? ramp(clamp(v_elev / u_elev_scale, -1.0, 1.0))
-                                        : vec3(0.018, 0.12, 0.22);
+  // Far field: the colour ramp fades with the wave itself (v_amp) into the mid colour.
+  float e = u_analytic == 1 ? 0.5 * v_elev : v_elev;
+  vec3 base = u_color_by_elevation == 1 ? ramp(clamp(e / u_elev_scale, -1.0, 1.0))
+                                        : vec3(0.010, 0.090, 0.20);
   float diff = max(dot(n, u_sun_dir), 0.0);
   vec3 body = base * (0.55 * ambient(n) + 0.45 * kSun * diff);
   vec3 refl = sky_color(reflect(-v, n));
   vec3 h = normalize(v + u_sun_dir);
-  vec3 glint = kSun * pow(max(dot(n, h), 0.0), 400.0) * 1.2;
+  vec3 glint = kSun * pow(max(dot(n, h), 0.0), 2500.0) * 1.5;
   vec3 c = mix(body, refl, fres * 0.85) + glint;
   float alpha = mix(u_alpha, 1.0, fres);
   frag = finish(fog(c, v_world), alpha);

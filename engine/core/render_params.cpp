@@ -37,7 +37,7 @@ void declare_render_params(ParamTable& t) {
   vec(t, "render.camera.target", "m", {0.0, 0.0, 0.0}, -1e6, 1e6, "point the camera looks at");
   real(t, "render.camera.azimuth_deg", "deg", -125.0, -360.0, 360.0,
        "direction from the target to the eye, from +x toward +y");
-  real(t, "render.camera.elevation_deg", "deg", 22.0, -89.0, 90.0,
+  real(t, "render.camera.elevation_deg", "deg", 16.0, -89.0, 90.0,
        "eye elevation above the horizontal");
   real(t, "render.camera.distance", "m", 0.0, 0.0, 1e5,
        "eye distance from the target (0 = preset: a multiple of the hull radius)");

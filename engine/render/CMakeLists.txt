@@ -31,12 +31,13 @@ set_target_properties(buoyscope_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 file(GLOB shader_files CONFIGURE_DEPENDS ${BUOYSCOPE_SOURCE_DIR}/shaders/*.glsl
   ${BUOYSCOPE_SOURCE_DIR}/shaders/*.vert ${BUOYSCOPE_SOURCE_DIR}/shaders/*.frag)
 set(shader_cpp ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp)
+string(REPLACE ";" "|" shader_list "${shader_files}")
 add_custom_command(
   OUTPUT ${shader_cpp}
   COMMAND ${CMAKE_COMMAND} -DOUT=${shader_cpp} -DNAMESPACE=bs::render -DFUNC=embedded_shader
-          "-DFILES=${shader_files}" -P ${BUOYSCOPE_SOURCE_DIR}/cmake/embed_files.cmake
+          "-DFILES=${shader_list}" -P ${BUOYSCOPE_SOURCE_DIR}/cmake/embed_files.cmake
   DEPENDS ${shader_files} ${BUOYSCOPE_SOURCE_DIR}/cmake/embed_files.cmake
-  COMMENT "Embedding shaders")
+  COMMENT "Embedding shaders" VERBATIM)
 
 # Dear ImGui 1.86 OpenGL3 backend from Debian's shipped source, built on our glad loader.
 set(imgui_backend /usr/share/doc/libimgui-dev/examples/backends/imgui_impl_opengl3.cpp)

@@ -15,7 +15,7 @@ CameraSpec camera_preset(const std::string& name, double R) {
   c.preset = name;
   if (name == "three-quarter" || name == "orbit") {
     c.azimuth_deg = -125;
-    c.elevation_deg = 22;
+    c.elevation_deg = 16;
     c.distance = 7.0 * R;
   } else if (name == "side") {  // looking along +y: waves run left to right
     c.azimuth_deg = -90;
@@ -27,7 +27,7 @@ CameraSpec camera_preset(const std::string& name, double R) {
     c.distance = 9.0 * R;
   } else if (name == "follow") {
     c.azimuth_deg = -125;
-    c.elevation_deg = 22;
+    c.elevation_deg = 16;
     c.distance = 7.0 * R;
     c.follow = true;
   } else {

@@ -19,7 +19,7 @@ using Vec3f = Eigen::Vector3f;
 struct CameraSpec {
   std::string preset = "three-quarter";  // one of camera_presets() or "orbit"
   Vec3 target = Vec3::Zero();
-  double azimuth_deg = -125, elevation_deg = 22, distance = 0;  // distance 0 = automatic
+  double azimuth_deg = -125, elevation_deg = 16, distance = 0;  // distance 0 = automatic
   double fov_deg = 40;
   bool follow = false;  // target follows the hull position
 };

@@ -31,6 +31,7 @@ RenderOptions RenderOptions::from_params(const ParamSet& p, double hull_radius) 
 namespace {
 
 constexpr int kProfile = 48;  // must match shaders/common.glsl
+const Vec3 kTopside(0.80, 0.80, 0.76);
 const Vec3 kSunDir = Vec3(std::cos(45 * kDegToRad) * std::cos(-150 * kDegToRad),
                           std::cos(45 * kDegToRad) * std::sin(-150 * kDegToRad),
                           std::sin(45 * kDegToRad));
@@ -426,6 +427,7 @@ struct Renderer::Impl {
     set_common(lit, s, view, false);
     lit.set("u_view_proj", vp);
     lit.set("u_cut", 0);
+    lit.set("u_cut_deck", 0);
     lit.set("u_wet_tint", 0);
     lit.set("u_wet_pass", 0);
     lit.set("u_color_inside", Vec3(0.3, 0.3, 0.3));
@@ -446,24 +448,23 @@ struct Renderer::Impl {
       if (!s.hull) return;
       lit.set("u_wet_tint", 1);
       lit.set("u_wet_pass", wet_pass);
-      lit.set("u_color_wet", Vec3(0.45, 0.09, 0.06));
+      lit.set("u_color_wet", Vec3(0.62, 0.12, 0.07));
       lit.set("u_color_inside", Vec3(0.50, 0.50, 0.48));
       const Mat4f model = translate_rotate(s.position, s.orientation.toRotationMatrix());
-      const Vec3 topside(0.78, 0.78, 0.74);
       if (alpha < 1) {
         glEnable(GL_BLEND);
         glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
         glDepthMask(GL_FALSE);
         glEnable(GL_CULL_FACE);
         glCullFace(GL_FRONT);
-        draw_lit(hull, model, topside, alpha, 32.0f);
+        draw_lit(hull, model, kTopside, alpha, 32.0f);
         glCullFace(GL_BACK);
-        draw_lit(hull, model, topside, alpha, 32.0f);
+        draw_lit(hull, model, kTopside, alpha, 32.0f);
         glDisable(GL_CULL_FACE);
         glDepthMask(GL_TRUE);
         glDisable(GL_BLEND);
       } else {
-        draw_lit(hull, model, topside, 1.0f, 32.0f);
+        draw_lit(hull, model, kTopside, 1.0f, 32.0f);
       }
       lit.set("u_wet_tint", 0);
       lit.set("u_wet_pass", 0);
@@ -478,6 +479,7 @@ struct Renderer::Impl {
         lit.set("u_cut_center", s.position);
         lit.set("u_cut_dir", to_eye);
         lit.set("u_cut_cos", std::cos(50 * kDegToRad));
+        lit.set("u_cut_deck", to_eye.dot(s.orientation * Vec3::UnitZ()) > 0.6 ? 1 : 0);
       }
       hull_pass(0, 1.0f);
     }
@@ -495,11 +497,10 @@ struct Renderer::Impl {
     water.set("u_analytic", 0);
     water.set("u_color_by_elevation", 1);
     water.set("u_elev_scale", scale);
-    water.set("u_alpha", 0.62f);
+    water.set("u_alpha", 0.70f);
     near.draw(GL_TRIANGLES);
     const double lambda = s.waves.k > 0 ? 2 * kPi / s.waves.k : 1.0;
     water.set("u_analytic", 1);
-    water.set("u_color_by_elevation", 0);
     water.set("u_grid_center", centre);
     water.set("u_fade_start", 5 * lambda);
     water.set("u_fade_end", 10 * lambda);
@@ -513,12 +514,12 @@ struct Renderer::Impl {
       set_common(line, s, view, true);
       line.set("u_view_proj", vp);
       line.set("u_round", 0);
-      line.set("u_color", 0.85f, 0.93f, 1.0f, 0.30f);
+      line.set("u_color", 0.85f, 0.93f, 1.0f, 0.20f);
       wire.draw(GL_LINES);
       glEnable(GL_PROGRAM_POINT_SIZE);
       line.set("u_round", 1);
-      line.set("u_point_size", static_cast<float>(std::max(2.0, h / 260.0)));
-      line.set("u_color", 0.95f, 0.98f, 1.0f, 0.75f);
+      line.set("u_point_size", static_cast<float>(std::max(2.0, h / 300.0)));
+      line.set("u_color", 0.95f, 0.98f, 1.0f, 0.55f);
       nodes.draw(GL_POINTS);
       line.set("u_point_size", static_cast<float>(std::max(3.0, h / 200.0)));
       line.set("u_color", 1.0f, 0.45f, 0.15f, 0.9f);
