@@ -1,0 +1,152 @@
+// `buoyscope render`: simulate a scenario (or replay a recorded run) and write an MP4 and PNG
+// frames; frame k shows exactly t = k / fps. Checked by tests/render (ffprobe frame count, size
+// and rate; byte-identical PNGs on a second render; SIGINT half way leaves a decodable video).
+#ifdef HAVE_BUOYSCOPE_CAPTURE
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+
+#include "capture/render_job.hpp"
+#include "capture/run_record.hpp"
+#include "capture/scene_source.hpp"
+#include "commands.hpp"
+#include "core/error.hpp"
+#include "render/renderer.hpp"
+
+namespace bs::app {
+namespace {
+
+const char* kHelp =
+    "usage: buoyscope render SCENARIO.toml|RUN_DIR [--set section.key=value]... [--out DIR]\n"
+    "                        [--video NAME.mp4 | --no-video] [--png-every N]\n"
+    "                        [--width W --height H] [--fps F] [--camera NAME]\n"
+    "                        [--start T] [--duration T] [--hud | --no-hud]\n\n"
+    "Simulates SCENARIO (or re-renders a run recorded with `buoyscope simulate --record`) and\n"
+    "renders frame k at exactly t = k / fps, independent of the solver step and output rate.\n"
+    "Writes into DIR (default: output.dir of the scenario, or RUN_DIR itself):\n"
+    "  NAME.mp4                H.264 video, fragmented MP4 (render.video, default video.mp4)\n"
+    "  frame_NNNNNN.png        every N-th frame (render.png_every), N = frame number k\n"
+    "  render.resolved.toml    every parameter used\n\n"
+    "options (each also a [render] key):\n"
+    "  --width W --height H  image size in pixels (render.width/height; even for video)\n"
+    "  --fps F               frames per second (render.fps); for RUN_DIR it must divide the\n"
+    "                        recorded rate\n"
+    "  --camera NAME         three-quarter | side | top | follow | orbit (render.camera.preset);\n"
+    "                        orbit values: --set render.camera.azimuth_deg=30 etc.\n"
+    "  --start T             first frame time (render.start)\n"
+    "  --duration T          rendered span (render.duration; default up to solver.duration)\n"
+    "  --video NAME.mp4      video file name; --no-video for PNGs only\n"
+    "  --png-every N         write every N-th frame as PNG (0 = none)\n"
+    "  --hud / --no-hud      overlay with time, wave, clutch torque and power (render.hud)\n"
+    "Ctrl-C stops after the current frame; the video is finalized and stays playable.\n";
+
+int run(const std::vector<std::string>& argv) {
+  Args args("render", argv);
+  auto sets = args.values("--set");
+  auto out = args.value("--out");
+  auto video = args.value("--video");
+  const bool no_video = args.flag("--no-video");
+  auto png_every = args.integer("--png-every", 0, 100000000);
+  auto width = args.integer("--width", 16, 8192);
+  auto height = args.integer("--height", 16, 8192);
+  auto fps = args.number("--fps", 1, 240);
+  auto camera = args.value("--camera");
+  auto start = args.number("--start", 0, 1e6);
+  auto duration = args.number("--duration", 0, 1e6);
+  const bool hud = args.flag("--hud"), no_hud = args.flag("--no-hud");
+  std::string input = args.positional("SCENARIO or RUN_DIR");
+  args.finish();
+  if (video && no_video) throw InputError("--video and --no-video exclude each other");
+  if (hud && no_hud) throw InputError("--hud and --no-hud exclude each other");
+
+  const bool replay = std::filesystem::is_directory(input);
+  const std::string scenario = replay ? input + "/scenario.resolved.toml" : input;
+  if (replay && !std::filesystem::exists(scenario))
+    throw InputError(input + ": a run folder needs scenario.resolved.toml (written by "
+                     "`buoyscope simulate`)");
+  ParamSet params = load_scenario(scenario, sets);
+  if (width) params.set("render.width", static_cast<std::int64_t>(*width), "--width");
+  if (height) params.set("render.height", static_cast<std::int64_t>(*height), "--height");
+  if (fps) params.set_real("render.fps", *fps, "--fps");
+  if (camera) params.set("render.camera.preset", *camera, "--camera");
+  if (start) params.set_real("render.start", *start, "--start");
+  if (duration) params.set_real("render.duration", *duration, "--duration");
+  if (hud || no_hud) params.set("render.hud", hud, hud ? "--hud" : "--no-hud");
+  if (video) params.set("render.video", *video, "--video");
+  if (no_video) params.set("render.video", std::string(), "--no-video");
+  if (png_every) params.set("render.png_every", static_cast<std::int64_t>(*png_every), "--png-every");
+
+  auto model = std::make_shared<const Model>(Model::build(params, scenario));
+  capture::RenderJob job;
+  job.out_dir = out ? *out : (replay ? input : model->output_dir);
+  job.video = params.text("render.video");
+  if (!job.video.empty() && job.video.find('/') != std::string::npos)
+    throw InputError("render.video = '" + job.video + "': a file name, not a path (use --out)");
+  job.png_every = static_cast<int>(params.integer("render.png_every"));
+  job.view = render::RenderOptions::from_params(params, model->hull.radius);
+  job.video_settings.preset = params.text("render.video_preset");
+  job.video_settings.crf = static_cast<int>(params.integer("render.video_crf"));
+  if (!job.video.empty() && (job.view.width % 2 || job.view.height % 2))
+    throw InputError("render.width x render.height = " + std::to_string(job.view.width) + " x " +
+                     std::to_string(job.view.height) +
+                     ": H.264 video needs even sizes (or use --no-video for PNGs only)");
+  job.fps = params.real("render.fps");
+  const double t_start = params.real("render.start");
+  const double span = params.real("render.duration");
+  const double t_end = span > 0 ? t_start + span : model->duration;
+  if (t_end < t_start)
+    throw InputError("render.start = " + std::to_string(t_start) +
+                     " s lies after the end of the run (" + std::to_string(t_end) + " s)");
+
+  std::unique_ptr<capture::RunReader> reader;
+  std::unique_ptr<capture::SimulationSource> sim;
+  long stride = 1;
+  if (replay) {
+    reader = std::make_unique<capture::RunReader>(input);
+    const double ratio = reader->fps() / job.fps;
+    stride = std::lround(ratio);
+    if (stride < 1 || std::abs(ratio - static_cast<double>(stride)) > 1e-9)
+      throw InputError("render.fps = " + std::to_string(job.fps) + ": the run in " + input +
+                       " was recorded at " + std::to_string(reader->fps()) +
+                       " frames/s; use that rate or an integer fraction of it");
+  }
+  job.first_frame = static_cast<long>(std::ceil(t_start * job.fps - 1e-9));
+  long last = static_cast<long>(std::floor(t_end * job.fps + 1e-9));
+  if (reader) last = std::min(last, (reader->frames() - 1) / stride);
+  job.frame_count = std::max(0L, last - job.first_frame + 1);
+  if (job.frame_count == 0) throw InputError(input + ": no frame falls into the rendered span");
+
+  capture::FrameSource source;
+  if (reader) {
+    source = [&](long k, double) { return reader->frame(k * stride); };
+  } else {
+    sim = std::make_unique<capture::SimulationSource>(model);
+    source = [&](long, double t) { return sim->at(t); };
+  }
+  make_dir(job.out_dir);
+  params.write_file(job.out_dir + "/render.resolved.toml");
+  render::FrameRenderer renderer;
+  Progress progress("render", static_cast<double>(job.frame_count));
+  capture::InterruptGuard guard;
+  const auto res = capture::run_render_job(job, source, renderer, [&](long done, long) {
+    progress.update(static_cast<double>(done));
+  });
+  progress.finish();
+  std::cerr << "rendered " << res.frames << " frames (" << job.view.width << " x "
+            << job.view.height << " at " << job.fps << " frames/s) in " << res.seconds << " s";
+  if (!job.video.empty()) std::cerr << "; video " << job.out_dir << "/" << job.video;
+  if (res.pngs) std::cerr << "; " << res.pngs << " PNGs";
+  std::cerr << "\n";
+  if (res.interrupted) {
+    std::cerr << "interrupted after " << res.frames << " of " << job.frame_count
+              << " frames; the files written so far are complete\n";
+    return 130;
+  }
+  return 0;
+}
+
+Register reg({"render", "simulate (or replay a recording) and render MP4/PNG frames", kHelp, run});
+
+}  // namespace
+}  // namespace bs::app
+#endif  // HAVE_BUOYSCOPE_CAPTURE

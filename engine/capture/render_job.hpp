@@ -1,0 +1,56 @@
+// The frame loop shared by `buoyscope render` (simulated or recorded runs) and the benches:
+// frame k shows the snapshot at exactly t = k / fps (the source decides how to get it), frames
+// stream to the video encoder and every N-th frame to a PNG; nothing is buffered, so memory stays
+// flat. SIGINT/SIGTERM stop the loop after the current frame and the video is finalized; an
+// exception from the source (a diverging simulation) finalizes the video, then propagates.
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <string>
+
+#include "capture/video_encoder.hpp"
+#include "physics/snapshot.hpp"
+#include "render/renderer.hpp"
+
+namespace bs::capture {
+
+struct RenderJob {
+  std::string out_dir;
+  std::string video;  // file name inside out_dir ("" = no video)
+  int png_every = 0;  // 0 = no PNGs
+  double fps = 30;
+  long first_frame = 0, frame_count = 0;
+  render::RenderOptions view;
+  VideoSettings video_settings;  // size and fps are taken from view and fps
+};
+
+struct RenderResult {
+  long frames = 0, pngs = 0;
+  bool interrupted = false;
+  double seconds = 0;
+  double render_seconds = 0, png_seconds = 0, video_seconds = 0;
+};
+
+// Frame k at time t.
+using FrameSource = std::function<FrameSnapshot(long k, double t)>;
+// Called after every frame (progress).
+using FrameDone = std::function<void(long done, long total)>;
+
+RenderResult run_render_job(const RenderJob& job, const FrameSource& source,
+                            render::FrameRenderer& renderer, const FrameDone& done = {});
+
+// PNG name of frame k: frame_000123.png
+std::string frame_png_name(long k);
+
+// Installs SIGINT/SIGTERM handlers that set a flag (the second signal kills as usual); restores
+// the previous handlers on destruction.
+class InterruptGuard {
+ public:
+  InterruptGuard();
+  ~InterruptGuard();
+  static bool requested();
+  static void reset();
+};
+
+}  // namespace bs::capture
