@@ -12,3 +12,18 @@ foreach(src ${bench_sources})
   target_compile_definitions(${name} PRIVATE BUOYSCOPE_SOURCE_DIR="${BUOYSCOPE_SOURCE_DIR}")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 endforeach()
+
+# Renderer/capture benches: bench/render_*.cpp -> bench_render (needs the render layer).
+if(TARGET buoyscope_capture)
+  file(GLOB render_bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render_*.cpp)
+  foreach(src ${render_bench_sources})
+    get_filename_component(stem ${src} NAME_WE)
+    string(REPLACE "render_bench" "render" stem ${stem})
+    set(name bench_${stem})
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE buoyscope_capture buoyscope_render buoyscope::physics
+                                          buoyscope_warnings)
+    target_compile_definitions(${name} PRIVATE BUOYSCOPE_SOURCE_DIR="${BUOYSCOPE_SOURCE_DIR}")
+    set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+  endforeach()
+endif()

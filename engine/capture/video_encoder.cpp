@@ -110,6 +110,7 @@ VideoEncoder::VideoEncoder(const std::string& path, const VideoSettings& s)
   d.frame->colorspace = AVCOL_SPC_BT709;
   if (av_frame_get_buffer(d.frame, 0) < 0) throw std::runtime_error("out of memory (video frame)");
   d.pkt = av_packet_alloc();
+  av_log_set_level(AV_LOG_ERROR);  // x264 prints its statistics at INFO level
   d.sws = sws_getContext(s.width, s.height, AV_PIX_FMT_RGBA, s.width, s.height,
                          AV_PIX_FMT_YUV420P, SWS_BICUBIC | SWS_ACCURATE_RND, nullptr, nullptr,
                          nullptr);

@@ -1,0 +1,103 @@
+// Renderer and capture benchmark (issue 4): milliseconds per frame at 1280x720 and 1920x1080
+// (render + readback), PNG write time, and video export throughput of `render` (render + encode,
+// streamed) versus the plain ffmpeg program encoding the same raw frames with the same x264
+// preset and CRF, measured in one run. The scene is the default scenario (simulated snapshots).
+// usage: bench_render [frames (default 40)] [preset (default veryfast)]
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "capture/png_io.hpp"
+#include "capture/render_job.hpp"
+#include "capture/scene_source.hpp"
+#include "core/params.hpp"
+#include "render/renderer.hpp"
+
+using namespace bs;
+
+namespace {
+double now() {
+  using namespace std::chrono;
+  return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int n = argc > 1 ? std::atoi(argv[1]) : 40;
+  const std::string preset = argc > 2 ? argv[2] : "veryfast";
+  const std::string dir = (std::filesystem::temp_directory_path() / "bench_render").string();
+  std::filesystem::create_directories(dir);
+  ParamSet params = ParamSet::load_file(std::string(BUOYSCOPE_SOURCE_DIR) +
+                                        "/assets/scenarios/default.toml");
+  auto model = std::make_shared<const Model>(Model::build(params, "default.toml"));
+  capture::SimulationSource sim(model);
+  std::vector<FrameSnapshot> snaps;
+  for (int k = 0; k < n; ++k) snaps.push_back(sim.at(5.0 + k / 30.0));
+
+  render::FrameRenderer fr;
+  std::printf("context: %s\n", fr.context_description().c_str());
+  render::RenderOptions o = render::RenderOptions::from_params(params, model->hull.radius);
+  render::Image img;
+  for (auto [w, h] : {std::pair{1280, 720}, std::pair{1920, 1080}}) {
+    o.width = w;
+    o.height = h;
+    fr.render(snaps[0], o, img);  // warm-up (target allocation, shader JIT)
+    const double t0 = now();
+    for (int k = 0; k < n; ++k) fr.render(snaps[static_cast<size_t>(k)], o, img);
+    const double ms = 1000 * (now() - t0) / n;
+    std::printf("render+readback %dx%d (msaa %d, hud on): %.1f ms/frame\n", w, h, o.msaa, ms);
+  }
+  o.width = 1280;
+  o.height = 720;
+  fr.render(snaps[0], o, img);
+  {
+    const int m = 10;
+    const double t0 = now();
+    for (int k = 0; k < m; ++k) capture::write_png(dir + "/bench.png", img);
+    std::printf("PNG write 1280x720: %.1f ms\n", 1000 * (now() - t0) / m);
+  }
+
+  // Raw frames for ffmpeg, rendered beforehand (not timed).
+  const std::string raw = dir + "/frames.rgba";
+  {
+    std::FILE* f = std::fopen(raw.c_str(), "wb");
+    for (int k = 0; k < n; ++k) {
+      fr.render(snaps[static_cast<size_t>(k)], o, img);
+      std::fwrite(img.rgba.data(), 1, img.rgba.size(), f);
+    }
+    std::fclose(f);
+  }
+  const std::string cmd = "ffmpeg -v error -y -f rawvideo -pix_fmt rgba -s 1280x720 -r 30 -i " +
+                          raw + " -c:v libx264 -preset " + preset +
+                          " -crf 20 -pix_fmt yuv420p " + dir + "/ffmpeg.mp4";
+  double t0 = now();
+  if (std::system(cmd.c_str()) != 0) {
+    std::printf("ffmpeg failed: %s\n", cmd.c_str());
+    return 1;
+  }
+  const double t_ffmpeg = now() - t0;
+
+  capture::RenderJob job;
+  job.out_dir = dir;
+  job.video = "buoyscope.mp4";
+  job.fps = 30;
+  job.frame_count = n;
+  job.view = o;
+  job.video_settings.preset = preset;
+  job.video_settings.crf = 20;
+  t0 = now();
+  const auto res = capture::run_render_job(
+      job, [&](long k, double) { return snaps[static_cast<size_t>(k)]; }, fr);
+  const double t_ours = now() - t0;
+  std::printf("video export 1280x720, %d frames, x264 %s crf 20:\n", n, preset.c_str());
+  std::printf("  ffmpeg program on raw frames: %.1f frames/s\n", n / t_ffmpeg);
+  std::printf("  buoyscope render+encode:      %.1f frames/s (render %.1f ms, encode %.1f ms "
+              "per frame)\n",
+              n / t_ours, 1000 * res.render_seconds / n, 1000 * res.video_seconds / n);
+  std::printf("  throughput ratio (buoyscope / ffmpeg): %.2f\n", t_ffmpeg / t_ours);
+  std::filesystem::remove(raw);
+  return 0;
+}

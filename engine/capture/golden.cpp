@@ -1,0 +1,140 @@
+// Golden-image lists: parsing, rendering and checking (see golden.hpp).
+#include "capture/golden.hpp"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "capture/png_io.hpp"
+#include "capture/scene_source.hpp"
+#include "core/error.hpp"
+
+namespace bs::capture {
+
+namespace fs = std::filesystem;
+
+namespace {
+std::string time_tag(double t) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", t);
+  return buf;
+}
+}  // namespace
+
+GoldenList load_golden_list(const std::string& path) {
+  GoldenList list;
+  list.path = path;
+  toml::table doc;
+  try {
+    doc = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    throw InputError(path + ":" + std::to_string(e.source().begin.line) + ": " +
+                     std::string(e.description()));
+  }
+  const fs::path base = fs::path(path).parent_path();
+  list.baselines = (base / doc["baselines"].value_or(std::string("."))).lexically_normal().string();
+  const auto* cases = doc["case"].as_array();
+  if (!cases || cases->empty()) throw InputError(path + ": no [[case]] entries");
+  for (size_t i = 0; i < cases->size(); ++i) {
+    const auto* c = (*cases)[i].as_table();
+    const std::string where = path + ": case " + std::to_string(i + 1);
+    if (!c) throw InputError(where + ": not a table");
+    for (const auto& [k, v] : *c) {
+      static const std::vector<std::string> known = {"name",  "scenario", "times", "cameras",
+                                                     "width", "height",   "set",   "tolerance"};
+      if (std::find(known.begin(), known.end(), std::string(k.str())) == known.end())
+        throw InputError(where + ": unknown key '" + std::string(k.str()) +
+                         "' (allowed: name, scenario, times, cameras, width, height, set, "
+                         "tolerance)");
+    }
+    GoldenShot proto;
+    proto.name = (*c)["name"].value_or(std::string());
+    if (proto.name.empty() || proto.name.find_first_of("/\\ ") != std::string::npos)
+      throw InputError(where + ": 'name' must be a non-empty file stem without '/' or spaces");
+    const std::string scen = (*c)["scenario"].value_or(std::string());
+    if (scen.empty()) throw InputError(where + " (" + proto.name + "): 'scenario' is required");
+    proto.scenario = (base / scen).lexically_normal().string();
+    proto.width = static_cast<int>((*c)["width"].value_or(0));
+    proto.height = static_cast<int>((*c)["height"].value_or(0));
+    if (proto.width < 0 || proto.height < 0 || proto.width > 8192 || proto.height > 8192)
+      throw InputError(where + " (" + proto.name + "): width/height must lie in [16, 8192]");
+    if (const auto* s = (*c)["set"].as_array())
+      for (const auto& e : *s) proto.sets.push_back(e.value_or(std::string()));
+    if (const auto* t = (*c)["tolerance"].as_table()) {
+      proto.tolerance.rms_tolerance = (*t)["rms"].value_or(proto.tolerance.rms_tolerance);
+      proto.tolerance.pixel_tolerance =
+          static_cast<int>((*t)["pixel"].value_or(static_cast<int64_t>(proto.tolerance.pixel_tolerance)));
+      proto.tolerance.bad_fraction = (*t)["bad_fraction"].value_or(proto.tolerance.bad_fraction);
+    }
+    std::vector<double> times;
+    if (const auto* a = (*c)["times"].as_array())
+      for (const auto& e : *a) {
+        auto v = e.value<double>();
+        if (!v || *v < 0) throw InputError(where + " (" + proto.name + "): times must be >= 0");
+        times.push_back(*v);
+      }
+    if (times.empty()) times.push_back(0.0);
+    std::vector<std::string> cams;
+    if (const auto* a = (*c)["cameras"].as_array())
+      for (const auto& e : *a) cams.push_back(e.value_or(std::string()));
+    if (cams.empty()) cams.push_back("");
+    for (double t : times)
+      for (const auto& cam : cams) {
+        GoldenShot s = proto;
+        s.time = t;
+        s.camera = cam;
+        if (times.size() > 1) s.name += "_t" + time_tag(t);
+        if (cams.size() > 1) s.name += "_" + cam;
+        list.shots.push_back(s);
+      }
+  }
+  return list;
+}
+
+render::Image render_golden_shot(const GoldenShot& shot, render::FrameRenderer& fr) {
+  ParamSet p = ParamSet::load_file(shot.scenario);
+  for (const auto& s : shot.sets) p.apply_override(s);
+  if (!shot.camera.empty()) p.set("render.camera.preset", shot.camera, "golden list");
+  if (shot.width) p.set("render.width", static_cast<std::int64_t>(shot.width), "golden list");
+  if (shot.height) p.set("render.height", static_cast<std::int64_t>(shot.height), "golden list");
+  auto model = std::make_shared<const Model>(Model::build(p, shot.scenario));
+  SimulationSource src(model);
+  const FrameSnapshot snap = src.at(shot.time);
+  return fr.render(snap, render::RenderOptions::from_params(p, model->hull.radius));
+}
+
+std::vector<GoldenOutcome> run_golden(const GoldenList& list, const std::string& mode,
+                                      const std::vector<std::string>& only,
+                                      const std::string& out_root) {
+  if (mode != "check" && mode != "update")
+    throw InputError("golden: mode must be check or update, got '" + mode + "'");
+  for (const auto& n : only)
+    if (std::none_of(list.shots.begin(), list.shots.end(),
+                     [&](const GoldenShot& s) { return s.name == n; }))
+      throw InputError(list.path + ": no case named '" + n + "'");
+  render::FrameRenderer fr;
+  std::vector<GoldenOutcome> out;
+  for (const auto& shot : list.shots) {
+    if (!only.empty() && std::find(only.begin(), only.end(), shot.name) == only.end()) continue;
+    GoldenOutcome o;
+    o.name = shot.name;
+    const render::Image img = render_golden_shot(shot, fr);
+    const std::string baseline = list.baselines + "/" + shot.name + ".png";
+    if (mode == "update") {
+      fs::create_directories(list.baselines);
+      write_png(baseline, img);
+      o.passed = true;
+    } else {
+      o.missing = !fs::exists(baseline);
+      o.result = compare_and_report(img, baseline, out_root + "/" + shot.name, shot.tolerance);
+      o.passed = !o.missing && o.result.passed;
+    }
+    out.push_back(std::move(o));
+  }
+  return out;
+}
+
+}  // namespace bs::capture
