@@ -8,6 +8,9 @@
 #include "physics/analysis.hpp"
 #include "physics/simulation.hpp"
 #include "run_io.hpp"
+#ifdef HAVE_BUOYSCOPE_CAPTURE
+#include "capture/run_record.hpp"  // --record
+#endif
 
 namespace bs::app {
 namespace {
@@ -27,13 +30,16 @@ const char* kHelp =
     "  --set k=v      override a parameter (TOML value syntax: --set waves.amplitude=0.03,\n"
     "                 --set hydro.model='\"prescribed\"'); repeatable\n"
     "  --out DIR      output folder\n"
-    "  --duration T   simulated time in seconds (overrides solver.duration)\n";
+    "  --duration T   simulated time in seconds (overrides solver.duration)\n"
+    "  --record       also store frames.bsrec: the frame snapshots at render.fps, so that\n"
+    "                 `buoyscope render DIR` re-renders the run without simulating again\n";
 
 int run(const std::vector<std::string>& argv) {
   Args args("simulate", argv);
   auto sets = args.values("--set");
   auto out = args.value("--out");
   auto duration = args.number("--duration", 0.0, 1e6);
+  const bool record = args.flag("--record");  // render layer: frames.bsrec
   std::string scenario = args.positional("SCENARIO");
   args.finish();
 
@@ -53,10 +59,24 @@ int run(const std::vector<std::string>& argv) {
     analysis.add(s);
     progress.update(s.t);
   };
+  // --record (render layer): the recorder advances with the same steps and samples and stores
+  // the snapshot at every frame time k / render.fps on the way.
+#ifdef HAVE_BUOYSCOPE_CAPTURE
+  std::unique_ptr<capture::RunRecorder> recorder;
+  if (record) recorder = std::make_unique<capture::RunRecorder>(dir, params.real("render.fps"));
+#else
+  if (record) throw InputError("--record needs a build with the render layer");
+#endif
+  auto advance = [&](double t_end, bool include_start) {
+#ifdef HAVE_BUOYSCOPE_CAPTURE
+    if (recorder) return recorder->advance(sim, t_end, model->output_rate, on_sample, include_start);
+#endif
+    sim.advance_to(t_end, model->output_rate, on_sample, include_start);
+  };
   const auto& win = analysis.window();
-  sim.advance_to(win.t0, model->output_rate, on_sample, true);
+  advance(win.t0, true);
   const Sample s0 = sim.sample_at(win.t0);
-  sim.advance_to(model->duration, model->output_rate, on_sample);
+  advance(model->duration, false);
   const Sample s1 = sim.sample_at(model->duration);
   for (double x : {s1.position.norm(), s1.eta7_dot, s1.energy_absorbed})
     if (!std::isfinite(x))
@@ -65,6 +85,9 @@ int run(const std::vector<std::string>& argv) {
   analysis.set_window_ends(s0, s1);
   progress.finish();
   ts.finish();
+#ifdef HAVE_BUOYSCOPE_CAPTURE
+  if (recorder) recorder->finish();
+#endif
   write_text_atomic(dir + "/summary.json", analysis.json());
   params.write_file(dir + "/scenario.resolved.toml");
   std::cout << analysis.json();

@@ -62,6 +62,7 @@ VideoEncoder::VideoEncoder(const std::string& path, const VideoSettings& s)
     throw InputError(path + ": H.264 video (yuv420p) needs an even width and height, got " +
                      std::to_string(s.width) + " x " + std::to_string(s.height) +
                      " (set render.width/render.height or --width/--height to even values)");
+  av_log_set_level(AV_LOG_ERROR);  // libx264 prints its settings and statistics at INFO level
   auto& d = *impl_;
   d.w = s.width;
   d.h = s.height;
@@ -110,7 +111,6 @@ VideoEncoder::VideoEncoder(const std::string& path, const VideoSettings& s)
   d.frame->colorspace = AVCOL_SPC_BT709;
   if (av_frame_get_buffer(d.frame, 0) < 0) throw std::runtime_error("out of memory (video frame)");
   d.pkt = av_packet_alloc();
-  av_log_set_level(AV_LOG_ERROR);  // x264 prints its statistics at INFO level
   d.sws = sws_getContext(s.width, s.height, AV_PIX_FMT_RGBA, s.width, s.height,
                          AV_PIX_FMT_YUV420P, SWS_BICUBIC | SWS_ACCURATE_RND, nullptr, nullptr,
                          nullptr);

@@ -1,6 +1,6 @@
 // Declarations of the [render] and [render.camera] parameters (renderer and capture read them;
 // declared in core so that scenario files validate even in builds without the renderer).
-// Camera keys left at their defaults take the preset's value; a key set explicitly wins.
+// Camera keys at their declared defaults take the preset's value; any other value wins.
 #include "core/param_decl.hpp"
 
 namespace bs {

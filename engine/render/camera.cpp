@@ -40,7 +40,12 @@ CameraSpec camera_preset(const std::string& name, double R) {
 
 CameraSpec camera_from_params(const ParamSet& p, double R) {
   CameraSpec c = camera_preset(p.text("render.camera.preset"), R);
-  auto set = [&](const char* key) { return !p.is_default(key); };
+  // A key overrides the preset when its value differs from the declared default (so that a
+  // resolved scenario file, which lists every key, keeps the preset's camera).
+  auto set = [&](const char* key) {
+    const ParamSpec* spec = p.table().find(key);
+    return spec && p.value(key) != spec->def;
+  };
   if (set("render.camera.target")) {
     const auto& v = p.vec("render.camera.target");
     c.target = Vec3(v[0], v[1], v[2]);

@@ -29,8 +29,8 @@ const std::vector<std::string>& camera_presets();  // includes "orbit"
 // The preset's values for a hull of the given radius (throws InputError on an unknown name).
 CameraSpec camera_preset(const std::string& name, double hull_radius);
 
-// Camera from [render.camera]: the preset's values, each replaced by an explicitly set key
-// (render.camera.target/azimuth_deg/elevation_deg/distance/fov_deg).
+// Camera from [render.camera]: the preset's values, each replaced by a key whose value differs
+// from its declared default (render.camera.target/azimuth_deg/elevation_deg/distance/fov_deg).
 CameraSpec camera_from_params(const ParamSet& p, double hull_radius);
 
 struct View {
