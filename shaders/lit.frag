@@ -34,6 +34,6 @@ void main() {
   vec3 h = normalize(v + u_sun_dir);
   float spec = pow(max(dot(n, h), 0.0), u_shininess) * (u_shininess > 0.0 ? 0.35 : 0.0);
   vec3 c = base * (ambient(n) + kSun * 0.55 * diff) + kSun * spec * diff;
-  if (wet) c *= vec3(0.62, 0.80, 0.88);  // light under water is bluer and weaker
+  if (wet) c *= vec3(0.75, 0.85, 0.90);  // light under water is bluer and weaker
   frag = finish(fog(c, v_world), u_color.a);
 }

@@ -36,6 +36,8 @@ GoldenList load_golden_list(const std::string& path) {
   }
   const fs::path base = fs::path(path).parent_path();
   list.baselines = (base / doc["baselines"].value_or(std::string("."))).lexically_normal().string();
+  while (list.baselines.size() > 1 && list.baselines.back() == '/') list.baselines.pop_back();
+  if (list.baselines.empty()) list.baselines = ".";
   const auto* cases = doc["case"].as_array();
   if (!cases || cases->empty()) throw InputError(path + ": no [[case]] entries");
   for (size_t i = 0; i < cases->size(); ++i) {

@@ -100,9 +100,11 @@ VideoEncoder::VideoEncoder(const std::string& path, const VideoSettings& s)
   if (r < 0) throw InputError(path + ": cannot write: " + av_error(r));
   AVDictionary* mux = nullptr;
   av_dict_set(&mux, "movflags", "frag_keyframe+empty_moov+default_base_moof", 0);
+  d.fmt->flags |= AVFMT_FLAG_FLUSH_PACKETS;  // each finished fragment reaches the file at once
   r = avformat_write_header(d.fmt, &mux);
   av_dict_free(&mux);
   if (r < 0) throw InputError(path + ": cannot write the MP4 header: " + av_error(r));
+  avio_flush(d.fmt->pb);
   d.frame = av_frame_alloc();
   d.frame->format = AV_PIX_FMT_YUV420P;
   d.frame->width = s.width;

@@ -19,7 +19,7 @@ CameraSpec camera_preset(const std::string& name, double R) {
     c.distance = 7.0 * R;
   } else if (name == "side") {  // looking along +y: waves run left to right
     c.azimuth_deg = -90;
-    c.elevation_deg = 4;
+    c.elevation_deg = 9;
     c.distance = 6.5 * R;
   } else if (name == "top") {  // straight down, +x to the right, +y up the image
     c.azimuth_deg = -90;

@@ -32,6 +32,11 @@ Hud::~Hud() {
   if (prev != ctx_) ImGui::SetCurrentContext(prev);
 }
 
+namespace {
+// Values that round to zero at the printed precision print as 0 (no "-0.000").
+double shown(double v, double resolution) { return std::abs(v) < 0.5 * resolution ? 0.0 : v; }
+}  // namespace
+
 void Hud::layout(const FrameSnapshot& s, int width, int height) {
   ImGuiIO& io = ImGui::GetIO();
   io.DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));
@@ -50,10 +55,10 @@ void Hud::layout(const FrameSnapshot& s, int width, int height) {
     ImGui::Text("waves    %8.3f Hz  a = %.1f mm", s.wave_frequency_hz, 1000 * s.wave_amplitude);
   else
     ImGui::Text("waves        none");
-  ImGui::Text("clutch   %8.3f N m", s.clutch_torque);
-  ImGui::Text("PTO      %8.3f W", s.pto_power);
-  ImGui::Text("mean     %8.3f W", s.mean_power);
-  ImGui::Text("energy   %8.2f J", s.energy_absorbed);
+  ImGui::Text("clutch   %8.3f N m", shown(s.clutch_torque, 1e-3));
+  ImGui::Text("PTO      %8.3f W", shown(s.pto_power, 1e-3));
+  ImGui::Text("mean     %8.3f W", shown(s.mean_power, 1e-3));
+  ImGui::Text("energy   %8.2f J", shown(s.energy_absorbed, 1e-2));
   if (!s.hydro_model.empty()) ImGui::Text("hydro    %s", s.hydro_model.c_str());
   ImGui::End();
 }

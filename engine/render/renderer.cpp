@@ -497,7 +497,7 @@ struct Renderer::Impl {
     water.set("u_analytic", 0);
     water.set("u_color_by_elevation", 1);
     water.set("u_elev_scale", scale);
-    water.set("u_alpha", 0.70f);
+    water.set("u_alpha", 0.55f);
     near.draw(GL_TRIANGLES);
     const double lambda = s.waves.k > 0 ? 2 * kPi / s.waves.k : 1.0;
     water.set("u_analytic", 1);

@@ -1,0 +1,16 @@
+# Renderer tests: synthetic snapshots drawn headless (OSMesa) and checked against an independent
+# pinhole-camera projection and simple colour facts; CLI tests of `buoyscope render` (ffprobe,
+# determinism, recorded runs, SIGINT); the golden images of tests/golden/.
+buoyscope_add_test_dir(test_render render buoyscope::render buoyscope::capture)
+target_compile_definitions(test_render PRIVATE BUOYSCOPE_EXE="$<TARGET_FILE:buoyscope>")
+add_dependencies(test_render buoyscope)
+
+# One ctest per golden case (names from tests/golden/golden.toml).
+file(STRINGS ${BUOYSCOPE_SOURCE_DIR}/tests/golden/golden.toml golden_lines REGEX "^name = ")
+foreach(line ${golden_lines})
+  string(REGEX REPLACE "^name = \"([^\"]+)\".*" "\\1" gname "${line}")
+  add_test(NAME golden.${gname}
+           COMMAND buoyscope golden check ${BUOYSCOPE_SOURCE_DIR}/tests/golden/golden.toml
+                   --only ${gname} --out ${BUOYSCOPE_SOURCE_DIR}/captures/test-output)
+  set_tests_properties(golden.${gname} PROPERTIES LABELS "unit;golden")
+endforeach()

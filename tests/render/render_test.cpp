@@ -1,0 +1,305 @@
+// Renderer tests on synthetic snapshots (no simulation): the projection is checked against an
+// independent pinhole-camera calculation written here, rows come out top-down, the cut-away hull
+// shows the pendulum an opaque hull hides, the HUD only touches its panel, the free surface is
+// drawn from snapshot.free_surface, and frames are deterministic.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <set>
+
+#include "core/error.hpp"
+#include "physics/hull_surface.hpp"
+#include "capture/png_io.hpp"
+#include "render/renderer.hpp"
+
+using namespace bs;
+using render::Image;
+
+namespace {
+
+render::FrameRenderer& renderer() {
+  static render::FrameRenderer fr;
+  return fr;
+}
+
+FrameSnapshot empty_scene() {
+  FrameSnapshot s;
+  s.hull_radius = 0.25;
+  s.waves.amplitude = 0;
+  s.waves.k = 1.0;
+  s.waves.omega = 3.0;
+  return s;
+}
+
+render::RenderOptions orbit(double az, double el, double dist, const Vec3& target, int w = 320,
+                            int h = 180) {
+  render::RenderOptions o;
+  o.width = w;
+  o.height = h;
+  o.hud = false;
+  o.wireframe = false;
+  o.camera = render::camera_preset("orbit", 0.25);
+  o.camera.azimuth_deg = az;
+  o.camera.elevation_deg = el;
+  o.camera.distance = dist;
+  o.camera.target = target;
+  o.camera.fov_deg = 40;
+  return o;
+}
+
+// Independent pinhole projection: eye = target + d (cos el cos az, cos el sin az, sin el),
+// world z up (or, looking straight down, -(cos az, sin az, 0) up); pixel rows counted from the top.
+Vec2 project(const render::RenderOptions& o, const Vec3& p) {
+  const double az = o.camera.azimuth_deg * kPi / 180, el = o.camera.elevation_deg * kPi / 180;
+  const Vec3 d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+  const Vec3 eye = o.camera.target + o.camera.distance * d;
+  const Vec3 f = (o.camera.target - eye).normalized();
+  Vec3 up = std::abs(d.z()) > 0.999 ? Vec3(-std::cos(az), -std::sin(az), 0) : Vec3::UnitZ();
+  const Vec3 r = f.cross(up).normalized();
+  const Vec3 u = r.cross(f);
+  const Vec3 q = p - eye;
+  const double tan_half = std::tan(o.camera.fov_deg * kPi / 360);
+  const double aspect = static_cast<double>(o.width) / o.height;
+  const double nx = q.dot(r) / (q.dot(f) * tan_half * aspect);
+  const double ny = q.dot(u) / (q.dot(f) * tan_half);
+  return Vec2((nx + 1) / 2 * o.width, (1 - ny) / 2 * o.height);
+}
+
+const std::uint8_t* at(const Image& img, const Vec2& px) {
+  return img.pixel(static_cast<int>(px.x()), static_cast<int>(px.y()));
+}
+
+// Every test image goes to captures/test-output/render/ for a look.
+void dump(const std::string& name, const Image& img) {
+  const std::string d = std::string(BUOYSCOPE_SOURCE_DIR) + "/captures/test-output/render";
+  std::filesystem::create_directories(d);
+  capture::write_png(d + "/" + name + ".png", img);
+}
+
+bool reddish(const std::uint8_t* p) { return p[0] > 2 * p[1] && p[0] > 2 * p[2] && p[0] > 60; }
+
+// Red somewhere within 2 pixels of px (the centre of a lit sphere may show the white highlight).
+bool reddish_near(const Image& img, const Vec2& px) {
+  for (int dy = -2; dy <= 2; ++dy)
+    for (int dx = -2; dx <= 2; ++dx) {
+      const int x = static_cast<int>(px.x()) + dx, y = static_cast<int>(px.y()) + dy;
+      if (x >= 0 && y >= 0 && x < img.width && y < img.height && reddish(img.pixel(x, y)))
+        return true;
+    }
+  return false;
+}
+
+void add_pendulum(FrameSnapshot& s, const Vec3& pivot, const Vec3& bob) {
+  s.pendulum = true;
+  s.pendulum_pivot = pivot;
+  s.pendulum_bob = bob;
+  s.pendulum_axis = Vec3::UnitZ();
+  s.pendulum_mass = 1.0;
+}
+
+}  // namespace
+
+TEST(Render, ProjectionMatchesPinholeModel) {
+  // A red bob in the air, seen from two orbit cameras: its centre lands on the predicted pixel.
+  for (auto [az, el] : {std::pair{30.0, 20.0}, std::pair{-140.0, 35.0}}) {
+    FrameSnapshot s = empty_scene();
+    const Vec3 bob(0.3, -0.2, 0.35);
+    add_pendulum(s, Vec3(0.3, -0.2, 0.75), bob);
+    s.pendulum_mass = 50.0;  // bob radius at its upper clamp, 0.3 R
+    const auto o = orbit(az, el, 2.0, Vec3(0, 0, 0.2));
+    const Image img = renderer().render(s, o);
+    dump("projection-" + std::to_string(static_cast<int>(az)), img);
+    const Vec2 c = project(o, bob);
+    ASSERT_GT(c.x(), 5);
+    ASSERT_LT(c.x(), o.width - 5);
+    EXPECT_TRUE(reddish_near(img, c)) << "az " << az << ": bob not at (" << c.transpose() << ")";
+    // 0.25 m below the bob there is no bob.
+    EXPECT_FALSE(reddish_near(img, project(o, bob + Vec3(0, 0, -0.25))));
+  }
+}
+
+TEST(Render, RowsTopDownSkyAboveWater) {
+  const auto o = orbit(-90, 5, 3.0, Vec3::Zero());
+  const Image img = renderer().render(empty_scene(), o);
+  // Top row: sky (bright, blue above red); bottom row: water (darker than the sky).
+  const auto* top = img.pixel(o.width / 2, 1);
+  const auto* bottom = img.pixel(o.width / 2, o.height - 2);
+  EXPECT_GT(top[2], top[0]);
+  EXPECT_GT(top[0] + top[1] + top[2], bottom[0] + bottom[1] + bottom[2]);
+  EXPECT_EQ(top[3], 255);
+}
+
+TEST(Render, TopViewAxes) {
+  // Looking straight down with azimuth -90 deg: +x to the right, +y up the image.
+  FrameSnapshot s = empty_scene();
+  add_pendulum(s, Vec3(0.4, 0, 0.6), Vec3(0.4, 0, 0.1));
+  s.pendulum_mass = 50;
+  auto o = orbit(-90, 90, 2.5, Vec3::Zero());
+  Image img = renderer().render(s, o);
+  const Vec2 c = project(o, Vec3(0.4, 0, 0.1));
+  EXPECT_GT(c.x(), o.width / 2 + 20);
+  EXPECT_TRUE(reddish_near(img, c));
+  s.pendulum_pivot = Vec3(0, 0.4, 0.6);
+  s.pendulum_bob = Vec3(0, 0.4, 0.1);
+  img = renderer().render(s, o);
+  const Vec2 c2 = project(o, Vec3(0, 0.4, 0.1));
+  EXPECT_LT(c2.y(), o.height / 2 - 20);
+  EXPECT_TRUE(reddish_near(img, c2));
+}
+
+TEST(Render, CutawayHullShowsPendulumOpaqueHides) {
+  FrameSnapshot s = empty_scene();
+  s.hull = std::make_shared<SurfaceMesh>(make_hemisphere_hull(0.25, 0.1, 32, 12).triangles());
+  const Vec3 bob(0.2 * std::cos(0.7), 0.2 * std::sin(0.7), -0.1);
+  add_pendulum(s, Vec3(0, 0, -0.1), bob);
+  auto o = orbit(-90, 90, 2.0, Vec3::Zero());
+  o.hull_style = "cutaway";
+  const Image cut = renderer().render(s, o);
+  o.hull_style = "opaque";
+  const Image solid = renderer().render(s, o);
+  const Vec2 c = project(o, bob);
+  dump("cutaway", cut);
+  dump("opaque", solid);
+  EXPECT_TRUE(reddish_near(cut, c));
+  EXPECT_FALSE(reddish_near(solid, c));
+  o.hull_style = "transparent";
+  const Image glass = renderer().render(s, o);
+  const auto* g = at(glass, c);
+  EXPECT_GT(g[0], g[2]) << "bob should tint the transparent hull red";
+}
+
+TEST(Render, WettedHullPartDistinguishable) {
+  // A hull at rest in calm water seen from 25 deg above: just below the waterline the hull shows
+  // its wetted (red-brown) colour through the water, just above it the light topside colour.
+  FrameSnapshot s = empty_scene();
+  s.hull = std::make_shared<SurfaceMesh>(make_hemisphere_hull(0.25, 0.1, 32, 12).triangles());
+  auto o = orbit(-90, 25, 1.6, Vec3::Zero());
+  o.hull_style = "opaque";
+  const Image img = renderer().render(s, o);
+  dump("wetted", img);
+  const auto* dry = at(img, project(o, Vec3(0, -0.25, 0.05)));
+  const auto* wet = at(img, project(o, Vec3(0, -0.25, -0.04)));
+  const auto* water = at(img, project(o, Vec3(0.6, -0.25, -0.04)));
+  EXPECT_GT(dry[0] + dry[1] + dry[2], 400);  // light topside
+  EXPECT_GT(wet[0] - wet[2], water[0] - water[2] + 15) << "wetted part not redder than water";
+}
+
+TEST(Render, HudTouchesOnlyItsPanel) {
+  FrameSnapshot s = empty_scene();
+  s.t = 12.5;
+  s.wave_frequency_hz = 0.9;
+  auto o = orbit(-125, 16, 2.0, Vec3::Zero(), 480, 270);
+  const Image off = renderer().render(s, o);
+  o.hud = true;
+  const Image on = renderer().render(s, o);
+  dump("hud-off", off);
+  dump("hud-on", on);
+  long changed_panel = 0, changed_elsewhere = 0;
+  for (int y = 0; y < o.height; ++y)
+    for (int x = 0; x < o.width; ++x) {
+      const bool diff = std::memcmp(off.pixel(x, y), on.pixel(x, y), 4) != 0;
+      if (x < 40 && y < 30) changed_panel += diff;
+      if (x > 300 || y > 150) changed_elsewhere += diff;  // panel: about 250 x 120 pixels
+    }
+  EXPECT_GT(changed_panel, 200);
+  EXPECT_EQ(changed_elsewhere, 0);
+}
+
+TEST(Render, FreeSurfaceDrawnFromSnapshot) {
+  // A structured free-surface grid with a disturbance bump: the top view changes at the bump and
+  // not far from it.
+  FrameSnapshot s = empty_scene();
+  auto& fs = s.free_surface;
+  fs.nx = fs.ny = 41;
+  for (int j = 0; j < fs.ny; ++j)
+    for (int i = 0; i < fs.nx; ++i) {
+      const double x = -1 + 0.05 * i, y = -1 + 0.05 * j;
+      fs.nodes.emplace_back(x, y, 0.0);
+      fs.sources.emplace_back(x, y, 0.05);
+      fs.disturbance_eta.push_back(0.0);
+      fs.disturbance_phi.push_back(0.0);
+    }
+  auto o = orbit(-90, 90, 3.0, Vec3::Zero());
+  const Image flat = renderer().render(s, o);
+  for (size_t n = 0; n < fs.nodes.size(); ++n) {
+    const Vec3& p = fs.nodes[n];
+    fs.disturbance_eta[n] = 0.03 * std::exp(-(p.x() * p.x() + (p.y() - 0.4) * (p.y() - 0.4)) / 0.02);
+  }
+  s.wave_amplitude = 0.03;
+  const Image bump = renderer().render(s, o);
+  const auto* a = at(flat, project(o, Vec3(0, 0.4, 0)));
+  const auto* b = at(bump, project(o, Vec3(0, 0.4, 0.03)));
+  EXPECT_GT(std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]), 30);
+  const auto* fa = at(flat, project(o, Vec3(-0.8, -0.6, 0)));
+  const auto* fb = at(bump, project(o, Vec3(-0.8, -0.6, 0)));
+  EXPECT_LE(std::abs(fa[1] - fb[1]) + std::abs(fa[2] - fb[2]), 2);
+  // Wireframe on: the source mesh lines and points add light pixels.
+  o.wireframe = true;
+  const Image wire = renderer().render(s, o);
+  long brighter = 0;
+  for (size_t i = 0; i < wire.rgba.size(); i += 4)
+    brighter += wire.rgba[i] + 20 < bump.rgba[i] + 0 ? 0 : (wire.rgba[i] > bump.rgba[i] + 20);
+  EXPECT_GT(brighter, 500);
+}
+
+TEST(Render, DeterministicAcrossRenderers) {
+  FrameSnapshot s = empty_scene();
+  s.hull = std::make_shared<SurfaceMesh>(make_hemisphere_hull(0.25, 0.1, 32, 12).triangles());
+  s.waves.amplitude = 0.03;
+  s.waves.k = 3.26;
+  s.waves.t = 1.3;
+  add_pendulum(s, Vec3(0, 0, -0.1), Vec3(0.2, 0, -0.1));
+  auto o = orbit(-125, 16, 2.0, Vec3::Zero(), 240, 136);
+  o.hud = true;
+  const Image a = renderer().render(s, o);
+  render::FrameRenderer other;
+  const Image b = other.render(s, o);
+  EXPECT_EQ(a.rgba, b.rgba);
+}
+
+TEST(Render, MultisamplingSmoothsEdges) {
+  FrameSnapshot s = empty_scene();
+  add_pendulum(s, Vec3(0, 0, 0.8), Vec3(0, 0, 0.3));
+  s.pendulum_mass = 50;
+  auto o = orbit(-90, 10, 1.5, Vec3(0, 0, 0.3));
+  o.msaa = 1;
+  const Image hard = renderer().render(s, o);
+  o.msaa = 4;
+  const Image soft = renderer().render(s, o);
+  auto colours = [](const Image& img) {
+    std::set<std::uint32_t> c;
+    for (int y = 0; y < img.height; ++y)
+      for (int x = img.width / 2 - 30; x < img.width / 2 + 30; ++x) {
+        const auto* p = img.pixel(x, y);
+        c.insert(p[0] << 16 | p[1] << 8 | p[2]);
+      }
+    return c.size();
+  };
+  EXPECT_GT(colours(soft), colours(hard) + 20);
+}
+
+TEST(Camera, PresetsAndErrors) {
+  for (const auto& n : render::camera_presets()) EXPECT_NO_THROW(render::camera_preset(n, 0.25));
+  EXPECT_THROW(render::camera_preset("fisheye", 0.25), InputError);
+  EXPECT_TRUE(render::camera_preset("follow", 0.25).follow);
+  // Follow: the view target moves with the hull.
+  const auto v = render::make_view(render::camera_preset("follow", 0.25), Vec3(5, 1, 0), 320, 180,
+                                   0.25);
+  EXPECT_NEAR(v.target.x(), 5, 1e-12);
+  EXPECT_NEAR(v.target.y(), 1, 1e-12);
+}
+
+TEST(Camera, MatricesMapTargetToScreenCentre) {
+  const auto c = render::camera_preset("three-quarter", 0.25);
+  const auto v = render::make_view(c, Vec3::Zero(), 320, 180, 0.25);
+  const Eigen::Vector4f p = v.view_proj() * Eigen::Vector4f(0, 0, 0, 1);
+  EXPECT_NEAR(p.x() / p.w(), 0, 1e-6);
+  EXPECT_NEAR(p.y() / p.w(), 0, 1e-6);
+  // Near and far planes map to -1 and +1.
+  const Eigen::Vector4f n = v.proj * Eigen::Vector4f(0, 0, -static_cast<float>(v.near_plane), 1);
+  const Eigen::Vector4f f = v.proj * Eigen::Vector4f(0, 0, -static_cast<float>(v.far_plane), 1);
+  EXPECT_NEAR(n.z() / n.w(), -1, 1e-5);
+  EXPECT_NEAR(f.z() / f.w(), 1, 1e-4);
+}
