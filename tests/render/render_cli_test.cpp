@@ -1,0 +1,215 @@
+// `buoyscope render`, `simulate --record` and `golden` end to end: MP4 checked with ffprobe
+// (frame count, size, rate), PNGs byte-identical on a second render, with another output rate
+// and when re-rendered from a recording; another solver step changes the pictures only within
+// the golden tolerance; SIGINT half way leaves a decodable video holding every frame written as
+// PNG; bad input exits 2 with a clear message; golden check fails on a wrong baseline.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "capture/image_compare.hpp"
+#include "capture/png_io.hpp"
+
+namespace fs = std::filesystem;
+extern char** environ;
+
+namespace {
+
+struct Result {
+  int code;
+  std::string out;
+};
+
+Result run(const std::string& args) {
+  const std::string cmd = std::string(BUOYSCOPE_EXE) + " " + args + " 2>&1";
+  Result r{0, ""};
+  FILE* p = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int st = pclose(p);
+  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+  return r;
+}
+
+std::string sh(const std::string& cmd) {
+  std::string out;
+  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
+  pclose(p);
+  return out;
+}
+
+std::string probe(const std::string& path) {
+  return sh("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+            "stream=width,height,r_frame_rate,nb_read_frames -of csv=p=0 '" + path + "'");
+}
+
+std::string tmpdir(const std::string& name) {
+  fs::path d = fs::path(BUOYSCOPE_BINARY_DIR) / "test-tmp" / ("render-" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d.string();
+}
+
+std::string slurp(const std::string& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+const std::string kDefault = std::string(BUOYSCOPE_SOURCE_DIR) + "/assets/scenarios/default.toml";
+const std::string kSmall = " --width 160 --height 90 --fps 10 ";
+
+}  // namespace
+
+TEST(RenderCli, VideoAndPngsOfAScenario) {
+  const std::string d = tmpdir("basic");
+  auto r = run("render " + kDefault + " --out " + d + kSmall + "--duration 1 --png-every 5");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(probe(d + "/video.mp4"), "160,90,10/1,11\n");
+  for (const char* f : {"frame_000000.png", "frame_000005.png", "frame_000010.png"}) {
+    ASSERT_TRUE(fs::exists(d + "/" + f)) << f;
+    const auto img = bs::capture::read_png(d + "/" + f);
+    EXPECT_EQ(img.width, 160);
+    EXPECT_EQ(img.height, 90);
+  }
+  EXPECT_FALSE(fs::exists(d + "/frame_000001.png"));
+  EXPECT_TRUE(fs::exists(d + "/render.resolved.toml"));
+  EXPECT_EQ(sh("ffmpeg -v error -i '" + d + "/video.mp4' -f null -"), "");
+}
+
+TEST(RenderCli, DeterministicAndIndependentOfOutputRateAndRecording) {
+  const std::string a = tmpdir("det-a"), b = tmpdir("det-b"), rec = tmpdir("det-rec");
+  const std::string common = kSmall + "--start 2 --duration 0.5 --png-every 5 --no-video ";
+  ASSERT_EQ(run("render " + kDefault + " --out " + a + common).code, 0);
+  ASSERT_EQ(run("render " + kDefault + " --out " + b + common + "--set output.rate_hz=7").code, 0);
+  // Recorded at 10 frames/s, re-rendered without simulating.
+  auto r = run("simulate " + kDefault + " --out " + rec +
+               " --duration 3 --record --set render.fps=10");
+  ASSERT_EQ(r.code, 0) << r.out;
+  r = run("render " + rec + " --width 160 --height 90 --start 2 --duration 0.5 --png-every 5 "
+          "--no-video");
+  ASSERT_EQ(r.code, 0) << r.out;
+  for (const char* f : {"frame_000020.png", "frame_000025.png"}) {
+    const std::string pa = slurp(a + "/" + f);
+    ASSERT_FALSE(pa.empty()) << f;
+    EXPECT_EQ(pa, slurp(b + "/" + f)) << f << " depends on output.rate_hz";
+    EXPECT_EQ(pa, slurp(rec + "/" + f)) << f << " differs when re-rendered from the recording";
+  }
+  // A recording at 10 frames/s renders at 5 (every other frame) but not at 4.
+  EXPECT_EQ(run("render " + rec + " --fps 5 --width 160 --height 90 --no-video --duration 1").code,
+            0);
+  r = run("render " + rec + " --fps 4 --no-video");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("recorded at"), std::string::npos) << r.out;
+}
+
+TEST(RenderCli, SolverStepChangesPicturesOnlyWithinTolerance) {
+  const std::string a = tmpdir("step-a"), b = tmpdir("step-b");
+  const std::string common = kSmall + "--start 3 --duration 0.1 --png-every 1 --no-video ";
+  ASSERT_EQ(run("render " + kDefault + " --out " + a + common).code, 0);
+  ASSERT_EQ(run("render " + kDefault + " --out " + b + common +
+                "--set solver.steps_per_period=160").code,
+            0);
+  const auto ia = bs::capture::read_png(a + "/frame_000030.png");
+  const auto ib = bs::capture::read_png(b + "/frame_000030.png");
+  const auto cmp = bs::capture::compare_images(ib, ia);
+  EXPECT_TRUE(cmp.passed) << cmp.summary();
+}
+
+TEST(RenderCli, InterruptLeavesDecodableVideoAndPngs) {
+  const std::string d = tmpdir("sigint");
+  std::vector<std::string> args = {BUOYSCOPE_EXE, "render", kDefault, "--out", d,
+                                    "--width", "160", "--height", "90", "--fps", "10",
+                                    "--duration", "30", "--png-every", "1"};
+  std::vector<char*> argv;
+  for (auto& s : args) argv.push_back(s.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 2, (d + "/stderr.txt").c_str(), O_WRONLY | O_CREAT, 0644);
+  ASSERT_EQ(posix_spawn(&pid, BUOYSCOPE_EXE, &fa, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&fa);
+  // Wait until a dozen frames exist (well before the 301 frames of the whole render).
+  const auto t0 = std::chrono::steady_clock::now();
+  while (!fs::exists(d + "/frame_000012.png") &&
+         std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_TRUE(fs::exists(d + "/frame_000012.png")) << slurp(d + "/stderr.txt");
+  kill(pid, SIGINT);
+  int st = 0;
+  waitpid(pid, &st, 0);
+  ASSERT_TRUE(WIFEXITED(st));
+  EXPECT_EQ(WEXITSTATUS(st), 130) << slurp(d + "/stderr.txt");
+  EXPECT_NE(slurp(d + "/stderr.txt").find("interrupted"), std::string::npos);
+  int pngs = 0;
+  for (const auto& e : fs::directory_iterator(d))
+    if (e.path().extension() == ".png") {
+      ++pngs;
+      EXPECT_NO_THROW(bs::capture::read_png(e.path().string())) << e.path();
+    }
+  EXPECT_GE(pngs, 13);
+  EXPECT_LT(pngs, 301);
+  EXPECT_EQ(probe(d + "/video.mp4"), "160,90,10/1," + std::to_string(pngs) + "\n");
+  EXPECT_EQ(sh("ffmpeg -v error -i '" + d + "/video.mp4' -f null -"), "");
+}
+
+TEST(RenderCli, BadInputExitsTwoWithMessage) {
+  const std::string d = tmpdir("bad");
+  auto r = run("render " + kDefault + " --out " + d + " --width 161 --height 90 --duration 0.1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("even"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(d + "/video.mp4"));
+  // Odd sizes are fine without video.
+  r = run("render " + kDefault + " --out " + d +
+          " --width 161 --height 91 --fps 10 --duration 0.1 --no-video --png-every 1");
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(bs::capture::read_png(d + "/frame_000000.png").width, 161);
+  r = run("render " + kDefault + " --out " + d + " --camera fisheye");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("three-quarter"), std::string::npos) << r.out;
+  r = run("render " + kDefault + " --set render.video_crf=80");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("render.video_crf"), std::string::npos) << r.out;
+  r = run("render " + d);  // a folder without a recorded run
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("scenario.resolved.toml"), std::string::npos) << r.out;
+}
+
+TEST(GoldenCli, CheckFailsOnWrongBaselineAndWritesImages) {
+  const std::string d = tmpdir("golden");
+  fs::copy_file(std::string(BUOYSCOPE_SOURCE_DIR) + "/tests/golden/top-source-mesh.png",
+                d + "/wrong.png");
+  std::ofstream(d + "/list.toml") << "baselines = \".\"\n[[case]]\nname = \"wrong\"\n"
+                                  << "scenario = \"" << kDefault << "\"\ntimes = [0.0]\n"
+                                  << "width = 480\nheight = 270\nset = [\"render.hud=false\"]\n";
+  auto r = run("golden check " + d + "/list.toml --out " + d + "/out");
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.out.find("FAILED  wrong"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(d + "/out/wrong/actual.png"));
+  EXPECT_TRUE(fs::exists(d + "/out/wrong/diff.png"));
+  // update then check passes.
+  ASSERT_EQ(run("golden update " + d + "/list.toml").code, 0);
+  r = run("golden check " + d + "/list.toml --out " + d + "/out2");
+  EXPECT_EQ(r.code, 0) << r.out;
+  std::ofstream(d + "/bad.toml") << "[[case]]\nname = \"x\"\nscenario = \"a.toml\"\ncolour = 1\n";
+  r = run("golden check " + d + "/bad.toml");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("unknown key 'colour'"), std::string::npos) << r.out;
+}
