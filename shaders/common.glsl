@@ -40,15 +40,17 @@ bool inside_hull(vec3 p) {
   return length(b.xy) < r * 0.995;
 }
 
+// Kept cheap for llvmpipe: sqrt and products instead of pow where the exponent allows.
 vec3 sky_color(vec3 dir) {
   vec3 c;
   if (dir.z >= 0.0) {
-    c = mix(kHorizon, kZenith, pow(dir.z, 0.55));
+    c = mix(kHorizon, kZenith, sqrt(dir.z));
   } else {
-    c = mix(kHorizon, kDeep, pow(-dir.z, 0.25));
+    c = mix(kHorizon, kDeep, sqrt(sqrt(-dir.z)));
   }
   float s = max(dot(dir, u_sun_dir), 0.0);
-  c += kSun * (0.9 * pow(s, 900.0) + 0.05 * pow(s, 12.0));
+  float s4 = (s * s) * (s * s);
+  c += kSun * (0.9 * smoothstep(0.9990, 0.9997, s) + 0.05 * s4 * s4 * s4);
   return c;
 }
 
@@ -63,5 +65,5 @@ vec3 fog(vec3 c, vec3 p) {
 
 vec4 finish(vec3 c, float alpha) {
   vec3 mapped = c / (1.0 + 0.25 * c);  // soft shoulder against clipping of highlights
-  return vec4(pow(clamp(mapped, 0.0, 1.0), vec3(1.0 / 2.2)), alpha);
+  return vec4(sqrt(clamp(mapped, 0.0, 1.0)), alpha);  // display gamma 2
 }

@@ -30,7 +30,8 @@ void main() {
   vec3 v = normalize(u_eye - v_world);
   if (dot(n, v) < 0.0) n = -n;
   float cosv = max(dot(n, v), 0.0);
-  float fres = 0.02 + 0.98 * pow(1.0 - cosv, 5.0);
+  float m = 1.0 - cosv;
+  float fres = 0.02 + 0.98 * (m * m) * (m * m) * m;
   // Far field: the colour ramp fades with the wave itself (v_amp) into the mid colour.
   float e = u_analytic == 1 ? 0.5 * v_elev : v_elev;
   vec3 base = u_color_by_elevation == 1 ? ramp(clamp(e / u_elev_scale, -1.0, 1.0))

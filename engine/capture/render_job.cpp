@@ -2,6 +2,12 @@
 #include "capture/render_job.hpp"
 
 #include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <exception>
+#include <mutex>
+#include <thread>
+#include <vector>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -46,6 +52,96 @@ std::string frame_png_name(long k) {
   return buf;
 }
 
+namespace {
+
+// Writes frames (PNG, video) on a second thread so that rendering the next frame overlaps with
+// encoding this one. At most two frames wait; images are recycled, so memory stays flat.
+class FrameWriter {
+ public:
+  FrameWriter(const RenderJob& job, VideoEncoder* video) : job_(job), video_(video) {
+    thread_ = std::thread([this] { loop(); });
+  }
+  ~FrameWriter() {
+    try {
+      finish();
+    } catch (...) {
+    }
+  }
+  render::Image take_buffer() {
+    std::lock_guard<std::mutex> lock(m_);
+    if (free_.empty()) return {};
+    render::Image img = std::move(free_.back());
+    free_.pop_back();
+    return img;
+  }
+  void push(long k, render::Image&& img) {
+    std::unique_lock<std::mutex> lock(m_);
+    cv_.wait(lock, [&] { return queue_.size() < 2 || error_; });
+    if (error_) std::rethrow_exception(error_);
+    queue_.emplace_back(k, std::move(img));
+    cv_.notify_all();
+  }
+  void finish() {
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      if (!thread_.joinable()) return;
+      done_ = true;
+      cv_.notify_all();
+    }
+    thread_.join();
+    if (error_) std::rethrow_exception(error_);
+  }
+  long pngs = 0;
+  double png_seconds = 0, video_seconds = 0;
+
+ private:
+  void loop() {
+    for (;;) {
+      std::pair<long, render::Image> item;
+      {
+        std::unique_lock<std::mutex> lock(m_);
+        cv_.wait(lock, [&] { return !queue_.empty() || done_; });
+        if (queue_.empty()) return;
+        item = std::move(queue_.front());
+        queue_.pop_front();
+        cv_.notify_all();
+      }
+      try {
+        const long k = item.first;
+        double a = now();
+        if (job_.png_every > 0 && k % job_.png_every == 0) {
+          write_png(job_.out_dir + "/" + frame_png_name(k), item.second);
+          ++pngs;
+        }
+        const double b = now();
+        png_seconds += b - a;
+        if (video_) video_->add(item.second);
+        video_seconds += now() - b;
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(m_);
+        error_ = std::current_exception();
+        queue_.clear();
+        cv_.notify_all();
+        return;
+      }
+      std::lock_guard<std::mutex> lock(m_);
+      free_.push_back(std::move(item.second));
+    }
+  }
+
+  const RenderJob& job_;
+  VideoEncoder* video_;
+  std::thread thread_;
+  std::mutex m_;
+  std::condition_variable cv_;
+  std::deque<std::pair<long, render::Image>> queue_;
+  std::vector<render::Image> free_;
+  bool done_ = false;
+  std::exception_ptr error_;
+};
+
+}  // namespace
+
 RenderResult run_render_job(const RenderJob& job, const FrameSource& source,
                             render::FrameRenderer& renderer, const FrameDone& done) {
   RenderResult res;
@@ -59,7 +155,7 @@ RenderResult run_render_job(const RenderJob& job, const FrameSource& source,
     vs.fps = job.fps;
     video = std::make_unique<VideoEncoder>(job.out_dir + "/" + job.video, vs);
   }
-  render::Image img;
+  FrameWriter writer(job, video.get());
   try {
     for (long i = 0; i < job.frame_count; ++i) {
       if (InterruptGuard::requested()) {
@@ -69,28 +165,29 @@ RenderResult run_render_job(const RenderJob& job, const FrameSource& source,
       const long k = job.first_frame + i;
       const double t = static_cast<double>(k) / job.fps;
       const FrameSnapshot snap = source(k, t);
-      double a = now();
+      render::Image img = writer.take_buffer();
+      const double a = now();
       renderer.render(snap, job.view, img);
-      double b = now();
-      res.render_seconds += b - a;
-      if (job.png_every > 0 && k % job.png_every == 0) {
-        write_png(job.out_dir + "/" + frame_png_name(k), img);
-        ++res.pngs;
-      }
-      a = now();
-      res.png_seconds += a - b;
-      if (video) video->add(img);
-      res.video_seconds += now() - a;
+      res.render_seconds += now() - a;
+      writer.push(k, std::move(img));
       ++res.frames;
       if (done) done(res.frames, job.frame_count);
     }
   } catch (...) {
+    // Keep what was rendered: drain the writer, finalize the video, then report the error.
+    try {
+      writer.finish();
+    } catch (...) {
+    }
     if (video) video->finish();
     throw;
   }
+  writer.finish();
   const double a = now();
   if (video) video->finish();
-  res.video_seconds += now() - a;
+  res.pngs = writer.pngs;
+  res.png_seconds = writer.png_seconds;
+  res.video_seconds = writer.video_seconds + (now() - a);
   res.seconds = now() - t0;
   return res;
 }

@@ -1,7 +1,8 @@
 // The frame loop shared by `buoyscope render` (simulated or recorded runs) and the benches:
 // frame k shows the snapshot at exactly t = k / fps (the source decides how to get it), frames
 // stream to the video encoder and every N-th frame to a PNG; nothing is buffered, so memory stays
-// flat. SIGINT/SIGTERM stop the loop after the current frame and the video is finalized; an
+// flat; PNG writing and encoding run on a second thread, overlapping the next frame's rendering
+// (at most two frames wait). SIGINT/SIGTERM stop the loop after the current frame and the video is finalized; an
 // exception from the source (a diverging simulation) finalizes the video, then propagates.
 #pragma once
 
@@ -29,7 +30,7 @@ struct RenderResult {
   long frames = 0, pngs = 0;
   bool interrupted = false;
   double seconds = 0;
-  double render_seconds = 0, png_seconds = 0, video_seconds = 0;
+  double render_seconds = 0, png_seconds = 0, video_seconds = 0;  // busy time of each stage
 };
 
 // Frame k at time t.

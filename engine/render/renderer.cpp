@@ -256,7 +256,7 @@ struct Renderer::Impl {
 
   // Near-field surface (snapshot free surface or incident grid), its wireframe/points, and the
   // far field from the near field's boundary loop outward.
-  void build_surface(const FrameSnapshot& s, const RenderOptions& o, Vec2& centre) {
+  void build_surface(const FrameSnapshot& s, const RenderOptions& o, double fade_end, Vec2& centre) {
     std::vector<float> v, lines, pts, src;
     std::vector<unsigned> idx;
     std::vector<Vec2> loop;  // boundary, counter-clockwise
@@ -364,30 +364,34 @@ struct Renderer::Impl {
     nodes.upload(pts);
     sources.upload(src);
 
-    // Far field: rings scaled geometrically from the boundary loop out to ~3 km.
+    // Far field: rings scaled geometrically from the boundary loop out to ~3 km; fine rings
+    // (cells about as long as wide) up to where the shader has faded the waves out, then coarse.
     std::vector<float> key;
     for (const auto& q : loop) {
       key.push_back(static_cast<float>(q.x()));
       key.push_back(static_cast<float>(q.y()));
     }
+    key.push_back(static_cast<float>(fade_end));
     if (key == far_key) return;
     far_key = key;
     const size_t m = loop.size();
     double r0 = 1e300;
     for (const auto& q : loop) r0 = std::min(r0, (q - centre).norm());
-    const double g = 1.0 + 2 * kPi / static_cast<double>(m);
-    const int rings = static_cast<int>(std::ceil(std::log(3000.0 / std::max(r0, 1e-3)) / std::log(g)));
+    r0 = std::max(r0, 1e-3);
+    const double g_fine = 1.0 + 2 * kPi / static_cast<double>(m);
+    std::vector<double> scales = {1.0};
+    while (r0 * scales.back() < 3000.0)
+      scales.push_back(scales.back() * (r0 * scales.back() < 1.2 * fade_end ? g_fine : 1.6));
+    const int rings = static_cast<int>(scales.size()) - 1;
     std::vector<float> fv;
     std::vector<unsigned> fi;
-    double scale = 1;
     for (int r = 0; r <= rings; ++r) {
       for (size_t j = 0; j < m; ++j) {
-        const Vec2 q = centre + (loop[j] - centre) * scale;
+        const Vec2 q = centre + (loop[j] - centre) * scales[static_cast<size_t>(r)];
         push(fv, Vec3(q.x(), q.y(), 0));
         push(fv, Vec3::UnitZ());
         fv.push_back(0);
       }
-      scale *= g;
     }
     for (int r = 0; r < rings; ++r)
       for (size_t j = 0; j < m; ++j) {
@@ -486,7 +490,8 @@ struct Renderer::Impl {
 
     // Water: near field coloured by elevation, far field to the horizon.
     Vec2 centre;
-    build_surface(s, o, centre);
+    const double lambda = s.waves.k > 0 ? 2 * kPi / s.waves.k : 1.0;
+    build_surface(s, o, 10 * lambda, centre);
     const double scale = std::max({s.wave_amplitude, s.waves.amplitude, 0.05 * R});
     glEnable(GL_BLEND);
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
@@ -499,7 +504,6 @@ struct Renderer::Impl {
     water.set("u_elev_scale", scale);
     water.set("u_alpha", 0.55f);
     near.draw(GL_TRIANGLES);
-    const double lambda = s.waves.k > 0 ? 2 * kPi / s.waves.k : 1.0;
     water.set("u_analytic", 1);
     water.set("u_grid_center", centre);
     water.set("u_fade_start", 5 * lambda);
