@@ -4,6 +4,8 @@
 buoyscope_add_test_dir(test_render render buoyscope::render buoyscope::capture)
 target_compile_definitions(test_render PRIVATE BUOYSCOPE_EXE="$<TARGET_FILE:buoyscope>")
 add_dependencies(test_render buoyscope)
+find_package(assimp REQUIRED)  # golden_mesh_test reads its hull from an OBJ file
+target_link_libraries(test_render PRIVATE assimp::assimp)
 
 # One ctest per golden case (names from tests/golden/golden.toml).
 file(STRINGS ${BUOYSCOPE_SOURCE_DIR}/tests/golden/golden.toml golden_lines REGEX "^name = ")
