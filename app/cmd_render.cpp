@@ -62,7 +62,8 @@ int run(const std::vector<std::string>& argv) {
   const bool replay = std::filesystem::is_directory(input);
   const std::string scenario = replay ? input + "/scenario.resolved.toml" : input;
   if (replay && !std::filesystem::exists(scenario))
-    throw InputError(input + ": a run folder needs scenario.resolved.toml (written by "
+    throw InputError(input +
+                     ": a run folder needs scenario.resolved.toml (written by "
                      "`buoyscope simulate`)");
   ParamSet params = load_scenario(scenario, sets);
   if (width) params.set("render.width", static_cast<std::int64_t>(*width), "--width");
@@ -74,7 +75,8 @@ int run(const std::vector<std::string>& argv) {
   if (hud || no_hud) params.set("render.hud", hud, hud ? "--hud" : "--no-hud");
   if (video) params.set("render.video", *video, "--video");
   if (no_video) params.set("render.video", std::string(), "--no-video");
-  if (png_every) params.set("render.png_every", static_cast<std::int64_t>(*png_every), "--png-every");
+  if (png_every)
+    params.set("render.png_every", static_cast<std::int64_t>(*png_every), "--png-every");
 
   auto model = std::make_shared<const Model>(Model::build(params, scenario));
   capture::RenderJob job;
@@ -128,9 +130,8 @@ int run(const std::vector<std::string>& argv) {
   render::FrameRenderer renderer;
   Progress progress("render", static_cast<double>(job.frame_count));
   capture::InterruptGuard guard;
-  const auto res = capture::run_render_job(job, source, renderer, [&](long done, long) {
-    progress.update(static_cast<double>(done));
-  });
+  const auto res = capture::run_render_job(
+      job, source, renderer, [&](long done, long) { progress.update(static_cast<double>(done)); });
   progress.finish();
   std::cerr << "rendered " << res.frames << " frames (" << job.view.width << " x "
             << job.view.height << " at " << job.fps << " frames/s) in " << res.seconds << " s";

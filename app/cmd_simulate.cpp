@@ -73,7 +73,8 @@ int run(const std::vector<std::string>& argv) {
 #endif
   auto advance = [&](double t_end, bool include_start) {
 #ifdef HAVE_BUOYSCOPE_CAPTURE
-    if (recorder) return recorder->advance(sim, t_end, model->output_rate, on_sample, include_start);
+    if (recorder)
+      return recorder->advance(sim, t_end, model->output_rate, on_sample, include_start);
 #endif
     sim.advance_to(t_end, model->output_rate, on_sample, include_start);
   };

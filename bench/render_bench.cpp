@@ -30,8 +30,8 @@ int main(int argc, char** argv) {
   const std::string preset = argc > 2 ? argv[2] : "veryfast";
   const std::string dir = (std::filesystem::temp_directory_path() / "bench_render").string();
   std::filesystem::create_directories(dir);
-  ParamSet params = ParamSet::load_file(std::string(BUOYSCOPE_SOURCE_DIR) +
-                                        "/assets/scenarios/default.toml");
+  ParamSet params =
+      ParamSet::load_file(std::string(BUOYSCOPE_SOURCE_DIR) + "/assets/scenarios/default.toml");
   auto model = std::make_shared<const Model>(Model::build(params, "default.toml"));
   capture::SimulationSource sim(model);
   std::vector<FrameSnapshot> snaps;
@@ -71,8 +71,8 @@ int main(int argc, char** argv) {
     std::fclose(f);
   }
   const std::string cmd = "ffmpeg -v error -y -f rawvideo -pix_fmt rgba -s 1280x720 -r 30 -i " +
-                          raw + " -c:v libx264 -preset " + preset +
-                          " -crf 20 -pix_fmt yuv420p " + dir + "/ffmpeg.mp4";
+                          raw + " -c:v libx264 -preset " + preset + " -crf 20 -pix_fmt yuv420p " +
+                          dir + "/ffmpeg.mp4";
   double t0 = now();
   if (std::system(cmd.c_str()) != 0) {
     std::printf("ffmpeg failed: %s\n", cmd.c_str());
@@ -94,9 +94,10 @@ int main(int argc, char** argv) {
   const double t_ours = now() - t0;
   std::printf("video export 1280x720, %d frames, x264 %s crf 20:\n", n, preset.c_str());
   std::printf("  ffmpeg program on raw frames: %.1f frames/s\n", n / t_ffmpeg);
-  std::printf("  buoyscope render+encode:      %.1f frames/s (render %.1f ms, encode %.1f ms "
-              "per frame)\n",
-              n / t_ours, 1000 * res.render_seconds / n, 1000 * res.video_seconds / n);
+  std::printf(
+      "  buoyscope render+encode:      %.1f frames/s (render %.1f ms, encode %.1f ms "
+      "per frame)\n",
+      n / t_ours, 1000 * res.render_seconds / n, 1000 * res.video_seconds / n);
   std::printf("  throughput ratio (buoyscope / ffmpeg): %.2f\n", t_ffmpeg / t_ours);
   std::filesystem::remove(raw);
   return 0;

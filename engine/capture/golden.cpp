@@ -67,8 +67,8 @@ GoldenList load_golden_list(const std::string& path) {
       for (const auto& e : *s) proto.sets.push_back(e.value_or(std::string()));
     if (const auto* t = (*c)["tolerance"].as_table()) {
       proto.tolerance.rms_tolerance = (*t)["rms"].value_or(proto.tolerance.rms_tolerance);
-      proto.tolerance.pixel_tolerance =
-          static_cast<int>((*t)["pixel"].value_or(static_cast<int64_t>(proto.tolerance.pixel_tolerance)));
+      proto.tolerance.pixel_tolerance = static_cast<int>(
+          (*t)["pixel"].value_or(static_cast<int64_t>(proto.tolerance.pixel_tolerance)));
       proto.tolerance.bad_fraction = (*t)["bad_fraction"].value_or(proto.tolerance.bad_fraction);
     }
     std::vector<double> times;

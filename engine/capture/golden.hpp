@@ -28,7 +28,7 @@ struct GoldenShot {
   std::string name;      // baseline file stem
   std::string scenario;  // resolved path
   double time = 0;
-  std::string camera;    // "" = the scenario's preset
+  std::string camera;         // "" = the scenario's preset
   int width = 0, height = 0;  // 0 = the scenario's
   std::vector<std::string> sets;
   CompareTolerance tolerance;

@@ -53,7 +53,8 @@ void write_png(const std::string& path, const render::Image& img, bool keep_alph
   for (int y = 0; y < img.height; ++y) {
     const std::uint8_t* src = img.pixel(0, y);
     for (int x = 0; x < img.width; ++x)
-      for (int c = 0; c < channels; ++c) row[static_cast<size_t>(x * channels + c)] = src[x * 4 + c];
+      for (int c = 0; c < channels; ++c)
+        row[static_cast<size_t>(x * channels + c)] = src[x * 4 + c];
     png_write_row(png, row.data());
   }
   png_write_end(png, nullptr);

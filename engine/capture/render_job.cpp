@@ -3,15 +3,15 @@
 
 #include <chrono>
 #include <condition_variable>
+#include <csignal>
+#include <cstdio>
 #include <deque>
 #include <exception>
+#include <filesystem>
+#include <memory>
 #include <mutex>
 #include <thread>
 #include <vector>
-#include <csignal>
-#include <cstdio>
-#include <filesystem>
-#include <memory>
 
 #include "capture/png_io.hpp"
 #include "core/error.hpp"
@@ -43,8 +43,12 @@ InterruptGuard::~InterruptGuard() {
   std::signal(SIGINT, g_prev_int == SIG_ERR ? SIG_DFL : g_prev_int);
   std::signal(SIGTERM, g_prev_term == SIG_ERR ? SIG_DFL : g_prev_term);
 }
-bool InterruptGuard::requested() { return g_interrupt != 0; }
-void InterruptGuard::reset() { g_interrupt = 0; }
+bool InterruptGuard::requested() {
+  return g_interrupt != 0;
+}
+void InterruptGuard::reset() {
+  g_interrupt = 0;
+}
 
 std::string frame_png_name(long k) {
   char buf[64];

@@ -2,8 +2,9 @@
 // frame k shows the snapshot at exactly t = k / fps (the source decides how to get it), frames
 // stream to the video encoder and every N-th frame to a PNG; nothing is buffered, so memory stays
 // flat; PNG writing and encoding run on a second thread, overlapping the next frame's rendering
-// (at most two frames wait). SIGINT/SIGTERM stop the loop after the current frame and the video is finalized; an
-// exception from the source (a diverging simulation) finalizes the video, then propagates.
+// (at most two frames wait). SIGINT/SIGTERM stop the loop after the current frame and the video is
+// finalized; an exception from the source (a diverging simulation) finalizes the video, then
+// propagates.
 #pragma once
 
 #include <atomic>

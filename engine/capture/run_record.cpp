@@ -194,8 +194,10 @@ void RunRecorder::advance(Simulation& sim, double t_end, double rate,
 RunReader::RunReader(const std::string& run_dir) : path_(run_dir + "/" + kRecordFile) {
   f_.reset(std::fopen(path_.c_str(), "rb"));
   if (!f_)
-    throw InputError(path_ + ": no recorded run here (record one with `buoyscope simulate "
-                     "SCENARIO --record --out " + run_dir + "`)");
+    throw InputError(path_ +
+                     ": no recorded run here (record one with `buoyscope simulate "
+                     "SCENARIO --record --out " +
+                     run_dir + "`)");
   char magic[8];
   std::uint32_t version = 0, reserved = 0;
   if (std::fread(magic, 1, 8, f_.get()) != 8 || std::memcmp(magic, kMagic, 8) != 0)

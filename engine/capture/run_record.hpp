@@ -71,9 +71,9 @@ class RunReader {
  private:
   std::string path_;
   double fps_ = 0;
-  std::vector<long> offsets_;          // file offset of each frame record
-  std::vector<long> hull_before_;      // offset of the hull record in force for each frame
-  std::vector<long> tris_before_;      // index of the latest frame carrying triangles
+  std::vector<long> offsets_;      // file offset of each frame record
+  std::vector<long> hull_before_;  // offset of the hull record in force for each frame
+  std::vector<long> tris_before_;  // index of the latest frame carrying triangles
   std::vector<std::array<int, 3>> tris_;
   long tris_frame_ = -1;
   std::shared_ptr<SurfaceMesh> hull_;

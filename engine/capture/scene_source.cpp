@@ -15,8 +15,8 @@ FrameSnapshot SimulationSource::at(double t) {
   sim_->advance_to(t, 0.0, {});
   FrameSnapshot s = sim_->snapshot_at(t);
   if (!std::isfinite(s.position.norm()) || !std::isfinite(s.eta7))
-    throw InputError(model_->source + ": the simulation diverged before t = " +
-                     std::to_string(t) + " s (non-finite state); try a smaller solver.dt");
+    throw InputError(model_->source + ": the simulation diverged before t = " + std::to_string(t) +
+                     " s (non-finite state); try a smaller solver.dt");
   return s;
 }
 

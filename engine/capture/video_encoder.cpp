@@ -91,8 +91,9 @@ VideoEncoder::VideoEncoder(const std::string& path, const VideoSettings& s)
   av_dict_set(&opts, "crf", std::to_string(s.crf).c_str(), 0);
   r = avcodec_open2(d.enc, codec, &opts);
   av_dict_free(&opts);
-  if (r < 0) throw InputError(path + ": cannot open the H.264 encoder (preset '" + s.preset +
-                              "', crf " + std::to_string(s.crf) + "): " + av_error(r));
+  if (r < 0)
+    throw InputError(path + ": cannot open the H.264 encoder (preset '" + s.preset + "', crf " +
+                     std::to_string(s.crf) + "): " + av_error(r));
   avcodec_parameters_from_context(d.stream->codecpar, d.enc);
   d.stream->time_base = d.enc->time_base;
   d.stream->avg_frame_rate = rate;
@@ -113,9 +114,8 @@ VideoEncoder::VideoEncoder(const std::string& path, const VideoSettings& s)
   d.frame->colorspace = AVCOL_SPC_BT709;
   if (av_frame_get_buffer(d.frame, 0) < 0) throw std::runtime_error("out of memory (video frame)");
   d.pkt = av_packet_alloc();
-  d.sws = sws_getContext(s.width, s.height, AV_PIX_FMT_RGBA, s.width, s.height,
-                         AV_PIX_FMT_YUV420P, SWS_BICUBIC | SWS_ACCURATE_RND, nullptr, nullptr,
-                         nullptr);
+  d.sws = sws_getContext(s.width, s.height, AV_PIX_FMT_RGBA, s.width, s.height, AV_PIX_FMT_YUV420P,
+                         SWS_BICUBIC | SWS_ACCURATE_RND, nullptr, nullptr, nullptr);
   if (!d.sws) throw std::runtime_error("swscale: cannot convert RGBA to yuv420p");
   const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
   sws_setColorspaceDetails(d.sws, bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16);

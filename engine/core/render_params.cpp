@@ -11,8 +11,7 @@ void declare_render_params(ParamTable& t) {
   integer(t, "render.height", 720, 16, 8192, "image height in pixels (even for MP4 video)");
   real(t, "render.fps", "1/s", 30.0, 1.0, 240.0, "frames per second; frame k shows t = k / fps");
   real(t, "render.start", "s", 0.0, 0.0, 1e6, "time of the first frame");
-  real(t, "render.duration", "s", 0.0, 0.0, 1e6,
-       "rendered time span (0 = up to solver.duration)");
+  real(t, "render.duration", "s", 0.0, 0.0, 1e6, "rendered time span (0 = up to solver.duration)");
   integer(t, "render.msaa", 4, 1, 16, "multisample anti-aliasing samples (1 = off)");
   flag(t, "render.hud", true, "draw the overlay with time, wave frequency, torque and power");
   choice(t, "render.hull_style", "cutaway", {"cutaway", "transparent", "opaque"},

@@ -54,7 +54,9 @@ Program::~Program() {
   if (id_) glDeleteProgram(id_);
 }
 
-Program::Program(Program&& o) noexcept : id_(o.id_), locs_(std::move(o.locs_)) { o.id_ = 0; }
+Program::Program(Program&& o) noexcept : id_(o.id_), locs_(std::move(o.locs_)) {
+  o.id_ = 0;
+}
 
 Program& Program::operator=(Program&& o) noexcept {
   if (this != &o) {

@@ -34,7 +34,9 @@ Hud::~Hud() {
 
 namespace {
 // Values that round to zero at the printed precision print as 0 (no "-0.000").
-double shown(double v, double resolution) { return std::abs(v) < 0.5 * resolution ? 0.0 : v; }
+double shown(double v, double resolution) {
+  return std::abs(v) < 0.5 * resolution ? 0.0 : v;
+}
 }  // namespace
 
 void Hud::layout(const FrameSnapshot& s, int width, int height) {

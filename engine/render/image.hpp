@@ -1,5 +1,6 @@
 // A plain 8-bit RGBA image, rows top-down (what PNG and the video encoder expect). The renderer
-// produces it from the GL framebuffer (rows flipped after readback); capture writes and compares it.
+// produces it from the GL framebuffer (rows flipped after readback); capture writes and compares
+// it.
 #pragma once
 
 #include <cstdint>

@@ -32,9 +32,9 @@ namespace {
 
 constexpr int kProfile = 48;  // must match shaders/common.glsl
 const Vec3 kTopside(0.80, 0.80, 0.76);
-const Vec3 kSunDir = Vec3(std::cos(45 * kDegToRad) * std::cos(-150 * kDegToRad),
-                          std::cos(45 * kDegToRad) * std::sin(-150 * kDegToRad),
-                          std::sin(45 * kDegToRad));
+const Vec3 kSunDir =
+    Vec3(std::cos(45 * kDegToRad) * std::cos(-150 * kDegToRad),
+         std::cos(45 * kDegToRad) * std::sin(-150 * kDegToRad), std::sin(45 * kDegToRad));
 
 void push(std::vector<float>& v, const Vec3& a) {
   v.push_back(static_cast<float>(a.x()));
@@ -209,7 +209,8 @@ struct Renderer::Impl {
     p.set("u_wave_dir", s.waves.direction);
     p.set("u_hull_clip", hull_clip && s.hull ? 1 : 0);
     if (s.hull) {
-      p.set("u_hull_rot_t", Eigen::Matrix3f(s.orientation.toRotationMatrix().transpose().cast<float>()));
+      p.set("u_hull_rot_t",
+            Eigen::Matrix3f(s.orientation.toRotationMatrix().transpose().cast<float>()));
       p.set("u_hull_pos", s.position);
       p.set("u_hull_zmin", profile.zmin);
       p.set("u_hull_zmax", profile.zmax);
@@ -217,7 +218,8 @@ struct Renderer::Impl {
     }
   }
 
-  void draw_lit(const Mesh& m, const Mat4f& model, const Vec3& color, float alpha, float shininess) {
+  void draw_lit(const Mesh& m, const Mat4f& model, const Vec3& color, float alpha,
+                float shininess) {
     lit.set("u_model", model);
     Eigen::Matrix3f nm = model.block<3, 3>(0, 0).inverse().transpose();
     lit.set("u_normal_matrix", nm);
@@ -256,7 +258,8 @@ struct Renderer::Impl {
 
   // Near-field surface (snapshot free surface or incident grid), its wireframe/points, and the
   // far field from the near field's boundary loop outward.
-  void build_surface(const FrameSnapshot& s, const RenderOptions& o, double fade_end, Vec2& centre) {
+  void build_surface(const FrameSnapshot& s, const RenderOptions& o, double fade_end,
+                     Vec2& centre) {
     std::vector<float> v, lines, pts, src;
     std::vector<unsigned> idx;
     std::vector<Vec2> loop;  // boundary, counter-clockwise
@@ -309,13 +312,14 @@ struct Renderer::Impl {
       for (int side = 0; side < 4; ++side)
         for (int i = 0; i < m; ++i) {
           const double f = static_cast<double>(i) / m;
-          const Vec2 c[4] = {{lo.x(), lo.y()}, {hi.x(), lo.y()}, {hi.x(), hi.y()}, {lo.x(), hi.y()}};
+          const Vec2 c[4] = {
+              {lo.x(), lo.y()}, {hi.x(), lo.y()}, {hi.x(), hi.y()}, {lo.x(), hi.y()}};
           loop.push_back(c[side] + f * (c[(side + 1) % 4] - c[side]));
         }
     } else {
       const double lambda = s.waves.k > 0 ? 2 * kPi / s.waves.k : 4 * R;
-      const double L = o.surface_half_width > 0 ? o.surface_half_width
-                                                : std::max(4 * R, 0.5 * lambda);
+      const double L =
+          o.surface_half_width > 0 ? o.surface_half_width : std::max(4 * R, 0.5 * lambda);
       const int nc = std::max(2, o.surface_cells);
       const double h = 2 * L / nc;
       // Fixed Eulerian grid: centre snapped to the cell size under the hull.
@@ -571,7 +575,8 @@ OffscreenTarget::OffscreenTarget(int width, int height, int samples)
                                    GL_DEPTH24_STENCIL8, w_, h_);
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_ms_);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_ms_);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth_ms_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                            depth_ms_);
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
     throw std::runtime_error("OpenGL: multisampled framebuffer incomplete");
   glGenFramebuffers(1, &fbo_);
@@ -628,7 +633,9 @@ struct FrameRenderer::Impl {
 FrameRenderer::FrameRenderer() : impl_(std::make_unique<Impl>()) {}
 FrameRenderer::~FrameRenderer() = default;
 
-std::string FrameRenderer::context_description() const { return impl_->ctx.description(); }
+std::string FrameRenderer::context_description() const {
+  return impl_->ctx.description();
+}
 
 void FrameRenderer::render(const FrameSnapshot& s, const RenderOptions& o, Image& out) {
   impl_->ctx.make_current();

@@ -56,8 +56,8 @@ class OffscreenTarget {
   ~OffscreenTarget();
   OffscreenTarget(const OffscreenTarget&) = delete;
   OffscreenTarget& operator=(const OffscreenTarget&) = delete;
-  void bind();                       // draw into it
-  void read(Image& out);             // resolve, read back, flip rows to top-down
+  void bind();            // draw into it
+  void read(Image& out);  // resolve, read back, flip rows to top-down
   int width() const { return w_; }
   int height() const { return h_; }
   int samples() const { return samples_; }

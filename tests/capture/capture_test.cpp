@@ -46,9 +46,10 @@ std::string sh(const std::string& cmd) {
 
 // ffprobe: "width,height,r_frame_rate,nb_read_frames" of the first video stream.
 std::string probe(const std::string& path) {
-  return sh("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-            "stream=width,height,r_frame_rate,nb_read_frames -of csv=p=0 '" +
-            path + "'");
+  return sh(
+      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+      "stream=width,height,r_frame_rate,nb_read_frames -of csv=p=0 '" +
+      path + "'");
 }
 
 // A test pattern: gradients plus a moving square (frame index f).
@@ -99,7 +100,9 @@ TEST(Compare, IdenticalAndNoisePass) {
   Image noisy = a;
   std::mt19937 rng(1);
   for (size_t i = 0; i < noisy.rgba.size(); ++i)
-    if (i % 4 != 3) noisy.rgba[i] = static_cast<std::uint8_t>(std::clamp<int>(noisy.rgba[i] + static_cast<int>(rng() % 3) - 1, 0, 255));
+    if (i % 4 != 3)
+      noisy.rgba[i] = static_cast<std::uint8_t>(
+          std::clamp<int>(noisy.rgba[i] + static_cast<int>(rng() % 3) - 1, 0, 255));
   r = capture::compare_images(noisy, a);
   EXPECT_TRUE(r.passed) << r.summary();
   EXPECT_LT(r.rms, 1.0);
@@ -114,7 +117,8 @@ TEST(Compare, PerturbedImagesFail) {
   // A 12 x 12 block recoloured.
   Image b = a;
   for (int y = 50; y < 62; ++y)
-    for (int x = 100; x < 112; ++x) b.pixel(x, y)[1] = static_cast<std::uint8_t>(b.pixel(x, y)[1] ^ 0x80);
+    for (int x = 100; x < 112; ++x)
+      b.pixel(x, y)[1] = static_cast<std::uint8_t>(b.pixel(x, y)[1] ^ 0x80);
   r = capture::compare_images(b, a);
   EXPECT_FALSE(r.passed) << r.summary();
   EXPECT_EQ(r.bad_pixels, 144);
@@ -324,17 +328,19 @@ TEST(Record, TruncatedFileReadsCompleteFrames) {
 
 TEST(Record, RecordingDoesNotChangeTheRun) {
   // Same steps and samples with and without the recorder; frames at exactly k / fps.
-  ParamSet p = ParamSet::load_file(std::string(BUOYSCOPE_SOURCE_DIR) +
-                                   "/assets/scenarios/default.toml");
+  ParamSet p =
+      ParamSet::load_file(std::string(BUOYSCOPE_SOURCE_DIR) + "/assets/scenarios/default.toml");
   auto model = std::make_shared<const Model>(Model::build(p, "default.toml"));
   std::vector<Sample> plain, rec_samples;
   Simulation a(model), b(model);
-  a.advance_to(1.0, 20, [&](const Sample& s) { plain.push_back(s); }, true);
+  a.advance_to(
+      1.0, 20, [&](const Sample& s) { plain.push_back(s); }, true);
   a.advance_to(2.0, 20, [&](const Sample& s) { plain.push_back(s); });
   const std::string d = tmpdir("record-sim");
   {
     capture::RunRecorder rec(d, 12);
-    rec.advance(b, 1.0, 20, [&](const Sample& s) { rec_samples.push_back(s); }, true);
+    rec.advance(
+        b, 1.0, 20, [&](const Sample& s) { rec_samples.push_back(s); }, true);
     rec.advance(b, 2.0, 20, [&](const Sample& s) { rec_samples.push_back(s); });
   }
   ASSERT_EQ(plain.size(), rec_samples.size());

@@ -3,9 +3,9 @@
 // and when re-rendered from a recording; another solver step changes the pictures only within
 // the golden tolerance; SIGINT half way leaves a decodable video holding every frame written as
 // PNG; bad input exits 2 with a clear message; golden check fails on a wrong baseline.
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -54,8 +54,10 @@ std::string sh(const std::string& cmd) {
 }
 
 std::string probe(const std::string& path) {
-  return sh("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-            "stream=width,height,r_frame_rate,nb_read_frames -of csv=p=0 '" + path + "'");
+  return sh(
+      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+      "stream=width,height,r_frame_rate,nb_read_frames -of csv=p=0 '" +
+      path + "'");
 }
 
 std::string tmpdir(const std::string& name) {
@@ -99,10 +101,11 @@ TEST(RenderCli, DeterministicAndIndependentOfOutputRateAndRecording) {
   ASSERT_EQ(run("render " + kDefault + " --out " + a + common).code, 0);
   ASSERT_EQ(run("render " + kDefault + " --out " + b + common + "--set output.rate_hz=7").code, 0);
   // Recorded at 10 frames/s, re-rendered without simulating.
-  auto r = run("simulate " + kDefault + " --out " + rec +
-               " --duration 3 --record --set render.fps=10");
+  auto r =
+      run("simulate " + kDefault + " --out " + rec + " --duration 3 --record --set render.fps=10");
   ASSERT_EQ(r.code, 0) << r.out;
-  r = run("render " + rec + " --width 160 --height 90 --start 2 --duration 0.5 --png-every 5 "
+  r = run("render " + rec +
+          " --width 160 --height 90 --start 2 --duration 0.5 --png-every 5 "
           "--no-video");
   ASSERT_EQ(r.code, 0) << r.out;
   for (const char* f : {"frame_000020.png", "frame_000025.png"}) {
@@ -123,9 +126,9 @@ TEST(RenderCli, SolverStepChangesPicturesOnlyWithinTolerance) {
   const std::string a = tmpdir("step-a"), b = tmpdir("step-b");
   const std::string common = kSmall + "--start 3 --duration 0.1 --png-every 1 --no-video ";
   ASSERT_EQ(run("render " + kDefault + " --out " + a + common).code, 0);
-  ASSERT_EQ(run("render " + kDefault + " --out " + b + common +
-                "--set solver.steps_per_period=160").code,
-            0);
+  ASSERT_EQ(
+      run("render " + kDefault + " --out " + b + common + "--set solver.steps_per_period=160").code,
+      0);
   const auto ia = bs::capture::read_png(a + "/frame_000030.png");
   const auto ib = bs::capture::read_png(b + "/frame_000030.png");
   const auto cmp = bs::capture::compare_images(ib, ia);
@@ -134,9 +137,9 @@ TEST(RenderCli, SolverStepChangesPicturesOnlyWithinTolerance) {
 
 TEST(RenderCli, InterruptLeavesDecodableVideoAndPngs) {
   const std::string d = tmpdir("sigint");
-  std::vector<std::string> args = {BUOYSCOPE_EXE, "render", kDefault, "--out", d,
-                                    "--width", "160", "--height", "90", "--fps", "10",
-                                    "--duration", "30", "--png-every", "1"};
+  std::vector<std::string> args = {BUOYSCOPE_EXE, "render",     kDefault,   "--out",       d,
+                                   "--width",     "160",        "--height", "90",          "--fps",
+                                   "10",          "--duration", "30",       "--png-every", "1"};
   std::vector<char*> argv;
   for (auto& s : args) argv.push_back(s.data());
   argv.push_back(nullptr);

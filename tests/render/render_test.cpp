@@ -9,9 +9,9 @@
 #include <filesystem>
 #include <set>
 
+#include "capture/png_io.hpp"
 #include "core/error.hpp"
 #include "physics/hull_surface.hpp"
-#include "capture/png_io.hpp"
 #include "render/renderer.hpp"
 
 using namespace bs;
@@ -78,7 +78,9 @@ void dump(const std::string& name, const Image& img) {
   capture::write_png(d + "/" + name + ".png", img);
 }
 
-bool reddish(const std::uint8_t* p) { return p[0] > 2 * p[1] && p[0] > 2 * p[2] && p[0] > 60; }
+bool reddish(const std::uint8_t* p) {
+  return p[0] > 2 * p[1] && p[0] > 2 * p[2] && p[0] > 60;
+}
 
 // Red somewhere within 2 pixels of px (the centre of a lit sphere may show the white highlight).
 bool reddish_near(const Image& img, const Vec2& px) {
@@ -225,7 +227,8 @@ TEST(Render, FreeSurfaceDrawnFromSnapshot) {
   const Image flat = renderer().render(s, o);
   for (size_t n = 0; n < fs.nodes.size(); ++n) {
     const Vec3& p = fs.nodes[n];
-    fs.disturbance_eta[n] = 0.03 * std::exp(-(p.x() * p.x() + (p.y() - 0.4) * (p.y() - 0.4)) / 0.02);
+    fs.disturbance_eta[n] =
+        0.03 * std::exp(-(p.x() * p.x() + (p.y() - 0.4) * (p.y() - 0.4)) / 0.02);
   }
   s.wave_amplitude = 0.03;
   const Image bump = renderer().render(s, o);
@@ -285,8 +288,8 @@ TEST(Camera, PresetsAndErrors) {
   EXPECT_THROW(render::camera_preset("fisheye", 0.25), InputError);
   EXPECT_TRUE(render::camera_preset("follow", 0.25).follow);
   // Follow: the view target moves with the hull.
-  const auto v = render::make_view(render::camera_preset("follow", 0.25), Vec3(5, 1, 0), 320, 180,
-                                   0.25);
+  const auto v =
+      render::make_view(render::camera_preset("follow", 0.25), Vec3(5, 1, 0), 320, 180, 0.25);
   EXPECT_NEAR(v.target.x(), 5, 1e-12);
   EXPECT_NEAR(v.target.y(), 1, 1e-12);
 }
