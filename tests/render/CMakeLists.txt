@@ -16,8 +16,3 @@ foreach(line ${golden_lines})
                    --only ${gname} --out ${BUOYSCOPE_SOURCE_DIR}/captures/test-output)
   set_tests_properties(golden.${gname} PROPERTIES LABELS "unit;golden")
 endforeach()
-# TMPLOCAL
-add_executable(try_perf /tmp/try_perf.cpp)
-target_link_libraries(try_perf PRIVATE buoyscope::render buoyscope::capture)
-add_executable(try_render /tmp/try_render.cpp)
-target_link_libraries(try_render PRIVATE buoyscope::render buoyscope::capture)
