@@ -2,10 +2,13 @@
 // (render + readback), PNG write time, and video export throughput of `render` (render + encode,
 // streamed) versus the plain ffmpeg program encoding the same raw frames with the same x264
 // preset and CRF, measured in one run. The scene is the default scenario (simulated snapshots).
-// usage: bench_render [frames (default 40)] [preset (default veryfast)]
+// usage: bench_render [frames (default 40)] [preset (default veryfast)] [msaa (default 4)]
+#include <sys/resource.h>
+
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -22,6 +25,10 @@ namespace {
 double now() {
   using namespace std::chrono;
   return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
+// Process CPU time (all threads): less sensitive than wall time to other load on the machine.
+double cpu() {
+  return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
 }
 }  // namespace
 
@@ -40,24 +47,27 @@ int main(int argc, char** argv) {
   render::FrameRenderer fr;
   std::printf("context: %s\n", fr.context_description().c_str());
   render::RenderOptions o = render::RenderOptions::from_params(params, model->hull.radius);
+  if (argc > 3) o.msaa = std::atoi(argv[3]);
   render::Image img;
   for (auto [w, h] : {std::pair{1280, 720}, std::pair{1920, 1080}}) {
     o.width = w;
     o.height = h;
     fr.render(snaps[0], o, img);  // warm-up (target allocation, shader JIT)
-    const double t0 = now();
+    const double t0 = now(), c0 = cpu();
     for (int k = 0; k < n; ++k) fr.render(snaps[static_cast<size_t>(k)], o, img);
-    const double ms = 1000 * (now() - t0) / n;
-    std::printf("render+readback %dx%d (msaa %d, hud on): %.1f ms/frame\n", w, h, o.msaa, ms);
+    const double ms = 1000 * (now() - t0) / n, cms = 1000 * (cpu() - c0) / n;
+    std::printf("render+readback %dx%d (msaa %d, hud on): %.1f ms/frame wall, %.1f ms CPU\n", w, h,
+                o.msaa, ms, cms);
   }
   o.width = 1280;
   o.height = 720;
   fr.render(snaps[0], o, img);
   {
     const int m = 10;
-    const double t0 = now();
+    const double t0 = now(), c0 = cpu();
     for (int k = 0; k < m; ++k) capture::write_png(dir + "/bench.png", img);
-    std::printf("PNG write 1280x720: %.1f ms\n", 1000 * (now() - t0) / m);
+    std::printf("PNG write 1280x720: %.1f ms wall, %.1f ms CPU\n", 1000 * (now() - t0) / m,
+                1000 * (cpu() - c0) / m);
   }
 
   // Raw frames for ffmpeg, rendered beforehand (not timed).
@@ -73,12 +83,20 @@ int main(int argc, char** argv) {
   const std::string cmd = "ffmpeg -v error -y -f rawvideo -pix_fmt rgba -s 1280x720 -r 30 -i " +
                           raw + " -c:v libx264 -preset " + preset + " -crf 20 -pix_fmt yuv420p " +
                           dir + "/ffmpeg.mp4";
+  auto child_cpu = [] {
+    rusage ru{};
+    getrusage(RUSAGE_CHILDREN, &ru);
+    return ru.ru_utime.tv_sec + ru.ru_stime.tv_sec +
+           1e-6 * (ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+  };
+  const double cc0 = child_cpu();
   double t0 = now();
   if (std::system(cmd.c_str()) != 0) {
     std::printf("ffmpeg failed: %s\n", cmd.c_str());
     return 1;
   }
   const double t_ffmpeg = now() - t0;
+  const double c_ffmpeg = child_cpu() - cc0;
 
   capture::RenderJob job;
   job.out_dir = dir;
@@ -89,16 +107,21 @@ int main(int argc, char** argv) {
   job.video_settings.preset = preset;
   job.video_settings.crf = 20;
   t0 = now();
+  const double c1 = cpu();
   const auto res = capture::run_render_job(
       job, [&](long k, double) { return snaps[static_cast<size_t>(k)]; }, fr);
   const double t_ours = now() - t0;
+  const double c_ours = cpu() - c1;
   std::printf("video export 1280x720, %d frames, x264 %s crf 20:\n", n, preset.c_str());
   std::printf("  ffmpeg program on raw frames: %.1f frames/s\n", n / t_ffmpeg);
   std::printf(
       "  buoyscope render+encode:      %.1f frames/s (render %.1f ms, encode %.1f ms "
       "per frame)\n",
       n / t_ours, 1000 * res.render_seconds / n, 1000 * res.video_seconds / n);
-  std::printf("  throughput ratio (buoyscope / ffmpeg): %.2f\n", t_ffmpeg / t_ours);
+  std::printf(
+      "  throughput ratio (buoyscope / ffmpeg): %.2f wall; CPU per frame %.1f ms vs "
+      "%.1f ms (ratio %.2f)\n",
+      t_ffmpeg / t_ours, 1000 * c_ours / n, 1000 * c_ffmpeg / n, c_ffmpeg / c_ours);
   std::filesystem::remove(raw);
   return 0;
 }

@@ -47,7 +47,7 @@ void write_png(const std::string& path, const render::Image& img, bool keep_alph
   png_set_IHDR(png, info, static_cast<png_uint_32>(img.width), static_cast<png_uint_32>(img.height),
                8, keep_alpha ? PNG_COLOR_TYPE_RGBA : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_set_compression_level(png, 6);
+  png_set_compression_level(png, 3);  // zlib level 3: about twice as fast as 6, ~10 % larger
   png_set_filter(png, 0, PNG_FILTER_SUB | PNG_FILTER_UP | PNG_FILTER_PAETH);
   png_write_info(png, info);
   for (int y = 0; y < img.height; ++y) {
