@@ -382,28 +382,56 @@ struct Renderer::Impl {
     double r0 = 1e300;
     for (const auto& q : loop) r0 = std::min(r0, (q - centre).norm());
     r0 = std::max(r0, 1e-3);
-    const double g_fine = 1.0 + 2 * kPi / static_cast<double>(m);
-    std::vector<double> scales = {1.0};
-    while (r0 * scales.back() < 3000.0)
-      scales.push_back(scales.back() * (r0 * scales.back() < 1.2 * fade_end ? g_fine : 1.6));
-    const int rings = static_cast<int>(scales.size()) - 1;
     std::vector<float> fv;
     std::vector<unsigned> fi;
-    for (int r = 0; r <= rings; ++r) {
-      for (size_t j = 0; j < m; ++j) {
-        const Vec2 q = centre + (loop[j] - centre) * scales[static_cast<size_t>(r)];
+    auto ring = [&](double scale, size_t step) {
+      for (size_t j = 0; j < m; j += step) {
+        const Vec2 q = centre + (loop[j] - centre) * scale;
         push(fv, Vec3(q.x(), q.y(), 0));
         push(fv, Vec3::UnitZ());
         fv.push_back(0);
       }
-    }
-    for (int r = 0; r < rings; ++r)
-      for (size_t j = 0; j < m; ++j) {
-        const unsigned a = static_cast<unsigned>(r * m + j);
-        const unsigned b = static_cast<unsigned>(r * m + (j + 1) % m);
-        fi.insert(fi.end(), {a, b, b + static_cast<unsigned>(m), a, b + static_cast<unsigned>(m),
-                             a + static_cast<unsigned>(m)});
+    };
+    auto strip = [&](unsigned a0, unsigned b0, unsigned n) {  // two rings of n vertices
+      for (unsigned j = 0; j < n; ++j) {
+        const unsigned a = a0 + j, b = a0 + (j + 1) % n, c = b0 + j, d = b0 + (j + 1) % n;
+        fi.insert(fi.end(), {a, b, d, a, d, c});
       }
+    };
+    // Fine rings (cells about as long as wide) while the waves still displace the surface, then
+    // rings with a quarter of the points (the surface is flat there, so the T-junctions of the
+    // transition leave no gaps) growing fast out to ~3 km: far fewer tiny triangles to rasterize.
+    const double g_fine = 1.0 + 2 * kPi / static_cast<double>(m);
+    double scale = 1;
+    unsigned prev = 0;
+    ring(scale, 1);
+    while (r0 * scale < 1.05 * fade_end) {
+      scale *= g_fine;
+      ring(scale, 1);
+      strip(prev, prev + static_cast<unsigned>(m), static_cast<unsigned>(m));
+      prev += static_cast<unsigned>(m);
+    }
+    const size_t step = m % 4 == 0 ? 4 : 1;
+    const unsigned mc = static_cast<unsigned>(m / step);
+    scale *= 1.25;
+    ring(scale, step);
+    const unsigned coarse0 = prev + static_cast<unsigned>(m);
+    for (unsigned j = 0; j < mc; ++j) {  // fine ring -> coarse ring
+      const unsigned c = coarse0 + j, cn = coarse0 + (j + 1) % mc;
+      for (unsigned i = 0; i < step; ++i) {
+        const unsigned f = prev + static_cast<unsigned>((j * step + i) % m);
+        const unsigned fn = prev + static_cast<unsigned>((j * step + i + 1) % m);
+        fi.insert(fi.end(), {f, fn, c});
+      }
+      fi.insert(fi.end(), {prev + static_cast<unsigned>(((j + 1) * step) % m), cn, c});
+    }
+    unsigned cur = coarse0;
+    while (r0 * scale < 3000.0) {
+      scale *= 1.25;
+      ring(scale, step);
+      strip(cur, cur + mc, mc);
+      cur += mc;
+    }
     far.upload(fv, fi);
   }
 
@@ -495,7 +523,7 @@ struct Renderer::Impl {
     // Water: near field coloured by elevation, far field to the horizon.
     Vec2 centre;
     const double lambda = s.waves.k > 0 ? 2 * kPi / s.waves.k : 1.0;
-    build_surface(s, o, 10 * lambda, centre);
+    build_surface(s, o, 4 * lambda, centre);
     const double scale = std::max({s.wave_amplitude, s.waves.amplitude, 0.05 * R});
     glEnable(GL_BLEND);
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
@@ -510,8 +538,8 @@ struct Renderer::Impl {
     near.draw(GL_TRIANGLES);
     water.set("u_analytic", 1);
     water.set("u_grid_center", centre);
-    water.set("u_fade_start", 5 * lambda);
-    water.set("u_fade_end", 10 * lambda);
+    water.set("u_fade_start", 2 * lambda);
+    water.set("u_fade_end", 4 * lambda);
     water.set("u_alpha", 0.80f);
     far.draw(GL_TRIANGLES);
     glDisable(GL_POLYGON_OFFSET_FILL);
