@@ -71,18 +71,43 @@ void write_png(const std::string& path, const render::Image& img, bool keep_alph
 }
 
 render::Image read_png(const std::string& path) {
-  png_image im;
-  std::memset(&im, 0, sizeof im);
-  im.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_file(&im, path.c_str()))
-    throw InputError(path + ": cannot read PNG (" + im.message + ")");
-  im.format = PNG_FORMAT_RGBA;
-  render::Image img(static_cast<int>(im.width), static_cast<int>(im.height));
-  if (!png_image_finish_read(&im, nullptr, img.rgba.data(), 0, nullptr)) {
-    std::string msg = im.message;
-    png_image_free(&im);
-    throw InputError(path + ": cannot decode PNG (" + msg + ")");
+  // Low-level libpng reading: the stored values as they are (the simplified API would apply a
+  // file's gAMA/cHRM chunks, which must not change what the image comparison sees).
+  File file;
+  file.f = std::fopen(path.c_str(), "rb");
+  if (!file.f) throw InputError(path + ": cannot read PNG (" + std::strerror(errno) + ")");
+  unsigned char sig[8];
+  if (std::fread(sig, 1, 8, file.f) != 8 || png_sig_cmp(sig, 0, 8) != 0)
+    throw InputError(path + ": cannot read PNG (not a PNG file)");
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!png || !info) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    throw InputError(path + ": libpng cannot start");
   }
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    throw InputError(path + ": cannot decode PNG (corrupt data)");
+  }
+  png_init_io(png, file.f);
+  png_set_sig_bytes(png, 8);
+  png_read_png(png, info,
+               PNG_TRANSFORM_STRIP_16 | PNG_TRANSFORM_PACKING | PNG_TRANSFORM_EXPAND |
+                   PNG_TRANSFORM_GRAY_TO_RGB,
+               nullptr);
+  const int w = static_cast<int>(png_get_image_width(png, info));
+  const int h = static_cast<int>(png_get_image_height(png, info));
+  const int ch = png_get_channels(png, info);
+  png_bytepp rows = png_get_rows(png, info);
+  render::Image img(w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const png_byte* p = rows[y] + static_cast<size_t>(x) * ch;
+      std::uint8_t* q = img.pixel(x, y);
+      q[0] = p[0], q[1] = p[1], q[2] = p[2];
+      q[3] = ch == 4 ? p[3] : 255;
+    }
+  png_destroy_read_struct(&png, &info, nullptr);
   return img;
 }
 

@@ -354,3 +354,30 @@ TEST(Record, RecordingDoesNotChangeTheRun) {
   ASSERT_EQ(rd.frames(), 25);  // k = 0..24 at 12 frames/s up to 2 s
   for (long k = 0; k < 25; ++k) EXPECT_DOUBLE_EQ(rd.frame(k).t, k / 12.0);
 }
+
+TEST(Video, ColoursSurviveEncoding) {
+  // BT.709 limited-range conversion and its tags: ffmpeg decodes our frame back to the same
+  // colours (mean absolute error over RGB < 3 levels; chroma subsampling blurs the edges only).
+  const std::string d = tmpdir("video-colour");
+  capture::VideoSettings vs;
+  vs.width = 128;
+  vs.height = 96;
+  vs.fps = 10;
+  vs.crf = 10;
+  const Image src = pattern(128, 96);
+  {
+    capture::VideoEncoder enc(d + "/c.mp4", vs);
+    for (int f = 0; f < 5; ++f) enc.add(src);
+  }
+  EXPECT_EQ(sh("ffmpeg -v error -y -i '" + d + "/c.mp4' -vframes 1 '" + d + "/c.png'"), "");
+  const Image back = capture::read_png(d + "/c.png");
+  ASSERT_EQ(back.width, 128);
+  double sum = 0;
+  for (int y = 0; y < 96; ++y)
+    for (int x = 0; x < 128; ++x)
+      for (int c = 0; c < 3; ++c) sum += std::abs(back.pixel(x, y)[c] - src.pixel(x, y)[c]);
+  EXPECT_LT(sum / (128 * 96 * 3), 3.0);
+  EXPECT_EQ(sh("ffprobe -v error -show_entries stream=color_space,color_range -of csv=p=0 '" + d +
+               "/c.mp4'"),
+            "tv,bt709\n");
+}
