@@ -124,7 +124,10 @@ TEST(RenderCli, DeterministicAndIndependentOfOutputRateAndRecording) {
 
 TEST(RenderCli, SolverStepChangesPicturesOnlyWithinTolerance) {
   const std::string a = tmpdir("step-a"), b = tmpdir("step-b");
-  const std::string common = kSmall + "--start 3 --duration 0.1 --png-every 1 --no-video ";
+  // Prescribed hull motion: the remaining difference is the pendulum's integration error.
+  const std::string common = kSmall +
+                             "--start 3 --duration 0.1 --png-every 1 --no-video "
+                             "--set hydro.model='\"prescribed\"' ";
   ASSERT_EQ(run("render " + kDefault + " --out " + a + common).code, 0);
   ASSERT_EQ(
       run("render " + kDefault + " --out " + b + common + "--set solver.steps_per_period=160").code,
