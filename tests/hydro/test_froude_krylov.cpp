@@ -66,5 +66,6 @@ TEST(FroudeKrylov, HeaveForceOnFixedHemisphere) {
                 k * a, amp, ref, 100 * (amp / ref - 1));
     EXPECT_NEAR(amp, ref, 0.02 * ref);
     EXPECT_LT(std::abs(ss), 0.01 * ref);  // in phase with the elevation at the centre
+    EXPECT_GT(cc, 0.0);                   // upward under a crest
   }
 }
