@@ -1,0 +1,199 @@
+// Frame loop: source -> renderer -> PNG / MP4 (see render_job.hpp).
+#include "capture/render_job.hpp"
+
+#include <chrono>
+#include <condition_variable>
+#include <csignal>
+#include <cstdio>
+#include <deque>
+#include <exception>
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "capture/png_io.hpp"
+#include "core/error.hpp"
+
+namespace bs::capture {
+
+namespace {
+volatile std::sig_atomic_t g_interrupt = 0;
+using Handler = void (*)(int);
+Handler g_prev_int = SIG_DFL, g_prev_term = SIG_DFL;
+
+extern "C" void on_signal(int sig) {
+  g_interrupt = 1;
+  std::signal(sig, SIG_DFL);  // a second signal ends the process the usual way
+}
+
+double now() {
+  using namespace std::chrono;
+  return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
+}  // namespace
+
+InterruptGuard::InterruptGuard() {
+  g_interrupt = 0;
+  g_prev_int = std::signal(SIGINT, on_signal);
+  g_prev_term = std::signal(SIGTERM, on_signal);
+}
+InterruptGuard::~InterruptGuard() {
+  std::signal(SIGINT, g_prev_int == SIG_ERR ? SIG_DFL : g_prev_int);
+  std::signal(SIGTERM, g_prev_term == SIG_ERR ? SIG_DFL : g_prev_term);
+}
+bool InterruptGuard::requested() {
+  return g_interrupt != 0;
+}
+void InterruptGuard::reset() {
+  g_interrupt = 0;
+}
+
+std::string frame_png_name(long k) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "frame_%06ld.png", k);
+  return buf;
+}
+
+namespace {
+
+// Writes frames (PNG, video) on a second thread so that rendering the next frame overlaps with
+// encoding this one. At most two frames wait; images are recycled, so memory stays flat.
+class FrameWriter {
+ public:
+  FrameWriter(const RenderJob& job, VideoEncoder* video) : job_(job), video_(video) {
+    thread_ = std::thread([this] { loop(); });
+  }
+  ~FrameWriter() {
+    try {
+      finish();
+    } catch (...) {
+    }
+  }
+  render::Image take_buffer() {
+    std::lock_guard<std::mutex> lock(m_);
+    if (free_.empty()) return {};
+    render::Image img = std::move(free_.back());
+    free_.pop_back();
+    return img;
+  }
+  void push(long k, render::Image&& img) {
+    std::unique_lock<std::mutex> lock(m_);
+    cv_.wait(lock, [&] { return queue_.size() < 2 || error_; });
+    if (error_) std::rethrow_exception(error_);
+    queue_.emplace_back(k, std::move(img));
+    cv_.notify_all();
+  }
+  void finish() {
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      if (!thread_.joinable()) return;
+      done_ = true;
+      cv_.notify_all();
+    }
+    thread_.join();
+    if (error_) std::rethrow_exception(error_);
+  }
+  long pngs = 0;
+  double png_seconds = 0, video_seconds = 0;
+
+ private:
+  void loop() {
+    for (;;) {
+      std::pair<long, render::Image> item;
+      {
+        std::unique_lock<std::mutex> lock(m_);
+        cv_.wait(lock, [&] { return !queue_.empty() || done_; });
+        if (queue_.empty()) return;
+        item = std::move(queue_.front());
+        queue_.pop_front();
+        cv_.notify_all();
+      }
+      try {
+        const long k = item.first;
+        double a = now();
+        if (job_.png_every > 0 && k % job_.png_every == 0) {
+          write_png(job_.out_dir + "/" + frame_png_name(k), item.second);
+          ++pngs;
+        }
+        const double b = now();
+        png_seconds += b - a;
+        if (video_) video_->add(item.second);
+        video_seconds += now() - b;
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(m_);
+        error_ = std::current_exception();
+        queue_.clear();
+        cv_.notify_all();
+        return;
+      }
+      std::lock_guard<std::mutex> lock(m_);
+      free_.push_back(std::move(item.second));
+    }
+  }
+
+  const RenderJob& job_;
+  VideoEncoder* video_;
+  std::thread thread_;
+  std::mutex m_;
+  std::condition_variable cv_;
+  std::deque<std::pair<long, render::Image>> queue_;
+  std::vector<render::Image> free_;
+  bool done_ = false;
+  std::exception_ptr error_;
+};
+
+}  // namespace
+
+RenderResult run_render_job(const RenderJob& job, const FrameSource& source,
+                            render::FrameRenderer& renderer, const FrameDone& done) {
+  RenderResult res;
+  const double t0 = now();
+  std::filesystem::create_directories(job.out_dir);
+  std::unique_ptr<VideoEncoder> video;
+  if (!job.video.empty()) {
+    VideoSettings vs = job.video_settings;
+    vs.width = job.view.width;
+    vs.height = job.view.height;
+    vs.fps = job.fps;
+    video = std::make_unique<VideoEncoder>(job.out_dir + "/" + job.video, vs);
+  }
+  FrameWriter writer(job, video.get());
+  try {
+    for (long i = 0; i < job.frame_count; ++i) {
+      if (InterruptGuard::requested()) {
+        res.interrupted = true;
+        break;
+      }
+      const long k = job.first_frame + i;
+      const double t = static_cast<double>(k) / job.fps;
+      const FrameSnapshot snap = source(k, t);
+      render::Image img = writer.take_buffer();
+      const double a = now();
+      renderer.render(snap, job.view, img);
+      res.render_seconds += now() - a;
+      writer.push(k, std::move(img));
+      ++res.frames;
+      if (done) done(res.frames, job.frame_count);
+    }
+  } catch (...) {
+    // Keep what was rendered: drain the writer, finalize the video, then report the error.
+    try {
+      writer.finish();
+    } catch (...) {
+    }
+    if (video) video->finish();
+    throw;
+  }
+  writer.finish();
+  const double a = now();
+  if (video) video->finish();
+  res.pngs = writer.pngs;
+  res.png_seconds = writer.png_seconds;
+  res.video_seconds = writer.video_seconds + (now() - a);
+  res.seconds = now() - t0;
+  return res;
+}
+
+}  // namespace bs::capture
