@@ -3,6 +3,8 @@
 #include "bim/weak_scatterer.hpp"
 
 #include <chrono>
+#include <stdexcept>
+#include <string>
 
 #include "hydro/added_mass.hpp"
 #include "hydro/drag.hpp"
@@ -40,7 +42,22 @@ void WeakScatterer::geometry(const BodyState& b) {
   nb_ = 0;
   if (hull_) {
     hydro::transform_points(hull_->vertices, b.R, b.x, hull_pts_);
-    hydro::clip_mesh(hull_pts_, hull_->faces, hydro::WaveLevel(waves_, t), wet_);
+    hydro::clip_mesh(hull_pts_, hull_->faces, hydro::WaveLevel(waves_, t), raw_wet_);
+    // Keep well-formed polygons only (a vanishing cut sliver has no usable normal).
+    wet_.clear();
+    wet_.waterline = raw_wet_.waterline;
+    for (int p = 0; p < raw_wet_.count(); ++p) {
+      const hydro::PanelGeom& g = raw_wet_.geom[p];
+      if (!(g.area > 1e-10 * g.diameter * g.diameter) || !g.normal.allFinite() ||
+          !g.centroid.allFinite())
+        continue;
+      const Vec3* v = raw_wet_.poly(p);
+      wet_.points.insert(wet_.points.end(), v, v + raw_wet_.size(p));
+      wet_.start.push_back(static_cast<int>(wet_.points.size()));
+      wet_.face.push_back(raw_wet_.face[p]);
+      wet_.geom.push_back(g);
+      wet_.cut.push_back(raw_wet_.cut[p]);
+    }
     nb_ = wet_.count();
   }
   const Vec2 c = b.x.head<2>();
@@ -182,7 +199,19 @@ void WeakScatterer::evaluate(const BodyState& b, const double* y, double* ydot, 
       B(row, 11 + k) = c2(k);
     }
   }
-  solver_.solve(A_, B, X_, same);
+  if (!same && !A_.allFinite())
+    throw std::runtime_error("weak-scatterer BIM: non-finite influence matrix at t = " +
+                             std::to_string(t) + " (" + std::to_string(nf_) + " nodes, " +
+                             std::to_string(nb_) + " wet panels)");
+  try {
+    solver_.solve(A_, B, X_, same);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(std::string(e.what()) + " in the weak-scatterer BIM at t = " +
+                             std::to_string(t) + " (" + std::to_string(nf_) + " nodes, " +
+                             std::to_string(nb_) + " wet panels, body at " +
+                             std::to_string(b.x.x()) + ", " + std::to_string(b.x.y()) + ", " +
+                             std::to_string(b.x.z()) + ")");
+  }
   timings_.solve += seconds_since(t0);
   t0 = Clock::now();
 

@@ -132,7 +132,7 @@ class WeakScatterer {
   int nf_ = 0, nb_ = 0;
   // Geometry of the current evaluation.
   std::vector<Vec3> node_, source_, hull_pts_;
-  hydro::WetSurface wet_;
+  hydro::WetSurface wet_, raw_wet_;
   std::vector<Vec3> wl_centre_unused_;
   // Matrices: A (N x N), Gz (nf x N) vertical velocity at nodes, Pb (nb x N) potential at
   // centroids, Gb[3] (nb x N) gradient at centroids.
