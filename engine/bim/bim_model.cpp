@@ -106,24 +106,24 @@ class WeakScattererModel final : public HydroModel {
     const FreeSurfaceGrid& g = bim_->grid();
     const Waves& w = bim_->waves();
     FreeSurfaceSnapshot& fs = s.free_surface;
+    // Active nodes only (the ones inside the waterline carry no unknowns), renumbered.
     const int N = g.size();
-    fs.nx = g.nx();
-    fs.ny = g.ny();
-    fs.nodes.resize(N);
-    fs.sources.resize(N);
-    fs.disturbance_eta.assign(y, y + N);
-    fs.disturbance_phi.assign(y + N, y + 2 * N);
     const std::vector<char>& act = bim_->active();
+    std::vector<int> id(N, -1);
+    fs = FreeSurfaceSnapshot{};
     for (int i = 0; i < N; ++i) {
+      if (!act[i]) continue;
+      id[i] = static_cast<int>(fs.nodes.size());
       const Vec2 p = k.position.head<2>() + g.offset(i);
-      fs.nodes[i] = Vec3(p.x(), p.y(), w.elevation(p.x(), p.y(), k.t));
-      fs.sources[i] = fs.nodes[i] + Vec3(0, 0, g.desing(i));
-      if (!act[i]) fs.disturbance_eta[i] = fs.disturbance_phi[i] = 0;
+      fs.nodes.emplace_back(p.x(), p.y(), w.elevation(p.x(), p.y(), k.t));
+      fs.sources.push_back(fs.nodes.back() + Vec3(0, 0, g.desing(i)));
+      fs.disturbance_eta.push_back(y[i]);
+      fs.disturbance_phi.push_back(y[N + i]);
     }
-    fs.triangles.clear();
     for (const auto& c : g.cells()) {
-      if (act[c[0]] && act[c[1]] && act[c[2]]) fs.triangles.push_back({c[0], c[1], c[2]});
-      if (act[c[0]] && act[c[2]] && act[c[3]]) fs.triangles.push_back({c[0], c[2], c[3]});
+      const int a = id[c[0]], b = id[c[1]], cc = id[c[2]], d = id[c[3]];
+      if (a >= 0 && b >= 0 && cc >= 0) fs.triangles.push_back({a, b, cc});
+      if (a >= 0 && cc >= 0 && d >= 0) fs.triangles.push_back({a, cc, d});
     }
     const hydro::WetSurface& wet = bim_->wet();
     const std::vector<double>& pr = bim_->panel_pressure();
