@@ -1,0 +1,140 @@
+// Embedded interpreter; see host.hpp.
+#include "script/host.hpp"
+
+#include <pybind11/embed.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "core/error.hpp"
+#include "registry.hpp"
+
+namespace py = pybind11;
+
+PYBIND11_EMBEDDED_MODULE(buoyscope, m) {
+  bs::script::bind_buoyscope(m);
+  m.attr("embedded") = true;
+}
+
+namespace bs::script {
+
+namespace {
+
+// Prints the traceback of the active Python error; returns the exit code it stands for.
+int report(py::error_already_set& e) {
+  if (e.matches(PyExc_SystemExit)) {
+    py::object code = e.value().attr("code");
+    if (code.is_none()) return 0;
+    if (py::isinstance<py::int_>(code)) return code.cast<int>();
+    std::cerr << std::string(py::str(code)) << "\n";
+    return 1;
+  }
+  try {
+    py::object tb = py::module_::import("traceback");
+    py::object lines = tb.attr("format_exception")(e.type(), e.value(), e.trace());
+    std::cerr << py::str("").attr("join")(lines).cast<std::string>() << std::flush;
+  } catch (...) {
+    std::cerr << e.what() << "\n";
+  }
+  py::object mod = py::module_::import("buoyscope");
+  return PyErr_GivenExceptionMatches(e.type().ptr(), mod.attr("InputError").ptr()) ? 2 : 1;
+}
+
+}  // namespace
+
+struct Host::Impl {
+  py::scoped_interpreter interp{false};  // no Python signal handlers: Ctrl-C stops the app
+  py::module_ mod;
+};
+
+Host::Host() : impl_(std::make_unique<Impl>()) {
+  impl_->mod = py::module_::import("buoyscope");
+}
+
+Host::~Host() {
+  registry().clear_callbacks();
+  registry().explorer.reset();
+  registry().panel->clear();
+  impl_->mod = py::module_();
+}
+
+int Host::run_file(const std::string& path, const std::vector<std::string>& args) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open script");
+  std::string source((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  try {
+    py::module_ sys = py::module_::import("sys");
+    py::list argv;
+    argv.append(path);
+    for (const auto& a : args) argv.append(a);
+    sys.attr("argv") = argv;
+    const std::string dir = std::filesystem::absolute(path).parent_path().string();
+    sys.attr("path").attr("insert")(0, dir);
+    py::dict g;
+    g["__name__"] = "__main__";
+    g["__file__"] = path;
+    g["__builtins__"] = py::module_::import("builtins");
+    g["buoyscope"] = impl_->mod;
+    g["bs"] = impl_->mod;
+    py::object builtins = py::module_::import("builtins");
+    py::object code = builtins.attr("compile")(py::bytes(source), path, "exec");
+    builtins.attr("exec")(code, g);
+    // Flush Python's buffered output before the C++ side writes more.
+    sys.attr("stdout").attr("flush")();
+    sys.attr("stderr").attr("flush")();
+    return 0;
+  } catch (py::error_already_set& e) {
+    const int rc = report(e);
+    py::module_ sys = py::module_::import("sys");
+    sys.attr("stdout").attr("flush")();
+    return rc;
+  }
+}
+
+void Host::set_explorer(std::shared_ptr<ui::Session> s) {
+  registry().explorer = std::move(s);
+}
+
+std::shared_ptr<ui::Panel> Host::panel() const {
+  return registry().panel;
+}
+
+bool Host::call_frame_callbacks() {
+  auto& cbs = registry().frame_callbacks;
+  bool ok = true;
+  for (size_t i = 0; i < cbs.size();) {
+    try {
+      cbs[i](py::cast(registry().explorer));
+      ++i;
+    } catch (py::error_already_set& e) {
+      std::cerr << "buoyscope: per-frame callback raised; it is removed:\n";
+      report(e);
+      cbs.erase(cbs.begin() + static_cast<long>(i));
+      ok = false;
+    }
+  }
+  return ok;
+}
+
+bool Host::call_key(const std::string& key) {
+  for (auto& b : registry().keys) {
+    if (b.key != key) continue;
+    try {
+      b.fn(py::cast(registry().explorer));
+    } catch (py::error_already_set& e) {
+      std::cerr << "buoyscope: key '" << key << "' callback raised:\n";
+      report(e);
+    }
+    return true;
+  }
+  return false;
+}
+
+std::vector<std::pair<std::string, std::string>> Host::key_help() const {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto& b : registry().keys) out.emplace_back(b.key, b.help);
+  return out;
+}
+
+}  // namespace bs::script

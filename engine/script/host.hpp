@@ -1,0 +1,44 @@
+// The embedded Python interpreter used by `buoyscope script` and `buoyscope explore --script`:
+// the `buoyscope` module is built in (the same bindings as the extension module), scripts run
+// as __main__ with `buoyscope` and `bs` pre-imported. An uncaught exception prints Python's
+// traceback (file and line) and gives a non-zero exit code; files already written are kept.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace bs::ui {
+class Panel;
+class Session;
+}  // namespace bs::ui
+
+namespace bs::script {
+
+class Host {
+ public:
+  Host();  // starts the interpreter (one Host per process)
+  ~Host();
+  Host(const Host&) = delete;
+  Host& operator=(const Host&) = delete;
+
+  // Runs FILE with sys.argv = [FILE, args...]. Returns 0, the SystemExit code, 2 for an uncaught
+  // buoyscope.InputError, 1 for any other exception (traceback printed to stderr).
+  int run_file(const std::string& path, const std::vector<std::string>& args);
+
+  // Explorer integration.
+  void set_explorer(std::shared_ptr<ui::Session> s);
+  std::shared_ptr<ui::Panel> panel() const;  // what the script declared (may be empty)
+  // Calls the per-frame callbacks; a callback that raises prints its traceback and is removed.
+  // Returns false when one raised.
+  bool call_frame_callbacks();
+  // Runs the script binding for `key` (normalized name); false when unbound.
+  bool call_key(const std::string& key);
+  std::vector<std::pair<std::string, std::string>> key_help() const;  // (key, help)
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace bs::script

@@ -1,0 +1,244 @@
+// Explorer session: parameter changes with per-parameter apply rules; see session.hpp.
+#include "ui/session.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "physics/analysis.hpp"
+
+namespace bs::ui {
+
+Apply apply_mode(const std::string& key) {
+  auto starts = [&](const char* p) { return key.rfind(p, 0) == 0; };
+  if (starts("pto.") || starts("external.")) return Apply::Live;
+  if (starts("render.") || key == "output.dir") return Apply::View;
+  return Apply::Reset;
+}
+
+const char* apply_name(Apply a) {
+  switch (a) {
+    case Apply::Live:
+      return "live";
+    case Apply::Reset:
+      return "reset";
+    case Apply::View:
+      return "view";
+  }
+  return "?";
+}
+
+Session::Session(ParamSet params, std::string source)
+    : params_(std::move(params)), source_(std::move(source)) {
+  rebuild(false);
+}
+
+void Session::rebuild(bool live) {
+  auto model = std::make_shared<const Model>(Model::build(params_, source_));
+  if (!live || !sim_ || sim_->state().step == 0) {
+    // Fresh run at t = 0 (a live change before the first step is the same as a restart).
+    model_ = model;
+    sim_ = std::make_unique<Simulation>(model_);
+    samples_.clear();
+    started_ = false;
+    ends_ = {};
+    segment_start_ = 0;
+    ++generation_;
+    return;
+  }
+  // Continue from the current state with the new model.
+  flush_pending();
+  State s = sim_->state();
+  auto sim = std::make_unique<Simulation>(model);
+  s.history.clear();  // derivatives of the old model: restart the multistep method
+  using L = StateLayout;
+  const bool pend = sim->dynamics().has_pendulum();
+  const double t = s.t;
+  s.mode = ClutchMode::Free;
+  s.slip_dir = 0;
+  s.pto_torque = 0;
+  if (pend && model->pto.type == PtoType::Hysteresis) {
+    const double rate = s.y[L::ETA_DOT];
+    if (rate != 0) {
+      s.mode = ClutchMode::Slipping;
+      s.slip_dir = rate > 0 ? 1 : -1;
+      s.pto_torque = -model->pto.torque * s.slip_dir;
+    } else {
+      const double tn = sim->clutch_torque_needed(t, s.y);
+      if (std::abs(tn) <= model->pto.torque) {
+        s.mode = ClutchMode::Locked;
+        s.pto_torque = tn;
+      } else {
+        s.mode = ClutchMode::Slipping;
+        s.slip_dir = tn > 0 ? -1 : 1;
+        s.pto_torque = -model->pto.torque * s.slip_dir;
+      }
+    }
+  } else if (pend && model->pto.type == PtoType::Linear) {
+    s.pto_torque = -model->pto.damping * s.y[L::ETA_DOT];
+  }
+  sim->set_state(s);
+  model_ = model;
+  sim_ = std::move(sim);
+  ends_ = {};
+  segment_start_ = t;
+}
+
+Apply Session::set(const std::string& key, const ParamValue& v, const std::string& origin) {
+  const ParamSet old = params_;
+  params_.set(key, v, origin);  // validates type and range
+  const Apply a = apply_mode(key);
+  try {
+    if (a != Apply::View) rebuild(a == Apply::Live);
+  } catch (...) {
+    params_ = old;
+    throw;
+  }
+  const ParamSpec* spec = params_.table().find(key);
+  changes_.push_back({time(), key, ParamSet::format_value(*spec, params_.value(key)), a});
+  return a;
+}
+
+Apply Session::apply_override(const std::string& assignment) {
+  ParamSet tmp = params_;
+  tmp.apply_override(assignment);
+  const std::string key = assignment.substr(0, assignment.find('='));
+  auto trim = [](std::string s) {
+    s.erase(0, s.find_first_not_of(" \t"));
+    s.erase(s.find_last_not_of(" \t") + 1);
+    return s;
+  };
+  const std::string k = trim(key);
+  return set(k, tmp.value(k), "--set " + assignment);
+}
+
+void Session::reset() {
+  rebuild(false);
+}
+
+void Session::record(const Sample& s) {
+  samples_.push_back(s);
+  if (on_sample) on_sample(s);
+}
+
+void Session::flush_pending() {
+  if (!started_) return;
+  sim_->advance_to(sim_->time(), model_->output_rate, [this](const Sample& s) { record(s); });
+}
+
+void Session::advance_to(double t_end) {
+  const bool first = !started_;
+  started_ = true;
+  sim_->advance_to(
+      t_end, model_->output_rate, [this](const Sample& s) { record(s); }, first);
+}
+
+void Session::step(int n) {
+  for (int i = 0; i < n; ++i) {
+    if (!started_) advance_to(sim_->time());  // the t = 0 sample
+    sim_->step();
+    advance_to(sim_->time());
+  }
+}
+
+void Session::run_to(double t_end) {
+  const AnalysisWindow w = AnalysisWindow::for_model(*model_, t_end);
+  const double eps = 1e-9 * sim_->dt();
+  const int gen = generation_;
+  if (time() <= w.t0 + eps) {
+    advance_to(w.t0);
+    const Sample s0 = sim_->sample_at(w.t0);
+    advance_to(t_end);
+    if (gen == generation_) {
+      ends_.valid = true;
+      ends_.t1 = t_end;
+      ends_.s0 = s0;
+      ends_.s1 = sim_->sample_at(t_end);
+    }
+  } else {
+    advance_to(t_end);
+  }
+}
+
+FrameSnapshot Session::snapshot() const {
+  return sim_->snapshot_at(sim_->time());
+}
+
+Sample interpolate_samples(const std::vector<Sample>& s, double t) {
+  if (s.empty()) return Sample{};
+  if (t <= s.front().t) return s.front();
+  if (t >= s.back().t) return s.back();
+  auto it =
+      std::lower_bound(s.begin(), s.end(), t, [](const Sample& a, double x) { return a.t < x; });
+  const Sample& b = *it;
+  const Sample& a = *(it - 1);
+  const double u = (t - a.t) / (b.t - a.t);
+  Sample r = a;
+  r.t = t;
+  r.position = (1 - u) * a.position + u * b.position;
+  r.energy_absorbed = (1 - u) * a.energy_absorbed + u * b.energy_absorbed;
+  for (size_t i = 0; i < r.markers.size() && i < b.markers.size(); ++i)
+    r.markers[i] = (1 - u) * a.markers[i] + u * b.markers[i];
+  return r;
+}
+
+std::string Session::summary_json() const {
+  const double T = time();
+  RunAnalysis a(*model_, T);
+  for (const auto& s : samples_) a.add(s);
+  const bool exact = ends_.valid && std::abs(ends_.t1 - T) <= 1e-9 * std::max(1.0, T);
+  const auto& w = a.window();
+  if (exact) {
+    a.set_window_ends(ends_.s0, ends_.s1);
+  } else {
+    Sample s1 = sim_->sample_now();
+    Sample s0 = interpolate_samples(samples_, w.t0);
+    if (!samples_.empty() && w.t0 < samples_.front().t) s0 = samples_.front();
+    a.set_window_ends(s0, s1);
+  }
+  std::string j = a.json();
+  // Say how the window ends were obtained (the CLI's summary has exact ends).
+  const size_t last = j.rfind('}');
+  const size_t prev = j.find_last_not_of(" \n", last - 1);
+  j.insert(prev + 1,
+           std::string(",\n  \"window_ends\": \"") + (exact ? "exact" : "interpolated") + "\"");
+  return j;
+}
+
+LiveSummary Session::live_summary(int max_periods) const {
+  LiveSummary r;
+  const Model& m = *model_;
+  r.wave_power_per_metre = m.waves.power_per_metre(m.rho);
+  if (samples_.size() < 2 || !m.waves.enabled()) return r;
+  const double T = m.waves.period();
+  const double t1 = samples_.back().t;
+  const double start = std::max(segment_start_, m.waves.ramp_time());
+  const int n = std::min(max_periods, static_cast<int>(std::floor((t1 - start) / T + 1e-9)));
+  if (n < 1) return r;
+  r.periods = n;
+  r.t1 = t1;
+  r.t0 = t1 - n * T;
+  const Sample s0 = interpolate_samples(samples_, r.t0);
+  const Sample& s1 = samples_.back();
+  const double dt = r.t1 - r.t0;
+  r.mean_power = (s1.energy_absorbed - s0.energy_absorbed) / dt;
+  const Vec2 d = m.waves.direction();
+  const Vec3 dx = s1.position - s0.position;
+  r.drift_speed = (dx.x() * d.x() + dx.y() * d.y()) / dt;
+  r.capture_width_ratio = r.wave_power_per_metre > 0
+                              ? r.mean_power / (r.wave_power_per_metre * 2 * m.hull.radius)
+                              : NAN;
+  double plo = 1e300, phi = -1e300, zlo = 1e300, zhi = -1e300;
+  for (auto it = samples_.rbegin(); it != samples_.rend() && it->t >= r.t0 - 1e-12; ++it) {
+    plo = std::min(plo, it->euler.y());
+    phi = std::max(phi, it->euler.y());
+    zlo = std::min(zlo, it->position.z());
+    zhi = std::max(zhi, it->position.z());
+  }
+  r.pitch_amplitude = 0.5 * (phi - plo);
+  r.heave_amplitude = 0.5 * (zhi - zlo);
+  return r;
+}
+
+}  // namespace bs::ui

@@ -1,0 +1,114 @@
+// An explorer session: the current ParamSet, the immutable Model built from it and the running
+// Simulation, with one rule per parameter for what a change does (docs/architecture.md
+// "Explorer session"). The ImGui panel, the Python module and headless scripts all change a run
+// through Session::set, so the window, scripts and `--set` agree exactly.
+//   Live  - pto.* and external.*: a new Model is built and the run continues from the current
+//           State (pose, velocities, pendulum, energy integrals; multistep history restarted,
+//           clutch stick/slip re-evaluated for the new torque). At t = 0 this is a plain restart.
+//   Reset - everything else (waves.*, pendulum.*, hull.*, hydro.*, initial.*, solver.*, ...):
+//           the run restarts at t = 0 with the new value (the wave ramp starts again). A wave
+//           frequency change resets because the Model, the time step (T / steps_per_period) and
+//           the wave field are immutable per run; a reset is exact and reproducible.
+//   View  - render.* and output.dir: no effect on the simulation.
+// GL-free and Python-free.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/params.hpp"
+#include "physics/model.hpp"
+#include "physics/simulation.hpp"
+
+namespace bs::ui {
+
+enum class Apply { Live, Reset, View };
+Apply apply_mode(const std::string& key);
+const char* apply_name(Apply a);  // "live" | "reset" | "view"
+
+struct Change {
+  double t = 0;  // simulation time when applied (0 after a reset)
+  std::string key, value;
+  Apply apply = Apply::Reset;
+};
+
+// Numbers shown live: over the last whole wave periods (at most `max_periods`) since the last
+// reset or live change, after the wave ramp. NaN until one full period is available.
+struct LiveSummary {
+  double t0 = 0, t1 = 0;
+  int periods = 0;
+  double mean_power = NAN, drift_speed = NAN, capture_width_ratio = NAN;
+  double pitch_amplitude = NAN, heave_amplitude = NAN;
+  double wave_power_per_metre = 0;
+};
+
+class Session {
+ public:
+  // Throws InputError when the scenario does not build a Model.
+  explicit Session(ParamSet params, std::string source = "scenario");
+
+  const ParamSet& params() const { return params_; }
+  const std::string& source() const { return source_; }
+  std::shared_ptr<const Model> model_ptr() const { return model_; }
+  const Model& model() const { return *model_; }
+  Simulation& sim() { return *sim_; }
+  const Simulation& sim() const { return *sim_; }
+  double time() const { return sim_->time(); }
+  // Counts resets (a reset clears the recorded samples).
+  int generation() const { return generation_; }
+
+  // Change one parameter with its apply rule. An invalid value (range, type, cross-parameter
+  // rule) throws InputError and changes nothing.
+  Apply set(const std::string& key, const ParamValue& v, const std::string& origin = "panel");
+  // `key=value` in --set syntax.
+  Apply apply_override(const std::string& assignment);
+  // Restart at t = 0 with the current parameters.
+  void reset();
+
+  // Advance; samples at exact multiples of 1 / output.rate_hz are recorded (t = 0 included).
+  void step(int n = 1);
+  void advance_to(double t_end);
+  // Like advance_to, but also captures the exact states at the ends of the analysis window of a
+  // run of length t_end (as `buoyscope simulate` does), so summary_json() equals the CLI's.
+  void run_to(double t_end);
+
+  const std::vector<Sample>& samples() const { return samples_; }
+  const std::vector<Change>& changes() const { return changes_; }
+  Sample sample_now() const { return sim_->sample_now(); }
+  FrameSnapshot snapshot() const;
+
+  // RunAnalysis summary of the run so far (duration = time()). Exact window ends when the last
+  // run_to() reached time() with the window start still ahead; otherwise linearly interpolated
+  // between recorded samples ("window_ends": "interpolated" in the JSON).
+  std::string summary_json() const;
+  LiveSummary live_summary(int max_periods = 5) const;
+
+  // Called after every recorded sample (plots, scripts).
+  std::function<void(const Sample&)> on_sample;
+
+ private:
+  void rebuild(bool live);
+  void record(const Sample& s);
+  void flush_pending();
+  ParamSet params_;
+  std::string source_;
+  std::shared_ptr<const Model> model_;
+  std::unique_ptr<Simulation> sim_;
+  std::vector<Sample> samples_;
+  std::vector<Change> changes_;
+  bool started_ = false;
+  int generation_ = 0;
+  double segment_start_ = 0;  // time of the last reset or live change
+  struct Ends {
+    bool valid = false;
+    double t1 = -1;
+    Sample s0, s1;
+  } ends_;
+};
+
+// Sample linearly interpolated between recorded samples (clamped to the ends).
+Sample interpolate_samples(const std::vector<Sample>& s, double t);
+
+}  // namespace bs::ui
