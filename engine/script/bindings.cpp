@@ -20,8 +20,10 @@ namespace py = pybind11;
 namespace bs::script {
 
 Registry& registry() {
-  static Registry r;
-  return r;
+  // Never destroyed: it holds Python objects, which must not outlive the interpreter; they are
+  // released by an atexit hook (extension module) or by Host's destructor (embedded).
+  static Registry* r = new Registry;
+  return *r;
 }
 
 const std::vector<std::string>& reserved_keys() {
@@ -712,6 +714,10 @@ void bind_buoyscope(py::module_& m) {
     return py::cast(registry().explorer);
   });
   m.def("reserved_keys", &reserved_keys);
+  py::module_::import("atexit").attr("register")(py::cpp_function([]() {
+    registry().clear_callbacks();
+    registry().explorer.reset();
+  }));
   bind_render(m);
 }
 

@@ -1,0 +1,17 @@
+# Scripting tests (need the Python module): module check with plain /usr/bin/python3, the
+# panel-API-equals---set check and the error handling of `buoyscope script`.
+if(NOT TARGET buoyscope_python)
+  return()
+endif()
+set(script_tests ${CMAKE_CURRENT_SOURCE_DIR})
+add_test(NAME script.module
+  COMMAND ${BUOYSCOPE_PYTHON} ${script_tests}/check_module.py ${BUOYSCOPE_SOURCE_DIR})
+set_tests_properties(script.module PROPERTIES LABELS "unit"
+  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
+add_test(NAME script.panel_equals_set
+  COMMAND $<TARGET_FILE:buoyscope> script ${script_tests}/check_panel_equals_set.py
+          $<TARGET_FILE:buoyscope> ${BUOYSCOPE_SOURCE_DIR}
+          ${CMAKE_BINARY_DIR}/test-output/panel_equals_set)
+add_test(NAME script.cli_errors
+  COMMAND ${BUOYSCOPE_PYTHON} ${script_tests}/check_script_cli.py $<TARGET_FILE:buoyscope>)
+set_tests_properties(script.panel_equals_set script.cli_errors PROPERTIES LABELS "unit")

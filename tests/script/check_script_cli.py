@@ -1,0 +1,53 @@
+"""`buoyscope script` error handling: a Python exception prints the traceback with the file
+and line and exits 1, files written before it are kept; an out-of-range parameter exits 2 with
+the parameter's message; sys.exit(N) exits N; arguments reach sys.argv."""
+import os
+import subprocess
+import sys
+import tempfile
+
+exe, here = sys.argv[1], os.path.dirname(os.path.abspath(__file__))
+failures = []
+
+
+def run(*args):
+    return subprocess.run([exe, "script", *args], capture_output=True, text=True)
+
+
+def check(cond, what, r=None):
+    if not cond:
+        failures.append(what)
+        print("FAIL:", what, r.stderr if r else "")
+
+
+with tempfile.TemporaryDirectory() as tmp:
+    out = os.path.join(tmp, "kept.txt")
+    r = run(os.path.join(here, "bad_script.py"), out)
+    check(r.returncode == 1, f"exit code {r.returncode}", r)
+    check('bad_script.py", line 6' in r.stderr and "KeyError" in r.stderr, "traceback", r)
+    check(os.path.exists(out), "file written before the error kept")
+
+    p = os.path.join(tmp, "range.py")
+    with open(p, "w") as f:
+        f.write("sim = bs.Simulation()\n\nsim.set('pto.torque', -2.0)\n")
+    r = run(p)
+    check(r.returncode == 2 and "range.py\", line 3" in r.stderr and "[0.0, 1e+06]" in r.stderr,
+          "InputError exit 2", r)
+
+    p = os.path.join(tmp, "exit.py")
+    with open(p, "w") as f:
+        f.write("import sys\nassert sys.argv[1:] == ['a', 'b'], sys.argv\nsys.exit(7)\n")
+    r = run(p, "a", "b")
+    check(r.returncode == 7, f"sys.exit code {r.returncode}", r)
+
+    p = os.path.join(tmp, "syntax.py")
+    with open(p, "w") as f:
+        f.write("x = 1\ny = (\n")
+    r = run(p)
+    check(r.returncode == 1 and "SyntaxError" in r.stderr and "syntax.py" in r.stderr, "syntax", r)
+
+    r = run(os.path.join(tmp, "missing.py"))
+    check(r.returncode == 2 and "cannot open script" in r.stderr, "missing script", r)
+
+print("check_script_cli:", "FAILED" if failures else "ok")
+sys.exit(1 if failures else 0)

@@ -1,0 +1,118 @@
+// Panel declarations: every bad declaration is rejected with a message naming the control and
+// the rule; good ones convert display units exactly (rad <-> deg checked against 180/pi).
+#include "ui/panel.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <numbers>
+
+#include "core/error.hpp"
+
+using namespace bs;
+using namespace bs::ui;
+
+namespace {
+
+ControlOptions range(double mn, double mx, double step = 0) {
+  ControlOptions o;
+  o.min = mn;
+  o.max = mx;
+  o.step = step;
+  return o;
+}
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(Panel, UnknownParameterSuggestsClosest) {
+  Panel p;
+  const std::string e = error_of([&] { p.slider("waves.frequncy_hz", range(0.1, 1)); });
+  EXPECT_NE(e.find("unknown parameter"), std::string::npos) << e;
+  EXPECT_NE(e.find("waves.frequency_hz"), std::string::npos) << e;
+}
+
+TEST(Panel, MinGreaterThanMax) {
+  Panel p;
+  const std::string e = error_of([&] { p.slider("pto.torque", range(0.5, 0.1)); });
+  EXPECT_NE(e.find("min 0.5 is greater than max 0.1"), std::string::npos) << e;
+  EXPECT_NE(error_of([&] { p.slider("pto.torque", range(0.5, 0.5)); }), "");
+}
+
+TEST(Panel, RangeOutsideDeclaredRange) {
+  Panel p;
+  // waves.frequency_hz is declared on [0.01, 20] Hz.
+  const std::string e = error_of([&] { p.slider("waves.frequency_hz", range(0.0, 3.0)); });
+  EXPECT_NE(e.find("outside the parameter's declared range"), std::string::npos) << e;
+  EXPECT_NE(error_of([&] { p.slider("waves.frequency_hz", range(0.5, 25.0)); }), "");
+  EXPECT_EQ(error_of([&] { p.slider("waves.frequency_hz", range(0.01, 20.0)); }), "");
+}
+
+TEST(Panel, WrongControlKindAndBadStep) {
+  Panel p;
+  EXPECT_NE(error_of([&] { p.slider("pendulum.enabled", range(0, 1)); }).find("checkbox"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { p.checkbox("pto.torque", {}); }), "");
+  EXPECT_NE(error_of([&] { p.combo("pto.torque", {}); }), "");
+  EXPECT_NE(error_of([&] { p.slider("pto.torque", range(0, 1, 2)); }).find("step"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { p.slider("pto.torque", range(0, 1, -0.1)); }), "");
+  // Too wide a declared range needs explicit bounds.
+  EXPECT_NE(error_of([&] { p.slider("pendulum.initial_angle", {}); }).find("min= and max="),
+            std::string::npos);
+}
+
+TEST(Panel, ComboChoicesAndDuplicates) {
+  Panel p;
+  ControlOptions o;
+  o.choices = {"none", "bogus"};
+  EXPECT_NE(error_of([&] { p.combo("hydro.model", o); }).find("'bogus'"), std::string::npos);
+  o.choices = {"prescribed"};
+  o.initial = std::string("none");
+  EXPECT_NE(error_of([&] { p.combo("hydro.model", o); }).find("not one of"), std::string::npos);
+  o.initial.reset();
+  p.combo("hydro.model", o);
+  EXPECT_NE(error_of([&] { p.combo("hydro.model", {}); }).find("already has a control"),
+            std::string::npos);
+}
+
+TEST(Panel, UnitConversionAndInitialValue) {
+  Panel p;
+  p.section("Pendulum");
+  ControlOptions o = range(-90, 90, 1);
+  o.unit = "deg";
+  o.initial = 45.0;
+  const Control& c = p.slider("pendulum.initial_angle", o);
+  ASSERT_TRUE(c.initial);
+  EXPECT_NEAR(std::get<double>(*c.initial), std::numbers::pi / 4, 1e-15);
+  EXPECT_EQ(c.section, "Pendulum");
+  EXPECT_NEAR(std::get<double>(p.value_for("pendulum.initial_angle", 90.0)), std::numbers::pi / 2,
+              1e-15);
+  EXPECT_NE(error_of([&] { p.value_for("pendulum.initial_angle", 91.0); }).find("slider range"),
+            std::string::npos);
+  ControlOptions bad = range(0, 1);
+  bad.unit = "furlong";
+  EXPECT_NE(error_of([&] { p.slider("pto.torque", bad); }).find("cannot be converted"),
+            std::string::npos);
+  // Initial value outside the slider range.
+  ControlOptions out = range(0, 1);
+  out.initial = 2.0;
+  EXPECT_NE(error_of([&] { p.slider("pto.damping", out); }), "");
+}
+
+TEST(Panel, DefaultPanelHasTheRequiredControls) {
+  const Panel p = Panel::default_panel();
+  for (const char* k : {"waves.frequency_hz", "pto.torque", "pendulum.initial_angle",
+                        "waves.amplitude", "pendulum.mass", "hydro.model"})
+    EXPECT_NE(p.find(k), nullptr) << k;
+  EXPECT_EQ(p.find("hydro.model")->type, ControlType::Combo);
+}
