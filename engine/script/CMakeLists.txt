@@ -23,7 +23,7 @@ set(script_render_libs)
 if(TARGET buoyscope_render AND TARGET buoyscope_capture AND TARGET buoyscope_ui_offscreen)
   set(script_render_src ${CMAKE_CURRENT_SOURCE_DIR}/render_bindings.cpp)
   set(script_render_libs buoyscope_ui_offscreen buoyscope_capture buoyscope_render)
-  set_target_properties(${script_render_libs} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  set_target_properties(${script_render_libs} buoyscope_imgui_gl3 PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endif()
 
 add_library(buoyscope_script_bindings OBJECT bindings.cpp ${script_render_src})

@@ -5,3 +5,25 @@ add_library(buoyscope_session STATIC panel.cpp session.cpp)
 target_include_directories(buoyscope_session PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(buoyscope_session PUBLIC buoyscope_physics PRIVATE buoyscope_warnings)
 set_target_properties(buoyscope_session PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# buoyscope_ui_offscreen - headless frames with the explorer panel drawn in (Python render()).
+# buoyscope_ui - the GLFW window of `buoyscope explore` (GL 3.3 core, same Renderer).
+if(NOT TARGET buoyscope_render OR NOT TARGET buoyscope_imgui_gl3)
+  message(STATUS "renderer off: no explorer window, no rendering from scripts")
+  return()
+endif()
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(UI_IMGUI REQUIRED IMPORTED_TARGET imgui)
+add_library(buoyscope_ui_offscreen STATIC panel_view.cpp offscreen.cpp)
+target_link_libraries(buoyscope_ui_offscreen PUBLIC buoyscope_session buoyscope_render
+  PRIVATE buoyscope_imgui_gl3 PkgConfig::UI_IMGUI buoyscope_warnings)
+set_target_properties(buoyscope_ui_offscreen PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+find_package(glfw3 3.3 QUIET)
+if(NOT glfw3_FOUND)
+  message(STATUS "GLFW 3.3 not found (libglfw3-dev): no explorer window")
+  return()
+endif()
+add_library(buoyscope_ui STATIC window.cpp)
+target_link_libraries(buoyscope_ui PUBLIC buoyscope_ui_offscreen buoyscope_capture
+  PRIVATE buoyscope_imgui_gl3 PkgConfig::UI_IMGUI glfw buoyscope_warnings)

@@ -1,0 +1,108 @@
+// `buoyscope explore SCENARIO [--script FILE.py]`: the interactive explorer window. The script
+// (optional) runs first with buoyscope.explorer() set to the window's simulation; it declares
+// the panel (buoyscope.panel), per-frame callbacks and key bindings. Without a display the
+// command stops with a message naming the headless commands (exit 2).
+#include <cstdio>
+#include <iostream>
+
+#include "commands.hpp"
+#include "core/error.hpp"
+
+#if defined(HAVE_BUOYSCOPE_UI)
+#include "ui/window.hpp"
+#endif
+#if defined(HAVE_BUOYSCOPE_SCRIPT)
+#include "script/host.hpp"
+#endif
+
+namespace bs::app {
+namespace {
+
+const char* kHelp =
+    "usage: buoyscope explore SCENARIO.toml [--script FILE.py [--arg A]...] [--set k=v]...\n"
+    "                         [--size WxH] [--out DIR] [--paused]\n\n"
+    "Opens the explorer window: the scene drawn by the same renderer as `buoyscope render`,\n"
+    "and a panel with play/pause/step/reset, time scale, the parameter controls, camera\n"
+    "presets, live plots (pitch, heave, pendulum rate, PTO power), summary numbers (mean power,\n"
+    "drift speed, capture-width ratio over the last whole wave periods) and Save PNG /\n"
+    "Start-Stop MP4 (files in DIR, default captures/explore).\n\n"
+    "What a change does (shown next to each control):\n"
+    "  live    pto.* (clutch torque, damping) and external.*: the run continues from the\n"
+    "          current state with the new value\n"
+    "  resets  everything else, e.g. wave frequency, wave amplitude, initial pendulum angle,\n"
+    "          pendulum mass, hydro model: the run restarts at t = 0 with the new value\n\n"
+    "Mouse: left-drag orbits, wheel zooms, right-drag pans. Keys: space play/pause, n step,\n"
+    "r reset, 1-4 camera presets (three-quarter, side, top, follow), f follow on/off, h hide\n"
+    "the panel, Esc quit; scripts add their own (buoyscope.on_key).\n\n"
+    "--script FILE.py declares the panel (see README 'Scripting'); without one a default panel\n"
+    "(wave frequency, wave amplitude, clutch torque, initial angle, pendulum mass, hydro model).\n"
+    "Needs a display; headless: `buoyscope render`, `buoyscope script`, or xvfb-run -a.\n";
+
+int run(const std::vector<std::string>& argv) {
+  Args args("explore", argv);
+  auto sets = args.values("--set");
+  auto script = args.value("--script");
+  auto script_args = args.values("--arg");
+  auto size = args.value("--size");
+  auto out = args.value("--out");
+  const bool paused = args.flag("--paused");
+  const bool print_layout = args.flag("--print-layout");
+  std::string scenario = args.positional("SCENARIO");
+  args.finish();
+#if defined(HAVE_BUOYSCOPE_UI)
+  ui::ExplorerOptions o;
+  if (size) {
+    int w = 0, h = 0;
+    char x = 0;
+    if (std::sscanf(size->c_str(), "%d%c%d", &w, &x, &h) != 3 || x != 'x' || w < 320 || h < 240 ||
+        w > 8192 || h > 8192)
+      throw InputError("--size " + *size + ": expected WxH, e.g. 1280x720 (320x240 to 8192x8192)");
+    o.width = w;
+    o.height = h;
+  }
+  if (out) o.out_dir = *out;
+  o.start_paused = paused;
+  o.print_layout = print_layout;
+  auto session = std::make_shared<ui::Session>(load_scenario(scenario, sets), scenario);
+  ui::Panel panel = ui::Panel::default_panel();
+#if defined(HAVE_BUOYSCOPE_SCRIPT)
+  std::unique_ptr<script::Host> host;
+  if (script) {
+    host = std::make_unique<script::Host>();
+    host->set_explorer(session);
+    const int rc = host->run_file(*script, script_args);
+    if (rc != 0) {
+      std::cerr << "buoyscope explore: the script " << *script << " failed (exit " << rc
+                << "); the window is not opened\n";
+      return rc;
+    }
+    if (!host->panel()->empty()) panel = *host->panel();
+    o.on_frame = [&host] { host->call_frame_callbacks(); };
+    o.on_key = [&host](const std::string& k) { return host->call_key(k); };
+    o.key_help = host->key_help();
+  }
+#else
+  if (script) throw InputError("--script: this build has no Python scripting");
+#endif
+  for (const auto& c : panel.controls())
+    if (c.initial) session->set(c.param, *c.initial, "panel initial value");
+  return ui::run_explorer(session, panel, o);
+#else
+  (void)sets;
+  (void)script;
+  (void)script_args;
+  (void)size;
+  (void)out;
+  (void)paused;
+  (void)print_layout;
+  throw InputError(
+      "this build has no explorer window (the renderer or GLFW was missing at "
+      "configure time); use `buoyscope render` or `buoyscope script`");
+#endif
+}
+
+Register reg({"explore", "interactive explorer window (ImGui panel, optional Python script)", kHelp,
+              run});
+
+}  // namespace
+}  // namespace bs::app

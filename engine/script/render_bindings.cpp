@@ -1,0 +1,238 @@
+// Rendering from Python: frames of a Simulation to numpy arrays / PNG (with or without the
+// explorer panel), cameras, PNG I/O, the golden-image comparison and an MP4 writer. Frames use
+// the same Renderer and options ([render] parameters) as `buoyscope render`.
+#include "script/render_bindings.hpp"
+
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <optional>
+
+#include "capture/image_compare.hpp"
+#include "capture/png_io.hpp"
+#include "capture/video_encoder.hpp"
+#include "core/error.hpp"
+#include "registry.hpp"
+#include "render/camera.hpp"
+#include "ui/offscreen.hpp"
+
+namespace py = pybind11;
+
+namespace bs::script {
+
+namespace {
+
+using Array = py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>;
+
+py::array to_numpy(const render::Image& img, bool alpha) {
+  const int c = alpha ? 4 : 3;
+  py::array_t<std::uint8_t> a({img.height, img.width, c});
+  std::uint8_t* d = a.mutable_data();
+  const size_t n = static_cast<size_t>(img.width) * img.height;
+  for (size_t i = 0; i < n; ++i)
+    for (int k = 0; k < c; ++k) d[i * c + k] = img.rgba[i * 4 + k];
+  return a;
+}
+
+render::Image from_numpy(const Array& a, const char* what) {
+  if (a.ndim() != 3 || (a.shape(2) != 3 && a.shape(2) != 4))
+    throw InputError(std::string(what) + ": expected an (height, width, 3 or 4) uint8 array");
+  render::Image img(static_cast<int>(a.shape(1)), static_cast<int>(a.shape(0)));
+  const int c = static_cast<int>(a.shape(2));
+  const std::uint8_t* d = a.data();
+  const size_t n = static_cast<size_t>(img.width) * img.height;
+  for (size_t i = 0; i < n; ++i) {
+    for (int k = 0; k < 3; ++k) img.rgba[i * 4 + k] = d[i * c + k];
+    img.rgba[i * 4 + 3] = c == 4 ? d[i * c + 3] : 255;
+  }
+  return img;
+}
+
+render::CameraSpec camera_of(const py::object& cam, const render::CameraSpec& base, double R) {
+  if (cam.is_none()) return base;
+  if (py::isinstance<py::str>(cam)) return render::camera_preset(cam.cast<std::string>(), R);
+  if (!py::isinstance<py::dict>(cam))
+    throw InputError(
+        "camera: a preset name (" + std::string(py::str(py::cast(render::camera_presets()))) +
+        ") or a dict with preset/target/azimuth_deg/elevation_deg/distance/fov_deg/follow");
+  py::dict d = cam.cast<py::dict>();
+  render::CameraSpec c =
+      d.contains("preset") ? render::camera_preset(d["preset"].cast<std::string>(), R) : base;
+  for (auto item : d) {
+    const std::string k = item.first.cast<std::string>();
+    py::handle v = item.second;
+    if (k == "preset") continue;
+    if (k == "target") {
+      auto t = v.cast<std::vector<double>>();
+      if (t.size() != 3) throw InputError("camera target: three numbers");
+      c.target = Vec3(t[0], t[1], t[2]);
+      c.follow = false;
+    } else if (k == "azimuth_deg") {
+      c.azimuth_deg = v.cast<double>();
+    } else if (k == "elevation_deg") {
+      c.elevation_deg = v.cast<double>();
+      if (c.elevation_deg < -89 || c.elevation_deg > 90)
+        throw InputError("camera elevation_deg must be within [-89, 90]");
+    } else if (k == "distance") {
+      c.distance = v.cast<double>();
+      if (!(c.distance > 0)) throw InputError("camera distance must be > 0");
+    } else if (k == "fov_deg") {
+      c.fov_deg = v.cast<double>();
+      if (c.fov_deg < 1 || c.fov_deg > 150)
+        throw InputError("camera fov_deg must be within [1, 150]");
+    } else if (k == "follow") {
+      c.follow = v.cast<bool>();
+    } else {
+      throw InputError("camera: unknown key '" + k +
+                       "' (preset, target, azimuth_deg, elevation_deg, distance, fov_deg, follow)");
+    }
+  }
+  if (c.preset != "orbit" && d.size() > (d.contains("preset") ? 1u : 0u)) c.preset = "orbit";
+  return c;
+}
+
+py::dict camera_dict(const render::CameraSpec& c) {
+  py::dict d;
+  d["preset"] = c.preset;
+  d["target"] = std::vector<double>{c.target.x(), c.target.y(), c.target.z()};
+  d["azimuth_deg"] = c.azimuth_deg;
+  d["elevation_deg"] = c.elevation_deg;
+  d["distance"] = c.distance;
+  d["fov_deg"] = c.fov_deg;
+  d["follow"] = c.follow;
+  return d;
+}
+
+class PyVideo {
+ public:
+  PyVideo(const std::string& path, int w, int h, double fps, const std::string& preset, int crf) {
+    capture::VideoSettings s;
+    s.width = w;
+    s.height = h;
+    s.fps = fps;
+    s.preset = preset;
+    s.crf = crf;
+    enc_ = std::make_unique<capture::VideoEncoder>(path, s);
+  }
+  void add(const Array& a) {
+    if (!enc_) throw InputError("VideoWriter: already closed");
+    enc_->add(from_numpy(a, "VideoWriter.add"));
+  }
+  void close() {
+    if (enc_) enc_->finish();
+    if (enc_) frames_ = enc_->frames();
+    enc_.reset();
+  }
+  long frames() const { return enc_ ? enc_->frames() : frames_; }
+
+ private:
+  std::unique_ptr<capture::VideoEncoder> enc_;
+  long frames_ = 0;
+};
+
+}  // namespace
+
+void bind_render(py::module_& m) {
+  m.attr("can_render") = true;
+  m.def("camera_presets", &render::camera_presets);
+  m.def(
+      "camera_preset",
+      [](const std::string& name, double radius) {
+        return camera_dict(render::camera_preset(name, radius));
+      },
+      py::arg("name"), py::arg("hull_radius") = 0.25);
+
+  auto sim = py::reinterpret_borrow<py::object>(m.attr("Simulation"));
+  auto cls = py::class_<ui::Session, std::shared_ptr<ui::Session>>(sim);
+  cls.def(
+      "render",
+      [](ui::Session& s, const py::object& path, std::optional<int> width,
+         std::optional<int> height, const py::object& camera, std::optional<bool> hud, bool panel,
+         std::optional<int> msaa, std::optional<std::string> hull_style, bool alpha) {
+        const double R = s.model().hull.radius;
+        render::RenderOptions o = render::RenderOptions::from_params(s.params(), R);
+        if (width) o.width = *width;
+        if (height) o.height = *height;
+        if (o.width < 16 || o.height < 16 || o.width > 8192 || o.height > 8192)
+          throw InputError("render: width and height must be within [16, 8192]");
+        o.hud = hud.value_or(panel ? false : o.hud);  // the panel shows the HUD's numbers
+        if (msaa) o.msaa = *msaa;
+        if (hull_style) o.hull_style = *hull_style;
+        o.camera = camera_of(camera, o.camera, R);
+        const FrameSnapshot snap = s.snapshot();
+        render::Image img;
+        {
+          std::shared_ptr<ui::Panel> p = registry().panel;
+          ui::Panel def;
+          const ui::Panel* use = nullptr;
+          if (panel) {
+            if (p->empty()) def = ui::Panel::default_panel();
+            use = p->empty() ? &def : p.get();
+          }
+          ui::UiState st;
+          st.playing = false;
+          st.camera = o.camera.preset;
+          img = ui::offscreen_frames().render(snap, o, panel ? &s : nullptr, use, &st);
+        }
+        if (!path.is_none()) capture::write_png(py::str(path), img);
+        return to_numpy(img, alpha);
+      },
+      py::arg("path") = py::none(), py::arg("width") = py::none(), py::arg("height") = py::none(),
+      py::arg("camera") = py::none(), py::arg("hud") = py::none(), py::arg("panel") = false,
+      py::arg("msaa") = py::none(), py::arg("hull_style") = py::none(), py::arg("alpha") = false,
+      "Render the current state (time sim.time) with the [render] options; camera: a preset name "
+      "or a dict (preset, target, azimuth_deg, elevation_deg, distance, fov_deg, follow); "
+      "panel=True draws the explorer panel (buoyscope.panel, or the default one) over it. "
+      "Writes a PNG when path is given; returns an (height, width, 3) uint8 array.");
+  cls.def("camera", [](const ui::Session& s) {
+    return camera_dict(render::camera_from_params(s.params(), s.model().hull.radius));
+  });
+
+  m.def(
+      "write_png",
+      [](const std::string& path, const Array& a) {
+        capture::write_png(path, from_numpy(a, "write_png"));
+      },
+      py::arg("path"), py::arg("image"));
+  m.def(
+      "read_png", [](const std::string& path) { return to_numpy(capture::read_png(path), false); },
+      py::arg("path"));
+  m.def(
+      "compare_images",
+      [](const Array& a, const Array& b, int pixel_tolerance, double rms_tolerance,
+         double bad_fraction) {
+        capture::CompareTolerance t;
+        t.pixel_tolerance = pixel_tolerance;
+        t.rms_tolerance = rms_tolerance;
+        t.bad_fraction = bad_fraction;
+        const auto r = capture::compare_images(from_numpy(a, "compare_images"),
+                                               from_numpy(b, "compare_images"), t);
+        py::dict d;
+        d["passed"] = r.passed;
+        d["size_match"] = r.size_match;
+        d["rms"] = r.rms;
+        d["bad_fraction"] = r.bad_fraction;
+        d["max_diff"] = r.max_diff;
+        d["bad_pixels"] = r.bad_pixels;
+        d["summary"] = r.summary();
+        if (!r.diff.empty()) d["diff"] = to_numpy(r.diff, false);
+        return d;
+      },
+      py::arg("actual"), py::arg("baseline"), py::arg("pixel_tolerance") = 32,
+      py::arg("rms_tolerance") = 2.0, py::arg("bad_fraction") = 0.002,
+      "The golden-image comparison of `buoyscope golden` (RMS over RGB and the fraction of "
+      "pixels off by more than pixel_tolerance).");
+
+  py::class_<PyVideo>(m, "VideoWriter",
+                      "MP4/H.264 writer (fragmented MP4: a file cut short stays playable).")
+      .def(py::init<const std::string&, int, int, double, const std::string&, int>(),
+           py::arg("path"), py::arg("width"), py::arg("height"), py::arg("fps") = 30.0,
+           py::arg("preset") = "veryfast", py::arg("crf") = 20)
+      .def("add", &PyVideo::add, py::arg("frame"), "Append an (height, width, 3|4) uint8 frame.")
+      .def("close", &PyVideo::close)
+      .def_property_readonly("frames", &PyVideo::frames)
+      .def("__enter__", [](PyVideo& v) -> PyVideo& { return v; })
+      .def("__exit__", [](PyVideo& v, py::args) { v.close(); });
+}
+
+}  // namespace bs::script

@@ -1,0 +1,82 @@
+// Headless frames with optional panel; see offscreen.hpp.
+#include "ui/offscreen.hpp"
+
+#include <glad/gl.h>
+#include <imgui.h>
+#include <imgui_impl_opengl3.h>
+
+#include "render/gl_context.hpp"
+
+namespace bs::ui {
+
+struct OffscreenFrames::Impl {
+  render::OsMesaContext ctx;
+  render::Renderer renderer;
+  std::unique_ptr<render::OffscreenTarget> target;
+  ImGuiContext* imgui = nullptr;
+  ~Impl() {
+    if (imgui) {
+      ctx.make_current();
+      ImGuiContext* prev = ImGui::GetCurrentContext();
+      ImGui::SetCurrentContext(imgui);
+      ImGui_ImplOpenGL3_Shutdown();
+      ImGui::DestroyContext(imgui);
+      ImGui::SetCurrentContext(prev == imgui ? nullptr : prev);
+    }
+  }
+};
+
+OffscreenFrames::OffscreenFrames() : impl_(std::make_unique<Impl>()) {}
+OffscreenFrames::~OffscreenFrames() = default;
+
+std::string OffscreenFrames::description() const {
+  return impl_->ctx.description();
+}
+
+render::Image OffscreenFrames::render(const FrameSnapshot& snap, const render::RenderOptions& o,
+                                      Session* session, const Panel* panel, UiState* state) {
+  Impl& m = *impl_;
+  m.ctx.make_current();
+  auto& t = m.target;
+  if (!t || t->width() != o.width || t->height() != o.height || t->requested_samples() != o.msaa)
+    t = std::make_unique<render::OffscreenTarget>(o.width, o.height, o.msaa);
+  t->bind();
+  m.renderer.draw(snap, o, o.width, o.height);
+  if (session && panel) {
+    ImGuiContext* prev = ImGui::GetCurrentContext();
+    if (!m.imgui) {
+      m.imgui = ImGui::CreateContext();
+      ImGui::SetCurrentContext(m.imgui);
+      ImGuiIO& io = ImGui::GetIO();
+      io.IniFilename = nullptr;
+      io.LogFilename = nullptr;
+      ImGui::StyleColorsDark();
+      ImGui_ImplOpenGL3_Init("#version 330 core");
+    }
+    ImGui::SetCurrentContext(m.imgui);
+    UiState local;
+    UiState& st = state ? *state : local;
+    ImGuiIO& io = ImGui::GetIO();
+    io.DisplaySize = ImVec2(static_cast<float>(o.width), static_cast<float>(o.height));
+    io.DeltaTime = 1.0f / 30.0f;
+    for (int pass = 0; pass < 2; ++pass) {
+      ImGui_ImplOpenGL3_NewFrame();
+      ImGui::NewFrame();
+      draw_panel(*session, *panel, st);
+      ImGui::Render();
+    }
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    ImGui::SetCurrentContext(prev);
+  }
+  render::Image out;
+  t->read(out);
+  return out;
+}
+
+OffscreenFrames& offscreen_frames() {
+  // Never destroyed: GL objects must not be released after the context is gone at exit.
+  static OffscreenFrames* f = new OffscreenFrames;
+  return *f;
+}
+
+}  // namespace bs::ui

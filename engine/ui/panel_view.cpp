@@ -1,0 +1,236 @@
+// ImGui layout of the explorer panel; see panel_view.hpp.
+#include "ui/panel_view.hpp"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "core/error.hpp"
+
+namespace bs::ui {
+
+namespace {
+
+void help_marker(const std::string& text) {
+  if (text.empty() || !ImGui::IsItemHovered()) return;
+  ImGui::BeginTooltip();
+  ImGui::PushTextWrapPos(ImGui::GetFontSize() * 30.0f);
+  ImGui::TextUnformatted(text.c_str());
+  ImGui::PopTextWrapPos();
+  ImGui::EndTooltip();
+}
+
+const char* rule_text(Apply a) {
+  switch (a) {
+    case Apply::Live:
+      return "live";
+    case Apply::Reset:
+      return "resets";
+    case Apply::View:
+      return "view";
+  }
+  return "";
+}
+
+void try_set(Session& s, UiState& st, const std::string& key, const ParamValue& v) {
+  try {
+    const Apply a = s.set(key, v, "panel");
+    st.status = key + " = " + ParamSet::format_value(*s.params().table().find(key), v) + " (" +
+                apply_name(a) + ")";
+    st.status_error = false;
+  } catch (const InputError& e) {
+    st.status = e.what();
+    st.status_error = true;
+  }
+}
+
+void control(Session& s, const Control& c, UiState& st) {
+  const std::string id = "##" + c.param;
+  const ParamValue& v = s.params().value(c.param);
+  const Apply rule = apply_mode(c.param);
+  const float label_w = 120;
+  ImGui::TextUnformatted(c.label.c_str());
+  help_marker(c.help + "\n(" + c.param + "; change " + rule_text(rule) + ")");
+  ImGui::SameLine(label_w);
+  ImGui::SetNextItemWidth(st.panel_width - label_w - 62);
+  switch (c.type) {
+    case ControlType::Slider: {
+      if (const auto* iv = std::get_if<std::int64_t>(&v)) {
+        int x = static_cast<int>(*iv);
+        ImGui::SliderInt(id.c_str(), &x, static_cast<int>(c.min), static_cast<int>(c.max));
+        if (ImGui::IsItemDeactivatedAfterEdit() || (rule == Apply::Live && ImGui::IsItemEdited()))
+          try_set(s, st, c.param, static_cast<std::int64_t>(x));
+      } else {
+        // The edited value lives across frames while dragging (a reset applies on release).
+        static std::string editing;
+        static double edit_value = 0;
+        double d = editing == c.param ? edit_value : c.to_display(std::get<double>(v));
+        const int digits =
+            c.step > 0 ? std::max(0, static_cast<int>(std::ceil(-std::log10(c.step) - 1e-9))) : 3;
+        std::string f = "%." + std::to_string(std::min(digits, 6)) + "f ";
+        for (char ch : c.unit) f += ch == '%' ? std::string("%%") : std::string(1, ch);
+        if (ImGui::SliderScalar(id.c_str(), ImGuiDataType_Double, &d, &c.min, &c.max, f.c_str())) {
+          if (c.step > 0) d = c.min + std::round((d - c.min) / c.step) * c.step;
+          d = std::clamp(d, std::min(c.min, c.max), std::max(c.min, c.max));
+          editing = c.param;
+          edit_value = d;
+          if (rule == Apply::Live) try_set(s, st, c.param, c.from_display(d));
+        }
+        if (ImGui::IsItemDeactivated() && editing == c.param) {
+          if (rule != Apply::Live) try_set(s, st, c.param, c.from_display(edit_value));
+          editing.clear();
+        }
+      }
+      break;
+    }
+    case ControlType::Checkbox: {
+      bool b = std::get<bool>(v);
+      if (ImGui::Checkbox(id.c_str(), &b)) try_set(s, st, c.param, b);
+      break;
+    }
+    case ControlType::Combo: {
+      const std::string& cur = std::get<std::string>(v);
+      if (ImGui::BeginCombo(id.c_str(), cur.c_str())) {
+        for (const auto& ch : c.choices)
+          if (ImGui::Selectable(ch.c_str(), ch == cur) && ch != cur) try_set(s, st, c.param, ch);
+        ImGui::EndCombo();
+      }
+      break;
+    }
+  }
+  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+  st.layout.push_back({c.param, a.x, a.y, b.x, b.y});
+  ImGui::SameLine();
+  ImGui::TextDisabled("%s", rule_text(rule));
+}
+
+void plot(const char* name, const char* unit, const std::vector<float>& v, float width,
+          float height) {
+  float lo = 0, hi = 0;
+  if (!v.empty()) {
+    auto [mn, mx] = std::minmax_element(v.begin(), v.end());
+    lo = *mn;
+    hi = *mx;
+  }
+  if (hi - lo < 1e-9f) {
+    lo -= 1e-3f;
+    hi += 1e-3f;
+  }
+  char overlay[96];
+  std::snprintf(overlay, sizeof overlay, "%s %.3g %s", name, v.empty() ? 0.0 : v.back(), unit);
+  ImGui::PlotLines((std::string("##") + name).c_str(), v.data(), static_cast<int>(v.size()), 0,
+                   overlay, lo, hi, ImVec2(width, height));
+}
+
+}  // namespace
+
+UiActions draw_panel(Session& s, const Panel& panel, UiState& st) {
+  UiActions act;
+  st.layout.clear();
+  const ImGuiIO& io = ImGui::GetIO();
+  ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(st.panel_width, io.DisplaySize.y), ImGuiCond_Always);
+  ImGui::SetNextWindowBgAlpha(0.82f);
+  ImGui::Begin("buoyscope explorer", nullptr,
+               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                   ImGuiWindowFlags_NoSavedSettings);
+  const Sample now = s.sample_now();
+  ImGui::Text("t = %.2f s   dt = %.4f s   %s", s.time(), s.sim().dt(),
+              st.playing ? "playing" : "paused");
+  if (ImGui::Button(st.playing ? "Pause" : "Play")) act.toggle_play = true;
+  ImGui::SameLine();
+  if (ImGui::Button("Step")) act.step = true;
+  ImGui::SameLine();
+  if (ImGui::Button("Reset")) act.reset = true;
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(-1);
+  ImGui::SliderFloat("##timescale", &st.time_scale, 0.05f, 4.0f, "time x %.2f",
+                     ImGuiSliderFlags_Logarithmic);
+
+  for (const auto& sec : panel.sections()) {
+    if (!ImGui::CollapsingHeader(sec.c_str(), ImGuiTreeNodeFlags_DefaultOpen)) continue;
+    for (const auto& c : panel.controls())
+      if (c.section == sec) control(s, c, st);
+  }
+
+  if (ImGui::CollapsingHeader("Camera", ImGuiTreeNodeFlags_DefaultOpen)) {
+    for (const char* p : {"three-quarter", "side", "top", "follow"}) {
+      if (ImGui::RadioButton(p, st.camera == p)) act.camera = p;
+      ImGui::SameLine();
+    }
+    ImGui::NewLine();
+    ImGui::TextDisabled("drag: orbit, wheel: zoom, right-drag: pan");
+  }
+
+  if (ImGui::Button("Save PNG")) act.save_png = true;
+  ImGui::SameLine();
+  if (ImGui::Button(st.recording ? "Stop MP4" : "Start MP4")) act.toggle_video = true;
+  if (st.recording) {
+    ImGui::SameLine();
+    ImGui::TextColored(ImVec4(1, 0.3f, 0.3f, 1), "REC");
+  }
+  if (!st.status.empty()) {
+    ImGui::PushTextWrapPos(st.panel_width - 10);
+    if (st.status_error)
+      ImGui::TextColored(ImVec4(1, 0.45f, 0.35f, 1), "%s", st.status.c_str());
+    else
+      ImGui::TextDisabled("%s", st.status.c_str());
+    ImGui::PopTextWrapPos();
+  }
+  ImGui::Separator();
+  ImGui::PushTextWrapPos(st.panel_width - 10);
+  ImGui::TextDisabled(
+      "keys: space play/pause, n step, r reset, 1-4 cameras, f follow, h hide panel, Esc quit");
+  ImGui::PopTextWrapPos();
+  for (const auto& [k, h] : st.script_keys) ImGui::TextDisabled("  %s: %s", k.c_str(), h.c_str());
+  ImGui::End();
+
+  // Right-hand window: live plots and summary numbers.
+  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - st.plots_width, 0), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(st.plots_width, 356), ImGuiCond_Always);
+  ImGui::SetNextWindowBgAlpha(0.82f);
+  ImGui::Begin("plots and summary", nullptr,
+               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                   ImGuiWindowFlags_NoSavedSettings);
+  {
+    const auto& v = s.samples();
+    const double t0 = s.time() - st.history_s;
+    std::vector<float> pitch, heave, rate, power;
+    auto it =
+        std::lower_bound(v.begin(), v.end(), t0, [](const Sample& a, double t) { return a.t < t; });
+    for (; it != v.end(); ++it) {
+      pitch.push_back(static_cast<float>(it->euler.y() * 180.0 / kPi));
+      heave.push_back(static_cast<float>(it->position.z() * 100.0));
+      rate.push_back(static_cast<float>(it->eta7_dot));
+      power.push_back(static_cast<float>(it->pto_power));
+    }
+    ImGui::Text("live plots, last %.0f s", st.history_s);
+    plot("pitch", "deg", pitch, st.plots_width - 18, 42);
+    plot("heave", "cm", heave, st.plots_width - 18, 42);
+    plot("pendulum rate", "rad/s", rate, st.plots_width - 18, 42);
+    plot("PTO power", "W", power, st.plots_width - 18, 42);
+  }
+
+  {
+    ImGui::Separator();
+    const LiveSummary l = s.live_summary(5);
+    if (l.periods > 0) {
+      ImGui::Text("last %d wave periods (%.1f - %.1f s)", l.periods, l.t0, l.t1);
+      ImGui::Text("mean power          %9.4f W", l.mean_power);
+      ImGui::Text("drift speed         %9.2f mm/s", 1000 * l.drift_speed);
+      ImGui::Text("capture-width ratio %9.4f", l.capture_width_ratio);
+      ImGui::Text("pitch / heave ampl. %6.2f deg / %.2f cm", l.pitch_amplitude * 180 / kPi,
+                  100 * l.heave_amplitude);
+    } else {
+      ImGui::TextDisabled("waiting for a full wave period after the ramp");
+    }
+    ImGui::Text("energy absorbed     %9.3f J", now.energy_absorbed);
+  }
+
+  ImGui::End();
+  return act;
+}
+
+}  // namespace bs::ui

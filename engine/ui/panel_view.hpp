@@ -1,0 +1,46 @@
+// The explorer's ImGui panel, drawn from a Panel declaration and a Session: run controls (play,
+// pause, step, reset, time scale), the declared controls by section with their apply rule shown
+// next to them, camera presets, live plots (pitch, heave, pendulum rate, PTO power), summary
+// numbers, PNG / MP4 buttons. The same layout is drawn in the window (with input) and into
+// headless frames (Python `render(panel=True)`, no input). Call inside an ImGui frame.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "ui/panel.hpp"
+#include "ui/session.hpp"
+
+namespace bs::ui {
+
+struct UiState {
+  bool playing = true;
+  float time_scale = 1.0f;
+  bool recording = false;
+  std::string status;  // last message: saved file, error of a change
+  bool status_error = false;
+  std::string camera = "three-quarter";
+  float history_s = 10.0f;                                       // plotted time span
+  std::vector<std::pair<std::string, std::string>> script_keys;  // (key, help)
+  float panel_width = 370;                                       // left window: controls
+  float plots_width = 330;                                       // right window: plots and summary
+  // Screen rectangles of the controls from the last layout (window pixels, top-left origin).
+  struct Rect {
+    std::string param;
+    float x0, y0, x1, y1;
+  };
+  std::vector<Rect> layout;
+};
+
+struct UiActions {
+  bool toggle_play = false, step = false, reset = false;
+  bool save_png = false, toggle_video = false;
+  std::string camera;  // a preset chosen
+};
+
+// Draws the panel window (left edge, full height). Control edits go through Session::set;
+// a rejected value is reported in state.status.
+UiActions draw_panel(Session& session, const Panel& panel, UiState& state);
+
+}  // namespace bs::ui

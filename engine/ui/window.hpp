@@ -1,0 +1,31 @@
+// The explorer window (`buoyscope explore`): GLFW 3.3, OpenGL 3.3 core, the same Renderer as the
+// headless path, the ImGui panel (panel_view), mouse orbit camera, PNG and MP4 capture. Script
+// hooks come in as plain callbacks so this library does not depend on Python.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "ui/panel.hpp"
+#include "ui/session.hpp"
+
+namespace bs::ui {
+
+struct ExplorerOptions {
+  int width = 1280, height = 720;
+  std::string out_dir = "captures/explore";  // PNG and MP4 written here
+  bool print_layout = false;  // print control rectangles and changes on stdout (tests)
+  bool start_paused = false;
+  std::function<void()> on_frame;                      // script per-frame callbacks
+  std::function<bool(const std::string& key)> on_key;  // script key bindings
+  std::vector<std::pair<std::string, std::string>> key_help;
+};
+
+// Runs until the window closes; returns the exit code. Throws InputError when no window can be
+// opened (no display), with a message pointing to the headless commands.
+int run_explorer(std::shared_ptr<Session> session, const Panel& panel, const ExplorerOptions& o);
+
+}  // namespace bs::ui
