@@ -189,7 +189,7 @@ UiActions draw_panel(Session& s, const Panel& panel, UiState& st) {
 
   // Right-hand window: live plots and summary numbers.
   ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - st.plots_width, 0), ImGuiCond_Always);
-  ImGui::SetNextWindowSize(ImVec2(st.plots_width, 356), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(st.plots_width, st.plots_height), ImGuiCond_Always);
   ImGui::SetNextWindowBgAlpha(0.82f);
   ImGui::Begin("plots and summary", nullptr,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |

@@ -25,6 +25,7 @@ struct UiState {
   std::vector<std::pair<std::string, std::string>> script_keys;  // (key, help)
   float panel_width = 370;                                       // left window: controls
   float plots_width = 330;                                       // right window: plots and summary
+  float plots_height = 356;
   // Screen rectangles of the controls from the last layout (window pixels, top-left origin).
   struct Rect {
     std::string param;

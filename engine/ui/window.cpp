@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <stdexcept>
 
 #include "capture/png_io.hpp"
 #include "capture/video_encoder.hpp"
@@ -78,10 +79,21 @@ void key_cb(GLFWwindow* w, int key, int, int action, int mods) {
   if (!k.empty()) self(w)->pending_keys.push_back(k);
 }
 
+// Whether window point (x, y) lies on one of the panel's windows (ImGui's WantCaptureMouse is
+// one frame late when a press follows a move at once, as with xdotool).
+bool over_panel(const Explorer& e, double x, double y) {
+  if (!e.panel_visible) return false;
+  int w = 0, h = 0;
+  glfwGetWindowSize(e.win, &w, &h);
+  return x < e.st.panel_width || (x > w - e.st.plots_width && y < e.st.plots_height);
+}
+
 void mouse_button_cb(GLFWwindow* w, int button, int action, int) {
   Explorer& e = *self(w);
-  if (action == GLFW_PRESS && ImGui::GetIO().WantCaptureMouse) return;
   glfwGetCursorPos(w, &e.last_x, &e.last_y);
+  if (action == GLFW_PRESS &&
+      (ImGui::GetIO().WantCaptureMouse || over_panel(e, e.last_x, e.last_y)))
+    return;
   if (button == GLFW_MOUSE_BUTTON_LEFT) e.dragging = action == GLFW_PRESS;
   if (button == GLFW_MOUSE_BUTTON_RIGHT) e.panning = action == GLFW_PRESS;
 }
@@ -114,7 +126,9 @@ void cursor_cb(GLFWwindow* w, double x, double y) {
 
 void scroll_cb(GLFWwindow* w, double, double dy) {
   Explorer& e = *self(w);
-  if (ImGui::GetIO().WantCaptureMouse) return;
+  double x = 0, y = 0;
+  glfwGetCursorPos(w, &x, &y);
+  if (ImGui::GetIO().WantCaptureMouse || over_panel(e, x, y)) return;
   orbit_from_current(e);
   e.cam.distance = std::clamp(e.cam.distance * std::pow(0.9, dy), 0.2 * e.radius(), 2000.0);
 }
@@ -131,6 +145,55 @@ render::Image read_window(int w, int h) {
   for (size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;
   return img;
 }
+
+// The scene is drawn into a multisampled framebuffer exactly like render::OffscreenTarget and
+// resolved into the window, so window pixels equal headless frames (tests/ui).
+class SceneTarget {
+ public:
+  void resize(int w, int h, int samples) {
+    if (w == w_ && h == h_ && samples == req_) return;
+    release();
+    w_ = w;
+    h_ = h;
+    req_ = samples;
+    GLint max_samples = 1;
+    glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+    const int n = std::clamp(samples, 1, std::max(1, static_cast<int>(max_samples)));
+    glGenFramebuffers(1, &fbo_);
+    glGenRenderbuffers(2, rb_);
+    glBindRenderbuffer(GL_RENDERBUFFER, rb_[0]);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, n > 1 ? n : 0, GL_RGBA8, w, h);
+    glBindRenderbuffer(GL_RENDERBUFFER, rb_[1]);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, n > 1 ? n : 0, GL_DEPTH24_STENCIL8, w, h);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb_[0]);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, rb_[1]);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw std::runtime_error("OpenGL: window scene framebuffer incomplete");
+  }
+  void bind() {
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    glViewport(0, 0, w_, h_);
+  }
+  void resolve_to_window() {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    glBlitFramebuffer(0, 0, w_, h_, 0, 0, w_, h_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  }
+  void release() {
+    if (fbo_) {
+      glDeleteFramebuffers(1, &fbo_);
+      glDeleteRenderbuffers(2, rb_);
+    }
+    fbo_ = 0;
+  }
+  ~SceneTarget() { release(); }
+
+ private:
+  GLuint fbo_ = 0, rb_[2] = {0, 0};
+  int w_ = 0, h_ = 0, req_ = 0;
+};
 
 void handle_key(Explorer& e, const std::string& k) {
   if (k == "space") {
@@ -172,11 +235,10 @@ int run_explorer(std::shared_ptr<Session> session, const Panel& panel, const Exp
     ~Terminate() { glfwTerminate(); }
   } terminate;
   const ParamSet& p = session->params();
-  const int msaa = static_cast<int>(p.integer("render.msaa"));
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-  glfwWindowHint(GLFW_SAMPLES, msaa > 1 ? msaa : 0);
+  glfwWindowHint(GLFW_SAMPLES, 0);  // multisampling happens in SceneTarget
   glfwWindowHint(GLFW_DOUBLEBUFFER, GLFW_TRUE);
   Explorer e;
   e.session = session;
@@ -200,6 +262,7 @@ int run_explorer(std::shared_ptr<Session> session, const Panel& panel, const Exp
   int rc = 0;
   {
     render::Renderer renderer;
+    SceneTarget scene;
     IMGUI_CHECKVERSION();
     ImGuiContext* ctx = ImGui::CreateContext();
     ImGui::SetCurrentContext(ctx);
@@ -252,10 +315,13 @@ int run_explorer(std::shared_ptr<Session> session, const Panel& panel, const Exp
       ro.height = fh;
       ro.camera = e.cam;
       if (e.panel_visible) ro.hud = false;  // the panel shows the HUD's numbers
-      glBindFramebuffer(GL_FRAMEBUFFER, 0);
       const FrameSnapshot snap = session->snapshot();
       const render::View view = render::make_view(e.cam, snap.position, fw, fh, e.radius());
+      scene.resize(fw, fh, ro.msaa);
+      scene.bind();
       renderer.draw(snap, view, ro, fw, fh);
+      scene.resolve_to_window();
+      glViewport(0, 0, fw, fh);
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 
       if (act.save_png || e.video) {
@@ -339,6 +405,7 @@ int run_explorer(std::shared_ptr<Session> session, const Panel& panel, const Exp
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext(ctx);
+    scene.release();
   }
   glfwDestroyWindow(e.win);
   return rc;

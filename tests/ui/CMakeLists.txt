@@ -1,2 +1,24 @@
 # Explorer tests: panel declarations and session apply rules (GL-free, always built).
 buoyscope_add_test_dir(test_ui ui buoyscope_session)
+
+# The real window under Xvfb (xdotool drags a slider; the screen is compared with the headless
+# frame of the same state) and the no-display message. Need the window, the Python module and
+# Debian's xvfb + xdotool.
+if(TARGET buoyscope_ui AND TARGET buoyscope_python)
+  add_test(NAME ui.no_display
+    COMMAND ${BUOYSCOPE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_no_display.py
+            $<TARGET_FILE:buoyscope> ${BUOYSCOPE_SOURCE_DIR})
+  set_tests_properties(ui.no_display PROPERTIES LABELS "unit")
+  find_program(BUOYSCOPE_XVFB Xvfb)
+  find_program(BUOYSCOPE_XDOTOOL xdotool)
+  if(BUOYSCOPE_XVFB AND BUOYSCOPE_XDOTOOL)
+    add_test(NAME ui.explorer_xvfb
+      COMMAND ${BUOYSCOPE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_explorer_xvfb.py
+              $<TARGET_FILE:buoyscope> ${BUOYSCOPE_SOURCE_DIR}
+              ${CMAKE_BINARY_DIR}/test-output/explorer_xvfb)
+    set_tests_properties(ui.explorer_xvfb PROPERTIES LABELS "unit" TIMEOUT 180
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
+  else()
+    message(STATUS "Xvfb/xdotool missing: the real-window explorer test is off")
+  endif()
+endif()

@@ -1,0 +1,128 @@
+"""Real-window test of `buoyscope explore` under Xvfb: drag the wave-frequency slider with
+xdotool, check the simulation picked up the new value (change log and the explorer's own
+parameters), then capture the screen (Xvfb -fbdir) and compare the scene between the panels
+with the headless frame of the same state, using the golden-image comparison and tolerance of
+`buoyscope golden` (RMS <= 2.0, at most 0.2 % of the pixels off by more than 32 levels).
+Usage: check_explorer_xvfb.py BUOYSCOPE_EXE SOURCE_DIR OUT_DIR (PYTHONPATH = build/python)."""
+import json
+import os
+import shutil
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+import buoyscope as bs
+from xwd import read_xwd
+
+exe, root, out = sys.argv[1], sys.argv[2], sys.argv[3]
+here = os.path.dirname(os.path.abspath(__file__))
+W, H = 1280, 720
+shutil.rmtree(out, ignore_errors=True)
+os.makedirs(out + "/fb")
+for tool in ("Xvfb", "xdotool"):
+    if not shutil.which(tool):
+        print(f"{tool} missing (apt-get install xvfb xdotool)")
+        sys.exit(1)
+
+r_fd, w_fd = os.pipe()
+xvfb = subprocess.Popen(["Xvfb", "-displayfd", str(w_fd), "-screen", "0", f"{W}x{H}x24",
+                         "-fbdir", out + "/fb", "-nolisten", "tcp"], pass_fds=(w_fd,),
+                        stderr=subprocess.DEVNULL)
+os.close(w_fd)
+display = ":" + os.read(r_fd, 16).decode().strip()
+env = dict(os.environ, DISPLAY=display)
+app = None
+failures = []
+
+
+def check(cond, what):
+    print(("ok   " if cond else "FAIL ") + what)
+    if not cond:
+        failures.append(what)
+
+
+def xdo(*args):
+    subprocess.run(["xdotool", *map(str, args)], env=env, check=True)
+
+
+def wait_for(pred, timeout, what):
+    t0 = time.time()
+    while time.time() - t0 < timeout:
+        if pred():
+            return True
+        time.sleep(0.1)
+    check(False, "timed out waiting for " + what)
+    return False
+
+
+try:
+    log = open(out + "/explorer.out", "w")
+    app = subprocess.Popen([exe, "explore", root + "/assets/scenarios/default.toml", "--paused",
+                            "--print-layout", "--out", out, "--script", here + "/explorer_hook.py",
+                            "--arg", out, "--arg", root + "/assets/scripts/panel_default.py"],
+                           env=env, stdout=log, stderr=subprocess.STDOUT, text=True)
+    text = lambda: open(out + "/explorer.out").read()
+    if not wait_for(lambda: "ready" in text() or app.poll() is not None, 60, "the window"):
+        raise SystemExit
+    check(app.poll() is None, "explorer running")
+    layout = {l.split()[1]: list(map(float, l.split()[2:6]))
+              for l in text().splitlines() if l.startswith("layout ")}
+    x0, y0, x1, y1 = layout["waves.frequency_hz"]
+    yc = int((y0 + y1) / 2)
+    # Drag the slider grab from its left part to 3/4 of the track.
+    xdo("mousemove", int(x0 + 0.2 * (x1 - x0)), yc)
+    xdo("mousedown", 1)
+    for f in (0.3, 0.45, 0.6, 0.75):
+        time.sleep(0.3)
+        xdo("mousemove", int(x0 + f * (x1 - x0)), yc)
+    time.sleep(0.8)
+    xdo("mouseup", 1)
+    wait_for(lambda: "change" in text() and "waves.frequency_hz" in text(), 10, "the change")
+    line = [l for l in text().splitlines() if "waves.frequency_hz=" in l][-1]
+    f_new = float(line.split("waves.frequency_hz=")[1].split()[0])
+    check("(reset)" in line, f"the change resets the run: {line}")
+    check(1.0 < f_new < 1.9 and abs(f_new - 0.3 - round((f_new - 0.3) / 0.01) * 0.01) < 1e-9,
+          f"new frequency {f_new} Hz near 3/4 of [0.3, 2.0] and on the 0.01 Hz step")
+    # Run a little, pause, dump the state, park the pointer on the panel, capture.
+    xdo("mousemove", 180, 680)
+    xdo("key", "space")
+    time.sleep(1.5)
+    xdo("key", "space")
+    time.sleep(0.3)
+    xdo("key", "c")
+    wait_for(lambda: os.path.exists(out + "/explorer_state.json"), 10, "the state dump")
+    time.sleep(0.2)
+    state = json.load(open(out + "/explorer_state.json"))
+    check(state["frequency"] == f_new, f"simulation uses {state['frequency']} Hz")
+    check(state["t"] > 0 and state["frames"] > 3, f"ran to t = {state['t']:.3f} s, "
+          f"{state['frames']} frames (per-frame callback)")
+    time.sleep(1.0)  # a few more identical frames on screen
+    screen = read_xwd(out + "/fb/Xvfb_screen0")
+    bs.write_png(out + "/window.png", screen)
+
+    sim = bs.Simulation(out + "/explorer_params.toml")
+    sim.advance_to(state["t"])
+    check(sim.time == state["t"], f"headless run reaches the same time {sim.time!r}")
+    head = sim.render(out + "/headless.png", width=W, height=H, hud=False)
+    xa, xb = 380, W - 340  # between the panels
+    res = bs.compare_images(np.ascontiguousarray(screen[:, xa:xb]),
+                            np.ascontiguousarray(head[:, xa:xb]))
+    print("window vs headless:", res["summary"])
+    check(res["passed"], "window matches the headless frame within the golden tolerance")
+    if not res["passed"]:
+        bs.write_png(out + "/diff.png", res["diff"])
+    xdo("key", "Escape")
+    try:
+        app.wait(10)
+    except subprocess.TimeoutExpired:
+        pass
+    check(app.returncode == 0, f"explorer exits 0 on Esc (rc {app.returncode})")
+finally:
+    if app and app.poll() is None:
+        app.kill()
+    xvfb.terminate()
+    xvfb.wait()
+print("check_explorer_xvfb:", "FAILED" if failures else "ok")
+sys.exit(1 if failures else 0)
