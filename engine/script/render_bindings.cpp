@@ -146,7 +146,7 @@ void bind_render(py::module_& m) {
   auto cls = py::class_<ui::Session, std::shared_ptr<ui::Session>>(sim);
   cls.def(
       "render",
-      [](ui::Session& s, const py::object& path, std::optional<int> width,
+      [](ui::Session& s, const py::object& path, std::optional<double> t, std::optional<int> width,
          std::optional<int> height, const py::object& camera, std::optional<bool> hud, bool panel,
          std::optional<int> msaa, std::optional<std::string> hull_style, bool alpha) {
         const double R = s.model().hull.radius;
@@ -159,7 +159,23 @@ void bind_render(py::module_& m) {
         if (msaa) o.msaa = *msaa;
         if (hull_style) o.hull_style = *hull_style;
         o.camera = camera_of(camera, o.camera, R);
-        const FrameSnapshot snap = s.snapshot();
+        // Frame at exactly t (inside the last solver step), as `buoyscope render` does.
+        double tf = s.time();
+        if (t) {
+          if (*t > s.time()) {
+            py::gil_scoped_release nogil;
+            s.advance_to(*t);
+          }
+          const double step = s.sim().dt();
+          if (*t < s.time() - step * (1 + 1e-9) || *t < 0)
+            throw InputError(
+                "render(t=" + std::to_string(*t) +
+                "): t is before the last solver step (t = " + std::to_string(s.time()) +
+                " s); frames go forward in time (reset() "
+                "to start again)");
+          tf = *t;
+        }
+        const FrameSnapshot snap = s.sim().snapshot_at(tf);
         render::Image img;
         {
           std::shared_ptr<ui::Panel> p = registry().panel;
@@ -177,10 +193,13 @@ void bind_render(py::module_& m) {
         if (!path.is_none()) capture::write_png(py::str(path), img);
         return to_numpy(img, alpha);
       },
-      py::arg("path") = py::none(), py::arg("width") = py::none(), py::arg("height") = py::none(),
-      py::arg("camera") = py::none(), py::arg("hud") = py::none(), py::arg("panel") = false,
-      py::arg("msaa") = py::none(), py::arg("hull_style") = py::none(), py::arg("alpha") = false,
-      "Render the current state (time sim.time) with the [render] options; camera: a preset name "
+      py::arg("path") = py::none(), py::arg("t") = py::none(), py::arg("width") = py::none(),
+      py::arg("height") = py::none(), py::arg("camera") = py::none(), py::arg("hud") = py::none(),
+      py::arg("panel") = false, py::arg("msaa") = py::none(), py::arg("hull_style") = py::none(),
+      py::arg("alpha") = false,
+      "Render the state at time t (default: sim.time; a later t advances the simulation first, "
+      "the frame shows exactly t as in `buoyscope render`) with the [render] options; camera: a "
+      "preset name "
       "or a dict (preset, target, azimuth_deg, elevation_deg, distance, fov_deg, follow); "
       "panel=True draws the explorer panel (buoyscope.panel, or the default one) over it. "
       "Writes a PNG when path is given; returns an (height, width, 3) uint8 array.");

@@ -15,3 +15,9 @@ add_test(NAME script.panel_equals_set
 add_test(NAME script.cli_errors
   COMMAND ${BUOYSCOPE_PYTHON} ${script_tests}/check_script_cli.py $<TARGET_FILE:buoyscope>)
 set_tests_properties(script.panel_equals_set script.cli_errors PROPERTIES LABELS "unit")
+if(TARGET buoyscope_ui_offscreen)
+  add_test(NAME script.shipped_scripts
+    COMMAND ${BUOYSCOPE_PYTHON} ${script_tests}/check_shipped_scripts.py $<TARGET_FILE:buoyscope>
+            ${BUOYSCOPE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-output/shipped_scripts)
+  set_tests_properties(script.shipped_scripts PROPERTIES LABELS "unit")
+endif()

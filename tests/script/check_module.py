@@ -114,5 +114,41 @@ raises(lambda: bs.on_key("ctrl+x", lambda s: None), "letter")
 bs.on_key("p", lambda s: None, help="print")
 check(bs.explorer() is None, "no explorer headless")
 
+# Rendering (when built with the renderer).
+if bs.can_render:
+    import shutil
+    import subprocess
+    import tempfile
+
+    r = bs.Simulation(scenario)
+    a = r.render(t=1.0, width=320, height=180, hud=False)
+    check(a.shape == (180, 320, 3) and a.dtype == np.uint8 and r.time >= 1.0 - 1e-9, "render(t) array")
+    a2 = r.render(t=1.0, width=960, height=540, hud=False)
+    b = r.render(t=1.0, width=960, height=540, panel=True)
+    # The panel's windows cover the left (370 px) and top-right (330 px) parts; the scene
+    # between them is untouched.
+    check(np.array_equal(a2[:, 400:600], b[:, 400:600]) and
+          not np.array_equal(a2[:, :300], b[:, :300]), "panel drawn over the scene's sides only")
+    raises(lambda: r.render(t=0.2), "before the last solver step")
+    raises(lambda: r.render(camera={"azimuth": 3}), "unknown key")
+    raises(lambda: r.render(camera="fisheye"), "fisheye")
+    side = r.render(t=1.0, width=320, height=180, hud=False, camera="side")
+    orbit = r.render(t=1.0, width=320, height=180, hud=False,
+                     camera=dict(bs.camera_preset("side"), preset="orbit"))
+    check(np.array_equal(side, orbit), "orbit camera with the side preset's values = side")
+    with tempfile.TemporaryDirectory() as tmp:
+        with bs.VideoWriter(tmp + "/v.mp4", 320, 180, fps=10) as v:
+            for k in range(12):
+                v.add(r.render(t=1.0 + k / 10, width=320, height=180))
+        check(v.frames == 12, "video frames")
+        if shutil.which("ffprobe"):
+            n = subprocess.run(["ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0",
+                                "-show_entries", "stream=nb_read_frames,width,height", "-of",
+                                "csv=p=0", tmp + "/v.mp4"], capture_output=True, text=True)
+            check(n.stdout.strip() == "320,180,12", f"ffprobe: {n.stdout.strip()}")
+        bs.write_png(tmp + "/a.png", a)
+        check(np.array_equal(bs.read_png(tmp + "/a.png"), a), "PNG round trip")
+        raises(lambda: bs.VideoWriter(tmp + "/odd.mp4", 321, 180), "even")
+
 print("check_module:", "FAILED" if failures else "ok", f"({len(failures)} failures)")
 sys.exit(1 if failures else 0)
