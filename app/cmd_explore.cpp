@@ -36,7 +36,10 @@ const char* kHelp =
     "the panel, Esc quit; scripts add their own (buoyscope.on_key).\n\n"
     "--script FILE.py declares the panel (see README 'Scripting'); without one a default panel\n"
     "(wave frequency, wave amplitude, clutch torque, initial angle, pendulum mass, hydro model).\n"
-    "Needs a display; headless: `buoyscope render`, `buoyscope script`, or xvfb-run -a.\n";
+    "Needs a display; headless: `buoyscope render`, `buoyscope script`, or xvfb-run -a.\n\n"
+    "options: --size WxH window size (default 1280x720); --out DIR capture folder; --paused\n"
+    "start paused; --arg A script argument (repeatable); --print-layout print the controls'\n"
+    "window rectangles and every applied change on stdout (used by tests/ui).\n";
 
 int run(const std::vector<std::string>& argv) {
   Args args("explore", argv);

@@ -164,9 +164,15 @@ UiActions draw_panel(Session& s, const Panel& panel, UiState& st) {
     ImGui::TextDisabled("drag: orbit, wheel: zoom, right-drag: pan");
   }
 
+  auto rect = [&st](const char* name) {
+    const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+    st.layout.push_back({name, a.x, a.y, b.x, b.y});
+  };
   if (ImGui::Button("Save PNG")) act.save_png = true;
+  rect("button.save_png");
   ImGui::SameLine();
   if (ImGui::Button(st.recording ? "Stop MP4" : "Start MP4")) act.toggle_video = true;
+  rect("button.video");
   if (st.recording) {
     ImGui::SameLine();
     ImGui::TextColored(ImVec4(1, 0.3f, 0.3f, 1), "REC");

@@ -282,7 +282,7 @@ int run_explorer(std::shared_ptr<Session> session, const Panel& panel, const Exp
     while (!glfwWindowShouldClose(e.win)) {
       glfwPollEvents();
       auto now = std::chrono::steady_clock::now();
-      const double wall = std::min(0.1, std::chrono::duration<double>(now - last).count());
+      const double wall = std::min(0.25, std::chrono::duration<double>(now - last).count());
       last = now;
       for (const auto& k : e.pending_keys) handle_key(e, k);
       e.pending_keys.clear();

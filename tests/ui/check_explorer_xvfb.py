@@ -113,6 +113,36 @@ try:
     check(res["passed"], "window matches the headless frame within the golden tolerance")
     if not res["passed"]:
         bs.write_png(out + "/diff.png", res["diff"])
+    # Save PNG and a short MP4 with the panel's buttons.
+    def click(name):
+        bx0, by0, bx1, by1 = layout[name]
+        xdo("mousemove", int((bx0 + bx1) / 2), int((by0 + by1) / 2))
+        time.sleep(0.3)
+        xdo("click", 1)
+        time.sleep(0.5)
+    click("button.save_png")
+    wait_for(lambda: os.path.exists(out + "/explore_000.png"), 10, "the saved PNG")
+    saved = bs.read_png(out + "/explore_000.png")
+    res = bs.compare_images(np.ascontiguousarray(saved[:, xa:xb]),
+                            np.ascontiguousarray(head[:, xa:xb]))
+    check(saved.shape == (H, W, 3) and res["passed"],
+          f"Save PNG writes the window ({res['summary']})")
+    click("button.video")
+    xdo("key", "space")  # play while recording
+    time.sleep(2.0)
+    click("button.video")
+    wait_for(lambda: "wrote " in open(out + "/explorer.out").read() or
+             os.path.exists(out + "/explore_001.mp4"), 10, "the MP4")
+    time.sleep(0.5)
+    if shutil.which("ffprobe") and os.path.exists(out + "/explore_001.mp4"):
+        p = subprocess.run(["ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0",
+                            "-show_entries", "stream=nb_read_frames,width,height", "-of",
+                            "csv=p=0", out + "/explore_001.mp4"], capture_output=True, text=True)
+        fields = p.stdout.strip().split(",")
+        check(len(fields) == 3 and fields[:2] == [str(W), str(H)] and int(fields[2]) >= 2,
+              f"Start/Stop MP4 writes a decodable video ({p.stdout.strip()})")
+    else:
+        check(os.path.exists(out + "/explore_001.mp4"), "MP4 written")
     xdo("key", "Escape")
     try:
         app.wait(10)

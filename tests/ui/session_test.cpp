@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "core/error.hpp"
 
@@ -85,6 +86,8 @@ TEST(Session, LiveTorqueChangeConservesEnergyAndLimitsTorque) {
   s.advance_to(8.0);
   const double after = energy_balance(s);
   const double scale = std::abs(e0) + 1.0;
+  std::printf("energy balance error: %.3g J before, %.3g J after the change (E0 = %.6g J)\n",
+              before - e0, after - e0, e0);
   EXPECT_LT(std::abs(before - e0), 1e-6 * scale);
   EXPECT_LT(std::abs(after - e0), 1e-6 * scale);
   // Samples are continuous in time across the change (no gap, no duplicate).
