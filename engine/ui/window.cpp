@@ -79,8 +79,8 @@ void key_cb(GLFWwindow* w, int key, int, int action, int mods) {
   if (!k.empty()) self(w)->pending_keys.push_back(k);
 }
 
-// Whether window point (x, y) lies on one of the panel's windows (ImGui's WantCaptureMouse is
-// one frame late when a press follows a move at once, as with xdotool).
+// Whether window point (x, y) lies on one of the panel's windows. Geometry, not ImGui's
+// WantCaptureMouse: that flag is one frame old when a press follows a move at once.
 bool over_panel(const Explorer& e, double x, double y) {
   if (!e.panel_visible) return false;
   int w = 0, h = 0;
@@ -91,8 +91,7 @@ bool over_panel(const Explorer& e, double x, double y) {
 void mouse_button_cb(GLFWwindow* w, int button, int action, int) {
   Explorer& e = *self(w);
   glfwGetCursorPos(w, &e.last_x, &e.last_y);
-  if (action == GLFW_PRESS &&
-      (ImGui::GetIO().WantCaptureMouse || over_panel(e, e.last_x, e.last_y)))
+  if (action == GLFW_PRESS && (ImGui::IsAnyItemActive() || over_panel(e, e.last_x, e.last_y)))
     return;
   if (button == GLFW_MOUSE_BUTTON_LEFT) e.dragging = action == GLFW_PRESS;
   if (button == GLFW_MOUSE_BUTTON_RIGHT) e.panning = action == GLFW_PRESS;
@@ -128,7 +127,7 @@ void scroll_cb(GLFWwindow* w, double, double dy) {
   Explorer& e = *self(w);
   double x = 0, y = 0;
   glfwGetCursorPos(w, &x, &y);
-  if (ImGui::GetIO().WantCaptureMouse || over_panel(e, x, y)) return;
+  if (ImGui::IsAnyItemActive() || over_panel(e, x, y)) return;
   orbit_from_current(e);
   e.cam.distance = std::clamp(e.cam.distance * std::pow(0.9, dy), 0.2 * e.radius(), 2000.0);
 }

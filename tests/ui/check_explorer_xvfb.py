@@ -2,7 +2,8 @@
 xdotool, check the simulation picked up the new value (change log and the explorer's own
 parameters), then capture the screen (Xvfb -fbdir) and compare the scene between the panels
 with the headless frame of the same state, using the golden-image comparison and tolerance of
-`buoyscope golden` (RMS <= 2.0, at most 0.2 % of the pixels off by more than 32 levels).
+`buoyscope golden` (RMS <= 2.0, at most 0.2 % of the pixels off by more than 32 levels). Also:
+a mouse drag orbits the camera and preset key 1 restores it; Save PNG and Start/Stop MP4.
 Usage: check_explorer_xvfb.py BUOYSCOPE_EXE SOURCE_DIR OUT_DIR (PYTHONPATH = build/python)."""
 import json
 import os
@@ -113,6 +114,26 @@ try:
     check(res["passed"], "window matches the headless frame within the golden tolerance")
     if not res["passed"]:
         bs.write_png(out + "/diff.png", res["diff"])
+    # Mouse orbit: a drag in the scene turns the camera; preset key 1 brings the view back.
+    def middle_vs_headless():
+        time.sleep(1.0)
+        scr = read_xwd(out + "/fb/Xvfb_screen0")
+        return bs.compare_images(np.ascontiguousarray(scr[:, xa:xb]),
+                                 np.ascontiguousarray(head[:, xa:xb]))
+    xdo("mousemove", 600, 560)
+    xdo("mousedown", 1)
+    for dx in (20, 40, 60, 80):
+        time.sleep(0.2)
+        xdo("mousemove", 600 + dx, 560 - dx // 4)
+    time.sleep(0.4)
+    xdo("mouseup", 1)
+    xdo("mousemove", 180, 680)
+    turned = middle_vs_headless()
+    check(not turned["passed"] and turned["rms"] > 5, f"orbit drag turns the view ({turned['summary']})")
+    xdo("key", "1")
+    back = middle_vs_headless()
+    check(back["passed"], f"preset key 1 restores the view ({back['summary']})")
+
     # Save PNG and a short MP4 with the panel's buttons.
     def click(name):
         bx0, by0, bx1, by1 = layout[name]
