@@ -48,17 +48,22 @@ with open(csv_path, "w", newline="") as f:
 print("wrote", csv_path)
 
 fig, ax = plt.subplots(figsize=(6, 4), dpi=120)
-ax.plot([r[0] for r in rows], [r[1] for r in rows], "o-", label="mean power")
+ax.plot([r[0] for r in rows], [r[1] for r in rows], "o-")
+best = max(rows, key=lambda r: r[1])
+ax.annotate(f"{best[1]:.4g} W at {best[0]:g} N m", (best[0], best[1]), textcoords="offset points",
+            xytext=(8, -4), fontsize=8)
 ax.set_xlabel("clutch torque [N m]")
 ax.set_ylabel("mean absorbed power [W]")
-ax2 = ax.twinx()
-ax2.plot([r[0] for r in rows], [r[2] for r in rows], "s--", color="tab:orange",
-         label="capture-width ratio")
-ax2.set_ylabel("capture-width ratio [-]")
+# Capture-width ratio = P / (J D) is proportional to P: a second scale on the same curve.
+JD = s["wave_power_per_metre_w_m"] * s["hull_diameter_m"]
+if JD > 0:
+    ax2 = ax.twinx()
+    lo, hi = ax.get_ylim()
+    ax2.set_ylim(lo / JD, hi / JD)
+    ax2.set_ylabel("capture-width ratio P / (J D) [-]")
 ax.set_title(f"{os.path.basename(a.scenario)}, {sim.get('waves.frequency_hz'):g} Hz, "
              f"{a.duration:g} s runs")
 ax.grid(True, alpha=0.3)
-fig.legend(loc="upper right", bbox_to_anchor=(0.88, 0.88))
 fig.tight_layout()
 png = os.path.join(a.out, "sweep.png")
 fig.savefig(png, metadata={"Software": None})

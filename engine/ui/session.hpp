@@ -13,6 +13,7 @@
 // GL-free and Python-free.
 #pragma once
 
+#include <cmath>
 #include <functional>
 #include <memory>
 #include <string>
