@@ -100,7 +100,7 @@ int run(const std::vector<std::string>& argv) {
   (void)print_layout;
   throw InputError(
       "this build has no explorer window (the renderer or GLFW was missing at "
-      "configure time); use `buoyscope render` or `buoyscope script`");
+      "configure time); headless: `buoyscope simulate`, `buoyscope script`");
 #endif
 }
 

@@ -25,6 +25,9 @@ ap.add_argument("--set", action="append", default=[], help="parameter override, 
 ap.add_argument("--hud", action="store_true", help="draw the overlay (time, wave, torque, power)")
 a = ap.parse_args()
 
+if not bs.can_render:
+    raise SystemExit("report_frames.py: this buoyscope build has no renderer "
+                     "(configured with BUOYSCOPE_BUILD_RENDER=OFF or without OSMesa)")
 times = sorted(float(t) for t in a.times.split(","))
 cameras = a.cameras.split(",")
 for c in cameras:

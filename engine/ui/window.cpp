@@ -194,6 +194,12 @@ class SceneTarget {
   int w_ = 0, h_ = 0, req_ = 0;
 };
 
+bool same_camera(const render::CameraSpec& a, const render::CameraSpec& b) {
+  return a.preset == b.preset && a.target == b.target && a.azimuth_deg == b.azimuth_deg &&
+         a.elevation_deg == b.elevation_deg && a.distance == b.distance && a.fov_deg == b.fov_deg &&
+         a.follow == b.follow;
+}
+
 void handle_key(Explorer& e, const std::string& k) {
   if (k == "space") {
     e.st.playing = !e.st.playing;
@@ -273,6 +279,7 @@ int run_explorer(std::shared_ptr<Session> session, const Panel& panel, const Exp
 
     render::RenderOptions ro = render::RenderOptions::from_params(p, e.radius());
     e.cam = ro.camera;
+    render::CameraSpec param_cam = ro.camera;
     e.st.camera = ro.camera.preset;
     e.st.playing = !o.start_paused;
     e.st.script_keys = o.key_help;
@@ -310,6 +317,12 @@ int run_explorer(std::shared_ptr<Session> session, const Panel& panel, const Exp
       ImGui::Render();
 
       ro = render::RenderOptions::from_params(session->params(), e.radius());
+      // A script (or a panel control) changing render.camera.* moves the window's camera.
+      if (!same_camera(ro.camera, param_cam)) {
+        param_cam = ro.camera;
+        e.cam = ro.camera;
+        e.st.camera = ro.camera.preset;
+      }
       ro.width = fw;
       ro.height = fh;
       ro.camera = e.cam;

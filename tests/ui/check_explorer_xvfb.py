@@ -134,6 +134,17 @@ try:
     back = middle_vs_headless()
     check(back["passed"], f"preset key 1 restores the view ({back['summary']})")
 
+    # A script changing render.camera.* moves the window's camera.
+    xdo("key", "v")
+    side_head = sim.render(width=W, height=H, hud=False, camera="side")
+    time.sleep(1.0)
+    scr = read_xwd(out + "/fb/Xvfb_screen0")
+    res_side = bs.compare_images(np.ascontiguousarray(scr[:, xa:xb]),
+                                 np.ascontiguousarray(side_head[:, xa:xb]))
+    check(res_side["passed"], f"script camera change shows in the window ({res_side['summary']})")
+    xdo("key", "1")
+    check(middle_vs_headless()["passed"], "preset key 1 after the script camera")
+
     # Save PNG and a short MP4 with the panel's buttons.
     def click(name):
         bx0, by0, bx1, by1 = layout[name]

@@ -23,3 +23,8 @@ def dump(sim):
 
 # The default panel, declared explicitly (as assets/scripts/panel_default.py does).
 exec(open(sys.argv[2]).read())
+
+
+@bs.on_key("v", help="side camera through the parameters")
+def side(sim):
+    sim.set("render.camera.preset", "side")
