@@ -402,6 +402,7 @@ int run_explorer(std::shared_ptr<Session> session, const Panel& panel, const Exp
             std::printf("layout %s %.0f %.0f %.0f %.0f\n", r.param.c_str(), r.x0, r.y0, r.x1, r.y1);
           std::printf("ready\n");
         }
+        std::printf("frame %ld\n", frame);
         const auto& ch = session->changes();
         for (; e.changes_printed < ch.size(); ++e.changes_printed) {
           const Change& c = ch[e.changes_printed];

@@ -48,6 +48,17 @@ def xdo(*args):
     subprocess.run(["xdotool", *map(str, args)], env=env, check=True)
 
 
+def frames_drawn():
+    return sum(1 for l in open(out + "/explorer.out") if l.startswith("frame "))
+
+
+def wait_frames(n=2, timeout=30):
+    """Wait until the explorer has drawn n more frames (so each input event lands in a frame
+    of its own, however slow the machine is)."""
+    start = frames_drawn()
+    wait_for(lambda: frames_drawn() >= start + n, timeout, f"{n} frames")
+
+
 def wait_for(pred, timeout, what):
     t0 = time.time()
     while time.time() - t0 < timeout:
@@ -74,24 +85,26 @@ try:
     yc = int((y0 + y1) / 2)
     # Drag the slider grab from its left part to 3/4 of the track.
     xdo("mousemove", int(x0 + 0.2 * (x1 - x0)), yc)
+    wait_frames()
     xdo("mousedown", 1)
+    wait_frames()
     for f in (0.3, 0.45, 0.6, 0.75):
-        time.sleep(0.3)
         xdo("mousemove", int(x0 + f * (x1 - x0)), yc)
-    time.sleep(0.8)
+        wait_frames()
     xdo("mouseup", 1)
+    wait_frames()
     wait_for(lambda: "change" in text() and "waves.frequency_hz" in text(), 10, "the change")
     line = [l for l in text().splitlines() if "waves.frequency_hz=" in l][-1]
     f_new = float(line.split("waves.frequency_hz=")[1].split()[0])
     check("(reset)" in line, f"the change resets the run: {line}")
-    check(1.0 < f_new < 1.9 and abs(f_new - 0.3 - round((f_new - 0.3) / 0.01) * 0.01) < 1e-9,
+    check(1.4 < f_new < 1.8 and abs(f_new - 0.3 - round((f_new - 0.3) / 0.01) * 0.01) < 1e-9,
           f"new frequency {f_new} Hz near 3/4 of [0.3, 2.0] and on the 0.01 Hz step")
     # Run a little, pause, dump the state, park the pointer on the panel, capture.
     xdo("mousemove", 180, 680)
     xdo("key", "space")
     time.sleep(1.5)
     xdo("key", "space")
-    time.sleep(0.3)
+    wait_frames()
     xdo("key", "c")
     wait_for(lambda: os.path.exists(out + "/explorer_state.json"), 10, "the state dump")
     time.sleep(0.2)
@@ -99,7 +112,7 @@ try:
     check(state["frequency"] == f_new, f"simulation uses {state['frequency']} Hz")
     check(state["t"] > 0 and state["frames"] > 3, f"ran to t = {state['t']:.3f} s, "
           f"{state['frames']} frames (per-frame callback)")
-    time.sleep(1.0)  # a few more identical frames on screen
+    wait_frames(3)  # a few more identical frames on screen
     screen = read_xwd(out + "/fb/Xvfb_screen0")
     bs.write_png(out + "/window.png", screen)
 
@@ -116,17 +129,19 @@ try:
         bs.write_png(out + "/diff.png", res["diff"])
     # Mouse orbit: a drag in the scene turns the camera; preset key 1 brings the view back.
     def middle_vs_headless():
-        time.sleep(1.0)
+        wait_frames(3)
         scr = read_xwd(out + "/fb/Xvfb_screen0")
         return bs.compare_images(np.ascontiguousarray(scr[:, xa:xb]),
                                  np.ascontiguousarray(head[:, xa:xb]))
     xdo("mousemove", 600, 560)
+    wait_frames()
     xdo("mousedown", 1)
+    wait_frames()
     for dx in (20, 40, 60, 80):
-        time.sleep(0.2)
         xdo("mousemove", 600 + dx, 560 - dx // 4)
-    time.sleep(0.4)
+        wait_frames(1)
     xdo("mouseup", 1)
+    wait_frames()
     xdo("mousemove", 180, 680)
     turned = middle_vs_headless()
     check(not turned["passed"] and turned["rms"] > 5, f"orbit drag turns the view ({turned['summary']})")
@@ -137,7 +152,7 @@ try:
     # A script changing render.camera.* moves the window's camera.
     xdo("key", "v")
     side_head = sim.render(width=W, height=H, hud=False, camera="side")
-    time.sleep(1.0)
+    wait_frames(3)
     scr = read_xwd(out + "/fb/Xvfb_screen0")
     res_side = bs.compare_images(np.ascontiguousarray(scr[:, xa:xb]),
                                  np.ascontiguousarray(side_head[:, xa:xb]))
@@ -149,9 +164,11 @@ try:
     def click(name):
         bx0, by0, bx1, by1 = layout[name]
         xdo("mousemove", int((bx0 + bx1) / 2), int((by0 + by1) / 2))
-        time.sleep(0.3)
-        xdo("click", 1)
-        time.sleep(0.5)
+        wait_frames()
+        xdo("mousedown", 1)
+        wait_frames()
+        xdo("mouseup", 1)
+        wait_frames()
     click("button.save_png")
     wait_for(lambda: os.path.exists(out + "/explore_000.png"), 10, "the saved PNG")
     saved = bs.read_png(out + "/explore_000.png")
