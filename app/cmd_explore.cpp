@@ -31,6 +31,7 @@ const char* kHelp =
     "          current state with the new value\n"
     "  resets  everything else, e.g. wave frequency, wave amplitude, initial pendulum angle,\n"
     "          pendulum mass, hydro model: the run restarts at t = 0 with the new value\n\n"
+    "The camera starts as the follow preset unless the scenario sets render.camera.preset.\n"
     "Mouse: left-drag orbits, wheel zooms, right-drag pans. Keys: space play/pause, n step,\n"
     "r reset, 1-4 camera presets (three-quarter, side, top, follow), f follow on/off, h hide\n"
     "the panel, Esc quit; scripts add their own (buoyscope.on_key).\n\n"
@@ -87,6 +88,9 @@ int run(const std::vector<std::string>& argv) {
 #else
   if (script) throw InputError("--script: this build has no Python scripting");
 #endif
+  // Runs drift: unless the scenario names a camera, the window starts with the follow camera.
+  if (session->params().is_default("render.camera.preset"))
+    session->set("render.camera.preset", std::string("follow"), "explorer default");
   for (const auto& c : panel.controls())
     if (c.initial) session->set(c.param, *c.initial, "panel initial value");
   return ui::run_explorer(session, panel, o);

@@ -127,7 +127,8 @@ try:
     check(res["passed"], "window matches the headless frame within the golden tolerance")
     if not res["passed"]:
         bs.write_png(out + "/diff.png", res["diff"])
-    # Mouse orbit: a drag in the scene turns the camera; preset key 1 brings the view back.
+    # Mouse orbit: a drag in the scene turns the camera; preset key 4 (follow, the explorer's
+    # starting camera) brings the view back.
     def middle_vs_headless():
         wait_frames(3)
         scr = read_xwd(out + "/fb/Xvfb_screen0")
@@ -145,9 +146,9 @@ try:
     xdo("mousemove", 180, 680)
     turned = middle_vs_headless()
     check(not turned["passed"] and turned["rms"] > 5, f"orbit drag turns the view ({turned['summary']})")
-    xdo("key", "1")
+    xdo("key", "4")
     back = middle_vs_headless()
-    check(back["passed"], f"preset key 1 restores the view ({back['summary']})")
+    check(back["passed"], f"preset key 4 restores the view ({back['summary']})")
 
     # A script changing render.camera.* moves the window's camera.
     xdo("key", "v")
@@ -157,8 +158,8 @@ try:
     res_side = bs.compare_images(np.ascontiguousarray(scr[:, xa:xb]),
                                  np.ascontiguousarray(side_head[:, xa:xb]))
     check(res_side["passed"], f"script camera change shows in the window ({res_side['summary']})")
-    xdo("key", "1")
-    check(middle_vs_headless()["passed"], "preset key 1 after the script camera")
+    xdo("key", "4")
+    check(middle_vs_headless()["passed"], "preset key 4 after the script camera")
 
     # Save PNG and a short MP4 with the panel's buttons.
     def click(name):
