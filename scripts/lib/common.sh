@@ -36,7 +36,8 @@ install_deps() {
 }
 
 build_project() {
-  cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 >"$BUILD.configure.log" 2>&1 \
-    || { cat "$BUILD.configure.log"; echo "configure failed" >&2; exit 1; }
+  mkdir -p "$BUILD"
+  cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 >"$BUILD/configure.log" 2>&1 \
+    || { cat "$BUILD/configure.log"; echo "configure failed" >&2; exit 1; }
   cmake --build "$BUILD" -j"$(nproc)"
 }
