@@ -24,7 +24,7 @@ class GlContext {
 };
 
 // Headless OpenGL (Mesa llvmpipe) core-profile context. Drawing goes to framebuffer objects
-// (see OffscreenTarget); the context's own buffer is a tiny placeholder.
+// (see OffscreenTarget); the context's own buffer is a tiny unused one.
 class OsMesaContext : public GlContext {
  public:
   OsMesaContext();  // creates, makes current and loads GL; throws std::runtime_error on failure

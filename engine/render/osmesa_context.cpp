@@ -10,7 +10,7 @@
 namespace bs::render {
 
 namespace {
-constexpr int kPlaceholder = 16;  // side of the context's own (unused) colour buffer
+constexpr int kContextBufferSide = 16;  // side of the context's own (unused) colour buffer
 }
 
 OsMesaContext::OsMesaContext() {
@@ -30,7 +30,7 @@ OsMesaContext::OsMesaContext() {
   OSMesaContext ctx = OSMesaCreateContextAttribs(attribs, nullptr);
   if (!ctx) throw std::runtime_error("OSMesa: cannot create an OpenGL 3.3 core context");
   ctx_ = ctx;
-  buffer_.reset(new unsigned char[kPlaceholder * kPlaceholder * 4]);
+  buffer_.reset(new unsigned char[kContextBufferSide * kContextBufferSide * 4]);
   make_current();
   description_ = "OSMesa " + load_gl(reinterpret_cast<GlGetProc>(&OSMesaGetProcAddress));
 }
@@ -41,7 +41,7 @@ OsMesaContext::~OsMesaContext() {
 
 void OsMesaContext::make_current() {
   if (!OSMesaMakeCurrent(static_cast<OSMesaContext>(ctx_), buffer_.get(), GL_UNSIGNED_BYTE,
-                         kPlaceholder, kPlaceholder))
+                         kContextBufferSide, kContextBufferSide))
     throw std::runtime_error("OSMesa: OSMesaMakeCurrent failed");
 }
 
