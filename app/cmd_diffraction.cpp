@@ -8,6 +8,7 @@
 #include "bim/studies.hpp"
 #include "commands.hpp"
 #include "core/error.hpp"
+#include "study_args.hpp"
 
 namespace bs::app {
 namespace {
@@ -25,54 +26,17 @@ const char* kHelp =
     "heave_force_norm = |X3| / (rho g pi R^2), omega, unknowns, wall_s.\n"
     "Defaults: --wave-amplitude 0.01 R, 8 periods, fit 3, 100 steps per period.\n";
 
-std::vector<double> list(const std::string& opt, const std::string& s) {
-  std::vector<double> out;
-  std::istringstream in(s);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    char* end = nullptr;
-    const double x = std::strtod(item.c_str(), &end);
-    if (item.empty() || *end || !(x > 0) || x > 100)
-      throw InputError(opt + " " + s + ": expected a comma-separated list of numbers in (0, 100]");
-    out.push_back(x);
-  }
-  if (out.empty()) throw InputError(opt + ": empty list");
-  return out;
-}
-
 int run(const std::vector<std::string>& argv) {
   Args args("diffraction", argv);
-  auto sets = args.values("--set");
-  auto radius = args.number("--radius", 1e-3, 1e3);
-  auto ka_s = args.value("--ka");
-  auto out = args.value("--out");
   auto H = args.number("--wave-amplitude", 1e-9, 1e3);
-  const int periods = static_cast<int>(args.integer("--periods", 3, 1000).value_or(8));
-  const int fit = static_cast<int>(args.integer("--fit-periods", 1, 1000).value_or(3));
-  const int spp = static_cast<int>(args.integer("--steps-per-period", 10, 100000).value_or(100));
-  auto scenario = args.optional_positional();
-  args.finish();
-  if (!radius) throw InputError("diffraction: --radius R is required (m, 0.001 to 1000)");
-  if (!ka_s) throw InputError("diffraction: --ka LIST is required (e.g. 0.5,1,2)");
-  if (!out) throw InputError("diffraction: --out F.csv is required");
-  if (fit + 2 > periods) throw InputError("diffraction: --fit-periods must be <= --periods - 2");
-  const std::vector<double> kas = list("--ka", *ka_s);
-  ParamSet p = scenario ? load_scenario(*scenario, sets) : ParamSet();
-  if (!scenario)
-    for (const auto& s : sets) p.apply_override(s);
-  bim::StudyConfig c;
-  c.radius = *radius;
-  c.freeboard = 0.4 * *radius;
-  bim::apply_params(p, c);
-  c.periods = periods;
-  c.fit_periods = fit;
-  c.steps_per_period = spp;
-  const double h = H.value_or(0.01 * *radius);
+  StudyArgs st = parse_study_args("diffraction", args);
+  const bim::StudyConfig& c = st.config;
+  const double h = H.value_or(0.01 * st.radius);
   std::ostringstream csv;
   csv << "ka,heave_force,heave_phase_deg,surge_force,surge_phase_deg,heave_fk,surge_fk,"
          "heave_force_norm,omega,unknowns,wall_s\n";
   char line[320];
-  for (double ka : kas) {
+  for (double ka : st.kas) {
     bim::DiffractionResult r = bim::run_diffraction(c, ka, h);
     const double norm = c.rho * c.g * kPi * c.radius * c.radius;
     std::snprintf(line, sizeof line, "%.6g,%.8g,%.4f,%.8g,%.4f,%.8g,%.8g,%.6g,%.6g,%d,%.3f\n", r.ka,
@@ -82,8 +46,8 @@ int run(const std::vector<std::string>& argv) {
     std::cerr << "diffraction ka " << ka << ": |X3| " << r.heave_amp << " N/m, |X1| " << r.surge_amp
               << " N/m (" << r.unknowns << " unknowns, " << r.wall_s << " s)\n";
   }
-  write_text_atomic(*out, csv.str());
-  std::cerr << "wrote " << *out << "\n";
+  write_text_atomic(st.out, csv.str());
+  std::cerr << "wrote " << st.out << "\n";
   return 0;
 }
 

@@ -16,6 +16,7 @@
 #include <map>
 #include <sstream>
 
+#include "bim/hulme.hpp"
 #include "bim/studies.hpp"
 #include "core/params.hpp"
 #include "physics/simulation.hpp"
@@ -23,20 +24,7 @@
 namespace bs::bim {
 namespace {
 
-std::map<double, std::pair<double, double>> hulme() {
-  std::ifstream in(std::string(BUOYSCOPE_REFERENCE_DIR) + "/hulme-1982-hemisphere-heave.csv");
-  std::map<double, std::pair<double, double>> m;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#' || line[0] == 'k') continue;
-    std::istringstream s(line);
-    double ka, a, b;
-    char c;
-    s >> ka >> c >> a >> c >> b;
-    m[ka] = {a, b};
-  }
-  return m;
-}
+using test::hulme;
 
 StudyConfig defaults() {
   StudyConfig c;

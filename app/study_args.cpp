@@ -1,0 +1,59 @@
+// Shared argument parsing of the BIM study commands; see study_args.hpp.
+#include "study_args.hpp"
+
+#include <sstream>
+
+#include "core/error.hpp"
+
+namespace bs::app {
+
+namespace {
+
+std::vector<double> ka_list(const std::string& opt, const std::string& s) {
+  std::vector<double> out;
+  std::istringstream in(s);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    char* end = nullptr;
+    const double x = std::strtod(item.c_str(), &end);
+    if (item.empty() || *end || !(x > 0) || x > 100)
+      throw InputError(opt + " " + s + ": expected a comma-separated list of numbers in (0, 100]");
+    out.push_back(x);
+  }
+  if (out.empty()) throw InputError(opt + ": empty list");
+  return out;
+}
+
+}  // namespace
+
+StudyArgs parse_study_args(const std::string& command, Args& args) {
+  auto sets = args.values("--set");
+  auto radius = args.number("--radius", 1e-3, 1e3);
+  auto ka_s = args.value("--ka");
+  auto out = args.value("--out");
+  const int periods = static_cast<int>(args.integer("--periods", 3, 1000).value_or(8));
+  const int fit = static_cast<int>(args.integer("--fit-periods", 1, 1000).value_or(3));
+  const int spp = static_cast<int>(args.integer("--steps-per-period", 10, 100000).value_or(100));
+  auto scenario = args.optional_positional();
+  args.finish();
+  if (!radius) throw InputError(command + ": --radius R is required (m, 0.001 to 1000)");
+  if (!ka_s) throw InputError(command + ": --ka LIST is required (e.g. 0.5,1,2)");
+  if (!out) throw InputError(command + ": --out F.csv is required");
+  if (fit + 2 > periods) throw InputError(command + ": --fit-periods must be <= --periods - 2");
+  StudyArgs s;
+  s.radius = *radius;
+  s.kas = ka_list("--ka", *ka_s);
+  s.out = *out;
+  ParamSet p = scenario ? load_scenario(*scenario, sets) : ParamSet();
+  if (!scenario)
+    for (const auto& a : sets) p.apply_override(a);
+  s.config.radius = s.radius;
+  s.config.freeboard = 0.4 * s.radius;
+  bim::apply_params(p, s.config);
+  s.config.periods = periods;
+  s.config.fit_periods = fit;
+  s.config.steps_per_period = spp;
+  return s;
+}
+
+}  // namespace bs::app

@@ -1,0 +1,24 @@
+// Arguments shared by the BIM study commands (`radiation`, `diffraction`): radius, ka list,
+// output file, period counts and the discretization from SCENARIO / --set.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "bim/studies.hpp"
+#include "commands.hpp"
+
+namespace bs::app {
+
+struct StudyArgs {
+  double radius = 0;
+  std::vector<double> kas;
+  std::string out;
+  bim::StudyConfig config;  // hemisphere of `radius`, topside 0.4 R, [hull]/[hydro.bim] applied
+};
+
+// Reads --set, --radius, --ka, --out, --periods, --fit-periods, --steps-per-period and the
+// optional SCENARIO from `args` (the command's own options must be read before) and checks them.
+StudyArgs parse_study_args(const std::string& command, Args& args);
+
+}  // namespace bs::app
