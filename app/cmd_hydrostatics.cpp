@@ -71,8 +71,10 @@ int run(const std::vector<std::string>& argv) {
   hydro::InfluenceOptions io;
   io.image = true;
   io.far_factor = p.real("hydro.far_field_factor");
-  const std::vector<double> H = hydro::face_mean_curvature(hull.mesh);
-  io.face_curvature = &H;
+  const hydro::CurvedHull curved = hydro::make_curved_hull(hull.mesh);
+  hydro::CurvedWet cw;
+  cw.build(wet, curved, R, X);
+  io.curved = &cw;
   hydro::AddedMassResult am = hydro::added_mass(wet, X, m.rho, io);
   const Mat6 A = hydro::to_body_axes(am.matrix, R);
 

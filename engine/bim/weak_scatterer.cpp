@@ -25,7 +25,7 @@ WeakScatterer::WeakScatterer(const BimOptions& opt, const Waves& waves,
     : opt_(opt), waves_(waves), grid_(opt.grid), solver_(opt.reuse, opt.tol, opt.max_iterations) {
   if (hull) {
     hull_ = std::make_unique<hydro::PanelMesh>(*hull);
-    curvature_ = hydro::face_mean_curvature(*hull_);
+    curved_ = hydro::make_curved_hull(*hull_);
   }
   active_.assign(grid_.size(), 1);
   node_.assign(grid_.size(), Vec3::Zero());
@@ -59,6 +59,7 @@ void WeakScatterer::geometry(const BodyState& b) {
       wet_.cut.push_back(raw_wet_.cut[p]);
     }
     nb_ = wet_.count();
+    curved_wet_.build(wet_, curved_, b.R, b.x);
   }
   const Vec2 c = b.x.head<2>();
   for (int k = 0; k < grid_.size(); ++k) {
@@ -112,7 +113,7 @@ void WeakScatterer::assemble() {
       Gz_(i, j) = -d.z() / (r2 * r);
     }
     for (int p = 0; p < nb_; ++p) {
-      const hydro::Influence f = hydro::point_source(xi, wet_.geom[p].centroid);
+      const hydro::Influence f = hydro::point_source(xi, curved_wet_.collocation[p]);
       A_(nf_ + p, j) = f.grad.dot(wet_.geom[p].normal);
       Pb_(p, j) = f.phi;
       for (int c = 0; c < 3; ++c) Gb_[c](p, j) = f.grad(c);
@@ -125,10 +126,11 @@ void WeakScatterer::assemble() {
     const hydro::PanelGeom& g = wet_.geom[q];
     const int col = nf_ + q;
     for (int i = 0; i < nf_; ++i) {
-      const hydro::Influence f =
-          hydro::source_panel(v, nv, g, node_[fs_index_[i]], opt_.far_factor);
-      A_(i, col) = f.phi;
-      Gz_(i, col) = f.grad.z();
+      const Vec3& x = node_[fs_index_[i]];
+      const hydro::Influence f = hydro::source_panel(v, nv, g, x, opt_.far_factor);
+      const hydro::Influence c = curved_wet_.bulge(q, wet_, x, opt_.far_factor);
+      A_(i, col) = f.phi + c.phi;
+      Gz_(i, col) = f.grad.z() + c.grad.z();
     }
     for (int p = 0; p < nb_; ++p) {
       const hydro::PanelGeom& gp = wet_.geom[p];
@@ -137,10 +139,15 @@ void WeakScatterer::assemble() {
         f = hydro::source_panel_exact(v, nv, g, gp.centroid);
         // On the fluid (+n) side: normal part -2 pi, in-plane part as computed.
         // Curvature term of the true curved patch (as in hydro/added_mass.hpp).
-        const double dn = -2 * kPi - 0.5 * curvature_[wet_.face[p]] * f.phi;
+        const double dn = -2 * kPi - 0.5 * curved_wet_.curvature[p] * f.phi;
         f.grad = f.grad - f.grad.dot(gp.normal) * gp.normal + dn * gp.normal;
       } else {
-        f = hydro::source_panel(v, nv, g, gp.centroid, opt_.far_factor);
+        // Flat panel + its bulge to the smooth hull, at the lifted collocation point.
+        const Vec3& x = curved_wet_.collocation[p];
+        f = hydro::source_panel(v, nv, g, x, opt_.far_factor);
+        const hydro::Influence c = curved_wet_.bulge(q, wet_, x, opt_.far_factor);
+        f.phi += c.phi;
+        f.grad += c.grad;
       }
       A_(nf_ + p, col) = f.grad.dot(gp.normal);
       Pb_(p, col) = f.phi;
@@ -200,17 +207,17 @@ void WeakScatterer::evaluate(const BodyState& b, const double* y, double* ydot, 
     }
   }
   if (!same && !A_.allFinite())
-    throw std::runtime_error("weak-scatterer BIM: non-finite influence matrix at t = " +
-                             std::to_string(t) + " (" + std::to_string(nf_) + " nodes, " +
-                             std::to_string(nb_) + " wet panels)");
+    throw std::runtime_error(
+        "weak-scatterer BIM: non-finite influence matrix at t = " + std::to_string(t) + " (" +
+        std::to_string(nf_) + " nodes, " + std::to_string(nb_) + " wet panels)");
   try {
     solver_.solve(A_, B, X_, same);
   } catch (const std::runtime_error& e) {
-    throw std::runtime_error(std::string(e.what()) + " in the weak-scatterer BIM at t = " +
-                             std::to_string(t) + " (" + std::to_string(nf_) + " nodes, " +
-                             std::to_string(nb_) + " wet panels, body at " +
-                             std::to_string(b.x.x()) + ", " + std::to_string(b.x.y()) + ", " +
-                             std::to_string(b.x.z()) + ")");
+    throw std::runtime_error(std::string(e.what()) +
+                             " in the weak-scatterer BIM at t = " + std::to_string(t) + " (" +
+                             std::to_string(nf_) + " nodes, " + std::to_string(nb_) +
+                             " wet panels, body at " + std::to_string(b.x.x()) + ", " +
+                             std::to_string(b.x.y()) + ", " + std::to_string(b.x.z()) + ")");
   }
   timings_.solve += seconds_since(t0);
   t0 = Clock::now();

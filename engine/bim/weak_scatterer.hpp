@@ -25,6 +25,7 @@
 #include "bim/linalg.hpp"
 #include "core/types.hpp"
 #include "hydro/clip.hpp"
+#include "hydro/curved_panels.hpp"
 #include "hydro/panels.hpp"
 #include "physics/waves.hpp"
 
@@ -126,7 +127,8 @@ class WeakScatterer {
   Waves waves_;
   FreeSurfaceGrid grid_;
   std::unique_ptr<hydro::PanelMesh> hull_;
-  std::vector<double> curvature_;  // mean curvature per hull face (self-influence term)
+  hydro::CurvedHull curved_;     // smooth hull: self curvature term, neighbour bulges
+  hydro::CurvedWet curved_wet_;  // of the current wet panels
   std::vector<char> active_;
   std::vector<int> fs_index_;  // active node -> grid node
   int nf_ = 0, nb_ = 0;

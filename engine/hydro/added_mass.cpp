@@ -5,6 +5,54 @@
 
 namespace bs::hydro {
 
+namespace {
+// Influence of panel j (unit density) at panel i's collocation point: potential s and normal
+// velocity d, without the image.
+void direct_influence(const WetSurface& wet, const CurvedWet* cw, int i, int j, double far_factor,
+                      double& s, double& d) {
+  const PanelGeom& gi = wet.geom[i];
+  const PanelGeom& gj = wet.geom[j];
+  if (i == j) {
+    // Limit on the fluid (+n) side at the centroid; the in-plane part vanishes.
+    s = source_panel_exact(wet.poly(j), wet.size(j), gj, gi.centroid).phi;
+    d = -2 * kPi;
+    if (cw) d -= 0.5 * cw->curvature[i] * s;
+    return;
+  }
+  const Vec3& xi = cw ? cw->collocation[i] : gi.centroid;
+  Influence f = source_panel(wet.poly(j), wet.size(j), gj, xi, far_factor);
+  if (cw) {
+    const Influence b = cw->bulge(j, wet, xi, far_factor);
+    f.phi += b.phi;
+    f.grad += b.grad;
+  }
+  s = f.phi;
+  d = f.grad.dot(gi.normal);
+}
+}  // namespace
+
+void fill_face_cache(const CurvedHull& hull, double far_factor, FacePairCache& cache) {
+  const PanelMesh& m = hull.mesh;
+  cache.reset(m.face_count());
+  WetSurface all;  // every face, uncut, in the body frame
+  for (int f = 0; f < m.face_count(); ++f) {
+    for (int id : m.faces[f]) all.points.push_back(m.vertices[id]);
+    all.start.push_back(static_cast<int>(all.points.size()));
+    all.face.push_back(f);
+    all.geom.push_back(hull.face_geom[f]);
+    all.cut.push_back(0);
+  }
+  CurvedWet cw;
+  cw.build(all, hull, Mat3::Identity(), Vec3::Zero());
+  for (int i = 0; i < all.count(); ++i)
+    for (int j = 0; j < all.count(); ++j) {
+      if (!(all.geom[i].area > 0) || !(all.geom[j].area > 0)) continue;
+      const size_t key = static_cast<size_t>(i) * cache.faces + j;
+      direct_influence(all, &cw, i, j, far_factor, cache.S[key], cache.D[key]);
+      cache.known[key] = 1;
+    }
+}
+
 void SourceProblem::build(const WetSurface& wet, const InfluenceOptions& opt) {
   const int N = wet.count();
   S_.resize(N, N);
@@ -21,22 +69,33 @@ void SourceProblem::build(const WetSurface& wet, const InfluenceOptions& opt) {
     for (int j = 0; j < N; ++j)
       mgeom[j] = polygon_geometry(mirror.data() + wet.start[j], wet.size(j));
   }
+  const CurvedWet* cw = opt.curved;
+  auto colloc = [&](int i) -> const Vec3& {
+    return cw ? cw->collocation[i] : wet.geom[i].centroid;
+  };
   for (int j = 0; j < N; ++j) {
-    const Vec3* pj = wet.poly(j);
     const int nj = wet.size(j);
-    const PanelGeom& gj = wet.geom[j];
     for (int i = 0; i < N; ++i) {
       const PanelGeom& gi = wet.geom[i];
-      Influence f = i == j ? source_panel_exact(pj, nj, gj, gi.centroid)
-                           : source_panel(pj, nj, gj, gi.centroid, opt.far_factor);
-      double s = f.phi, d = f.grad.dot(gi.normal);
-      if (i == j) {
-        d = -2 * kPi;  // limit on the fluid (+n) side; in-plane part vanishes
-        if (opt.face_curvature) d -= 0.5 * (*opt.face_curvature)[wet.face[i]] * f.phi;
+      const Vec3& xi = colloc(i);
+      double s, d;
+      const bool cached =
+          opt.cache && !wet.cut[i] && !wet.cut[j] &&
+          opt.cache->known[static_cast<size_t>(wet.face[i]) * opt.cache->faces + wet.face[j]];
+      if (cached) {
+        const size_t key = static_cast<size_t>(wet.face[i]) * opt.cache->faces + wet.face[j];
+        s = opt.cache->S[key];
+        d = opt.cache->D[key];
+      } else {
+        direct_influence(wet, cw, i, j, opt.far_factor, s, d);
       }
       if (opt.image) {
-        Influence fm =
-            source_panel(mirror.data() + wet.start[j], nj, mgeom[j], gi.centroid, opt.far_factor);
+        Influence fm = source_panel(mirror.data() + wet.start[j], nj, mgeom[j], xi, opt.far_factor);
+        if (cw) {  // the mirrored bulge seen from x = the bulge seen from the mirrored x
+          const Influence b = cw->bulge(j, wet, reflect(xi), opt.far_factor);
+          fm.phi += b.phi;
+          fm.grad += b.grad - 2 * b.grad.dot(pn) * pn;
+        }
         s -= fm.phi;
         d -= fm.grad.dot(gi.normal);
       }

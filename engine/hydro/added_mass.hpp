@@ -1,9 +1,11 @@
 // Source-panel boundary-value problems on a set of wet polygons and the infinite-frequency added
 // mass (the dissertation's impulsive problem, eq. 4.17) of the instantaneous wetted surface.
 //   phi(x) = sum_j sigma_j [ I_j(x) - I_j'(x) ]      (I_j' : panel j mirrored in the image plane)
-//   dphi/dn(c_i) = sum_j D_ij sigma_j = b_i            (collocation at the panel centroids)
+//   dphi/dn(x_i) = sum_j D_ij sigma_j = b_i   (x_i: centroid lifted to the smooth surface)
 //   D_ii = -2 pi - (H_i / 2) int_{S_i} dS / r          (flat self panel + the leading curvature
-//   term of the true curved patch, H = mean curvature; without it the error is O(h))
+//   term of the true curved patch, H = mean curvature; without it the error is O(h)),
+//   D_ij (j != i) = flat panel + its bulge to the smooth surface (hydro/curved_panels.hpp;
+//   without it the neighbours' flatness leaves another O(h) error)
 // The negative image makes phi = 0 on the image plane (the free surface for the impulsive
 // problem); without an image the fluid is unbounded. Unit-velocity problems b = n_k
 // (n_1..3 = n, n_4..6 = (x - origin) x n, n out of the body) share one LU factorization (Eigen);
@@ -14,32 +16,56 @@
 #pragma once
 
 #include <Eigen/LU>
+#include <vector>
 
 #include "core/types.hpp"
 #include "hydro/clip.hpp"
+#include "hydro/curved_panels.hpp"
 
 namespace bs::hydro {
+
+// Direct (image-free) influences between uncut hull faces: a rigid motion leaves them unchanged,
+// so a model that re-solves on the same hull computes them once, in the body frame
+// (fill_face_cache), and every pose then uses the same values (runs stay reproducible bit for
+// bit after a state restore).
+struct FacePairCache {
+  int faces = 0;
+  std::vector<double> S, D;
+  std::vector<unsigned char> known;
+  void reset(int face_count) {
+    faces = face_count;
+    const size_t n = static_cast<size_t>(face_count) * face_count;
+    S.assign(n, 0.0);
+    D.assign(n, 0.0);
+    known.assign(n, 0);
+  }
+};
+
+// Direct influences of every face pair of `hull`, with the curved corrections (CurvedWet).
+void fill_face_cache(const CurvedHull& hull, double far_factor, FacePairCache& cache);
 
 struct InfluenceOptions {
   double far_factor = 3.0;  // monopole beyond far_factor x panel diameter
   bool image = false;       // negative image in the plane (point, normal)
   Vec3 image_point = Vec3::Zero();
   Vec3 image_normal = Vec3::UnitZ();
-  // Mean curvature of the surface at each hull face (indexed by WetSurface::face), for the
-  // curvature term of the self-influence; empty = flat panels only.
-  const std::vector<double>* face_curvature = nullptr;
+  // Smooth-surface data of the wet panels (lifted collocation points, self curvature, bulges);
+  // null = flat panels collocated at their centroids.
+  const CurvedWet* curved = nullptr;
+  // Optional cache of the direct influences between uncut faces (WetSurface::cut == 0).
+  FacePairCache* cache = nullptr;
 };
 
 class SourceProblem {
  public:
-  // Assemble S (potential) and D (normal velocity) at the centroids of `wet`, factorize D.
+  // Assemble S (potential) and D (normal velocity) at the collocation points, factorize D.
   void build(const WetSurface& wet, const InfluenceOptions& opt);
   int size() const { return static_cast<int>(S_.rows()); }
   const MatX& S() const { return S_; }
   const MatX& D() const { return D_; }
   // Source strengths for prescribed normal velocities (one column per problem).
   MatX solve(const MatX& normal_velocity) const { return lu_.solve(normal_velocity); }
-  // Potential at the centroids for those strengths.
+  // Potential at the collocation points for those strengths.
   MatX potential(const MatX& sigma) const { return S_ * sigma; }
 
  private:

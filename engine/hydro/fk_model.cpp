@@ -33,7 +33,8 @@ FroudeKrylovModel::FroudeKrylovModel(const Model& m)
 
 FroudeKrylovModel::FroudeKrylovModel(const Model& m, HullPanels hull, const FkOptions& opt)
     : waves_(m.waves), hull_(std::move(hull)), opt_(opt) {
-  curvature_ = face_mean_curvature(hull_.mesh);
+  curved_ = make_curved_hull(hull_.mesh);
+  fill_face_cache(curved_, opt_.far_factor, cache_);
   if (hull_.from_file) {
     auto sm = std::make_shared<SurfaceMesh>();
     sm->vertices = hull_.mesh.vertices;
@@ -75,7 +76,10 @@ AddedMassResult FroudeKrylovModel::compute_added_mass(const BodyKinematics& b) c
   io.image = true;
   io.image_point = p0;
   io.image_normal = n;
-  io.face_curvature = &curvature_;
+  CurvedWet cw;
+  cw.build(wet, curved_, b.R, b.position);
+  io.curved = &cw;
+  io.cache = &cache_;
   AddedMassResult r = added_mass(wet, b.position, opt_.rho, io);
   r.matrix = to_body_axes(r.matrix, b.R);
   r.raw = to_body_axes(r.raw, b.R);

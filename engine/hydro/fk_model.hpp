@@ -60,7 +60,8 @@ class FroudeKrylovModel final : public HydroModel {
   Waves waves_;
   BodyKinematics init_;
   HullPanels hull_;
-  std::vector<double> curvature_;
+  CurvedHull curved_;
+  mutable FacePairCache cache_;  // direct influences of uncut faces (pose-invariant)
   FkOptions opt_;
   Mat6 A_ = Mat6::Zero();  // used when evaluate() is called without a state (tools, tests)
   bool have_A_ = false;

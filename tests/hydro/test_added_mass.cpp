@@ -12,38 +12,46 @@ using namespace bs;
 using namespace bs::hydro;
 
 TEST(AddedMass, SphereInUnboundedFluid) {
+  // A uv sphere has its vertices on the sphere (inscribed panels): the flat panels' areas fall
+  // short by O(h^2), so the error is second order and largest at coarse panelling.
   const double a = 0.5, rho = 1000;
   const double ref = 0.5 * rho * 4.0 / 3 * kPi * a * a * a;
-  double prev = 1e9;
+  double e24 = 0;
   for (auto [nphi, nth] : {std::pair{24, 12}, std::pair{48, 24}}) {
     PanelMesh m = make_uv_sphere(a, nphi, nth, Vec3(0.1, -0.2, 0.3));
-    const std::vector<double> H = face_mean_curvature(m);
+    const CurvedHull ch = make_curved_hull(m);
     WetSurface w = test::all_panels(m);
+    CurvedWet cw;
+    cw.build(w, ch, Mat3::Identity(), Vec3::Zero());
     InfluenceOptions o;
-    o.face_curvature = &H;
+    o.curved = &cw;
     AddedMassResult r = added_mass(w, Vec3(0.1, -0.2, 0.3), rho, o);
     double err = std::abs(r.matrix(0, 0) - ref) / ref;
-    if (nphi == 48) {
-      for (int i = 0; i < 3; ++i) EXPECT_NEAR(r.matrix(i, i), ref, 0.01 * ref) << i;
-      EXPECT_LT((r.matrix.bottomRightCorner<3, 3>().norm()), 1e-3 * ref * a * a);
-      EXPECT_LT(r.asymmetry, 0.01);
-      std::printf("sphere 48x24: A11 %.5f A33 %.5f x 0.5 rho V, asymmetry %.2e\n",
-                  r.matrix(0, 0) / ref * 0.5, r.matrix(2, 2) / ref * 0.5, r.asymmetry);
+    std::printf("sphere %dx%d: A11 %.5f A33 %.5f x 0.5 rho V, asymmetry %.2e\n", nphi, nth,
+                r.matrix(0, 0) / ref * 0.5, r.matrix(2, 2) / ref * 0.5, r.asymmetry);
+    if (nphi == 24) {
+      e24 = err;
+      continue;
     }
-    EXPECT_LT(err, 0.01);
-    (void)prev;
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(r.matrix(i, i), ref, 0.01 * ref) << i;
+    EXPECT_LT((r.matrix.bottomRightCorner<3, 3>().norm()), 1e-3 * ref * a * a);
+    EXPECT_LT(r.asymmetry, 0.01);
+    EXPECT_LT(err, 0.4 * e24);  // second order: 1/4 expected
   }
 }
 
 namespace {
-Mat6 hemisphere_added_mass(int nr, int nv, const Vec3& X, double yaw, double* asym = nullptr) {
-  PanelMesh h = hemisphere_panels(0.25, 0.1, nr, nv, true);
-  const std::vector<double> H = face_mean_curvature(h);
+Mat6 hemisphere_added_mass(int nr, int nv, const Vec3& X, double yaw, double* asym = nullptr,
+                           bool equal_volume = true) {
+  PanelMesh h = hemisphere_panels(0.25, 0.1, nr, nv, equal_volume);
+  const CurvedHull ch = make_curved_hull(h);
   Mat3 R = Eigen::AngleAxisd(yaw, Vec3::UnitZ()).toRotationMatrix();
   WetSurface w = test::wet_surface(h, R, X, PlaneLevel());
+  CurvedWet cw;
+  cw.build(w, ch, R, X);
   InfluenceOptions o;
   o.image = true;
-  o.face_curvature = &H;
+  o.curved = &cw;
   AddedMassResult r = added_mass(w, X, 1000, o);
   if (asym) *asym = r.asymmetry;
   return to_body_axes(r.matrix, R);
@@ -59,18 +67,29 @@ TEST(AddedMass, FloatingHemisphereHeave) {
               0.5 * A(2, 2) / ref, 100 * e16, asym);
   std::printf("  A11 = %.4f, A15 = %.4e (x rho 2/3 pi a^3 [a])\n", 0.5 * A(0, 0) / ref,
               0.5 * A(0, 4) / ref / 0.25);
-  // Measured 2.35 % at 16 x 9 (the issue asks 2 %: a known shortfall, docs/validation.md);
-  // first-order convergence under refinement.
-  EXPECT_LT(e16, 0.025);
+  // Measured -0.20 % at 16 x 9 with the curved-panel corrections (+2.35 % with flat neighbours,
+  // +6.8 % with no curvature term at all); docs/validation.md.
+  EXPECT_LT(e16, 0.02);
   EXPECT_LT(asym, 0.01);
   Mat6 A2 = hemisphere_added_mass(32, 18, Vec3::Zero(), 0);
   Mat6 A4 = hemisphere_added_mass(64, 36, Vec3::Zero(), 0);
   double e32 = std::abs(A2(2, 2) - ref) / ref, e64 = std::abs(A4(2, 2) - ref) / ref;
   std::printf("hemisphere 32x18: A33 error %.3f %%, 64x36: %.3f %%, orders %.2f %.2f\n", 100 * e32,
               100 * e64, std::log2(e16 / e32), std::log2(e32 / e64));
-  EXPECT_LT(e32, 0.6 * e16);
-  EXPECT_LT(e64, 0.6 * e32);
-  EXPECT_LT(e64, 0.01);
+  EXPECT_LT(e32, e16);
+  EXPECT_LT(e64, e32);
+  EXPECT_LT(e64, 0.001);
+  // Inscribed panels (vertices on the sphere, flat areas short by O(h^2)): clean second order.
+  double ei[3];
+  for (int k = 0; k < 3; ++k) {
+    const int n = 16 << k;
+    Mat6 Ai = hemisphere_added_mass(n, (n * 9) / 16, Vec3::Zero(), 0, nullptr, false);
+    ei[k] = std::abs(Ai(2, 2) - ref) / ref;
+  }
+  std::printf("inscribed 16x9/32x18/64x36: %.3f/%.3f/%.3f %%, orders %.2f %.2f\n", 100 * ei[0],
+              100 * ei[1], 100 * ei[2], std::log2(ei[0] / ei[1]), std::log2(ei[1] / ei[2]));
+  EXPECT_GT(std::log2(ei[0] / ei[1]), 1.6);
+  EXPECT_GT(std::log2(ei[1] / ei[2]), 1.6);
   // Symmetry of the hull: surge = sway, no heave coupling, pitch about the centre ~ 0.
   EXPECT_NEAR(A(0, 0), A(1, 1), 1e-3 * A(0, 0));
   EXPECT_LT(std::abs(A(0, 2)), 1e-6 * ref);

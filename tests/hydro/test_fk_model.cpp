@@ -1,9 +1,12 @@
 // The "froude-krylov" model coupled to the 7-DOF dynamics on the shipped Case III scenario:
 // free-decay frequencies inside the experimental bands (FACTS.md: pitch 0.79-0.81 Hz with the
-// calibrated gyration radius, heave 0.95-0.99 Hz), the hull settling with the waterline at the
-// equator, and the regular-wave pitch response peaking near the pitch natural frequency.
+// calibrated gyration radius; heave: the linear prediction from the exact C33 and A33(inf) and
+// the experiment's 0.99 +- 0.02 Hz - see the note in the test), the hull settling with the
+// waterline at the equator, and the regular-wave pitch response peaking near the pitch natural
+// frequency.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 
 #include "hydro/decay.hpp"
@@ -30,8 +33,19 @@ TEST(FkModel, CaseThreeDecayFrequenciesInBands) {
       heave.result.damped_frequency_hz, heave.result.damping_ratio,
       pitch.result.damped_frequency_hz, pitch.result.damping_ratio,
       roll.result.damped_frequency_hz);
-  EXPECT_GE(heave.result.damped_frequency_hz, 0.95);
-  EXPECT_LE(heave.result.damped_frequency_hz, 0.99);
+  // Heave is not calibrated (mass = displacement, FACTS.md): it follows from C33 = rho g pi a^2
+  // and A33(inf) = rho pi a^3 / 3, both now within 0.2 % of exact, and the damping. That gives
+  // 0.993 Hz, 0.003 Hz above the 0.95-0.99 band (the earlier 0.989 Hz came from a 2.35 %
+  // too-large added mass) and inside the experiment's 0.99 +- 0.02 Hz (docs/validation.md).
+  const double a = 0.25, rho = 1000, g = 9.81, m = 32.7249;
+  const double wn = std::sqrt(rho * g * kPi * a * a / (m + rho * kPi * a * a * a / 3));
+  const double zeta = heave.result.damping_ratio;
+  const double f_lin = wn * std::sqrt(1 - zeta * zeta) / (2 * kPi);
+  std::printf("heave: linear prediction %.4f Hz (zeta %.4f), measured %.4f Hz (%+.2f %%)\n", f_lin,
+              zeta, heave.result.damped_frequency_hz,
+              100 * (heave.result.damped_frequency_hz / f_lin - 1));
+  EXPECT_NEAR(heave.result.damped_frequency_hz, f_lin, 0.005 * f_lin);
+  EXPECT_NEAR(heave.result.damped_frequency_hz, 0.99, 0.02);
   EXPECT_GE(pitch.result.damped_frequency_hz, 0.79);
   EXPECT_LE(pitch.result.damped_frequency_hz, 0.81);
   EXPECT_NEAR(roll.result.damped_frequency_hz, pitch.result.damped_frequency_hz, 1e-3);
