@@ -33,7 +33,8 @@ StudyArgs parse_study_args(const std::string& command, Args& args) {
   auto out = args.value("--out");
   const int periods = static_cast<int>(args.integer("--periods", 3, 1000).value_or(8));
   const int fit = static_cast<int>(args.integer("--fit-periods", 1, 1000).value_or(3));
-  const int spp = static_cast<int>(args.integer("--steps-per-period", 10, 100000).value_or(100));
+  const auto spp_opt = args.integer("--steps-per-period", 10, 100000);
+  const int spp = static_cast<int>(spp_opt.value_or(100));
   auto scenario = args.optional_positional();
   args.finish();
   if (!radius) throw InputError(command + ": --radius R is required (m, 0.001 to 1000)");
@@ -53,6 +54,7 @@ StudyArgs parse_study_args(const std::string& command, Args& args) {
   s.config.periods = periods;
   s.config.fit_periods = fit;
   s.config.steps_per_period = spp;
+  s.config.auto_steps = !spp_opt;  // an explicit value is used as given (or refused)
   return s;
 }
 

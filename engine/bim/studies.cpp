@@ -61,14 +61,20 @@ BimOptions make_options(const StudyConfig& c, double omega) {
 namespace {
 using Clock = std::chrono::steady_clock;
 
-void check_time_step(const WeakScatterer& bim, double dt, double T) {
+// Steps per period for period T: the configured value, raised to the stability limit when
+// auto_steps is set; a step still above the limit is refused.
+int time_steps(const WeakScatterer& bim, const StudyConfig& c, double T) {
   const double dmax = bim.max_time_step();
+  int spp = c.steps_per_period;
+  if (c.auto_steps) spp = std::max(spp, static_cast<int>(std::ceil(T / dmax)));
+  const double dt = T / spp;
   if (dt > dmax)
     throw InputError("BIM: time step " + std::to_string(dt) + " s is above the stability limit " +
                      std::to_string(dmax) + " s of the free-surface grid (smallest spacing " +
                      std::to_string(bim.grid().min_spacing()) + " m); use --steps-per-period >= " +
                      std::to_string(static_cast<int>(std::ceil(T / dmax))) +
                      " or a coarser hydro.bim.near_spacing");
+  return spp;
 }
 
 hydro::PanelMesh hull_of(const StudyConfig& c) {
@@ -113,15 +119,16 @@ RadiationResult run_radiation(const StudyConfig& c, const std::string& mode, dou
     }
     return m;
   };
-  const double dt = T / c.steps_per_period;
-  check_time_step(bim, dt, T);
+  const int spp = time_steps(bim, c, T);
+  const double dt = T / spp;
   ForcedRun run(bim, motion, dt);
-  const int steps = c.periods * c.steps_per_period;
+  const int steps = c.periods * spp;
   const double t_fit = (c.periods - c.fit_periods) * T;
   std::vector<double> ts, fs;
   double ainf_sum = 0;
   int ainf_n = 0;
   RadiationResult res;
+  res.steps_per_period = spp;
   for (int n = 0; n <= steps; ++n) {
     run.step();
     const double t = run.loads_time();
@@ -174,13 +181,14 @@ DiffractionResult run_diffraction(const StudyConfig& c, double ka, double H) {
     m.body.t = t;
     return m;
   };
-  const double dt = T / c.steps_per_period;
-  check_time_step(bim, dt, T);
+  const int spp = time_steps(bim, c, T);
+  const double dt = T / spp;
   ForcedRun run(bim, motion, dt);
-  const int steps = c.periods * c.steps_per_period;
+  const int steps = c.periods * spp;
   const double t_fit = (c.periods - c.fit_periods) * T;
   std::vector<double> ts, f1, f3, k1, k3;
   DiffractionResult res;
+  res.steps_per_period = spp;
   for (int n = 0; n <= steps; ++n) {
     run.step();
     const double t = run.loads_time();

@@ -35,6 +35,9 @@ struct StudyConfig {
   double tol = 1e-9;
   int max_iterations = 8;
   int steps_per_period = 100;
+  // Raise steps_per_period to the free-surface grid's stability limit when needed (long
+  // periods on a fine grid, e.g. ka 0.2); false: a too-large step is refused with an InputError.
+  bool auto_steps = true;
   int periods = 8, fit_periods = 3, ramp_periods = 2;
 };
 
@@ -50,6 +53,7 @@ struct RadiationResult {
   double A = 0, B = 0;                 // dimensional
   double added_mass_inf = 0;           // impulsive (infinite-frequency) part, normalized
   int unknowns = 0, body_panels = 0, fs_nodes = 0;
+  int steps_per_period = 0;  // as used (see StudyConfig::auto_steps)
   double wall_s = 0;
   BimTimings timings;
   SolveStats solver;
@@ -60,6 +64,7 @@ RadiationResult run_radiation(const StudyConfig& c, const std::string& mode, dou
 
 struct DiffractionResult {
   double ka = 0, omega = 0;
+  int steps_per_period = 0;                   // as used (see StudyConfig::auto_steps)
   double heave_amp = 0, heave_phase_deg = 0;  // |X3| per unit wave amplitude (N/m), phase
   double surge_amp = 0, surge_phase_deg = 0;
   double heave_fk_amp = 0, surge_fk_amp = 0;  // Froude-Krylov part alone
