@@ -33,7 +33,7 @@ WeakScatterer::WeakScatterer(const BimOptions& opt, const Waves& waves,
 }
 
 double WeakScatterer::max_time_step() const {
-  return 0.45 / std::sqrt(opt_.g * kPi / grid_.min_spacing());
+  return kStabilityFactor / std::sqrt(opt_.g * kPi / grid_.min_spacing());
 }
 
 void WeakScatterer::geometry(const BodyState& b) {

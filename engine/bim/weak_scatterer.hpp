@@ -92,9 +92,12 @@ class WeakScatterer {
   const BimOptions& options() const { return opt_; }
   const Waves& waves() const { return waves_; }
 
-  // Largest stable AB4 time step for this grid: 0.45 / omega_max, omega_max = sqrt(g pi / h_min)
-  // (the shortest free-surface wave the grid carries; AB4 is stable on the imaginary axis up to
-  // about 0.43 - measured: ratio 0.39 stable, 0.50 unstable).
+  // Largest stable AB4 time step for this grid: kStabilityFactor / omega_max, omega_max =
+  // sqrt(g pi / h_min) (the shortest free-surface wave the grid carries; AB4 is stable on the
+  // imaginary axis up to about 0.43). Measured on the default grid: ratio 0.39 stable and 0.50
+  // unstable at ka 1, but at ka 0.2 (long period, wide stretched grid) 0.45 diverged, 0.32 and
+  // 0.23 agreed to 1e-5 - hence 0.32.
+  static constexpr double kStabilityFactor = 0.32;
   double max_time_step() const;
   // Set the active mask for a pose (call once before the first evaluate and after every
   // accepted step through accept()).

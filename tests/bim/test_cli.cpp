@@ -55,7 +55,7 @@ TEST(BimCli, TinyRadiationRunWritesCsv) {
       " --set hydro.bim.inner_radius=0.4 --set hull.radial_sections=8"
       " --set hull.vertical_sections=4";
   ASSERT_EQ(run("radiation --radius 0.5 --mode heave --ka 1 --periods 3 --fit-periods 1"
-                " --steps-per-period 60 --out " +
+                " --steps-per-period 80 --out " +
                 out + sets),
             0);
   std::ifstream in(out);

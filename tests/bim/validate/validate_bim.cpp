@@ -40,7 +40,8 @@ TEST(ValidateBim, HeaveAgainstHulme) {
   auto h = hulme();
   double peak = 0;
   for (auto& [ka, v] : h) peak = std::max(peak, v.second);
-  for (double ka : {0.2, 0.5, 1.0, 1.5, 2.0}) {
+  for (double ka : {0.2, 0.5, 1.0, 1.4, 2.0}) {  // rows of Hulme's table
+    ASSERT_TRUE(h.count(ka)) << "ka " << ka << " is not a row of the Hulme table";
     RadiationResult r = run_radiation(defaults(), "heave", ka, 0.02);
     const double A = h[ka].first, B = h[ka].second;
     std::printf(
