@@ -37,6 +37,9 @@ int main(int argc, char** argv) {
     } catch (const bs::InputError& e) {
       std::cerr << "buoyscope " << c.name << ": error: " << e.what() << "\n";
       return 2;
+    } catch (const bs::ModelError& e) {
+      std::cerr << "buoyscope " << c.name << ": model error: " << e.what() << "\n";
+      return 3;
     } catch (const std::exception& e) {
       std::cerr << "buoyscope " << c.name << ": internal error: " << e.what() << "\n";
       return 3;

@@ -161,8 +161,30 @@ std::vector<std::array<int, 4>> FreeSurfaceGrid::cells() const {
   return c;
 }
 
+namespace {
+// Is p inside polygon v (any orientation) or within reach of its boundary?
+bool covered(const std::vector<Vec2>& v, const Vec2& p, double reach) {
+  const int n = static_cast<int>(v.size());
+  int crossings = 0;
+  double dmin = 1e300;
+  for (int i = 0; i < n; ++i) {
+    const Vec2 a = v[i], b = v[(i + 1) % n];
+    if ((a.y() > p.y()) != (b.y() > p.y())) {
+      const double xc = a.x() + (p.y() - a.y()) / (b.y() - a.y()) * (b.x() - a.x());
+      if (xc > p.x()) ++crossings;
+    }
+    const Vec2 ab = b - a;
+    const double L2 = ab.squaredNorm();
+    const double u = L2 > 0 ? std::clamp((p - a).dot(ab) / L2, 0.0, 1.0) : 0.0;
+    dmin = std::min(dmin, (a + u * ab - p).norm());
+  }
+  return crossings % 2 == 1 || dmin <= reach;
+}
+}  // namespace
+
 int FreeSurfaceGrid::mask(const Vec2& centre, const std::vector<std::array<Vec3, 2>>& wl,
-                          double margin, std::vector<char>& active) const {
+                          double margin, std::vector<char>& active,
+                          const std::vector<std::vector<Vec2>>* covers) const {
   active.assign(size(), 1);
   if (wl.empty()) return size();
   Vec2 lo(1e300, 1e300), hi(-1e300, -1e300);
@@ -171,6 +193,12 @@ int FreeSurfaceGrid::mask(const Vec2& centre, const std::vector<std::array<Vec3,
       lo = lo.cwiseMin(p.head<2>());
       hi = hi.cwiseMax(p.head<2>());
     }
+  if (covers)
+    for (const auto& c : *covers)
+      for (const Vec2& p : c) {
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+      }
   int count = 0;
   for (int k = 0; k < size(); ++k) {
     const Vec2 p = centre + offset(k);
@@ -193,6 +221,12 @@ int FreeSurfaceGrid::mask(const Vec2& centre, const std::vector<std::array<Vec3,
         dmin = std::min(dmin, (a + u * ab - p).norm());
       }
       out = (crossings % 2 == 0) && dmin > reach;
+      if (out && covers)
+        for (const auto& c : *covers)
+          if (covered(c, p, reach)) {
+            out = false;
+            break;
+          }
     }
     active[k] = out ? 1 : 0;
     count += active[k];

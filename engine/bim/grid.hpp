@@ -72,9 +72,11 @@ class FreeSurfaceGrid {
 
   // Activity mask for a body whose waterline is the set of segments `wl` (inertial, only x and
   // y used) with the grid centred at `centre`: a node is inactive when inside the closed
-  // waterline or within margin x D_m of it. Returns the number of active nodes.
+  // waterline or within margin x D_m of it, or - with `covers` - inside (or within the margin of)
+  // one of those horizontal polygons: the projections of the wet panels that face upwards
+  // (hull overhanging under the surface, a submerged deck). Returns the number of active nodes.
   int mask(const Vec2& centre, const std::vector<std::array<Vec3, 2>>& wl, double margin,
-           std::vector<char>& active) const;
+           std::vector<char>& active, const std::vector<std::vector<Vec2>>* covers = nullptr) const;
 
  private:
   double d_axis(const double* f, const std::vector<char>& active, int k, int dim) const;

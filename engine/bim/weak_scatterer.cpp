@@ -2,10 +2,13 @@
 // and loads. Equations: weak_scatterer.hpp and docs/physics.md "Weak-scatterer BIM".
 #include "bim/weak_scatterer.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
+#include "core/error.hpp"
 #include "hydro/added_mass.hpp"
 #include "hydro/drag.hpp"
 #include "hydro/froude_krylov.hpp"
@@ -25,6 +28,7 @@ WeakScatterer::WeakScatterer(const BimOptions& opt, const Waves& waves,
     : opt_(opt), waves_(waves), grid_(opt.grid), solver_(opt.reuse, opt.tol, opt.max_iterations) {
   if (hull) {
     hull_ = std::make_unique<hydro::PanelMesh>(*hull);
+    for (const Vec3& v : hull_->vertices) hull_reach_ = std::max(hull_reach_, v.head<2>().norm());
     curved_ = hydro::make_curved_hull(*hull_);
   }
   active_.assign(grid_.size(), 1);
@@ -92,7 +96,18 @@ void WeakScatterer::update_mask(const BodyState& b) {
         }
       }
     }
-    grid_.mask(b.x.head<2>(), wl, opt_.waterplane_margin, active_);
+    // Wet panels facing upwards have fluid above them (a hull leaning out under the surface, a
+    // submerged deck): no free-surface node may sit over them, or the node and the panel nearly
+    // coincide (ill-conditioned, and the fluid there is not a free surface over deep water).
+    std::vector<std::vector<Vec2>> covers;
+    for (int p = 0; p < wet_.count(); ++p) {
+      if (!(wet_.geom[p].normal.z() > 1e-3)) continue;
+      std::vector<Vec2> c;
+      const Vec3* v = wet_.poly(p);
+      for (int e = 0; e < wet_.size(p); ++e) c.push_back(v[e].head<2>());
+      covers.push_back(std::move(c));
+    }
+    grid_.mask(b.x.head<2>(), wl, opt_.waterplane_margin, active_, &covers);
   }
   geometry(b);
 }
@@ -357,6 +372,26 @@ void WeakScatterer::accept(const BodyState& b, double* y) {
   t_last_ = b.t;
   ++accepted_;
   if (!hull_) return;
+  // A disturbance elevation of twice the hull's horizontal reach is no weak scatterer: stop
+  // with the facts instead of running on into a singular matrix (docs/validation.md, Case I).
+  {
+    const int Nn = grid_.size();
+    int worst = -1;
+    for (int k = 0; k < Nn; ++k)
+      if (active_[k] && (worst < 0 || std::abs(y[k]) > std::abs(y[worst]))) worst = k;
+    if (worst >= 0 && !(std::abs(y[worst]) <= 2 * hull_reach_)) {
+      const double r = grid_.offset(worst).norm();
+      const double tilt = std::acos(std::clamp(b.R(2, 2), -1.0, 1.0)) * 180 / kPi;
+      throw ModelError(
+          "weak-scatterer BIM broke down at t = " + std::to_string(b.t) +
+          " s: free-surface disturbance " + std::to_string(y[worst]) + " m at " +
+          std::to_string(r) + " m from the body axis (limit 2 x hull reach = " +
+          std::to_string(2 * hull_reach_) + " m), body tilt " + std::to_string(tilt) +
+          " deg, horizontal speed " + std::to_string(b.V.head<2>().norm()) +
+          " m/s; the innermost free-surface nodes next to a strongly tilted hull are unstable "
+          "(docs/validation.md, coupled Case I)");
+    }
+  }
   const std::vector<char> old = active_;
   update_mask(b);
   const int Nn = grid_.size(), nx = grid_.nx(), ny = grid_.ny();

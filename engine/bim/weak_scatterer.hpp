@@ -121,6 +121,7 @@ class WeakScatterer {
   int unknowns() const { return nf_ + nb_; }
   const MatX& influence() const { return A_; }  // matrix of the last evaluation
   int active_nodes() const { return nf_; }
+  bool active(int node) const { return active_[node] != 0; }
 
  private:
   void geometry(const BodyState& b);
@@ -155,6 +156,7 @@ class WeakScatterer {
   Mat6 Ab_prev_ = Mat6::Zero(), Ab_last_ = Mat6::Zero(), Ab_now_ = Mat6::Zero();
   double t_prev_ = 0, t_last_ = 0;
   int accepted_ = 0;
+  double hull_reach_ = 0;  // largest horizontal distance of a hull vertex from the body axis
   BimTimings timings_;
 };
 
