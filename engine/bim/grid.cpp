@@ -162,22 +162,25 @@ std::vector<std::array<int, 4>> FreeSurfaceGrid::cells() const {
 }
 
 namespace {
+// One segment's part of the point-in-polygon and distance tests for point p: counts the
+// crossing of the ray +x from p and lowers dmin to the distance from p.
+void segment_test(const Vec2& a, const Vec2& b, const Vec2& p, int& crossings, double& dmin) {
+  if ((a.y() > p.y()) != (b.y() > p.y())) {
+    const double xc = a.x() + (p.y() - a.y()) / (b.y() - a.y()) * (b.x() - a.x());
+    if (xc > p.x()) ++crossings;
+  }
+  const Vec2 ab = b - a;
+  const double L2 = ab.squaredNorm();
+  const double u = L2 > 0 ? std::clamp((p - a).dot(ab) / L2, 0.0, 1.0) : 0.0;
+  dmin = std::min(dmin, (a + u * ab - p).norm());
+}
+
 // Is p inside polygon v (any orientation) or within reach of its boundary?
 bool covered(const std::vector<Vec2>& v, const Vec2& p, double reach) {
   const int n = static_cast<int>(v.size());
   int crossings = 0;
   double dmin = 1e300;
-  for (int i = 0; i < n; ++i) {
-    const Vec2 a = v[i], b = v[(i + 1) % n];
-    if ((a.y() > p.y()) != (b.y() > p.y())) {
-      const double xc = a.x() + (p.y() - a.y()) / (b.y() - a.y()) * (b.x() - a.x());
-      if (xc > p.x()) ++crossings;
-    }
-    const Vec2 ab = b - a;
-    const double L2 = ab.squaredNorm();
-    const double u = L2 > 0 ? std::clamp((p - a).dot(ab) / L2, 0.0, 1.0) : 0.0;
-    dmin = std::min(dmin, (a + u * ab - p).norm());
-  }
+  for (int i = 0; i < n; ++i) segment_test(v[i], v[(i + 1) % n], p, crossings, dmin);
   return crossings % 2 == 1 || dmin <= reach;
 }
 }  // namespace
@@ -209,17 +212,7 @@ int FreeSurfaceGrid::mask(const Vec2& centre, const std::vector<std::array<Vec3,
       // Inside: crossings of the ray +x with the (unordered) waterline segments.
       int crossings = 0;
       double dmin = 1e300;
-      for (const auto& s : wl) {
-        const Vec2 a = s[0].head<2>(), b = s[1].head<2>();
-        if ((a.y() > p.y()) != (b.y() > p.y())) {
-          const double xc = a.x() + (p.y() - a.y()) / (b.y() - a.y()) * (b.x() - a.x());
-          if (xc > p.x()) ++crossings;
-        }
-        const Vec2 ab = b - a;
-        const double L2 = ab.squaredNorm();
-        const double u = L2 > 0 ? std::clamp((p - a).dot(ab) / L2, 0.0, 1.0) : 0.0;
-        dmin = std::min(dmin, (a + u * ab - p).norm());
-      }
+      for (const auto& s : wl) segment_test(s[0].head<2>(), s[1].head<2>(), p, crossings, dmin);
       out = (crossings % 2 == 0) && dmin > reach;
       if (out && covers)
         for (const auto& c : *covers)

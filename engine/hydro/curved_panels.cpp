@@ -94,13 +94,15 @@ double CurvedHull::offset(int f, const Vec3& p) const {
   const Vec3& nu = face_geom[f].normal;
   const double scale = std::max(face_geom[f].diameter, 1e-300);
   // Mean-value coordinates (signed half-angle tangents, robust on edges and at vertices).
-  double lam_buf[16];
-  std::vector<double> lam_vec;
-  double* lam = lam_buf;
+  // Two scratch arrays of n doubles, on the stack for ordinary polygons.
+  double buf[32];
+  std::vector<double> heap;
+  double* lam = buf;
   if (n > 16) {
-    lam_vec.resize(n);
-    lam = lam_vec.data();
+    heap.resize(2 * n);
+    lam = heap.data();
   }
+  double* th = lam + n;
   std::fill(lam, lam + n, 0.0);
   bool done = false;
   for (int k = 0; k < n && !done; ++k) {
@@ -123,13 +125,6 @@ double CurvedHull::offset(int f, const Vec3& p) const {
     }
   }
   if (!done) {
-    double tan_half[16];
-    std::vector<double> th_vec;
-    double* th = tan_half;
-    if (n > 16) {
-      th_vec.resize(n);
-      th = th_vec.data();
-    }
     for (int k = 0; k < n; ++k) {
       const Vec3 a = mesh.vertices[fc[k]] - p, b = mesh.vertices[fc[(k + 1) % n]] - p;
       const double s = nu.dot(a.cross(b)), c = a.dot(b), ab = a.norm() * b.norm();
