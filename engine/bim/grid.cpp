@@ -96,8 +96,8 @@ FreeSurfaceGrid::FreeSurfaceGrid(const GridSpec& s) : spec_(s) {
   }
 }
 
-double FreeSurfaceGrid::d_axis(const double* f, const std::vector<char>& active, int k,
-                               int dim) const {
+double FreeSurfaceGrid::d_axis(const double* f, const std::vector<char>& active, int k, int dim,
+                               int side) const {
   const bool periodic = dim == 1 && kind() == GridKind::Polar;
   const int n = dim == 0 ? nx_ : ny_;
   const int i = dim == 0 ? ix(k) : iy(k);
@@ -106,7 +106,11 @@ double FreeSurfaceGrid::d_axis(const double* f, const std::vector<char>& active,
   auto ok = [&](int m) { return (periodic || (m >= 0 && m < n)) && active[at(m)]; };
   const double dth = 2 * kPi / ny_;
   auto pos = [&](int m) { return periodic ? m * dth : (dim == 0 ? ax_[m] : ax_[m]); };
-  const bool L = ok(i - 1), R = ok(i + 1);
+  bool L = ok(i - 1), R = ok(i + 1);
+  // Upwind: the second-order one-sided difference from the requested side when that side has two
+  // active neighbours (else the usual choice, central where possible).
+  if (side > 0 && R && ok(i + 2)) L = false;
+  if (side < 0 && L && ok(i - 2)) R = false;
   if (L && R) {
     const double h1 = pos(i) - pos(i - 1), h2 = pos(i + 1) - pos(i);
     return -h2 / (h1 * (h1 + h2)) * f[at(i - 1)] + (h2 - h1) / (h1 * h2) * f[k] +
@@ -145,6 +149,25 @@ void FreeSurfaceGrid::gradient(const double* f, const std::vector<char>& active,
       const double r = ax_[ix(k)], th = 2 * kPi / ny_ * iy(k);
       const Vec2 er(std::cos(th), std::sin(th)), et(-std::sin(th), std::cos(th));
       g[k] = a * er + (b / r) * et;
+    }
+  }
+}
+
+void FreeSurfaceGrid::advection(const double* f, const std::vector<char>& active, const Vec2& U,
+                                std::vector<double>& out) const {
+  out.assign(size(), 0.0);
+  for (int k = 0; k < size(); ++k) {
+    if (!active[k]) continue;
+    // f_t = U . grad f carries f at -U relative to the grid: the upwind side is along +U.
+    if (kind() == GridKind::Cartesian) {
+      out[k] = U.x() * d_axis(f, active, k, 0, U.x() > 0 ? 1 : -1) +
+               U.y() * d_axis(f, active, k, 1, U.y() > 0 ? 1 : -1);
+    } else {
+      const double r = ax_[ix(k)], th = 2 * kPi / ny_ * iy(k);
+      const double ur = U.dot(Vec2(std::cos(th), std::sin(th)));
+      const double ut = U.dot(Vec2(-std::sin(th), std::cos(th)));
+      out[k] = ur * d_axis(f, active, k, 0, ur > 0 ? 1 : -1) +
+               ut / r * d_axis(f, active, k, 1, ut > 0 ? 1 : -1);
     }
   }
 }

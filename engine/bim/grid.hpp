@@ -66,6 +66,12 @@ class FreeSurfaceGrid {
   // (second order where two neighbours exist, else first order) next to inactive nodes and at
   // edges; polar: grad = f_r e_r + f_theta / r e_theta.
   void gradient(const double* f, const std::vector<char>& active, std::vector<Vec2>& g) const;
+  // U . grad f at every active node with second-order upwind differences (the side along +U,
+  // where f_t = U . grad f takes its values from): the moving-grid term of the free-surface
+  // conditions. Central differences there grow a mode next to the waterline once the body
+  // moves fast (docs/validation.md, coupled Case I).
+  void advection(const double* f, const std::vector<char>& active, const Vec2& U,
+                 std::vector<double>& out) const;
 
   // Quadrilateral cells (node indices, counter-clockwise) for drawing.
   std::vector<std::array<int, 4>> cells() const;
@@ -79,7 +85,11 @@ class FreeSurfaceGrid {
            std::vector<char>& active, const std::vector<std::vector<Vec2>>* covers = nullptr) const;
 
  private:
-  double d_axis(const double* f, const std::vector<char>& active, int k, int dim) const;
+  // d f / d axis at node k: central where both neighbours are active, else one-sided (second
+  // order with two neighbours); side > 0 / < 0 asks for the forward / backward second-order
+  // one-sided difference (upwinding) when that side has two active neighbours.
+  double d_axis(const double* f, const std::vector<char>& active, int k, int dim,
+                int side = 0) const;
   GridSpec spec_;
   int nx_ = 0, ny_ = 0;
   std::vector<double> ax_;  // cartesian axis or polar ring radii

@@ -244,6 +244,8 @@ void WeakScatterer::evaluate(const BodyState& b, const double* y, double* ydot, 
   grid_.gradient(Phi, active_, gPhi);
   grid_.gradient(eta, active_, gEta);
   const Vec2 U = b.V.head<2>();
+  grid_.advection(eta, active_, U, adv_eta_);
+  grid_.advection(Phi, active_, U, adv_phi_);
   VecX rhs_t = VecX::Zero(N);
   for (int k = 0; k < Nn; ++k) {
     ydot[k] = 0;
@@ -272,10 +274,13 @@ void WeakScatterer::evaluate(const BodyState& b, const double* y, double* ydot, 
     }
     const double zdot = s.eta_t + U.dot(ge);
     const double nu = grid_.damping(k);
-    ydot[k] = eta_t + U.dot(gEta[k]) - nu * e1;
-    ydot[Nn + k] = phi_t + U.dot(grad1.head<2>()) + zdot * grad1.z() - nu * Phi[k];
-    // d phi_M / dt at the (fixed) node position.
-    rhs_t(i) = ydot[Nn + k] - U.dot(phiMh) - zdot * phiMz(i);
+    // Rates following the node (it moves with U): d/dt = d/dt|x + U . grad; for Phi(x, t) =
+    // phi1(x, eta0(x, t), t): U . grad Phi + eta0_t phi1_z (= U . grad1_h + zdot grad1_z).
+    ydot[k] = eta_t + adv_eta_[k] - nu * e1;
+    ydot[Nn + k] = phi_t + adv_phi_[k] + s.eta_t * grad1.z() - nu * Phi[k];
+    // d phi_M / dt at the (fixed) node position: phi_t + U . psi_h + zdot psi_z (the same as the
+    // node rate minus U . grad_h phi_M and zdot phi_M,z, without the grid's differences).
+    rhs_t(i) = phi_t + U.dot(psih) + zdot * psiz(i) - nu * Phi[k];
   }
   timings_.free_surface += seconds_since(t0);
   if (nb_ == 0) {

@@ -156,7 +156,9 @@ class WeakScatterer {
   Mat6 Ab_prev_ = Mat6::Zero(), Ab_last_ = Mat6::Zero(), Ab_now_ = Mat6::Zero();
   double t_prev_ = 0, t_last_ = 0;
   int accepted_ = 0;
-  double hull_reach_ = 0;  // largest horizontal distance of a hull vertex from the body axis
+  double hull_reach_ = 0;
+  std::vector<double> adv_eta_, adv_phi_;  // upwind U . grad of eta1 and Phi  // largest horizontal
+                                           // distance of a hull vertex from the body axis
   BimTimings timings_;
 };
 

@@ -71,6 +71,38 @@ TEST(Grid, GradientIsExactForQuadraticsWithHoles) {
   }
 }
 
+TEST(Grid, UpwindAdvectionIsExactForQuadraticsAndTakesTheUpwindSide) {
+  FreeSurfaceGrid g(spec());
+  std::vector<double> f(g.size()), step(g.size());
+  for (int k = 0; k < g.size(); ++k) {
+    const Vec2 p = g.offset(k);
+    f[k] = 1 + 2 * p.x() - 3 * p.y() + 0.5 * p.x() * p.x() + 0.25 * p.y() * p.y();
+    step[k] = p.x() > 0.1 ? 1.0 : 0.0;  // a jump between the nodes at x = 0.05 and 0.15
+  }
+  std::vector<char> active(g.size(), 1);
+  for (int k = 0; k < g.size(); ++k)
+    if (g.offset(k).norm() < 0.22) active[k] = 0;
+  const Vec2 U(0.3, -0.2);
+  std::vector<double> adv;
+  g.advection(f.data(), active, U, adv);
+  for (int k = 0; k < g.size(); ++k) {
+    if (!active[k]) continue;
+    const Vec2 p = g.offset(k);
+    EXPECT_NEAR(adv[k], U.dot(Vec2(2 + p.x(), -3 + 0.5 * p.y())), 1e-9) << k;
+  }
+  // f_t = U . grad f takes values from the +U side: at the last node before the jump the
+  // forward difference (U_x > 0) sees it, the backward one (U_x < 0) does not.
+  int k0 = -1;
+  for (int k = 0; k < g.size(); ++k)
+    if (active[k] && std::abs(g.offset(k).x() - 0.05) < 1e-9 && std::abs(g.offset(k).y()) > 0.5)
+      k0 = k;
+  ASSERT_GE(k0, 0);
+  g.advection(step.data(), active, Vec2(1, 0), adv);
+  EXPECT_GT(adv[k0], 1.0);
+  g.advection(step.data(), active, Vec2(-1, 0), adv);
+  EXPECT_EQ(adv[k0], 0.0);
+}
+
 TEST(Grid, PolarRingsAndGradient) {
   GridSpec s = spec();
   s.kind = GridKind::Polar;
