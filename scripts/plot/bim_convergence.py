@@ -45,18 +45,22 @@ def main():
     for col, name in enumerate(["time", "body", "surface"]):
         key, x, rows = read(f"{folder}/{name}.csv")
         for row, (field, r, what) in enumerate(
-            [("added_mass", a_ref, "added mass"), ("damping", b_ref, "damping")]
+            [
+                ("added_mass", a_ref, "A33 / (rho 2/3 pi a^3)"),
+                ("damping", b_ref, "B33 / (rho 2/3 pi a^3 w)"),
+            ]
         ):
             ax = axes[row][col]
             ax.plot(x, [float(v[field]) for v in rows], "o-", label="weak-scatterer BIM")
             ax.axhline(r, color="k", ls="--", lw=1, label="Hulme (1982)")
             ax.set_xlabel(labels.get(key, key))
             if col == 0:
-                ax.set_ylabel(f"heave {what}, ka = 1 (Hulme's normalization)")
+                ax.set_ylabel(what)
             if row == 0:
                 ax.set_title(titles[name])
             ax.grid(alpha=0.3)
     axes[0][0].legend(fontsize=8)
+    fig.suptitle("Weak-scatterer BIM, floating hemisphere in heave, ka = 1: convergence")
     fig.tight_layout()
     fig.savefig(out, dpi=110)
     print(f"wrote {out}")
