@@ -147,17 +147,6 @@ double CurvedHull::offset(int f, const Vec3& p) const {
   return alpha * w;
 }
 
-void CurvedWet::build_flat(const WetSurface& wet) {
-  const int N = wet.count();
-  collocation.resize(N);
-  curvature.assign(N, 0.0);
-  moment.assign(N, 0.0);
-  qstart.assign(N + 1, 0);
-  qp.clear();
-  qw.clear();
-  for (int k = 0; k < N; ++k) collocation[k] = wet.geom[k].centroid;
-}
-
 void CurvedWet::build(const WetSurface& wet, const CurvedHull& hull, const Mat3& R, const Vec3& X) {
   const int N = wet.count();
   collocation.resize(N);

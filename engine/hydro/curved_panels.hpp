@@ -57,8 +57,6 @@ struct CurvedWet {
   std::vector<double> moment;     // int w dS of each panel
 
   int count() const { return static_cast<int>(collocation.size()); }
-  // Flat panels: collocation at the centroids, no bulge, no curvature term.
-  void build_flat(const WetSurface& wet);
   // wet = hull faces posed by x_inertial = X + R x_body and clipped.
   void build(const WetSurface& wet, const CurvedHull& hull, const Mat3& R, const Vec3& X);
   // Bulge correction of panel k (unit source density) at x: potential and gradient.
