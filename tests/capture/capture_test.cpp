@@ -18,6 +18,7 @@
 #include "capture/png_io.hpp"
 #include "capture/run_record.hpp"
 #include "capture/video_encoder.hpp"
+#include "common/shell.hpp"
 #include "core/error.hpp"
 #include "physics/hull_surface.hpp"
 
@@ -34,22 +35,9 @@ std::string tmpdir(const std::string& name) {
   return d.string();
 }
 
-std::string sh(const std::string& cmd) {
-  std::string out;
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
-  pclose(p);
-  return out;
-}
-
-// ffprobe: "width,height,r_frame_rate,nb_read_frames" of the first video stream.
+using bs::test::sh;
 std::string probe(const std::string& path) {
-  return sh(
-      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-      "stream=width,height,r_frame_rate,nb_read_frames -of csv=p=0 '" +
-      path + "'");
+  return bs::test::probe_video(path);
 }
 
 // A test pattern: gradients plus a moving square (frame index f).

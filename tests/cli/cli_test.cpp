@@ -10,25 +10,15 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/shell.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int code;
-  std::string out;  // stdout + stderr
-};
-
+using Result = bs::test::ShellResult;  // out: stdout + stderr
 Result run(const std::string& args) {
-  std::string cmd = std::string(BUOYSCOPE_EXE) + " " + args + " 2>&1";
-  Result r{0, ""};
-  FILE* p = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  int st = pclose(p);
-  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : 128;
-  return r;
+  return bs::test::shell(std::string(BUOYSCOPE_EXE) + " " + args);
 }
 
 std::string tmpdir(const std::string& name) {

@@ -8,6 +8,7 @@
 #include <regex>
 #include <string>
 
+#include "common/shell.hpp"
 #include "core/types.hpp"
 #include "hydro/hull.hpp"
 #include "hydro/mesh_io.hpp"
@@ -16,21 +17,9 @@ using namespace bs;
 namespace fs = std::filesystem;
 
 namespace {
-struct Result {
-  int code = -1;
-  std::string out;
-};
+using Result = bs::test::ShellResult;
 Result run(const std::string& args) {
-  const std::string cmd = std::string(BUOYSCOPE_BINARY_DIR) + "/buoyscope " + args + " 2>&1";
-  Result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  int st = pclose(p);
-  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
+  return bs::test::shell(std::string(BUOYSCOPE_BINARY_DIR) + "/buoyscope " + args);
 }
 double number(const std::string& json, const std::string& key) {
   std::smatch m;

@@ -20,44 +20,20 @@
 
 #include "capture/image_compare.hpp"
 #include "capture/png_io.hpp"
+#include "common/shell.hpp"
 
 namespace fs = std::filesystem;
 extern char** environ;
 
 namespace {
 
-struct Result {
-  int code;
-  std::string out;
-};
-
+using Result = bs::test::ShellResult;
+using bs::test::sh;
 Result run(const std::string& args) {
-  const std::string cmd = std::string(BUOYSCOPE_EXE) + " " + args + " 2>&1";
-  Result r{0, ""};
-  FILE* p = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int st = pclose(p);
-  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-  return r;
+  return bs::test::shell(std::string(BUOYSCOPE_EXE) + " " + args);
 }
-
-std::string sh(const std::string& cmd) {
-  std::string out;
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
-  pclose(p);
-  return out;
-}
-
 std::string probe(const std::string& path) {
-  return sh(
-      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-      "stream=width,height,r_frame_rate,nb_read_frames -of csv=p=0 '" +
-      path + "'");
+  return bs::test::probe_video(path);
 }
 
 std::string tmpdir(const std::string& name) {

@@ -10,22 +10,13 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "common/shell.hpp"
 #include "core/error.hpp"
 
 using namespace bs;
 namespace fs = std::filesystem;
 
-namespace {
-std::string sh(const std::string& cmd) {
-  std::string out;
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
-  pclose(p);
-  return out;
-}
-}  // namespace
+using bs::test::sh;
 
 TEST(RenderJob, FailingSourceLeavesFinishedVideo) {
   const fs::path d = fs::path(BUOYSCOPE_BINARY_DIR) / "test-tmp" / "render-job-fail";
