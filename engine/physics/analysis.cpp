@@ -33,6 +33,9 @@ void RunAnalysis::add(const Sample& s) {
     heave_.push_back(s.position.z());
   }
   energy_end_ = std::max(energy_end_, s.energy_absorbed);
+  if (!have_samples_ || s.t < first_.t) first_ = s;
+  if (!have_samples_ || s.t >= last_.t) last_ = s;
+  have_samples_ = true;
 }
 
 void RunAnalysis::set_window_ends(const Sample& s0, const Sample& s1) {
@@ -134,7 +137,20 @@ std::string RunAnalysis::json() const {
   if (m.marker_count > 0) o << "  \"tracer_drift_m_s\": " << num(tracer_drift()) << ",\n";
   o << "  \"wave_power_per_metre_w_m\": " << num(pw) << ",\n";
   o << "  \"capture_width_ratio\": " << num(pw > 0 ? P / (pw * diameter) : 0.0) << ",\n";
-  o << "  \"hull_diameter_m\": " << num(diameter) << "\n";
+  o << "  \"hull_diameter_m\": " << num(diameter) << ",\n";
+  // Over the whole run: dE_mech = W_hydro + W_ext - E_pto, W_hydro = pressure work (hydrostatic,
+  // incident, disturbance, impulsive) + damping work (linear damping matrix and viscous drag,
+  // <= 0: dissipated).
+  const Sample &a = first_, &b = last_;
+  const double w_hydro = b.work_hydro - a.work_hydro, w_drag = b.work_damping - a.work_damping;
+  const double w_ext = b.work_external - a.work_external;
+  const double e_pto = b.energy_absorbed - a.energy_absorbed;
+  const double de = b.mechanical_energy - a.mechanical_energy;
+  o << "  \"energy_balance\": {\"t0_s\": " << num(a.t) << ", \"t1_s\": " << num(b.t)
+    << ", \"pressure_work_j\": " << num(w_hydro - w_drag)
+    << ", \"damping_dissipated_j\": " << num(-w_drag) << ", \"pto_absorbed_j\": " << num(e_pto)
+    << ", \"external_work_j\": " << num(w_ext) << ", \"mechanical_energy_change_j\": " << num(de)
+    << ", \"balance_error_j\": " << num(de - (w_hydro + w_ext - e_pto)) << "}\n";
   o << "}\n";
   return o.str();
 }

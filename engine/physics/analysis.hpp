@@ -1,6 +1,7 @@
 // Run summary: mean absorbed power over an integer number of wave periods after the start ramp,
 // drift speed, motion amplitudes, encounter frequency, Stokes drift, tracer drift, wave power
-// and capture-width ratio (docs/physics.md "Summary quantities").
+// and capture-width ratio, and the energy balance of the run (docs/physics.md "Summary
+// quantities").
 #pragma once
 
 #include <string>
@@ -42,6 +43,8 @@ class RunAnalysis {
   AnalysisWindow win_;
   Sample s0_, s1_;
   bool have_ends_ = false;
+  Sample first_, last_;  // earliest and latest samples fed (energy balance over the run)
+  bool have_samples_ = false;
   std::vector<double> pitch_, heave_, times_;
   double energy_end_ = 0;
   double duration_;

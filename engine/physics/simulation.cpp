@@ -368,6 +368,7 @@ Sample Simulation::make_sample(double t, const VecX& y, double torque) const {
   s.work_external = y[L::W_EXT];
   s.work_hydro = y[L::W_HYDRO];
   s.work_damping = y[L::W_DAMP];
+  s.mechanical_energy = mechanical_energy(y);
   s.wave_elevation = m.waves.elevation(s.position.x(), s.position.y(), t);
   for (int i = 0; i < m.marker_count; ++i)
     s.markers.push_back(y.segment<3>(marker_offset_ + 3 * i));

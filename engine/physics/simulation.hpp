@@ -45,6 +45,7 @@ struct Sample {
   double eta7 = 0, eta7_dot = 0;
   double pto_torque = 0, pto_power = 0, energy_absorbed = 0;
   double work_external = 0, work_hydro = 0, work_damping = 0;
+  double mechanical_energy = 0;  // kinetic + gravitational potential of hull and pendulum (J)
   double wave_elevation = 0;
   std::vector<Vec3> markers;
 };

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -138,10 +139,20 @@ TEST(Cli, SimulateWritesOutputsAndResolvedReproducesRun) {
   EXPECT_EQ(rows, 22);
   EXPECT_NEAR(last_t, 3.0, 1e-8);
   std::string summary = slurp(d1 + "/summary.json");
-  for (const char* k : {"mean_power_w", "window", "energy_absorbed_j", "drift_speed_m_s",
-                        "pitch_amplitude_rad", "heave_amplitude_m", "encounter_frequency_hz",
-                        "stokes_drift_m_s", "wave_power_per_metre_w_m", "capture_width_ratio"})
+  for (const char* k :
+       {"mean_power_w", "window", "energy_absorbed_j", "drift_speed_m_s", "pitch_amplitude_rad",
+        "heave_amplitude_m", "encounter_frequency_hz", "stokes_drift_m_s",
+        "wave_power_per_metre_w_m", "capture_width_ratio", "energy_balance", "pressure_work_j",
+        "damping_dissipated_j", "mechanical_energy_change_j"})
     EXPECT_NE(summary.find(k), std::string::npos) << k;
+  // The energy balance closes: dE = W_hydro + W_ext - E_pto up to the integration error.
+  auto field = [&](const std::string& key) {
+    const size_t p = summary.find("\"" + key + "\": ");
+    return p == std::string::npos ? NAN : std::stod(summary.substr(p + key.size() + 4));
+  };
+  const double W = field("pressure_work_j"), err = field("balance_error_j");
+  EXPECT_GT(std::abs(W), 1.0) << summary;
+  EXPECT_LT(std::abs(err), 1e-3 * std::abs(W)) << summary;
   // Re-run from the resolved file alone (into another folder): identical time series.
   r = run("simulate " + d1 + "/scenario.resolved.toml --out " + d2);
   ASSERT_EQ(r.code, 0) << r.out;
