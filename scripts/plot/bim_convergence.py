@@ -1,7 +1,8 @@
 """Plot the BIM convergence sweeps of scripts/bim-convergence (App. C.1 style).
 
-usage: bim_convergence.py DIR HULME.csv OUT.png
-DIR holds time.csv, body.csv and surface.csv (first column: the varied setting).
+usage: bim_convergence.py DIR MODE HULME.csv OUT.png
+DIR holds time.csv, body.csv and surface.csv (first column: the varied setting); MODE is heave
+(drawn against Hulme 1982) or surge (no reference line).
 """
 import csv
 import sys
@@ -31,10 +32,11 @@ def hulme(path, ka):
 
 
 def main():
-    if len(sys.argv) != 4:
+    if len(sys.argv) != 5:
         raise SystemExit(__doc__)
-    folder, ref, out = sys.argv[1:]
-    a_ref, b_ref = hulme(ref, 1.0)
+    folder, mode, ref, out = sys.argv[1:]
+    a_ref, b_ref = hulme(ref, 1.0) if mode == "heave" else (None, None)
+    dof = "33" if mode == "heave" else "11"
     titles = {"time": "time step", "body": "body panels", "surface": "free surface"}
     labels = {
         "steps_per_period": "steps per period",
@@ -46,13 +48,14 @@ def main():
         key, x, rows = read(f"{folder}/{name}.csv")
         for row, (field, r, what) in enumerate(
             [
-                ("added_mass", a_ref, "A33 / (rho 2/3 pi a^3)"),
-                ("damping", b_ref, "B33 / (rho 2/3 pi a^3 w)"),
+                ("added_mass", a_ref, f"A{dof} / (rho 2/3 pi a^3)"),
+                ("damping", b_ref, f"B{dof} / (rho 2/3 pi a^3 w)"),
             ]
         ):
             ax = axes[row][col]
             ax.plot(x, [float(v[field]) for v in rows], "o-", label="weak-scatterer BIM")
-            ax.axhline(r, color="k", ls="--", lw=1, label="Hulme (1982)")
+            if r is not None:
+                ax.axhline(r, color="k", ls="--", lw=1, label="Hulme (1982)")
             ax.set_xlabel(labels.get(key, key))
             if col == 0:
                 ax.set_ylabel(what)
@@ -60,7 +63,7 @@ def main():
                 ax.set_title(titles[name])
             ax.grid(alpha=0.3)
     axes[0][0].legend(fontsize=8)
-    fig.suptitle("Weak-scatterer BIM, floating hemisphere in heave, ka = 1: convergence")
+    fig.suptitle(f"Weak-scatterer BIM, floating hemisphere in {mode}, ka = 1: convergence")
     fig.tight_layout()
     fig.savefig(out, dpi=110)
     print(f"wrote {out}")
