@@ -6,20 +6,12 @@
 #include <cmath>
 #include <functional>
 
+#include "common/errors.hpp"
 #include "core/error.hpp"
 
 using namespace bs;
 
-namespace {
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-}  // namespace
+using bs::test::error_of;
 
 TEST(Params, DefaultsForEveryKey) {
   ParamSet p;

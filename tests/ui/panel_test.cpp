@@ -8,6 +8,7 @@
 #include <functional>
 #include <numbers>
 
+#include "common/errors.hpp"
 #include "core/error.hpp"
 
 using namespace bs;
@@ -23,14 +24,7 @@ ControlOptions range(double mn, double mx, double step = 0) {
   return o;
 }
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using bs::test::error_of;
 
 }  // namespace
 
