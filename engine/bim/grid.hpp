@@ -36,7 +36,7 @@ struct GridSpec {
   double beach_width = 1.9;    // m
   double stretch = 1.08;       // beach spacing growth ratio
   double damping_peak = 5.6;   // nu_max, 1/s
-  double ld = 1, alpha = 1, ref = 1;  // desingularization law
+  double ld = 2, alpha = 1, ref = 1;  // desingularization law (hydro.bim.desing_* defaults)
 };
 
 class FreeSurfaceGrid {

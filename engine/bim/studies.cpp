@@ -20,6 +20,7 @@ void apply_params(const ParamSet& p, StudyConfig& c) {
   c.beach_damping = p.real("hydro.bim.beach_damping");
   c.polar = p.text("hydro.bim.grid") == "polar";
   c.near_spacing = p.real("hydro.bim.near_spacing") * c.radius;
+  c.near_stretch = p.real("hydro.bim.near_stretch");
   c.ld = p.real("hydro.bim.desing_ld");
   c.alpha = p.real("hydro.bim.desing_alpha");
   c.ld_ref = p.real("hydro.bim.desing_ref");

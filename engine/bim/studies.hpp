@@ -29,7 +29,7 @@ struct StudyConfig {
   double near_spacing = 0.25;  // m next to the body (0: uniform inner spacing)
   double hole_radius = -1;     // polar: first ring radius (< 0: radius + half the first spacing)
   double near_stretch = 1.15;
-  double ld = 1, alpha = 1, ld_ref = 1;
+  double ld = 2, alpha = 1, ld_ref = 1;  // as hydro.bim.desing_*
   double waterplane_margin = 0.25, far_field_factor = 4;
   bool reuse = false;  // dense LU every evaluation (measured faster, docs/validation.md)
   double tol = 1e-9;

@@ -16,6 +16,8 @@ void declare_bim_params(ParamTable& t) {
   real(t, "hydro.bim.near_spacing", "hull radii", 0.25, 0.0, 10.0,
        "radial node spacing next to the hull (cartesian: at the centre), in hull radii, "
        "growing geometrically to the inner spacing (0 = uniform inner spacing, as in Sec. 4.5)");
+  real(t, "hydro.bim.near_stretch", "", 1.15, 1.0, 2.0,
+       "growth ratio of successive radial spacings from near_spacing to the inner spacing");
   real(t, "hydro.bim.beach_width", "wavelengths", 1.5, 0.0, 50.0,
        "width of the numerical beach outside the inner region, in wavelengths");
   real(t, "hydro.bim.beach_stretch", "", 1.08, 1.0, 2.0,
@@ -23,9 +25,10 @@ void declare_bim_params(ParamTable& t) {
   real(t, "hydro.bim.beach_damping", "", 1.0, 0.0, 100.0,
        "peak Newtonian damping in the beach, as a multiple of the wave frequency "
        "(nu rises quadratically from 0 at the inner radius)");
-  real(t, "hydro.bim.desing_ld", "", 1.0, 0.01, 100.0,
-       "desingularization factor l_d in L_d = l_d h_ref (D_m / h_ref)^alpha (below 1 the "
-       "free-surface error grows: 25 % at 0.5 in the hump test)");
+  real(t, "hydro.bim.desing_ld", "", 2.0, 0.01, 100.0,
+       "desingularization factor l_d in L_d = l_d h_ref (D_m / h_ref)^alpha (at 1 the "
+       "radiation damping is 3-6 % low, at 0.5 the hump test fails; at 3 the ka = 0.5 "
+       "radiation breaks down: docs/validation.md)");
   real(t, "hydro.bim.desing_alpha", "", 1.0, 0.0, 1.0,
        "desingularization exponent alpha (D_m = sqrt of the local node area)");
   real(t, "hydro.bim.desing_ref", "m", 1.0, 1e-6, 1e6,
