@@ -1,7 +1,9 @@
 // Numerical beach: the heaving hemisphere (coarse grid, ka = 1) radiates an axisymmetric wave;
 // over the last period the complex amplitude of eta1 on the rings of the inner region
-// (r >= 2 a, inner region one wavelength) is fitted as C_out H0^(1)(k r) + C_in H0^(2)(k r) (outgoing + reflected,
-// e^{-i w t}); the reflection coefficient |C_in / C_out| must stay below 5 %.
+// (r >= 2 a, inner region one wavelength) is fitted as C_out H0^(1)(k r) + C_in H0^(2)(k r)
+// (outgoing + reflected, e^{-i w t}); the reflection coefficient |C_in / C_out| must stay below 5
+// %, and the power the outgoing wave carries must give Hulme's damping (an estimate independent of
+// the body force).
 #include <gtest/gtest.h>
 
 #include <complex>
@@ -14,7 +16,7 @@
 namespace bs::bim {
 namespace {
 
-TEST(Beach, ReflectsLessThanFivePercent) {
+TEST(Beach, ReflectsLittleAndCarriesHulmesDampingPower) {
   StudyConfig c;
   c.radius = 1.0;
   c.radial = 12;
@@ -76,6 +78,15 @@ TEST(Beach, ReflectsLessThanFivePercent) {
       "%.2f %%\n",
       rings.size(), g.spec().inner_half, std::abs(C(0)), 100 * R, 100 * resid);
   EXPECT_LT(R, 0.05);
+  // The outgoing wave also carries the radiated power, P = 2 rho g |C_out|^2 c_g / k
+  // (|H0(kr)|^2 -> 2 / (pi k r) on a circle of length 2 pi r), so the damping of the body follows
+  // from the wave alone: B = 2 P / (w^2 X^2), against Hulme's B at ka = 1 (coarse grid: 10 %).
+  const double cg = c.g / (2 * omega);
+  const double P = 2 * c.rho * c.g * std::norm(C(0)) * cg / k;
+  const double B = 2 * P / (omega * omega * amp * amp) / (c.rho * 2.0 / 3.0 * kPi * omega);
+  std::printf("beach: damping from the radiated wave %.4f (Hulme 0.2484, %+.1f %%)\n", B,
+              100 * (B / 0.2484 - 1));
+  EXPECT_NEAR(B, 0.2484, 0.10 * 0.2484);
 }
 
 }  // namespace

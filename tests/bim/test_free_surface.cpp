@@ -66,7 +66,7 @@ TEST(FreeSurface, GaussianHumpFollowsCauchyPoisson) {
   gs.beach_width = 1.0;
   gs.stretch = 1.1;
   gs.damping_peak = 4.0;
-  gs.ld = 1.0;
+  gs.ld = 2.0;  // the default hydro.bim.desing_ld
   gs.alpha = 1.0;
   gs.ref = 1.0;
   HumpResult r = run_hump(gs, 0.4, 0.02, 1.2, {0.0, 0.3, 0.6}, true);
@@ -76,8 +76,9 @@ TEST(FreeSurface, GaussianHumpFollowsCauchyPoisson) {
 }
 
 // Desingularization law L_d = l_d h_ref (D_m / h_ref)^alpha: the hump error for a range of l_d
-// at alpha = 1 and for the Cao et al. form alpha = 1/2 (h_ref = 1 m). Evidence for the default
-// (l_d = 1, alpha = 1); every setting in the usual range must stay within the 5 % tolerance.
+// at alpha = 1 and for the Cao et al. form alpha = 1/2 (h_ref = 1 m). Part of the evidence for
+// the default (l_d = 2, alpha = 1; the radiation damping is the rest, docs/validation.md); every
+// setting in the usual range must stay within the 5 % tolerance.
 // (l_d = 0.5 was measured at 25 % of the peak: sources too close to the nodes; docs/validation.)
 TEST(FreeSurface, DesingularizationStudy) {
   struct Case {
