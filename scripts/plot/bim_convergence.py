@@ -2,7 +2,8 @@
 
 usage: bim_convergence.py DIR MODE HULME.csv OUT.png
 DIR holds time.csv, body.csv and surface.csv (first column: the varied setting); MODE is heave
-(drawn against Hulme 1982) or surge (no reference line).
+or surge, drawn against the Hulme (1982) values at ka = 1 of HULME.csv (the heave table in
+../shared/reference, the surge table in tests/data).
 """
 import csv
 import sys
@@ -35,7 +36,7 @@ def main():
     if len(sys.argv) != 5:
         raise SystemExit(__doc__)
     folder, mode, ref, out = sys.argv[1:]
-    a_ref, b_ref = hulme(ref, 1.0) if mode == "heave" else (None, None)
+    a_ref, b_ref = hulme(ref, 1.0)
     dof = "33" if mode == "heave" else "11"
     titles = {"time": "time step", "body": "body panels", "surface": "free surface"}
     labels = {

@@ -3,6 +3,7 @@
 // 30 nodes per wavelength, 16 x 9 body panels, Tp/100):
 //   - heave added mass within 5 % and damping within 10 % of the peak damping of Hulme (1982)
 //     for 0.2 <= ka <= 2;
+//   - surge against Hulme's Table 2 (tests/data) at ka 0.5, 1, 1.4 with the same tolerances;
 //   - Nemoh 2 values (FACTS.md) for the unit hemisphere at omega = 1 and 2 rad/s within 5 %;
 //   - Haskind: B33 from the diffraction force within 5 % of the radiation B33;
 //   - Case III free decay: heave and pitch natural frequencies (reported against 0.99 / 0.79 Hz
@@ -25,6 +26,7 @@ namespace bs::bim {
 namespace {
 
 using test::hulme;
+using test::hulme_surge;
 
 StudyConfig defaults() {
   StudyConfig c;
@@ -49,6 +51,28 @@ TEST(ValidateBim, HeaveAgainstHulme) {
         "peak)  N %d  %.0f s\n",
         ka, r.added_mass, A, 100 * (r.added_mass / A - 1), r.damping, B,
         100 * (r.damping - B) / peak, r.unknowns, r.wall_s);
+    std::fflush(stdout);
+    EXPECT_NEAR(r.added_mass, A, 0.05 * A) << "ka " << ka;
+    EXPECT_NEAR(r.damping, B, 0.10 * peak) << "ka " << ka;
+  }
+}
+
+// Surge against Hulme's Table 2 (tests/data), the heave tolerances: A 5 %, B 10 % of the
+// largest tabulated damping.
+TEST(ValidateBim, SurgeAgainstHulme) {
+  auto h = hulme_surge();
+  ASSERT_FALSE(h.empty()) << "tests/data/hulme-1982-hemisphere-surge.csv not read";
+  double peak = 0;
+  for (auto& [ka, v] : h) peak = std::max(peak, v.second);
+  for (double ka : {0.5, 1.0, 1.4}) {
+    ASSERT_TRUE(h.count(ka)) << "ka " << ka << " is not a row of the surge table";
+    RadiationResult r = run_radiation(defaults(), "surge", ka, 0.02);
+    const double A = h[ka].first, B = h[ka].second;
+    std::printf(
+        "surge ka %.2f: A %.4f (Hulme %.4f, %+.1f %%)  B %.4f (Hulme %.4f, %+.1f %% of "
+        "peak)  A_inf %.4f (Hulme 0.2732)  N %d  %.0f s\n",
+        ka, r.added_mass, A, 100 * (r.added_mass / A - 1), r.damping, B,
+        100 * (r.damping - B) / peak, r.added_mass_inf, r.unknowns, r.wall_s);
     std::fflush(stdout);
     EXPECT_NEAR(r.added_mass, A, 0.05 * A) << "ka " << ka;
     EXPECT_NEAR(r.damping, B, 0.10 * peak) << "ka " << ka;
