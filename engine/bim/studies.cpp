@@ -21,6 +21,7 @@ void apply_params(const ParamSet& p, StudyConfig& c) {
   c.polar = p.text("hydro.bim.grid") == "polar";
   c.near_spacing = p.real("hydro.bim.near_spacing") * c.radius;
   c.near_stretch = p.real("hydro.bim.near_stretch");
+  c.first_ring = p.real("hydro.bim.first_ring");
   c.ld = p.real("hydro.bim.desing_ld");
   c.alpha = p.real("hydro.bim.desing_alpha");
   c.ld_ref = p.real("hydro.bim.desing_ref");
@@ -41,7 +42,7 @@ BimOptions make_options(const StudyConfig& c, double omega) {
   gs.kind = c.polar ? GridKind::Polar : GridKind::Cartesian;
   gs.near_spacing = c.near_spacing;
   const double h0 = c.near_spacing > 0 && c.near_spacing < gs.spacing ? c.near_spacing : gs.spacing;
-  gs.hole_radius = c.hole_radius >= 0 ? c.hole_radius : c.radius + 0.5 * h0;
+  gs.hole_radius = c.hole_radius >= 0 ? c.hole_radius : c.radius + c.first_ring * h0;
   gs.near_stretch = c.near_stretch;
   gs.inner_half = std::max(c.inner_radius * lambda, c.radius + 4 * gs.spacing);
   gs.beach_width = c.beach_width * lambda;

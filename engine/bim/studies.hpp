@@ -27,10 +27,11 @@ struct StudyConfig {
   double inner_radius = 0.6, beach_width = 1.5, beach_stretch = 1.08, beach_damping = 1.0;
   bool polar = true;           // polar grid around the body (else cartesian)
   double near_spacing = 0.25;  // m next to the body (0: uniform inner spacing)
-  double hole_radius = -1;     // polar: first ring radius (< 0: radius + half the first spacing)
+  double hole_radius = -1;     // polar: first ring radius (< 0: radius + first_ring x h0)
+  double first_ring = 0.25;    // hydro.bim.first_ring
   double near_stretch = 1.15;
   double ld = 2, alpha = 1, ld_ref = 1;  // as hydro.bim.desing_*
-  double waterplane_margin = 0.25, far_field_factor = 4;
+  double waterplane_margin = 0.1, far_field_factor = 4;
   bool reuse = false;  // dense LU every evaluation (measured faster, docs/validation.md)
   double tol = 1e-9;
   int max_iterations = 8;

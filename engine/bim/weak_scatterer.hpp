@@ -35,7 +35,7 @@ struct BimOptions {
   double rho = 1000, g = 9.81;
   GridSpec grid;
   double far_factor = 4.0;         // body panels: monopole beyond this many diameters
-  double waterplane_margin = 0.5;  // of the local node spacing
+  double waterplane_margin = 0.1;  // of the local node spacing (hydro.bim.waterplane_margin)
   bool reuse = true;
   double tol = 1e-9;
   int max_iterations = 8;

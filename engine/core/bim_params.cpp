@@ -16,6 +16,9 @@ void declare_bim_params(ParamTable& t) {
   real(t, "hydro.bim.near_spacing", "hull radii", 0.25, 0.0, 10.0,
        "radial node spacing next to the hull (cartesian: at the centre), in hull radii, "
        "growing geometrically to the inner spacing (0 = uniform inner spacing, as in Sec. 4.5)");
+  real(t, "hydro.bim.first_ring", "first spacings", 0.25, 0.05, 2.0,
+       "polar grid: the first ring of nodes sits this many first radial spacings outside the "
+       "hull's widest underwater radius (keep it above waterplane_margin)");
   real(t, "hydro.bim.near_stretch", "", 1.15, 1.0, 2.0,
        "growth ratio of successive radial spacings from near_spacing to the inner spacing");
   real(t, "hydro.bim.beach_width", "wavelengths", 1.5, 0.0, 50.0,
@@ -33,7 +36,7 @@ void declare_bim_params(ParamTable& t) {
        "desingularization exponent alpha (D_m = sqrt of the local node area)");
   real(t, "hydro.bim.desing_ref", "m", 1.0, 1e-6, 1e6,
        "reference length h_ref that makes D_m dimensionless in the desingularization law");
-  real(t, "hydro.bim.waterplane_margin", "", 0.25, 0.0, 5.0,
+  real(t, "hydro.bim.waterplane_margin", "", 0.1, 0.0, 5.0,
        "free-surface nodes closer than this many local spacings to the waterline are left out");
   real(t, "hydro.bim.far_field_factor", "", 4.0, 0.0, 1000.0,
        "body source panels act as point sources beyond this many panel diameters");

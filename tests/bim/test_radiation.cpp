@@ -29,7 +29,6 @@ StudyConfig coarse() {
   c.inner_radius = 0.5;
   c.beach_width = 1.0;
   c.near_spacing = 0.25;
-  c.waterplane_margin = 0.25;
   c.periods = 6;
   c.fit_periods = 3;
   c.steps_per_period = 60;
