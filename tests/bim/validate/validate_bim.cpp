@@ -14,8 +14,10 @@
 
 #include <cstdio>
 #include <fstream>
+#include <initializer_list>
 #include <map>
 #include <sstream>
+#include <string>
 
 #include "bim/hulme.hpp"
 #include "bim/studies.hpp"
@@ -38,45 +40,35 @@ StudyConfig defaults() {
   return c;
 }
 
-TEST(ValidateBim, HeaveAgainstHulme) {
-  auto h = hulme();
+// Forced `mode` motion at each ka (rows of Hulme's table h) against Hulme: added mass within
+// 5 %, damping within 10 % of the largest tabulated damping.
+void check_against_hulme(const std::string& mode, std::map<double, std::pair<double, double>> h,
+                         std::initializer_list<double> kas) {
+  ASSERT_FALSE(h.empty()) << "no Hulme table read for " << mode;
   double peak = 0;
   for (auto& [ka, v] : h) peak = std::max(peak, v.second);
-  for (double ka : {0.2, 0.5, 1.0, 1.4, 2.0}) {  // rows of Hulme's table
-    ASSERT_TRUE(h.count(ka)) << "ka " << ka << " is not a row of the Hulme table";
-    RadiationResult r = run_radiation(defaults(), "heave", ka, 0.02);
+  for (double ka : kas) {
+    ASSERT_TRUE(h.count(ka)) << "ka " << ka << " is not a row of the " << mode << " table";
+    RadiationResult r = run_radiation(defaults(), mode, ka, 0.02);
     const double A = h[ka].first, B = h[ka].second;
     std::printf(
-        "heave ka %.2f: A %.4f (Hulme %.4f, %+.1f %%)  B %.4f (Hulme %.4f, %+.1f %% of "
-        "peak)  N %d  %.0f s\n",
-        ka, r.added_mass, A, 100 * (r.added_mass / A - 1), r.damping, B,
-        100 * (r.damping - B) / peak, r.unknowns, r.wall_s);
+        "%s ka %.2f: A %.4f (Hulme %.4f, %+.1f %%)  B %.4f (Hulme %.4f, %+.1f %% of "
+        "peak)  A_inf %.4f  N %d  %.0f s\n",
+        mode.c_str(), ka, r.added_mass, A, 100 * (r.added_mass / A - 1), r.damping, B,
+        100 * (r.damping - B) / peak, r.added_mass_inf, r.unknowns, r.wall_s);
     std::fflush(stdout);
-    EXPECT_NEAR(r.added_mass, A, 0.05 * A) << "ka " << ka;
-    EXPECT_NEAR(r.damping, B, 0.10 * peak) << "ka " << ka;
+    EXPECT_NEAR(r.added_mass, A, 0.05 * A) << mode << " ka " << ka;
+    EXPECT_NEAR(r.damping, B, 0.10 * peak) << mode << " ka " << ka;
   }
 }
 
-// Surge against Hulme's Table 2 (tests/data), the heave tolerances: A 5 %, B 10 % of the
-// largest tabulated damping.
+TEST(ValidateBim, HeaveAgainstHulme) {
+  check_against_hulme("heave", hulme(), {0.2, 0.5, 1.0, 1.4, 2.0});
+}
+
+// Surge against Hulme's Table 2 (tests/data; A_inf exact 0.2732), the heave tolerances.
 TEST(ValidateBim, SurgeAgainstHulme) {
-  auto h = hulme_surge();
-  ASSERT_FALSE(h.empty()) << "tests/data/hulme-1982-hemisphere-surge.csv not read";
-  double peak = 0;
-  for (auto& [ka, v] : h) peak = std::max(peak, v.second);
-  for (double ka : {0.5, 1.0, 1.4}) {
-    ASSERT_TRUE(h.count(ka)) << "ka " << ka << " is not a row of the surge table";
-    RadiationResult r = run_radiation(defaults(), "surge", ka, 0.02);
-    const double A = h[ka].first, B = h[ka].second;
-    std::printf(
-        "surge ka %.2f: A %.4f (Hulme %.4f, %+.1f %%)  B %.4f (Hulme %.4f, %+.1f %% of "
-        "peak)  A_inf %.4f (Hulme 0.2732)  N %d  %.0f s\n",
-        ka, r.added_mass, A, 100 * (r.added_mass / A - 1), r.damping, B,
-        100 * (r.damping - B) / peak, r.added_mass_inf, r.unknowns, r.wall_s);
-    std::fflush(stdout);
-    EXPECT_NEAR(r.added_mass, A, 0.05 * A) << "ka " << ka;
-    EXPECT_NEAR(r.damping, B, 0.10 * peak) << "ka " << ka;
-  }
+  check_against_hulme("surge", hulme_surge(), {0.5, 1.0, 1.4});
 }
 
 TEST(ValidateBim, NemohUnitHemisphere) {
