@@ -41,7 +41,11 @@ class WeakScattererModel final : public HydroModel {
     if (!(c.radius > 0)) c.radius = m.hull.radius;
     c.rho = m.rho;
     c.g = m.gravity;
-    apply_params(p, c);
+    try {
+      apply_params(p, c);
+    } catch (const InputError& e) {
+      throw InputError(m.source + ": " + e.what());
+    }
     if (std::isfinite(m.depth))
       throw InputError(m.source +
                        ": hydro.model = \"weak-scatterer\" needs deep water "

@@ -27,6 +27,11 @@ void apply_params(const ParamSet& p, StudyConfig& c) {
   c.ld_ref = p.real("hydro.bim.desing_ref");
   c.waterplane_margin = p.real("hydro.bim.waterplane_margin");
   c.far_field_factor = p.real("hydro.bim.far_field_factor");
+  if (c.polar && !(c.first_ring > c.waterplane_margin))
+    throw InputError(
+        "hydro.bim.first_ring = " + std::to_string(c.first_ring) +
+        " must be above hydro.bim.waterplane_margin = " + std::to_string(c.waterplane_margin) +
+        ": the first ring of free-surface nodes would be masked with the waterplane");
   c.reuse = p.text("hydro.bim.solver") == "reuse";
   c.tol = p.real("hydro.bim.solver_tolerance");
   c.max_iterations = static_cast<int>(p.integer("hydro.bim.solver_max_iterations"));

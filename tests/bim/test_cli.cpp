@@ -45,6 +45,13 @@ TEST(BimCli, BadInputIsRejected) {
   EXPECT_EQ(
       run("diffraction --radius 1 --ka 1 --out /tmp/x.csv --set hydro.bim.desing_ld=-3", &err), 2);
   EXPECT_NE(err.find("hydro.bim.desing_ld"), std::string::npos) << err;
+  // A first ring inside the waterline margin would be masked: refused, both keys named.
+  EXPECT_EQ(run("radiation --radius 1 --mode heave --ka 1 --out /tmp/x.csv --set "
+                "hydro.bim.first_ring=0.1 --set hydro.bim.waterplane_margin=0.2",
+                &err),
+            2);
+  EXPECT_NE(err.find("hydro.bim.first_ring"), std::string::npos) << err;
+  EXPECT_NE(err.find("hydro.bim.waterplane_margin"), std::string::npos) << err;
 }
 
 TEST(BimCli, TinyRadiationRunWritesCsv) {
