@@ -1,15 +1,16 @@
 // Numerical beach: the heaving hemisphere (coarse grid, ka = 1) radiates an axisymmetric wave;
 // over the last period the complex amplitude of eta1 on the rings of the inner region
 // (r >= 2 a, inner region one wavelength) is fitted as C_out H0^(1)(k r) + C_in H0^(2)(k r)
-// (outgoing + reflected, e^{-i w t}); the reflection coefficient |C_in / C_out| must stay below 5
-// %, and the power the outgoing wave carries must give Hulme's damping (an estimate independent of
-// the body force).
+// (outgoing + reflected, e^{-i w t}); the reflection coefficient |C_in / C_out| must stay
+// below 5 %, and the power the outgoing wave carries must give Hulme's damping (an estimate
+// independent of the body force).
 #include <gtest/gtest.h>
 
 #include <complex>
 #include <cstdio>
 
 #include "bim/forced.hpp"
+#include "bim/hulme.hpp"
 #include "bim/studies.hpp"
 #include "hydro/hull.hpp"
 
@@ -84,9 +85,10 @@ TEST(Beach, ReflectsLittleAndCarriesHulmesDampingPower) {
   const double cg = c.g / (2 * omega);
   const double P = 2 * c.rho * c.g * std::norm(C(0)) * cg / k;
   const double B = 2 * P / (omega * omega * amp * amp) / (c.rho * 2.0 / 3.0 * kPi * omega);
-  std::printf("beach: damping from the radiated wave %.4f (Hulme 0.2484, %+.1f %%)\n", B,
-              100 * (B / 0.2484 - 1));
-  EXPECT_NEAR(B, 0.2484, 0.10 * 0.2484);
+  const double B_hulme = test::hulme().at(ka).second;
+  std::printf("beach: damping from the radiated wave %.4f (Hulme %.4f, %+.1f %%)\n", B, B_hulme,
+              100 * (B / B_hulme - 1));
+  EXPECT_NEAR(B, B_hulme, 0.10 * B_hulme);
 }
 
 }  // namespace
