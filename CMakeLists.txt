@@ -25,6 +25,8 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(tomlplusplus REQUIRED)
 
 set(BUOYSCOPE_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+# The Python extension module links the engine libraries: build everything position independent.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 add_subdirectory(engine)
 add_subdirectory(app)

@@ -1,15 +1,22 @@
-# The buoyscope executable: one file per command (cmd_*.cpp), registered at static-init time.
-file(GLOB BUOYSCOPE_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_executable(buoyscope ${BUOYSCOPE_APP_SOURCES})
-target_include_directories(buoyscope PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(buoyscope PRIVATE buoyscope::physics buoyscope_warnings)
+# The buoyscope program. main.cpp dispatches to the commands, one cmd_*.cpp each, registered at
+# static-initialization time. The commands are the object library buoyscope_cli so that another
+# program can carry every command with a hydro model of its own (tests/physics/toy_model).
+file(GLOB BUOYSCOPE_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM BUOYSCOPE_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+add_library(buoyscope_cli OBJECT ${BUOYSCOPE_CLI_SOURCES})
+target_include_directories(buoyscope_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(buoyscope_cli PUBLIC buoyscope_models PRIVATE buoyscope_warnings)
 # Optional layers link in when they are built.
-foreach(lib buoyscope_hydro buoyscope_bim buoyscope_render buoyscope_capture buoyscope_ui buoyscope_script)
+foreach(lib buoyscope_render buoyscope_capture buoyscope_ui buoyscope_script)
   if(TARGET ${lib})
-    target_link_libraries(buoyscope PRIVATE ${lib})
+    target_link_libraries(buoyscope_cli PUBLIC ${lib})
     string(TOUPPER ${lib} def)
-    target_compile_definitions(buoyscope PRIVATE HAVE_${def}=1)
+    target_compile_definitions(buoyscope_cli PRIVATE HAVE_${def}=1)
   endif()
 endforeach()
-target_compile_definitions(buoyscope PRIVATE BUOYSCOPE_SOURCE_DIR="${BUOYSCOPE_SOURCE_DIR}")
+target_compile_definitions(buoyscope_cli PRIVATE BUOYSCOPE_SOURCE_DIR="${BUOYSCOPE_SOURCE_DIR}")
+
+add_executable(buoyscope main.cpp)
+target_compile_definitions(buoyscope PRIVATE BUOYSCOPE_VERSION="${PROJECT_VERSION}")
+target_link_libraries(buoyscope PRIVATE buoyscope_cli buoyscope_warnings)
 set_target_properties(buoyscope PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -5,25 +5,20 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "physics/ch2_study.hpp"
 
 namespace bs::app {
 namespace {
 
-const char* kHelp =
-    "usage: buoyscope ch2-map [SCENARIO.toml] [--set k=v]... [--out DIR]\n"
-    "                         [--lags-deg A:B:STEP] [--freqs-hz A:B:STEP] [--periods N]\n"
-    "                         [--steps-per-period N] [--bif-freqs-hz A:B:STEP]\n"
-    "                         [--bif-angles A,B,...] [--bif-periods N] [--bif-transient N]\n\n"
+const char* kDescription =
     "Chapter 2 study (prescribed hull motion, linear-damper PTO). Default scenario:\n"
-    "assets/scenarios/prescribed-ch2.toml next to the executable's source tree.\n"
-    "Writes DIR/power_map.csv (lag_deg,frequency_hz,mean_power_w; mean power = energy absorbed\n"
-    "over the simulated N periods / time) and DIR/bifurcation.csv\n"
-    "(frequency_hz,initial_angle,period_index,eta7_dot: pendulum rate sampled once per forcing\n"
-    "period after the transient periods). Defaults: lags 0:180:15, freqs 0.5:1.5:0.05,\n"
-    "10 periods, 1000 steps per period (as in Ch. 2), bifurcation 0.5:1.5:0.02, angles\n"
-    "0.5,1.5,2.5, 120 periods of which 60 transient.\n";
+    "assets/scenarios/prescribed-ch2.toml of the source tree. Writes DIR/power_map.csv\n"
+    "(lag_deg,frequency_hz,mean_power_w; mean power = energy absorbed over the simulated N "
+    "periods\n"
+    "/ time) and DIR/bifurcation.csv (frequency_hz,initial_angle,period_index,eta7_dot: pendulum\n"
+    "rate sampled once per forcing period after the transient periods).\n";
 
 std::vector<double> range_list(const std::string& opt, const std::string& s) {
   std::vector<double> out;
@@ -52,8 +47,7 @@ std::vector<double> range_list(const std::string& opt, const std::string& s) {
   return out;
 }
 
-int run(const std::vector<std::string>& argv) {
-  Args args("ch2-map", argv);
+int run(Args& args) {
   auto sets = args.values("--set");
   std::string dir = args.value("--out").value_or("captures/ch2-map");
   auto lags = range_list("--lags-deg", args.value("--lags-deg").value_or("0:180:15"));
@@ -76,7 +70,7 @@ int run(const std::vector<std::string>& argv) {
   for (double f : bfreqs)
     if (f <= 0) throw InputError("--bif-freqs-hz: frequencies must be > 0");
 
-  ParamSet base = load_scenario(scenario, sets);
+  Scenario base = load_scenario(scenario, sets);
   make_dir(dir);
   auto map = ch2_power_map(base, lags, freqs, opt);
   std::ostringstream pm;
@@ -86,7 +80,7 @@ int run(const std::vector<std::string>& argv) {
     std::snprintf(line, sizeof line, "%.6g,%.6g,%.9g\n", p.lag_deg, p.frequency_hz, p.mean_power);
     pm << line;
   }
-  write_text_atomic(dir + "/power_map.csv", pm.str());
+  write_file_atomic(dir + "/power_map.csv", pm.str());
   std::cerr << "wrote " << dir << "/power_map.csv (" << map.size() << " points)\n";
 
   auto bif = ch2_bifurcation(base, bfreqs, bangles, opt);
@@ -97,12 +91,26 @@ int run(const std::vector<std::string>& argv) {
                   p.period_index, p.eta7_dot);
     bf << line;
   }
-  write_text_atomic(dir + "/bifurcation.csv", bf.str());
+  write_file_atomic(dir + "/bifurcation.csv", bf.str());
   std::cerr << "wrote " << dir << "/bifurcation.csv (" << bif.size() << " samples)\n";
   return 0;
 }
 
-Register reg({"ch2-map", "Ch. 2 prescribed-motion study: power map and bifurcation CSV", kHelp,
+Register reg({"ch2-map",
+              "Ch. 2 prescribed-motion study: power map and bifurcation CSV",
+              "[SCENARIO.toml]",
+              kDescription,
+              {set_option(),
+               {"--out", "DIR", "output folder (default captures/ch2-map)"},
+               {"--lags-deg", "A:B:STEP", "pitch phase lags of the map, deg (default 0:180:15)"},
+               {"--freqs-hz", "A:B:STEP", "wave frequencies of the map, Hz (default 0.5:1.5:0.05)"},
+               {"--periods", "N", "simulated wave periods per map point (default 10, as in Ch. 2)"},
+               {"--steps-per-period", "N", "time steps per period (default 1000, as in Ch. 2)"},
+               {"--bif-freqs-hz", "A:B:STEP",
+                "frequencies of the bifurcation diagram, Hz (default 0.5:1.5:0.02)"},
+               {"--bif-angles", "A,B,...", "initial pendulum angles, rad (default 0.5,1.5,2.5)"},
+               {"--bif-periods", "N", "periods per bifurcation run (default 120)"},
+               {"--bif-transient", "N", "periods left out before sampling (default 60)"}},
               run});
 
 }  // namespace

@@ -5,28 +5,21 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "hydro/decay.hpp"
+#include "physics/hydro_registry.hpp"
 
 namespace bs::app {
 namespace {
 
-const char* kHelp =
-    "usage: buoyscope decay SCENARIO.toml --mode heave|pitch|roll [--amplitude A]\n"
-    "                       [--duration T] [--set section.key=value]... [--csv FILE]\n\n"
-    "Releases the hull in calm water (waves off) from its equilibrium displaced by A\n"
-    "(heave: metres, default 0.03; pitch/roll: radians, default 0.1) and prints JSON:\n"
-    "damped and undamped natural frequency (Hz), damping ratio, logarithmic decrement, the\n"
-    "zero crossings and peaks used. Use hydro.model = \"froude-krylov\" (or any hull model).\n\n"
-    "options:\n"
-    "  --mode M       heave, pitch or roll (required)\n"
-    "  --amplitude A  initial offset (m or rad)\n"
-    "  --duration T   simulated time, s (default 15)\n"
-    "  --csv FILE     also write t,x of the analysed signal\n"
-    "  --set k=v      override a parameter; repeatable\n";
+const char* kDescription =
+    "Releases the hull in calm water (waves off) from its equilibrium displaced by A and prints\n"
+    "JSON: damped and undamped natural frequency (Hz), damping ratio, logarithmic decrement, the\n"
+    "zero crossings and peaks used. Needs a hydro model with a restoring force (see --help's list\n"
+    "of models), e.g. hydro.model = \"froude-krylov\".\n";
 
-int run(const std::vector<std::string>& argv) {
-  Args args("decay", argv);
+int run(Args& args) {
   auto sets = args.values("--set");
   auto mode_s = args.value("--mode");
   auto amp = args.number("--amplitude", -10.0, 10.0);
@@ -46,10 +39,16 @@ int run(const std::vector<std::string>& argv) {
     throw InputError("--mode " + *mode_s + ": allowed: heave, pitch, roll");
   const double a = amp ? *amp : (mode == hydro::DecayMode::Heave ? 0.03 : 0.1);
   if (a == 0) throw InputError("--amplitude must not be 0");
-  ParamSet params = load_scenario(scenario, sets);
-  if (params.text("hydro.model") == "none" || params.text("hydro.model") == "prescribed")
-    throw InputError(scenario + ": hydro.model = \"" + params.text("hydro.model") +
-                     "\" has no restoring force; use --set hydro.model='\"froude-krylov\"'");
+  Scenario params = load_scenario(scenario, sets);
+  const HydroModelInfo* info = find_hydro_model(params.text("hydro.model"));
+  if (info && !info->restoring) {
+    std::string with;
+    for (const auto& m : hydro_models())
+      if (m.restoring) with += (with.empty() ? "" : ", ") + m.name;
+    throw InputError(scenario + ": hydro.model = \"" + info->name +
+                     "\" has no restoring force; use one of " + with +
+                     ", e.g. --set hydro.model='\"froude-krylov\"'");
+  }
   hydro::DecayRun r = hydro::run_decay(params, scenario, mode, a, duration ? *duration : 15.0);
   const auto& d = r.result;
   if (csv) {
@@ -57,7 +56,7 @@ int run(const std::vector<std::string>& argv) {
     s.precision(10);
     s << "t," << r.mode << "\n";
     for (size_t i = 0; i < r.t.size(); ++i) s << r.t[i] << "," << r.x[i] << "\n";
-    write_text_atomic(*csv, s.str());
+    write_file_atomic(*csv, s.str());
   }
   std::ostringstream o;
   o.precision(6);
@@ -77,7 +76,17 @@ int run(const std::vector<std::string>& argv) {
   return 0;
 }
 
-Register reg({"decay", "free decay in calm water: natural frequency and damping (JSON)", kHelp,
+Register reg({"decay",
+              "free decay in calm water: natural frequency and damping (JSON)",
+              "SCENARIO.toml",
+              kDescription,
+              {{"--mode", "heave|pitch|roll", "degree of freedom released (required)"},
+               {"--amplitude", "A",
+                "initial offset: metres in heave (default 0.03), radians in pitch and roll "
+                "(default 0.1)"},
+               {"--duration", "T", "simulated time in seconds (default 15)"},
+               {"--csv", "FILE", "also write t,x of the analysed signal"},
+               set_option()},
               run});
 
 }  // namespace

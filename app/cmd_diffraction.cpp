@@ -7,27 +7,23 @@
 
 #include "bim/studies.hpp"
 #include "commands.hpp"
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "study_args.hpp"
 
 namespace bs::app {
 namespace {
 
-const char* kHelp =
-    "usage: buoyscope diffraction --radius R --ka LIST --out F.csv [--wave-amplitude H]\n"
-    "                             [--periods N] [--fit-periods N] [--steps-per-period N]\n"
-    "                             [SCENARIO.toml] [--set k=v]...\n\n"
+const char* kDescription =
     "The hemisphere of radius R fixed with its centre on the calm waterline in regular deep-\n"
     "water waves (w^2 = g ka / R, amplitude H ramped over 2 periods). Exciting force =\n"
     "body-exact hydrostatics + Froude-Krylov + diffraction (memory) pressure, fitted over the\n"
     "last fit-periods periods as |X| H cos(w t - phase), phase relative to the crest at the\n"
     "origin. CSV columns: ka,heave_force,heave_phase_deg,surge_force,surge_phase_deg\n"
     "(|X| in N per m of wave amplitude), then heave_fk, surge_fk (Froude-Krylov alone),\n"
-    "heave_force_norm = |X3| / (rho g pi R^2), omega, unknowns, wall_s.\n"
-    "Defaults: --wave-amplitude 0.01 R, 8 periods, fit 3, 100 steps per period.\n";
+    "heave_force_norm = |X3| / (rho g pi R^2), omega, unknowns, wall_s.\n";
 
-int run(const std::vector<std::string>& argv) {
-  Args args("diffraction", argv);
+int run(Args& args) {
   auto H = args.number("--wave-amplitude", 1e-9, 1e3);
   StudyArgs st = parse_study_args("diffraction", args);
   const bim::StudyConfig& c = st.config;
@@ -46,13 +42,23 @@ int run(const std::vector<std::string>& argv) {
     std::cerr << "diffraction ka " << ka << ": |X3| " << r.heave_amp << " N/m, |X1| " << r.surge_amp
               << " N/m (" << r.unknowns << " unknowns, " << r.wall_s << " s)\n";
   }
-  write_text_atomic(st.out, csv.str());
+  write_file_atomic(st.out, csv.str());
   std::cerr << "wrote " << st.out << "\n";
   return 0;
 }
 
-Register reg({"diffraction", "BIM fixed-body diffraction: heave/surge exciting force vs ka (CSV)",
-              kHelp, run});
+Command command() {
+  Command c{"diffraction",
+            "BIM fixed-body diffraction: heave/surge exciting force vs ka (CSV)",
+            "[SCENARIO.toml]",
+            kDescription,
+            {{"--wave-amplitude", "H", "incident wave amplitude, m (default 0.01 R)"}},
+            run};
+  for (auto& o : study_options()) c.options.push_back(std::move(o));
+  return c;
+}
+
+Register reg(command());
 
 }  // namespace
 }  // namespace bs::app

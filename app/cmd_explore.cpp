@@ -18,9 +18,7 @@
 namespace bs::app {
 namespace {
 
-const char* kHelp =
-    "usage: buoyscope explore SCENARIO.toml [--script FILE.py [--arg A]...] [--set k=v]...\n"
-    "                         [--size WxH] [--out DIR] [--paused]\n\n"
+const char* kDescription =
     "Opens the explorer window: the scene drawn by the same renderer as `buoyscope render`,\n"
     "and a panel with play/pause/step/reset, time scale, the parameter controls, camera\n"
     "presets, live plots (pitch, heave, pendulum rate, PTO power), summary numbers (mean power,\n"
@@ -35,15 +33,11 @@ const char* kHelp =
     "Mouse: left-drag orbits, wheel zooms, right-drag pans. Keys: space play/pause, n step,\n"
     "r reset, 1-4 camera presets (three-quarter, side, top, follow), f follow on/off, h hide\n"
     "the panel, Esc quit; scripts add their own (buoyscope.on_key).\n\n"
-    "--script FILE.py declares the panel (see README 'Scripting'); without one a default panel\n"
-    "(wave frequency, wave amplitude, clutch torque, initial angle, pendulum mass, hydro model).\n"
-    "Needs a display; headless: `buoyscope render`, `buoyscope script`, or xvfb-run -a.\n\n"
-    "options: --size WxH window size (default 1280x720); --out DIR capture folder; --paused\n"
-    "start paused; --arg A script argument (repeatable); --print-layout print the controls'\n"
-    "window rectangles and every applied change on stdout (used by tests/ui).\n";
+    "Without --script the panel is the default one (assets/scripts/panel_default.py: wave\n"
+    "frequency, wave amplitude, clutch torque, initial angle, pendulum mass, hydro model).\n"
+    "Needs a display; headless: `buoyscope render`, `buoyscope script`, or xvfb-run -a.\n";
 
-int run(const std::vector<std::string>& argv) {
-  Args args("explore", argv);
+int run(Args& args) {
   auto sets = args.values("--set");
   auto script = args.value("--script");
   auto script_args = args.values("--arg");
@@ -108,8 +102,22 @@ int run(const std::vector<std::string>& argv) {
 #endif
 }
 
-Register reg({"explore", "interactive explorer window (ImGui panel, optional Python script)", kHelp,
-              run});
+Register reg(
+    {"explore",
+     "interactive explorer window (ImGui panel, optional Python script)",
+     "SCENARIO.toml",
+     kDescription,
+     {{"--script", "FILE.py",
+       "declares the panel, per-frame callbacks and keys (README 'Scripting'); runs first, with "
+       "buoyscope.explorer() set to the window's simulation"},
+      {"--arg", "A", "an argument of the script (its sys.argv)", true},
+      set_option(),
+      {"--size", "WxH", "window size (default 1280x720)"},
+      {"--out", "DIR", "folder of the saved PNGs and MP4s (default captures/explore)"},
+      {"--paused", "", "start paused"},
+      {"--print-layout", "",
+       "print the controls' window rectangles and every applied change on stdout (tests/ui)"}},
+     run});
 
 }  // namespace
 }  // namespace bs::app

@@ -10,8 +10,7 @@
 namespace bs::app {
 namespace {
 
-const char* kHelp =
-    "usage: buoyscope golden check|update LIST.toml [--only NAME]... [--out DIR]\n\n"
+const char* kDescription =
     "Renders every case of LIST.toml (scenario, times, cameras, size, --set overrides) and\n"
     "  check:  compares each image with <baselines>/<name>.png: RMS over RGB (0-255) <= 2.0 and\n"
     "          at most 0.2 % of the pixels off by more than 32 levels (per-case 'tolerance');\n"
@@ -30,8 +29,7 @@ const char* kHelp =
     "  height = 270\n"
     "  set = [\"render.hud=false\"]\n";
 
-int run(const std::vector<std::string>& argv) {
-  Args args("golden", argv);
+int run(Args& args) {
   auto only = args.values("--only");
   auto out = args.value("--out");
   std::string mode = args.positional("check|update");
@@ -62,7 +60,13 @@ int run(const std::vector<std::string>& argv) {
   return failed ? 1 : 0;
 }
 
-Register reg({"golden", "check or update golden images of scenes", kHelp, run});
+Register reg({"golden",
+              "check or update golden images of scenes",
+              "check|update LIST.toml",
+              kDescription,
+              {{"--only", "NAME", "only the case NAME", true},
+               {"--out", "DIR", "where failing cases write their images (captures/test-output)"}},
+              run});
 
 }  // namespace
 }  // namespace bs::app

@@ -6,16 +6,15 @@
 
 #include "commands.hpp"
 #include "core/error.hpp"
+#include "geometry/hull.hpp"
 #include "hydro/added_mass.hpp"
 #include "hydro/fk_model.hpp"
-#include "hydro/hull.hpp"
 #include "hydro/hydrostatics.hpp"
 
 namespace bs::app {
 namespace {
 
-const char* kHelp =
-    "usage: buoyscope hydrostatics SCENARIO.toml [--set section.key=value]...\n\n"
+const char* kDescription =
     "Prints JSON for the hull ([hull] shape, panelling or mesh file) at its initial pose in\n"
     "calm water (body origin at initial.position, attitude initial.euler_deg):\n"
     "  hull: faces, closed volume and its centre (body frame), source (procedural or file)\n"
@@ -45,14 +44,13 @@ std::string mat(const Mat6& m) {
   return o.str();
 }
 
-int run(const std::vector<std::string>& argv) {
-  Args args("hydrostatics", argv);
+int run(Args& args) {
   auto sets = args.values("--set");
   std::string scenario = args.positional("SCENARIO");
   args.finish();
-  ParamSet p = load_scenario(scenario, sets);
+  Scenario p = load_scenario(scenario, sets);
   Model m = Model::build(p, scenario);
-  hydro::HullPanels hull = hydro::build_hull_panels(p, scenario);
+  geom::HullPanels hull = geom::build_hull_panels(p, scenario);
   const Mat3 R =
       quat_from_euler(m.init_euler.x(), m.init_euler.y(), m.init_euler.z()).toRotationMatrix();
   const Vec3 X = m.init_position;
@@ -106,7 +104,11 @@ int run(const std::vector<std::string>& argv) {
   return 0;
 }
 
-Register reg({"hydrostatics", "calm-water hydrostatics and added mass of the hull (JSON)", kHelp,
+Register reg({"hydrostatics",
+              "calm-water hydrostatics and added mass of the hull (JSON)",
+              "SCENARIO.toml",
+              kDescription,
+              {set_option()},
               run});
 
 }  // namespace

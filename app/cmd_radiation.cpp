@@ -7,27 +7,23 @@
 
 #include "bim/studies.hpp"
 #include "commands.hpp"
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "study_args.hpp"
 
 namespace bs::app {
 namespace {
 
-const char* kHelp =
-    "usage: buoyscope radiation --radius R --mode heave|surge|pitch --ka LIST --out F.csv\n"
-    "                           [--amplitude A] [--periods N] [--fit-periods N]\n"
-    "                           [--steps-per-period N] [SCENARIO.toml] [--set k=v]...\n\n"
+const char* kDescription =
     "Forced motion x = A r(t) sin(w t) (r: smooth ramp over 2 periods) of the hemisphere of\n"
     "radius R (centre on the calm waterline, topside 0.4 R) in calm deep water, w^2 = g ka / R.\n"
     "The radiation force (total minus body-exact hydrostatics minus the impulsive added-mass\n"
     "term) is fitted over the last fit-periods periods as -A33 x'' - B33 x' (mode dof).\n"
     "CSV columns: ka,added_mass,damping (A / (rho 2/3 pi R^3), B / (rho 2/3 pi R^3 w); pitch:\n"
     "R^5), then added_mass_inf (impulsive part), omega, A, B (SI), unknowns, wall_s.\n"
-    "Discretization from [hull] and [hydro.bim] of SCENARIO (or the defaults) and --set.\n"
-    "Defaults: --amplitude 0.02 R (0.02 rad in pitch), 8 periods, fit 3, 100 steps per period.\n";
+    "Discretization from [hull] and [hydro.bim] of SCENARIO (or the defaults) and --set.\n";
 
-int run(const std::vector<std::string>& argv) {
-  Args args("radiation", argv);
+int run(Args& args) {
   auto mode = args.value("--mode");
   auto amp = args.number("--amplitude", 1e-9, 1e3);
   StudyArgs st = parse_study_args("radiation", args);
@@ -48,13 +44,24 @@ int run(const std::vector<std::string>& argv) {
               << " damping " << r.damping << " (" << r.unknowns << " unknowns, " << r.wall_s
               << " s)\n";
   }
-  write_text_atomic(st.out, csv.str());
+  write_file_atomic(st.out, csv.str());
   std::cerr << "wrote " << st.out << "\n";
   return 0;
 }
 
-Register reg({"radiation", "BIM forced-motion radiation: added mass and damping vs ka (CSV)", kHelp,
-              run});
+Command command() {
+  Command c{"radiation",
+            "BIM forced-motion radiation: added mass and damping vs ka (CSV)",
+            "[SCENARIO.toml]",
+            kDescription,
+            {{"--mode", "heave|surge|pitch", "degree of freedom forced (required)"},
+             {"--amplitude", "A", "motion amplitude, m (rad in pitch); default 0.02 R (0.02 rad)"}},
+            run};
+  for (auto& o : study_options()) c.options.push_back(std::move(o));
+  return c;
+}
+
+Register reg(command());
 
 }  // namespace
 }  // namespace bs::app

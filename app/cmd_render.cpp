@@ -16,32 +16,17 @@
 namespace bs::app {
 namespace {
 
-const char* kHelp =
-    "usage: buoyscope render SCENARIO.toml|RUN_DIR [--set section.key=value]... [--out DIR]\n"
-    "                        [--video NAME.mp4 | --no-video] [--png-every N]\n"
-    "                        [--width W --height H] [--fps F] [--camera NAME]\n"
-    "                        [--start T] [--duration T] [--hud | --no-hud]\n\n"
+const char* kDescription =
     "Simulates SCENARIO (or re-renders a run recorded with `buoyscope simulate --record`) and\n"
     "renders frame k at exactly t = k / fps, independent of the solver step and output rate.\n"
     "Writes into DIR (default: output.dir of the scenario, or RUN_DIR itself):\n"
     "  NAME.mp4                H.264 video, fragmented MP4 (render.video, default video.mp4)\n"
     "  frame_NNNNNN.png        every N-th frame (render.png_every), N = frame number k\n"
-    "  render.resolved.toml    every parameter used\n\n"
-    "options (each also a [render] key):\n"
-    "  --width W --height H  image size in pixels (render.width/height; even for video)\n"
-    "  --fps F               frames per second (render.fps); for RUN_DIR it must divide the\n"
-    "                        recorded rate\n"
-    "  --camera NAME         three-quarter | side | top | follow | orbit (render.camera.preset);\n"
-    "                        orbit values: --set render.camera.azimuth_deg=30 etc.\n"
-    "  --start T             first frame time (render.start)\n"
-    "  --duration T          rendered span (render.duration; default up to solver.duration)\n"
-    "  --video NAME.mp4      video file name; --no-video for PNGs only\n"
-    "  --png-every N         write every N-th frame as PNG (0 = none)\n"
-    "  --hud / --no-hud      overlay with time, wave, clutch torque and power (render.hud)\n"
-    "Ctrl-C stops after the current frame; the video is finalized and stays playable.\n";
+    "  render.resolved.toml    every parameter used\n"
+    "Each option is also a [render] key. Ctrl-C stops after the current frame; the video is\n"
+    "finalized and stays playable.\n";
 
-int run(const std::vector<std::string>& argv) {
-  Args args("render", argv);
+int run(Args& args) {
   auto sets = args.values("--set");
   auto out = args.value("--out");
   auto video = args.value("--video");
@@ -65,7 +50,7 @@ int run(const std::vector<std::string>& argv) {
     throw InputError(input +
                      ": a run folder needs scenario.resolved.toml (written by "
                      "`buoyscope simulate`)");
-  ParamSet params = load_scenario(scenario, sets);
+  Scenario params = load_scenario(scenario, sets);
   if (width) params.set("render.width", static_cast<std::int64_t>(*width), "--width");
   if (height) params.set("render.height", static_cast<std::int64_t>(*height), "--height");
   if (fps) params.set_real("render.fps", *fps, "--fps");
@@ -146,7 +131,29 @@ int run(const std::vector<std::string>& argv) {
   return 0;
 }
 
-Register reg({"render", "simulate (or replay a recording) and render MP4/PNG frames", kHelp, run});
+Register reg(
+    {"render",
+     "simulate (or replay a recording) and render MP4/PNG frames",
+     "SCENARIO.toml|RUN_DIR",
+     kDescription,
+     {set_option(),
+      {"--out", "DIR", "output folder"},
+      {"--video", "NAME.mp4", "video file name inside DIR (render.video)"},
+      {"--no-video", "", "PNGs only"},
+      {"--png-every", "N", "write every N-th frame as PNG, 0 = none (render.png_every)"},
+      {"--width", "W", "image width in pixels, even for video (render.width)"},
+      {"--height", "H", "image height in pixels, even for video (render.height)"},
+      {"--fps", "F",
+       "frames per second (render.fps); for RUN_DIR it must divide the recorded rate"},
+      {"--camera", "NAME",
+       "three-quarter | side | top | follow | orbit (render.camera.preset); orbit values: --set "
+       "render.camera.azimuth_deg=30 etc."},
+      {"--start", "T", "first frame time in seconds (render.start)"},
+      {"--duration", "T",
+       "rendered span in seconds; default up to solver.duration (render.duration)"},
+      {"--hud", "", "overlay with time, wave, clutch torque and power (render.hud = true)"},
+      {"--no-hud", "", "no overlay (render.hud = false)"}},
+     run});
 
 }  // namespace
 }  // namespace bs::app

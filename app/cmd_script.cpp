@@ -14,18 +14,19 @@
 namespace bs::app {
 namespace {
 
-const char* kHelp =
-    "usage: buoyscope script FILE.py [ARGS...]\n\n"
+const char* kDescription =
     "Runs FILE.py headless in buoyscope's embedded Python 3 (Debian's /usr/bin/python3\n"
     "libraries, numpy and matplotlib included) with the `buoyscope` module pre-imported as\n"
-    "`buoyscope` and `bs`; sys.argv = [FILE.py, ARGS...]. The same module is importable from\n"
-    "plain Python: PYTHONPATH=build/python /usr/bin/python3 FILE.py.\n\n"
+    "`buoyscope` and `bs`; sys.argv = [FILE.py, ARGS...] (everything after FILE.py, --help\n"
+    "included, goes to the script). The same module is importable from plain Python:\n"
+    "PYTHONPATH=build/python /usr/bin/python3 FILE.py.\n\n"
     "An uncaught exception prints the traceback (file and line) and exits 1 (2 for\n"
     "buoyscope.InputError, e.g. a parameter out of range); sys.exit(N) exits N. Files the\n"
     "script wrote before the error are kept. Examples: assets/scripts/report_frames.py,\n"
     "assets/scripts/torque_sweep.py.\n";
 
-int run(const std::vector<std::string>& argv) {
+int run(Args& args) {
+  std::vector<std::string> argv = args.rest();
   if (argv.empty()) throw InputError("missing FILE.py (see buoyscope script --help)");
   const std::string file = argv[0];
   std::vector<std::string> rest(argv.begin() + 1, argv.end());
@@ -40,8 +41,13 @@ int run(const std::vector<std::string>& argv) {
 #endif
 }
 
-Register reg({"script", "run a Python script headless (buoyscope module pre-imported)", kHelp,
-              run});
+Register reg({"script",
+              "run a Python script headless (buoyscope module pre-imported)",
+              "FILE.py [ARGS...]",
+              kDescription,
+              {},
+              run,
+              true});
 
 }  // namespace
 }  // namespace bs::app

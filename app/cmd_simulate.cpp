@@ -4,8 +4,10 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "physics/analysis.hpp"
+#include "physics/columns.hpp"
 #include "physics/simulation.hpp"
 #include "run_io.hpp"
 #ifdef HAVE_BUOYSCOPE_CAPTURE
@@ -15,27 +17,26 @@
 namespace bs::app {
 namespace {
 
-const char* kHelp =
-    "usage: buoyscope simulate SCENARIO.toml [--set section.key=value]... [--out DIR]\n"
-    "                          [--duration T]\n\n"
-    "Simulates the scenario and writes into DIR (default: output.dir of the scenario):\n"
-    "  timeseries.csv          t,x,y,z,qw,qx,qy,qz,roll,pitch,yaw,u,v,w,p,q,r,eta7,eta7_dot,\n"
-    "                          pto_torque,pto_power,energy_absorbed,wave_elevation\n"
-    "                          sampled at exact multiples of 1/output.rate_hz\n"
-    "  summary.json            mean power (and the window used), energy absorbed, drift speed,\n"
-    "                          pitch/heave amplitude, encounter frequency, Stokes drift, tracer\n"
-    "                          drift, wave power per metre, capture-width ratio\n"
-    "  scenario.resolved.toml  every parameter; loading it reproduces the run exactly\n\n"
-    "options:\n"
-    "  --set k=v      override a parameter (TOML value syntax: --set waves.amplitude=0.03,\n"
-    "                 --set hydro.model='\"prescribed\"'); repeatable\n"
-    "  --out DIR      output folder\n"
-    "  --duration T   simulated time in seconds (overrides solver.duration)\n"
-    "  --record       also store frames.bsrec: the frame snapshots at render.fps, so that\n"
-    "                 `buoyscope render DIR` re-renders the run without simulating again\n";
+std::string description() {
+  std::string d =
+      "Simulates the scenario and writes into DIR (default: output.dir of the scenario):\n"
+      "  timeseries.csv          one row per sample at exact multiples of 1/output.rate_hz;\n"
+      "                          ";
+  std::string cols = "columns (unit):";
+  for (const auto& c : sample_columns())
+    cols += std::string(" ") + c.name + (*c.unit ? std::string(" (") + c.unit + ")" : "");
+  d += wrap(cols, 100, 26);
+  d +=
+      "\n"
+      "  summary.json            mean power (and the window used), energy absorbed, drift speed,\n"
+      "                          pitch/heave amplitude, encounter frequency, Stokes drift, tracer\n"
+      "                          drift, wave power per metre, capture-width ratio, energy balance\n"
+      "  scenario.resolved.toml  every parameter; loading it reproduces the run exactly\n"
+      "  frames.bsrec            with --record: the frame snapshots at render.fps\n";
+  return d;
+}
 
-int run(const std::vector<std::string>& argv) {
-  Args args("simulate", argv);
+int run(Args& args) {
   auto sets = args.values("--set");
   auto out = args.value("--out");
   auto duration = args.number("--duration", 0.0, 1e6);
@@ -43,7 +44,7 @@ int run(const std::vector<std::string>& argv) {
   std::string scenario = args.positional("SCENARIO");
   args.finish();
 
-  ParamSet params = load_scenario(scenario, sets);
+  Scenario params = load_scenario(scenario, sets);
   if (duration) params.set("solver.duration", *duration, "--duration");
   if (out) params.set("output.dir", *out, "--out");
   auto model = std::make_shared<const Model>(Model::build(params, scenario));
@@ -57,8 +58,8 @@ int run(const std::vector<std::string>& argv) {
   auto on_sample = [&](const Sample& s) {
     if (!std::isfinite(s.position.squaredNorm() + s.q.coeffs().squaredNorm() + s.eta7_dot +
                        s.energy_absorbed))
-      throw InputError(scenario + ": the simulation diverged (non-finite state at t = " +
-                       std::to_string(s.t) + " s); try a smaller solver.dt");
+      throw ModelError(s.t, scenario + ": the simulation diverged (non-finite state)",
+                       "try a smaller time step (solver.dt, or a larger solver.steps_per_period)");
     ts.write(s);
     analysis.add(s);
     progress.update(s.t);
@@ -89,14 +90,24 @@ int run(const std::vector<std::string>& argv) {
 #ifdef HAVE_BUOYSCOPE_CAPTURE
   if (recorder) recorder->finish();
 #endif
-  write_text_atomic(dir + "/summary.json", analysis.json());
+  write_file_atomic(dir + "/summary.json", analysis.json());
   params.write_file(dir + "/scenario.resolved.toml");
   std::cout << analysis.json();
   std::cerr << "wrote " << dir << "/timeseries.csv, summary.json, scenario.resolved.toml\n";
   return 0;
 }
 
-Register reg({"simulate", "run a scenario: time series, summary, resolved scenario", kHelp, run});
+Register reg({"simulate",
+              "run a scenario: time series, summary, resolved scenario",
+              "SCENARIO.toml",
+              description(),
+              {set_option(),
+               {"--out", "DIR", "output folder (overrides output.dir)"},
+               {"--duration", "T", "simulated time in seconds (overrides solver.duration)"},
+               {"--record", "",
+                "also store frames.bsrec: the frame snapshots at render.fps, so that `buoyscope "
+                "render DIR` re-renders the run without simulating again"}},
+              run});
 
 }  // namespace
 }  // namespace bs::app

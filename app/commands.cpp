@@ -7,7 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
+#include <stdexcept>
 
 #include "core/error.hpp"
 
@@ -18,22 +18,102 @@ std::vector<Command>& commands() {
   return list;
 }
 
-Args::Args(const std::string& command, const std::vector<std::string>& argv)
-    : command_(command), argv_(argv), used_(argv.size(), false) {
-  for (const auto& a : argv)
-    if (a == "--help" || a == "-h") help_ = true;
+const Command* find_command(const std::string& name) {
+  for (const auto& c : commands())
+    if (c.name == name) return &c;
+  return nullptr;
+}
+
+Option set_option() {
+  return {"--set", "section.key=value",
+          "override a parameter with TOML value syntax (--set waves.amplitude=0.03, --set "
+          "hydro.model='\"weak-scatterer\"'; strings may go bare: --set pto.type=linear)",
+          true};
+}
+
+// Word-wrap `text` to `width` columns, every line after the first indented by `indent`.
+std::string wrap(const std::string& text, size_t width, size_t indent) {
+  std::string out, line;
+  size_t start = 0;
+  auto flush = [&] {
+    if (!out.empty()) out += "\n" + std::string(indent, ' ');
+    out += line;
+    line.clear();
+  };
+  while (start < text.size()) {
+    size_t end = text.find(' ', start);
+    if (end == std::string::npos) end = text.size();
+    const std::string word = text.substr(start, end - start);
+    if (!line.empty() && indent + line.size() + 1 + word.size() > width) flush();
+    line += (line.empty() ? "" : " ") + word;
+    start = end + 1;
+  }
+  if (!line.empty()) flush();
+  return out;
+}
+
+std::string short_number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", x);
+  return buf;
+}
+
+std::string Command::help() const {
+  std::string h = "usage: buoyscope " + name;
+  if (!arguments.empty()) h += " " + arguments;
+  if (!options.empty()) h += " [options]";
+  h += "\n\n" + description;
+  if (!description.empty() && description.back() != '\n') h += "\n";
+  if (options.empty()) return h;
+  h += "\noptions:\n";
+  for (const auto& o : options) {
+    std::string lead = "  " + o.name + (o.value.empty() ? "" : " " + o.value);
+    if (o.repeat) lead += " (repeatable)";
+    const size_t col = 26;
+    if (lead.size() + 2 > col) {
+      h += lead + "\n" + std::string(col, ' ');
+    } else {
+      h += lead + std::string(col - lead.size(), ' ');
+    }
+    h += wrap(o.help, 100, col) + "\n";
+  }
+  h += "  --help                  this text\n";
+  return h;
+}
+
+const Option* Command::option(const std::string& n) const {
+  for (const auto& o : options)
+    if (o.name == n) return &o;
+  return nullptr;
+}
+
+Args::Args(const Command& command, std::vector<std::string> argv)
+    : command_(&command), argv_(std::move(argv)), used_(argv_.size(), false) {}
+
+const Option& Args::declared(const std::string& name, bool takes_value) const {
+  const Option* o = command_->option(name);
+  if (!o || o->value.empty() == takes_value)
+    throw std::logic_error("buoyscope " + command_->name + ": option " + name +
+                           " is read but not declared " + (takes_value ? "with" : "without") +
+                           " a value");
+  return *o;
 }
 
 bool Args::flag(const std::string& name) {
+  declared(name, false);
+  bool seen = false;
   for (size_t i = 0; i < argv_.size(); ++i)
     if (!used_[i] && argv_[i] == name) {
+      if (seen) throw InputError(name + " given more than once");
       used_[i] = true;
-      return true;
+      seen = true;
     }
-  return false;
+  return seen;
 }
 
 std::optional<std::string> Args::value(const std::string& name) {
+  if (declared(name, true).repeat)
+    throw std::logic_error("buoyscope " + command_->name + ": " + name + " is repeatable");
   auto v = values(name);
   if (v.size() > 1) throw InputError(name + " given more than once");
   if (v.empty()) return std::nullopt;
@@ -41,6 +121,7 @@ std::optional<std::string> Args::value(const std::string& name) {
 }
 
 std::vector<std::string> Args::values(const std::string& name) {
+  declared(name, true);
   std::vector<std::string> out;
   for (size_t i = 0; i < argv_.size(); ++i) {
     if (used_[i]) continue;
@@ -65,8 +146,8 @@ std::optional<double> Args::number(const std::string& name, double min, double m
   if (end == v->c_str() || *end != '\0' || !std::isfinite(x))
     throw InputError(name + " " + *v + ": not a number");
   if (x < min || x > max)
-    throw InputError(name + " " + *v + ": out of range [" + std::to_string(min) + ", " +
-                     std::to_string(max) + "]");
+    throw InputError(name + " " + *v + ": out of range [" + short_number(min) + ", " +
+                     short_number(max) + "]");
   return x;
 }
 
@@ -84,7 +165,7 @@ std::optional<long> Args::integer(const std::string& name, long min, long max) {
 
 std::string Args::positional(const std::string& what) {
   auto p = optional_positional();
-  if (!p) throw InputError("missing " + what + " (see buoyscope " + command_ + " --help)");
+  if (!p) throw InputError("missing " + what + " (see buoyscope " + command_->name + " --help)");
   return *p;
 }
 
@@ -97,15 +178,25 @@ std::optional<std::string> Args::optional_positional() {
   return std::nullopt;
 }
 
+std::vector<std::string> Args::rest() {
+  std::vector<std::string> out;
+  for (size_t i = 0; i < argv_.size(); ++i)
+    if (!used_[i]) {
+      used_[i] = true;
+      out.push_back(argv_[i]);
+    }
+  return out;
+}
+
 void Args::finish() {
   for (size_t i = 0; i < argv_.size(); ++i)
     if (!used_[i])
-      throw InputError("unexpected argument '" + argv_[i] + "' (see buoyscope " + command_ +
+      throw InputError("unexpected argument '" + argv_[i] + "' (see buoyscope " + command_->name +
                        " --help)");
 }
 
-ParamSet load_scenario(const std::string& path, const std::vector<std::string>& sets) {
-  ParamSet p = ParamSet::load_file(path);
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& sets) {
+  Scenario p = Scenario::load_file(path);
   for (const auto& s : sets) p.apply_override(s);
   return p;
 }
@@ -115,20 +206,6 @@ void make_dir(const std::string& dir) {
   std::filesystem::create_directories(dir, ec);
   if (ec || !std::filesystem::is_directory(dir))
     throw InputError(dir + ": cannot create output folder (" + ec.message() + ")");
-}
-
-void write_text_atomic(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path + ": cannot write");
-    out << text;
-    out.flush();
-    if (!out) throw InputError(path + ": write failed");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw InputError(path + ": cannot write (" + ec.message() + ")");
 }
 
 static double now_s() {

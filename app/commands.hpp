@@ -1,57 +1,86 @@
-// Command registry of the buoyscope CLI and the argument helpers every command shares.
+// The command table of the buoyscope CLI (docs/architecture.md "Adding a command"). A command is
+// declared once: its name, summary, positional arguments, description and options. The parser
+// (Args) reads only declared options and `--help` is generated from the same declaration, so the
+// help and the behaviour cannot drift apart. Each cmd_*.cpp registers one command.
 #pragma once
 
 #include <functional>
-#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "core/params.hpp"
-#include "physics/model.hpp"
 
 namespace bs::app {
 
+struct Option {
+  std::string name;     // "--out"
+  std::string value;    // what follows it, e.g. "DIR" ("" for a flag)
+  std::string help;     // what it does and its default; may be several sentences
+  bool repeat = false;  // may be given more than once (e.g. --set)
+};
+
+class Args;
+
 struct Command {
   std::string name;
-  std::string summary;  // one line for `buoyscope --help`
-  std::string help;     // full text for `buoyscope NAME --help`
-  std::function<int(const std::vector<std::string>&)> run;
+  std::string summary;      // one line for `buoyscope --help`
+  std::string arguments;    // the positional part of the usage line, e.g. "SCENARIO.toml"
+  std::string description;  // paragraphs after the usage line (what it does, what it writes)
+  std::vector<Option> options;
+  std::function<int(Args&)> run;
+  // Arguments after the first positional one go to the command untouched (`script FILE.py
+  // ARGS...`): only a leading --help asks for help.
+  bool pass_through = false;
+
+  std::string help() const;  // the full `buoyscope NAME --help` text
+  const Option* option(const std::string& name) const;
 };
 
 std::vector<Command>& commands();
+const Command* find_command(const std::string& name);
 struct Register {
   explicit Register(Command c) { commands().push_back(std::move(c)); }
 };
 
-// Simple argument cursor: flags with values, repeated --set, positionals.
+// Options several commands share.
+Option set_option();  // --set section.key=value (repeatable)
+
+// The command line of one command, read against its declared options. Asking for an option that
+// the command does not declare is a bug (std::logic_error); an undeclared option on the command
+// line is the user's mistake (InputError from finish()).
 class Args {
  public:
-  Args(const std::string& command, const std::vector<std::string>& argv);
+  Args(const Command& command, std::vector<std::string> argv);
   bool flag(const std::string& name);                         // --name
   std::optional<std::string> value(const std::string& name);  // --name V or --name=V
-  std::vector<std::string> values(const std::string& name);   // repeated
+  std::vector<std::string> values(const std::string& name);   // repeatable
   std::optional<double> number(const std::string& name, double min, double max);
   std::optional<long> integer(const std::string& name, long min, long max);
   std::string positional(const std::string& what);  // required
   std::optional<std::string> optional_positional();
-  void finish();  // throws on anything left over
-  bool wants_help() const { return help_; }
+  std::vector<std::string> rest();  // everything not used yet, in order (pass-through commands)
+  void finish();                    // throws on anything left over
+  const Command& command() const { return *command_; }
 
  private:
-  std::string command_;
+  const Option& declared(const std::string& name, bool takes_value) const;
+  const Command* command_;
   std::vector<std::string> argv_;
   std::vector<bool> used_;
-  bool help_ = false;
 };
 
+// Word-wrap `text` to `width` columns, every line after the first indented by `indent`.
+std::string wrap(const std::string& text, size_t width, size_t indent);
+
+// A number as a user would write it: 1e+06 -> "1000000", 0.5 -> "0.5".
+std::string short_number(double x);
+
 // Load SCENARIO with --set overrides applied (throws InputError).
-ParamSet load_scenario(const std::string& path, const std::vector<std::string>& sets);
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& sets);
 
 // Make a folder (and parents); throws InputError naming it.
 void make_dir(const std::string& dir);
-// Write a text file atomically (tmp + rename) so nothing half-written replaces a good file.
-void write_text_atomic(const std::string& path, const std::string& text);
 
 // Progress bar with ETA on a terminal (stderr), silent otherwise.
 class Progress {

@@ -1,50 +1,107 @@
-// buoyscope: command-line entry point. Dispatches to the registered commands; every user
-// error (InputError) is printed as one clear message with exit code 2, never a crash.
+// buoyscope: command-line entry point. Dispatches to the registered commands and turns the three
+// kinds of failure (core/error.hpp) into one message and an exit code each: 2 for the user's
+// input, 3 for a model that cannot go on, 4 for an internal error. Never a crash.
 #include <cstdio>
 #include <exception>
 #include <iostream>
 
 #include "commands.hpp"
 #include "core/error.hpp"
+#include "core/params.hpp"
+#include "physics/hydro_registry.hpp"
 
 using namespace bs::app;
 
-static void usage() {
-  std::cout << "buoyscope - explorer for a wave-energy buoy with an internal pendulum\n\n"
-               "usage: buoyscope COMMAND [options]   (buoyscope COMMAND --help for details)\n\n"
+namespace {
+
+void usage() {
+  std::cout << "buoyscope " BUOYSCOPE_VERSION
+               " - explorer for a wave-energy buoy with an internal pendulum\n\n"
+               "usage: buoyscope COMMAND [options]   (buoyscope help COMMAND for details)\n\n"
                "commands:\n";
+  for (const auto& c : commands()) std::printf("  %-14s %s\n", c.name.c_str(), c.summary.c_str());
+  std::cout << "\nhydro models (hydro.model):\n";
+  for (const auto& m : bs::hydro_models())
+    std::printf("  %-14s %s\n", m.name.c_str(), m.summary.c_str());
+  std::cout << "\nbuoyscope --version prints the version.\n";
+}
+
+// The closest command name, for "did you mean".
+std::string closest_command(const std::string& name) {
+  std::string best;
+  size_t best_d = 3;  // at most two edits away
   for (const auto& c : commands()) {
-    std::printf("  %-14s %s\n", c.name.c_str(), c.summary.c_str());
+    const std::string& b = c.name;
+    std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
+    for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+    for (size_t i = 1; i <= name.size(); ++i) {
+      cur[0] = i;
+      for (size_t j = 1; j <= b.size(); ++j)
+        cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (name[i - 1] != b[j - 1])});
+      std::swap(prev, cur);
+    }
+    if (prev[b.size()] < best_d || (b.rfind(name, 0) == 0 && !name.empty() && best.empty())) {
+      best_d = std::min(best_d, prev[b.size()]);
+      best = b;
+    }
+  }
+  return best;
+}
+
+bool wants_help(const Command& c, const std::vector<std::string>& args) {
+  for (const auto& a : args) {
+    if (a == "--help" || a == "-h") return true;
+    if (c.pass_through && !a.empty() && a[0] != '-') return false;  // the rest is the script's
+  }
+  return false;
+}
+
+int run(const Command& c, std::vector<std::string> args) {
+  try {
+    Args a(c, std::move(args));
+    return c.run(a);
+  } catch (const bs::InputError& e) {
+    std::cerr << "buoyscope " << c.name << ": error: " << e.what() << "\n";
+    return bs::kExitInput;
+  } catch (const bs::ModelError& e) {
+    std::cerr << "buoyscope " << c.name << ": model error: " << e.what() << "\n";
+    return bs::kExitModel;
+  } catch (const std::exception& e) {
+    std::cerr << "buoyscope " << c.name << ": internal error: " << e.what() << "\n";
+    return bs::kExitInternal;
+  } catch (...) {
+    std::cerr << "buoyscope " << c.name << ": internal error: unknown exception\n";
+    return bs::kExitInternal;
   }
 }
 
+}  // namespace
+
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
-  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+  if (args.empty() || args[0] == "--help" || args[0] == "-h" ||
+      (args[0] == "help" && args.size() == 1)) {
     usage();
-    return args.empty() ? 2 : 0;
+    return args.empty() ? bs::kExitInput : 0;
   }
-  for (const auto& c : commands()) {
-    if (c.name != args[0]) continue;
-    std::vector<std::string> rest(args.begin() + 1, args.end());
-    for (const auto& a : rest)
-      if (a == "--help" || a == "-h") {
-        std::cout << c.help;
-        return 0;
-      }
-    try {
-      return c.run(rest);
-    } catch (const bs::InputError& e) {
-      std::cerr << "buoyscope " << c.name << ": error: " << e.what() << "\n";
-      return 2;
-    } catch (const bs::ModelError& e) {
-      std::cerr << "buoyscope " << c.name << ": model error: " << e.what() << "\n";
-      return 3;
-    } catch (const std::exception& e) {
-      std::cerr << "buoyscope " << c.name << ": internal error: " << e.what() << "\n";
-      return 3;
-    }
+  if (args[0] == "--version") {
+    std::cout << "buoyscope " BUOYSCOPE_VERSION "\n";
+    return 0;
   }
-  std::cerr << "buoyscope: unknown command '" << args[0] << "' (see buoyscope --help)\n";
-  return 2;
+  const bool help = args[0] == "help";
+  const std::string name = help ? args[1] : args[0];
+  const Command* c = find_command(name);
+  if (!c) {
+    std::cerr << "buoyscope: unknown command '" << name << "'";
+    const std::string best = closest_command(name);
+    if (!best.empty()) std::cerr << " (did you mean '" << best << "'?)";
+    std::cerr << "; see buoyscope --help\n";
+    return bs::kExitInput;
+  }
+  std::vector<std::string> rest(args.begin() + (help ? 2 : 1), args.end());
+  if (help || wants_help(*c, rest)) {
+    std::cout << c->help();
+    return 0;
+  }
+  return run(*c, std::move(rest));
 }

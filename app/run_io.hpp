@@ -1,27 +1,24 @@
-// Writing a run's outputs: timeseries.csv (streamed to a temporary file, renamed when the run
-// completes so an earlier good file is never left half-overwritten), summary.json and
-// scenario.resolved.toml.
+// Writing a run's time series: timeseries.csv, one row per sample with the columns of
+// physics/columns.hpp, streamed to a temporary file and renamed when the run completes (an earlier
+// good file is never left half-overwritten).
 #pragma once
 
-#include <cstdio>
+#include <memory>
 #include <string>
 
+#include "core/atomic_file.hpp"
 #include "physics/simulation.hpp"
 
 namespace bs::app {
 
-extern const char* const kTimeseriesHeader;
-
 class TimeseriesWriter {
  public:
   explicit TimeseriesWriter(const std::string& path);
-  ~TimeseriesWriter();  // an unfinished file is removed, the old one kept
   void write(const Sample& s);
   void finish();  // flush, close, rename into place
 
  private:
-  std::string path_, tmp_;
-  std::FILE* f_ = nullptr;
+  AtomicFile file_;
 };
 
 }  // namespace bs::app

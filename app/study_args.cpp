@@ -26,6 +26,18 @@ std::vector<double> ka_list(const std::string& opt, const std::string& s) {
 
 }  // namespace
 
+std::vector<Option> study_options() {
+  return {{"--radius", "R", "hemisphere radius in m, 0.001 to 1000 (required)"},
+          {"--ka", "LIST", "comma-separated values of ka = w^2 R / g, e.g. 0.5,1,2 (required)"},
+          {"--out", "F.csv", "output CSV (required)"},
+          {"--periods", "N", "simulated periods (default 8)"},
+          {"--fit-periods", "N", "periods of the Fourier fit at the end of the run (default 3)"},
+          {"--steps-per-period", "N",
+           "time steps per period (default 100, raised to the free-surface grid's stability "
+           "limit when needed; an explicit value is used as given or refused)"},
+          set_option()};
+}
+
 StudyArgs parse_study_args(const std::string& command, Args& args) {
   auto sets = args.values("--set");
   auto radius = args.number("--radius", 1e-3, 1e3);
@@ -45,7 +57,7 @@ StudyArgs parse_study_args(const std::string& command, Args& args) {
   s.radius = *radius;
   s.kas = ka_list("--ka", *ka_s);
   s.out = *out;
-  ParamSet p = scenario ? load_scenario(*scenario, sets) : ParamSet();
+  Scenario p = scenario ? load_scenario(*scenario, sets) : Scenario();
   if (!scenario)
     for (const auto& a : sets) p.apply_override(a);
   s.config.radius = s.radius;

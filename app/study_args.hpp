@@ -17,8 +17,12 @@ struct StudyArgs {
   bim::StudyConfig config;  // hemisphere of `radius`, topside 0.4 R, [hull]/[hydro.bim] applied
 };
 
-// Reads --set, --radius, --ka, --out, --periods, --fit-periods, --steps-per-period and the
-// optional SCENARIO from `args` (the command's own options must be read before) and checks them.
+// The options every study command declares: --radius, --ka, --out, --periods, --fit-periods,
+// --steps-per-period, --set (the positional SCENARIO.toml is optional).
+std::vector<Option> study_options();
+
+// Reads those options and the optional SCENARIO from `args` (the command's own options must be
+// read before) and checks them.
 StudyArgs parse_study_args(const std::string& command, Args& args);
 
 }  // namespace bs::app

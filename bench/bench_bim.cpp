@@ -19,7 +19,7 @@
 #include "bim/linalg.hpp"
 #include "bim/studies.hpp"
 #include "core/params.hpp"
-#include "hydro/hull.hpp"
+#include "geometry/hull.hpp"
 #include "physics/simulation.hpp"
 
 using namespace bs;
@@ -53,7 +53,7 @@ static Split measure(int npw, bool reuse, int steps, MatX* matrix) {
   ws.amplitude = 0.032;
   ws.ramp_periods = 0.0;
   Waves waves(ws);
-  hydro::PanelMesh hull = hydro::hemisphere_panels(0.25, 0.10, 16, 9, true);
+  geom::PanelMesh hull = geom::hemisphere_panels(0.25, 0.10, 16, 9, true);
   bim::WeakScatterer bim(o, waves, &hull);
   auto motion = [&](double t) {
     bim::ForcedState m;
@@ -136,8 +136,8 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
   }
   if (ref_seconds > 0) {
-    ParamSet p =
-        ParamSet::load_file(std::string(BUOYSCOPE_SOURCE_DIR) + "/assets/scenarios/default.toml");
+    Scenario p =
+        Scenario::load_file(std::string(BUOYSCOPE_SOURCE_DIR) + "/assets/scenarios/default.toml");
     p.set("hydro.model", std::string("weak-scatterer"));
     p.set("solver.duration", ref_seconds);
     auto model = std::make_shared<const Model>(Model::build(p, "default.toml"));

@@ -8,7 +8,7 @@
 
 using namespace bs;
 
-static void bench(const char* label, ParamSet p, double duration) {
+static void bench(const char* label, Scenario p, double duration) {
   p.set("solver.duration", duration);
   auto model = std::make_shared<const Model>(Model::build(p, label));
   Simulation sim(model);
@@ -22,11 +22,11 @@ static void bench(const char* label, ParamSet p, double duration) {
 
 int main() {
   const std::string dir = std::string(BUOYSCOPE_SOURCE_DIR) + "/assets/scenarios/";
-  ParamSet vac = ParamSet::load_file(dir + "vacuum-pitch-moment.toml");
+  Scenario vac = Scenario::load_file(dir + "vacuum-pitch-moment.toml");
   bench("vacuum 7-DOF, AB4, dt 2 ms", vac, 200.0);
   vac.set("solver.integrator", std::string("rk4"));
   bench("vacuum 7-DOF, RK4, dt 2 ms", vac, 200.0);
-  ParamSet def = ParamSet::load_file(dir + "default.toml");
+  Scenario def = Scenario::load_file(dir + "default.toml");
   bench(("default scenario (" + def.text("hydro.model") + ")").c_str(), def, 60.0);
   return 0;
 }

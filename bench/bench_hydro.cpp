@@ -19,11 +19,11 @@ static double seconds(Clock::time_point a) {
 
 int main(int argc, char** argv) {
   const std::string scenario = std::string(BUOYSCOPE_SOURCE_DIR) + "/assets/scenarios/default.toml";
-  ParamSet base = ParamSet::load_file(scenario);
+  Scenario base = Scenario::load_file(scenario);
   base.set("hydro.model", std::string("froude-krylov"), "bench");
   std::printf("panels      eval_us   added_mass_ms  wet_panels\n");
   for (auto [nr, nv] : {std::pair{16, 9}, std::pair{24, 14}, std::pair{32, 18}}) {
-    ParamSet p = base;
+    Scenario p = base;
     p.set("hull.radial_sections", std::int64_t(nr), "bench");
     p.set("hull.vertical_sections", std::int64_t(nv), "bench");
     Model m = Model::build(p, scenario);
@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
   std::vector<long> intervals = {1, 10, 0};
   if (argc > 1) intervals = {std::atol(argv[1])};
   for (long iv : intervals) {
-    ParamSet p = base;
+    Scenario p = base;
     p.set("hydro.added_mass_interval", std::int64_t(iv), "bench");
     auto model = std::make_shared<const Model>(Model::build(p, scenario));
     Simulation sim(model);

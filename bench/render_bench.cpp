@@ -37,8 +37,8 @@ int main(int argc, char** argv) {
   const std::string preset = argc > 2 ? argv[2] : "veryfast";
   const std::string dir = (std::filesystem::temp_directory_path() / "bench_render").string();
   std::filesystem::create_directories(dir);
-  ParamSet params =
-      ParamSet::load_file(std::string(BUOYSCOPE_SOURCE_DIR) + "/assets/scenarios/default.toml");
+  Scenario params =
+      Scenario::load_file(std::string(BUOYSCOPE_SOURCE_DIR) + "/assets/scenarios/default.toml");
   auto model = std::make_shared<const Model>(Model::build(params, "default.toml"));
   capture::SimulationSource sim(model);
   std::vector<FrameSnapshot> snaps;

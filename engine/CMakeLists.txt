@@ -1,23 +1,64 @@
-# Engine libraries, one per layer (ARCHITECTURE.md lesson 6):
-#   buoyscope::core     parameters, errors, math types          (Eigen, toml++)
-#   buoyscope::physics  waves, dynamics, PTO, hydro models, sim  (core; Eigen only - no GL)
-#   further layers (render, capture, ui, script) add their own folders below.
-file(GLOB BUOYSCOPE_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
-add_library(buoyscope_core STATIC ${BUOYSCOPE_CORE_SOURCES})
-add_library(buoyscope::core ALIAS buoyscope_core)
-target_include_directories(buoyscope_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(buoyscope_core PUBLIC Eigen3::Eigen PRIVATE tomlplusplus::tomlplusplus buoyscope_warnings)
+# Engine libraries, one per layer (docs/architecture.md has the picture). A layer links only the
+# layers below it, and its headers include only theirs:
+#   buoyscope_core      parameter table and groups, errors, atomic files, math types (Eigen, toml++)
+#   buoyscope_scene     the GL-free frame snapshot the renderer reads (header-only)
+#   buoyscope_geometry  panels, mesh files, the procedural hull, the hull of a scenario (assimp)
+#   buoyscope_physics   waves, model, dynamics, clutch, integrator, simulation, analysis, the hydro
+#                       interface and registry, the none and prescribed models
+#   buoyscope_hydro     panel hydrodynamics and the froude-krylov model
+#   buoyscope_bim       the weak-scatterer BIM (LAPACKE, OpenBLAS)
+#   buoyscope_models    every hydro model of this build (what programs link)
+#   render, capture, ui, script: the graphical and scripting layers, in their own folders.
+include(${BUOYSCOPE_SOURCE_DIR}/cmake/registrations.cmake)
 
-# physics/: waves, dynamics, simulation; hydro/: panels, hydrostatics, Froude-Krylov, added mass;
-# bim/: the weak-scatterer boundary integral method. All GL-free; assimp only reads hull meshes.
-file(GLOB BUOYSCOPE_PHYSICS_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/physics/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/hydro/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/bim/*.cpp)
-add_library(buoyscope_physics STATIC ${BUOYSCOPE_PHYSICS_SOURCES})
-add_library(buoyscope::physics ALIAS buoyscope_physics)
+function(buoyscope_layer name dir)
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  list(FILTER srcs EXCLUDE REGEX "/register\\.cpp$")
+  add_library(${name} STATIC ${srcs})
+  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE buoyscope_warnings)
+endfunction()
+
+buoyscope_layer(buoyscope_core core)
+add_library(buoyscope::core ALIAS buoyscope_core)
+target_link_libraries(buoyscope_core PUBLIC Eigen3::Eigen PRIVATE tomlplusplus::tomlplusplus)
+
+add_library(buoyscope_scene INTERFACE)
+add_library(buoyscope::scene ALIAS buoyscope_scene)
+target_include_directories(buoyscope_scene INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(buoyscope_scene INTERFACE Eigen3::Eigen)
+
 find_package(assimp REQUIRED)
-target_link_libraries(buoyscope_physics PUBLIC buoyscope_core PRIVATE assimp::assimp buoyscope_warnings)
+buoyscope_layer(buoyscope_geometry geometry)
+add_library(buoyscope::geometry ALIAS buoyscope_geometry)
+target_link_libraries(buoyscope_geometry PUBLIC buoyscope_core buoyscope_scene
+                      PRIVATE assimp::assimp)
+buoyscope_registrations(buoyscope_geometry DEPENDS buoyscope_core buoyscope_scene
+                        SOURCES geometry/register.cpp)
+
+buoyscope_layer(buoyscope_physics physics)
+add_library(buoyscope::physics ALIAS buoyscope_physics)
+target_link_libraries(buoyscope_physics PUBLIC buoyscope_geometry)
+buoyscope_registrations(buoyscope_physics DEPENDS buoyscope_geometry SOURCES physics/register.cpp)
+
+buoyscope_layer(buoyscope_hydro hydro)
+add_library(buoyscope::hydro ALIAS buoyscope_hydro)
+target_link_libraries(buoyscope_hydro PUBLIC buoyscope_physics)
+buoyscope_registrations(buoyscope_hydro DEPENDS buoyscope_physics SOURCES hydro/register.cpp)
+
+# bim/: dense LU and BLAS-3 kernels from Debian's LAPACKE and OpenBLAS (liblapacke-dev,
+# libopenblas-dev).
+find_library(BUOYSCOPE_LAPACKE_LIB lapacke REQUIRED)
+find_library(BUOYSCOPE_OPENBLAS_LIB openblas REQUIRED)
+buoyscope_layer(buoyscope_bim bim)
+add_library(buoyscope::bim ALIAS buoyscope_bim)
+target_link_libraries(buoyscope_bim PUBLIC buoyscope_hydro
+                      PRIVATE ${BUOYSCOPE_LAPACKE_LIB} ${BUOYSCOPE_OPENBLAS_LIB})
+buoyscope_registrations(buoyscope_bim DEPENDS buoyscope_hydro SOURCES bim/register.cpp)
+
+add_library(buoyscope_models INTERFACE)
+add_library(buoyscope::models ALIAS buoyscope_models)
+target_link_libraries(buoyscope_models INTERFACE buoyscope_bim)
 
 # Optional layers: each folder with a CMakeLists.txt of its own.
 foreach(layer render capture ui script)
@@ -25,9 +66,3 @@ foreach(layer render capture ui script)
     add_subdirectory(${layer})
   endif()
 endforeach()
-
-# bim/: dense LU and BLAS-3 kernels of the boundary integral method from Debian's LAPACKE and
-# OpenBLAS (liblapacke-dev, libopenblas-dev).
-find_library(BUOYSCOPE_LAPACKE_LIB lapacke REQUIRED)
-find_library(BUOYSCOPE_OPENBLAS_LIB openblas REQUIRED)
-target_link_libraries(buoyscope_physics PRIVATE ${BUOYSCOPE_LAPACKE_LIB} ${BUOYSCOPE_OPENBLAS_LIB})

@@ -1,38 +1,46 @@
-# Test tiers (ARCHITECTURE.md lesson 7): one GoogleTest executable per engine layer, tests
-# mirroring source files. Long validations carry the ctest label "validate" (scripts/validate);
-# everything else runs in scripts/test.
+# Test tiers (docs/architecture.md "Tests"): one GoogleTest executable per engine layer,
+# tests/<layer>/ mirroring engine/<layer>/, the command-line tests in tests/cli/. Reference data
+# lives in tests/data/ (each file names its source). Long validations carry the ctest label
+# "validate" (scripts/validate); everything else runs in scripts/test.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 set(BUOYSCOPE_TESTS_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
-# buoyscope_add_test_dir(NAME DIR LIBS...): every *.cpp in tests/DIR becomes one executable NAME.
-function(buoyscope_add_test_dir name dir)
-  file(GLOB srcs CONFIGURE_DEPENDS ${BUOYSCOPE_TESTS_DIR}/${dir}/*.cpp)
-  add_executable(${name} ${srcs})
-  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main buoyscope_warnings)
+# buoyscope_test_target(NAME LABEL SOURCES ... LIBS ... [PROPERTIES ...]): a GoogleTest
+# executable whose tests carry LABEL (and the ctest PROPERTIES).
+function(buoyscope_test_target name label)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;PROPERTIES" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main
+                        buoyscope_warnings)
   target_include_directories(${name} PRIVATE ${BUOYSCOPE_TESTS_DIR})
   target_compile_definitions(${name} PRIVATE
     BUOYSCOPE_SOURCE_DIR="${BUOYSCOPE_SOURCE_DIR}"
     BUOYSCOPE_BINARY_DIR="${CMAKE_BINARY_DIR}"
-    BUOYSCOPE_REFERENCE_DIR="${BUOYSCOPE_SOURCE_DIR}/../shared/reference")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit")
+    BUOYSCOPE_TEST_DATA_DIR="${BUOYSCOPE_TESTS_DIR}/data")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${label}" ${T_PROPERTIES})
 endfunction()
 
-buoyscope_add_test_dir(test_physics physics buoyscope::physics)
+# buoyscope_add_test_dir(NAME DIR LIBS...): every *.cpp in tests/DIR becomes one executable NAME.
+function(buoyscope_add_test_dir name dir)
+  file(GLOB srcs CONFIGURE_DEPENDS ${BUOYSCOPE_TESTS_DIR}/${dir}/*.cpp)
+  buoyscope_test_target(${name} unit SOURCES ${srcs} LIBS ${ARGN})
+endfunction()
+
+buoyscope_add_test_dir(test_core core buoyscope::core)
+buoyscope_add_test_dir(test_geometry geometry buoyscope::geometry buoyscope::hydro)
+add_subdirectory(physics)
+buoyscope_add_test_dir(test_hydro hydro buoyscope::hydro)
+add_subdirectory(bim)
 add_subdirectory(cli)
 
-# hydro and bim live in buoyscope_physics; the graphical layers only when their targets exist
-# (e.g. not with -DBUOYSCOPE_BUILD_RENDER=OFF).
-foreach(layer hydro bim render capture ui script)
-  set(layer_target buoyscope_physics)
-  if(layer MATCHES "^(render|capture)$")
-    set(layer_target buoyscope_${layer})
-  elseif(layer STREQUAL "ui")
+# The graphical layers only when their targets exist (not with -DBUOYSCOPE_BUILD_RENDER=OFF).
+foreach(layer render capture ui script)
+  set(layer_target buoyscope_${layer})
+  if(layer STREQUAL "ui")
     set(layer_target buoyscope_session)
-  elseif(layer STREQUAL "script")
-    set(layer_target buoyscope_script)
   endif()
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt AND TARGET ${layer_target})
+  if(TARGET ${layer_target})
     add_subdirectory(${layer})
   endif()
 endforeach()

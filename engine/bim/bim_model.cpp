@@ -5,9 +5,9 @@
 #include "bim/weak_scatterer.hpp"
 #include "core/error.hpp"
 #include "hydro/added_mass.hpp"
-#include "hydro/hull.hpp"
+#include "hydro/options.hpp"
 #include "physics/model.hpp"
-#include "physics/snapshot.hpp"
+#include "scene/snapshot.hpp"
 
 namespace bs::bim {
 namespace {
@@ -31,12 +31,12 @@ Vec6 to_body(const Vec6& f, const Mat3& R) {
 class WeakScattererModel final : public HydroModel {
  public:
   explicit WeakScattererModel(const Model& m) {
-    const ParamSet& p = m.params;
-    hydro::HullPanels hp = hydro::build_hull_panels(p, m.source);
+    const Scenario& p = m.params;
+    const geom::PanelMesh& hull = m.hull.geometry->mesh;
     StudyConfig c;
     // Grid hole: the largest horizontal distance of an underwater hull vertex from the axis.
     c.radius = 0;
-    for (const Vec3& v : hp.mesh.vertices)
+    for (const Vec3& v : hull.vertices)
       if (v.z() <= 1e-9) c.radius = std::max(c.radius, v.head<2>().norm());
     if (!(c.radius > 0)) c.radius = m.hull.radius;
     c.rho = m.rho;
@@ -53,14 +53,16 @@ class WeakScattererModel final : public HydroModel {
     // Grid spacing from the incident wave frequency (calm water: the scenario's frequency).
     const double omega = 2 * kPi * m.wave_spec.frequency_hz;
     BimOptions o = make_options(c, omega);
+    const hydro::DragOptions drag = hydro::drag_options(m);
+    const hydro::IncidentPressureOptions pressure = hydro::pressure_options(m);
     o.drag = true;
-    o.drag_cd = p.real("hydro.drag_cd");
-    o.drag_rot = p.real("hydro.drag_rotation");
-    o.fk_quadratic = p.flag("hydro.fk_quadratic");
-    o.quadrature_degree = static_cast<int>(p.integer("hydro.quadrature_degree"));
+    o.drag_cd = drag.cd;
+    o.drag_rot = drag.c_rot;
+    o.fk_quadratic = pressure.quadratic;
+    o.quadrature_degree = pressure.degree;
     o.incident_terms = p.flag("hydro.bim.incident_terms");
     o.added_mass_rate = p.flag("hydro.bim.added_mass_rate");
-    bim_ = std::make_unique<WeakScatterer>(o, m.waves, &hp.mesh);
+    bim_ = std::make_unique<WeakScatterer>(o, m.waves, &hull);
     const double dt = m.dt;
     if (dt > bim_->max_time_step())
       throw InputError(m.source + ": solver time step " + std::to_string(dt) +
@@ -104,6 +106,20 @@ class WeakScattererModel final : public HydroModel {
       masked_ = true;
     }
     bim_->accept(b, y);
+  }
+
+  struct Memo final : HydroMemo {
+    BimMemo bim;
+  };
+  std::shared_ptr<const HydroMemo> memo() const override {
+    auto m = std::make_shared<Memo>();
+    m->bim = bim_->memo();
+    return m;
+  }
+  void restore(const BodyKinematics& k, const double*, const HydroMemo* memo) override {
+    const auto* m = dynamic_cast<const Memo*>(memo);
+    bim_->restore(body_state(k), m ? &m->bim : nullptr);
+    masked_ = true;
   }
 
   void fill_snapshot(const BodyKinematics& k, const double* y, FrameSnapshot& s) const override {

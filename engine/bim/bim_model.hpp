@@ -4,7 +4,8 @@
 // follows the body's horizontal position; on_step_accepted moves the waterplane mask. Loads
 // (eq. 4.19): hydrostatic + Froude-Krylov + memory + velocity-dependent impulsive terms + drag
 // in the wrench, the instantaneous added mass (eq. 4.17) on the left-hand side.
-// Checked against: the simulate/decay runs in tests/bim (stability, energy balance).
+// Registered by bim/register.cpp. Checked against: the simulate/decay runs in tests/bim
+// (stability, energy balance).
 #pragma once
 
 #include <memory>

@@ -44,26 +44,31 @@ void gemm(double alpha, const MatX& A, const MatX& B, double beta, MatX& C) {
               beta, C.data(), m);
 }
 
+void ReusedSolver::factor(const MatX& A) {
+  if (!lu_ || lu_.use_count() > 1) lu_ = std::make_shared<DenseLU>();
+  lu_->factor(A);
+  lu_current_ = true;
+  ++stats_.factorizations;
+}
+
 void ReusedSolver::solve(const MatX& A, const MatX& B, MatX& X, bool unchanged) {
   ++stats_.solves;
-  const bool have_lu = !lu_.empty() && lu_.size() == A.rows();
+  const bool have_lu = lu_ && !lu_->empty() && lu_->size() == A.rows();
   if (have_lu && unchanged && lu_current_) {
     X = B;
-    lu_.solve_in_place(X);
+    lu_->solve_in_place(X);
     stats_.last_residual = 0;
     return;
   }
   lu_current_ = false;
   if (reuse_ && have_lu && (X.rows() != B.rows() || X.cols() != B.cols())) {
     X = B;  // no warm start: the stored factorization gives one
-    lu_.solve_in_place(X);
+    lu_->solve_in_place(X);
   }
   if (!reuse_ || !have_lu) {
-    lu_.factor(A);
-    lu_current_ = true;
-    ++stats_.factorizations;
+    factor(A);
     X = B;
-    lu_.solve_in_place(X);
+    lu_->solve_in_place(X);
     stats_.last_residual = 0;
     return;
   }
@@ -80,7 +85,8 @@ void ReusedSolver::solve(const MatX& A, const MatX& B, MatX& X, bool unchanged) 
     stats_.last_residual = res;
     return;
   }
-  lu_.solve_in_place(R);
+  const DenseLU& lu0 = *lu_;
+  lu0.solve_in_place(R);
   std::vector<MatX> V;
   V.reserve(kmax + 1);
   VecX beta = R.colwise().norm().transpose();
@@ -94,7 +100,7 @@ void ReusedSolver::solve(const MatX& A, const MatX& B, MatX& X, bool unchanged) 
   for (; k < kmax; ++k) {
     W.setZero();
     gemm(1.0, A, V[k], 0.0, W);
-    lu_.solve_in_place(W);
+    lu0.solve_in_place(W);
     ++stats_.sweeps;
     for (int c = 0; c < m; ++c) {
       for (int i = 0; i <= k; ++i) {
@@ -133,11 +139,9 @@ void ReusedSolver::solve(const MatX& A, const MatX& B, MatX& X, bool unchanged) 
   res = R.norm() / bnorm;
   stats_.last_residual = res;
   if (res <= tol_) return;
-  lu_.factor(A);
-  lu_current_ = true;
-  ++stats_.factorizations;
+  factor(A);
   X = B;
-  lu_.solve_in_place(X);
+  lu_->solve_in_place(X);
   stats_.last_residual = 0;
 }
 

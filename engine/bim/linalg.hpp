@@ -10,6 +10,7 @@
 // Checked against: Eigen's PartialPivLU on random and BIM-like matrices (tests/bim/test_linalg).
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "core/types.hpp"
@@ -36,6 +37,13 @@ struct SolveStats {
   double last_residual = 0;
 };
 
+// What a ReusedSolver remembers between solves (the stored factorization and whether it is of
+// the last matrix), as a value: taking it shares the factorization, never copies it.
+struct SolverMemory {
+  std::shared_ptr<const DenseLU> lu;
+  bool lu_current = false;
+};
+
 class ReusedSolver {
  public:
   // reuse = false: factorize every call (the dense-LU baseline).
@@ -47,17 +55,25 @@ class ReusedSolver {
   void solve(const MatX& A, const MatX& B, MatX& X, bool unchanged = false);
   // Forget the stored factorization (e.g. when the unknowns are renumbered).
   void reset() {
-    lu_ = DenseLU();
+    lu_.reset();
     lu_current_ = false;
   }
   const SolveStats& stats() const { return stats_; }
+  bool reuses() const { return reuse_; }
+  SolverMemory memory() const { return {lu_, lu_current_}; }
+  void restore(const SolverMemory& m) {
+    lu_ = std::const_pointer_cast<DenseLU>(m.lu);
+    lu_current_ = m.lu_current;
+  }
 
  private:
+  // Factorize A into the stored LU (a new one when a memory still shares the old one).
+  void factor(const MatX& A);
   bool reuse_;
   double tol_;
   int max_it_;
-  DenseLU lu_;
-  bool lu_current_ = false;  // the factorization is of the last matrix passed
+  std::shared_ptr<DenseLU> lu_;  // never modified while a SolverMemory shares it
+  bool lu_current_ = false;      // the factorization is of the last matrix passed
   SolveStats stats_;
 };
 

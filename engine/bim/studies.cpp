@@ -6,11 +6,11 @@
 
 #include "bim/forced.hpp"
 #include "core/error.hpp"
-#include "hydro/hull.hpp"
+#include "geometry/hull.hpp"
 
 namespace bs::bim {
 
-void apply_params(const ParamSet& p, StudyConfig& c) {
+void apply_params(const Scenario& p, StudyConfig& c) {
   c.radial = static_cast<int>(p.integer("hull.radial_sections"));
   c.vertical = static_cast<int>(p.integer("hull.vertical_sections"));
   c.nodes_per_wavelength = static_cast<int>(p.integer("hydro.bim.nodes_per_wavelength"));
@@ -84,8 +84,8 @@ int time_steps(const WeakScatterer& bim, const StudyConfig& c, double T) {
   return spp;
 }
 
-hydro::PanelMesh hull_of(const StudyConfig& c) {
-  return hydro::hemisphere_panels(c.radius, c.freeboard, c.radial, c.vertical, true);
+geom::PanelMesh hull_of(const StudyConfig& c) {
+  return geom::hemisphere_panels(c.radius, c.freeboard, c.radial, c.vertical, true);
 }
 }  // namespace
 
@@ -103,7 +103,7 @@ RadiationResult run_radiation(const StudyConfig& c, const std::string& mode, dou
   const auto t_start = Clock::now();
   const double omega = std::sqrt(ka * c.g / c.radius), T = 2 * kPi / omega;
   BimOptions o = make_options(c, omega);
-  hydro::PanelMesh hull = hull_of(c);
+  geom::PanelMesh hull = hull_of(c);
   WeakScatterer bim(o, Waves(), &hull);
   const double Tr = c.ramp_periods * T;
   auto motion = [&](double t) {
@@ -181,7 +181,7 @@ DiffractionResult run_diffraction(const StudyConfig& c, double ka, double H) {
   ws.ramp_periods = c.ramp_periods;
   ws.gravity = c.g;
   Waves waves(ws);
-  hydro::PanelMesh hull = hull_of(c);
+  geom::PanelMesh hull = hull_of(c);
   WeakScatterer bim(o, waves, &hull);
   auto motion = [](double t) {
     ForcedState m;

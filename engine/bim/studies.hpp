@@ -42,9 +42,11 @@ struct StudyConfig {
   int periods = 8, fit_periods = 3, ramp_periods = 2;
 };
 
-// Reads the [hydro.bim] parameters and hull panelling from a ParamSet (radius etc. are left to
+// The [hydro.bim] parameters (bim_params.cpp).
+void declare_bim_params(ParamTable& t);
+// Reads the [hydro.bim] parameters and hull panelling from a Scenario (radius etc. are left to
 // the caller).
-void apply_params(const ParamSet& p, StudyConfig& c);
+void apply_params(const Scenario& p, StudyConfig& c);
 // BIM options for forcing frequency omega.
 BimOptions make_options(const StudyConfig& c, double omega);
 

@@ -1,33 +1,23 @@
-// Weak-scatterer BIM: geometry, influence matrix, the fourteen (+1) problems, free-surface rates
-// and loads. Equations: weak_scatterer.hpp and docs/physics.md "Weak-scatterer BIM".
+// Weak-scatterer BIM: geometry and mask, the evaluation's stages (right-hand sides, solve,
+// free-surface rates, memory-rate problem), accepted steps and the memory. The influence matrix is
+// in bim_assembly.cpp, the body loads in bim_loads.cpp. Equations: weak_scatterer.hpp and
+// docs/physics.md "Weak-scatterer BIM".
 #include "bim/weak_scatterer.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
+#include "bim/bim_timer.hpp"
 #include "core/error.hpp"
-#include "hydro/added_mass.hpp"
-#include "hydro/drag.hpp"
-#include "hydro/froude_krylov.hpp"
-#include "hydro/hess_smith.hpp"
 
 namespace bs::bim {
 
-namespace {
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-}  // namespace
-
-WeakScatterer::WeakScatterer(const BimOptions& opt, const Waves& waves,
-                             const hydro::PanelMesh* hull)
+WeakScatterer::WeakScatterer(const BimOptions& opt, const Waves& waves, const geom::PanelMesh* hull)
     : opt_(opt), waves_(waves), grid_(opt.grid), solver_(opt.reuse, opt.tol, opt.max_iterations) {
   if (hull) {
-    hull_ = std::make_unique<hydro::PanelMesh>(*hull);
+    hull_ = std::make_unique<geom::PanelMesh>(*hull);
     for (const Vec3& v : hull_->vertices) hull_reach_ = std::max(hull_reach_, v.head<2>().norm());
     curved_ = hydro::make_curved_hull(*hull_);
   }
@@ -51,7 +41,7 @@ void WeakScatterer::geometry(const BodyState& b) {
     wet_.clear();
     wet_.waterline = raw_wet_.waterline;
     for (int p = 0; p < raw_wet_.count(); ++p) {
-      const hydro::PanelGeom& g = raw_wet_.geom[p];
+      const geom::PanelGeom& g = raw_wet_.geom[p];
       if (!(g.area > 1e-10 * g.diameter * g.diameter) || !g.normal.allFinite() ||
           !g.centroid.allFinite())
         continue;
@@ -112,141 +102,79 @@ void WeakScatterer::update_mask(const BodyState& b) {
   geometry(b);
 }
 
-void WeakScatterer::assemble() {
-  const int N = nf_ + nb_;
-  A_.resize(N, N);
-  Gz_.resize(nf_, N);
-  Pb_.resize(nb_, N);
-  for (auto& G : Gb_) G.resize(nb_, N);
-  // Free-surface point sources.
-  for (int j = 0; j < nf_; ++j) {
-    const Vec3 xi = source_[fs_index_[j]];
-    for (int i = 0; i < nf_; ++i) {
-      const Vec3 d = node_[fs_index_[i]] - xi;
-      const double r2 = d.squaredNorm(), r = std::sqrt(r2);
-      A_(i, j) = 1.0 / r;
-      Gz_(i, j) = -d.z() / (r2 * r);
-    }
-    for (int p = 0; p < nb_; ++p) {
-      const hydro::Influence f = hydro::point_source(xi, curved_wet_.collocation[p]);
-      A_(nf_ + p, j) = f.grad.dot(wet_.geom[p].normal);
-      Pb_(p, j) = f.phi;
-      for (int c = 0; c < 3; ++c) Gb_[c](p, j) = f.grad(c);
-    }
+bool WeakScatterer::assemble_if_moved(const BodyState& b) {
+  // Calm water and an unmoved body: the matrix of the last evaluation is still exact.
+  const bool same = assembled_ && !waves_.enabled() && b.x == asm_body_.x && b.R == asm_body_.R &&
+                    active_ == asm_active_;
+  if (!same) {
+    assemble();
+    assembled_ = true;
+    asm_body_ = b;
+    asm_active_ = active_;
   }
-  // Body source panels.
-  for (int q = 0; q < nb_; ++q) {
-    const Vec3* v = wet_.poly(q);
-    const int nv = wet_.size(q);
-    const hydro::PanelGeom& g = wet_.geom[q];
-    const int col = nf_ + q;
-    for (int i = 0; i < nf_; ++i) {
-      const Vec3& x = node_[fs_index_[i]];
-      const hydro::Influence f = hydro::source_panel(v, nv, g, x, opt_.far_factor);
-      const hydro::Influence c = curved_wet_.bulge(q, wet_, x, opt_.far_factor);
-      A_(i, col) = f.phi + c.phi;
-      Gz_(i, col) = f.grad.z() + c.grad.z();
-    }
-    for (int p = 0; p < nb_; ++p) {
-      const hydro::PanelGeom& gp = wet_.geom[p];
-      hydro::Influence f;
-      if (p == q) {
-        f = hydro::source_panel_exact(v, nv, g, gp.centroid);
-        // On the fluid (+n) side: normal part -2 pi, in-plane part as computed.
-        // Curvature term of the true curved patch (as in hydro/added_mass.hpp).
-        const double dn = -2 * kPi - 0.5 * curved_wet_.curvature[p] * f.phi;
-        f.grad = f.grad - f.grad.dot(gp.normal) * gp.normal + dn * gp.normal;
-      } else {
-        // Flat panel + its bulge to the smooth hull, at the lifted collocation point.
-        const Vec3& x = curved_wet_.collocation[p];
-        f = hydro::source_panel(v, nv, g, x, opt_.far_factor);
-        const hydro::Influence c = curved_wet_.bulge(q, wet_, x, opt_.far_factor);
-        f.phi += c.phi;
-        f.grad += c.grad;
-      }
-      A_(nf_ + p, col) = f.grad.dot(gp.normal);
-      Pb_(p, col) = f.phi;
-      for (int c = 0; c < 3; ++c) Gb_[c](p, col) = f.grad(c);
+  return same;
+}
+
+// Right-hand sides: 0 memory, 1 impulsive, 2-7 unit impulsive, 8-13 rotational coupling.
+void WeakScatterer::right_hand_sides(const BodyState& b, const double* Phi, Eval& e) const {
+  const int N = nf_ + nb_;
+  e.B = MatX::Zero(N, 14);
+  e.gen.resize(nb_);
+  e.wp.resize(nb_);
+  for (int i = 0; i < nf_; ++i) e.B(i, 0) = Phi[fs_index_[i]];
+  for (int p = 0; p < nb_; ++p) {
+    const Vec3 c = wet_.geom[p].centroid, n = wet_.geom[p].normal, r = c - b.x;
+    const Vec3 rn = r.cross(n);
+    e.gen[p] << n, rn;
+    e.wp[p] = waves_.at(c, b.t);
+    const Vec3 Vp = b.V + b.W.cross(r);
+    const int row = nf_ + p;
+    e.B(row, 0) = -n.dot(e.wp[p].vel);
+    e.B(row, 1) = n.dot(Vp);
+    for (int k = 0; k < 6; ++k) e.B(row, 2 + k) = e.gen[p](k);
+    const Vec3 c1 = b.W.cross(n), c2 = b.W.cross(rn) + b.V.cross(n);
+    for (int k = 0; k < 3; ++k) {
+      e.B(row, 8 + k) = c1(k);
+      e.B(row, 11 + k) = c2(k);
     }
   }
 }
 
-void WeakScatterer::evaluate(const BodyState& b, const double* y, double* ydot, BimLoads* loads) {
-  auto t0 = Clock::now();
-  const double t = b.t, rho = opt_.rho, g = opt_.g;
-  const int Nn = grid_.size();
-  const double* eta = y;
-  const double* Phi = y + Nn;
-  geometry(b);
-  timings_.geometry += seconds_since(t0);
-  t0 = Clock::now();
-  // Calm water and an unmoved body: the matrix of the last evaluation is still exact.
-  const bool same =
-      assembled_ && !waves_.enabled() && b.x == asm_x_ && b.R == asm_R_ && active_ == asm_active_;
-  if (!same) {
-    assemble();
-    assembled_ = true;
-    asm_x_ = b.x;
-    asm_R_ = b.R;
-    asm_active_ = active_;
-  }
-  timings_.assembly += seconds_since(t0);
-  t0 = Clock::now();
-  const int N = nf_ + nb_;
-  if (N != last_n_) {
-    X_.resize(0, 0);
-    Xt_.resize(0, 0);
-    solver_.reset();
-    last_n_ = N;
-  }
-
-  // Right-hand sides: 0 memory, 1 impulsive, 2-7 unit impulsive, 8-13 rotational coupling.
-  MatX B = MatX::Zero(N, 14);
-  std::vector<Vec6> gen(nb_);
-  std::vector<WavePoint> wp(nb_);
-  for (int i = 0; i < nf_; ++i) B(i, 0) = Phi[fs_index_[i]];
-  for (int p = 0; p < nb_; ++p) {
-    const Vec3 c = wet_.geom[p].centroid, n = wet_.geom[p].normal, r = c - b.x;
-    const Vec3 rn = r.cross(n);
-    gen[p] << n, rn;
-    wp[p] = waves_.at(c, t);
-    const Vec3 Vp = b.V + b.W.cross(r);
-    const int row = nf_ + p;
-    B(row, 0) = -n.dot(wp[p].vel);
-    B(row, 1) = n.dot(Vp);
-    for (int k = 0; k < 6; ++k) B(row, 2 + k) = gen[p](k);
-    const Vec3 c1 = b.W.cross(n), c2 = b.W.cross(rn) + b.V.cross(n);
-    for (int k = 0; k < 3; ++k) {
-      B(row, 8 + k) = c1(k);
-      B(row, 11 + k) = c2(k);
-    }
-  }
-  if (!same && !A_.allFinite())
-    throw std::runtime_error(
-        "weak-scatterer BIM: non-finite influence matrix at t = " + std::to_string(t) + " (" +
-        std::to_string(nf_) + " nodes, " + std::to_string(nb_) + " wet panels)");
+void WeakScatterer::solve(const BodyState& b, const MatX& B, MatX& X, bool unchanged) {
+  auto where = [&] {
+    return std::to_string(nf_) + " free-surface nodes, " + std::to_string(nb_) +
+           " wet panels, body at (" + std::to_string(b.x.x()) + ", " + std::to_string(b.x.y()) +
+           ", " + std::to_string(b.x.z()) + ") m";
+  };
+  if (!unchanged && !A_.allFinite())
+    throw ModelError(b.t, "the weak-scatterer influence matrix is not finite (" + where() + ")",
+                     "the body or the free surface left the method's range (a diverging run: "
+                     "raise solver.steps_per_period; a hull far out of the water: check "
+                     "initial.position)");
   try {
-    solver_.solve(A_, B, X_, same);
-  } catch (const std::runtime_error& e) {
-    throw std::runtime_error(std::string(e.what()) +
-                             " in the weak-scatterer BIM at t = " + std::to_string(t) + " (" +
-                             std::to_string(nf_) + " nodes, " + std::to_string(nb_) +
-                             " wet panels, body at " + std::to_string(b.x.x()) + ", " +
-                             std::to_string(b.x.y()) + ", " + std::to_string(b.x.z()) + ")");
+    solver_.solve(A_, B, X, unchanged);
+  } catch (const std::runtime_error& err) {
+    throw ModelError(b.t,
+                     std::string("the weak-scatterer influence matrix is singular (") + err.what() +
+                         "; " + where() + ")",
+                     "a source point coincides with a collocation point; raise "
+                     "hydro.bim.desing_ld or hydro.bim.waterplane_margin");
   }
-  timings_.solve += seconds_since(t0);
-  t0 = Clock::now();
+}
 
-  // Free-surface rates.
-  VecX sigM = X_.col(0), sigP = X_.col(1);
-  VecX phiMz = Gz_ * sigM, psiz = Gz_ * sigP;
+void WeakScatterer::free_surface_rates(const BodyState& b, const double* eta, const double* Phi,
+                                       double* ydot, Eval& e) {
+  const double t = b.t, g = opt_.g;
+  const int Nn = grid_.size();
+  const VecX sigM = X_.col(0), sigP = X_.col(1);
+  const VecX phiMz = Gz_ * sigM, psiz = Gz_ * sigP;
   std::vector<Vec2> gPhi, gEta;
   grid_.gradient(Phi, active_, gPhi);
   grid_.gradient(eta, active_, gEta);
   const Vec2 U = b.V.head<2>();
   grid_.advection(eta, active_, U, adv_eta_);
   grid_.advection(Phi, active_, U, adv_phi_);
-  VecX rhs_t = VecX::Zero(N);
+  e.rhs_t = VecX::Zero(nf_ + nb_);
   for (int k = 0; k < Nn; ++k) {
     ydot[k] = 0;
     ydot[Nn + k] = 0;
@@ -280,130 +208,85 @@ void WeakScatterer::evaluate(const BodyState& b, const double* y, double* ydot, 
     ydot[Nn + k] = phi_t + adv_phi_[k] + s.eta_t * grad1.z() - nu * Phi[k];
     // d phi_M / dt at the (fixed) node position: phi_t + U . psi_h + zdot psi_z (the same as the
     // node rate minus U . grad_h phi_M and zdot phi_M,z, without the grid's differences).
-    rhs_t(i) = phi_t + U.dot(psih) + zdot * psiz(i) - nu * Phi[k];
+    e.rhs_t(i) = phi_t + U.dot(psih) + zdot * psiz(i) - nu * Phi[k];
   }
-  timings_.free_surface += seconds_since(t0);
+}
+
+// Memory-rate problem: body condition d/dt of dphi_M/dn = -dphi0/dn following the panel,
+// keeping the incident-field terms (docs/physics.md).
+void WeakScatterer::memory_rate(const BodyState& b, Eval& e) {
+  for (int p = 0; p < nb_; ++p) {
+    const Vec3 c = wet_.geom[p].centroid, n = wet_.geom[p].normal, r = c - b.x;
+    const Vec3 Vp = b.V + b.W.cross(r);
+    e.rhs_t(nf_ + p) =
+        -n.dot(e.wp[p].vel_t) - n.dot(e.wp[p].hess * Vp) - b.W.cross(n).dot(e.wp[p].vel);
+  }
+  MatX Bt = e.rhs_t;
+  solve(b, Bt, Xt_, true);
+}
+
+void WeakScatterer::evaluate(const BodyState& b, const double* y, double* ydot, BimLoads* loads) {
+  const int Nn = grid_.size();
+  const double* eta = y;
+  const double* Phi = y + Nn;
+  Timer timer;
+  geometry(b);
+  timings_.geometry += timer.lap();
+  const bool same = assemble_if_moved(b);
+  timings_.assembly += timer.lap();
+  const int N = nf_ + nb_;
+  if (N != last_n_) {
+    X_.resize(0, 0);
+    Xt_.resize(0, 0);
+    solver_.reset();
+    last_n_ = N;
+  }
+  Eval e;
+  right_hand_sides(b, Phi, e);
+  solve(b, e.B, X_, same);
+  timings_.solve += timer.lap();
+  free_surface_rates(b, eta, Phi, ydot, e);
+  timings_.free_surface += timer.lap();
   if (nb_ == 0) {
     if (loads) *loads = BimLoads{};
     pressure_.clear();
     ++timings_.evaluations;
     return;
   }
-
-  // Memory-rate problem: body condition d/dt of dphi_M/dn = -dphi0/dn following the panel,
-  // keeping the incident-field terms (docs/physics.md).
-  t0 = Clock::now();
-  for (int p = 0; p < nb_; ++p) {
-    const Vec3 c = wet_.geom[p].centroid, n = wet_.geom[p].normal, r = c - b.x;
-    const Vec3 Vp = b.V + b.W.cross(r);
-    rhs_t(nf_ + p) = -n.dot(wp[p].vel_t) - n.dot(wp[p].hess * Vp) - b.W.cross(n).dot(wp[p].vel);
-  }
-  MatX Bt = rhs_t;
-  solver_.solve(A_, Bt, Xt_, true);
-  timings_.solve += seconds_since(t0);
-  t0 = Clock::now();
-
-  // Body fields.
-  VecX phiMt = Pb_ * Xt_.col(0);
-  MatX gM(nb_, 3), gP(nb_, 3);
-  for (int c = 0; c < 3; ++c) {
-    gM.col(c) = Gb_[c] * sigM;
-    gP.col(c) = Gb_[c] * sigP;
-  }
-  MatX psiU = Pb_ * X_.middleCols(2, 6);
-  MatX chi = Pb_ * X_.middleCols(8, 6);
-  VecX psi = Pb_ * sigP;
-
-  BimLoads L;
-  Vec6 nu6;
-  nu6 << b.V, b.W;
-  pressure_.assign(nb_, 0.0);
-  for (int p = 0; p < nb_; ++p) {
-    const double Ap = wet_.geom[p].area;
-    const Vec3 c = wet_.geom[p].centroid, n = wet_.geom[p].normal, r = c - b.x;
-    const Vec3 v0 = wp[p].vel;
-    const double pmem = -rho * (phiMt(p) + v0.dot(gM.row(p).transpose()));
-    const double pii = -rho * v0.dot(gP.row(p).transpose());
-    L.memory -= pmem * Ap * gen[p];
-    L.impulsive_incident -= pii * Ap * gen[p];
-    for (int k = 0; k < 6; ++k)
-      for (int l = 0; l < 6; ++l) L.added_mass_raw(k, l) -= rho * psiU(p, l) * gen[p](k) * Ap;
-    const double vn = gen[p].dot(nu6);
-    for (int k = 0; k < 6; ++k) L.coupling(k) += rho * chi(p, k) * vn * Ap;
-    Vec6 cvec;
-    cvec << b.W.cross(n), b.W.cross(r.cross(n)) + b.V.cross(n);
-    L.coupling_reciprocal += rho * psi(p) * Ap * cvec;
-    double pfk = -rho * wp[p].phi_t;
-    if (opt_.fk_quadratic) pfk -= 0.5 * rho * v0.squaredNorm();
-    pressure_[p] = -rho * g * c.z() + pfk + pmem;
-  }
-  L.added_mass = 0.5 * (L.added_mass_raw + L.added_mass_raw.transpose());
-  hydro::IncidentPressureOptions io;
-  io.rho = rho;
-  io.g = g;
-  io.quadratic = opt_.fk_quadratic;
-  io.degree = opt_.quadrature_degree;
-  const hydro::PressureLoads pl = hydro::incident_pressure_loads(wet_, waves_, t, b.x, io);
-  L.hydrostatic = pl.hydrostatic;
-  L.froude_krylov = pl.froude_krylov;
-  if (opt_.drag) {
-    hydro::DragOptions d;
-    d.rho = rho;
-    d.cd = opt_.drag_cd;
-    d.c_rot = opt_.drag_rot;
-    L.drag = hydro::viscous_drag(wet_, b.x, b.V, b.W, &waves_, t, d).wrench;
-  }
-  Ab_now_ = hydro::to_body_axes(L.added_mass, b.R);
-  if (opt_.added_mass_rate && accepted_ >= 2 && t_last_ > t_prev_) {
-    const Mat6 Adot = (Ab_last_ - Ab_prev_) / (t_last_ - t_prev_);
-    Vec6 nub;
-    nub << b.R.transpose() * b.V, b.R.transpose() * b.W;
-    const Vec6 fb = -Adot * nub;
-    L.added_mass_rate << b.R * fb.head<3>(), b.R * fb.tail<3>();
-  }
-  L.wetted_area = wet_.area();
-  for (int p = 0; p < nb_; ++p)
-    L.volume += wet_.geom[p].centroid.z() * wet_.geom[p].normal.z() * wet_.geom[p].area;
-  // (divergence theorem with the lid at z = 0: exact in calm water)
+  memory_rate(b, e);
+  timings_.solve += timer.lap();
+  const BimLoads L = body_loads(b, e);
   if (loads) *loads = L;
-  timings_.loads += seconds_since(t0);
+  timings_.loads += timer.lap();
   ++timings_.evaluations;
 }
 
-void WeakScatterer::accept(const BodyState& b, double* y) {
-  Ab_prev_ = Ab_last_;
-  t_prev_ = t_last_;
-  Ab_last_ = Ab_now_;
-  t_last_ = b.t;
-  ++accepted_;
-  if (!hull_) return;
-  // A disturbance elevation of twice the hull's horizontal reach is no weak scatterer: stop
-  // with the facts instead of running on into a singular matrix (docs/validation.md, Case I).
-  {
-    const int Nn = grid_.size();
-    int worst = -1;
-    for (int k = 0; k < Nn; ++k)
-      if (active_[k] && (worst < 0 || std::abs(y[k]) > std::abs(y[worst]))) worst = k;
-    if (worst >= 0 && !(std::abs(y[worst]) <= 2 * hull_reach_)) {
-      const double r = grid_.offset(worst).norm();
-      const double tilt = std::acos(std::clamp(b.R(2, 2), -1.0, 1.0)) * 180 / kPi;
-      throw ModelError(
-          "weak-scatterer BIM broke down at t = " + std::to_string(b.t) +
-          " s: free-surface disturbance " + std::to_string(y[worst]) + " m at " +
-          std::to_string(r) + " m from the body axis (limit 2 x hull reach = " +
-          std::to_string(2 * hull_reach_) + " m), body tilt " + std::to_string(tilt) +
-          " deg, horizontal speed " + std::to_string(b.V.head<2>().norm()) +
-          " m/s; the innermost free-surface nodes next to a strongly tilted hull are unstable "
-          "(docs/validation.md, coupled Case I)");
-    }
-  }
-  const std::vector<char> old = active_;
-  update_mask(b);
+// A disturbance elevation of twice the hull's horizontal reach is no weak scatterer: stop with the
+// facts instead of running on into a singular matrix (docs/validation.md, Case I).
+void WeakScatterer::check_disturbance(const BodyState& b, const double* y) const {
+  const int Nn = grid_.size();
+  int worst = -1;
+  for (int k = 0; k < Nn; ++k)
+    if (active_[k] && (worst < 0 || std::abs(y[k]) > std::abs(y[worst]))) worst = k;
+  if (worst < 0 || std::abs(y[worst]) <= 2 * hull_reach_) return;
+  const double r = grid_.offset(worst).norm();
+  const double tilt = std::acos(std::clamp(b.R(2, 2), -1.0, 1.0)) * 180 / kPi;
+  throw ModelError(
+      "weak-scatterer BIM broke down at t = " + std::to_string(b.t) +
+      " s: free-surface disturbance " + std::to_string(y[worst]) + " m at " + std::to_string(r) +
+      " m from the body axis (limit 2 x hull reach = " + std::to_string(2 * hull_reach_) +
+      " m), body tilt " + std::to_string(tilt) + " deg, horizontal speed " +
+      std::to_string(b.V.head<2>().norm()) +
+      " m/s; the innermost free-surface nodes next to a strongly tilted hull are unstable "
+      "(docs/validation.md, coupled Case I)");
+}
+
+// Nodes that became active (wet) take the average of their previously active neighbours.
+void WeakScatterer::seed_new_nodes(const std::vector<char>& old, double* y) const {
   const int Nn = grid_.size(), nx = grid_.nx(), ny = grid_.ny();
   const bool polar = grid_.kind() == GridKind::Polar;
   for (int k = 0; k < Nn; ++k) {
     if (!active_[k] || old[k]) continue;
-    // Newly wet node: average of its previously active neighbours (zero when none).
     double se = 0, sp = 0;
     int cnt = 0;
     const int i = grid_.ix(k), j = grid_.iy(k);
@@ -423,6 +306,60 @@ void WeakScatterer::accept(const BodyState& b, double* y) {
     y[k] = cnt ? se / cnt : 0.0;
     y[Nn + k] = cnt ? sp / cnt : 0.0;
   }
+}
+
+void WeakScatterer::accept(const BodyState& b, double* y) {
+  hist_.A_prev = hist_.A_last;
+  hist_.t_prev = hist_.t_last;
+  hist_.A_last = Ab_now_;
+  hist_.t_last = b.t;
+  ++hist_.accepted;
+  if (!hull_) return;
+  check_disturbance(b, y);
+  const std::vector<char> old = active_;
+  update_mask(b);
+  seed_new_nodes(old, y);
+}
+
+BimMemo WeakScatterer::memo() const {
+  BimMemo m = hist_;
+  if (solver_.reuses()) {
+    m.solver = solver_.memory();
+    m.X = X_;
+    m.Xt = Xt_;
+    m.last_n = last_n_;
+    m.assembled = assembled_ && !waves_.enabled();
+    m.assembled_at = asm_body_;
+    m.assembled_mask = asm_active_;
+  }
+  return m;
+}
+
+void WeakScatterer::restore(const BodyState& b, const BimMemo* m) {
+  hist_ = m ? *m : BimMemo{};
+  Ab_now_ = hist_.A_last;
+  solver_.reset();
+  X_.resize(0, 0);
+  Xt_.resize(0, 0);
+  last_n_ = -1;
+  assembled_ = false;
+  if (m && solver_.reuses()) {
+    // The matrix of the last assembly (rebuilt: assembly is deterministic), its factorization
+    // and the warm starts, so the next solve takes the same path as in the original run.
+    if (m->assembled) {
+      active_ = m->assembled_mask;
+      geometry(m->assembled_at);
+      assemble();
+      assembled_ = true;
+      asm_body_ = m->assembled_at;
+      asm_active_ = m->assembled_mask;
+    }
+    solver_.restore(m->solver);
+    X_ = m->X;
+    Xt_ = m->Xt;
+    last_n_ = m->last_n;
+  }
+  update_mask(b);
 }
 
 }  // namespace bs::bim

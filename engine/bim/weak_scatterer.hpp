@@ -13,6 +13,11 @@
 //   4. a 15th right-hand side for d phi_M / dt (free surface: from step 3; hull: the time
 //      derivative of the body condition, incident-field terms) and the loads (eq. 4.16, 4.19).
 // The state is (eta1, Phi) at every grid node; inactive nodes (inside the waterline) are frozen.
+// What else it remembers between steps (the added-mass history of the last two accepted steps,
+// and for the reuse solver its factorization and warm starts) is a BimMemo value; the waterplane
+// mask is rebuilt from the pose. Stages of evaluate(), one method each (weak_scatterer.cpp,
+// bim_assembly.cpp, bim_loads.cpp): geometry -> assembly -> right-hand sides and solve ->
+// free-surface rates -> memory-rate solve -> loads.
 // Checked against: Cauchy-Poisson spreading of a Gaussian hump, beach reflection, Hulme's heave
 // added mass and damping, Haskind's relation, Nemoh values (tests/bim).
 #pragma once
@@ -24,9 +29,9 @@
 #include "bim/grid.hpp"
 #include "bim/linalg.hpp"
 #include "core/types.hpp"
+#include "geometry/panels.hpp"
 #include "hydro/clip.hpp"
 #include "hydro/curved_panels.hpp"
-#include "hydro/panels.hpp"
 #include "physics/waves.hpp"
 
 namespace bs::bim {
@@ -82,10 +87,25 @@ struct BimTimings {
   long evaluations = 0;
 };
 
+// Everything a WeakScatterer carries from one accepted step to the next besides (eta1, Phi).
+struct BimMemo {
+  // Added mass in body axes at the last two accepted steps (for -(dA/dt) nu).
+  Mat6 A_prev = Mat6::Zero(), A_last = Mat6::Zero();
+  double t_prev = 0, t_last = 0;
+  int accepted = 0;
+  // Reuse solver only: its factorization, the warm starts and the pose of the last assembly.
+  SolverMemory solver;
+  MatX X, Xt;
+  int last_n = -1;
+  bool assembled = false;
+  BodyState assembled_at;
+  std::vector<char> assembled_mask;
+};
+
 class WeakScatterer {
  public:
   // hull: body-frame panels (null: free surface only). waves: incident field (may be off).
-  WeakScatterer(const BimOptions& opt, const Waves& waves, const hydro::PanelMesh* hull);
+  WeakScatterer(const BimOptions& opt, const Waves& waves, const geom::PanelMesh* hull);
 
   int state_size() const { return 2 * grid_.size(); }
   const FreeSurfaceGrid& grid() const { return grid_; }
@@ -107,6 +127,9 @@ class WeakScatterer {
   // After an accepted step: record the added mass for its rate, move the mask, seed nodes that
   // became active from their active neighbours.
   void accept(const BodyState& b, double* y);
+  // The memory after the last accepted step, and back (b: the pose of that step).
+  BimMemo memo() const;
+  void restore(const BodyState& b, const BimMemo* memo);
 
   const ReusedSolver& solver() const { return solver_; }
   const BimTimings& timings() const { return timings_; }
@@ -124,13 +147,31 @@ class WeakScatterer {
   bool active(int node) const { return active_[node] != 0; }
 
  private:
+  // Workspace of one evaluation, shared by its stages.
+  struct Eval {
+    MatX B;                     // the 14 right-hand sides
+    std::vector<Vec6> gen;      // generalized normals (n, r x n) of the wet panels
+    std::vector<WavePoint> wp;  // incident field at the panel centroids
+    VecX rhs_t;                 // memory-rate problem
+  };
   void geometry(const BodyState& b);
+  // Assemble unless calm water and an unmoved body leave the last matrix exact; returns whether
+  // the matrix is unchanged.
+  bool assemble_if_moved(const BodyState& b);
   void assemble();
+  void right_hand_sides(const BodyState& b, const double* Phi, Eval& e) const;
+  void solve(const BodyState& b, const MatX& B, MatX& X, bool unchanged);
+  void free_surface_rates(const BodyState& b, const double* eta, const double* Phi, double* ydot,
+                          Eval& e);
+  void memory_rate(const BodyState& b, Eval& e);
+  BimLoads body_loads(const BodyState& b, const Eval& e);
+  void check_disturbance(const BodyState& b, const double* y) const;
+  void seed_new_nodes(const std::vector<char>& old, double* y) const;
 
   BimOptions opt_;
   Waves waves_;
   FreeSurfaceGrid grid_;
-  std::unique_ptr<hydro::PanelMesh> hull_;
+  std::unique_ptr<geom::PanelMesh> hull_;
   hydro::CurvedHull curved_;     // smooth hull: self curvature term, neighbour bulges
   hydro::CurvedWet curved_wet_;  // of the current wet panels
   std::vector<char> active_;
@@ -139,26 +180,22 @@ class WeakScatterer {
   // Geometry of the current evaluation.
   std::vector<Vec3> node_, source_, hull_pts_;
   hydro::WetSurface wet_, raw_wet_;
-  std::vector<Vec3> wl_centre_unused_;
   // Matrices: A (N x N), Gz (nf x N) vertical velocity at nodes, Pb (nb x N) potential at
   // centroids, Gb[3] (nb x N) gradient at centroids.
   MatX A_, Gz_, Pb_, Gb_[3];
   ReusedSolver solver_;
-  MatX X_, Xt_;  // warm starts
+  MatX X_, Xt_;  // solutions of the last evaluation (the reuse solver's warm starts)
   int last_n_ = -1;
   // Geometry of the last assembly (assembly is skipped when nothing moved).
   bool assembled_ = false;
-  Vec3 asm_x_ = Vec3::Zero();
-  Mat3 asm_R_ = Mat3::Identity();
+  BodyState asm_body_;
   std::vector<char> asm_active_;
   std::vector<double> pressure_;
-  // Added-mass rate (body axes) from the last two accepted steps.
-  Mat6 Ab_prev_ = Mat6::Zero(), Ab_last_ = Mat6::Zero(), Ab_now_ = Mat6::Zero();
-  double t_prev_ = 0, t_last_ = 0;
-  int accepted_ = 0;
-  double hull_reach_ = 0;
-  std::vector<double> adv_eta_, adv_phi_;  // upwind U . grad of eta1 and Phi  // largest horizontal
-                                           // distance of a hull vertex from the body axis
+  // Added mass (body axes) of the current evaluation, and the history of accepted steps.
+  Mat6 Ab_now_ = Mat6::Zero();
+  BimMemo hist_;           // only the added-mass fields are used here
+  double hull_reach_ = 0;  // largest horizontal distance of a hull vertex from the body axis
+  std::vector<double> adv_eta_, adv_phi_;  // upwind U . grad of eta1 and Phi
   BimTimings timings_;
 };
 

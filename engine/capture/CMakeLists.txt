@@ -12,5 +12,5 @@ add_library(buoyscope_capture STATIC ${capture_sources})
 add_library(buoyscope::capture ALIAS buoyscope_capture)
 target_include_directories(buoyscope_capture PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(buoyscope_capture
-  PUBLIC buoyscope_render buoyscope_physics
+  PUBLIC buoyscope_render buoyscope_models
   PRIVATE PkgConfig::LIBAV PkgConfig::LIBPNG tomlplusplus::tomlplusplus buoyscope_warnings)

@@ -97,7 +97,7 @@ GoldenList load_golden_list(const std::string& path) {
 }
 
 render::Image render_golden_shot(const GoldenShot& shot, render::FrameRenderer& fr) {
-  ParamSet p = ParamSet::load_file(shot.scenario);
+  Scenario p = Scenario::load_file(shot.scenario);
   for (const auto& s : shot.sets) p.apply_override(s);
   if (!shot.camera.empty()) p.set("render.camera.preset", shot.camera, "golden list");
   if (shot.width) p.set("render.width", static_cast<std::int64_t>(shot.width), "golden list");

@@ -9,14 +9,15 @@
 #include <filesystem>
 #include <vector>
 
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 
 namespace bs::capture {
 
 namespace {
-struct File {
+struct ReadFile {
   std::FILE* f = nullptr;
-  ~File() {
+  ~ReadFile() {
     if (f) std::fclose(f);
   }
 };
@@ -24,10 +25,7 @@ struct File {
 
 void write_png(const std::string& path, const render::Image& img, bool keep_alpha) {
   if (img.empty()) throw InputError(path + ": cannot write an empty image");
-  const std::string tmp = path + ".tmp";
-  File file;
-  file.f = std::fopen(tmp.c_str(), "wb");
-  if (!file.f) throw InputError(path + ": cannot write: " + std::strerror(errno));
+  AtomicFile file(path);
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!png || !info) {
@@ -38,12 +36,9 @@ void write_png(const std::string& path, const render::Image& img, bool keep_alph
   std::vector<png_byte> row(static_cast<size_t>(img.width) * channels);
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_write_struct(&png, &info);
-    std::fclose(file.f);
-    file.f = nullptr;
-    std::remove(tmp.c_str());
-    throw InputError(path + ": libpng write error");
+    throw InputError(path + ": libpng write error");  // the temporary file is removed
   }
-  png_init_io(png, file.f);
+  png_init_io(png, file.get());
   png_set_IHDR(png, info, static_cast<png_uint_32>(img.width), static_cast<png_uint_32>(img.height),
                8, keep_alpha ? PNG_COLOR_TYPE_RGBA : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
@@ -59,21 +54,13 @@ void write_png(const std::string& path, const render::Image& img, bool keep_alph
   }
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
-  const bool ok = std::fclose(file.f) == 0;
-  file.f = nullptr;
-  if (!ok) {
-    std::remove(tmp.c_str());
-    throw InputError(path + ": write failed (disk full?)");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw InputError(path + ": cannot rename the temporary file: " + ec.message());
+  file.commit();
 }
 
 render::Image read_png(const std::string& path) {
   // Low-level libpng reading: the stored values as they are (the simplified API would apply a
   // file's gAMA/cHRM chunks, which must not change what the image comparison sees).
-  File file;
+  ReadFile file;
   file.f = std::fopen(path.c_str(), "rb");
   if (!file.f) throw InputError(path + ": cannot read PNG (" + std::strerror(errno) + ")");
   unsigned char sig[8];

@@ -12,8 +12,8 @@
 #include <string>
 
 #include "capture/video_encoder.hpp"
-#include "physics/snapshot.hpp"
 #include "render/renderer.hpp"
+#include "scene/snapshot.hpp"
 
 namespace bs::capture {
 

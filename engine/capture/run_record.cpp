@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 
 namespace bs::capture {
@@ -105,10 +106,10 @@ void write_record(std::FILE* f, char tag, const Out& o, const std::string& path)
 }  // namespace
 
 RunRecorder::RunRecorder(const std::string& run_dir, double fps)
-    : path_(run_dir + "/" + kRecordFile), tmp_(path_ + ".tmp"), fps_(fps) {
+    : path_(run_dir + "/" + kRecordFile), fps_(fps) {
   if (!(fps > 0)) throw InputError(path_ + ": recording needs render.fps > 0");
-  f_ = std::fopen(tmp_.c_str(), "wb");
-  if (!f_) throw InputError(path_ + ": cannot write: " + std::strerror(errno));
+  file_ = std::make_unique<AtomicFile>(path_);
+  f_ = file_->get();
   write_all(f_, kMagic, 8, path_);
   write_all(f_, &kVersion, 4, path_);
   write_all(f_, &fps_, 8, path_);
@@ -125,10 +126,8 @@ RunRecorder::~RunRecorder() {
 
 void RunRecorder::finish() {
   if (!f_) return;
-  const bool ok = std::fclose(f_) == 0;
   f_ = nullptr;
-  if (!ok) throw InputError(path_ + ": write failed (disk full?)");
-  std::filesystem::rename(tmp_, path_);
+  file_->commit();
 }
 
 void RunRecorder::add(const FrameSnapshot& s) {

@@ -25,8 +25,9 @@
 #include <string>
 #include <vector>
 
+#include "core/atomic_file.hpp"
 #include "physics/simulation.hpp"
-#include "physics/snapshot.hpp"
+#include "scene/snapshot.hpp"
 
 namespace bs::capture {
 
@@ -51,8 +52,9 @@ class RunRecorder {
                const std::function<void(const Sample&)>& on_sample, bool include_start = false);
 
  private:
-  std::string path_, tmp_;
-  std::FILE* f_ = nullptr;
+  std::string path_;
+  std::unique_ptr<AtomicFile> file_;  // frames.bsrec.tmp until finish()
+  std::FILE* f_ = nullptr;            // file_'s stream while recording
   double fps_;
   long frames_ = 0;
   long next_k_ = 0;

@@ -11,6 +11,7 @@
 #include <mutex>
 #include <sstream>
 
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 
 namespace bs {
@@ -166,7 +167,7 @@ void validate(const ParamSpec& spec, const ParamValue& v, const std::string& loc
 }
 
 void walk(const toml::table& tbl, const std::string& prefix, const ParamTable& table,
-          const std::string& source, ParamSet& out) {
+          const std::string& source, Scenario& out) {
   for (auto&& [k, node] : tbl) {
     std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
     std::string loc = where(source, k.source());
@@ -264,27 +265,54 @@ std::string ParamTable::closest(const std::string& key) const {
   return best_d <= std::max<size_t>(3, key.size() / 3) ? best : std::string();
 }
 
+namespace {
+struct GroupRegistry {
+  std::vector<ParamGroup> groups{{0, "core", &declare_core_params},
+                                 {90, "render", &declare_render_params}};
+  bool frozen = false;
+};
+GroupRegistry& group_registry() {
+  static GroupRegistry r;
+  return r;
+}
+}  // namespace
+
+void register_param_group(const ParamGroup& g) {
+  GroupRegistry& r = group_registry();
+  if (r.frozen)
+    throw std::logic_error("parameter group '" + g.name +
+                           "' registered after the parameter table was built");
+  for (const auto& e : r.groups)
+    if (e.name == g.name) throw std::logic_error("parameter group registered twice: " + g.name);
+  r.groups.push_back(g);
+  std::stable_sort(r.groups.begin(), r.groups.end(),
+                   [](const ParamGroup& a, const ParamGroup& b) { return a.rank < b.rank; });
+}
+
+const std::vector<ParamGroup>& param_groups() {
+  return group_registry().groups;
+}
+
 const ParamTable& ParamTable::global() {
   static ParamTable table = [] {
+    group_registry().frozen = true;
     ParamTable t;
-    declare_core_params(t);
-    declare_hydro_params(t);
-    declare_render_params(t);
+    for (const auto& g : group_registry().groups) g.declare(t);
     return t;
   }();
   return table;
 }
 
-// ---------------------------------------------------------------------------- ParamSet
+// ---------------------------------------------------------------------------- Scenario
 
-ParamSet::ParamSet(const ParamTable& table) : table_(&table) {
+Scenario::Scenario(const ParamTable& table) : table_(&table) {
   for (const auto& s : table.all()) {
     values_[s.key] = s.def;
     origins_[s.key] = "default";
   }
 }
 
-ParamSet ParamSet::load_file(const std::string& path, const ParamTable& table) {
+Scenario Scenario::load_file(const std::string& path, const ParamTable& table) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open scenario file");
   std::stringstream ss;
@@ -292,9 +320,9 @@ ParamSet ParamSet::load_file(const std::string& path, const ParamTable& table) {
   return load_string(ss.str(), path, table);
 }
 
-ParamSet ParamSet::load_string(const std::string& text, const std::string& source,
+Scenario Scenario::load_string(const std::string& text, const std::string& source,
                                const ParamTable& table) {
-  ParamSet set(table);
+  Scenario set(table);
   toml::table doc;
   try {
     doc = toml::parse(std::string_view(text), std::string_view(source));
@@ -306,7 +334,7 @@ ParamSet ParamSet::load_string(const std::string& text, const std::string& sourc
   return set;
 }
 
-void ParamSet::apply_override(const std::string& assignment) {
+void Scenario::apply_override(const std::string& assignment) {
   auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
     throw InputError("--set " + assignment + ": expected section.key=value");
@@ -336,7 +364,7 @@ void ParamSet::apply_override(const std::string& assignment) {
   set(key, convert(*spec, *node, loc), loc);
 }
 
-void ParamSet::set(const std::string& key, const ParamValue& v, const std::string& origin) {
+void Scenario::set(const std::string& key, const ParamValue& v, const std::string& origin) {
   const ParamSpec& spec = spec_or_throw(key);
   // Accept an integer where a real is declared (scripts pass Python ints).
   ParamValue val = v;
@@ -356,7 +384,7 @@ void ParamSet::set(const std::string& key, const ParamValue& v, const std::strin
   origins_[key] = origin;
 }
 
-const ParamSpec& ParamSet::spec_or_throw(const std::string& key) const {
+const ParamSpec& Scenario::spec_or_throw(const std::string& key) const {
   const ParamSpec* s = table_->find(key);
   if (!s) {
     std::string msg = "unknown parameter '" + key + "'";
@@ -367,34 +395,34 @@ const ParamSpec& ParamSet::spec_or_throw(const std::string& key) const {
   return *s;
 }
 
-const ParamValue& ParamSet::value(const std::string& key) const {
+const ParamValue& Scenario::value(const std::string& key) const {
   spec_or_throw(key);
   return values_.at(key);
 }
 
-double ParamSet::real(const std::string& key) const {
+double Scenario::real(const std::string& key) const {
   return std::get<double>(value(key));
 }
-std::int64_t ParamSet::integer(const std::string& key) const {
+std::int64_t Scenario::integer(const std::string& key) const {
   return std::get<std::int64_t>(value(key));
 }
-bool ParamSet::flag(const std::string& key) const {
+bool Scenario::flag(const std::string& key) const {
   return std::get<bool>(value(key));
 }
-const std::string& ParamSet::text(const std::string& key) const {
+const std::string& Scenario::text(const std::string& key) const {
   return std::get<std::string>(value(key));
 }
-const std::vector<double>& ParamSet::vec(const std::string& key) const {
+const std::vector<double>& Scenario::vec(const std::string& key) const {
   return std::get<std::vector<double>>(value(key));
 }
-std::string ParamSet::origin(const std::string& key) const {
+std::string Scenario::origin(const std::string& key) const {
   return origins_.at(key);
 }
-bool ParamSet::is_default(const std::string& key) const {
+bool Scenario::is_default(const std::string& key) const {
   return origins_.at(key) == "default";
 }
 
-std::string ParamSet::format_value(const ParamSpec& spec, const ParamValue& v) {
+std::string Scenario::format_value(const ParamSpec& spec, const ParamValue& v) {
   std::ostringstream o;
   switch (spec.kind) {
     case ParamKind::Real:
@@ -446,7 +474,7 @@ std::string ParamSet::format_value(const ParamSpec& spec, const ParamValue& v) {
   return o.str();
 }
 
-std::string ParamSet::to_toml() const {
+std::string Scenario::to_toml() const {
   std::ostringstream o;
   o << "# buoyscope resolved scenario: every parameter, defaults included.\n"
        "# Loading this file reproduces the run exactly.\n";
@@ -466,15 +494,8 @@ std::string ParamSet::to_toml() const {
   return o.str();
 }
 
-void ParamSet::write_file(const std::string& path) const {
-  std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path + ": cannot write");
-    out << to_toml();
-    if (!out) throw InputError(path + ": write failed");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw InputError(path + ": cannot write");
+void Scenario::write_file(const std::string& path) const {
+  write_file_atomic(path, to_toml());
 }
 
 }  // namespace bs

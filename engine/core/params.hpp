@@ -60,21 +60,38 @@ class ParamTable {
   std::map<std::string, size_t> index_;
 };
 
-// Modules declare their parameters here; ParamTable::global() calls each once.
+// Parameter groups: each layer declares the parameters it owns in a group and registers the group
+// from its own folder (a registration file, linked into every program that links the layer; see
+// docs/architecture.md "Registrations"). ParamTable::global() declares the groups in the order of
+// their rank, so the table (and every scenario.resolved.toml) is the same in every program.
+//   rank   0 core (environment, waves, hull shape and mass, pendulum, PTO, ..., markers)
+//         10 physics (hydro.model and the built-in models)   20 geometry (hull panelling, mesh)
+//         30 hydro   40 bim   90 render   (a model's own group: rank of its layer + 1..9)
+struct ParamGroup {
+  int rank = 0;
+  std::string name;
+  void (*declare)(ParamTable&) = nullptr;
+};
+// Register a group. Must happen before the first ParamTable::global() (static initialization);
+// later registrations throw std::logic_error.
+void register_param_group(const ParamGroup& group);
+const std::vector<ParamGroup>& param_groups();  // in rank order
+
+// The core layer's own groups.
 void declare_core_params(ParamTable& t);
-void declare_hydro_params(ParamTable& t);
 void declare_render_params(ParamTable& t);
 
-// A complete set of values (every key of the table has one), with where each came from.
-class ParamSet {
+// A scenario: a complete set of parameter values (every key of the table has one), with where
+// each came from (Python: buoyscope.Scenario).
+class Scenario {
  public:
-  explicit ParamSet(const ParamTable& table = ParamTable::global());
+  explicit Scenario(const ParamTable& table = ParamTable::global());
 
   // Read a TOML scenario file; values not in the file keep their defaults. Throws InputError
   // naming the file, line, key and allowed range.
-  static ParamSet load_file(const std::string& path,
+  static Scenario load_file(const std::string& path,
                             const ParamTable& table = ParamTable::global());
-  static ParamSet load_string(const std::string& toml_text, const std::string& source_name,
+  static Scenario load_string(const std::string& toml_text, const std::string& source_name,
                               const ParamTable& table = ParamTable::global());
 
   // `key=value` with TOML value syntax (bare words accepted for string parameters).

@@ -10,8 +10,8 @@ namespace {
 // velocity d, without the image.
 void direct_influence(const WetSurface& wet, const CurvedWet* cw, int i, int j, double far_factor,
                       double& s, double& d) {
-  const PanelGeom& gi = wet.geom[i];
-  const PanelGeom& gj = wet.geom[j];
+  const geom::PanelGeom& gi = wet.geom[i];
+  const geom::PanelGeom& gj = wet.geom[j];
   if (i == j) {
     // Limit on the fluid (+n) side at the centroid; the in-plane part vanishes.
     s = source_panel_exact(wet.poly(j), wet.size(j), gj, gi.centroid).phi;
@@ -32,7 +32,7 @@ void direct_influence(const WetSurface& wet, const CurvedWet* cw, int i, int j, 
 }  // namespace
 
 void fill_face_cache(const CurvedHull& hull, double far_factor, FacePairCache& cache) {
-  const PanelMesh& m = hull.mesh;
+  const geom::PanelMesh& m = hull.mesh;
   cache.reset(m.face_count());
   WetSurface all;  // every face, uncut, in the body frame
   for (int f = 0; f < m.face_count(); ++f) {
@@ -59,7 +59,7 @@ void SourceProblem::build(const WetSurface& wet, const InfluenceOptions& opt) {
   D_.resize(N, N);
   // Mirrored panels (vertex order kept: the influence does not depend on orientation).
   std::vector<Vec3> mirror;
-  std::vector<PanelGeom> mgeom;
+  std::vector<geom::PanelGeom> mgeom;
   const Vec3 pn = opt.image_normal.normalized();
   auto reflect = [&](const Vec3& p) { return Vec3(p - 2 * (p - opt.image_point).dot(pn) * pn); };
   if (opt.image) {
@@ -67,7 +67,7 @@ void SourceProblem::build(const WetSurface& wet, const InfluenceOptions& opt) {
     for (size_t i = 0; i < wet.points.size(); ++i) mirror[i] = reflect(wet.points[i]);
     mgeom.resize(N);
     for (int j = 0; j < N; ++j)
-      mgeom[j] = polygon_geometry(mirror.data() + wet.start[j], wet.size(j));
+      mgeom[j] = geom::polygon_geometry(mirror.data() + wet.start[j], wet.size(j));
   }
   const CurvedWet* cw = opt.curved;
   auto colloc = [&](int i) -> const Vec3& {
@@ -76,7 +76,7 @@ void SourceProblem::build(const WetSurface& wet, const InfluenceOptions& opt) {
   for (int j = 0; j < N; ++j) {
     const int nj = wet.size(j);
     for (int i = 0; i < N; ++i) {
-      const PanelGeom& gi = wet.geom[i];
+      const geom::PanelGeom& gi = wet.geom[i];
       const Vec3& xi = colloc(i);
       double s, d;
       const bool cached =

@@ -121,7 +121,7 @@ void clip_mesh(const std::vector<Vec3>& vertices, const std::vector<std::vector<
       out.points.resize(before);
       continue;
     }
-    PanelGeom g = polygon_geometry(out.points.data() + before, m);
+    geom::PanelGeom g = geom::polygon_geometry(out.points.data() + before, m);
     if (g.area <= 1e-12 * g.diameter * g.diameter) {
       out.points.resize(before);
       continue;

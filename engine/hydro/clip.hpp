@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "core/types.hpp"
-#include "hydro/panels.hpp"
+#include "geometry/panels.hpp"
 #include "physics/waves.hpp"
 
 namespace bs::hydro {
@@ -57,7 +57,7 @@ struct WetSurface {
   std::vector<Vec3> points;                    // vertices of all polygons, concatenated
   std::vector<int> start{0};                   // polygon k uses points[start[k], start[k+1])
   std::vector<int> face;                       // source face of polygon k
-  std::vector<PanelGeom> geom;                 // geometry of polygon k
+  std::vector<geom::PanelGeom> geom;           // geometry of polygon k
   std::vector<unsigned char> cut;              // 1 when polygon k was split by the surface
   std::vector<std::array<Vec3, 2>> waterline;  // cut segments along the wet boundaries
 

@@ -49,17 +49,17 @@ inline void add_dipole(const Vec3& p, double w, const Vec3& nu, const Vec3& x, I
 
 }  // namespace
 
-CurvedHull make_curved_hull(const PanelMesh& m, double crease_deg) {
+CurvedHull make_curved_hull(const geom::PanelMesh& m, double crease_deg) {
   CurvedHull h;
   h.mesh = m;
-  h.mean_curvature = face_mean_curvature(m, crease_deg);
+  h.mean_curvature = geom::face_mean_curvature(m, crease_deg);
   const int F = m.face_count();
   h.face_geom.resize(F);
   std::vector<std::vector<std::pair<int, int>>> incident(m.vertices.size());
   for (int f = 0; f < F; ++f) {
     std::vector<Vec3> poly;
     for (int id : m.faces[f]) poly.push_back(m.vertices[id]);
-    h.face_geom[f] = polygon_geometry(poly);
+    h.face_geom[f] = geom::polygon_geometry(poly);
     for (size_t k = 0; k < m.faces[f].size(); ++k)
       incident[m.faces[f][k]].push_back({f, static_cast<int>(k)});
   }
@@ -158,7 +158,7 @@ void CurvedWet::build(const WetSurface& wet, const CurvedHull& hull, const Mat3&
   const TriRule& rule = radon7();
   const Mat3 Rt = R.transpose();
   for (int k = 0; k < N; ++k) {
-    const PanelGeom& g = wet.geom[k];
+    const geom::PanelGeom& g = wet.geom[k];
     const int f = wet.face[k];
     curvature[k] = hull.mean_curvature[f];
     auto lift = [&](const Vec3& p) { return hull.offset(f, Rt * (p - X)); };
@@ -183,7 +183,7 @@ void CurvedWet::build(const WetSurface& wet, const CurvedHull& hull, const Mat3&
 
 Influence CurvedWet::bulge(int k, const WetSurface& wet, const Vec3& x, double far_factor) const {
   Influence out;
-  const PanelGeom& g = wet.geom[k];
+  const geom::PanelGeom& g = wet.geom[k];
   const double r2 = (x - g.centroid).squaredNorm();
   const double near = std::min(far_factor, kBulgeNear);
   if (far_factor > 0 && r2 > near * near * g.diameter * g.diameter) {

@@ -21,9 +21,9 @@
 #include <vector>
 
 #include "core/types.hpp"
+#include "geometry/panels.hpp"
 #include "hydro/clip.hpp"
 #include "hydro/hess_smith.hpp"
-#include "hydro/panels.hpp"
 
 namespace bs::hydro {
 
@@ -32,10 +32,10 @@ constexpr double kBulgeNear = 1.5;
 
 // Smooth-surface data of a hull mesh, in the body frame.
 struct CurvedHull {
-  PanelMesh mesh;                                // the hull faces (body frame)
-  std::vector<double> mean_curvature;            // per face (face_mean_curvature)
+  geom::PanelMesh mesh;                          // the hull faces (body frame)
+  std::vector<double> mean_curvature;            // per face (geom::face_mean_curvature)
   std::vector<std::vector<Vec3>> corner_normal;  // per face and corner
-  std::vector<PanelGeom> face_geom;              // per face
+  std::vector<geom::PanelGeom> face_geom;        // per face
   double alpha = 0.5;                            // Phong shape factor
 
   // Normal offset (along the face normal, + outward) of the smooth surface above the point p
@@ -45,7 +45,7 @@ struct CurvedHull {
 
 // Corner normals are the angle-weighted mean of the incident faces' normals within crease_deg
 // of the face's own normal (so a deck edge stays sharp).
-CurvedHull make_curved_hull(const PanelMesh& m, double crease_deg = 60.0);
+CurvedHull make_curved_hull(const geom::PanelMesh& m, double crease_deg = 60.0);
 
 // Per-evaluation data of a posed, clipped wet surface (points in the inertial frame).
 struct CurvedWet {

@@ -5,7 +5,7 @@
 #include <memory>
 
 #include "core/error.hpp"
-#include "hydro/hull.hpp"
+#include "geometry/hull.hpp"
 #include "hydro/hydrostatics.hpp"
 #include "physics/simulation.hpp"
 
@@ -70,9 +70,9 @@ DecayResult analyze_decay(const std::vector<double>& t, const std::vector<double
   return r;
 }
 
-DecayRun run_decay(const ParamSet& scenario, const std::string& source, DecayMode mode,
+DecayRun run_decay(const Scenario& scenario, const std::string& source, DecayMode mode,
                    double amplitude, double duration, double rate_hz) {
-  ParamSet p = scenario;
+  Scenario p = scenario;
   p.set("waves.type", std::string("none"), "decay");
   p.set("solver.duration", duration, "decay");
   if (p.real("solver.dt") == 0) {
@@ -87,11 +87,10 @@ DecayRun run_decay(const ParamSet& scenario, const std::string& source, DecayMod
   double eq = 0;
   auto model0 = Model::build(p, source);
   if (mode == DecayMode::Heave) {
-    HullPanels hull = build_hull_panels(p, source);
+    const geom::PanelMesh& hull = model0.hull.geometry->mesh;
     Mat3 R = quat_from_euler(eul[0] * kDegToRad, eul[1] * kDegToRad, eul[2] * kDegToRad)
                  .toRotationMatrix();
-    eq = equilibrium_heave(hull.mesh, R, Vec3(pos[0], pos[1], pos[2]), model0.rho,
-                           model0.total_mass())
+    eq = equilibrium_heave(hull, R, Vec3(pos[0], pos[1], pos[2]), model0.rho, model0.total_mass())
              .heave;
     pos[2] = eq + amplitude;
     run.mode = "heave";
@@ -102,7 +101,7 @@ DecayRun run_decay(const ParamSet& scenario, const std::string& source, DecayMod
   }
   p.set("initial.position", pos, "decay");
   p.set("initial.euler_deg", eul, "decay");
-  auto model = std::make_shared<const Model>(Model::build(p, source));
+  auto model = std::make_shared<const Model>(Model::build(p, source, &model0));
   Simulation sim(model);
   auto on = [&](const Sample& s) {
     run.t.push_back(s.t);
@@ -113,7 +112,8 @@ DecayRun run_decay(const ParamSet& scenario, const std::string& source, DecayMod
   sim.advance_to(duration, rate_hz, on, true);
   for (double v : run.x)
     if (!std::isfinite(v))
-      throw InputError(source + ": the decay run diverged; try a smaller solver.dt");
+      throw ModelError(source + ": the decay run diverged (non-finite " + run.mode +
+                       "); try a smaller solver.dt or a smaller --amplitude");
   run.result = analyze_decay(run.t, run.x, eq);
   return run;
 }

@@ -37,7 +37,7 @@ struct DecayRun {
 
 // Waves off, the hull displaced by `amplitude` (m for heave, rad for pitch/roll) from its
 // scenario initial pose (heave: from the calm-water equilibrium), simulated for `duration`.
-DecayRun run_decay(const ParamSet& scenario, const std::string& source, DecayMode mode,
+DecayRun run_decay(const Scenario& scenario, const std::string& source, DecayMode mode,
                    double amplitude, double duration, double rate_hz = 400.0);
 
 }  // namespace bs::hydro

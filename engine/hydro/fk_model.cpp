@@ -3,22 +3,18 @@
 
 #include <algorithm>
 
-#include "physics/snapshot.hpp"
+#include "hydro/options.hpp"
+#include "scene/snapshot.hpp"
 
 namespace bs::hydro {
 
 FkOptions FkOptions::from(const Model& m) {
-  const ParamSet& p = m.params;
+  const Scenario& p = m.params;
   FkOptions o;
   o.rho = m.rho;
   o.g = m.gravity;
-  o.pressure.rho = m.rho;
-  o.pressure.g = m.gravity;
-  o.pressure.quadratic = p.flag("hydro.fk_quadratic");
-  o.pressure.degree = static_cast<int>(p.integer("hydro.quadrature_degree"));
-  o.drag.rho = m.rho;
-  o.drag.cd = p.real("hydro.drag_cd");
-  o.drag.c_rot = p.real("hydro.drag_rotation");
+  o.pressure = pressure_options(m);
+  o.drag = drag_options(m);
   const auto& B = p.vec("hydro.damping");
   for (int i = 0; i < 6; ++i)
     for (int j = 0; j < 6; ++j) o.damping(i, j) = B[6 * i + j];
@@ -29,19 +25,12 @@ FkOptions FkOptions::from(const Model& m) {
 }
 
 FroudeKrylovModel::FroudeKrylovModel(const Model& m)
-    : FroudeKrylovModel(m, build_hull_panels(m.params, m.source), FkOptions::from(m)) {}
+    : FroudeKrylovModel(m, m.hull.geometry->mesh, FkOptions::from(m)) {}
 
-FroudeKrylovModel::FroudeKrylovModel(const Model& m, HullPanels hull, const FkOptions& opt)
+FroudeKrylovModel::FroudeKrylovModel(const Model& m, geom::PanelMesh hull, const FkOptions& opt)
     : waves_(m.waves), hull_(std::move(hull)), opt_(opt) {
-  curved_ = make_curved_hull(hull_.mesh);
+  curved_ = make_curved_hull(hull_);
   fill_face_cache(curved_, opt_.far_factor, cache_);
-  if (hull_.from_file) {
-    auto sm = std::make_shared<SurfaceMesh>();
-    sm->vertices = hull_.mesh.vertices;
-    for (const auto& f : hull_.mesh.faces)
-      for (size_t i = 1; i + 1 < f.size(); ++i) sm->triangles.push_back({f[0], f[i], f[i + 1]});
-    drawn_ = sm;
-  }
   init_.t = 0;
   init_.position = m.init_position;
   init_.orientation = quat_from_euler(m.init_euler.x(), m.init_euler.y(), m.init_euler.z());
@@ -55,8 +44,8 @@ void FroudeKrylovModel::initial_state(double* y) const {
 }
 
 void FroudeKrylovModel::wet_surface(const BodyKinematics& b, WetSurface& wet) const {
-  transform_points(hull_.mesh.vertices, b.R, b.position, pts_);
-  clip_mesh(pts_, hull_.mesh.faces, WaveLevel(waves_, b.t), wet);
+  transform_points(hull_.vertices, b.R, b.position, pts_);
+  clip_mesh(pts_, hull_.faces, WaveLevel(waves_, b.t), wet);
 }
 
 AddedMassResult FroudeKrylovModel::compute_added_mass(const BodyKinematics& b) const {
@@ -68,9 +57,9 @@ AddedMassResult FroudeKrylovModel::compute_added_mass(const BodyKinematics& b) c
     n = Vec3(-s.grad.x(), -s.grad.y(), 1.0).normalized();
   }
   PlaneLevel plane(p0, n);
-  transform_points(hull_.mesh.vertices, b.R, b.position, pts_);
+  transform_points(hull_.vertices, b.R, b.position, pts_);
   WetSurface wet;
-  clip_mesh(pts_, hull_.mesh.faces, plane, wet);
+  clip_mesh(pts_, hull_.faces, plane, wet);
   InfluenceOptions io;
   io.far_factor = opt_.far_factor;
   io.image = true;
@@ -135,21 +124,14 @@ void FroudeKrylovModel::on_step_accepted(const BodyKinematics& b, double* y) {
 
 void FroudeKrylovModel::fill_snapshot(const BodyKinematics& b, const double*,
                                       FrameSnapshot& snap) const {
-  if (!snap.hull && drawn_) snap.hull = drawn_;
   WetSurface wet;
   wet_surface(b, wet);
+  const IncidentPressure pressure(waves_, b.t, opt_.pressure);
   snap.wetted.clear();
   for (int k = 0; k < wet.count(); ++k) {
     WettedPanel p;
     p.polygon = wet.polygon(k);
-    const Vec3& c = wet.geom[k].centroid;
-    double pr = -opt_.rho * opt_.g * c.z();
-    if (waves_.enabled()) {
-      WavePoint w = waves_.at(c, b.t);
-      pr -= opt_.rho * w.phi_t;
-      if (opt_.pressure.quadratic) pr -= 0.5 * opt_.rho * w.vel.squaredNorm();
-    }
-    p.pressure = pr;
+    p.pressure = pressure.total(wet.geom[k].centroid);
     snap.wetted.push_back(std::move(p));
   }
 }

@@ -4,9 +4,9 @@
 // added mass of the wetted hull from source panels with phi = 0 on the local free-surface plane
 // (eq. 4.17, on the left-hand side, refreshed every hydro.added_mass_interval steps) with its
 // Kirchhoff (rotational coupling) force -C_A(nu) nu; linear radiation damping -B nu; viscous
-// drag (drag.hpp). Diffraction and wave memory are the BIM's (issue 6). docs/physics.md
-// "Froude-Krylov model". Checked against: hydrostatics, added mass and FK tests (tests/hydro),
-// Case III free decay and regular-wave response (tests/hydro/test_fk_model.cpp).
+// drag (drag.hpp). Diffraction and wave memory are the BIM's. docs/physics.md "Froude-Krylov
+// model"; registered by hydro/register.cpp. Checked against: hydrostatics, added mass and FK tests
+// (tests/hydro), Case III free decay and regular-wave response (tests/hydro/test_fk_model.cpp).
 #pragma once
 
 #include <memory>
@@ -15,10 +15,9 @@
 #include "hydro/clip.hpp"
 #include "hydro/drag.hpp"
 #include "hydro/froude_krylov.hpp"
-#include "hydro/hull.hpp"
 #include "physics/hydro_model.hpp"
 #include "physics/model.hpp"
-#include "physics/snapshot.hpp"
+#include "scene/snapshot.hpp"
 
 namespace bs::hydro {
 
@@ -36,7 +35,7 @@ struct FkOptions {
 class FroudeKrylovModel final : public HydroModel {
  public:
   explicit FroudeKrylovModel(const Model& m);
-  FroudeKrylovModel(const Model& m, HullPanels hull, const FkOptions& opt);
+  FroudeKrylovModel(const Model& m, geom::PanelMesh hull, const FkOptions& opt);
   std::string name() const override { return "froude-krylov"; }
   // Own state: the current added mass (36, column-major) and the accepted-step counter, so that
   // a saved State reproduces the run bit for bit (both have zero time derivative).
@@ -50,7 +49,7 @@ class FroudeKrylovModel final : public HydroModel {
 
   // Added mass (body frame, about the origin) of the wetted hull at this pose and time.
   AddedMassResult compute_added_mass(const BodyKinematics& body) const;
-  const HullPanels& hull() const { return hull_; }
+  const geom::PanelMesh& hull() const { return hull_; }
   const WetSurface& last_wet_surface() const { return wet_; }
   int added_mass_updates() const { return updates_; }
 
@@ -59,7 +58,7 @@ class FroudeKrylovModel final : public HydroModel {
 
   Waves waves_;
   BodyKinematics init_;
-  HullPanels hull_;
+  geom::PanelMesh hull_;  // body frame
   CurvedHull curved_;
   mutable FacePairCache cache_;  // direct influences of uncut faces (pose-invariant)
   FkOptions opt_;
@@ -68,7 +67,6 @@ class FroudeKrylovModel final : public HydroModel {
   int updates_ = 0;
   WetSurface wet_;
   mutable std::vector<Vec3> pts_;
-  std::shared_ptr<const SurfaceMesh> drawn_;  // mesh hulls: the file's triangles for rendering
 };
 
 }  // namespace bs::hydro

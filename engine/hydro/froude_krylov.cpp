@@ -3,48 +3,62 @@
 
 namespace bs::hydro {
 
+IncidentPressure::IncidentPressure(const Waves& waves, double t, const IncidentPressureOptions& opt)
+    : rho_(opt.rho),
+      g_(opt.g),
+      on_(waves.enabled() && waves.ramp(t) > 0),
+      quadratic_(opt.quadratic),
+      deep_(waves.deep()),
+      k_(waves.k()),
+      w_(waves.omega()),
+      h_(waves.depth()),
+      t_(t),
+      c0_(on_ ? waves.gravity() * waves.amplitude() / w_ : 0.0),
+      r_(waves.ramp(t)),
+      rd_(waves.ramp_dot(t)),
+      den_(deep_ ? 1.0 : 1 + std::exp(-2 * k_ * h_)),
+      dir_(waves.direction()) {}
+
+double IncidentPressure::froude_krylov(const Vec3& x) const {
+  if (!on_) return 0.0;
+  const double th = k_ * (dir_.x() * x.x() + dir_.y() * x.y()) - w_ * t_;
+  const double sn = std::sin(th), cs = std::cos(th);
+  double Z, Zp;
+  if (deep_) {
+    Z = std::exp(k_ * x.z());
+    Zp = k_ * Z;
+  } else {
+    const double e1 = std::exp(k_ * x.z()), e2 = std::exp(-k_ * (x.z() + 2 * h_));
+    Z = (e1 + e2) / den_;
+    Zp = k_ * (e1 - e2) / den_;
+  }
+  const double phi_t = c0_ * Z * (rd_ * sn - w_ * r_ * cs);
+  double p = -rho_ * phi_t;
+  if (quadratic_) {
+    const double u = c0_ * r_ * Z * k_ * cs, wz = c0_ * r_ * Zp * sn;
+    p -= 0.5 * rho_ * (u * u + wz * wz);
+  }
+  return p;
+}
+
 PressureLoads incident_pressure_loads(const WetSurface& wet, const Waves& waves, double t,
                                       const Vec3& origin, const IncidentPressureOptions& opt) {
   PressureLoads L;
-  std::vector<QuadPoint> q;
+  std::vector<geom::QuadPoint> q;
+  const IncidentPressure P(waves, t, opt);
   const bool waves_on = waves.enabled() && waves.ramp(t) > 0;
-  // Incident field terms that do not depend on the point (Waves::at, specialised: only phi_t and
-  // |grad phi0|^2 are needed; the test compares with Waves::at).
-  const double k = waves.k(), w = waves.omega(), h = waves.depth();
-  const double c0 = waves_on ? waves.gravity() * waves.amplitude() / w : 0.0;
-  const double r = waves.ramp(t), rd = waves.ramp_dot(t);
-  const Vec2 dir = waves.direction();
-  const bool deep = waves.deep();
-  const double den = deep ? 1.0 : 1 + std::exp(-2 * k * h);
   for (int kk = 0; kk < wet.count(); ++kk) {
     const Vec3& n = wet.geom[kk].normal;
     q.clear();
-    polygon_quadrature(wet.poly(kk), wet.size(kk), n, opt.degree, q);
+    geom::polygon_quadrature(wet.poly(kk), wet.size(kk), n, opt.degree, q);
     Vec3 fh = Vec3::Zero(), mh = Vec3::Zero(), ff = Vec3::Zero(), mf = Vec3::Zero();
     for (const auto& qp : q) {
       const Vec3 d = qp.x - origin;
-      const double phs = -opt.rho * opt.g * qp.x.z() * qp.w;
+      const double phs = P.hydrostatic(qp.x) * qp.w;
       fh += phs * Vec3::Ones();
       mh += phs * d;
       if (!waves_on) continue;
-      const double th = k * (dir.x() * qp.x.x() + dir.y() * qp.x.y()) - w * t;
-      const double sn = std::sin(th), cs = std::cos(th);
-      double Z, Zp;
-      if (deep) {
-        Z = std::exp(k * qp.x.z());
-        Zp = k * Z;
-      } else {
-        const double e1 = std::exp(k * qp.x.z()), e2 = std::exp(-k * (qp.x.z() + 2 * h));
-        Z = (e1 + e2) / den;
-        Zp = k * (e1 - e2) / den;
-      }
-      const double phi_t = c0 * Z * (rd * sn - w * r * cs);
-      double pfk = -opt.rho * phi_t;
-      if (opt.quadratic) {
-        const double u = c0 * r * Z * k * cs, wz = c0 * r * Zp * sn;
-        pfk -= 0.5 * opt.rho * (u * u + wz * wz);
-      }
-      pfk *= qp.w;
+      const double pfk = P.froude_krylov(qp.x) * qp.w;
       ff += pfk * Vec3::Ones();
       mf += pfk * d;
     }
@@ -60,11 +74,11 @@ PressureLoads incident_pressure_loads(const WetSurface& wet, const Waves& waves,
 Vec6 integrate_pressure(const WetSurface& wet, const std::function<double(const Vec3&)>& p,
                         const Vec3& origin, int degree) {
   Vec6 F = Vec6::Zero();
-  std::vector<QuadPoint> q;
+  std::vector<geom::QuadPoint> q;
   for (int k = 0; k < wet.count(); ++k) {
     const Vec3& n = wet.geom[k].normal;
     q.clear();
-    polygon_quadrature(wet.poly(k), wet.size(k), n, degree, q);
+    geom::polygon_quadrature(wet.poly(k), wet.size(k), n, degree, q);
     for (const auto& qp : q) {
       double pw = p(qp.x) * qp.w;
       F.head<3>() -= pw * n;

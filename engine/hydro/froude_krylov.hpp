@@ -26,6 +26,24 @@ struct IncidentPressureOptions {
   int degree = 2;         // triangle rule degree (1, 2 or 5)
 };
 
+// The incident field's pressure at one time: the one place where p_HS and p_FK are written down
+// (the loads below, the wetted-panel pressures of every model's snapshot). The terms that do not
+// depend on the point are computed once (Waves::at, specialised to phi_t and |grad phi0|^2;
+// tests/hydro/test_froude_krylov.cpp compares the two).
+class IncidentPressure {
+ public:
+  IncidentPressure(const Waves& waves, double t, const IncidentPressureOptions& opt);
+  double hydrostatic(const Vec3& x) const { return -rho_ * g_ * x.z(); }
+  double froude_krylov(const Vec3& x) const;
+  double total(const Vec3& x) const { return hydrostatic(x) + froude_krylov(x); }
+
+ private:
+  double rho_, g_;
+  bool on_, quadratic_, deep_;
+  double k_, w_, h_, t_, c0_, r_, rd_, den_;
+  Vec2 dir_;
+};
+
 // Loads on `wet` (inertial frame) about `origin`, inertial axes.
 PressureLoads incident_pressure_loads(const WetSurface& wet, const Waves& waves, double t,
                                       const Vec3& origin, const IncidentPressureOptions& opt);

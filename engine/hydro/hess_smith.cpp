@@ -6,7 +6,7 @@
 
 namespace bs::hydro {
 
-Influence source_panel_exact(const Vec3* v, int n, const PanelGeom& g, const Vec3& x_in) {
+Influence source_panel_exact(const Vec3* v, int n, const geom::PanelGeom& g, const Vec3& x_in) {
   Influence out;
   const Vec3& nn = g.normal;
   Vec3 x = x_in;
@@ -62,7 +62,8 @@ Influence source_panel_exact(const Vec3* v, int n, const PanelGeom& g, const Vec
   return out;
 }
 
-Influence source_panel(const Vec3* v, int n, const PanelGeom& g, const Vec3& x, double far_factor) {
+Influence source_panel(const Vec3* v, int n, const geom::PanelGeom& g, const Vec3& x,
+                       double far_factor) {
   Vec3 d = x - g.centroid;
   double r2 = d.squaredNorm();
   if (far_factor > 0 && r2 > far_factor * far_factor * g.diameter * g.diameter) {

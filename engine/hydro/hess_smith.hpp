@@ -13,7 +13,7 @@
 #pragma once
 
 #include "core/types.hpp"
-#include "hydro/panels.hpp"
+#include "geometry/panels.hpp"
 
 namespace bs::hydro {
 
@@ -23,11 +23,12 @@ struct Influence {
 };
 
 // Exact influence of polygon v[0..n) (geometry g) at field point x.
-Influence source_panel_exact(const Vec3* v, int n, const PanelGeom& g, const Vec3& x);
+Influence source_panel_exact(const Vec3* v, int n, const geom::PanelGeom& g, const Vec3& x);
 
 // Exact inside far_factor x diameter of the centroid, monopole A/r beyond (far_factor <= 0:
 // always exact).
-Influence source_panel(const Vec3* v, int n, const PanelGeom& g, const Vec3& x, double far_factor);
+Influence source_panel(const Vec3* v, int n, const geom::PanelGeom& g, const Vec3& x,
+                       double far_factor);
 
 // Point source of unit strength at xi: phi = 1/r.
 inline Influence point_source(const Vec3& xi, const Vec3& x) {

@@ -10,13 +10,13 @@ namespace bs::hydro {
 Hydrostatics calm_water_hydrostatics(const WetSurface& wet, const Vec3& O, double rho, double g,
                                      double mass, const Vec3& cg) {
   Hydrostatics h;
-  std::vector<QuadPoint> q;
+  std::vector<geom::QuadPoint> q;
   double vx = 0, vy = 0, vz = 0, sx = 0, sy = 0;
   for (int k = 0; k < wet.count(); ++k) {
     const Vec3& n = wet.geom[k].normal;
     h.wetted_area += wet.geom[k].area;
     q.clear();
-    polygon_quadrature(wet.poly(k), wet.size(k), n, 2, q);
+    geom::polygon_quadrature(wet.poly(k), wet.size(k), n, 2, q);
     for (const auto& p : q) {
       const double nz = n.z() * p.w;
       const Vec3 d = p.x - O;
@@ -49,7 +49,7 @@ Hydrostatics calm_water_hydrostatics(const WetSurface& wet, const Vec3& O, doubl
   return h;
 }
 
-Equilibrium equilibrium_heave(const PanelMesh& hull, const Mat3& R, const Vec3& X, double rho,
+Equilibrium equilibrium_heave(const geom::PanelMesh& hull, const Mat3& R, const Vec3& X, double rho,
                               double mass) {
   Equilibrium e;
   std::vector<Vec3> pts;

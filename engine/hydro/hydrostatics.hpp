@@ -10,8 +10,8 @@
 #pragma once
 
 #include "core/types.hpp"
+#include "geometry/panels.hpp"
 #include "hydro/clip.hpp"
-#include "hydro/panels.hpp"
 
 namespace bs::hydro {
 
@@ -35,7 +35,7 @@ struct Equilibrium {
   double draft = 0;  // depth of the lowest hull point below the waterline
   int iterations = 0;
 };
-Equilibrium equilibrium_heave(const PanelMesh& hull_body, const Mat3& R, const Vec3& position,
+Equilibrium equilibrium_heave(const geom::PanelMesh& hull_body, const Mat3& R, const Vec3& position,
                               double rho, double mass);
 
 }  // namespace bs::hydro

@@ -10,8 +10,8 @@ namespace bs {
 
 namespace {
 
-ParamSet point_params(const ParamSet& base, double lag_deg, double f_hz, int periods, int spp) {
-  ParamSet p = base;
+Scenario point_params(const Scenario& base, double lag_deg, double f_hz, int periods, int spp) {
+  Scenario p = base;
   p.set("hydro.model", std::string("prescribed"), "ch2-map");
   p.set("hydro.pitch_phase_lag_deg", lag_deg, "ch2-map");
   p.set("waves.frequency_hz", f_hz, "ch2-map");
@@ -35,7 +35,7 @@ void parallel_for(int n, int threads, F&& f) {
 
 }  // namespace
 
-double ch2_mean_power(const ParamSet& base, double lag_deg, double f_hz, const Ch2Options& opt) {
+double ch2_mean_power(const Scenario& base, double lag_deg, double f_hz, const Ch2Options& opt) {
   auto model = std::make_shared<const Model>(
       Model::build(point_params(base, lag_deg, f_hz, opt.periods, opt.steps_per_period), "ch2"));
   Simulation sim(model);
@@ -44,7 +44,7 @@ double ch2_mean_power(const ParamSet& base, double lag_deg, double f_hz, const C
   return s.energy_absorbed / model->duration;
 }
 
-std::vector<Ch2PowerPoint> ch2_power_map(const ParamSet& base, const std::vector<double>& lags,
+std::vector<Ch2PowerPoint> ch2_power_map(const Scenario& base, const std::vector<double>& lags,
                                          const std::vector<double>& freqs, const Ch2Options& opt) {
   std::vector<Ch2PowerPoint> out(lags.size() * freqs.size());
   parallel_for(static_cast<int>(out.size()), opt.threads, [&](int i) {
@@ -54,13 +54,13 @@ std::vector<Ch2PowerPoint> ch2_power_map(const ParamSet& base, const std::vector
   return out;
 }
 
-std::vector<Ch2BifPoint> ch2_bifurcation(const ParamSet& base, const std::vector<double>& freqs,
+std::vector<Ch2BifPoint> ch2_bifurcation(const Scenario& base, const std::vector<double>& freqs,
                                          const std::vector<double>& angles, const Ch2Options& opt) {
   const int ns = opt.bif_periods - opt.bif_transient;
   std::vector<std::vector<Ch2BifPoint>> rows(freqs.size() * angles.size());
   parallel_for(static_cast<int>(rows.size()), opt.threads, [&](int i) {
     const double f = freqs[i / angles.size()], a0 = angles[i % angles.size()];
-    ParamSet p = point_params(base, base.real("hydro.pitch_phase_lag_deg"), f, opt.bif_periods,
+    Scenario p = point_params(base, base.real("hydro.pitch_phase_lag_deg"), f, opt.bif_periods,
                               opt.steps_per_period);
     p.set("pendulum.initial_angle", a0, "ch2-map");
     auto model = std::make_shared<const Model>(Model::build(p, "ch2"));

@@ -27,12 +27,12 @@ struct Ch2BifPoint {
 };
 
 // Mean power = energy absorbed / simulated time, for one (lag, frequency).
-double ch2_mean_power(const ParamSet& base, double lag_deg, double frequency_hz,
+double ch2_mean_power(const Scenario& base, double lag_deg, double frequency_hz,
                       const Ch2Options& opt);
-std::vector<Ch2PowerPoint> ch2_power_map(const ParamSet& base, const std::vector<double>& lags_deg,
+std::vector<Ch2PowerPoint> ch2_power_map(const Scenario& base, const std::vector<double>& lags_deg,
                                          const std::vector<double>& freqs_hz,
                                          const Ch2Options& opt);
-std::vector<Ch2BifPoint> ch2_bifurcation(const ParamSet& base, const std::vector<double>& freqs_hz,
+std::vector<Ch2BifPoint> ch2_bifurcation(const Scenario& base, const std::vector<double>& freqs_hz,
                                          const std::vector<double>& initial_angles,
                                          const Ch2Options& opt);
 

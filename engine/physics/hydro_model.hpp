@@ -45,6 +45,13 @@ struct PrescribedMotion {
   Vec3 v_dot = Vec3::Zero(), w_dot = Vec3::Zero();  // body-frame derivatives of v and w
 };
 
+// What a model remembers between steps besides its part of the state vector (e.g. the BIM's
+// added-mass history and its linear solver's stored factorization), as an immutable value the
+// State carries (State::hydro_memo). Models define their own subclass.
+struct HydroMemo {
+  virtual ~HydroMemo() = default;
+};
+
 class HydroModel {
  public:
   virtual ~HydroModel() = default;
@@ -61,6 +68,15 @@ class HydroModel {
   // Called once after every accepted step (caches, grid moves); default does nothing.
   virtual void on_step_accepted(const BodyKinematics& /*body*/, double* /*y*/) {}
 
+  // State honesty (docs/architecture.md "Model, state, workspace"): everything that affects the
+  // next step is either in the State or rebuilt from it. memo() is taken after every accepted
+  // step and stored in the State; restore() gets the pose and state vector of that step and its
+  // memo (null, or another model's: start afresh) when a State is set, and rebuilds every cache
+  // from them, so that a restored State continues bit for bit.
+  virtual std::shared_ptr<const HydroMemo> memo() const { return nullptr; }
+  virtual void restore(const BodyKinematics& /*body*/, const double* /*y*/,
+                       const HydroMemo* /*memo*/) {}
+
   // Models that impose the hull motion instead of integrating it.
   virtual bool prescribes_hull() const { return false; }
   virtual PrescribedMotion prescribed(double /*t*/) const { return {}; }
@@ -69,8 +85,5 @@ class HydroModel {
   virtual void fill_snapshot(const BodyKinematics& /*body*/, const double* /*y*/,
                              FrameSnapshot& /*snap*/) const {}
 };
-
-// Creates the model named by hydro.model. Throws InputError for an unknown or unusable model.
-std::unique_ptr<HydroModel> make_hydro_model(const Model& model);
 
 }  // namespace bs

@@ -38,7 +38,15 @@ static Vec3 v3(const std::vector<double>& a) {
   return Vec3(a[0], a[1], a[2]);
 }
 
-Model Model::build(const ParamSet& p, const std::string& source) {
+namespace {
+bool same_hull(const Scenario& a, const Scenario& b) {
+  for (const auto& spec : a.table().all())
+    if (spec.section() == "hull" && a.value(spec.key) != b.value(spec.key)) return false;
+  return true;
+}
+}  // namespace
+
+Model Model::build(const Scenario& p, const std::string& source, const Model* previous) {
   Model m;
   m.params = p;
   m.source = source;
@@ -85,6 +93,11 @@ Model Model::build(const ParamSet& p, const std::string& source) {
                        ": hull.inertia violates the triangle inequality of principal moments");
   }
   m.hull.inertia_cg = inertia;
+  if (previous && previous->hull.geometry && previous->source == source &&
+      same_hull(previous->params, p))
+    m.hull.geometry = previous->hull.geometry;
+  else
+    m.hull.geometry = std::make_shared<const geom::HullPanels>(geom::build_hull_panels(p, source));
 
   m.pendulum.enabled = p.flag("pendulum.enabled");
   m.pendulum.mass = p.real("pendulum.mass");

@@ -1,11 +1,13 @@
 // The immutable model of a run (ARCHITECTURE.md lesson 1): every parameter resolved into typed
-// values, built once from a validated ParamSet, passed as const for the whole run.
+// values, built once from a validated Scenario, passed as const for the whole run.
 #pragma once
 
+#include <memory>
 #include <string>
 
 #include "core/params.hpp"
 #include "core/types.hpp"
+#include "geometry/hull.hpp"
 #include "physics/waves.hpp"
 
 namespace bs {
@@ -20,6 +22,8 @@ struct HullProps {
   double mass = 0;
   Vec3 cg = Vec3::Zero();
   Mat3 inertia_cg = Mat3::Zero();  // about the CG, body axes
+  // The hull's panels (hydro models) and drawn triangles (snapshots), built once from [hull].
+  std::shared_ptr<const geom::HullPanels> geometry;
 };
 
 struct PendulumProps {
@@ -49,7 +53,7 @@ struct ExternalLoad {
 };
 
 struct Model {
-  ParamSet params;
+  Scenario params;
   std::string source;  // scenario file path (for messages)
   double gravity = 9.81, rho = 1000, depth = INFINITY;
   WaveSpec wave_spec;
@@ -74,8 +78,11 @@ struct Model {
 
   double total_mass() const { return hull.mass + (pendulum.enabled ? pendulum.mass : 0.0); }
 
-  // Validates cross-parameter rules; throws InputError naming the keys.
-  static Model build(const ParamSet& params, const std::string& source = "scenario");
+  // Validates cross-parameter rules; throws InputError naming the keys. `previous`: a model of
+  // the same run whose hull geometry is reused when every [hull] value is unchanged (a live
+  // parameter change does not read a mesh file again).
+  static Model build(const Scenario& params, const std::string& source = "scenario",
+                     const Model* previous = nullptr);
 };
 
 // Quaternion from roll, pitch, yaw (3-2-1: R = Rz(yaw) Ry(pitch) Rx(roll)) and back.

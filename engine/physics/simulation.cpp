@@ -6,7 +6,8 @@
 #include <stdexcept>
 
 #include "core/error.hpp"
-#include "physics/hull_surface.hpp"
+#include "physics/hydro_registry.hpp"
+#include "physics/integrator.hpp"
 
 namespace bs {
 
@@ -23,7 +24,11 @@ Simulation::Simulation(std::shared_ptr<const Model> model)
     : Simulation(model, make_hydro_model(*model)) {}
 
 Simulation::Simulation(std::shared_ptr<const Model> model, std::unique_ptr<HydroModel> hydro)
-    : model_(std::move(model)), hydro_(std::move(hydro)), dyn_(*model_), dt_(model_->dt) {
+    : model_(std::move(model)),
+      hydro_(std::move(hydro)),
+      dyn_(*model_),
+      clutch_(model_->pto, dyn_.has_pendulum()),
+      dt_(model_->dt) {
   init();
 }
 
@@ -54,26 +59,33 @@ void Simulation::init() {
   state_ = State{};
   state_.t = 0;
   state_.y = y;
-  state_.mode = ClutchMode::Free;
-  if (dyn_.has_pendulum() && m.pto.type == PtoType::Hysteresis) {
-    if (y[L::ETA_DOT] != 0) {
-      state_.mode = ClutchMode::Slipping;
-      state_.slip_dir = y[L::ETA_DOT] > 0 ? 1 : -1;
-    } else {
-      double tn = clutch_torque_needed(0.0, y);
-      if (std::abs(tn) <= m.pto.torque) {
-        state_.mode = ClutchMode::Locked;
-      } else {
-        state_.mode = ClutchMode::Slipping;
-        state_.slip_dir = tn > 0 ? -1 : 1;
-      }
-    }
-  }
-  if (m.hull.shape == "hemisphere")
-    hull_mesh_ = std::make_shared<SurfaceMesh>(
-        make_hemisphere_hull(m.hull.radius, m.hull.freeboard, 32, 16).triangles());
+  const ClutchState c =
+      clutch_.initial(y[L::ETA_DOT], [&] { return clutch_torque_needed(0.0, state_.y); });
+  state_.mode = c.mode;
+  state_.slip_dir = c.dir;
   segments_.clear();
-  state_.pto_torque = derivative(0.0, state_.y, state_.mode, state_.slip_dir).pto_torque;
+  state_.pto_torque = derivative(0.0, state_.y, c).pto_torque;
+  state_.hydro_memo = hydro_->memo();
+}
+
+void Simulation::set_state(const State& s) {
+  state_ = s;
+  segments_.clear();
+  next_k_ = -1;
+  hydro_->restore(kinematics(s.t, s.y), n_hydro_ ? s.y.data() + L::HYDRO : nullptr,
+                  s.hydro_memo.get());
+}
+
+void Simulation::adopt_state(State s) {
+  s.history.clear();  // derivatives of the other model: restart the multistep method
+  const double rate = s.y[L::ETA_DOT];
+  double hold = 0;
+  const ClutchState c =
+      clutch_.initial(rate, [&] { return hold = clutch_torque_needed(s.t, s.y); });
+  s.mode = c.mode;
+  s.slip_dir = c.dir;
+  s.pto_torque = clutch_.torque(c, rate, hold);
+  set_state(s);
 }
 
 BodyKinematics Simulation::kinematics(double t, const VecX& y) const {
@@ -101,7 +113,7 @@ void Simulation::normalize(VecX& y) const {
   y.segment<4>(L::Q).normalize();
 }
 
-Simulation::Eval Simulation::derivative(double t, const VecX& y, ClutchMode mode, int dir) {
+Simulation::Eval Simulation::derivative(double t, const VecX& y, const ClutchState& c) {
   const Model& m = *model_;
   Eval e;
   e.f = VecX::Zero(n_);
@@ -132,12 +144,10 @@ Simulation::Eval Simulation::derivative(double t, const VecX& y, ClutchMode mode
   Q.head<6>() += hy.wrench + fext;
 
   Vec7 nud = Vec7::Zero();
-  double T = 0;  // PTO torque on the pendulum (relative to the hull)
   const bool pend = dyn_.has_pendulum();
-  if (pend && mode != ClutchMode::Locked) {
-    if (m.pto.type == PtoType::Linear) T = -m.pto.damping * nu(6);
-    if (m.pto.type == PtoType::Hysteresis) T = -m.pto.torque * dir;
-  }
+  const ClutchMode mode = c.mode;
+  // PTO torque on the pendulum (relative to the hull); the holding torque while locked.
+  double T = mode == ClutchMode::Locked ? 0.0 : clutch_.free_torque(c, nu(6));
   if (prescribed) {
     nud.head<3>() = pm.v_dot;
     nud.segment<3>(3) = pm.w_dot;
@@ -189,21 +199,25 @@ Simulation::Eval Simulation::derivative(double t, const VecX& y, ClutchMode mode
 double Simulation::clutch_torque_needed(double t, const VecX& y) {
   VecX y0 = y;
   y0[L::ETA_DOT] = 0.0;
-  return derivative(t, y0, ClutchMode::Locked, 0).hold_torque;
+  return derivative(t, y0, {ClutchMode::Locked, 0}).hold_torque;
 }
 
-VecX Simulation::rk4(double t, const VecX& y, double h, ClutchMode mode, int dir) {
-  const VecX k1 = derivative(t, y, mode, dir).f;
-  VecX y2 = y + 0.5 * h * k1;
-  const VecX k2 = derivative(t + 0.5 * h, y2, mode, dir).f;
-  VecX y3 = y + 0.5 * h * k2;
-  const VecX k3 = derivative(t + 0.5 * h, y3, mode, dir).f;
-  VecX y4 = y + h * k3;
-  const VecX k4 = derivative(t + h, y4, mode, dir).f;
-  VecX out = y + h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
+VecX Simulation::rk4(double t, const VecX& y, double h, const ClutchState& c) {
+  VecX out = rk4_step([&](double tt, const VecX& yy) { return derivative(tt, yy, c).f; }, t, y, h);
   normalize(out);
   apply_prescribed(t + h, out);
   return out;
+}
+
+VecX Simulation::propose(double t, const VecX& y, double h, const ClutchState& c, bool full_step) {
+  const auto& H = state_.history;
+  if (model_->integrator == Integrator::AB4 && full_step && H.size() >= 4) {
+    VecX y1 = ab4_step(y, h, H);
+    normalize(y1);
+    apply_prescribed(t + h, y1);
+    return y1;
+  }
+  return rk4(t, y, h, c);
 }
 
 void Simulation::commit(double t0, const VecX& y0, const Eval& e0, double t1, const VecX& y1,
@@ -211,49 +225,54 @@ void Simulation::commit(double t0, const VecX& y0, const Eval& e0, double t1, co
   segments_.push_back(Segment{t0, t1, y0, e0.f, y1, e1.f, e0.pto_torque, e1.pto_torque});
 }
 
+double Simulation::locate_switch(double t, const VecX& y, const Eval& e0, double h, const Eval& e1,
+                                 const ClutchState& c, VecX& ys, Eval& es) {
+  auto g = [&](const VecX& yy, const Eval& ee) {
+    return clutch_.event(c, yy[L::ETA_DOT], ee.hold_torque);
+  };
+  auto probe = [&](double tau) {
+    ys = rk4(t, y, tau, c);
+    es = derivative(t + tau, ys, c);
+    return g(ys, es);
+  };
+  const double ga = std::max(g(y, e0), 1e-300), gb = g(ys, e1);  // ys = the step's end
+  return locate_event(probe, ga, h, gb, 1e-10 * dt_, 1e-13 * (1 + model_->pto.torque));
+}
+
+ClutchState Simulation::switch_mode(double t, VecX& y, const ClutchState& c,
+                                    const Eval& at_switch) {
+  if (c.mode == ClutchMode::Slipping) {
+    y[L::ETA_DOT] = 0.0;
+    return clutch_.after_stop(clutch_torque_needed(t, y));
+  }
+  return clutch_.after_breakaway(at_switch.hold_torque);
+}
+
+// One solver step: propose, check for a clutch event, split the step at located events (at most
+// kMaxEventsPerStep), then hand the accepted state to the hydro model.
 void Simulation::step() {
-  const Model& m = *model_;
   const double h = dt_;
   const double t_end = state_.t + h;
   segments_.clear();
   double t = state_.t;
   VecX y = state_.y;
-  ClutchMode mode = state_.mode;
-  int dir = state_.slip_dir;
+  ClutchState c{state_.mode, state_.slip_dir};
   Eval e_t;
   if (!state_.history.empty()) {
     e_t.f = state_.history.back();  // f at the current state, kept from the last step
     e_t.pto_torque = state_.pto_torque;
     e_t.hold_torque = state_.pto_torque;
   } else {
-    e_t = derivative(t, y, mode, dir);
+    e_t = derivative(t, y, c);
   }
-  const bool hysteresis = dyn_.has_pendulum() && m.pto.type == PtoType::Hysteresis;
   int events = 0;
   bool full_step = true;
-
   while (t < t_end - 1e-12 * h) {
     const double hh = t_end - t;
-    VecX y1;
-    const auto& H = state_.history;
-    if (m.integrator == Integrator::AB4 && full_step && H.size() >= 4) {
-      // y_{n+1} = y_n + h/24 (55 f_n - 59 f_{n-1} + 37 f_{n-2} - 9 f_{n-3})
-      const size_t n = H.size();
-      y1 = y + hh / 24.0 * (55.0 * H[n - 1] - 59.0 * H[n - 2] + 37.0 * H[n - 3] - 9.0 * H[n - 4]);
-      normalize(y1);
-      apply_prescribed(t + hh, y1);
-    } else {
-      y1 = rk4(t, y, hh, mode, dir);
-    }
-    Eval e1 = derivative(t + hh, y1, mode, dir);
-
-    // Clutch events: slipping rate crosses zero, or the holding torque exceeds the clutch.
-    auto event_fn = [&](const VecX& yy, const Eval& ee) -> double {
-      if (mode == ClutchMode::Slipping) return yy[L::ETA_DOT] * dir;
-      return m.pto.torque - std::abs(ee.hold_torque);
-    };
-    const bool event = hysteresis && events < kMaxEventsPerStep && mode != ClutchMode::Free &&
-                       event_fn(y1, e1) < 0;
+    const VecX y1 = propose(t, y, hh, c, full_step);
+    const Eval e1 = derivative(t + hh, y1, c);
+    const bool event = clutch_.has_events(c) && events < kMaxEventsPerStep &&
+                       clutch_.event(c, y1[L::ETA_DOT], e1.hold_torque) < 0;
     if (!event) {
       commit(t, y, e_t, t + hh, y1, e1);
       t += hh;
@@ -261,66 +280,30 @@ void Simulation::step() {
       e_t = e1;
       break;
     }
-    // Locate the switching time tau in (0, hh] (Illinois regula falsi on RK4 sub-steps).
-    double a = 0, b = hh;
-    double fa = std::max(event_fn(y, e_t), 1e-300), fb = event_fn(y1, e1);
-    int side = 0;
     VecX yc = y1;
     Eval ec = e1;
-    double c = b;
-    for (int it = 0; it < 40; ++it) {
-      c = (a * fb - b * fa) / (fb - fa);
-      if (!(c > a && c < b)) c = 0.5 * (a + b);
-      yc = rk4(t, y, c, mode, dir);
-      ec = derivative(t + c, yc, mode, dir);
-      const double fc = event_fn(yc, ec);
-      if (fc < 0) {
-        b = c;
-        fb = fc;
-        if (side == -1) fa *= 0.5;
-        side = -1;
-      } else {
-        a = c;
-        fa = fc;
-        if (side == 1) fb *= 0.5;
-        side = 1;
-      }
-      if (b - a < 1e-10 * h || std::abs(fc) < 1e-13 * (1 + m.pto.torque)) break;
-    }
-    // Commit up to the switch, then change mode.
-    commit(t, y, e_t, t + c, yc, ec);
-    t += c;
+    const double tau = locate_switch(t, y, e_t, hh, e1, c, yc, ec);
+    commit(t, y, e_t, t + tau, yc, ec);  // up to the switch, then change mode
+    t += tau;
     y = yc;
     ++events;
-    if (mode == ClutchMode::Slipping) {
-      y[L::ETA_DOT] = 0.0;
-      const double tn = clutch_torque_needed(t, y);
-      if (std::abs(tn) <= m.pto.torque) {
-        mode = ClutchMode::Locked;
-        dir = 0;
-      } else {
-        dir = tn > 0 ? -1 : 1;
-      }
-    } else {
-      const double tn = ec.hold_torque;
-      mode = ClutchMode::Slipping;
-      dir = tn > 0 ? -1 : 1;
-    }
-    e_t = derivative(t, y, mode, dir);
+    c = switch_mode(t, y, c, ec);
+    e_t = derivative(t, y, c);
     state_.history.clear();
     full_step = false;
   }
   if (!full_step) state_.history.clear();
   state_.t = t_end;
   state_.y = y;
-  state_.mode = mode;
-  state_.slip_dir = dir;
+  state_.mode = c.mode;
+  state_.slip_dir = c.dir;
   state_.history.push_back(e_t.f);
   if (state_.history.size() > 4) state_.history.erase(state_.history.begin());
   state_.pto_torque = e_t.pto_torque;
   ++state_.step;
   hydro_->on_step_accepted(kinematics(state_.t, state_.y),
                            n_hydro_ ? state_.y.data() + L::HYDRO : nullptr);
+  state_.hydro_memo = hydro_->memo();
 }
 
 VecX Simulation::interpolate(double t, double* torque) const {
@@ -426,7 +409,7 @@ FrameSnapshot Simulation::snapshot_at(double t) const {
   const BodyKinematics kin = kinematics(t, y);
   s.position = kin.position;
   s.orientation = kin.orientation;
-  s.hull = hull_mesh_;
+  s.hull = m.hull.geometry ? m.hull.geometry->drawn : nullptr;
   s.hull_radius = m.hull.radius;
   s.pendulum = dyn_.has_pendulum();
   if (s.pendulum) {

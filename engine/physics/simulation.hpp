@@ -8,14 +8,13 @@
 #include <memory>
 #include <vector>
 
+#include "physics/clutch.hpp"
 #include "physics/dynamics.hpp"
 #include "physics/hydro_model.hpp"
 #include "physics/model.hpp"
-#include "physics/snapshot.hpp"
+#include "scene/snapshot.hpp"
 
 namespace bs {
-
-enum class ClutchMode { Free, Locked, Slipping };
 
 // Everything that changes during a run. Saving and restoring a State reproduces a run exactly
 // (the AB4 history is part of it).
@@ -27,6 +26,7 @@ struct State {
   std::vector<VecX> history;  // derivatives at the last grid points, newest (= now) last
   double pto_torque = 0;      // PTO torque at the current state
   long step = 0;
+  std::shared_ptr<const HydroMemo> hydro_memo;  // the hydro model's memory (HydroModel::memo)
 };
 
 // Offsets into State::y.
@@ -59,11 +59,13 @@ class Simulation {
 
   const Model& model() const { return *model_; }
   const State& state() const { return state_; }
-  void set_state(const State& s) {
-    state_ = s;
-    segments_.clear();
-    next_k_ = -1;
-  }
+  // Continue from a State of this run (saved earlier): bit for bit the same continuation. The
+  // hydro model rebuilds what it keeps besides the State (HydroModel::restore).
+  void set_state(const State& s);
+  // Continue from the State of a run of another Model (a live parameter change): the multistep
+  // history restarts and the clutch mode is re-evaluated for this model's PTO (slipping stays
+  // slipping; locked stays locked only if the holding torque is within the new limit).
+  void adopt_state(State s);
   HydroModel& hydro() { return *hydro_; }
   const Dynamics& dynamics() const { return dyn_; }
   double time() const { return state_.t; }
@@ -103,8 +105,16 @@ class Simulation {
   };
 
   void init();
-  Eval derivative(double t, const VecX& y, ClutchMode mode, int dir);
-  VecX rk4(double t, const VecX& y, double h, ClutchMode mode, int dir);
+  Eval derivative(double t, const VecX& y, const ClutchState& c);
+  VecX rk4(double t, const VecX& y, double h, const ClutchState& c);
+  // One step from (t, y) to t + h in mode c: AB4 when the history allows, else RK4.
+  VecX propose(double t, const VecX& y, double h, const ClutchState& c, bool full_step);
+  // Locate the clutch event inside (t, t + h] (ys holds the step's end on entry); returns the
+  // time from t and, in ys and es, the state and derivative there.
+  double locate_switch(double t, const VecX& y, const Eval& e0, double h, const Eval& e1,
+                       const ClutchState& c, VecX& ys, Eval& es);
+  // The mode after the event at (t, y) and the derivative there.
+  ClutchState switch_mode(double t, VecX& y, const ClutchState& c, const Eval& at_switch);
   void normalize(VecX& y) const;
   void apply_prescribed(double t, VecX& y) const;
   VecX interpolate(double t, double* torque) const;
@@ -114,11 +124,11 @@ class Simulation {
   std::shared_ptr<const Model> model_;
   std::unique_ptr<HydroModel> hydro_;
   Dynamics dyn_;
+  ClutchPolicy clutch_;
   State state_;
   double dt_;
   int n_hydro_ = 0, marker_offset_ = 0, n_ = 0;
   std::vector<Segment> segments_;  // pieces of the last accepted step
-  std::shared_ptr<SurfaceMesh> hull_mesh_;
   double sample_rate_ = 0;
   long next_k_ = -1;
 };

@@ -25,7 +25,6 @@ add_custom_command(
   COMMENT "Generating the glad OpenGL 3.3 core loader")
 add_library(buoyscope_glad STATIC ${glad_dir}/src/gl.c)
 target_include_directories(buoyscope_glad SYSTEM PUBLIC ${glad_dir}/include)
-set_target_properties(buoyscope_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # Shaders embedded into the library (found independent of the working directory).
 file(GLOB shader_files CONFIGURE_DEPENDS ${BUOYSCOPE_SOURCE_DIR}/shaders/*.glsl
@@ -55,5 +54,5 @@ add_library(buoyscope_render STATIC ${render_sources} ${shader_cpp})
 add_library(buoyscope::render ALIAS buoyscope_render)
 target_include_directories(buoyscope_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(buoyscope_render
-  PUBLIC buoyscope_physics buoyscope_glad
+  PUBLIC buoyscope_scene buoyscope_core buoyscope_glad
   PRIVATE buoyscope_imgui_gl3 PkgConfig::OSMESA buoyscope_warnings)

@@ -38,7 +38,7 @@ CameraSpec camera_preset(const std::string& name, double R) {
   return c;
 }
 
-CameraSpec camera_from_params(const ParamSet& p, double R) {
+CameraSpec camera_from_params(const Scenario& p, double R) {
   CameraSpec c = camera_preset(p.text("render.camera.preset"), R);
   // A key overrides the preset when its value differs from the declared default (so that a
   // resolved scenario file, which lists every key, keeps the preset's camera).

@@ -31,7 +31,7 @@ CameraSpec camera_preset(const std::string& name, double hull_radius);
 
 // Camera from [render.camera]: the preset's values, each replaced by a key whose value differs
 // from its declared default (render.camera.target/azimuth_deg/elevation_deg/distance/fov_deg).
-CameraSpec camera_from_params(const ParamSet& p, double hull_radius);
+CameraSpec camera_from_params(const Scenario& p, double hull_radius);
 
 struct View {
   Mat4f view, proj;

@@ -4,7 +4,7 @@
 // (deterministic frames; ImGui sizes auto-fit windows from the previous frame).
 #pragma once
 
-#include "physics/snapshot.hpp"
+#include "scene/snapshot.hpp"
 
 struct ImGuiContext;
 

@@ -14,7 +14,7 @@
 
 namespace bs::render {
 
-RenderOptions RenderOptions::from_params(const ParamSet& p, double hull_radius) {
+RenderOptions RenderOptions::from_params(const Scenario& p, double hull_radius) {
   RenderOptions o;
   o.width = static_cast<int>(p.integer("render.width"));
   o.height = static_cast<int>(p.integer("render.height"));
@@ -256,120 +256,125 @@ struct Renderer::Impl {
     profile = hull_profile(*s.hull);
   }
 
-  // Near-field surface (snapshot free surface or incident grid), its wireframe/points, and the
-  // far field from the near field's boundary loop outward.
-  void build_surface(const FrameSnapshot& s, const RenderOptions& o, double fade_end,
-                     Vec2& centre) {
+  // Geometry of the near field: vertices (position, normal, elevation), triangle indices, the
+  // wireframe segments, node and source points and the boundary loop (counter-clockwise) from
+  // which the far field grows.
+  struct NearField {
     std::vector<float> v, lines, pts, src;
     std::vector<unsigned> idx;
-    std::vector<Vec2> loop;  // boundary, counter-clockwise
-    const double R = s.hull_radius > 0 ? s.hull_radius : 0.25;
-    const auto& fs = s.free_surface;
-    if (!fs.nodes.empty()) {
-      const size_t n = fs.nodes.size();
-      std::vector<Vec3> p(n), nrm(n, Vec3::Zero());
-      for (size_t i = 0; i < n; ++i) {
-        const double de = i < fs.disturbance_eta.size() ? fs.disturbance_eta[i] : 0.0;
-        p[i] = fs.nodes[i] + Vec3(0, 0, de);
-      }
-      std::vector<std::array<int, 3>> tris = fs.triangles;
-      if (tris.empty() && fs.nx > 1 && fs.ny > 1)
-        for (int j = 0; j + 1 < fs.ny; ++j)
-          for (int i = 0; i + 1 < fs.nx; ++i) {
-            const int a = j * fs.nx + i;
-            tris.push_back({a, a + 1, a + fs.nx + 1});
-            tris.push_back({a, a + fs.nx + 1, a + fs.nx});
-          }
-      for (const auto& t : tris) {
-        const Vec3 c = (p[t[1]] - p[t[0]]).cross(p[t[2]] - p[t[0]]);
-        const Vec3 up = c.z() < 0 ? Vec3(-c) : c;
-        for (int k = 0; k < 3; ++k) nrm[t[k]] += up;
-      }
-      Vec2 lo(1e300, 1e300), hi(-1e300, -1e300);
-      for (size_t i = 0; i < n; ++i) {
-        push(v, p[i]);
-        push(v, nrm[i].norm() > 0 ? Vec3(nrm[i].normalized()) : Vec3(Vec3::UnitZ()));
-        v.push_back(static_cast<float>(p[i].z()));
-        push(pts, p[i] + Vec3(0, 0, 1e-3 * R));
-        lo = lo.cwiseMin(p[i].head<2>());
-        hi = hi.cwiseMax(p[i].head<2>());
-      }
-      std::map<std::pair<int, int>, bool> edges;
-      for (const auto& t : tris) {
-        for (int k = 0; k < 3; ++k) {
-          idx.push_back(static_cast<unsigned>(t[k]));
-          int a = t[k], b = t[(k + 1) % 3];
-          if (a > b) std::swap(a, b);
-          if (edges.emplace(std::make_pair(a, b), true).second) {
-            push(lines, p[a]);
-            push(lines, p[b]);
-          }
-        }
-      }
-      for (const auto& q : fs.sources) push(src, q);
-      centre = 0.5 * (lo + hi);
-      const int m = 64;
-      for (int side = 0; side < 4; ++side)
-        for (int i = 0; i < m; ++i) {
-          const double f = static_cast<double>(i) / m;
-          const Vec2 c[4] = {
-              {lo.x(), lo.y()}, {hi.x(), lo.y()}, {hi.x(), hi.y()}, {lo.x(), hi.y()}};
-          loop.push_back(c[side] + f * (c[(side + 1) % 4] - c[side]));
-        }
-    } else {
-      const double lambda = s.waves.k > 0 ? 2 * kPi / s.waves.k : 4 * R;
-      const double L =
-          o.surface_half_width > 0 ? o.surface_half_width : std::max(4 * R, 0.5 * lambda);
-      const int nc = std::max(2, o.surface_cells);
-      const double h = 2 * L / nc;
-      // Fixed Eulerian grid: centre snapped to the cell size under the hull.
-      centre = Vec2(std::round(s.position.x() / h) * h, std::round(s.position.y() / h) * h);
-      const int n = nc + 1;
-      std::vector<Vec3> p(static_cast<size_t>(n) * n);
-      for (int j = 0; j < n; ++j)
-        for (int i = 0; i < n; ++i) {
-          const double x = centre.x() - L + i * h, y = centre.y() - L + j * h;
-          const double arg = s.waves.k * (s.waves.direction.x() * x + s.waves.direction.y() * y) -
-                             s.waves.omega * s.waves.t;
-          const double eta = s.waves.amplitude * std::cos(arg);
-          const Vec2 g = -s.waves.amplitude * s.waves.k * std::sin(arg) * s.waves.direction;
-          const Vec3 q(x, y, eta);
-          p[static_cast<size_t>(j * n + i)] = q;
-          push(v, q);
-          push(v, Vec3(-g.x(), -g.y(), 1).normalized());
-          v.push_back(static_cast<float>(eta));
-          push(pts, q + Vec3(0, 0, 1e-3 * R));
-        }
-      for (int j = 0; j < nc; ++j)
-        for (int i = 0; i < nc; ++i) {
-          const unsigned a = static_cast<unsigned>(j * n + i);
-          idx.insert(idx.end(), {a, a + 1, a + n + 1, a, a + n + 1, a + n});
-        }
-      for (int j = 0; j < n; ++j)
-        for (int i = 0; i < n; ++i) {
-          const auto& a = p[static_cast<size_t>(j * n + i)];
-          if (i + 1 < n) {
-            push(lines, a);
-            push(lines, p[static_cast<size_t>(j * n + i + 1)]);
-          }
-          if (j + 1 < n) {
-            push(lines, a);
-            push(lines, p[static_cast<size_t>((j + 1) * n + i)]);
-          }
-        }
-      auto at = [&](int i, int j) { return p[static_cast<size_t>(j * n + i)].head<2>(); };
-      for (int i = 0; i < nc; ++i) loop.push_back(at(i, 0));
-      for (int j = 0; j < nc; ++j) loop.push_back(at(nc, j));
-      for (int i = nc; i > 0; --i) loop.push_back(at(i, nc));
-      for (int j = nc; j > 0; --j) loop.push_back(at(0, j));
-    }
-    near.upload(v, idx);
-    wire.upload(lines);
-    nodes.upload(pts);
-    sources.upload(src);
+    std::vector<Vec2> loop;
+    Vec2 centre = Vec2::Zero();
+  };
 
-    // Far field: rings scaled geometrically from the boundary loop out to ~3 km; fine rings
-    // (cells about as long as wide) up to where the shader has faded the waves out, then coarse.
+  // The snapshot's free surface (source mesh of a BIM run): nodes lifted by the disturbance.
+  static void near_from_free_surface(const FrameSnapshot& s, double R, NearField& nf) {
+    const auto& fs = s.free_surface;
+    const size_t n = fs.nodes.size();
+    std::vector<Vec3> p(n), nrm(n, Vec3::Zero());
+    for (size_t i = 0; i < n; ++i) {
+      const double de = i < fs.disturbance_eta.size() ? fs.disturbance_eta[i] : 0.0;
+      p[i] = fs.nodes[i] + Vec3(0, 0, de);
+    }
+    std::vector<std::array<int, 3>> tris = fs.triangles;
+    if (tris.empty() && fs.nx > 1 && fs.ny > 1)
+      for (int j = 0; j + 1 < fs.ny; ++j)
+        for (int i = 0; i + 1 < fs.nx; ++i) {
+          const int a = j * fs.nx + i;
+          tris.push_back({a, a + 1, a + fs.nx + 1});
+          tris.push_back({a, a + fs.nx + 1, a + fs.nx});
+        }
+    for (const auto& t : tris) {
+      const Vec3 c = (p[t[1]] - p[t[0]]).cross(p[t[2]] - p[t[0]]);
+      const Vec3 up = c.z() < 0 ? Vec3(-c) : c;
+      for (int k = 0; k < 3; ++k) nrm[t[k]] += up;
+    }
+    Vec2 lo(1e300, 1e300), hi(-1e300, -1e300);
+    for (size_t i = 0; i < n; ++i) {
+      push(nf.v, p[i]);
+      push(nf.v, nrm[i].norm() > 0 ? Vec3(nrm[i].normalized()) : Vec3(Vec3::UnitZ()));
+      nf.v.push_back(static_cast<float>(p[i].z()));
+      push(nf.pts, p[i] + Vec3(0, 0, 1e-3 * R));
+      lo = lo.cwiseMin(p[i].head<2>());
+      hi = hi.cwiseMax(p[i].head<2>());
+    }
+    std::map<std::pair<int, int>, bool> edges;
+    for (const auto& t : tris) {
+      for (int k = 0; k < 3; ++k) {
+        nf.idx.push_back(static_cast<unsigned>(t[k]));
+        int a = t[k], b = t[(k + 1) % 3];
+        if (a > b) std::swap(a, b);
+        if (edges.emplace(std::make_pair(a, b), true).second) {
+          push(nf.lines, p[a]);
+          push(nf.lines, p[b]);
+        }
+      }
+    }
+    for (const auto& q : fs.sources) push(nf.src, q);
+    nf.centre = 0.5 * (lo + hi);
+    const int m = 64;
+    for (int side = 0; side < 4; ++side)
+      for (int i = 0; i < m; ++i) {
+        const double f = static_cast<double>(i) / m;
+        const Vec2 c[4] = {{lo.x(), lo.y()}, {hi.x(), lo.y()}, {hi.x(), hi.y()}, {lo.x(), hi.y()}};
+        nf.loop.push_back(c[side] + f * (c[(side + 1) % 4] - c[side]));
+      }
+  }
+
+  // No free-surface solution: a fixed Eulerian grid of the incident wave, centre snapped to the
+  // cell size under the hull.
+  static void near_from_incident(const FrameSnapshot& s, const RenderOptions& o, double R,
+                                 NearField& nf) {
+    const double lambda = s.waves.k > 0 ? 2 * kPi / s.waves.k : 4 * R;
+    const double L =
+        o.surface_half_width > 0 ? o.surface_half_width : std::max(4 * R, 0.5 * lambda);
+    const int nc = std::max(2, o.surface_cells);
+    const double h = 2 * L / nc;
+    nf.centre = Vec2(std::round(s.position.x() / h) * h, std::round(s.position.y() / h) * h);
+    const int n = nc + 1;
+    std::vector<Vec3> p(static_cast<size_t>(n) * n);
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const double x = nf.centre.x() - L + i * h, y = nf.centre.y() - L + j * h;
+        const double arg = s.waves.k * (s.waves.direction.x() * x + s.waves.direction.y() * y) -
+                           s.waves.omega * s.waves.t;
+        const double eta = s.waves.amplitude * std::cos(arg);
+        const Vec2 g = -s.waves.amplitude * s.waves.k * std::sin(arg) * s.waves.direction;
+        const Vec3 q(x, y, eta);
+        p[static_cast<size_t>(j * n + i)] = q;
+        push(nf.v, q);
+        push(nf.v, Vec3(-g.x(), -g.y(), 1).normalized());
+        nf.v.push_back(static_cast<float>(eta));
+        push(nf.pts, q + Vec3(0, 0, 1e-3 * R));
+      }
+    for (int j = 0; j < nc; ++j)
+      for (int i = 0; i < nc; ++i) {
+        const unsigned a = static_cast<unsigned>(j * n + i);
+        nf.idx.insert(nf.idx.end(), {a, a + 1, a + n + 1, a, a + n + 1, a + n});
+      }
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const auto& a = p[static_cast<size_t>(j * n + i)];
+        if (i + 1 < n) {
+          push(nf.lines, a);
+          push(nf.lines, p[static_cast<size_t>(j * n + i + 1)]);
+        }
+        if (j + 1 < n) {
+          push(nf.lines, a);
+          push(nf.lines, p[static_cast<size_t>((j + 1) * n + i)]);
+        }
+      }
+    auto at = [&](int i, int j) { return p[static_cast<size_t>(j * n + i)].head<2>(); };
+    for (int i = 0; i < nc; ++i) nf.loop.push_back(at(i, 0));
+    for (int j = 0; j < nc; ++j) nf.loop.push_back(at(nc, j));
+    for (int i = nc; i > 0; --i) nf.loop.push_back(at(i, nc));
+    for (int j = nc; j > 0; --j) nf.loop.push_back(at(0, j));
+  }
+
+  // Far field: rings scaled geometrically from the boundary loop out to ~3 km; fine rings (cells
+  // about as long as wide) while the waves still displace the surface, then rings with a quarter
+  // of the points (the surface is flat there, so the T-junctions of the transition leave no gaps)
+  // growing fast: far fewer tiny triangles to rasterize. Rebuilt only when the loop moved.
+  void build_far_field(const std::vector<Vec2>& loop, const Vec2& centre, double fade_end) {
     std::vector<float> key;
     for (const auto& q : loop) {
       key.push_back(static_cast<float>(q.x()));
@@ -398,9 +403,6 @@ struct Renderer::Impl {
         fi.insert(fi.end(), {a, b, d, a, d, c});
       }
     };
-    // Fine rings (cells about as long as wide) while the waves still displace the surface, then
-    // rings with a quarter of the points (the surface is flat there, so the T-junctions of the
-    // transition leave no gaps) growing fast out to ~3 km: far fewer tiny triangles to rasterize.
     const double g_fine = 1.0 + 2 * kPi / static_cast<double>(m);
     double scale = 1;
     unsigned prev = 0;
@@ -435,31 +437,36 @@ struct Renderer::Impl {
     far.upload(fv, fi);
   }
 
-  void draw(const FrameSnapshot& s, const View& view, const RenderOptions& o, int w, int h) {
-    update_hull(s);
-    glViewport(0, 0, w, h);
-    glDisable(GL_CULL_FACE);
-    glDisable(GL_BLEND);
-    glDisable(GL_SCISSOR_TEST);
-    glDepthMask(GL_TRUE);
-    glClearColor(0, 0, 0, 1);
-    glClearDepth(1.0);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-    const Mat4f vp = view.view_proj();
+  // Near field (snapshot free surface or incident grid) with its wireframe and points, and the
+  // far field from the near field's boundary outward; returns the near field's centre.
+  Vec2 build_surface(const FrameSnapshot& s, const RenderOptions& o, double fade_end) {
     const double R = s.hull_radius > 0 ? s.hull_radius : 0.25;
+    NearField nf;
+    if (!s.free_surface.nodes.empty())
+      near_from_free_surface(s, R, nf);
+    else
+      near_from_incident(s, o, R, nf);
+    near.upload(nf.v, nf.idx);
+    wire.upload(nf.lines);
+    nodes.upload(nf.pts);
+    sources.upload(nf.src);
+    build_far_field(nf.loop, nf.centre, fade_end);
+    return nf.centre;
+  }
 
-    // Sky and deep-sea background.
+  // Sky and deep-sea background (one full-screen triangle, no depth).
+  void draw_background(const FrameSnapshot& s, const View& view, const Mat4f& vp) {
     glDisable(GL_DEPTH_TEST);
     set_common(sky, s, view, false);
     sky.set("u_inv_view_proj", Mat4f(vp.inverse()));
     glBindVertexArray(empty_vao);
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glBindVertexArray(0);
+  }
 
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LEQUAL);
-
-    // Pendulum (shaft, hub, arm, bob) and tracer markers.
+  // Pendulum (shaft, hub, arm, bob) and tracer markers.
+  void draw_pendulum_and_markers(const FrameSnapshot& s, const View& view, const Mat4f& vp,
+                                 double R) {
     set_common(lit, s, view, false);
     lit.set("u_view_proj", vp);
     lit.set("u_cut", 0);
@@ -477,53 +484,60 @@ struct Renderer::Impl {
       draw_sphere(s.pendulum_bob, std::clamp(rb, 0.08 * R, 0.3 * R), Vec3(0.80, 0.10, 0.06));
     }
     for (const auto& m : s.markers) draw_sphere(m, 0.06 * R, Vec3(0.95, 0.60, 0.05));
+  }
 
-    // Hull.
-    const bool transparent = o.hull_style == "transparent";
-    auto hull_pass = [&](int wet_pass, float alpha) {
-      if (!s.hull) return;
-      lit.set("u_wet_tint", 1);
-      lit.set("u_wet_pass", wet_pass);
-      lit.set("u_color_wet", Vec3(0.62, 0.12, 0.07));
-      lit.set("u_color_inside", Vec3(0.50, 0.50, 0.48));
-      const Mat4f model = translate_rotate(s.position, s.orientation.toRotationMatrix());
-      if (alpha < 1) {
-        glEnable(GL_BLEND);
-        glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
-        glDepthMask(GL_FALSE);
-        glEnable(GL_CULL_FACE);
-        glCullFace(GL_FRONT);
-        draw_lit(hull, model, kTopside, alpha, 32.0f);
-        glCullFace(GL_BACK);
-        draw_lit(hull, model, kTopside, alpha, 32.0f);
-        glDisable(GL_CULL_FACE);
-        glDepthMask(GL_TRUE);
-        glDisable(GL_BLEND);
-      } else {
-        draw_lit(hull, model, kTopside, 1.0f, 32.0f);
-      }
-      lit.set("u_wet_tint", 0);
-      lit.set("u_wet_pass", 0);
-      lit.set("u_cut", 0);
-    };
-    if (transparent) {
-      hull_pass(1, 0.38f);
+  // One pass over the hull: wet_pass 0 everything, 1 the wetted part, 2 the dry part; alpha < 1
+  // blends both faces (back first).
+  void hull_pass(const FrameSnapshot& s, int wet_pass, float alpha) {
+    if (!s.hull) return;
+    lit.set("u_wet_tint", 1);
+    lit.set("u_wet_pass", wet_pass);
+    lit.set("u_color_wet", Vec3(0.62, 0.12, 0.07));
+    lit.set("u_color_inside", Vec3(0.50, 0.50, 0.48));
+    const Mat4f model = translate_rotate(s.position, s.orientation.toRotationMatrix());
+    if (alpha < 1) {
+      glEnable(GL_BLEND);
+      glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+      glDepthMask(GL_FALSE);
+      glEnable(GL_CULL_FACE);
+      glCullFace(GL_FRONT);
+      draw_lit(hull, model, kTopside, alpha, 32.0f);
+      glCullFace(GL_BACK);
+      draw_lit(hull, model, kTopside, alpha, 32.0f);
+      glDisable(GL_CULL_FACE);
+      glDepthMask(GL_TRUE);
+      glDisable(GL_BLEND);
     } else {
-      if (o.hull_style == "cutaway") {
-        const Vec3 to_eye = (view.eye - s.position).normalized();
-        lit.set("u_cut", 1);
-        lit.set("u_cut_center", s.position);
-        lit.set("u_cut_dir", to_eye);
-        lit.set("u_cut_cos", std::cos(50 * kDegToRad));
-        lit.set("u_cut_deck", to_eye.dot(s.orientation * Vec3::UnitZ()) > 0.6 ? 1 : 0);
-      }
-      hull_pass(0, 1.0f);
+      draw_lit(hull, model, kTopside, 1.0f, 32.0f);
     }
+    lit.set("u_wet_tint", 0);
+    lit.set("u_wet_pass", 0);
+    lit.set("u_cut", 0);
+  }
 
-    // Water: near field coloured by elevation, far field to the horizon.
-    Vec2 centre;
+  // The hull, opaque or with the wedge facing the camera cut away (transparent: its wetted part;
+  // the dry part comes after the water).
+  void draw_hull(const FrameSnapshot& s, const View& view, const RenderOptions& o) {
+    if (o.hull_style == "transparent") {
+      hull_pass(s, 1, 0.38f);
+      return;
+    }
+    if (o.hull_style == "cutaway") {
+      const Vec3 to_eye = (view.eye - s.position).normalized();
+      lit.set("u_cut", 1);
+      lit.set("u_cut_center", s.position);
+      lit.set("u_cut_dir", to_eye);
+      lit.set("u_cut_cos", std::cos(50 * kDegToRad));
+      lit.set("u_cut_deck", to_eye.dot(s.orientation * Vec3::UnitZ()) > 0.6 ? 1 : 0);
+    }
+    hull_pass(s, 0, 1.0f);
+  }
+
+  // Water: near field coloured by elevation, far field to the horizon (translucent).
+  void draw_water(const FrameSnapshot& s, const View& view, const RenderOptions& o, const Mat4f& vp,
+                  double R) {
     const double lambda = s.waves.k > 0 ? 2 * kPi / s.waves.k : 1.0;
-    build_surface(s, o, 4 * lambda, centre);
+    const Vec2 centre = build_surface(s, o, 4 * lambda);
     const double scale = std::max({s.wave_amplitude, s.waves.amplitude, 0.05 * R});
     glEnable(GL_BLEND);
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
@@ -543,33 +557,52 @@ struct Renderer::Impl {
     water.set("u_alpha", 0.80f);
     far.draw(GL_TRIANGLES);
     glDisable(GL_POLYGON_OFFSET_FILL);
+  }
 
-    // Source mesh: wireframe, nodes and source points.
-    if (o.wireframe) {
-      glDepthMask(GL_FALSE);
-      set_common(line, s, view, true);
-      line.set("u_view_proj", vp);
-      line.set("u_round", 0);
-      line.set("u_color", 0.85f, 0.93f, 1.0f, 0.20f);
-      wire.draw(GL_LINES);
-      glEnable(GL_PROGRAM_POINT_SIZE);
-      line.set("u_round", 1);
-      line.set("u_point_size", static_cast<float>(std::max(2.0, h / 300.0)));
-      line.set("u_color", 0.95f, 0.98f, 1.0f, 0.55f);
-      nodes.draw(GL_POINTS);
-      line.set("u_point_size", static_cast<float>(std::max(3.0, h / 200.0)));
-      line.set("u_color", 1.0f, 0.45f, 0.15f, 0.9f);
-      sources.draw(GL_POINTS);
-      glDisable(GL_PROGRAM_POINT_SIZE);
-      glDepthMask(GL_TRUE);
-    }
+  // Source mesh: wireframe, nodes and source points (blended, no depth writes).
+  void draw_source_mesh(const FrameSnapshot& s, const View& view, const Mat4f& vp, int h) {
+    glDepthMask(GL_FALSE);
+    set_common(line, s, view, true);
+    line.set("u_view_proj", vp);
+    line.set("u_round", 0);
+    line.set("u_color", 0.85f, 0.93f, 1.0f, 0.20f);
+    wire.draw(GL_LINES);
+    glEnable(GL_PROGRAM_POINT_SIZE);
+    line.set("u_round", 1);
+    line.set("u_point_size", static_cast<float>(std::max(2.0, h / 300.0)));
+    line.set("u_color", 0.95f, 0.98f, 1.0f, 0.55f);
+    nodes.draw(GL_POINTS);
+    line.set("u_point_size", static_cast<float>(std::max(3.0, h / 200.0)));
+    line.set("u_color", 1.0f, 0.45f, 0.15f, 0.9f);
+    sources.draw(GL_POINTS);
+    glDisable(GL_PROGRAM_POINT_SIZE);
+    glDepthMask(GL_TRUE);
+  }
+
+  void draw(const FrameSnapshot& s, const View& view, const RenderOptions& o, int w, int h) {
+    update_hull(s);
+    glViewport(0, 0, w, h);
+    glDisable(GL_CULL_FACE);
     glDisable(GL_BLEND);
-
-    if (transparent) {
+    glDisable(GL_SCISSOR_TEST);
+    glDepthMask(GL_TRUE);
+    glClearColor(0, 0, 0, 1);
+    glClearDepth(1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    const Mat4f vp = view.view_proj();
+    const double R = s.hull_radius > 0 ? s.hull_radius : 0.25;
+    draw_background(s, view, vp);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);
+    draw_pendulum_and_markers(s, view, vp, R);
+    draw_hull(s, view, o);
+    draw_water(s, view, o, vp, R);
+    if (o.wireframe) draw_source_mesh(s, view, vp, h);
+    glDisable(GL_BLEND);
+    if (o.hull_style == "transparent") {
       set_common(lit, s, view, false);
-      hull_pass(2, 0.38f);
+      hull_pass(s, 2, 0.38f);
     }
-
     if (o.hud) {
       if (!hud) hud = std::make_unique<Hud>();
       hud->draw(s, w, h);
@@ -631,10 +664,15 @@ void OffscreenTarget::bind() {
   glViewport(0, 0, w_, h_);
 }
 
-void OffscreenTarget::read(Image& out) {
+void OffscreenTarget::resolve_to(unsigned framebuffer) {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_ms_);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
   glBlitFramebuffer(0, 0, w_, h_, 0, 0, w_, h_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+void OffscreenTarget::read(Image& out) {
+  resolve_to(fbo_);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
   if (out.width != w_ || out.height != h_) out = Image(w_, h_);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);

@@ -11,9 +11,9 @@
 #include <string>
 
 #include "core/params.hpp"
-#include "physics/snapshot.hpp"
 #include "render/camera.hpp"
 #include "render/image.hpp"
+#include "scene/snapshot.hpp"
 
 namespace bs::render {
 
@@ -28,7 +28,7 @@ struct RenderOptions {
   CameraSpec camera;
 
   // [render] and [render.camera] of a scenario (hull_radius scales the camera presets).
-  static RenderOptions from_params(const ParamSet& p, double hull_radius);
+  static RenderOptions from_params(const Scenario& p, double hull_radius);
 };
 
 class Hud;
@@ -49,7 +49,9 @@ class Renderer {
   std::unique_ptr<Impl> impl_;
 };
 
-// Multisampled colour+depth framebuffer with a single-sample resolve target and readback.
+// Multisampled colour+depth framebuffer with a single-sample resolve target and readback: where
+// every frame is drawn, headless (FrameRenderer) or in the explorer window (resolved into the
+// window's framebuffer), so both give the same pixels.
 class OffscreenTarget {
  public:
   OffscreenTarget(int width, int height, int samples);
@@ -58,6 +60,8 @@ class OffscreenTarget {
   OffscreenTarget& operator=(const OffscreenTarget&) = delete;
   void bind();            // draw into it
   void read(Image& out);  // resolve, read back, flip rows to top-down
+  // Resolve into another framebuffer of the same size (0: the window's).
+  void resolve_to(unsigned framebuffer);
   int width() const { return w_; }
   int height() const { return h_; }
   int samples() const { return samples_; }

@@ -15,23 +15,22 @@ if(NOT pybind11_FOUND)
 endif()
 set(BUOYSCOPE_PYTHON ${PYTHON_EXECUTABLE} CACHE INTERNAL "")
 
-# The extension module is a shared object: everything it links must be position independent.
-set_target_properties(buoyscope_core buoyscope_physics PROPERTIES POSITION_INDEPENDENT_CODE ON)
-
+# The extension module is a shared object: everything it links is position independent
+# (CMAKE_POSITION_INDEPENDENT_CODE in the top CMakeLists.txt).
 set(script_render_src ${CMAKE_CURRENT_SOURCE_DIR}/render_bindings_none.cpp)
 set(script_render_libs)
 if(TARGET buoyscope_render AND TARGET buoyscope_capture AND TARGET buoyscope_ui_offscreen)
   set(script_render_src ${CMAKE_CURRENT_SOURCE_DIR}/render_bindings.cpp)
   set(script_render_libs buoyscope_ui_offscreen buoyscope_capture buoyscope_render)
-  set_target_properties(${script_render_libs} buoyscope_imgui_gl3 PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endif()
 
-add_library(buoyscope_script_bindings OBJECT bindings.cpp ${script_render_src})
+add_library(buoyscope_script_bindings OBJECT bindings.cpp convert.cpp scenario_bindings.cpp
+  simulation_bindings.cpp panel_bindings.cpp ${script_render_src})
 target_include_directories(buoyscope_script_bindings PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(buoyscope_script_bindings PUBLIC pybind11::pybind11 buoyscope_session
   ${script_render_libs} PRIVATE buoyscope_warnings)
-set_target_properties(buoyscope_script_bindings PROPERTIES POSITION_INDEPENDENT_CODE ON
-  CXX_VISIBILITY_PRESET hidden)
+set_target_properties(buoyscope_script_bindings PROPERTIES CXX_VISIBILITY_PRESET hidden)
+target_compile_definitions(buoyscope_script_bindings PRIVATE BUOYSCOPE_VERSION="${PROJECT_VERSION}")
 
 add_library(buoyscope_script STATIC host.cpp $<TARGET_OBJECTS:buoyscope_script_bindings>)
 target_include_directories(buoyscope_script PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -1,8 +1,7 @@
-// Rendering from Python: frames of a Simulation to numpy arrays / PNG (with or without the
-// explorer panel), cameras, PNG I/O, the golden-image comparison and an MP4 writer. Frames use
-// the same Renderer and options ([render] parameters) as `buoyscope render`.
-#include "script/render_bindings.hpp"
-
+// Rendering from Python (bind_render of script/bindings.hpp): frames of a Simulation to numpy
+// arrays / PNG (with or without the explorer panel), cameras, PNG I/O, the golden-image
+// comparison and an MP4 writer. Frames use the same Renderer and options ([render] parameters) as
+// `buoyscope render`.
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
@@ -14,6 +13,7 @@
 #include "core/error.hpp"
 #include "registry.hpp"
 #include "render/camera.hpp"
+#include "script/bindings.hpp"
 #include "ui/offscreen.hpp"
 
 namespace py = pybind11;
@@ -130,6 +130,65 @@ class PyVideo {
   long frames_ = 0;
 };
 
+// Options of one frame: the [render] parameters with the call's overrides.
+struct FrameRequest {
+  std::optional<int> width, height, msaa;
+  std::optional<bool> hud;
+  std::optional<std::string> hull_style;
+  bool panel = false;
+};
+
+render::RenderOptions frame_options(const ui::Session& s, const FrameRequest& r,
+                                    const py::object& camera) {
+  const double R = s.model().hull.radius;
+  render::RenderOptions o = render::RenderOptions::from_params(s.params(), R);
+  if (r.width) o.width = *r.width;
+  if (r.height) o.height = *r.height;
+  if (o.width < 16 || o.height < 16 || o.width > 8192 || o.height > 8192)
+    throw InputError("render: width and height must be within [16, 8192]");
+  o.hud = r.hud.value_or(r.panel ? false : o.hud);  // the panel shows the HUD's numbers
+  if (r.msaa) o.msaa = *r.msaa;
+  if (r.hull_style) o.hull_style = *r.hull_style;
+  o.camera = camera_of(camera, o.camera, R);
+  return o;
+}
+
+// The frame at exactly t (inside the last solver step), as `buoyscope render` does: a later t
+// advances the simulation first.
+FrameSnapshot snapshot_at(ui::Session& s, std::optional<double> t) {
+  if (!t) return s.sim().snapshot_at(s.time());
+  if (*t > s.time()) {
+    py::gil_scoped_release nogil;
+    s.advance_to(*t);
+  }
+  const double step = s.sim().dt();
+  if (*t < s.time() - step * (1 + 1e-9) || *t < 0)
+    throw InputError("render(t=" + std::to_string(*t) +
+                     "): t is before the last solver step (t = " + std::to_string(s.time()) +
+                     " s); frames go forward in time (reset() to start again)");
+  return s.sim().snapshot_at(*t);
+}
+
+py::array render_frame(ui::Session& s, const py::object& path, std::optional<double> t,
+                       const FrameRequest& r, const py::object& camera, bool alpha) {
+  const render::RenderOptions o = frame_options(s, r, camera);
+  const FrameSnapshot snap = snapshot_at(s, t);
+  std::shared_ptr<ui::Panel> p = registry().panel;
+  ui::Panel def;
+  const ui::Panel* use = nullptr;
+  if (r.panel) {
+    if (p->empty()) def = ui::Panel::default_panel();
+    use = p->empty() ? &def : p.get();
+  }
+  ui::UiState st;
+  st.playing = false;
+  st.camera = o.camera.preset;
+  const render::Image img =
+      ui::offscreen_frames().render(snap, o, r.panel ? &s : nullptr, use, &st);
+  if (!path.is_none()) capture::write_png(py::str(path), img);
+  return to_numpy(img, alpha);
+}
+
 }  // namespace
 
 void bind_render(py::module_& m) {
@@ -149,49 +208,8 @@ void bind_render(py::module_& m) {
       [](ui::Session& s, const py::object& path, std::optional<double> t, std::optional<int> width,
          std::optional<int> height, const py::object& camera, std::optional<bool> hud, bool panel,
          std::optional<int> msaa, std::optional<std::string> hull_style, bool alpha) {
-        const double R = s.model().hull.radius;
-        render::RenderOptions o = render::RenderOptions::from_params(s.params(), R);
-        if (width) o.width = *width;
-        if (height) o.height = *height;
-        if (o.width < 16 || o.height < 16 || o.width > 8192 || o.height > 8192)
-          throw InputError("render: width and height must be within [16, 8192]");
-        o.hud = hud.value_or(panel ? false : o.hud);  // the panel shows the HUD's numbers
-        if (msaa) o.msaa = *msaa;
-        if (hull_style) o.hull_style = *hull_style;
-        o.camera = camera_of(camera, o.camera, R);
-        // Frame at exactly t (inside the last solver step), as `buoyscope render` does.
-        double tf = s.time();
-        if (t) {
-          if (*t > s.time()) {
-            py::gil_scoped_release nogil;
-            s.advance_to(*t);
-          }
-          const double step = s.sim().dt();
-          if (*t < s.time() - step * (1 + 1e-9) || *t < 0)
-            throw InputError(
-                "render(t=" + std::to_string(*t) +
-                "): t is before the last solver step (t = " + std::to_string(s.time()) +
-                " s); frames go forward in time (reset() "
-                "to start again)");
-          tf = *t;
-        }
-        const FrameSnapshot snap = s.sim().snapshot_at(tf);
-        render::Image img;
-        {
-          std::shared_ptr<ui::Panel> p = registry().panel;
-          ui::Panel def;
-          const ui::Panel* use = nullptr;
-          if (panel) {
-            if (p->empty()) def = ui::Panel::default_panel();
-            use = p->empty() ? &def : p.get();
-          }
-          ui::UiState st;
-          st.playing = false;
-          st.camera = o.camera.preset;
-          img = ui::offscreen_frames().render(snap, o, panel ? &s : nullptr, use, &st);
-        }
-        if (!path.is_none()) capture::write_png(py::str(path), img);
-        return to_numpy(img, alpha);
+        return render_frame(s, path, t, {width, height, msaa, hud, hull_style, panel}, camera,
+                            alpha);
       },
       py::arg("path") = py::none(), py::arg("t") = py::none(), py::arg("width") = py::none(),
       py::arg("height") = py::none(), py::arg("camera") = py::none(), py::arg("hud") = py::none(),

@@ -1,5 +1,5 @@
 // Build without the renderer (BUOYSCOPE_BUILD_RENDER=OFF): the module says it cannot render.
-#include "script/render_bindings.hpp"
+#include "script/bindings.hpp"
 
 namespace bs::script {
 void bind_render(pybind11::module_& m) {

@@ -1,10 +1,9 @@
 # buoyscope_session - the explorer's GL-free core: panel declarations validated against the
-# parameter table and the Session (ParamSet + Model + Simulation with per-parameter apply rules).
+# parameter table and the Session (Scenario + Model + Simulation with per-parameter apply rules).
 # Used by the Python module (engine/script) and the window (buoyscope_ui below).
 add_library(buoyscope_session STATIC panel.cpp session.cpp)
 target_include_directories(buoyscope_session PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(buoyscope_session PUBLIC buoyscope_physics PRIVATE buoyscope_warnings)
-set_target_properties(buoyscope_session PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(buoyscope_session PUBLIC buoyscope_models PRIVATE buoyscope_warnings)
 
 # buoyscope_ui_offscreen - headless frames with the explorer panel drawn in (Python render()).
 # buoyscope_ui - the GLFW window of `buoyscope explore` (GL 3.3 core, same Renderer).
@@ -17,7 +16,6 @@ pkg_check_modules(UI_IMGUI REQUIRED IMPORTED_TARGET imgui)
 add_library(buoyscope_ui_offscreen STATIC panel_view.cpp offscreen.cpp)
 target_link_libraries(buoyscope_ui_offscreen PUBLIC buoyscope_session buoyscope_render
   PRIVATE buoyscope_imgui_gl3 PkgConfig::UI_IMGUI buoyscope_warnings)
-set_target_properties(buoyscope_ui_offscreen PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 find_package(glfw3 3.3 QUIET)
 if(NOT glfw3_FOUND)

@@ -226,30 +226,88 @@ ParamValue Panel::value_for(const std::string& param, const ParamValue& display_
   return value_for_control(*c, display_value);
 }
 
+namespace {
+
+// The default panel, written down once: default_panel() builds it and default_panel_script()
+// writes it as the shipped assets/scripts/panel_default.py (tests/ui keeps the two equal).
+struct DefaultControl {
+  const char* section;
+  ControlType type;
+  const char* param;
+  const char* label;
+  const char* unit;  // sliders only
+  double min, max, step;
+};
+const DefaultControl kDefaultPanel[] = {
+    {"Waves", ControlType::Slider, "waves.frequency_hz", "wave frequency", "Hz", 0.3, 2.0, 0.01},
+    {"Waves", ControlType::Slider, "waves.amplitude", "wave amplitude", "cm", 0.0, 10.0, 0.1},
+    {"Power take-off", ControlType::Slider, "pto.torque", "clutch torque", "N m", 0.0, 1.0, 0.005},
+    {"Pendulum", ControlType::Slider, "pendulum.initial_angle", "initial angle", "deg", -180.0,
+     180.0, 1.0},
+    {"Pendulum", ControlType::Slider, "pendulum.mass", "pendulum mass", "kg", 0.0, 5.0, 0.05},
+    {"Hydrodynamics", ControlType::Combo, "hydro.model", "hydro model", "", 0, 0, 0},
+};
+
+std::string py_number(double x) {
+  std::ostringstream o;
+  o.precision(10);
+  o << x;
+  std::string s = o.str();
+  if (s.find_first_of(".e") == std::string::npos) s += ".0";
+  return s;
+}
+
+}  // namespace
+
 Panel Panel::default_panel(const ParamTable& table) {
   Panel p(table);
-  auto opt = [](const char* label, const char* unit, double mn, double mx, double step) {
+  for (const auto& d : kDefaultPanel) {
+    p.section(d.section);
     ControlOptions o;
-    o.label = label;
-    o.unit = unit;
-    o.min = mn;
-    o.max = mx;
-    o.step = step;
-    return o;
-  };
-  p.section("Waves");
-  p.slider("waves.frequency_hz", opt("wave frequency", "Hz", 0.3, 2.0, 0.01));
-  p.slider("waves.amplitude", opt("wave amplitude", "cm", 0.0, 10.0, 0.1));
-  p.section("Power take-off");
-  p.slider("pto.torque", opt("clutch torque", "N m", 0.0, 1.0, 0.005));
-  p.section("Pendulum");
-  p.slider("pendulum.initial_angle", opt("initial angle", "deg", -180.0, 180.0, 1.0));
-  p.slider("pendulum.mass", opt("pendulum mass", "kg", 0.0, 5.0, 0.05));
-  p.section("Hydrodynamics");
-  ControlOptions h;
-  h.label = "hydro model";
-  p.combo("hydro.model", h);
+    o.label = d.label;
+    if (d.type == ControlType::Slider) {
+      o.unit = d.unit;
+      o.min = d.min;
+      o.max = d.max;
+      o.step = d.step;
+      p.slider(d.param, o);
+    } else {
+      p.combo(d.param, o);
+    }
+  }
   return p;
+}
+
+std::string default_panel_script() {
+  std::string s =
+      "\"\"\"The explorer's default panel, written out as a script: copy it and edit to make your "
+      "own.\n"
+      "   buoyscope explore assets/scenarios/default.toml --script "
+      "assets/scripts/panel_default.py\n"
+      "Each control is bound to a parameter of the scenario table; min/max/step/value are in the\n"
+      "control's display unit (a unit other than the parameter's must be a known conversion, "
+      "e.g.\n"
+      "rad -> deg, m -> cm). What a change does is fixed per parameter (buoyscope.apply_mode): "
+      "the\n"
+      "clutch torque applies at once (live), the others restart the run at t = 0 (reset).\n"
+      "Generated from the C++ default panel (engine/ui/panel.cpp); tests/ui keeps them "
+      "equal.\"\"\"\n"
+      "panel = bs.panel\n";
+  std::string section;
+  for (const auto& d : kDefaultPanel) {
+    if (section != d.section) {
+      section = d.section;
+      s += "panel.section(\"" + section + "\")\n";
+    }
+    if (d.type == ControlType::Slider) {
+      s += "panel.slider(\"" + std::string(d.param) + "\", label=\"" + d.label + "\", unit=\"" +
+           d.unit + "\",\n             min=" + py_number(d.min) + ", max=" + py_number(d.max) +
+           ", step=" + py_number(d.step) + ")\n";
+    } else {
+      s += "panel.combo(\"" + std::string(d.param) + "\", label=\"" + d.label + "\")\n";
+    }
+  }
+  return s;
 }
 
 }  // namespace bs::ui

@@ -73,6 +73,9 @@ class Panel {
   std::string current_ = "Parameters";
 };
 
+// The default panel as a Python panel script: the text of assets/scripts/panel_default.py.
+std::string default_panel_script();
+
 // Display-unit conversion factor from a parameter unit to a display unit ("rad" -> "deg":
 // 57.29...), or nullopt when the two are not convertible. Same unit -> 1.
 std::optional<double> unit_scale(const std::string& param_unit, const std::string& display_unit);

@@ -37,7 +37,7 @@ const char* rule_text(Apply a) {
 void try_set(Session& s, UiState& st, const std::string& key, const ParamValue& v) {
   try {
     const Apply a = s.set(key, v, "panel");
-    st.status = key + " = " + ParamSet::format_value(*s.params().table().find(key), v) + " (" +
+    st.status = key + " = " + Scenario::format_value(*s.params().table().find(key), v) + " (" +
                 apply_name(a) + ")";
     st.status_error = false;
   } catch (const InputError& e) {

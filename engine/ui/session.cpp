@@ -29,13 +29,13 @@ const char* apply_name(Apply a) {
   return "?";
 }
 
-Session::Session(ParamSet params, std::string source)
+Session::Session(Scenario params, std::string source)
     : params_(std::move(params)), source_(std::move(source)) {
   rebuild(false);
 }
 
 void Session::rebuild(bool live) {
-  auto model = std::make_shared<const Model>(Model::build(params_, source_));
+  auto model = std::make_shared<const Model>(Model::build(params_, source_, model_.get()));
   if (!live || !sim_ || sim_->state().step == 0) {
     // Fresh run at t = 0 (a live change before the first step is the same as a restart).
     model_ = model;
@@ -47,38 +47,12 @@ void Session::rebuild(bool live) {
     ++generation_;
     return;
   }
-  // Continue from the current state with the new model.
+  // Continue from the current state with the new model (Simulation::adopt_state: multistep
+  // history restarted, clutch re-evaluated for the new PTO).
   flush_pending();
-  State s = sim_->state();
   auto sim = std::make_unique<Simulation>(model);
-  s.history.clear();  // derivatives of the old model: restart the multistep method
-  using L = StateLayout;
-  const bool pend = sim->dynamics().has_pendulum();
-  const double t = s.t;
-  s.mode = ClutchMode::Free;
-  s.slip_dir = 0;
-  s.pto_torque = 0;
-  if (pend && model->pto.type == PtoType::Hysteresis) {
-    const double rate = s.y[L::ETA_DOT];
-    if (rate != 0) {
-      s.mode = ClutchMode::Slipping;
-      s.slip_dir = rate > 0 ? 1 : -1;
-      s.pto_torque = -model->pto.torque * s.slip_dir;
-    } else {
-      const double tn = sim->clutch_torque_needed(t, s.y);
-      if (std::abs(tn) <= model->pto.torque) {
-        s.mode = ClutchMode::Locked;
-        s.pto_torque = tn;
-      } else {
-        s.mode = ClutchMode::Slipping;
-        s.slip_dir = tn > 0 ? -1 : 1;
-        s.pto_torque = -model->pto.torque * s.slip_dir;
-      }
-    }
-  } else if (pend && model->pto.type == PtoType::Linear) {
-    s.pto_torque = -model->pto.damping * s.y[L::ETA_DOT];
-  }
-  sim->set_state(s);
+  sim->adopt_state(sim_->state());
+  const double t = sim->time();
   model_ = model;
   sim_ = std::move(sim);
   ends_ = {};
@@ -86,7 +60,7 @@ void Session::rebuild(bool live) {
 }
 
 Apply Session::set(const std::string& key, const ParamValue& v, const std::string& origin) {
-  const ParamSet old = params_;
+  const Scenario old = params_;
   params_.set(key, v, origin);  // validates type and range
   const Apply a = apply_mode(key);
   try {
@@ -96,12 +70,12 @@ Apply Session::set(const std::string& key, const ParamValue& v, const std::strin
     throw;
   }
   const ParamSpec* spec = params_.table().find(key);
-  changes_.push_back({time(), key, ParamSet::format_value(*spec, params_.value(key)), a});
+  changes_.push_back({time(), key, Scenario::format_value(*spec, params_.value(key)), a});
   return a;
 }
 
 Apply Session::apply_override(const std::string& assignment) {
-  ParamSet tmp = params_;
+  Scenario tmp = params_;
   tmp.apply_override(assignment);
   const std::string key = assignment.substr(0, assignment.find('='));
   auto trim = [](std::string s) {

@@ -1,4 +1,4 @@
-// An explorer session: the current ParamSet, the immutable Model built from it and the running
+// An explorer session: the current Scenario, the immutable Model built from it and the running
 // Simulation, with one rule per parameter for what a change does (docs/architecture.md
 // "Explorer session"). The ImGui panel, the Python module and headless scripts all change a run
 // through Session::set, so the window, scripts and `--set` agree exactly.
@@ -48,9 +48,9 @@ struct LiveSummary {
 class Session {
  public:
   // Throws InputError when the scenario does not build a Model.
-  explicit Session(ParamSet params, std::string source = "scenario");
+  explicit Session(Scenario params, std::string source = "scenario");
 
-  const ParamSet& params() const { return params_; }
+  const Scenario& params() const { return params_; }
   const std::string& source() const { return source_; }
   std::shared_ptr<const Model> model_ptr() const { return model_; }
   const Model& model() const { return *model_; }
@@ -93,7 +93,7 @@ class Session {
   void rebuild(bool live);
   void record(const Sample& s);
   void flush_pending();
-  ParamSet params_;
+  Scenario params_;
   std::string source_;
   std::shared_ptr<const Model> model_;
   std::unique_ptr<Simulation> sim_;

@@ -49,6 +49,13 @@ struct Explorer {
   std::unique_ptr<capture::VideoEncoder> video;
   int png_count = 0;
   size_t changes_printed = 0;
+  long frame = 0;
+  // Drawing: the scene goes into an MSAA target exactly like a headless frame and is resolved
+  // into the window, so window pixels equal `buoyscope render` (tests/ui).
+  std::unique_ptr<render::Renderer> renderer;
+  std::unique_ptr<render::OffscreenTarget> scene;
+  render::RenderOptions ro;
+  render::CameraSpec param_cam;  // the camera the parameters last asked for
 
   double radius() const { return session->model().hull.radius; }
   void set_camera(const std::string& preset) {
@@ -145,55 +152,6 @@ render::Image read_window(int w, int h) {
   return img;
 }
 
-// The scene is drawn into a multisampled framebuffer exactly like render::OffscreenTarget and
-// resolved into the window, so window pixels equal headless frames (tests/ui).
-class SceneTarget {
- public:
-  void resize(int w, int h, int samples) {
-    if (w == w_ && h == h_ && samples == req_) return;
-    release();
-    w_ = w;
-    h_ = h;
-    req_ = samples;
-    GLint max_samples = 1;
-    glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
-    const int n = std::clamp(samples, 1, std::max(1, static_cast<int>(max_samples)));
-    glGenFramebuffers(1, &fbo_);
-    glGenRenderbuffers(2, rb_);
-    glBindRenderbuffer(GL_RENDERBUFFER, rb_[0]);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, n > 1 ? n : 0, GL_RGBA8, w, h);
-    glBindRenderbuffer(GL_RENDERBUFFER, rb_[1]);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, n > 1 ? n : 0, GL_DEPTH24_STENCIL8, w, h);
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb_[0]);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, rb_[1]);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-      throw std::runtime_error("OpenGL: window scene framebuffer incomplete");
-  }
-  void bind() {
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
-    glViewport(0, 0, w_, h_);
-  }
-  void resolve_to_window() {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-    glBlitFramebuffer(0, 0, w_, h_, 0, 0, w_, h_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  }
-  void release() {
-    if (fbo_) {
-      glDeleteFramebuffers(1, &fbo_);
-      glDeleteRenderbuffers(2, rb_);
-    }
-    fbo_ = 0;
-  }
-  ~SceneTarget() { release(); }
-
- private:
-  GLuint fbo_ = 0, rb_[2] = {0, 0};
-  int w_ = 0, h_ = 0, req_ = 0;
-};
-
 bool same_camera(const render::CameraSpec& a, const render::CameraSpec& b) {
   return a.preset == b.preset && a.target == b.target && a.azimuth_deg == b.azimuth_deg &&
          a.elevation_deg == b.elevation_deg && a.distance == b.distance && a.fov_deg == b.fov_deg &&
@@ -221,10 +179,139 @@ void handle_key(Explorer& e, const std::string& k) {
   }
 }
 
-}  // namespace
+void set_status(Explorer& e, const std::string& msg, bool error) {
+  e.st.status = msg;
+  e.st.status_error = error;
+}
 
-int run_explorer(std::shared_ptr<Session> session, const Panel& panel, const ExplorerOptions& o) {
-  glfwSetErrorCallback(on_glfw_error);
+// Stage 1 of a frame: keys (built-in, then the script's), then the simulation advances by the
+// wall time since the last frame times the time scale (at most 0.25 s of wall time per frame).
+void advance(Explorer& e, double wall) {
+  for (const auto& k : e.pending_keys) handle_key(e, k);
+  e.pending_keys.clear();
+  Session& s = *e.session;
+  try {
+    if (e.want_reset) s.reset();
+    if (e.want_step) {
+      s.step();
+      e.st.playing = false;
+    }
+    if (e.st.playing) s.advance_to(s.time() + wall * e.st.time_scale);
+  } catch (const InputError& err) {
+    set_status(e, err.what(), true);
+    e.st.playing = false;
+  }
+  e.want_reset = e.want_step = false;
+  if (e.opt->on_frame) e.opt->on_frame();
+}
+
+// Stage 2: the scene into the MSAA target, resolved into the window, the panel over it.
+void draw(Explorer& e, int fw, int fh) {
+  Session& s = *e.session;
+  e.ro = render::RenderOptions::from_params(s.params(), e.radius());
+  // A script (or a panel control) changing render.camera.* moves the window's camera.
+  if (!same_camera(e.ro.camera, e.param_cam)) {
+    e.param_cam = e.ro.camera;
+    e.cam = e.ro.camera;
+    e.st.camera = e.ro.camera.preset;
+  }
+  e.ro.width = fw;
+  e.ro.height = fh;
+  e.ro.camera = e.cam;
+  if (e.panel_visible) e.ro.hud = false;  // the panel shows the HUD's numbers
+  const FrameSnapshot snap = s.snapshot();
+  const render::View view = render::make_view(e.cam, snap.position, fw, fh, e.radius());
+  if (!e.scene || e.scene->width() != fw || e.scene->height() != fh ||
+      e.scene->requested_samples() != e.ro.msaa)
+    e.scene = std::make_unique<render::OffscreenTarget>(fw, fh, e.ro.msaa);
+  e.scene->bind();
+  e.renderer->draw(snap, view, e.ro, fw, fh);
+  e.scene->resolve_to(0);
+  glViewport(0, 0, fw, fh);
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
+void save_png(Explorer& e, const render::Image& img) {
+  std::filesystem::create_directories(e.opt->out_dir);
+  char name[64];
+  std::snprintf(name, sizeof name, "/explore_%03d.png", e.png_count++);
+  try {
+    capture::write_png(e.opt->out_dir + name, img);
+    set_status(e, "saved " + e.opt->out_dir + name, false);
+  } catch (const InputError& err) {
+    set_status(e, err.what(), true);
+  }
+}
+
+void toggle_video(Explorer& e, int fw, int fh) {
+  if (e.video) {
+    e.video->finish();
+    set_status(e,
+               "wrote " + e.video->path() + " (" + std::to_string(e.video->frames()) + " frames)",
+               false);
+    e.video.reset();
+    e.st.recording = false;
+    return;
+  }
+  std::filesystem::create_directories(e.opt->out_dir);
+  capture::VideoSettings vs;
+  vs.width = fw & ~1;
+  vs.height = fh & ~1;
+  vs.fps = 30;
+  char name[64];
+  std::snprintf(name, sizeof name, "/explore_%03d.mp4", e.png_count++);
+  try {
+    e.video = std::make_unique<capture::VideoEncoder>(e.opt->out_dir + name, vs);
+    e.st.recording = true;
+    e.st.status = "recording " + e.opt->out_dir + name;
+  } catch (const InputError& err) {
+    set_status(e, err.what(), true);
+  }
+}
+
+// Stage 3: PNG of the window and the next video frame, then the panel's other actions.
+void capture_and_act(Explorer& e, const UiActions& act, int fw, int fh) {
+  if (act.save_png || e.video) {
+    const render::Image img = read_window(fw, fh);
+    if (act.save_png) save_png(e, img);
+    if (e.video) {
+      render::Image even(fw & ~1, fh & ~1);
+      for (int y = 0; y < even.height; ++y)
+        std::copy_n(img.pixel(0, y), static_cast<size_t>(even.width) * 4, even.pixel(0, y));
+      try {
+        e.video->add(even);
+      } catch (const InputError& err) {
+        set_status(e, err.what(), true);
+        e.video.reset();
+        e.st.recording = false;
+      }
+    }
+  }
+  if (act.toggle_video) toggle_video(e, fw, fh);
+  if (act.toggle_play) e.st.playing = !e.st.playing;
+  if (act.step) e.want_step = true;
+  if (act.reset) e.want_reset = true;
+  if (!act.camera.empty()) e.set_camera(act.camera);
+}
+
+// --print-layout (tests/ui): the controls' rectangles once, then every frame and change.
+void print_layout(Explorer& e) {
+  if (e.frame == 3) {
+    for (const auto& r : e.st.layout)
+      std::printf("layout %s %.0f %.0f %.0f %.0f\n", r.param.c_str(), r.x0, r.y0, r.x1, r.y1);
+    std::printf("ready\n");
+  }
+  std::printf("frame %ld\n", e.frame);
+  const auto& ch = e.session->changes();
+  for (; e.changes_printed < ch.size(); ++e.changes_printed) {
+    const Change& c = ch[e.changes_printed];
+    std::printf("change t=%.6f %s=%s (%s)\n", c.t, c.key.c_str(), c.value.c_str(),
+                apply_name(c.apply));
+  }
+  std::fflush(stdout);
+}
+
+GLFWwindow* open_window(const ExplorerOptions& o) {
   const char* display = std::getenv("DISPLAY");
   const char* wayland = std::getenv("WAYLAND_DISPLAY");
   if ((!display || !*display) && (!wayland || !*wayland))
@@ -236,192 +323,92 @@ int run_explorer(std::shared_ptr<Session> session, const Panel& panel, const Exp
     throw InputError("cannot open a window (" + g_glfw_error +
                      "). Headless alternatives: `buoyscope render SCENARIO --out DIR`, "
                      "`buoyscope script FILE.py`, or `xvfb-run -a buoyscope explore ...`");
-  struct Terminate {
-    ~Terminate() { glfwTerminate(); }
-  } terminate;
-  const ParamSet& p = session->params();
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-  glfwWindowHint(GLFW_SAMPLES, 0);  // multisampling happens in SceneTarget
+  glfwWindowHint(GLFW_SAMPLES, 0);  // multisampling happens in the offscreen target
   glfwWindowHint(GLFW_DOUBLEBUFFER, GLFW_TRUE);
+  GLFWwindow* win = glfwCreateWindow(o.width, o.height, "buoyscope explorer", nullptr, nullptr);
+  if (!win) {
+    glfwTerminate();
+    throw InputError("cannot create an OpenGL 3.3 core window (" + g_glfw_error +
+                     "). Headless alternatives: `buoyscope render`, `buoyscope script`");
+  }
+  glfwSetWindowPos(win, 0, 0);
+  glfwMakeContextCurrent(win);
+  glfwSwapInterval(1);
+  const std::string gl = render::load_gl(reinterpret_cast<render::GlGetProc>(glfwGetProcAddress));
+  std::cerr << "buoyscope explore: " << gl << "\n";
+  glfwSetKeyCallback(win, key_cb);
+  glfwSetMouseButtonCallback(win, mouse_button_cb);
+  glfwSetCursorPosCallback(win, cursor_cb);
+  glfwSetScrollCallback(win, scroll_cb);
+  return win;
+}
+
+// The frame loop: poll -> advance -> panel -> draw -> capture -> swap.
+void frame_loop(Explorer& e) {
+  auto last = std::chrono::steady_clock::now();
+  while (!glfwWindowShouldClose(e.win)) {
+    glfwPollEvents();
+    const auto now = std::chrono::steady_clock::now();
+    const double wall = std::min(0.25, std::chrono::duration<double>(now - last).count());
+    last = now;
+    advance(e, wall);
+    int fw = 0, fh = 0;
+    glfwGetFramebufferSize(e.win, &fw, &fh);
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    UiActions act;
+    if (e.panel_visible) act = draw_panel(*e.session, *e.panel, e.st);
+    ImGui::Render();
+    draw(e, fw, fh);
+    capture_and_act(e, act, fw, fh);
+    if (e.opt->print_layout) print_layout(e);
+    glfwSwapBuffers(e.win);
+    ++e.frame;
+  }
+  if (e.video) e.video->finish();
+}
+
+}  // namespace
+
+int run_explorer(std::shared_ptr<Session> session, const Panel& panel, const ExplorerOptions& o) {
+  glfwSetErrorCallback(on_glfw_error);
   Explorer e;
   e.session = session;
   e.panel = &panel;
   e.opt = &o;
-  e.win = glfwCreateWindow(o.width, o.height, "buoyscope explorer", nullptr, nullptr);
-  if (!e.win)
-    throw InputError("cannot create an OpenGL 3.3 core window (" + g_glfw_error +
-                     "). Headless alternatives: `buoyscope render`, `buoyscope script`");
-  glfwSetWindowPos(e.win, 0, 0);
-  glfwMakeContextCurrent(e.win);
-  glfwSwapInterval(1);
-  const std::string gl = render::load_gl(reinterpret_cast<render::GlGetProc>(glfwGetProcAddress));
-  std::cerr << "buoyscope explore: " << gl << "\n";
-  glfwSetWindowUserPointer(e.win, &e);
-  glfwSetKeyCallback(e.win, key_cb);
-  glfwSetMouseButtonCallback(e.win, mouse_button_cb);
-  glfwSetCursorPosCallback(e.win, cursor_cb);
-  glfwSetScrollCallback(e.win, scroll_cb);
-
-  int rc = 0;
-  {
-    render::Renderer renderer;
-    SceneTarget scene;
-    IMGUI_CHECKVERSION();
-    ImGuiContext* ctx = ImGui::CreateContext();
-    ImGui::SetCurrentContext(ctx);
-    ImGuiIO& io = ImGui::GetIO();
-    io.IniFilename = nullptr;
-    ImGui::StyleColorsDark();
-    ImGui_ImplGlfw_InitForOpenGL(e.win, true);  // chains to the callbacks above
-    ImGui_ImplOpenGL3_Init("#version 330 core");
-
-    render::RenderOptions ro = render::RenderOptions::from_params(p, e.radius());
-    e.cam = ro.camera;
-    render::CameraSpec param_cam = ro.camera;
-    e.st.camera = ro.camera.preset;
-    e.st.playing = !o.start_paused;
-    e.st.script_keys = o.key_help;
-    auto last = std::chrono::steady_clock::now();
-    long frame = 0;
-    while (!glfwWindowShouldClose(e.win)) {
-      glfwPollEvents();
-      auto now = std::chrono::steady_clock::now();
-      const double wall = std::min(0.25, std::chrono::duration<double>(now - last).count());
-      last = now;
-      for (const auto& k : e.pending_keys) handle_key(e, k);
-      e.pending_keys.clear();
-      try {
-        if (e.want_reset) session->reset();
-        if (e.want_step) {
-          session->step();
-          e.st.playing = false;
-        }
-        if (e.st.playing) session->advance_to(session->time() + wall * e.st.time_scale);
-      } catch (const InputError& err) {
-        e.st.status = err.what();
-        e.st.status_error = true;
-        e.st.playing = false;
-      }
-      e.want_reset = e.want_step = false;
-      if (o.on_frame) o.on_frame();
-
-      int fw = 0, fh = 0;
-      glfwGetFramebufferSize(e.win, &fw, &fh);
-      ImGui_ImplOpenGL3_NewFrame();
-      ImGui_ImplGlfw_NewFrame();
-      ImGui::NewFrame();
-      UiActions act;
-      if (e.panel_visible) act = draw_panel(*session, panel, e.st);
-      ImGui::Render();
-
-      ro = render::RenderOptions::from_params(session->params(), e.radius());
-      // A script (or a panel control) changing render.camera.* moves the window's camera.
-      if (!same_camera(ro.camera, param_cam)) {
-        param_cam = ro.camera;
-        e.cam = ro.camera;
-        e.st.camera = ro.camera.preset;
-      }
-      ro.width = fw;
-      ro.height = fh;
-      ro.camera = e.cam;
-      if (e.panel_visible) ro.hud = false;  // the panel shows the HUD's numbers
-      const FrameSnapshot snap = session->snapshot();
-      const render::View view = render::make_view(e.cam, snap.position, fw, fh, e.radius());
-      scene.resize(fw, fh, ro.msaa);
-      scene.bind();
-      renderer.draw(snap, view, ro, fw, fh);
-      scene.resolve_to_window();
-      glViewport(0, 0, fw, fh);
-      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-
-      if (act.save_png || e.video) {
-        render::Image img = read_window(fw, fh);
-        if (act.save_png) {
-          std::filesystem::create_directories(o.out_dir);
-          char name[64];
-          std::snprintf(name, sizeof name, "/explore_%03d.png", e.png_count++);
-          try {
-            capture::write_png(o.out_dir + name, img);
-            e.st.status = "saved " + o.out_dir + name;
-            e.st.status_error = false;
-          } catch (const InputError& err) {
-            e.st.status = err.what();
-            e.st.status_error = true;
-          }
-        }
-        if (e.video) {
-          render::Image even(fw & ~1, fh & ~1);
-          for (int y = 0; y < even.height; ++y)
-            std::copy_n(img.pixel(0, y), static_cast<size_t>(even.width) * 4, even.pixel(0, y));
-          try {
-            e.video->add(even);
-          } catch (const InputError& err) {
-            e.st.status = err.what();
-            e.st.status_error = true;
-            e.video.reset();
-            e.st.recording = false;
-          }
-        }
-      }
-      if (act.toggle_video) {
-        if (e.video) {
-          e.video->finish();
-          e.st.status =
-              "wrote " + e.video->path() + " (" + std::to_string(e.video->frames()) + " frames)";
-          e.st.status_error = false;
-          e.video.reset();
-          e.st.recording = false;
-        } else {
-          std::filesystem::create_directories(o.out_dir);
-          capture::VideoSettings vs;
-          vs.width = fw & ~1;
-          vs.height = fh & ~1;
-          vs.fps = 30;
-          char name[64];
-          std::snprintf(name, sizeof name, "/explore_%03d.mp4", e.png_count++);
-          try {
-            e.video = std::make_unique<capture::VideoEncoder>(o.out_dir + name, vs);
-            e.st.recording = true;
-            e.st.status = "recording " + o.out_dir + name;
-          } catch (const InputError& err) {
-            e.st.status = err.what();
-            e.st.status_error = true;
-          }
-        }
-      }
-      if (act.toggle_play) e.st.playing = !e.st.playing;
-      if (act.step) e.want_step = true;
-      if (act.reset) e.want_reset = true;
-      if (!act.camera.empty()) e.set_camera(act.camera);
-
-      if (o.print_layout) {
-        if (frame == 3) {
-          for (const auto& r : e.st.layout)
-            std::printf("layout %s %.0f %.0f %.0f %.0f\n", r.param.c_str(), r.x0, r.y0, r.x1, r.y1);
-          std::printf("ready\n");
-        }
-        std::printf("frame %ld\n", frame);
-        const auto& ch = session->changes();
-        for (; e.changes_printed < ch.size(); ++e.changes_printed) {
-          const Change& c = ch[e.changes_printed];
-          std::printf("change t=%.6f %s=%s (%s)\n", c.t, c.key.c_str(), c.value.c_str(),
-                      apply_name(c.apply));
-        }
-        std::fflush(stdout);
-      }
-      glfwSwapBuffers(e.win);
-      ++frame;
+  e.win = open_window(o);
+  struct Close {
+    GLFWwindow* w;
+    ~Close() {
+      glfwDestroyWindow(w);
+      glfwTerminate();
     }
-    if (e.video) e.video->finish();
-    ImGui_ImplOpenGL3_Shutdown();
-    ImGui_ImplGlfw_Shutdown();
-    ImGui::DestroyContext(ctx);
-    scene.release();
-  }
-  glfwDestroyWindow(e.win);
-  return rc;
+  } close{e.win};
+  glfwSetWindowUserPointer(e.win, &e);
+  e.renderer = std::make_unique<render::Renderer>();
+  IMGUI_CHECKVERSION();
+  ImGuiContext* ctx = ImGui::CreateContext();
+  ImGui::SetCurrentContext(ctx);
+  ImGui::GetIO().IniFilename = nullptr;
+  ImGui::StyleColorsDark();
+  ImGui_ImplGlfw_InitForOpenGL(e.win, true);  // chains to the callbacks above
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+  e.ro = render::RenderOptions::from_params(session->params(), e.radius());
+  e.cam = e.param_cam = e.ro.camera;
+  e.st.camera = e.ro.camera.preset;
+  e.st.playing = !o.start_paused;
+  e.st.script_keys = o.key_help;
+  frame_loop(e);
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext(ctx);
+  e.scene.reset();
+  e.renderer.reset();
+  return 0;
 }
 
 }  // namespace bs::ui

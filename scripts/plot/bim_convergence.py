@@ -2,8 +2,8 @@
 
 usage: bim_convergence.py DIR MODE HULME.csv OUT.png
 DIR holds time.csv, body.csv and surface.csv (first column: the varied setting); MODE is heave
-or surge, drawn against the Hulme (1982) values at ka = 1 of HULME.csv (the heave table in
-../shared/reference, the surge table in tests/data).
+or surge, drawn against the Hulme (1982) values at ka = 1 of HULME.csv (the tables in
+tests/data).
 """
 import csv
 import sys

@@ -1,39 +1,40 @@
-// Hulme (1982) added mass and damping of the floating hemisphere, read from the reference CSVs
-// (ka -> {added_mass, damping}, normalized as in the files): heave from ../shared/reference,
-// surge (Table 2) from tests/data. Shared by the BIM tests.
+// Hulme (1982) added mass and damping of the floating hemisphere, read from tests/data (ka ->
+// {added_mass, damping}, normalized as in the files): heave (Table 1) and surge (Table 2). Shared
+// by the BIM tests. A missing file or a table without rows stops the test naming the file.
 #pragma once
 
-#include <fstream>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 #include <string>
+
+#include "common/data.hpp"
 
 namespace bs::bim::test {
 
-inline std::map<double, std::pair<double, double>> read_hulme(const std::string& path) {
-  std::ifstream in(path);
+inline std::map<double, std::pair<double, double>> read_hulme(const std::string& name) {
+  std::istringstream in(bs::test::read_data(name));
   std::map<double, std::pair<double, double>> m;
   std::string line;
   while (std::getline(in, line)) {
     if (line.empty() || line[0] == '#' || line[0] == 'k') continue;
     std::istringstream s(line);
     double ka, a, b;
-    char c;
-    s >> ka >> c >> a >> c >> b;
+    char c1, c2;
+    if (!(s >> ka >> c1 >> a >> c2 >> b) || c1 != ',' || c2 != ',')
+      throw std::runtime_error(bs::test::data_path(name) + ": cannot read the row '" + line + "'");
     m[ka] = {a, b};
   }
+  if (m.empty()) throw std::runtime_error(bs::test::data_path(name) + ": no rows");
   return m;
 }
 
 inline std::map<double, std::pair<double, double>> hulme() {
-  return read_hulme(std::string(BUOYSCOPE_REFERENCE_DIR) + "/hulme-1982-hemisphere-heave.csv");
+  return read_hulme("hulme-1982-hemisphere-heave.csv");
 }
 
-#ifdef BUOYSCOPE_SOURCE_DIR
 inline std::map<double, std::pair<double, double>> hulme_surge() {
-  return read_hulme(std::string(BUOYSCOPE_SOURCE_DIR) +
-                    "/tests/data/hulme-1982-hemisphere-surge.csv");
+  return read_hulme("hulme-1982-hemisphere-surge.csv");
 }
-#endif
 
 }  // namespace bs::bim::test

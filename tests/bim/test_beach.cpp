@@ -12,7 +12,7 @@
 #include "bim/forced.hpp"
 #include "bim/hulme.hpp"
 #include "bim/studies.hpp"
-#include "hydro/hull.hpp"
+#include "geometry/hull.hpp"
 
 namespace bs::bim {
 namespace {
@@ -26,7 +26,7 @@ TEST(Beach, ReflectsLittleAndCarriesHulmesDampingPower) {
   c.inner_radius = 1.0;
   const double ka = 1.0, omega = std::sqrt(ka * c.g), T = 2 * kPi / omega, k = ka;
   BimOptions o = make_options(c, omega);
-  hydro::PanelMesh hull = hydro::hemisphere_panels(1.0, 0.4, c.radial, c.vertical, true);
+  geom::PanelMesh hull = geom::hemisphere_panels(1.0, 0.4, c.radial, c.vertical, true);
   WeakScatterer bim(o, Waves(), &hull);
   const double amp = 0.02;
   auto motion = [&](double t) {

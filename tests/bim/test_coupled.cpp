@@ -9,13 +9,13 @@
 
 #include "core/params.hpp"
 #include "physics/simulation.hpp"
-#include "physics/snapshot.hpp"
+#include "scene/snapshot.hpp"
 
 namespace bs {
 namespace {
 
-ParamSet case3_coarse() {
-  ParamSet p = ParamSet::load_file(std::string(BUOYSCOPE_SOURCE_DIR) +
+Scenario case3_coarse() {
+  Scenario p = Scenario::load_file(std::string(BUOYSCOPE_SOURCE_DIR) +
                                    "/assets/scenarios/case3-no-pendulum.toml");
   p.set("hydro.model", std::string("weak-scatterer"));
   p.set("hydro.bim.nodes_per_wavelength", std::int64_t{10});
@@ -28,7 +28,7 @@ ParamSet case3_coarse() {
 }
 
 TEST(Coupled, CalmWaterHeaveDecay) {
-  ParamSet p = case3_coarse();
+  Scenario p = case3_coarse();
   p.set("waves.amplitude", 0.0);
   p.set("initial.position", std::vector<double>{0.0, 0.0, -0.01});
   p.set("solver.duration", 3.0);

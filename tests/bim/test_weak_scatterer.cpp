@@ -8,7 +8,7 @@
 #include "bim/studies.hpp"
 #include "bim/weak_scatterer.hpp"
 #include "core/error.hpp"
-#include "hydro/hull.hpp"
+#include "geometry/hull.hpp"
 
 namespace bs::bim {
 namespace {
@@ -22,7 +22,7 @@ TEST(WeakScatterer, BreakdownOfTheFreeSurfaceIsReported) {
   c.inner_radius = 0.4;
   c.beach_width = 0.5;
   BimOptions o = make_options(c, 2 * kPi * 0.9);
-  hydro::PanelMesh hull = hydro::hemisphere_panels(0.25, 0.1, c.radial, c.vertical, true);
+  geom::PanelMesh hull = geom::hemisphere_panels(0.25, 0.1, c.radial, c.vertical, true);
   WeakScatterer bim(o, Waves(), &hull);
   BodyState b;
   b.t = 1.0;

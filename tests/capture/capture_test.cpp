@@ -20,7 +20,7 @@
 #include "capture/video_encoder.hpp"
 #include "common/shell.hpp"
 #include "core/error.hpp"
-#include "physics/hull_surface.hpp"
+#include "geometry/hull_surface.hpp"
 
 using namespace bs;
 using render::Image;
@@ -283,7 +283,8 @@ void expect_same(const FrameSnapshot& a, const FrameSnapshot& b) {
 
 TEST(Record, RoundTripEveryField) {
   const std::string d = tmpdir("record");
-  auto hull = std::make_shared<SurfaceMesh>(make_hemisphere_hull(0.25, 0.1, 8, 4).triangles());
+  auto hull =
+      std::make_shared<SurfaceMesh>(geom::make_hemisphere_hull(0.25, 0.1, 8, 4).triangles());
   std::vector<FrameSnapshot> frames;
   for (int k = 0; k < 10; ++k) frames.push_back(synthetic(k / 20.0, hull));
   {
@@ -299,7 +300,8 @@ TEST(Record, RoundTripEveryField) {
 
 TEST(Record, TruncatedFileReadsCompleteFrames) {
   const std::string d = tmpdir("record-cut");
-  auto hull = std::make_shared<SurfaceMesh>(make_hemisphere_hull(0.25, 0.1, 8, 4).triangles());
+  auto hull =
+      std::make_shared<SurfaceMesh>(geom::make_hemisphere_hull(0.25, 0.1, 8, 4).triangles());
   {
     capture::RunRecorder rec(d, 20);
     for (int k = 0; k < 10; ++k) rec.add(synthetic(k / 20.0, hull));
@@ -316,8 +318,8 @@ TEST(Record, TruncatedFileReadsCompleteFrames) {
 
 TEST(Record, RecordingDoesNotChangeTheRun) {
   // Same steps and samples with and without the recorder; frames at exactly k / fps.
-  ParamSet p =
-      ParamSet::load_file(std::string(BUOYSCOPE_SOURCE_DIR) + "/assets/scenarios/default.toml");
+  Scenario p =
+      Scenario::load_file(std::string(BUOYSCOPE_SOURCE_DIR) + "/assets/scenarios/default.toml");
   auto model = std::make_shared<const Model>(Model::build(p, "default.toml"));
   std::vector<Sample> plain, rec_samples;
   Simulation a(model), b(model);

@@ -123,7 +123,7 @@ TEST(Cli, SimulateWritesOutputsAndResolvedReproducesRun) {
   std::string ts = slurp(d1 + "/timeseries.csv");
   EXPECT_EQ(ts.substr(0, ts.find('\n')),
             "t,x,y,z,qw,qx,qy,qz,roll,pitch,yaw,u,v,w,p,q,r,eta7,eta7_dot,pto_torque,pto_power,"
-            "energy_absorbed,wave_elevation");
+            "energy_absorbed,wave_elevation,work_external,work_hydro,work_damping");
   // Samples at exact multiples of 1/7 s: 0 .. 3 s -> 22 rows.
   std::istringstream in(ts);
   std::string line;

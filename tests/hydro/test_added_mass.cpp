@@ -3,8 +3,8 @@
 // convergence, symmetry, invariance under translation and yaw.
 #include <gtest/gtest.h>
 
+#include "geometry/hull.hpp"
 #include "hydro/added_mass.hpp"
-#include "hydro/hull.hpp"
 #include "hydro/util.hpp"
 #include "physics/model.hpp"
 
@@ -18,7 +18,7 @@ TEST(AddedMass, SphereInUnboundedFluid) {
   const double ref = 0.5 * rho * 4.0 / 3 * kPi * a * a * a;
   double e24 = 0;
   for (auto [nphi, nth] : {std::pair{24, 12}, std::pair{48, 24}}) {
-    PanelMesh m = make_uv_sphere(a, nphi, nth, Vec3(0.1, -0.2, 0.3));
+    geom::PanelMesh m = geom::make_uv_sphere(a, nphi, nth, Vec3(0.1, -0.2, 0.3));
     const CurvedHull ch = make_curved_hull(m);
     WetSurface w = test::all_panels(m);
     CurvedWet cw;
@@ -43,7 +43,7 @@ TEST(AddedMass, SphereInUnboundedFluid) {
 namespace {
 Mat6 hemisphere_added_mass(int nr, int nv, const Vec3& X, double yaw, double* asym = nullptr,
                            bool equal_volume = true) {
-  PanelMesh h = hemisphere_panels(0.25, 0.1, nr, nv, equal_volume);
+  geom::PanelMesh h = geom::hemisphere_panels(0.25, 0.1, nr, nv, equal_volume);
   const CurvedHull ch = make_curved_hull(h);
   Mat3 R = Eigen::AngleAxisd(yaw, Vec3::UnitZ()).toRotationMatrix();
   WetSurface w = test::wet_surface(h, R, X, PlaneLevel());

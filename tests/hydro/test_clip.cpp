@@ -4,8 +4,8 @@
 
 #include <map>
 
+#include "geometry/hull.hpp"
 #include "hydro/clip.hpp"
-#include "hydro/hull.hpp"
 #include "hydro/hydrostatics.hpp"
 #include "hydro/util.hpp"
 #include "physics/model.hpp"
@@ -14,7 +14,7 @@ using namespace bs;
 using namespace bs::hydro;
 
 TEST(Clip, BoxCutByPlane) {
-  PanelMesh b = test::box(Vec3(-1, -1, -1), Vec3(1, 1, 1));
+  geom::PanelMesh b = test::box(Vec3(-1, -1, -1), Vec3(1, 1, 1));
   PlaneLevel L(Vec3(0, 0, 0.3));
   WetSurface w = test::wet_surface(b, Mat3::Identity(), Vec3::Zero(), L);
   // bottom 4 + four sides 2 x 1.3 each.
@@ -29,7 +29,7 @@ TEST(Clip, BoxCutByPlane) {
 }
 
 TEST(Clip, WaterlineOfTiltedHullIsClosed) {
-  PanelMesh h = hemisphere_panels(0.25, 0.1, 16, 9, true);
+  geom::PanelMesh h = geom::hemisphere_panels(0.25, 0.1, 16, 9, true);
   Mat3 R = quat_from_euler(0.2, -0.35, 0.1).toRotationMatrix();
   WetSurface w = test::wet_surface(h, R, Vec3(0.1, 0.2, 0.03), PlaneLevel());
   ASSERT_GT(w.waterline.size(), 10u);
@@ -64,7 +64,7 @@ TEST(Clip, CrossingPointsLieOnTheWave) {
   double err[2];
   int k = 0;
   for (int sub : {12, 24}) {
-    PanelMesh b =
+    geom::PanelMesh b =
         test::subdivide_quads(test::box(Vec3(-0.6, -0.4, -0.3), Vec3(0.6, 0.4, 0.3)), sub);
     WetSurface w = test::wet_surface(b, Mat3::Identity(), Vec3::Zero(), L);
     ASSERT_GT(w.waterline.size(), 0u);

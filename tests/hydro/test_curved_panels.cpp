@@ -3,15 +3,15 @@
 // against a brute-force sum over the lifted source sheet.
 #include <gtest/gtest.h>
 
+#include "geometry/hull.hpp"
 #include "hydro/curved_panels.hpp"
-#include "hydro/hull.hpp"
 #include "hydro/util.hpp"
 
 using namespace bs;
 using namespace bs::hydro;
 
 TEST(CurvedPanels, FlatFacesHaveNoBulge) {
-  PanelMesh b = test::box(Vec3(-1, -0.5, -0.3), Vec3(1, 0.5, 0.2));
+  geom::PanelMesh b = test::box(Vec3(-1, -0.5, -0.3), Vec3(1, 0.5, 0.2));
   CurvedHull h = make_curved_hull(b);  // 90 degree edges are creases
   WetSurface w = test::all_panels(b);
   CurvedWet cw;
@@ -27,11 +27,11 @@ TEST(CurvedPanels, PhongOffsetMatchesSphere) {
   // Inscribed uv sphere: the smooth surface above a face lies on the sphere to leading order.
   const double R = 0.5;
   for (int n : {16, 32}) {
-    PanelMesh m = make_uv_sphere(R, n, n / 2);
+    geom::PanelMesh m = geom::make_uv_sphere(R, n, n / 2);
     CurvedHull h = make_curved_hull(m);
     double worst = 0, sag = 0;
     for (int f = 0; f < m.face_count(); ++f) {
-      const PanelGeom& g = h.face_geom[f];
+      const geom::PanelGeom& g = h.face_geom[f];
       const Vec3 p = g.centroid;
       const double w = h.offset(f, p);
       const double pn = p.dot(g.normal);
@@ -44,7 +44,7 @@ TEST(CurvedPanels, PhongOffsetMatchesSphere) {
     EXPECT_LT(worst, 0.15 * sag);
   }
   // Vertices stay on the surface: zero offset there.
-  PanelMesh m = make_uv_sphere(R, 12, 6);
+  geom::PanelMesh m = geom::make_uv_sphere(R, 12, 6);
   CurvedHull h = make_curved_hull(m);
   for (int f = 0; f < m.face_count(); ++f)
     for (int id : m.faces[f]) EXPECT_NEAR(h.offset(f, m.vertices[id]), 0.0, 1e-12);
@@ -53,13 +53,13 @@ TEST(CurvedPanels, PhongOffsetMatchesSphere) {
 TEST(CurvedPanels, BulgeMatchesFineCurvedPatchAndFarDipole) {
   // One face of a hemisphere hull: the change of its influence when its source sheet moves onto
   // the smooth (Phong) surface, against the first-order bulge (dipole sheet).
-  PanelMesh m = hemisphere_panels(0.25, 0.1, 16, 9, true);
+  geom::PanelMesh m = geom::hemisphere_panels(0.25, 0.1, 16, 9, true);
   CurvedHull h = make_curved_hull(m);
   WetSurface w = test::all_panels(m);
   CurvedWet cw;
   cw.build(w, h, Mat3::Identity(), Vec3::Zero());
   const int k = 16 * 4 + 3;  // a quad on the sphere
-  const PanelGeom& g = w.geom[k];
+  const geom::PanelGeom& g = w.geom[k];
   ASSERT_EQ(w.size(k), 4);
   const Vec3* v = w.poly(k);
   auto lift = [&](const Vec3& p) { return Vec3(p + h.offset(w.face[k], p) * g.normal); };

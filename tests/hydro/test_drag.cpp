@@ -2,8 +2,8 @@
 // horizontally) and the force and moment formulas evaluated by hand.
 #include <gtest/gtest.h>
 
+#include "geometry/hull.hpp"
 #include "hydro/drag.hpp"
-#include "hydro/hull.hpp"
 #include "hydro/util.hpp"
 
 using namespace bs;
@@ -11,19 +11,19 @@ using namespace bs::hydro;
 
 TEST(Drag, ProjectedAreaOfWetHemisphere) {
   const double a = 0.25;
-  WetSurface w = test::wet_surface(hemisphere_panels(a, 0.1, 32, 18, true), Mat3::Identity(),
+  WetSurface w = test::wet_surface(geom::hemisphere_panels(a, 0.1, 32, 18, true), Mat3::Identity(),
                                    Vec3::Zero(), PlaneLevel());
   EXPECT_NEAR(projected_area(w, Vec3::UnitZ()), kPi * a * a, 1e-9);
   EXPECT_NEAR(projected_area(w, -Vec3::UnitZ()), kPi * a * a, 1e-9);
   EXPECT_NEAR(projected_area(w, Vec3::UnitX()), 0.5 * kPi * a * a, 0.01 * kPi * a * a);
   EXPECT_NEAR(projected_area(w, Vec3(1, 1, 0).normalized()), 0.5 * kPi * a * a, 0.01 * kPi * a * a);
-  PanelMesh b = test::box(Vec3(-1, -2, -3), Vec3(1, 2, 3));
+  geom::PanelMesh b = test::box(Vec3(-1, -2, -3), Vec3(1, 2, 3));
   EXPECT_NEAR(projected_area(test::all_panels(b), Vec3(1, 0, 0)), 24, 1e-12);
 }
 
 TEST(Drag, ForceAndMoment) {
   const double a = 0.25, rho = 1000;
-  WetSurface w = test::wet_surface(hemisphere_panels(a, 0.1, 16, 9, true), Mat3::Identity(),
+  WetSurface w = test::wet_surface(geom::hemisphere_panels(a, 0.1, 16, 9, true), Mat3::Identity(),
                                    Vec3::Zero(), PlaneLevel());
   DragOptions o;
   // Heave down at 0.3 m/s, no rotation: F = +1/2 rho Cd pi a^2 U^2 (up), no moment.

@@ -23,7 +23,7 @@ const std::string kCase3 =
 }
 
 TEST(FkModel, CaseThreeDecayFrequenciesInBands) {
-  ParamSet p = ParamSet::load_file(kCase3);
+  Scenario p = Scenario::load_file(kCase3);
   ASSERT_EQ(p.text("hydro.model"), "froude-krylov");
   DecayRun heave = run_decay(p, kCase3, DecayMode::Heave, 0.03, 8.0);
   DecayRun pitch = run_decay(p, kCase3, DecayMode::Pitch, 0.1, 8.0);
@@ -54,7 +54,7 @@ TEST(FkModel, CaseThreeDecayFrequenciesInBands) {
 }
 
 TEST(FkModel, CaseThreeSettlesWithWaterlineAtEquator) {
-  ParamSet p = ParamSet::load_file(kCase3);
+  Scenario p = Scenario::load_file(kCase3);
   p.set("waves.type", std::string("none"));
   p.set("initial.position", std::vector<double>{0, 0, 0.02});
   p.set("solver.dt", 0.0125);
@@ -67,11 +67,11 @@ TEST(FkModel, CaseThreeSettlesWithWaterlineAtEquator) {
 }
 
 TEST(FkModel, PitchResponsePeaksNearNaturalFrequency) {
-  ParamSet p = ParamSet::load_file(kCase3);
+  Scenario p = Scenario::load_file(kCase3);
   const double fn = run_decay(p, kCase3, DecayMode::Pitch, 0.1, 8.0).result.damped_frequency_hz;
   double best = 0, f_best = 0, fe_best = 0, rao_lo = 0, rao_hi = 0;
   for (double f : {0.65, 0.72, 0.78, 0.82, 0.88, 1.0}) {
-    ParamSet q = p;
+    Scenario q = p;
     q.set("waves.frequency_hz", f);
     q.set("waves.amplitude", 0.031);
     q.set("solver.duration", 30.0);
@@ -102,7 +102,7 @@ TEST(FkModel, PitchResponsePeaksNearNaturalFrequency) {
 }
 
 TEST(FkModel, StateRestoreReproducesRunAndAddedMassUpdates) {
-  ParamSet p = ParamSet::load_file(kCase3);
+  Scenario p = Scenario::load_file(kCase3);
   p.set("hydro.added_mass_interval", std::int64_t(7));
   auto model = std::make_shared<const Model>(Model::build(p, kCase3));
   Simulation a(model);
@@ -119,7 +119,7 @@ TEST(FkModel, StateRestoreReproducesRunAndAddedMassUpdates) {
 }
 
 TEST(FkModel, SnapshotCarriesWettedPanelsAndPressures) {
-  ParamSet p = ParamSet::load_file(kCase3);
+  Scenario p = Scenario::load_file(kCase3);
   p.set("waves.type", std::string("none"));
   auto model = std::make_shared<const Model>(Model::build(p, kCase3));
   Simulation sim(model);
@@ -128,7 +128,7 @@ TEST(FkModel, SnapshotCarriesWettedPanelsAndPressures) {
   ASSERT_FALSE(s.wetted.empty());
   double area = 0;
   for (const auto& w : s.wetted) {
-    hydro::PanelGeom g = hydro::polygon_geometry(w.polygon);
+    geom::PanelGeom g = geom::polygon_geometry(w.polygon);
     area += g.area;
     EXPECT_NEAR(w.pressure, -1000 * 9.81 * g.centroid.z(), 1e-6);
   }

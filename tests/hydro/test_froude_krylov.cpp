@@ -6,15 +6,15 @@
 
 #include <cmath>
 
+#include "geometry/hull.hpp"
 #include "hydro/froude_krylov.hpp"
-#include "hydro/hull.hpp"
 #include "hydro/util.hpp"
 
 using namespace bs;
 using namespace bs::hydro;
 
 TEST(FroudeKrylov, ArchimedesSubmergedBox) {
-  PanelMesh b = test::box(Vec3(-0.2, -0.1, -0.3), Vec3(0.3, 0.2, 0.1));
+  geom::PanelMesh b = test::box(Vec3(-0.2, -0.1, -0.3), Vec3(0.3, 0.2, 0.1));
   Mat3 R = Eigen::AngleAxisd(0.4, Vec3(1, 1, 0).normalized()).toRotationMatrix();
   Vec3 X(0.5, 0.2, -2.0);
   WetSurface w = test::wet_surface(b, R, X, PlaneLevel());
@@ -48,7 +48,7 @@ TEST(FroudeKrylov, HeaveForceOnFixedHemisphere) {
     }
     ref *= rho * g * A;
     // Body-exact loads over one period: project F3 - static buoyancy on cos and sin.
-    PanelMesh h = hemisphere_panels(a, 0.1, 16, 9, true);
+    geom::PanelMesh h = geom::hemisphere_panels(a, 0.1, 16, 9, true);
     const int nt = 64;
     const double T = waves.period(), Fs = rho * g * 2.0 / 3 * kPi * a * a * a;
     double cc = 0, ss = 0;

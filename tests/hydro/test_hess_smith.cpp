@@ -40,7 +40,7 @@ TEST(HessSmith, MatchesBruteForceQuadrature) {
   std::vector<Vec3> pts = {Vec3(0.3, 0.4, 0.5), Vec3(1.5, -0.3, 0.2),  Vec3(0.5, 0.5, 2.0),
                            Vec3(2.0, 0.5, 0.0), Vec3(0.3, 0.2, -0.15), Vec3(-3, 4, 1)};
   for (const auto& v : polys) {
-    PanelGeom g = polygon_geometry(v);
+    geom::PanelGeom g = geom::polygon_geometry(v);
     for (Vec3 x : pts) {
       if (&v != &polys[0]) x = R * x;
       Influence e = source_panel_exact(v.data(), static_cast<int>(v.size()), g, x);
@@ -53,7 +53,7 @@ TEST(HessSmith, MatchesBruteForceQuadrature) {
 
 TEST(HessSmith, GradientIsDerivativeOfPotential) {
   std::vector<Vec3> v = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1.2, 0.8, 0), Vec3(0.1, 1, 0)};
-  PanelGeom g = polygon_geometry(v);
+  geom::PanelGeom g = geom::polygon_geometry(v);
   for (Vec3 x : {Vec3(0.4, 0.5, 0.05), Vec3(1.6, 0.2, -0.3), Vec3(0.2, 0.1, 0.7)}) {
     Influence f = source_panel_exact(v.data(), 4, g, x);
     const double h = 1e-6;
@@ -70,7 +70,7 @@ TEST(HessSmith, GradientIsDerivativeOfPotential) {
 
 TEST(HessSmith, NormalVelocityJumpsByFourPi) {
   std::vector<Vec3> v = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0)};
-  PanelGeom g = polygon_geometry(v);
+  geom::PanelGeom g = geom::polygon_geometry(v);
   Vec3 c(0.3, 0.6, 0);
   double up = source_panel_exact(v.data(), 4, g, c + Vec3(0, 0, 1e-9)).grad.z();
   double dn = source_panel_exact(v.data(), 4, g, c - Vec3(0, 0, 1e-9)).grad.z();
@@ -89,7 +89,7 @@ TEST(HessSmith, FarFieldSwitchErrorAtDefault) {
   // (potential) and 1.5 % (velocity) in the worst of 200 directions (measured 0.39 %, 1.24 %;
   // its effect on the hemisphere's A33 is 0.05 %).
   std::vector<Vec3> v = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0)};
-  PanelGeom g = polygon_geometry(v);
+  geom::PanelGeom g = geom::polygon_geometry(v);
   double ep = 0, eg = 0;
   for (int k = 0; k < 200; ++k) {
     Vec3 dir = Vec3(std::cos(0.7 * k), std::sin(1.3 * k), std::cos(2.1 * k)).normalized();
@@ -107,7 +107,7 @@ TEST(HessSmith, FarFieldSwitchErrorAtDefault) {
 
 TEST(HessSmith, FarFieldSwitchError) {
   std::vector<Vec3> v = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0)};
-  PanelGeom g = polygon_geometry(v);
+  geom::PanelGeom g = geom::polygon_geometry(v);
   // Just beyond the default switch (5 diameters) the monopole is within 0.2 % (potential)
   // and 0.5 % (velocity) in every direction (the quadrupole term, ~ (D / r)^2 / 12).
   for (int k = 0; k < 20; ++k) {
@@ -132,13 +132,13 @@ TEST(HessSmith, LargePolygonEqualsSumOfItsTriangles) {
   std::vector<Vec3> v;
   for (int i = 0; i < n; ++i)
     v.push_back(Vec3(std::cos(2 * kPi * i / n), 0.7 * std::sin(2 * kPi * i / n), 0));
-  PanelGeom g = polygon_geometry(v);
+  geom::PanelGeom g = geom::polygon_geometry(v);
   for (Vec3 x : {Vec3(0.2, 0.1, 0.3), Vec3(1.5, 0.4, -0.2), Vec3(0.1, -0.2, 0.0)}) {
     Influence all = source_panel_exact(v.data(), n, g, x);
     Influence sum;
     for (int i = 1; i + 1 < n; ++i) {
       std::vector<Vec3> t = {v[0], v[i], v[i + 1]};
-      Influence f = source_panel_exact(t.data(), 3, polygon_geometry(t), x);
+      Influence f = source_panel_exact(t.data(), 3, geom::polygon_geometry(t), x);
       sum.phi += f.phi;
       sum.grad += f.grad;
     }

@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
+#include "geometry/hull.hpp"
 #include "hydro/froude_krylov.hpp"
-#include "hydro/hull.hpp"
 #include "hydro/hydrostatics.hpp"
 #include "hydro/util.hpp"
 
@@ -19,7 +19,7 @@ const double M = rho * 2.0 / 3 * kPi * a * a * a;  // Case III: floats to the eq
 
 TEST(Hydrostatics, HemisphereStiffness) {
   const Vec3 cg(0, 0, -0.05);
-  PanelMesh h = hemisphere_panels(a, 0.1, 16, 9, true);
+  geom::PanelMesh h = geom::hemisphere_panels(a, 0.1, 16, 9, true);
   WetSurface w = test::wet_surface(h, Mat3::Identity(), Vec3::Zero(), PlaneLevel());
   Hydrostatics hs = calm_water_hydrostatics(w, Vec3::Zero(), rho, g, M, cg);
   const double C33 = rho * g * kPi * a * a, C55 = M * g * 0.05;
@@ -50,7 +50,7 @@ TEST(Hydrostatics, HemisphereStiffness) {
 
 TEST(Hydrostatics, EquilibriumDraftAndConvergence) {
   // Equal-volume panelling: waterline at the equator within 1 mm at the default panelling.
-  Equilibrium e = equilibrium_heave(hemisphere_panels(a, 0.1, 16, 9, true), Mat3::Identity(),
+  Equilibrium e = equilibrium_heave(geom::hemisphere_panels(a, 0.1, 16, 9, true), Mat3::Identity(),
                                     Vec3::Zero(), rho, M);
   std::printf("equal-volume 16x9: equilibrium heave %.3e m, draft %.5f m\n", e.heave, e.draft);
   EXPECT_LT(std::abs(e.heave), 1e-3);
@@ -58,8 +58,8 @@ TEST(Hydrostatics, EquilibriumDraftAndConvergence) {
   double err[3];
   int k = 0;
   for (int s : {1, 2, 4}) {
-    err[k] = equilibrium_heave(hemisphere_panels(a, 0.1, 16 * s, 9 * s, false), Mat3::Identity(),
-                               Vec3::Zero(), rho, M)
+    err[k] = equilibrium_heave(geom::hemisphere_panels(a, 0.1, 16 * s, 9 * s, false),
+                               Mat3::Identity(), Vec3::Zero(), rho, M)
                  .heave;
     std::printf("inscribed %dx%d: equilibrium heave error %.4e m\n", 16 * s, 9 * s, err[k]);
     EXPECT_LT(err[k], 0);  // the inscribed hull is too small: it sinks
@@ -72,7 +72,7 @@ TEST(Hydrostatics, EquilibriumDraftAndConvergence) {
   EXPECT_NEAR(p2, 2.0, 0.1);
   EXPECT_LT(err[2], 1e-3);
   // A mass the hull cannot carry is an input error.
-  EXPECT_THROW(equilibrium_heave(hemisphere_panels(a, 0.1, 16, 9, true), Mat3::Identity(),
+  EXPECT_THROW(equilibrium_heave(geom::hemisphere_panels(a, 0.1, 16, 9, true), Mat3::Identity(),
                                  Vec3::Zero(), rho, 100 * M),
                InputError);
 }

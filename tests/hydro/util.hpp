@@ -1,14 +1,14 @@
 // Small shared helpers of the hydro tests: box meshes and the wet surface of a posed mesh.
 #pragma once
 
+#include "geometry/panels.hpp"
 #include "hydro/clip.hpp"
-#include "hydro/panels.hpp"
 
 namespace bs::hydro::test {
 
 // Axis-aligned box [lo, hi] with outward quads.
-inline PanelMesh box(const Vec3& lo, const Vec3& hi) {
-  PanelMesh m;
+inline geom::PanelMesh box(const Vec3& lo, const Vec3& hi) {
+  geom::PanelMesh m;
   for (int i = 0; i < 8; ++i)
     m.vertices.push_back(
         Vec3(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z()));
@@ -17,8 +17,8 @@ inline PanelMesh box(const Vec3& lo, const Vec3& hi) {
 }
 
 // Split every face of a mesh into n x n sub-quads (quads only) for finer panelling.
-inline PanelMesh subdivide_quads(const PanelMesh& m, int n) {
-  PanelMesh r;
+inline geom::PanelMesh subdivide_quads(const geom::PanelMesh& m, int n) {
+  geom::PanelMesh r;
   for (const auto& f : m.faces) {
     const Vec3 &a = m.vertices[f[0]], &b = m.vertices[f[1]], &c = m.vertices[f[2]],
                &d = m.vertices[f[3]];
@@ -33,10 +33,11 @@ inline PanelMesh subdivide_quads(const PanelMesh& m, int n) {
       for (int i = 0; i < n; ++i)
         r.faces.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
   }
-  return r;  // not welded: fine for integrals, not for check_mesh
+  return r;  // not welded: fine for integrals, not for geom::check_mesh
 }
 
-inline WetSurface wet_surface(const PanelMesh& m, const Mat3& R, const Vec3& X, const Level& L) {
+inline WetSurface wet_surface(const geom::PanelMesh& m, const Mat3& R, const Vec3& X,
+                              const Level& L) {
   std::vector<Vec3> pts;
   transform_points(m.vertices, R, X, pts);
   WetSurface w;
@@ -44,7 +45,7 @@ inline WetSurface wet_surface(const PanelMesh& m, const Mat3& R, const Vec3& X, 
   return w;
 }
 
-inline WetSurface all_panels(const PanelMesh& m) {
+inline WetSurface all_panels(const geom::PanelMesh& m) {
   PlaneLevel everything(Vec3(0, 0, 1e9));
   return wet_surface(m, Mat3::Identity(), Vec3::Zero(), everything);
 }

@@ -2,20 +2,21 @@
 // prescribed kinematics are consistent (velocities = derivatives of positions), eq. 2.5 (zero
 // pitch lag cancels the surge and gravity excitation: far less power than with a 90 degree lag),
 // and the power-map CSV for the Ch. 2 parameters (1 kg, 0.25 m) is produced.
+#include "physics/ch2_study.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
-#include "physics/ch2_study.hpp"
-#include "physics/hydro_basic.hpp"
+#include "physics/basic_models.hpp"
 #include "test_util.hpp"
 
 using namespace bs;
 using namespace bs::test;
 
 TEST(Prescribed, VelocitiesAreDerivativesOfPositions) {
-  ParamSet p = scenario("prescribed-ch2.toml");
+  Scenario p = scenario("prescribed-ch2.toml");
   p.set("waves.ramp_periods", 2.0);
   p.set("waves.direction_deg", 30.0);
   auto m = model_of(p);
@@ -41,7 +42,7 @@ TEST(Prescribed, VelocitiesAreDerivativesOfPositions) {
 TEST(Prescribed, ZeroPitchLagGivesFarLessPowerThanNinety) {
   // Eq. 2.5: in phase, gravity and surge cancel along body x to first order in ka; what is
   // left is O(ka) smaller (heave at 2w, centripetal). Steepness ka = 0.05 at every frequency.
-  ParamSet p = scenario("prescribed-ch2.toml");
+  Scenario p = scenario("prescribed-ch2.toml");
   Ch2Options opt;  // 10 periods at T/1000
   for (double f : {0.7, 0.9, 1.1}) {
     const double k = std::pow(2 * kPi * f, 2) / 9.81;
@@ -54,7 +55,7 @@ TEST(Prescribed, ZeroPitchLagGivesFarLessPowerThanNinety) {
 }
 
 TEST(Prescribed, PowerMapCsvForCh2Parameters) {
-  ParamSet p = scenario("prescribed-ch2.toml");
+  Scenario p = scenario("prescribed-ch2.toml");
   ASSERT_DOUBLE_EQ(p.real("pendulum.mass"), 1.0);
   ASSERT_DOUBLE_EQ(p.real("pendulum.arm_length"), 0.25);
   std::vector<double> lags, freqs;
@@ -80,7 +81,7 @@ TEST(Prescribed, PowerMapCsvForCh2Parameters) {
 }
 
 TEST(Prescribed, BifurcationSamplesOncePerPeriod) {
-  ParamSet p = scenario("prescribed-ch2.toml");
+  Scenario p = scenario("prescribed-ch2.toml");
   Ch2Options opt;
   opt.steps_per_period = 200;
   opt.bif_periods = 30;

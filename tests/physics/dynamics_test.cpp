@@ -4,11 +4,12 @@
 //    Lagrange's equations in inertial coordinates (X, 3-2-1 Euler angles, eta7), with the mass
 //    matrix assembled from inertial position Jacobians and its derivatives by central
 //    differences, integrated with RK4 at a small step.
+#include "physics/dynamics.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
 
-#include "physics/dynamics.hpp"
 #include "physics/simulation.hpp"
 #include "test_util.hpp"
 
@@ -109,7 +110,9 @@ struct LagrangeOracle {
   }
 };
 
-double wrap(double a) { return std::remainder(a, 2 * kPi); }
+double wrap(double a) {
+  return std::remainder(a, 2 * kPi);
+}
 
 }  // namespace
 
@@ -137,7 +140,7 @@ TEST(Dynamics, MassMatrixSymmetricPositiveDefinite) {
 }
 
 TEST(Dynamics, VacuumConservesEnergyAndMomentum) {
-  ParamSet p = scenario("vacuum-pitch-moment.toml");
+  Scenario p = scenario("vacuum-pitch-moment.toml");
   p.set("environment.gravity", 0.0);
   p.set("external.moment", std::vector<double>{0, 0, 0});
   p.set("initial.velocity", std::vector<double>{0.2, -0.1, 0.05});
@@ -173,7 +176,7 @@ TEST(Dynamics, VacuumConservesEnergyAndMomentum) {
 }
 
 TEST(Dynamics, GravityFreeFallKeepsEnergy) {
-  ParamSet p = scenario("vacuum-pitch-moment.toml");
+  Scenario p = scenario("vacuum-pitch-moment.toml");
   p.set("external.moment", std::vector<double>{0, 0, 0});
   p.set("initial.angular_velocity", std::vector<double>{0.5, 0.2, -0.3});
   p.set("pendulum.initial_rate", 2.0);
@@ -188,14 +191,14 @@ TEST(Dynamics, GravityFreeFallKeepsEnergy) {
 }
 
 TEST(Dynamics, Sec35PitchMomentAgreesWithLagrangeOracle) {
-  ParamSet p = scenario("vacuum-pitch-moment.toml");
+  Scenario p = scenario("vacuum-pitch-moment.toml");
   p.set("pendulum.initial_angle", 0.3);  // off the symmetry plane: all 7 DOF couple
   auto model = model_of(p);
   Simulation sim(model);
   const Model& m = *model;
-  LagrangeOracle o{m.hull.mass, m.pendulum.mass, m.gravity, m.hull.cg, m.pendulum.pivot,
-                   m.hull.inertia_cg, m.pendulum.plane, m.pendulum.arm, m.external.moment,
-                   m.external.omega};
+  LagrangeOracle o{m.hull.mass,       m.pendulum.mass,   m.gravity,        m.hull.cg,
+                   m.pendulum.pivot,  m.hull.inertia_cg, m.pendulum.plane, m.pendulum.arm,
+                   m.external.moment, m.external.omega};
   VecX q = VecX::Zero(7), qd = VecX::Zero(7);
   q(6) = m.pendulum.initial_angle;
   const double h = 0.001;
@@ -214,9 +217,10 @@ TEST(Dynamics, Sec35PitchMomentAgreesWithLagrangeOracle) {
       eta_range = std::max(eta_range, std::abs(q(6) - m.pendulum.initial_angle));
     }
   }
-  std::printf("Sec 3.5 vs Lagrange oracle over 20 s: max |d eta7| = %.3e rad, max |d euler| = "
-              "%.3e rad (peak pitch %.3f rad, eta7 excursion %.3f rad)\n",
-              max_eta, max_ang, peak_pitch, eta_range);
+  std::printf(
+      "Sec 3.5 vs Lagrange oracle over 20 s: max |d eta7| = %.3e rad, max |d euler| = "
+      "%.3e rad (peak pitch %.3f rad, eta7 excursion %.3f rad)\n",
+      max_eta, max_ang, peak_pitch, eta_range);
   EXPECT_GT(peak_pitch, 0.05);  // the case actually moves
   EXPECT_GT(eta_range, 0.01);
   EXPECT_LT(max_eta, 1e-4);
@@ -224,7 +228,7 @@ TEST(Dynamics, Sec35PitchMomentAgreesWithLagrangeOracle) {
 }
 
 TEST(Dynamics, Ab4AndRk4Agree) {
-  ParamSet p = scenario("vacuum-pitch-moment.toml");
+  Scenario p = scenario("vacuum-pitch-moment.toml");
   p.set("solver.duration", 5.0);
   Sample a, b;
   for (const char* integ : {"ab4", "rk4"}) {
@@ -235,18 +239,4 @@ TEST(Dynamics, Ab4AndRk4Agree) {
   }
   EXPECT_NEAR(a.eta7, b.eta7, 1e-7);
   EXPECT_NEAR(a.euler.y(), b.euler.y(), 1e-7);
-}
-
-TEST(Dynamics, SavedStateReproducesRunBitForBit) {
-  ParamSet p = scenario("default.toml");
-  auto model = model_of(p);
-  Simulation a(model);
-  a.advance_to(4.0, 0, nullptr);
-  const State saved = a.state();
-  a.advance_to(8.0, 0, nullptr);
-  Simulation b(model);
-  b.set_state(saved);
-  b.advance_to(8.0, 0, nullptr);
-  EXPECT_EQ(a.state().t, b.state().t);
-  EXPECT_TRUE((a.state().y.array() == b.state().y.array()).all());
 }

@@ -16,8 +16,8 @@ namespace {
 
 // Vacuum, no gravity, a yaw moment N cos(w t) on the hull; the clutch must transmit
 // I_p / (I_h + I_p) of it to keep the pendulum turning with the hull.
-ParamSet yaw_drive(double N, double clutch) {
-  ParamSet p = scenario("vacuum-pitch-moment.toml");
+Scenario yaw_drive(double N, double clutch) {
+  Scenario p = scenario("vacuum-pitch-moment.toml");
   p.set("environment.gravity", 0.0);
   p.set("external.moment", std::vector<double>{0, 0, N});
   p.set("external.frequency_rad_s", 3.0);
@@ -32,10 +32,11 @@ struct Trace {
   std::vector<Sample> s;
 };
 
-Trace run(const ParamSet& p, double rate = 1000.0) {
+Trace run(const Scenario& p, double rate = 1000.0) {
   Simulation sim(model_of(p));
   Trace tr;
-  sim.advance_to(sim.model().duration, rate, [&](const Sample& s) { tr.s.push_back(s); }, true);
+  sim.advance_to(
+      sim.model().duration, rate, [&](const Sample& s) { tr.s.push_back(s); }, true);
   return tr;
 }
 
@@ -81,7 +82,7 @@ TEST(Clutch, SlipsAboveThresholdWithoutChattering) {
 }
 
 TEST(Clutch, AbsorbedEnergyEqualsClutchWork) {
-  ParamSet p = yaw_drive(3.0, 0.17);
+  Scenario p = yaw_drive(3.0, 0.17);
   Trace tr = run(p, 2000.0);
   // Independent quadrature of the clutch work from the sampled rate.
   double work = 0;
@@ -105,7 +106,7 @@ TEST(Clutch, AbsorbedEnergyEqualsClutchWork) {
 }
 
 TEST(Clutch, LinearDamperPowerIsCTimesRateSquared) {
-  ParamSet p = yaw_drive(3.0, 0.0);
+  Scenario p = yaw_drive(3.0, 0.0);
   p.set("pto.type", std::string("linear"));
   p.set("pto.damping", 0.05);
   Trace tr = run(p);
@@ -118,7 +119,7 @@ TEST(Clutch, LinearDamperPowerIsCTimesRateSquared) {
 
 TEST(Clutch, StartsSlippingWithInitialRateAndLocksWhenItStops) {
   // A spinning pendulum with a weak clutch and no drive decelerates, then locks for good.
-  ParamSet p = yaw_drive(0.0, 0.02);
+  Scenario p = yaw_drive(0.0, 0.02);
   p.set("pendulum.initial_rate", 2.0);
   Trace tr = run(p, 200.0);
   EXPECT_GT(tr.s.front().eta7_dot, 0.0);

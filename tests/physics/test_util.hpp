@@ -14,9 +14,11 @@ inline std::string scenario_path(const std::string& name) {
   return std::string(BUOYSCOPE_SOURCE_DIR) + "/assets/scenarios/" + name;
 }
 
-inline ParamSet scenario(const std::string& name) { return ParamSet::load_file(scenario_path(name)); }
+inline Scenario scenario(const std::string& name) {
+  return Scenario::load_file(scenario_path(name));
+}
 
-inline std::shared_ptr<const Model> model_of(const ParamSet& p) {
+inline std::shared_ptr<const Model> model_of(const Scenario& p) {
   return std::make_shared<const Model>(Model::build(p, "test"));
 }
 

@@ -1,13 +1,14 @@
 // Tests of engine/physics/waves: dispersion relation, derivatives against central differences,
 // Laplace's equation, the free-surface conditions of linear theory, ramp, group speed, power,
 // and tracer markers drifting at the Stokes drift (eq. 5.1).
+#include "physics/waves.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
 
 #include "physics/analysis.hpp"
 #include "physics/simulation.hpp"
-#include "physics/waves.hpp"
 #include "test_util.hpp"
 
 using namespace bs;
@@ -33,8 +34,8 @@ TEST(Waves, DispersionRelation) {
   Waves deep(spec(INFINITY));
   EXPECT_NEAR(deep.k(), deep.omega() * deep.omega() / 9.81, 1e-14);
   EXPECT_NEAR(deep.group_speed(), 0.5 * deep.phase_speed(), 1e-14);
-  EXPECT_NEAR(deep.power_per_metre(1000), 0.5 * 1000 * 9.81 * 0.05 * 0.05 * 9.81 / (2 * deep.omega()),
-              1e-9);
+  EXPECT_NEAR(deep.power_per_metre(1000),
+              0.5 * 1000 * 9.81 * 0.05 * 0.05 * 9.81 / (2 * deep.omega()), 1e-9);
   // Shallow limit: c_g -> c.
   Waves shallow(spec(0.001));
   EXPECT_NEAR(shallow.group_speed() / shallow.phase_speed(), 1.0, 2e-3);
@@ -65,7 +66,9 @@ TEST(Waves, DerivativesMatchFiniteDifferences) {
       const WavePoint z0 = w.at(Vec3(p.x(), p.y(), 0.0), t);
       EXPECT_NEAR(s.eta_t, z0.vel.z(), 1e-12);
       EXPECT_NEAR(9.81 * s.eta, -z0.phi_t, 1e-12);
-      EXPECT_NEAR(s.grad.x(), (w.elevation(p.x() + h, p.y(), t) - w.elevation(p.x() - h, p.y(), t)) / (2 * h), 1e-8);
+      EXPECT_NEAR(s.grad.x(),
+                  (w.elevation(p.x() + h, p.y(), t) - w.elevation(p.x() - h, p.y(), t)) / (2 * h),
+                  1e-8);
     }
   }
 }
@@ -81,7 +84,7 @@ TEST(Waves, RampIsSmoothAndComplete) {
 
 TEST(Waves, TracerMarkersDriftAtStokesDrift) {
   // ka = 0.05 in deep water: Lagrangian mean drift of surface particles = w k a^2 (eq. 5.1).
-  ParamSet p = scenario("vacuum-pitch-moment.toml");
+  Scenario p = scenario("vacuum-pitch-moment.toml");
   p.set("waves.type", std::string("regular"));
   p.set("waves.frequency_hz", 1.0);
   const double k = std::pow(2 * kPi, 2) / 9.81;
@@ -96,7 +99,8 @@ TEST(Waves, TracerMarkersDriftAtStokesDrift) {
   auto m = model_of(p);
   Simulation sim(m);
   RunAnalysis an(*m, m->duration);
-  sim.advance_to(an.window().t0, 10.0, [&](const Sample& s) { an.add(s); }, true);
+  sim.advance_to(
+      an.window().t0, 10.0, [&](const Sample& s) { an.add(s); }, true);
   const Sample s0 = sim.sample_at(an.window().t0);
   sim.advance_to(m->duration, 10.0, [&](const Sample& s) { an.add(s); });
   an.set_window_ends(s0, sim.sample_at(m->duration));

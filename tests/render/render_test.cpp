@@ -11,7 +11,7 @@
 
 #include "capture/png_io.hpp"
 #include "core/error.hpp"
-#include "physics/hull_surface.hpp"
+#include "geometry/hull_surface.hpp"
 #include "render/renderer.hpp"
 
 using namespace bs;
@@ -153,7 +153,7 @@ TEST(Render, TopViewAxes) {
 
 TEST(Render, CutawayHullShowsPendulumOpaqueHides) {
   FrameSnapshot s = empty_scene();
-  s.hull = std::make_shared<SurfaceMesh>(make_hemisphere_hull(0.25, 0.1, 32, 12).triangles());
+  s.hull = std::make_shared<SurfaceMesh>(geom::make_hemisphere_hull(0.25, 0.1, 32, 12).triangles());
   const Vec3 bob(0.2 * std::cos(0.7), 0.2 * std::sin(0.7), -0.1);
   add_pendulum(s, Vec3(0, 0, -0.1), bob);
   auto o = orbit(-90, 90, 2.0, Vec3::Zero());
@@ -176,7 +176,7 @@ TEST(Render, WettedHullPartDistinguishable) {
   // A hull at rest in calm water seen from 25 deg above: just below the waterline the hull shows
   // its wetted (red-brown) colour through the water, just above it the light topside colour.
   FrameSnapshot s = empty_scene();
-  s.hull = std::make_shared<SurfaceMesh>(make_hemisphere_hull(0.25, 0.1, 32, 12).triangles());
+  s.hull = std::make_shared<SurfaceMesh>(geom::make_hemisphere_hull(0.25, 0.1, 32, 12).triangles());
   auto o = orbit(-90, 25, 1.6, Vec3::Zero());
   o.hull_style = "opaque";
   const Image img = renderer().render(s, o);
@@ -249,7 +249,7 @@ TEST(Render, FreeSurfaceDrawnFromSnapshot) {
 
 TEST(Render, DeterministicAcrossRenderers) {
   FrameSnapshot s = empty_scene();
-  s.hull = std::make_shared<SurfaceMesh>(make_hemisphere_hull(0.25, 0.1, 32, 12).triangles());
+  s.hull = std::make_shared<SurfaceMesh>(geom::make_hemisphere_hull(0.25, 0.1, 32, 12).triangles());
   s.waves.amplitude = 0.03;
   s.waves.k = 3.26;
   s.waves.t = 1.3;

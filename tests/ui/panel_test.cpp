@@ -5,8 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <functional>
 #include <numbers>
+#include <sstream>
 
 #include "common/errors.hpp"
 #include "core/error.hpp"
@@ -109,4 +112,22 @@ TEST(Panel, DefaultPanelHasTheRequiredControls) {
                         "waves.amplitude", "pendulum.mass", "hydro.model"})
     EXPECT_NE(p.find(k), nullptr) << k;
   EXPECT_EQ(p.find("hydro.model")->type, ControlType::Combo);
+}
+
+// The shipped panel script is the C++ default panel written out (default_panel_script()). When
+// they differ, the test writes the expected script to build/test-output/panel_default.py.
+TEST(Panel, ShippedDefaultPanelScriptIsTheDefaultPanel) {
+  const std::string path = std::string(BUOYSCOPE_SOURCE_DIR) + "/assets/scripts/panel_default.py";
+  std::ifstream in(path, std::ios::binary);
+  ASSERT_TRUE(in) << path << ": cannot open";
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string expected = default_panel_script();
+  if (ss.str() != expected) {
+    const std::string out = std::string(BUOYSCOPE_BINARY_DIR) + "/test-output/panel_default.py";
+    std::filesystem::create_directories(std::filesystem::path(out).parent_path());
+    std::ofstream(out, std::ios::binary) << expected;
+    FAIL() << path << " differs from the C++ default panel (engine/ui/panel.cpp); the generated "
+           << "script is in " << out;
+  }
 }

@@ -17,8 +17,8 @@ using namespace bs::ui;
 
 namespace {
 
-ParamSet scenario(const std::string& name) {
-  return ParamSet::load_file(std::string(BUOYSCOPE_SOURCE_DIR) + "/assets/scenarios/" + name);
+Scenario scenario(const std::string& name) {
+  return Scenario::load_file(std::string(BUOYSCOPE_SOURCE_DIR) + "/assets/scenarios/" + name);
 }
 
 double energy_balance(Session& s) {
@@ -36,7 +36,7 @@ TEST(Session, ApplyRules) {
 }
 
 TEST(Session, ResetChangeEqualsFreshRun) {
-  ParamSet p = scenario("default.toml");
+  Scenario p = scenario("default.toml");
   Session a(p);
   a.advance_to(2.0);
   EXPECT_EQ(a.set("waves.frequency_hz", 0.75), Apply::Reset);
@@ -64,7 +64,7 @@ TEST(Session, InvalidChangeLeavesEverythingUnchanged) {
 }
 
 TEST(Session, LiveTorqueChangeConservesEnergyAndLimitsTorque) {
-  ParamSet p = scenario("vacuum-pitch-moment.toml");
+  Scenario p = scenario("vacuum-pitch-moment.toml");
   p.set("pto.type", std::string("hysteresis"));
   p.set("pto.torque", 0.3);
   // A yaw moment turns the hull about the pendulum axis: the clutch holds (0.3 N m) or slips.
@@ -103,7 +103,7 @@ TEST(Session, LiveTorqueChangeConservesEnergyAndLimitsTorque) {
 }
 
 TEST(Session, LiveChangeAtStartIsAFreshRun) {
-  ParamSet p = scenario("default.toml");
+  Scenario p = scenario("default.toml");
   Session a(p);
   a.set("pto.torque", 0.12);
   a.advance_to(3.0);

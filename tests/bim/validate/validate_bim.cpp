@@ -34,7 +34,7 @@ StudyConfig defaults() {
   StudyConfig c;
   c.radius = 1.0;
   c.freeboard = 0.4;
-  apply_params(ParamSet(), c);  // the [hull] / [hydro.bim] defaults
+  apply_params(Scenario(), c);  // the [hull] / [hydro.bim] defaults
   c.radius = 1.0;
   c.near_spacing = 0.25;
   return c;
@@ -102,7 +102,7 @@ TEST(ValidateBim, HaskindRelation) {
 }
 
 double decay_frequency(const std::string& mode) {
-  ParamSet p = ParamSet::load_file(std::string(BUOYSCOPE_SOURCE_DIR) +
+  Scenario p = Scenario::load_file(std::string(BUOYSCOPE_SOURCE_DIR) +
                                    "/assets/scenarios/case3-no-pendulum.toml");
   p.set("hydro.model", std::string("weak-scatterer"));
   p.set("waves.amplitude", 0.0);
@@ -143,8 +143,8 @@ TEST(ValidateBim, CaseIIIDecayFrequencies) {
 }
 
 TEST(ValidateBim, CaseIReferenceRun) {
-  ParamSet p =
-      ParamSet::load_file(std::string(BUOYSCOPE_SOURCE_DIR) + "/assets/scenarios/default.toml");
+  Scenario p =
+      Scenario::load_file(std::string(BUOYSCOPE_SOURCE_DIR) + "/assets/scenarios/default.toml");
   p.set("hydro.model", std::string("weak-scatterer"));
   auto model = std::make_shared<const Model>(Model::build(p, "default"));
   Simulation sim(model);

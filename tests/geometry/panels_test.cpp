@@ -1,9 +1,10 @@
 // Panel geometry, quadrature, mesh checks and the procedural hull panelling, against closed-form
 // areas, moments and volumes.
+#include "geometry/panels.hpp"
+
 #include <gtest/gtest.h>
 
-#include "hydro/hull.hpp"
-#include "hydro/panels.hpp"
+#include "geometry/hull.hpp"
 #include "hydro/util.hpp"
 
 using namespace bs;
@@ -14,7 +15,7 @@ TEST(Panels, GeometryOfTiltedRectangle) {
   Mat3 R = Eigen::AngleAxisd(kPi / 4, Vec3::UnitY()).toRotationMatrix();
   std::vector<Vec3> v = {R * Vec3(0, 0, 0), R * Vec3(2, 0, 0), R * Vec3(2, 1, 0),
                          R * Vec3(0, 1, 0)};
-  PanelGeom g = polygon_geometry(v);
+  geom::PanelGeom g = geom::polygon_geometry(v);
   EXPECT_NEAR(g.area, 2.0, 1e-14);
   EXPECT_LT((g.normal - R * Vec3::UnitZ()).norm(), 1e-14);
   EXPECT_LT((g.centroid - R * Vec3(1, 0.5, 0)).norm(), 1e-14);
@@ -25,8 +26,8 @@ TEST(Panels, QuadratureDegrees) {
   // Unit square [0,1]^2 at z = 0: int x^2 = 1/3, int x^2 y^2 = 1/9, int x^4 y = 1/10.
   std::vector<Vec3> sq = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0)};
   auto integrate = [&](int deg, auto f) {
-    std::vector<QuadPoint> q;
-    polygon_quadrature(sq.data(), 4, deg, q);
+    std::vector<geom::QuadPoint> q;
+    geom::polygon_quadrature(sq.data(), 4, deg, q);
     double s = 0;
     for (auto& p : q) s += p.w * f(p.x);
     return s;
@@ -40,38 +41,38 @@ TEST(Panels, QuadratureDegrees) {
 }
 
 TEST(Panels, BoxVolumeAndChecks) {
-  PanelMesh b = test::box(Vec3(-1, -2, -3), Vec3(2, 1, 1));
-  VolumeProps p = volume_properties(b);
+  geom::PanelMesh b = test::box(Vec3(-1, -2, -3), Vec3(2, 1, 1));
+  geom::VolumeProps p = geom::volume_properties(b);
   EXPECT_NEAR(p.volume, 3 * 3 * 4, 1e-12);
   EXPECT_LT((p.centroid - Vec3(0.5, -0.5, -1)).norm(), 1e-12);
   EXPECT_NEAR(p.surface_area, 2 * (9 + 12 + 12), 1e-12);
-  EXPECT_TRUE(check_mesh(b).ok());
-  EXPECT_FALSE(check_mesh(b).inward);
+  EXPECT_TRUE(geom::check_mesh(b).ok());
+  EXPECT_FALSE(geom::check_mesh(b).inward);
 
-  PanelMesh open = b;
+  geom::PanelMesh open = b;
   open.faces.pop_back();
-  MeshCheck c = check_mesh(open);
+  geom::MeshCheck c = geom::check_mesh(open);
   ASSERT_FALSE(c.ok());
   EXPECT_NE(c.errors[0].find("not closed"), std::string::npos) << c.errors[0];
 
-  PanelMesh flip1 = b;
+  geom::PanelMesh flip1 = b;
   std::reverse(flip1.faces[2].begin(), flip1.faces[2].end());
-  c = check_mesh(flip1);
+  c = geom::check_mesh(flip1);
   ASSERT_FALSE(c.ok());
   EXPECT_NE(c.errors[0].find("inconsistently oriented"), std::string::npos) << c.errors[0];
   EXPECT_NE(c.errors[0].find("2"), std::string::npos);
 
-  PanelMesh degen = b;
+  geom::PanelMesh degen = b;
   degen.faces.push_back({0, 1, 1});
-  c = check_mesh(degen);
+  c = geom::check_mesh(degen);
   ASSERT_FALSE(c.ok());
   EXPECT_EQ(c.degenerate_faces, 1);
   EXPECT_NE(c.errors[0].find("degenerate faces"), std::string::npos);
   EXPECT_NE(c.errors[0].find("6"), std::string::npos);
 
-  PanelMesh inward = b;
-  flip_faces(inward);
-  c = check_mesh(inward);
+  geom::PanelMesh inward = b;
+  geom::flip_faces(inward);
+  c = geom::check_mesh(inward);
   EXPECT_TRUE(c.ok());
   EXPECT_TRUE(c.inward);
 }
@@ -79,27 +80,27 @@ TEST(Panels, BoxVolumeAndChecks) {
 TEST(Panels, ProceduralHullIsClosedAndOutward) {
   for (bool ev : {false, true})
     for (auto [nr, nv] : {std::pair{16, 9}, std::pair{7, 3}, std::pair{40, 20}}) {
-      PanelMesh h = hemisphere_panels(0.25, 0.1, nr, nv, ev);
-      MeshCheck c = check_mesh(h);
+      geom::PanelMesh h = geom::hemisphere_panels(0.25, 0.1, nr, nv, ev);
+      geom::MeshCheck c = geom::check_mesh(h);
       EXPECT_TRUE(c.ok()) << (c.errors.empty() ? "" : c.errors[0]);
       EXPECT_FALSE(c.inward);
       EXPECT_LT(c.max_nonplanarity, 1e-12);
       // Closed volume: hemisphere + cylinder (exact for equal-volume, short for inscribed).
       const double exact = 2.0 / 3 * kPi * std::pow(0.25, 3) + kPi * 0.0625 * 0.1;
-      double v = volume_properties(h).volume;
+      double v = geom::volume_properties(h).volume;
       if (ev)
         EXPECT_NEAR(v, exact, 1e-12 * exact);
       else
         EXPECT_LT(v, exact);
     }
-  PanelMesh lid = hemisphere_panels(0.25, 0.0, 16, 9, true);
-  EXPECT_TRUE(check_mesh(lid).ok());
-  EXPECT_NEAR(volume_properties(lid).volume, 2.0 / 3 * kPi * std::pow(0.25, 3), 1e-14);
+  geom::PanelMesh lid = geom::hemisphere_panels(0.25, 0.0, 16, 9, true);
+  EXPECT_TRUE(geom::check_mesh(lid).ok());
+  EXPECT_NEAR(geom::volume_properties(lid).volume, 2.0 / 3 * kPi * std::pow(0.25, 3), 1e-14);
 }
 
 TEST(Panels, UvSphereVolumeConverges) {
-  double e1 = 4.0 / 3 * kPi - volume_properties(make_uv_sphere(1, 16, 8)).volume;
-  double e2 = 4.0 / 3 * kPi - volume_properties(make_uv_sphere(1, 32, 16)).volume;
+  double e1 = 4.0 / 3 * kPi - geom::volume_properties(geom::make_uv_sphere(1, 16, 8)).volume;
+  double e2 = 4.0 / 3 * kPi - geom::volume_properties(geom::make_uv_sphere(1, 32, 16)).volume;
   EXPECT_GT(e1, 0);
   EXPECT_NEAR(e1 / e2, 4.0, 0.2);  // O(h^2)
 }

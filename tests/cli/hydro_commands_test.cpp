@@ -10,8 +10,8 @@
 
 #include "common/shell.hpp"
 #include "core/types.hpp"
-#include "hydro/hull.hpp"
-#include "hydro/mesh_io.hpp"
+#include "geometry/hull.hpp"
+#include "geometry/mesh_io.hpp"
 
 using namespace bs;
 namespace fs = std::filesystem;
@@ -48,9 +48,9 @@ TEST(Commands, HydrostaticsOfCaseThree) {
 TEST(Commands, HydrostaticsRejectsBadMesh) {
   fs::path d = fs::path(BUOYSCOPE_BINARY_DIR) / "test-output" / "hydro_cmd";
   fs::create_directories(d);
-  hydro::PanelMesh h = hydro::hemisphere_panels(0.25, 0.1, 8, 4, true);
+  geom::PanelMesh h = geom::hemisphere_panels(0.25, 0.1, 8, 4, true);
   h.faces.pop_back();
-  hydro::write_obj(h, (d / "open.obj").string());
+  geom::write_obj(h, (d / "open.obj").string());
   Result r = run("hydrostatics " + kCase3 + " --set hull.shape='\"mesh\"' --set hull.file='\"" +
                  (d / "open.obj").string() + "\"'");
   EXPECT_EQ(r.code, 2) << r.out;

@@ -1,9 +1,5 @@
-// "none" and "prescribed" hydro models and the model factory.
-#include "physics/hydro_basic.hpp"
-
-#include "bim/bim_model.hpp"
-#include "core/error.hpp"
-#include "hydro/fk_model.hpp"
+// The "prescribed" hydro model's imposed motion; see basic_models.hpp.
+#include "physics/basic_models.hpp"
 
 namespace bs {
 
@@ -43,14 +39,6 @@ PrescribedMotion PrescribedModel::prescribed(double t) const {
   pm.v = R.transpose() * Xd;
   pm.v_dot = R.transpose() * Xdd - pm.w.cross(pm.v);
   return pm;
-}
-
-std::unique_ptr<HydroModel> make_hydro_model(const Model& m) {
-  if (m.hydro_model == "none") return std::make_unique<VacuumModel>();
-  if (m.hydro_model == "prescribed") return std::make_unique<PrescribedModel>(m);
-  if (m.hydro_model == "froude-krylov") return std::make_unique<hydro::FroudeKrylovModel>(m);
-  if (m.hydro_model == "weak-scatterer") return bim::make_weak_scatterer_model(m);
-  throw InputError(m.source + ": hydro.model = \"" + m.hydro_model + "\" is not available");
 }
 
 }  // namespace bs

@@ -1,8 +1,10 @@
 // Declarations of the [hydro.bim] parameters of the weak-scatterer boundary integral method
-// (engine/bim; docs/physics.md "Weak-scatterer BIM"). Called from declare_hydro_params.
+// (docs/physics.md "Weak-scatterer BIM"), the weak-scatterer model's parameter group
+// (bim/register.cpp); studies.cpp reads them into a StudyConfig.
+#include "bim/studies.hpp"
 #include "core/param_decl.hpp"
 
-namespace bs {
+namespace bs::bim {
 
 void declare_bim_params(ParamTable& t) {
   using namespace decl;
@@ -56,4 +58,4 @@ void declare_bim_params(ParamTable& t) {
        "accepted steps)");
 }
 
-}  // namespace bs
+}  // namespace bs::bim

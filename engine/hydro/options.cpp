@@ -1,29 +1,14 @@
-// Parameters of the panel hydrodynamics ([hull] panelling and mesh, [hydro] drag, damping,
-// added mass, quadrature), declared once in the parameter table. Header-only because the table
-// is built in buoyscope_core (engine/core/hydro_params.cpp calls this), which must not link the
-// physics library. Defaults: Sec. 4.6 panelling, Sec. 5.9 drag coefficients, heave radiation
-// damping from Hulme (1982) at ka = 1 for the 0.25 m hemisphere (docs/physics.md).
-#pragma once
+// The [hydro] parameters of the panel models and their option structs; see options.hpp.
+#include "hydro/options.hpp"
 
 #include <vector>
 
 #include "core/param_decl.hpp"
-#include "core/params.hpp"
 
 namespace bs::hydro {
 
-inline void declare_params(ParamTable& t) {
+void declare_hydro_params(ParamTable& t) {
   using namespace decl;
-  integer(t, "hull.radial_sections", 16, 3, 1024, "panels around the vertical axis (Sec. 4.6: 16)");
-  integer(t, "hull.vertical_sections", 9, 1, 512,
-          "panel bands from the keel to the equator (Sec. 4.6: 9)");
-  choice(t, "hull.panel_fit", "equal-volume", {"equal-volume", "inscribed"},
-         "procedural hull vertices: equal-volume (exact volume and waterplane area) or "
-         "inscribed (vertices on the sphere)");
-  real(t, "hull.scale", "", 1.0, 1e-9, 1e9, "mesh file: x_body = scale * x_file + offset");
-  vec(t, "hull.offset", "m", {0.0, 0.0, 0.0}, -1e6, 1e6,
-      "mesh file: added to the scaled coordinates (body origin = file point -offset/scale)");
-
   real(t, "hydro.drag_cd", "", 0.5, 0.0, 100.0,
        "translational drag coefficient on the projected wetted area (Sec. 5.9: 0.5)");
   real(t, "hydro.drag_rotation", "", 0.016, 0.0, 100.0,
@@ -45,6 +30,23 @@ inline void declare_params(ParamTable& t) {
           "(degree 5)");
   flag(t, "hydro.fk_quadratic", true,
        "include -rho/2 |grad phi0|^2 in the Froude-Krylov pressure (eq. 4.16)");
+}
+
+IncidentPressureOptions pressure_options(const Model& m) {
+  IncidentPressureOptions o;
+  o.rho = m.rho;
+  o.g = m.gravity;
+  o.quadratic = m.params.flag("hydro.fk_quadratic");
+  o.degree = static_cast<int>(m.params.integer("hydro.quadrature_degree"));
+  return o;
+}
+
+DragOptions drag_options(const Model& m) {
+  DragOptions o;
+  o.rho = m.rho;
+  o.cd = m.params.real("hydro.drag_cd");
+  o.c_rot = m.params.real("hydro.drag_rotation");
+  return o;
 }
 
 }  // namespace bs::hydro

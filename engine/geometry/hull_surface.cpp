@@ -1,9 +1,9 @@
 // Procedural hemisphere + cylinder + deck surface; see hull_surface.hpp.
-#include "physics/hull_surface.hpp"
+#include "geometry/hull_surface.hpp"
 
 #include <algorithm>
 
-namespace bs {
+namespace bs::geom {
 
 SurfaceMesh HullSurface::triangles() const {
   SurfaceMesh m;
@@ -93,4 +93,4 @@ HullSurface make_hemisphere_hull(double R, double freeboard, int radial, int ver
   return h;
 }
 
-}  // namespace bs
+}  // namespace bs::geom

@@ -2,7 +2,7 @@
 // polygons, closed-mesh checks (closed, consistently oriented, no degenerate faces) and volume
 // properties by the divergence theorem. The shared geometry layer of every hydro model and of
 // the BIM (docs/physics.md "Panels"). Checked against: analytic areas, volumes and moments of
-// boxes, spheres and polygons (tests/hydro/test_panels.cpp).
+// boxes, spheres and polygons (tests/geometry/test_panels.cpp).
 #pragma once
 
 #include <string>
@@ -10,7 +10,7 @@
 
 #include "core/types.hpp"
 
-namespace bs::hydro {
+namespace bs::geom {
 
 // A polygon mesh: faces index `vertices`, counter-clockwise seen from outside (outward normal).
 struct PanelMesh {
@@ -81,4 +81,4 @@ PanelMesh triangulate(const PanelMesh& m);
 // pole, vertices on the sphere (tests: added mass of a sphere in unbounded fluid).
 PanelMesh make_uv_sphere(double radius, int nphi, int ntheta, const Vec3& centre = Vec3::Zero());
 
-}  // namespace bs::hydro
+}  // namespace bs::geom

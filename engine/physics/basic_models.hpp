@@ -1,7 +1,7 @@
 // The two simplest hydro models: "none" (vacuum: gravity and the external load only) and
 // "prescribed" (Ch. 2: hull surge/heave follow the linear wave kinematics with RAO 1, in phase;
 // pitch amplitude = wave slope k a, lagging by hydro.pitch_phase_lag_deg; only the pendulum is
-// integrated). docs/physics.md "Prescribed hull motion".
+// integrated). docs/physics.md "Prescribed hull motion". Registered by physics/register.cpp.
 #pragma once
 
 #include "physics/hydro_model.hpp"

@@ -1,5 +1,5 @@
 // Mesh files through assimp, checks and writers; see mesh_io.hpp.
-#include "hydro/mesh_io.hpp"
+#include "geometry/mesh_io.hpp"
 
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -12,7 +12,7 @@
 
 #include "core/error.hpp"
 
-namespace bs::hydro {
+namespace bs::geom {
 
 PanelMesh read_mesh(const std::string& path, double scale, const Vec3& offset) {
   {
@@ -142,4 +142,4 @@ void write_stl(const PanelMesh& m, const std::string& path) {
   f << "endsolid buoyscope\n";
 }
 
-}  // namespace bs::hydro
+}  // namespace bs::geom

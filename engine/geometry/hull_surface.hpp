@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "core/types.hpp"
-#include "physics/snapshot.hpp"
+#include "scene/snapshot.hpp"
 
-namespace bs {
+namespace bs::geom {
 
 struct HullSurface {
   std::vector<Vec3> vertices;           // body frame
@@ -31,4 +31,4 @@ enum class HullFit { Inscribed, EqualVolume };
 HullSurface make_hemisphere_hull(double radius, double freeboard, int radial, int vertical,
                                  HullFit fit = HullFit::Inscribed);
 
-}  // namespace bs
+}  // namespace bs::geom

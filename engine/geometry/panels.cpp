@@ -1,12 +1,12 @@
 // Panel geometry, polygon quadrature, mesh checks and volume integrals; see panels.hpp.
-#include "hydro/panels.hpp"
+#include "geometry/panels.hpp"
 
 #include <algorithm>
 #include <array>
 #include <map>
 #include <sstream>
 
-namespace bs::hydro {
+namespace bs::geom {
 
 PanelGeom polygon_geometry(const Vec3* v, int n) {
   PanelGeom g;
@@ -277,4 +277,4 @@ PanelMesh make_uv_sphere(double R, int nphi, int ntheta, const Vec3& c) {
   return m;
 }
 
-}  // namespace bs::hydro
+}  // namespace bs::geom

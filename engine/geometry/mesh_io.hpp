@@ -4,14 +4,14 @@
 // oriented, no degenerate faces) and throws InputError naming the file and the faces; a closed
 // mesh with every face inward is flipped, non-planar faces (out of plane by more than 1e-6 of
 // their diameter) are split into triangles (both reported). Writers for OBJ and ASCII STL.
-// Checked against: round trips of the procedural hull and broken meshes (tests/hydro).
+// Checked against: round trips of the procedural hull and broken meshes (tests/geometry).
 #pragma once
 
 #include <string>
 
-#include "hydro/panels.hpp"
+#include "geometry/panels.hpp"
 
-namespace bs::hydro {
+namespace bs::geom {
 
 struct LoadedMesh {
   PanelMesh mesh;
@@ -30,4 +30,4 @@ LoadedMesh load_hull_mesh(const std::string& path, double scale = 1.0,
 void write_obj(const PanelMesh& m, const std::string& path);
 void write_stl(const PanelMesh& m, const std::string& path);  // ASCII, fan-triangulated
 
-}  // namespace bs::hydro
+}  // namespace bs::geom

@@ -14,7 +14,7 @@ using namespace bs;
 using bs::test::error_of;
 
 TEST(Params, DefaultsForEveryKey) {
-  ParamSet p;
+  Scenario p;
   EXPECT_DOUBLE_EQ(p.real("waves.frequency_hz"), 0.9);
   EXPECT_EQ(p.text("pto.type"), "hysteresis");
   EXPECT_TRUE(std::isinf(p.real("environment.depth")));
@@ -22,7 +22,7 @@ TEST(Params, DefaultsForEveryKey) {
 }
 
 TEST(Params, LoadsValuesAndNestedSections) {
-  auto p = ParamSet::load_string(
+  auto p = Scenario::load_string(
       "[waves]\nfrequency_hz = 1\namplitude = 0.05\n"
       "[environment]\ndepth = 3.5\n[hull]\ncg = [0, 0, -0.04]\n",
       "t.toml");
@@ -33,41 +33,41 @@ TEST(Params, LoadsValuesAndNestedSections) {
 }
 
 TEST(Params, UnknownKeySuggestsClosest) {
-  auto msg = error_of([] { ParamSet::load_string("[waves]\nfrequncy_hz = 1\n", "bad.toml"); });
+  auto msg = error_of([] { Scenario::load_string("[waves]\nfrequncy_hz = 1\n", "bad.toml"); });
   EXPECT_NE(msg.find("bad.toml:2"), std::string::npos) << msg;
   EXPECT_NE(msg.find("did you mean 'waves.frequency_hz'"), std::string::npos) << msg;
-  msg = error_of([] { ParamSet::load_string("[wavez]\nfrequency_hz = 1\n", "bad.toml"); });
+  msg = error_of([] { Scenario::load_string("[wavez]\nfrequency_hz = 1\n", "bad.toml"); });
   EXPECT_NE(msg.find("unknown section [wavez]"), std::string::npos) << msg;
 }
 
 TEST(Params, OutOfRangeNamesRange) {
-  auto msg = error_of([] { ParamSet::load_string("[waves]\nfrequency_hz = 50\n", "r.toml"); });
+  auto msg = error_of([] { Scenario::load_string("[waves]\nfrequency_hz = 50\n", "r.toml"); });
   EXPECT_NE(msg.find("r.toml:2"), std::string::npos) << msg;
   EXPECT_NE(msg.find("waves.frequency_hz"), std::string::npos) << msg;
   EXPECT_NE(msg.find("[0.01, 20.0] Hz"), std::string::npos) << msg;
 }
 
 TEST(Params, WrongTypeAndBadChoice) {
-  auto msg = error_of([] { ParamSet::load_string("[waves]\namplitude = \"big\"\n", "w.toml"); });
+  auto msg = error_of([] { Scenario::load_string("[waves]\namplitude = \"big\"\n", "w.toml"); });
   EXPECT_NE(msg.find("must be a number"), std::string::npos) << msg;
-  msg = error_of([] { ParamSet::load_string("[pto]\ntype = \"magic\"\n", "w.toml"); });
+  msg = error_of([] { Scenario::load_string("[pto]\ntype = \"magic\"\n", "w.toml"); });
   EXPECT_NE(msg.find("\"hysteresis\", \"linear\", \"none\""), std::string::npos) << msg;
-  msg = error_of([] { ParamSet::load_string("[hull]\ncg = [1, 2]\n", "w.toml"); });
+  msg = error_of([] { Scenario::load_string("[hull]\ncg = [1, 2]\n", "w.toml"); });
   EXPECT_NE(msg.find("hull.cg"), std::string::npos) << msg;
-  msg = error_of([] { ParamSet::load_string("[waves\n", "syntax.toml"); });
+  msg = error_of([] { Scenario::load_string("[waves\n", "syntax.toml"); });
   EXPECT_NE(msg.find("syntax.toml:1"), std::string::npos) << msg;
   EXPECT_NE(msg.find("TOML syntax error"), std::string::npos) << msg;
 }
 
 TEST(Params, OverridesUseTomlSyntax) {
-  ParamSet p;
+  Scenario p;
   p.apply_override("waves.amplitude=0.05");
-  p.apply_override("hydro.model=\"prescribed\"");
+  p.apply_override("hull.shape=\"mesh\"");
   p.apply_override("pto.type=linear");  // bare word for a string parameter
   p.apply_override("environment.depth=\"infinite\"");
   p.apply_override("hull.cg=[0, 0, -0.03]");
   EXPECT_DOUBLE_EQ(p.real("waves.amplitude"), 0.05);
-  EXPECT_EQ(p.text("hydro.model"), "prescribed");
+  EXPECT_EQ(p.text("hull.shape"), "mesh");
   EXPECT_EQ(p.text("pto.type"), "linear");
   EXPECT_DOUBLE_EQ(p.vec("hull.cg")[2], -0.03);
   EXPECT_NE(error_of([&] { p.apply_override("waves.amplitude=-1"); }).find("out of range"),
@@ -81,13 +81,13 @@ TEST(Params, OverridesUseTomlSyntax) {
 }
 
 TEST(Params, ResolvedFileRoundTripsExactly) {
-  ParamSet p;
+  Scenario p;
   p.apply_override("waves.frequency_hz=0.7123456789012345");
   p.apply_override("environment.depth=12.25");
   p.apply_override("hull.inertia=[[1,0,0],[0,2,0],[0,0,2.5]]");
-  ParamSet q = ParamSet::load_string(p.to_toml(), "resolved");
+  Scenario q = Scenario::load_string(p.to_toml(), "resolved");
   for (const auto& s : p.table().all())
-    EXPECT_EQ(ParamSet::format_value(s, p.value(s.key)), ParamSet::format_value(s, q.value(s.key)))
+    EXPECT_EQ(Scenario::format_value(s, p.value(s.key)), Scenario::format_value(s, q.value(s.key)))
         << s.key;
   EXPECT_EQ(p.real("waves.frequency_hz"), q.real("waves.frequency_hz"));
 }

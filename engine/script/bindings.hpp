@@ -1,0 +1,14 @@
+// The areas of the `buoyscope` module (one file each), called by bind_buoyscope (registry.hpp).
+#pragma once
+
+#include <pybind11/pybind11.h>
+
+namespace bs::script {
+
+void bind_scenario(pybind11::module_& m);    // scenario_bindings.cpp
+void bind_simulation(pybind11::module_& m);  // simulation_bindings.cpp
+void bind_panel(pybind11::module_& m);       // panel_bindings.cpp
+void bind_callbacks(pybind11::module_& m);   // panel_bindings.cpp
+void bind_render(pybind11::module_& m);      // render_bindings.cpp or render_bindings_none.cpp
+
+}  // namespace bs::script

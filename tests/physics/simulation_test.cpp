@@ -1,0 +1,91 @@
+// Tests of engine/physics/simulation: state honesty. A State saved at any accepted step and set
+// into a fresh Simulation continues bit for bit, for every hydro model in the registry (the
+// program links all of them; a model added later is covered without touching this file), with
+// the clutch slipping and locking on the way; and a State handed to another model of the same run
+// (a live change) restarts the multistep history and re-evaluates the clutch.
+#include "physics/simulation.hpp"
+
+#include <gtest/gtest.h>
+
+#include "physics/hydro_registry.hpp"
+#include "test_util.hpp"
+
+using namespace bs;
+using namespace bs::test;
+
+namespace {
+
+// The default buoy on a coarse discretization, so the weak-scatterer model runs in seconds.
+Scenario coarse(const std::string& model) {
+  Scenario p = scenario("default.toml");
+  p.set("hydro.model", model);
+  p.apply_override("hull.radial_sections=8");
+  p.apply_override("hull.vertical_sections=4");
+  p.apply_override("hydro.bim.nodes_per_wavelength=10");
+  p.apply_override("hydro.bim.inner_radius=0.5");
+  p.apply_override("hydro.bim.beach_width=0.5");
+  p.apply_override("hydro.bim.near_spacing=0.3");
+  p.apply_override("pto.torque=0.05");  // low enough that the clutch slips within the run
+  return p;
+}
+
+// Runs to t1, saves, runs on to t2; a fresh Simulation set to the saved State runs to t2 too.
+void expect_restore_bit_for_bit(const Scenario& p, double t1, double t2) {
+  auto model = model_of(p);
+  Simulation a(model);
+  a.advance_to(t1, 0, nullptr);
+  const State saved = a.state();
+  a.advance_to(t2, 0, nullptr);
+  Simulation b(model);
+  b.set_state(saved);
+  b.advance_to(t2, 0, nullptr);
+  ASSERT_EQ(a.state().t, b.state().t);
+  ASSERT_EQ(a.state().y.size(), b.state().y.size());
+  EXPECT_TRUE((a.state().y.array() == b.state().y.array()).all())
+      << p.text("hydro.model") << ": largest difference "
+      << (a.state().y - b.state().y).cwiseAbs().maxCoeff();
+  EXPECT_EQ(a.state().mode, b.state().mode);
+  EXPECT_EQ(a.state().step, b.state().step);
+}
+
+}  // namespace
+
+TEST(Simulation, SavedStateReproducesRunBitForBitForEveryHydroModel) {
+  ASSERT_GE(hydro_models().size(), 4u);
+  for (const auto& info : hydro_models()) {
+    SCOPED_TRACE(info.name);
+    const bool slow = info.name == "weak-scatterer";
+    expect_restore_bit_for_bit(coarse(info.name), slow ? 0.6 : 2.0, slow ? 1.0 : 4.0);
+  }
+}
+
+TEST(Simulation, SavedStateReproducesRunWithTheReuseSolver) {
+  Scenario p = coarse("weak-scatterer");
+  p.apply_override("hydro.bim.solver=\"reuse\"");
+  expect_restore_bit_for_bit(p, 0.6, 1.0);
+}
+
+TEST(Simulation, SavedStateReproducesTheDefaultScenario) {
+  expect_restore_bit_for_bit(scenario("default.toml"), 4.0, 8.0);
+}
+
+TEST(Simulation, AdoptedStateRestartsHistoryAndReevaluatesTheClutch) {
+  Scenario p = coarse("froude-krylov");
+  auto model = model_of(p);
+  Simulation a(model);
+  a.advance_to(3.0, 0, nullptr);
+  State s = a.state();
+  ASSERT_FALSE(s.history.empty());
+  // A clutch that cannot hold anything: a locked pendulum must slip, a slipping one keeps
+  // slipping in the direction of its rate.
+  p.apply_override("pto.torque=0.0");
+  Simulation b(model_of(p));
+  b.adopt_state(s);
+  EXPECT_TRUE(b.state().history.empty());
+  EXPECT_EQ(b.state().mode, ClutchMode::Slipping);
+  if (s.mode == ClutchMode::Slipping) {
+    EXPECT_EQ(b.state().slip_dir, s.slip_dir);
+  }
+  EXPECT_EQ(b.state().pto_torque, 0.0);  // -torque * dir with torque 0
+  EXPECT_TRUE((b.state().y.array() == s.y.array()).all());
+}
