@@ -11,3 +11,12 @@ endif()
 buoyscope_test_target(test_cli unit SOURCES ${cli_srcs} LIBS ${cli_libs})
 target_compile_definitions(test_cli PRIVATE BUOYSCOPE_EXE="$<TARGET_FILE:buoyscope>")
 add_dependencies(test_cli buoyscope)
+
+# A program with every command and the tests' own hydro model (toy_model/), and its test: adding a
+# model is one folder and one registration line (docs/architecture.md "Adding a hydro model").
+add_executable(buoyscope_toy ${BUOYSCOPE_SOURCE_DIR}/app/main.cpp toy_model/toy_model.cpp)
+target_link_libraries(buoyscope_toy PRIVATE buoyscope_cli buoyscope_warnings)
+target_compile_definitions(buoyscope_toy PRIVATE BUOYSCOPE_VERSION="${PROJECT_VERSION}")
+buoyscope_test_target(test_toy_model unit SOURCES toy_model/toy_model_test.cpp LIBS buoyscope::core)
+target_compile_definitions(test_toy_model PRIVATE BUOYSCOPE_TOY_EXE="$<TARGET_FILE:buoyscope_toy>")
+add_dependencies(test_toy_model buoyscope_toy)

@@ -6,9 +6,6 @@
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <fstream>
-
 #include "physics/basic_models.hpp"
 #include "test_util.hpp"
 
@@ -54,7 +51,7 @@ TEST(Prescribed, ZeroPitchLagGivesFarLessPowerThanNinety) {
   }
 }
 
-TEST(Prescribed, PowerMapCsvForCh2Parameters) {
+TEST(Prescribed, PowerMapMatchesTheSampledDamperPower) {
   Scenario p = scenario("prescribed-ch2.toml");
   ASSERT_DOUBLE_EQ(p.real("pendulum.mass"), 1.0);
   ASSERT_DOUBLE_EQ(p.real("pendulum.arm_length"), 0.25);
@@ -64,20 +61,41 @@ TEST(Prescribed, PowerMapCsvForCh2Parameters) {
   Ch2Options opt;  // 10 periods at T/1000, as in Ch. 2
   auto map = ch2_power_map(p, lags, freqs, opt);
   ASSERT_EQ(map.size(), 49u);
-  const std::string dir = std::string(BUOYSCOPE_SOURCE_DIR) + "/captures/test-output/ch2";
-  std::filesystem::create_directories(dir);
-  std::ofstream out(dir + "/power_map.csv");
-  out << "lag_deg,frequency_hz,mean_power_w\n";
-  double best = 0, at_zero = 0;
+  double best = 0, at_zero = 0, best_lag = 0, best_f = 0;
   for (const auto& pt : map) {
-    out << pt.lag_deg << "," << pt.frequency_hz << "," << pt.mean_power << "\n";
     EXPECT_GE(pt.mean_power, 0.0);
-    best = std::max(best, pt.mean_power);
+    if (pt.mean_power > best) {
+      best = pt.mean_power;
+      best_lag = pt.lag_deg;
+      best_f = pt.frequency_hz;
+    }
     if (pt.lag_deg == 0.0) at_zero = std::max(at_zero, pt.mean_power);
   }
-  out.close();
-  EXPECT_TRUE(std::filesystem::file_size(dir + "/power_map.csv") > 500);
   EXPECT_LT(at_zero, 0.2 * best);
+  // The best point, simulated on its own and sampled: the map's mean power is the damper's
+  // c <eta7_dot^2> (trapezoidal quadrature of the sampled rate, not the energy integral that the
+  // map divides by the time).
+  Scenario q = p;
+  q.set("hydro.pitch_phase_lag_deg", best_lag);
+  q.set("waves.frequency_hz", best_f);
+  q.set("solver.steps_per_period", std::int64_t{1000});
+  const double T = 1.0 / best_f, duration = opt.periods * T;
+  q.set("solver.duration", duration);
+  Simulation sim(model_of(q));
+  const double rate = 200.0 * best_f;  // 200 samples per period
+  double power = 0;
+  long n = 0;
+  sim.advance_to(
+      duration, rate,
+      [&](const Sample& s) {
+        const double w = (s.t == 0 || std::abs(s.t - duration) < 1e-9) ? 0.5 : 1.0;
+        power += w * q.real("pto.damping") * s.eta7_dot * s.eta7_dot / rate;
+        ++n;
+      },
+      true);
+  EXPECT_EQ(n, 200 * opt.periods + 1);
+  EXPECT_NEAR(power / duration, best, 0.01 * best)
+      << "best point " << best_lag << " deg, " << best_f << " Hz";
 }
 
 TEST(Prescribed, BifurcationSamplesOncePerPeriod) {

@@ -242,12 +242,14 @@ TEST(Render, FreeSurfaceDrawnFromSnapshot) {
   o.wireframe = true;
   const Image wire = renderer().render(s, o);
   long brighter = 0;
-  for (size_t i = 0; i < wire.rgba.size(); i += 4)
-    brighter += wire.rgba[i] + 20 < bump.rgba[i] + 0 ? 0 : (wire.rgba[i] > bump.rgba[i] + 20);
+  for (size_t i = 0; i < wire.rgba.size(); i += 4) brighter += wire.rgba[i] > bump.rgba[i] + 20;
   EXPECT_GT(brighter, 500);
 }
 
-TEST(Render, DeterministicAcrossRenderers) {
+// The renderer keeps caches between frames (the uploaded hull, the far-field rings): a frame
+// drawn after a different scene (another hull, the BIM source mesh, other waves, another style
+// and size) is the same, pixel for pixel, as the frame drawn first.
+TEST(Render, NoStateLeaksBetweenFrames) {
   FrameSnapshot s = empty_scene();
   s.hull = std::make_shared<SurfaceMesh>(geom::make_hemisphere_hull(0.25, 0.1, 32, 12).triangles());
   s.waves.amplitude = 0.03;
@@ -256,10 +258,24 @@ TEST(Render, DeterministicAcrossRenderers) {
   add_pendulum(s, Vec3(0, 0, -0.1), Vec3(0.2, 0, -0.1));
   auto o = orbit(-125, 16, 2.0, Vec3::Zero(), 240, 136);
   o.hud = true;
-  const Image a = renderer().render(s, o);
-  render::FrameRenderer other;
-  const Image b = other.render(s, o);
-  EXPECT_EQ(a.rgba, b.rgba);
+  const Image first = renderer().render(s, o);
+  FrameSnapshot other = s;
+  other.hull =
+      std::make_shared<SurfaceMesh>(geom::make_hemisphere_hull(0.4, 0.2, 8, 4).triangles());
+  other.waves.amplitude = 0.08;
+  other.waves.k = 1.5;
+  other.waves.t = 7.0;
+  other.position = Vec3(0.5, -0.3, 0.05);
+  other.markers = {Vec3(1, 0, 0), Vec3(-1, 0.5, 0)};
+  other.free_surface.nodes = {Vec3(-1, -1, 0), Vec3(1, -1, 0), Vec3(1, 1, 0), Vec3(-1, 1, 0)};
+  other.free_surface.sources = other.free_surface.nodes;
+  other.free_surface.triangles = {{0, 1, 2}, {0, 2, 3}};
+  auto o2 = orbit(40, 30, 3.0, Vec3::Zero(), 320, 200);
+  o2.hull_style = "transparent";
+  const Image between = renderer().render(other, o2);
+  EXPECT_NE(between.rgba.size(), first.rgba.size());
+  const Image again = renderer().render(s, o);
+  EXPECT_EQ(again.rgba, first.rgba);
 }
 
 TEST(Render, MultisamplingSmoothsEdges) {

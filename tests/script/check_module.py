@@ -3,7 +3,9 @@ PYTHONPATH=build/python). Independent references: the time grid k / rate, Euler 
 recomputed from the quaternion, the absorbed energy as the integral of the sampled PTO power
 (trapezoid rule at 2 kHz), and the TOML round trip of every parameter."""
 import math
+import os
 import sys
+import types
 
 import numpy as np
 
@@ -108,7 +110,12 @@ check(abs(s3.get("pendulum.initial_angle") - math.pi / 6) < 1e-15, "deg -> rad")
 check(abs(p.get(s3, "pendulum.initial_angle") - 30) < 1e-12, "rad -> deg")
 raises(lambda: p.set(s3, "pendulum.initial_angle", 120), "slider range")
 raises(lambda: p.set(s3, "pto.torque", 0.1), "no control")
-check(len(bs.default_panel()) == 6, "default panel")
+# The shipped panel script, run on a fresh Panel, declares exactly the C++ default panel.
+shipped = types.SimpleNamespace(panel=bs.Panel())
+with open(os.path.join(ROOT, "assets", "scripts", "panel_default.py")) as f:
+    exec(f.read(), {"bs": shipped})
+check(shipped.panel.controls() == bs.default_panel().controls() and
+      shipped.panel.sections() == bs.default_panel().sections(), "default panel = shipped script")
 raises(lambda: bs.on_key("space", lambda s: None), "used by the explorer")
 raises(lambda: bs.on_key("ctrl+x", lambda s: None), "letter")
 bs.on_key("p", lambda s: None, help="print")

@@ -124,8 +124,24 @@ TEST(Session, RunToGivesExactSummaryAndLiveSummaryAgrees) {
   ASSERT_EQ(l.periods, 5);
   const double T = 1 / 0.9;
   EXPECT_NEAR(l.t0, 20.0 - 5 * T, 1e-12);
-  const Sample a = interpolate_samples(s.samples(), l.t0);
-  EXPECT_NEAR(l.mean_power, (s.samples().back().energy_absorbed - a.energy_absorbed) / (5 * T),
-              1e-15);
+  // Independent of the recorded samples' linear interpolation: the energy at exactly t0 from a
+  // second run of the same scenario (Hermite interpolation inside the solver step) ...
+  Session b(scenario("default.toml"));
+  b.advance_to(l.t0);
+  const double e0 = b.sim().sample_at(l.t0).energy_absorbed;
+  const double e1 = s.samples().back().energy_absorbed;
+  EXPECT_NEAR(l.mean_power, (e1 - e0) / (5 * T), 1e-3 * l.mean_power);
+  // ... and the time average of the sampled PTO power (trapezoid over the samples inside the
+  // window; the clutch power jumps at stick/slip switches, hence the looser tolerance).
+  double area = 0, first_t = -1, prev_t = -1, prev_p = 0;
+  for (const Sample& x : s.samples()) {
+    if (x.t < l.t0) continue;
+    if (prev_t >= 0) area += 0.5 * (x.pto_power + prev_p) * (x.t - prev_t);
+    if (first_t < 0) first_t = x.t;
+    prev_t = x.t;
+    prev_p = x.pto_power;
+  }
+  ASSERT_GT(prev_t - first_t, 4 * T);
+  EXPECT_NEAR(area / (prev_t - first_t), l.mean_power, 0.05 * l.mean_power);
   EXPECT_GT(l.mean_power, 0);
 }
