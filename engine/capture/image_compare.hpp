@@ -1,4 +1,4 @@
-// The one image comparison of buoyscope (ARCHITECTURE.md lesson 9), used by the golden tests and
+// The one image comparison of buoyscope, used by the golden tests and
 // `buoyscope golden check`.
 //
 // Metric, over the RGB channels (alpha ignored), values 0..255:

@@ -1,6 +1,7 @@
 // Declarations of the core parameters: environment, waves, hull, pendulum, PTO, external load,
 // initial state, solver, output and tracer markers. Defaults describe the Case I buoy
-// (FACTS.md "Default buoy"); units are SI, angles in rad unless the key ends in _deg.
+// (docs/physics.md "Reference facts and assumptions"); units are SI, angles in rad unless the key
+// ends in _deg.
 #include "core/param_decl.hpp"
 
 namespace bs {

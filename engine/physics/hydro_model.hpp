@@ -1,5 +1,5 @@
-// The one interface through which every hydrodynamic model talks to the 7-DOF dynamics
-// (ARCHITECTURE.md lesson 2). A model receives body kinematics and time (and, if it has one,
+// The one interface through which every hydrodynamic model talks to the 7-DOF dynamics. A model
+// receives body kinematics and time (and, if it has one,
 // its own continuous state, e.g. free-surface unknowns) and returns a wrench plus an added-mass
 // matrix that the dynamics moves to the left-hand side. Models never touch the rigid-body state.
 #pragma once

@@ -1,4 +1,4 @@
-// The immutable model of a run (ARCHITECTURE.md lesson 1): every parameter resolved into typed
+// The immutable model of a run: every parameter resolved into typed
 // values, built once from a validated Scenario, passed as const for the whole run.
 #pragma once
 

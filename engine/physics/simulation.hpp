@@ -1,4 +1,4 @@
-// A run: immutable Model + mutable State + workspace (ARCHITECTURE.md lesson 1). Integrates the
+// A run: immutable Model + mutable State + workspace. Integrates the
 // 7-DOF dynamics, the hydro model's own state and the tracer markers with AB4 (RK4 start) or RK4,
 // handles clutch stick/slip as a hybrid system with located switching times, and gives the
 // state at any time inside the last step by cubic Hermite interpolation (exact-time sampling).

@@ -1,4 +1,4 @@
-// OpenGL context creation, kept apart from drawing (ARCHITECTURE.md lesson 5). Drawing code reaches
+// OpenGL context creation, kept apart from drawing. Drawing code reaches
 // GL only through the glad function pointers loaded from the active context, so the same Renderer
 // runs in the headless OSMesa context below and in a GLFW window (the explorer builds its own
 // context and calls load_gl(glfwGetProcAddress)).

@@ -1,4 +1,4 @@
-// OSMesa core-profile context (FACTS.md "Graphics and video": OSMesaCreateContextAttribs with
+// OSMesa core-profile context (OSMesaCreateContextAttribs with
 // OSMESA_CORE_PROFILE gives GL 4.5 on llvmpipe). Only osmesa.h is included here: it pulls in
 // <GL/gl.h>, which must not meet glad's header in one translation unit.
 #include <GL/osmesa.h>

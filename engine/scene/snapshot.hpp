@@ -1,4 +1,4 @@
-// A plain, GL-free description of one frame (ARCHITECTURE.md lesson 4). The engine fills it;
+// A plain, GL-free description of one frame. The engine fills it;
 // the renderer only reads it; recorded runs store what is needed to rebuild it.
 #pragma once
 

@@ -1,8 +1,10 @@
 // Hulme (1982) added mass and damping of the floating hemisphere, read from tests/data (ka ->
-// {added_mass, damping}, normalized as in the files): heave (Table 1) and surge (Table 2). Shared
-// by the BIM tests. A missing file or a table without rows stops the test naming the file.
+// {added_mass, damping}, normalized as in the files): heave (Table 1) and surge (Table 2); the
+// Nemoh table has the same layout. Shared by the BIM tests. A missing file or a table without
+// rows stops the test naming the file.
 #pragma once
 
+#include <cctype>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -17,7 +19,8 @@ inline std::map<double, std::pair<double, double>> read_hulme(const std::string&
   std::map<double, std::pair<double, double>> m;
   std::string line;
   while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#' || line[0] == 'k') continue;
+    if (line.empty() || line[0] == '#' || !std::isdigit(static_cast<unsigned char>(line[0])))
+      continue;
     std::istringstream s(line);
     double ka, a, b;
     char c1, c2;

@@ -1,9 +1,9 @@
 // The "froude-krylov" model coupled to the 7-DOF dynamics on the shipped Case III scenario:
-// free-decay frequencies inside the experimental bands (FACTS.md: pitch 0.79-0.81 Hz with the
-// calibrated gyration radius; heave: the linear prediction from the exact C33 and A33(inf) and
-// the experiment's 0.99 +- 0.02 Hz - see the note in the test), the hull settling with the
-// waterline at the equator, and the regular-wave pitch response peaking near the pitch natural
-// frequency.
+// free-decay frequencies inside the experimental bands (docs/physics.md "Reference facts and
+// assumptions": pitch 0.79-0.81 Hz with the calibrated gyration radius; heave: the linear
+// prediction from the exact C33 and A33(inf) and the experiment's 0.99 +- 0.02 Hz - see the note in
+// the test), the hull settling with the waterline at the equator, and the regular-wave pitch
+// response peaking near the pitch natural frequency.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -33,7 +33,7 @@ TEST(FkModel, CaseThreeDecayFrequenciesInBands) {
       heave.result.damped_frequency_hz, heave.result.damping_ratio,
       pitch.result.damped_frequency_hz, pitch.result.damping_ratio,
       roll.result.damped_frequency_hz);
-  // Heave is not calibrated (mass = displacement, FACTS.md): it follows from C33 = rho g pi a^2
+  // Heave is not calibrated (mass = displacement): it follows from C33 = rho g pi a^2
   // and A33(inf) = rho pi a^3 / 3, both now within 0.2 % of exact, and the damping. That gives
   // 0.993 Hz, 0.003 Hz above the issue's 0.95-0.99 band (the earlier 0.989 Hz came from a 2.35 %
   // too-large added mass) and inside the experiment's 0.99 +- 0.02 Hz (docs/validation.md).

@@ -4,7 +4,8 @@
 //   - heave added mass within 5 % and damping within 10 % of the peak damping of Hulme (1982)
 //     for 0.2 <= ka <= 2;
 //   - surge against Hulme's Table 2 (tests/data) at ka 0.5, 1, 1.4 with the same tolerances;
-//   - Nemoh 2 values (FACTS.md) for the unit hemisphere at omega = 1 and 2 rad/s within 5 %;
+//   - Nemoh 2 values (tests/data/nemoh-unit-hemisphere-heave.csv) for the unit hemisphere at
+//     omega = 1 and 2 rad/s within 5 %;
 //   - Haskind: B33 from the diffraction force within 5 % of the radiation B33;
 //   - Case III free decay: heave and pitch natural frequencies (reported against 0.99 / 0.79 Hz
 //     measured, 0.95 / 0.81 Hz in the dissertation; checked within 10 % of the measured);
@@ -72,10 +73,13 @@ TEST(ValidateBim, SurgeAgainstHulme) {
 }
 
 TEST(ValidateBim, NemohUnitHemisphere) {
-  // omega = 1, 2 rad/s, unit radius: ka = omega^2 / g.
-  const double ref[2][3] = {{1.0, 1819.6, 379.39}, {2.0, 1369.3, 1425.6}};
-  for (const auto& v : ref) {
-    const double w = v[0], ka = w * w / 9.81;
+  // Unit radius: ka = omega^2 / g. The table has the same layout as Hulme's (first column, then
+  // added mass and damping).
+  const auto ref = test::read_hulme("nemoh-unit-hemisphere-heave.csv");
+  ASSERT_EQ(ref.size(), 2u);
+  for (const auto& [w, ab] : ref) {
+    const double v[3] = {w, ab.first, ab.second};
+    const double ka = w * w / 9.81;
     RadiationResult r = run_radiation(defaults(), "heave", ka, 0.02);
     std::printf(
         "Nemoh omega %.0f: A %.1f kg (Nemoh %.1f, %+.1f %%)  B %.2f N s/m (Nemoh %.2f, "
