@@ -89,3 +89,27 @@ TEST(Simulation, AdoptedStateRestartsHistoryAndReevaluatesTheClutch) {
   EXPECT_EQ(b.state().pto_torque, 0.0);  // -torque * dir with torque 0
   EXPECT_TRUE((b.state().y.array() == s.y.array()).all());
 }
+
+// The drawn hull comes from [hull] for every model: a mesh file's own faces (here the golden
+// spar) under each registered model, the finer procedural hemisphere otherwise.
+TEST(Simulation, DrawnHullComesFromTheHullSectionForEveryModel) {
+  for (const auto& info : hydro_models()) {
+    SCOPED_TRACE(info.name);
+    Scenario p = coarse(info.name);
+    p.set("hull.shape", std::string("mesh"));
+    p.set("hull.file", std::string(BUOYSCOPE_SOURCE_DIR) + "/tests/golden/meshes/spar.obj");
+    auto model = model_of(p);
+    Simulation sim(model);
+    const FrameSnapshot s = sim.snapshot_at(0.0);
+    ASSERT_TRUE(s.hull);
+    EXPECT_EQ(s.hull.get(), model->hull.geometry->drawn.get());
+    size_t tris = 0;
+    for (const auto& f : model->hull.geometry->mesh.faces) tris += f.size() - 2;
+    EXPECT_EQ(s.hull->triangles.size(), tris);
+    EXPECT_EQ(s.hull->vertices.size(), model->hull.geometry->mesh.vertices.size());
+  }
+  Simulation sim(model_of(scenario("default.toml")));
+  const FrameSnapshot s = sim.snapshot_at(0.0);
+  ASSERT_TRUE(s.hull);
+  EXPECT_GT(s.hull->triangles.size(), 2 * 16 * 9u);  // finer than the 16 x 9 panels
+}
