@@ -4,12 +4,11 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "physics/analysis.hpp"
 #include "physics/columns.hpp"
 #include "physics/simulation.hpp"
-#include "run_io.hpp"
+#include "run/run.hpp"
 #ifdef HAVE_BUOYSCOPE_CAPTURE
 #include "capture/run_record.hpp"  // --record
 #endif
@@ -47,53 +46,36 @@ int run(Args& args) {
   Scenario params = load_scenario(scenario, sets);
   if (duration) params.set("solver.duration", *duration, "--duration");
   if (out) params.set("output.dir", *out, "--out");
-  auto model = std::make_shared<const Model>(Model::build(params, scenario));
-  const std::string dir = model->output_dir;
-  make_dir(dir);
-
-  Simulation sim(model);
-  RunAnalysis analysis(*model, model->duration);
-  TimeseriesWriter ts(dir + "/timeseries.csv");
-  Progress progress("simulate", model->duration);
-  auto on_sample = [&](const Sample& s) {
-    if (!std::isfinite(s.position.squaredNorm() + s.q.coeffs().squaredNorm() + s.eta7_dot +
-                       s.energy_absorbed))
-      throw ModelError(s.t, scenario + ": the simulation diverged (non-finite state)",
-                       "try a smaller time step (solver.dt, or a larger solver.steps_per_period)");
-    ts.write(s);
-    analysis.add(s);
-    progress.update(s.t);
+  run::RunOptions opt;
+  std::unique_ptr<Progress> progress;
+  opt.on_model = [&](const Model& m) {
+    progress = std::make_unique<Progress>("simulate", m.duration);
   };
+  opt.progress = [&](double t) { progress->update(t); };
   // --record (render layer): the recorder advances with the same steps and samples and stores
   // the snapshot at every frame time k / render.fps on the way.
 #ifdef HAVE_BUOYSCOPE_CAPTURE
   std::unique_ptr<capture::RunRecorder> recorder;
-  if (record) recorder = std::make_unique<capture::RunRecorder>(dir, params.real("render.fps"));
+  if (record) {
+    opt.on_model = [&](const Model& m) {
+      progress = std::make_unique<Progress>("simulate", m.duration);
+      recorder = std::make_unique<capture::RunRecorder>(m.output_dir, params.real("render.fps"));
+    };
+    opt.advance = [&](Simulation& sim, double t_end, double rate,
+                      const std::function<void(const Sample&)>& on_sample, bool include_start) {
+      recorder->advance(sim, t_end, rate, on_sample, include_start);
+    };
+    opt.on_complete = [&] { recorder->finish(); };
+  }
 #else
   if (record) throw InputError("--record needs a build with the render layer");
 #endif
-  auto advance = [&](double t_end, bool include_start) {
-#ifdef HAVE_BUOYSCOPE_CAPTURE
-    if (recorder)
-      return recorder->advance(sim, t_end, model->output_rate, on_sample, include_start);
-#endif
-    sim.advance_to(t_end, model->output_rate, on_sample, include_start);
-  };
-  const auto& win = analysis.window();
-  advance(win.t0, true);
-  const Sample s0 = sim.sample_at(win.t0);
-  advance(model->duration, false);
-  const Sample s1 = sim.sample_at(model->duration);
-  analysis.set_window_ends(s0, s1);
-  progress.finish();
-  ts.finish();
-#ifdef HAVE_BUOYSCOPE_CAPTURE
-  if (recorder) recorder->finish();
-#endif
-  write_file_atomic(dir + "/summary.json", analysis.json());
-  params.write_file(dir + "/scenario.resolved.toml");
-  std::cout << analysis.json();
-  std::cerr << "wrote " << dir << "/timeseries.csv, summary.json, scenario.resolved.toml\n";
+  const run::RunResult r = run::run_scenario(params, scenario, opt);
+  progress->finish();
+  std::cout << r.summary_json;
+  std::cerr << "wrote " << r.dir << "/timeseries.csv, summary.json, scenario.resolved.toml";
+  if (record) std::cerr << ", frames.bsrec";
+  std::cerr << "\n";
   return 0;
 }
 

@@ -8,6 +8,7 @@
 #   buoyscope_hydro     panel hydrodynamics and the froude-krylov model
 #   buoyscope_bim       the weak-scatterer BIM (LAPACKE, OpenBLAS)
 #   buoyscope_models    every hydro model of this build (what programs link)
+#   buoyscope_run       one run of a scenario into a run directory and its output sinks
 #   render, capture, ui, script: the graphical and scripting layers, in their own folders.
 include(${BUOYSCOPE_SOURCE_DIR}/cmake/registrations.cmake)
 
@@ -59,6 +60,11 @@ buoyscope_registrations(buoyscope_bim DEPENDS buoyscope_hydro SOURCES bim/regist
 add_library(buoyscope_models INTERFACE)
 add_library(buoyscope::models ALIAS buoyscope_models)
 target_link_libraries(buoyscope_models INTERFACE buoyscope_bim)
+
+# run/: one run of a scenario into a run directory (simulate, sweep cases) and its output sinks.
+buoyscope_layer(buoyscope_run run)
+add_library(buoyscope::run ALIAS buoyscope_run)
+target_link_libraries(buoyscope_run PUBLIC buoyscope_models)
 
 # Optional layers: each folder with a CMakeLists.txt of its own.
 foreach(layer render capture ui script)

@@ -1,16 +1,18 @@
-// Time-series CSV writer; see run_io.hpp.
-#include "run_io.hpp"
+// The time-series CSV; see timeseries_csv.hpp.
+#include "run/timeseries_csv.hpp"
+
+#include <cstdio>
 
 #include "physics/columns.hpp"
 
-namespace bs::app {
+namespace bs::run {
 
-TimeseriesWriter::TimeseriesWriter(const std::string& path) : file_(path) {
+TimeseriesCsv::TimeseriesCsv(const std::string& path) : file_(path) {
   const std::string h = column_header() + "\n";
   file_.write(h.data(), h.size());
 }
 
-void TimeseriesWriter::write(const Sample& s) {
+void TimeseriesCsv::add(const Sample& s) {
   char buf[32];
   std::string line;
   for (const auto& c : sample_columns()) {
@@ -22,8 +24,4 @@ void TimeseriesWriter::write(const Sample& s) {
   file_.write(line.data(), line.size());
 }
 
-void TimeseriesWriter::finish() {
-  file_.commit();
-}
-
-}  // namespace bs::app
+}  // namespace bs::run

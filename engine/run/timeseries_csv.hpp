@@ -1,0 +1,22 @@
+// timeseries.csv: one row per sample with the columns of physics/columns.hpp (%.9g), streamed to
+// a temporary file and renamed when the run completes.
+#pragma once
+
+#include <string>
+
+#include "core/atomic_file.hpp"
+#include "run/run.hpp"
+
+namespace bs::run {
+
+class TimeseriesCsv final : public SampleSink {
+ public:
+  explicit TimeseriesCsv(const std::string& path);
+  void add(const Sample& s) override;
+  void finish(const Model&, const RunAnalysis&) override { file_.commit(); }
+
+ private:
+  AtomicFile file_;
+};
+
+}  // namespace bs::run
