@@ -9,7 +9,7 @@
 
 namespace bs::bim {
 
-BimLoads WeakScatterer::body_loads(const BodyState& b, const Eval& e) {
+BimLoads WeakScatterer::body_loads(const BodyState& b, const double* eta, const Eval& e) {
   const double t = b.t, rho = opt_.rho, g = opt_.g;
   const VecX sigM = X_.col(0), sigP = X_.col(1);
   const VecX phiMt = Pb_ * Xt_.col(0);
@@ -49,6 +49,8 @@ BimLoads WeakScatterer::body_loads(const BodyState& b, const Eval& e) {
     cvec << b.W.cross(n), b.W.cross(r.cross(n)) + b.V.cross(n);
     L.coupling_reciprocal += rho * psi(p) * Ap * cvec;
     pressure_[p] = incident.total(c) + pmem;
+    const Vec3 g1 = gM.row(p).transpose() + gP.row(p).transpose();
+    L.velocity_squared += 0.5 * rho * g1.squaredNorm() * Ap * n;
   }
   L.added_mass = 0.5 * (L.added_mass_raw + L.added_mass_raw.transpose());
   const hydro::PressureLoads pl = hydro::incident_pressure_loads(wet_, waves_, t, b.x, io);
@@ -59,6 +61,7 @@ BimLoads WeakScatterer::body_loads(const BodyState& b, const Eval& e) {
     d.rho = rho;
     d.cd = opt_.drag_cd;
     d.c_rot = opt_.drag_rot;
+    d.model = opt_.drag_model;
     L.drag = hydro::viscous_drag(wet_, b.x, b.V, b.W, &waves_, t, d).wrench;
   }
   Ab_now_ = hydro::to_body_axes(L.added_mass, b.R);
@@ -69,6 +72,8 @@ BimLoads WeakScatterer::body_loads(const BodyState& b, const Eval& e) {
     const Vec6 fb = -Adot * nub;
     L.added_mass_rate << b.R * fb.head<3>(), b.R * fb.tail<3>();
   }
+  L.waterline_disturbance = waterline_force(b, eta);
+  if (opt_.far_field_radius > 0) L.far_field = far_field_force(b, eta);
   L.wetted_area = wet_.area();
   // Displaced volume by the divergence theorem with the lid at z = 0 (exact in calm water).
   for (int p = 0; p < nb_; ++p)

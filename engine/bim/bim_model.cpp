@@ -58,6 +58,7 @@ class WeakScattererModel final : public HydroModel {
     o.drag = true;
     o.drag_cd = drag.cd;
     o.drag_rot = drag.c_rot;
+    o.drag_model = drag.model;
     o.fk_quadratic = pressure.quadratic;
     o.quadrature_degree = pressure.degree;
     o.incident_terms = p.flag("hydro.bim.incident_terms");
@@ -76,6 +77,22 @@ class WeakScattererModel final : public HydroModel {
                        "inner_radius or beach_width");
   }
   std::string name() const override { return "weak-scatterer"; }
+  std::vector<LoadPart> load_parts() const override {
+    return {{"hydrostatic", true, "-rho g z on the wetted surface (clipped at the incident wave)"},
+            {"froude_krylov", true, "incident-wave pressure on the wetted surface"},
+            {"memory", true, "diffraction and radiation memory pressure p_MEM (eq. 4.16)"},
+            {"impulsive_velocity", true,
+             "velocity part of the impulsive pressure: coupling b nu (eq. 4.18) and the "
+             "incident-impulsive cross term"},
+            {"added_mass_rate", true, "-(dA/dt) nu from the change of the wetted surface"},
+            {"drag", true, "viscous drag (hydro.drag_*)"},
+            {"waterline_disturbance", false,
+             "not applied: pressure band between the incident and the disturbed waterline"},
+            {"velocity_squared", false,
+             "not applied: the disturbance-squared pressure -rho/2 |grad phi1|^2"},
+            {"far_field", false,
+             "not applied: momentum flux through a control circle (hydro.bim.far_field_radius)"}};
+  }
   int state_size() const override { return bim_->state_size(); }
   void initial_state(double* y) const override {
     for (int i = 0; i < bim_->state_size(); ++i) y[i] = 0;
@@ -95,6 +112,20 @@ class WeakScattererModel final : public HydroModel {
     out.wrench_hydrostatic = to_body(L.hydrostatic, k.R);
     out.wrench_froude_krylov = to_body(L.froude_krylov, k.R);
     out.wrench_damping = to_body(L.drag, k.R);
+    auto force = [&](const Vec3& f) {
+      Vec6 w;
+      w << f, Vec3::Zero();
+      return to_body(w, k.R);
+    };
+    out.parts = {out.wrench_hydrostatic,
+                 out.wrench_froude_krylov,
+                 to_body(L.memory, k.R),
+                 to_body(L.coupling + L.impulsive_incident, k.R),
+                 to_body(L.added_mass_rate, k.R),
+                 out.wrench_damping,
+                 force(L.waterline_disturbance),
+                 force(L.velocity_squared),
+                 force(L.far_field)};
     out.wetted_area = L.wetted_area;
     out.displaced_volume = L.volume;
   }

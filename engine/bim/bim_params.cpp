@@ -53,6 +53,9 @@ void declare_bim_params(ParamTable& t) {
   flag(t, "hydro.bim.incident_terms", true,
        "keep the incident-wave coupling terms of the weak-scatterer free-surface conditions "
        "(eq. 4.10/4.13); off gives the classical linear conditions on z = eta0");
+  real(t, "hydro.bim.far_field_radius", "hull radii", 0.0, 0.0, 100.0,
+       "radius of the control circle of the far-field (momentum-flux) drift-force probe, a "
+       "diagnostic reported in summary.json's load_means (0 = off; the nearest ring is used)");
   flag(t, "hydro.bim.added_mass_rate", true,
        "include -(dA/dt) nu from the change of the wetted surface (backward difference over "
        "accepted steps)");

@@ -58,6 +58,8 @@ class FreeSurfaceGrid {
   double damping(int k) const { return nu_[k]; }
   double desing(int k) const { return ld_[k]; }
   double outer_radius() const { return outer_; }
+  // Polar: the radius of ring i (0 <= i < nx()); cartesian: axis coordinate i.
+  double axis(int i) const { return ax_[i]; }
   // Smallest spacing between neighbouring nodes (sets the explicit time-step limit).
   double min_spacing() const { return hmin_; }
 

@@ -32,6 +32,7 @@ void apply_params(const Scenario& p, StudyConfig& c) {
         "hydro.bim.first_ring = " + std::to_string(c.first_ring) +
         " must be above hydro.bim.waterplane_margin = " + std::to_string(c.waterplane_margin) +
         ": the first ring of free-surface nodes would be masked with the waterplane");
+  c.far_field_radius = p.real("hydro.bim.far_field_radius") * c.radius;
   c.reuse = p.text("hydro.bim.solver") == "reuse";
   c.tol = p.real("hydro.bim.solver_tolerance");
   c.max_iterations = static_cast<int>(p.integer("hydro.bim.solver_max_iterations"));
@@ -62,6 +63,8 @@ BimOptions make_options(const StudyConfig& c, double omega) {
   o.tol = c.tol;
   o.max_iterations = c.max_iterations;
   o.drag = false;
+  o.k_ref = omega * omega / c.g;
+  o.far_field_radius = c.far_field_radius;
   return o;
 }
 
@@ -193,7 +196,7 @@ DiffractionResult run_diffraction(const StudyConfig& c, double ka, double H) {
   ForcedRun run(bim, motion, dt);
   const int steps = c.periods * spp;
   const double t_fit = (c.periods - c.fit_periods) * T;
-  std::vector<double> ts, f1, f3, k1, k3;
+  std::vector<double> ts, f1, f3, k1, k3, wl, v2, ff;
   DiffractionResult res;
   res.steps_per_period = spp;
   for (int n = 0; n <= steps; ++n) {
@@ -209,7 +212,20 @@ DiffractionResult run_diffraction(const StudyConfig& c, double ka, double H) {
     f3.push_back(f(2));
     k1.push_back(fk(0));
     k3.push_back(fk(2));
+    wl.push_back(L.waterline_disturbance.x());
+    v2.push_back(L.velocity_squared.x());
+    ff.push_back(L.far_field.x());
   }
+  // Trapezoidal means over the fit window (whole periods, samples at both ends).
+  auto mean = [&](const std::vector<double>& f) {
+    double s = 0;
+    for (size_t i = 0; i + 1 < f.size(); ++i) s += 0.5 * (f[i] + f[i + 1]) * (ts[i + 1] - ts[i]);
+    return ts.size() > 1 ? s / (ts.back() - ts.front()) : 0.0;
+  };
+  res.mean_force = mean(f1);
+  res.mean_waterline = mean(wl);
+  res.mean_velocity_squared = mean(v2);
+  res.mean_far_field = mean(ff);
   auto amp_phase = [&](const std::vector<double>& f, double& amp, double& ph) {
     const Vec2 ab = fourier_fit(ts, f, omega);
     amp = std::hypot(ab(0), ab(1)) / H;

@@ -40,6 +40,7 @@ struct StudyConfig {
   // periods on a fine grid, e.g. ka 0.2); false: a too-large step is refused with an InputError.
   bool auto_steps = true;
   int periods = 8, fit_periods = 3, ramp_periods = 2;
+  double far_field_radius = 0;  // m; the far-field momentum-flux probe (0 = off)
 };
 
 // The [hydro.bim] parameters (bim_params.cpp).
@@ -71,6 +72,10 @@ struct DiffractionResult {
   double heave_amp = 0, heave_phase_deg = 0;  // |X3| per unit wave amplitude (N/m), phase
   double surge_amp = 0, surge_phase_deg = 0;
   double heave_fk_amp = 0, surge_fk_amp = 0;  // Froude-Krylov part alone
+  // Mean surge (drift) force over the fit periods (N, along the waves): the pressure force the
+  // model applies (near field), the diagnostics of BimLoads (waterline band, dropped
+  // disturbance-squared pressure, far-field momentum flux when c.far_field_radius > 0).
+  double mean_force = 0, mean_waterline = 0, mean_velocity_squared = 0, mean_far_field = 0;
   int unknowns = 0;
   double wall_s = 0;
 };

@@ -255,7 +255,7 @@ void WeakScatterer::evaluate(const BodyState& b, const double* y, double* ydot, 
   }
   memory_rate(b, e);
   timings_.solve += timer.lap();
-  const BimLoads L = body_loads(b, e);
+  const BimLoads L = body_loads(b, eta, e);
   if (loads) *loads = L;
   timings_.loads += timer.lap();
   ++timings_.evaluations;

@@ -32,6 +32,7 @@
 #include "geometry/panels.hpp"
 #include "hydro/clip.hpp"
 #include "hydro/curved_panels.hpp"
+#include "hydro/drag.hpp"
 #include "physics/waves.hpp"
 
 namespace bs::bim {
@@ -49,8 +50,13 @@ struct BimOptions {
   // Loads that the forced-motion tools may switch off.
   bool drag = true;
   double drag_cd = 0.5, drag_rot = 0.016;
+  hydro::DragModel drag_model = hydro::DragModel::Centroid;
   bool fk_quadratic = true;
   int quadrature_degree = 2;
+  // Far-field momentum-flux probe: radius of the control circle (m; the nearest polar ring is
+  // used; 0 = off) and the wave number that sets its depth quadrature.
+  double far_field_radius = 0;
+  double k_ref = 1;
 };
 
 // Body pose and velocities, inertial axes.
@@ -75,6 +81,18 @@ struct BimLoads {
   Mat6 added_mass = Mat6::Zero();  // inertial axes about the origin (eq. 4.17, symmetrized)
   Mat6 added_mass_raw = Mat6::Zero();
   Vec6 coupling_reciprocal = Vec6::Zero();  // rho int psi c dS: same as `coupling` by Green
+  // Diagnostics, not in total() (docs/physics.md "Weak-scatterer BIM: drift force budget"):
+  //   waterline_disturbance  -1/2 rho g sum over the waterline of eta1^2 n dl / |n_h|: the
+  //                          pressure of the band between the incident surface (where the wet
+  //                          surface is clipped) and the disturbed surface;
+  //   velocity_squared       +1/2 rho int |grad phi1|^2 n dS: the disturbance-squared pressure
+  //                          term the weak-scatterer pressure drops (acceleration part of the
+  //                          impulsive potential left out);
+  //   far_field              minus the momentum flux of the total wave through a control circle
+  //                          around the body (hydro.bim.far_field_radius > 0), the independent
+  //                          (Maruo) estimate of the mean horizontal force; 0 when off.
+  Vec3 waterline_disturbance = Vec3::Zero(), velocity_squared = Vec3::Zero();
+  Vec3 far_field = Vec3::Zero();
   double wetted_area = 0, volume = 0;
   Vec6 total() const {
     return hydrostatic + froude_krylov + memory + coupling + impulsive_incident + added_mass_rate +
@@ -164,7 +182,12 @@ class WeakScatterer {
   void free_surface_rates(const BodyState& b, const double* eta, const double* Phi, double* ydot,
                           Eval& e);
   void memory_rate(const BodyState& b, Eval& e);
-  BimLoads body_loads(const BodyState& b, const Eval& e);
+  BimLoads body_loads(const BodyState& b, const double* eta, const Eval& e);
+  Vec3 waterline_force(const BodyState& b, const double* eta) const;
+  double eta1_at(const Vec2& p, const double* eta) const;
+  Vec3 far_field_force(const BodyState& b, const double* eta) const;
+  // Gradient of the disturbance potential (memory + impulsive velocity parts) at x.
+  Vec3 disturbance_velocity(const Vec3& x) const;
   void check_disturbance(const BodyState& b, const double* y) const;
   void seed_new_nodes(const std::vector<char>& old, double* y) const;
 

@@ -54,6 +54,11 @@ void declare_core_params(ParamTable& t) {
       "body-frame moment amplitude, applied as M cos(w t)");
   real(t, "external.frequency_rad_s", "rad/s", 0.0, 0.0, 1e4,
        "frequency w of the external load (0 = constant)");
+  real(t, "external.mooring_stiffness", "N/m", 0.0, 0.0, 1e9,
+       "soft horizontal mooring: stiffness of the spring from the body origin to its initial "
+       "position (0 = none)");
+  real(t, "external.mooring_damping", "N s/m", 0.0, 0.0, 1e9,
+       "soft horizontal mooring: damping of the body origin's horizontal velocity");
 
   vec(t, "initial.position", "m", {0, 0, 0}, -1e6, 1e6, "body origin position (inertial)");
   vec(t, "initial.euler_deg", "deg", {0, 0, 0}, -360, 360, "roll, pitch, yaw (3-2-1)");

@@ -128,7 +128,10 @@ double CurvedHull::offset(int f, const Vec3& p) const {
     for (int k = 0; k < n; ++k) {
       const Vec3 a = mesh.vertices[fc[k]] - p, b = mesh.vertices[fc[(k + 1) % n]] - p;
       const double s = nu.dot(a.cross(b)), c = a.dot(b), ab = a.norm() * b.norm();
-      th[k] = s / (ab + c);  // tan(angle / 2) = sin / (1 + cos)
+      // tan(angle / 2) = sin / (1 + cos) = (1 - cos) / sin: the first form loses every digit as
+      // the angle nears pi (p next to the edge a-b, e.g. inside a thin cut sliver), the second
+      // as it nears 0.
+      th[k] = c >= 0 ? s / (ab + c) : (ab - c) / s;
     }
     double sum = 0;
     for (int k = 0; k < n; ++k) {

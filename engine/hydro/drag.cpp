@@ -12,8 +12,48 @@ double projected_area(const WetSurface& wet, const Vec3& e) {
   return std::max(front, back);
 }
 
+namespace {
+
+// The panel form; see drag.hpp. relative_velocity / projected_area report the area-weighted
+// mean relative velocity and the front area of the panels that take drag.
+DragResult panel_drag(const WetSurface& wet, const Vec3& origin, const Vec3& v_origin,
+                      const Vec3& w, const Waves* waves, double t, const DragOptions& opt) {
+  DragResult r;
+  const bool wave = waves && waves->enabled();
+  double area = 0, front = 0;
+  Vec3 c_area = Vec3::Zero();
+  for (const auto& g : wet.geom) {
+    area += g.area;
+    c_area += g.area * g.centroid;
+    const Vec3 u0 = wave ? waves->at(g.centroid, t).vel : Vec3::Zero();
+    const Vec3 ur = v_origin + w.cross(g.centroid - origin) - u0;
+    r.relative_velocity += g.area * ur;
+    const double un = g.normal.dot(ur);
+    if (!(un > 0)) continue;
+    const Vec3 dF = -0.5 * opt.rho * opt.cd * g.area * un * ur;
+    r.wrench.head<3>() += dF;
+    r.wrench.tail<3>() += (g.centroid - origin).cross(dF);
+    front += g.area * un / ur.norm();
+  }
+  if (area <= 0) return r;
+  r.centroid = c_area / area;
+  r.relative_velocity /= area;
+  r.projected_area = front;
+  return r;
+}
+
+}  // namespace
+
 DragResult viscous_drag(const WetSurface& wet, const Vec3& origin, const Vec3& v_origin,
                         const Vec3& w, const Waves* waves, double t, const DragOptions& opt) {
+  if (opt.model == DragModel::Panel) {
+    DragResult r = panel_drag(wet, origin, v_origin, w, waves, t, opt);
+    double area = 0;
+    for (const auto& g : wet.geom) area += g.area;
+    const double Rw = std::sqrt(area / (2 * kPi));
+    r.wrench.tail<3>() += -0.5 * opt.rho * opt.c_rot * std::pow(Rw, 5) * w.norm() * w;
+    return r;
+  }
   DragResult r;
   double area = 0;
   Vec3 c = Vec3::Zero();

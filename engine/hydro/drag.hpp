@@ -1,4 +1,11 @@
-// Viscous drag on the instantaneous wetted surface (Sec. 5.9, App. C.2):
+// Viscous drag on the instantaneous wetted surface (Sec. 5.9, App. C.2), in one of two forms:
+//   panel (hydro.drag_model = "panel"): every wet panel facing into its own relative flow takes
+//     dF = -1/2 rho Cd A (n . u_r)+ u_r, u_r = V_body(c) - u0(c) at its centroid c, moment
+//     (c - origin) x dF. For a translating body this is exactly the centroid form below (the
+//     front panels' n . e A add up to the projected area); for a body turning about a point its
+//     panels move tangentially and take no drag (a sphere turning about its centre pushes no
+//     water), and each panel sees its own orbital velocity;
+//   centroid (hydro.drag_model = "centroid"):
 //   translation: F = -1/2 rho Cd A_p |u_r| u_r, applied at the wetted-area centroid c_w, with
 //     u_r = V_body(c_w) - u0(c_w) (body velocity there minus the incident orbital velocity) and
 //     A_p = projected area of the wetted surface on a plane normal to u_r, evaluated as
@@ -6,8 +13,10 @@
 //     surfaces; for an open wetted bowl this is its shadow whichever way it moves);
 //   rotation: M = -1/2 rho C_rot R_w^5 |w| w, R_w = sqrt(A_wet / (2 pi)) (the hull radius when
 //     the hemisphere is wet to the equator, -> 0 as the hull leaves the water).
-// Checked against: projected areas of a hemisphere bowl and a box, and the formulas evaluated by
-// hand (tests/hydro/test_drag.cpp).
+// The rotational term M = -1/2 rho C_rot R_w^5 |w| w is added in both forms.
+// Checked against: projected areas of a hemisphere bowl and a box, the formulas evaluated by hand,
+// the two forms equal in translation and the panel form free of drag for a sphere turning about
+// its centre (tests/hydro/test_drag.cpp).
 #pragma once
 
 #include "core/types.hpp"
@@ -16,10 +25,13 @@
 
 namespace bs::hydro {
 
+enum class DragModel { Panel, Centroid };
+
 struct DragOptions {
   double rho = 1000;
   double cd = 0.5;       // translational drag coefficient
   double c_rot = 0.016;  // rotational drag coefficient
+  DragModel model = DragModel::Centroid;
 };
 
 struct DragResult {

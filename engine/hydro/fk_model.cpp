@@ -37,6 +37,14 @@ FroudeKrylovModel::FroudeKrylovModel(const Model& m, geom::PanelMesh hull, const
   init_.R = init_.orientation.toRotationMatrix();
 }
 
+std::vector<LoadPart> FroudeKrylovModel::load_parts() const {
+  return {{"hydrostatic", true, "-rho g z on the wetted surface (body exact)"},
+          {"froude_krylov", true, "incident-wave pressure on the wetted surface"},
+          {"drag", true, "viscous drag (hydro.drag_*)"},
+          {"linear_damping", true, "-B nu (hydro.damping)"},
+          {"added_mass_coupling", true, "Kirchhoff force -C_A(nu) nu of the added mass"}};
+}
+
 void FroudeKrylovModel::initial_state(double* y) const {
   Eigen::Map<Mat6> A(y);
   A = compute_added_mass(init_).matrix;
@@ -105,6 +113,8 @@ void FroudeKrylovModel::evaluate(const BodyKinematics& b, const double* y, Hydro
   Vec6 kirch;
   kirch << -b.w.cross(ph.head<3>()), -b.v.cross(ph.head<3>()) - b.w.cross(ph.tail<3>());
   out.wrench = out.wrench_hydrostatic + out.wrench_froude_krylov + out.wrench_damping + kirch;
+  out.parts = {out.wrench_hydrostatic, out.wrench_froude_krylov, to_body(d.wrench),
+               -opt_.damping * nu, kirch};
   out.added_mass = A_;
   out.wetted_area = wet_.area();
   // Displaced volume: buoyancy-equivalent volume of the hydrostatic force.

@@ -37,6 +37,7 @@ class FroudeKrylovModel final : public HydroModel {
   explicit FroudeKrylovModel(const Model& m);
   FroudeKrylovModel(const Model& m, geom::PanelMesh hull, const FkOptions& opt);
   std::string name() const override { return "froude-krylov"; }
+  std::vector<LoadPart> load_parts() const override;
   // Own state: the current added mass (36, column-major) and the accepted-step counter, so that
   // a saved State reproduces the run bit for bit (both have zero time derivative).
   int state_size() const override { return 37; }

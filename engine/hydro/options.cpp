@@ -13,6 +13,9 @@ void declare_hydro_params(ParamTable& t) {
        "translational drag coefficient on the projected wetted area (Sec. 5.9: 0.5)");
   real(t, "hydro.drag_rotation", "", 0.016, 0.0, 100.0,
        "rotational drag coefficient C in M = -1/2 rho C R_w^5 |w| w (Sec. 5.9: 0.016)");
+  choice(t, "hydro.drag_model", "centroid", {"panel", "centroid"},
+         "translational drag: panel (each wet panel facing its relative flow, -1/2 rho Cd A "
+         "(n.u_r)+ u_r) or centroid (projected area at the wetted-area centroid)");
   std::vector<double> B(36, 0.0);
   B[2 * 6 + 2] = 50.9;  // Hulme: B33 / (rho 2/3 pi a^3 w) = 0.2484 at ka = 1, a = 0.25 m
   vec(t, "hydro.damping", "SI", B, -1e12, 1e12,
@@ -46,6 +49,7 @@ DragOptions drag_options(const Model& m) {
   o.rho = m.rho;
   o.cd = m.params.real("hydro.drag_cd");
   o.c_rot = m.params.real("hydro.drag_rotation");
+  o.model = m.params.text("hydro.drag_model") == "panel" ? DragModel::Panel : DragModel::Centroid;
   return o;
 }
 

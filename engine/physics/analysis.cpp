@@ -44,6 +44,17 @@ void RunAnalysis::set_window_ends(const Sample& s0, const Sample& s1) {
   have_ends_ = true;
 }
 
+Vec3 RunAnalysis::load_mean(size_t k) const {
+  const double dt = s1_.t - s0_.t;
+  if (!have_ends_ || !(dt > 0) || s0_.impulse.size() < 3 * (k + 1) ||
+      s1_.impulse.size() < 3 * (k + 1))
+    return Vec3::Zero();
+  return Vec3(s1_.impulse[3 * k] - s0_.impulse[3 * k],
+              s1_.impulse[3 * k + 1] - s0_.impulse[3 * k + 1],
+              s1_.impulse[3 * k + 2] - s0_.impulse[3 * k + 2]) /
+         dt;
+}
+
 static double half_range(const std::vector<double>& v) {
   if (v.empty()) return 0;
   auto [lo, hi] = std::minmax_element(v.begin(), v.end());
@@ -150,8 +161,37 @@ std::string RunAnalysis::json() const {
     << ", \"pressure_work_j\": " << num(w_hydro - w_drag)
     << ", \"damping_dissipated_j\": " << num(-w_drag) << ", \"pto_absorbed_j\": " << num(e_pto)
     << ", \"external_work_j\": " << num(w_ext) << ", \"mechanical_energy_change_j\": " << num(de)
-    << ", \"balance_error_j\": " << num(de - (w_hydro + w_ext - e_pto)) << "}\n";
-  o << "}\n";
+    << ", \"balance_error_j\": " << num(de - (w_hydro + w_ext - e_pto)) << "}";
+  o << load_means_json(num);
+  o << "\n}\n";
+  return o.str();
+}
+
+// Force budget over the analysis window: the mean inertial force of every load part (applied
+// ones add up to the rate of change of momentum; diagnostics are computed, not applied), each
+// also along the wave direction, and the closure of the applied ones against dP/dt.
+template <class Num>
+std::string RunAnalysis::load_means_json(const Num& num) const {
+  if (parts_.empty() || !have_ends_) return "";
+  const Vec2 d = m_->waves.direction();
+  const Vec3 along(d.x(), d.y(), 0);
+  std::ostringstream o;
+  o << ",\n  \"load_means\": {\"window_t0_s\": " << num(s0_.t)
+    << ", \"window_t1_s\": " << num(s1_.t) << ", \"parts\": {";
+  Vec3 applied = Vec3::Zero();
+  for (size_t k = 0; k < parts_.size(); ++k) {
+    const Vec3 f = load_mean(k);
+    if (parts_[k].applied) applied += f;
+    o << (k ? ",\n" : "\n") << "    \"" << parts_[k].name
+      << "\": {\"applied\": " << (parts_[k].applied ? "true" : "false")
+      << ", \"x_n\": " << num(f.x()) << ", \"y_n\": " << num(f.y()) << ", \"z_n\": " << num(f.z())
+      << ", \"along_waves_n\": " << num(f.dot(along)) << "}";
+  }
+  const double dt = s1_.t - s0_.t;
+  const Vec3 dp = dt > 0 ? Vec3((s1_.momentum - s0_.momentum) / dt) : Vec3::Zero();
+  o << "},\n    \"applied_sum_along_waves_n\": " << num(applied.dot(along))
+    << ", \"momentum_rate_along_waves_n\": " << num(dp.dot(along))
+    << ", \"closure_error_n\": " << num((applied - dp).norm()) << "}";
   return o.str();
 }
 

@@ -28,6 +28,10 @@ class RunAnalysis {
   void add(const Sample& s);
   // Exact states at the window ends (Simulation::sample_at(t0), sample_at(t1)).
   void set_window_ends(const Sample& s0, const Sample& s1);
+  // The force budget's parts (Simulation::load_parts()): their window means go into the JSON.
+  void set_load_parts(std::vector<LoadPart> parts) { parts_ = std::move(parts); }
+  // Window mean of part k's inertial force (N); zero without window ends.
+  Vec3 load_mean(size_t k) const;
   // Summary as a JSON object text.
   std::string json() const;
 
@@ -39,6 +43,8 @@ class RunAnalysis {
   double encounter_frequency_hz() const;
 
  private:
+  template <class Num>
+  std::string load_means_json(const Num& num) const;
   const Model* m_;
   AnalysisWindow win_;
   Sample s0_, s1_;
@@ -46,6 +52,7 @@ class RunAnalysis {
   Sample first_, last_;  // earliest and latest samples fed (energy balance over the run)
   bool have_samples_ = false;
   std::vector<double> pitch_, heave_, times_;
+  std::vector<LoadPart> parts_;
   double energy_end_ = 0;
   double duration_;
 };

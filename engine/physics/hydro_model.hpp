@@ -6,6 +6,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/types.hpp"
 
@@ -24,6 +25,15 @@ struct BodyKinematics {
   Vec3 w = Vec3::Zero();      // body-frame angular velocity (p, q, r)
 };
 
+// A named part of a model's hydrodynamic load, for the force budget of a run (summary.json
+// "load_means"). Applied parts add up to HydroOutput::wrench; the others are diagnostics the
+// model computes without applying them (e.g. a far-field drift force, a dropped quadratic term).
+struct LoadPart {
+  std::string name;
+  bool applied = true;
+  std::string meaning;  // one line for the docs and the summary
+};
+
 struct HydroOutput {
   // Force and moment about the body origin, body frame: everything except -A * nudot.
   Vec6 wrench = Vec6::Zero();
@@ -33,6 +43,9 @@ struct HydroOutput {
   Vec6 wrench_hydrostatic = Vec6::Zero();
   Vec6 wrench_froude_krylov = Vec6::Zero();
   Vec6 wrench_damping = Vec6::Zero();  // radiation damping and viscous drag
+  // The parts of load_parts(), in its order (body frame, about the body origin); may be left
+  // empty by models without a budget.
+  std::vector<Vec6> parts;
   double wetted_area = 0;
   double displaced_volume = 0;
 };
@@ -56,6 +69,9 @@ class HydroModel {
  public:
   virtual ~HydroModel() = default;
   virtual std::string name() const = 0;
+
+  // The parts HydroOutput::parts carries (names unique within the model).
+  virtual std::vector<LoadPart> load_parts() const { return {}; }
 
   // Size of the model's own continuous state (integrated with the body; 0 for most models).
   virtual int state_size() const { return 0; }

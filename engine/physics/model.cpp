@@ -20,6 +20,17 @@ Vec6 ExternalLoad::at(double t) const {
   return f;
 }
 
+Vec6 ExternalLoad::at(double t, const Vec3& position, const Mat3& R, const Vec3& v) const {
+  Vec6 f = at(t);
+  if (mooring_stiffness > 0 || mooring_damping > 0) {
+    const Vec3 V = R * v;
+    const Vec3 F(-mooring_stiffness * (position.x() - anchor.x()) - mooring_damping * V.x(),
+                 -mooring_stiffness * (position.y() - anchor.y()) - mooring_damping * V.y(), 0.0);
+    f.head<3>() += R.transpose() * F;
+  }
+  return f;
+}
+
 Quat quat_from_euler(double roll, double pitch, double yaw) {
   return Quat(Eigen::AngleAxisd(yaw, Vec3::UnitZ()) * Eigen::AngleAxisd(pitch, Vec3::UnitY()) *
               Eigen::AngleAxisd(roll, Vec3::UnitX()));
@@ -120,6 +131,8 @@ Model Model::build(const Scenario& p, const std::string& source, const Model* pr
   m.external.force = v3(p.vec("external.force"));
   m.external.moment = v3(p.vec("external.moment"));
   m.external.omega = p.real("external.frequency_rad_s");
+  m.external.mooring_stiffness = p.real("external.mooring_stiffness");
+  m.external.mooring_damping = p.real("external.mooring_damping");
 
   m.hydro_model = p.text("hydro.model");
   m.pitch_phase_lag = p.real("hydro.pitch_phase_lag_deg") * kDegToRad;
@@ -129,6 +142,7 @@ Model Model::build(const Scenario& p, const std::string& source, const Model* pr
                      "set pendulum.enabled = true");
 
   m.init_position = v3(p.vec("initial.position"));
+  m.external.anchor = m.init_position.head<2>();
   m.init_euler = v3(p.vec("initial.euler_deg")) * kDegToRad;
   m.init_velocity = v3(p.vec("initial.velocity"));
   m.init_angular_velocity = v3(p.vec("initial.angular_velocity"));

@@ -48,8 +48,20 @@ struct PtoProps {
 struct ExternalLoad {
   Vec3 force = Vec3::Zero(), moment = Vec3::Zero();
   double omega = 0;
-  bool active() const { return force.squaredNorm() + moment.squaredNorm() > 0; }
+  // A soft horizontal mooring at the body origin: F = -k (X - anchor) - c V (inertial, x and
+  // y), e.g. to hold a hull against its mean drift force (then the mean spring force measures
+  // it). anchor = the initial position.
+  double mooring_stiffness = 0, mooring_damping = 0;
+  Vec2 anchor = Vec2::Zero();
+  bool active() const {
+    return force.squaredNorm() + moment.squaredNorm() > 0 || mooring_stiffness > 0 ||
+           mooring_damping > 0;
+  }
+  // The prescribed load F cos(w t), M cos(w t) (body frame).
   Vec6 at(double t) const;
+  // Everything at time t for the body at `position` with rotation R (body -> inertial) and
+  // body-frame velocity v (body frame, about the body origin).
+  Vec6 at(double t, const Vec3& position, const Mat3& R, const Vec3& v) const;
 };
 
 struct Model {

@@ -38,7 +38,14 @@ void Simulation::init() {
   const Model& m = *model_;
   n_hydro_ = hydro_->state_size();
   marker_offset_ = L::HYDRO + n_hydro_;
-  n_ = marker_offset_ + 3 * m.marker_count;
+  impulse_offset_ = marker_offset_ + 3 * m.marker_count;
+  parts_ = hydro_->load_parts();
+  n_model_parts_ = static_cast<int>(parts_.size());
+  parts_.push_back(
+      {"added_mass_inertia", true, "-A nu_dot: the acceleration part of the hydrodynamic load"});
+  parts_.push_back({"external", true, "the external load (external.*)"});
+  parts_.push_back({"gravity", true, "weight of hull and pendulum"});
+  n_ = impulse_offset_ + 3 * static_cast<int>(parts_.size());
   VecX y = VecX::Zero(n_);
   y.segment<3>(L::X) = m.init_position;
   Quat q = quat_from_euler(m.init_euler.x(), m.init_euler.y(), m.init_euler.z());
@@ -140,7 +147,7 @@ Simulation::Eval Simulation::derivative(double t, const VecX& y, const ClutchSta
   dyn_.terms(eta, nu, M, h);
   M.topLeftCorner<6, 6>() += hy.added_mass;
   Vec7 Q = dyn_.gravity(kin.R, eta);
-  const Vec6 fext = m.external.at(t);
+  const Vec6 fext = m.external.at(t, kin.position, kin.R, kin.v);
   Q.head<6>() += hy.wrench + fext;
 
   Vec7 nud = Vec7::Zero();
@@ -193,6 +200,13 @@ Simulation::Eval Simulation::derivative(double t, const VecX& y, const ClutchSta
     const Vec3 p = y.segment<3>(marker_offset_ + 3 * i);
     e.f.segment<3>(marker_offset_ + 3 * i) = m.waves.at(p, t).vel;
   }
+  // Force budget: every part's force in inertial axes (its time integral is in the state).
+  double* imp = e.f.data() + impulse_offset_;
+  for (int k = 0; k < n_model_parts_ && k < static_cast<int>(hy.parts.size()); ++k)
+    Eigen::Map<Vec3>(imp + 3 * k) = kin.R * hy.parts[k].head<3>();
+  Eigen::Map<Vec3>(imp + 3 * n_model_parts_) = kin.R * (-hy.added_mass * nud.head<6>()).head<3>();
+  Eigen::Map<Vec3>(imp + 3 * n_model_parts_ + 3) = kin.R * fext.head<3>();
+  Eigen::Map<Vec3>(imp + 3 * n_model_parts_ + 6) = Vec3(0, 0, -m.total_mass() * m.gravity);
   return e;
 }
 
@@ -355,6 +369,11 @@ Sample Simulation::make_sample(double t, const VecX& y, double torque) const {
   s.wave_elevation = m.waves.elevation(s.position.x(), s.position.y(), t);
   for (int i = 0; i < m.marker_count; ++i)
     s.markers.push_back(y.segment<3>(marker_offset_ + 3 * i));
+  s.impulse.assign(y.data() + impulse_offset_, y.data() + n_);
+  const BodyKinematics kin = kinematics(t, y);
+  Vec7 nu;
+  nu << kin.v, kin.w, y[L::ETA_DOT];
+  s.momentum = dyn_.linear_momentum(kin.R, y[L::ETA], nu);
   return s;
 }
 

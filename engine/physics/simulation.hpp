@@ -48,6 +48,10 @@ struct Sample {
   double mechanical_energy = 0;  // kinetic + gravitational potential of hull and pendulum (J)
   double wave_elevation = 0;
   std::vector<Vec3> markers;
+  // Time integral of each load part's force (inertial x, y, z; N s), in the order of
+  // Simulation::load_parts(): window means are differences of these over the window.
+  std::vector<double> impulse;
+  Vec3 momentum = Vec3::Zero();  // linear momentum of hull + pendulum (inertial, kg m/s)
 };
 
 class Simulation {
@@ -92,6 +96,12 @@ class Simulation {
   // Mechanical energy of hull + pendulum (kinetic + gravitational potential).
   double mechanical_energy(const VecX& y) const;
 
+  // The parts of the force budget whose impulses the State integrates: the hydro model's parts
+  // (HydroModel::load_parts), then "added_mass_inertia" (-A nu_dot, the acceleration part of the
+  // hydrodynamic load), "external" and "gravity". The applied ones add up to the rate of change
+  // of the linear momentum of hull and pendulum.
+  const std::vector<LoadPart>& load_parts() const { return parts_; }
+
  private:
   struct Segment {
     double t0, t1;
@@ -127,7 +137,9 @@ class Simulation {
   ClutchPolicy clutch_;
   State state_;
   double dt_;
-  int n_hydro_ = 0, marker_offset_ = 0, n_ = 0;
+  int n_hydro_ = 0, marker_offset_ = 0, impulse_offset_ = 0, n_ = 0;
+  std::vector<LoadPart> parts_;
+  int n_model_parts_ = 0;
   std::vector<Segment> segments_;  // pieces of the last accepted step
   double sample_rate_ = 0;
   long next_k_ = -1;

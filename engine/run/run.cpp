@@ -40,6 +40,7 @@ RunResult run_scenario(const Scenario& params, const std::string& source,
 
   Simulation sim(model);
   RunAnalysis analysis(*model, model->duration);
+  analysis.set_load_parts(sim.load_parts());
   std::vector<std::unique_ptr<SampleSink>> sinks;
   sinks.push_back(std::make_unique<TimeseriesCsv>(result.dir + "/timeseries.csv"));
   for (const auto& make : options.sinks) sinks.push_back(make(*model, result.dir));

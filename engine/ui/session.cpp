@@ -160,6 +160,7 @@ Sample interpolate_samples(const std::vector<Sample>& s, double t) {
 std::string Session::summary_json() const {
   const double T = time();
   RunAnalysis a(*model_, T);
+  a.set_load_parts(sim_->load_parts());
   for (const auto& s : samples_) a.add(s);
   const bool exact = ends_.valid && std::abs(ends_.t1 - T) <= 1e-9 * std::max(1.0, T);
   const auto& w = a.window();

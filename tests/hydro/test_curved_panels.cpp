@@ -100,3 +100,23 @@ TEST(CurvedPanels, BulgeMatchesFineCurvedPatchAndFarDipole) {
   EXPECT_NEAR(far.phi, near.phi, 0.02 * std::abs(near.phi));
   EXPECT_LT((far.grad - near.grad).norm(), 0.03 * near.grad.norm());
 }
+
+// A wave barely above the equator cuts slivers a fraction of a micrometre high off the topside
+// panels; their bulges must stay finite (they made the weak-scatterer matrix non-finite at the
+// first steps of a run: the mean-value coordinates lost every digit next to an edge).
+TEST(CurvedPanels, ThinCutSliversStayFinite) {
+  const geom::PanelMesh hull = geom::hemisphere_panels(1, 0.4, 12, 6, true);
+  const CurvedHull ch = make_curved_hull(hull);
+  for (double h : {1e-6, 1e-7, 1e-8, 1e-9, 1e-11}) {
+    WetSurface wet;
+    clip_mesh(hull.vertices, hull.faces, PlaneLevel(Vec3(0, 0, h)), wet);
+    CurvedWet cw;
+    cw.build(wet, ch, Mat3::Identity(), Vec3::Zero());
+    for (int k = 0; k < wet.count(); ++k) {
+      const Influence b = cw.bulge(k, wet, Vec3(1.3, 0.1, 0.0), 4.0);
+      ASSERT_TRUE(std::isfinite(b.phi) && b.grad.allFinite() && std::isfinite(cw.moment[k]) &&
+                  cw.collocation[k].allFinite())
+          << "sliver height " << h << ", panel " << k;
+    }
+  }
+}
