@@ -20,7 +20,10 @@ const char* kDescription =
     "The radiation force (total minus body-exact hydrostatics minus the impulsive added-mass\n"
     "term) is fitted over the last fit-periods periods as -A33 x'' - B33 x' (mode dof).\n"
     "CSV columns: ka,added_mass,damping (A / (rho 2/3 pi R^3), B / (rho 2/3 pi R^3 w); pitch:\n"
-    "R^5), then added_mass_inf (impulsive part), omega, A, B (SI), unknowns, wall_s.\n"
+    "R^5), then added_mass_inf (impulsive part), omega, A, B (SI), unknowns, wall_s, and the\n"
+    "mean x force over the fit periods (N): the applied pressure force with -A accel, the\n"
+    "waterline and disturbance-squared terms, and the far-field momentum flux (needs --set\n"
+    "hydro.bim.far_field_radius=N hull radii); for surge and pitch all vanish by symmetry.\n"
     "Discretization from [hull] and [hydro.bim] of SCENARIO (or the defaults) and --set.\n";
 
 int run(Args& args) {
@@ -32,13 +35,16 @@ int run(Args& args) {
   const bim::StudyConfig& c = st.config;
   const double a = amp.value_or(*mode == "pitch" ? 0.02 : 0.02 * st.radius);
   std::ostringstream csv;
-  csv << "ka,added_mass,damping,added_mass_inf,omega,A,B,unknowns,wall_s\n";
-  char line[256];
+  csv << "ka,added_mass,damping,added_mass_inf,omega,A,B,unknowns,wall_s,mean_force_x,"
+         "mean_waterline_x,mean_velocity_squared_x,mean_far_field_x\n";
+  char line[512];
   for (double ka : st.kas) {
     bim::RadiationResult r = bim::run_radiation(c, *mode, ka, a);
-    std::snprintf(line, sizeof line, "%.6g,%.6g,%.6g,%.6g,%.6g,%.8g,%.8g,%d,%.3f\n", r.ka,
+    std::snprintf(line, sizeof line,
+                  "%.6g,%.6g,%.6g,%.6g,%.6g,%.8g,%.8g,%d,%.3f,%.6g,%.6g,%.6g,%.6g\n", r.ka,
                   r.added_mass, r.damping, r.added_mass_inf, r.omega, r.A, r.B, r.unknowns,
-                  r.wall_s);
+                  r.wall_s, r.mean_force, r.mean_waterline, r.mean_velocity_squared,
+                  r.mean_far_field);
     csv << line;
     std::cerr << "radiation " << *mode << " ka " << ka << ": added_mass " << r.added_mass
               << " damping " << r.damping << " (" << r.unknowns << " unknowns, " << r.wall_s

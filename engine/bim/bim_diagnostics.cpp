@@ -45,9 +45,10 @@ double WeakScatterer::eta1_at(const Vec2& p, const double* eta) const {
   return AtA.ldlt().solve(Atb)(0);
 }
 
-// -1/2 rho g sum eta1^2 n dl / |n_h| over the wet panels' edges on the incident surface.
-Vec3 WeakScatterer::waterline_force(const BodyState& b, const double* eta) const {
-  Vec3 F = Vec3::Zero();
+// -1/2 rho g sum eta1^2 n dl / |n_h| over the wet panels' edges on the incident surface (force
+// and moment about the body origin).
+Vec6 WeakScatterer::waterline_force(const BodyState& b, const double* eta) const {
+  Vec6 F = Vec6::Zero();
   if (!hull_) return F;
   const hydro::WaveLevel level(waves_, b.t);
   const double eps = 1e-7 * std::max(1.0, grid_.spec().spacing);
@@ -62,8 +63,11 @@ Vec3 WeakScatterer::waterline_force(const BodyState& b, const double* eta) const
       if (std::abs(level(a)) > eps || std::abs(level(c)) > eps) continue;
       const double len = (c - a).norm();
       if (!(len > 0)) continue;
-      const double e1 = eta1_at(0.5 * (a + c).head<2>(), eta);
-      F -= 0.5 * opt_.rho * opt_.g * e1 * e1 * len / nh * n;
+      const Vec3 mid = 0.5 * (a + c);
+      const double e1 = eta1_at(mid.head<2>(), eta);
+      const Vec3 dF = -0.5 * opt_.rho * opt_.g * e1 * e1 * len / nh * n;
+      F.head<3>() += dF;
+      F.tail<3>() += (mid - b.x).cross(dF);
     }
   }
   return F;
@@ -85,38 +89,34 @@ Vec3 WeakScatterer::disturbance_velocity(const Vec3& x) const {
   return u;
 }
 
-// Mean horizontal force from the momentum flux through the vertical cylinder over the polar
-// ring nearest to far_field_radius (instantaneous integrand; its time mean is the estimate):
-//   F = -sum_ring [ 1/2 rho g eta^2 n + rho int_{-L}^{0} (u (u - U_s).n - 1/2 |u|^2 n) dz ] dl
+// Mean horizontal force from the momentum flux through a vertical cylinder of radius
+// far_field_radius (instantaneous integrand; its time mean is the estimate):
+//   F = -sum_circle [ 1/2 rho g eta^2 n + rho int_{-L}^{0} (u (u - U_c) . n - 1/2 |u|^2 n) dz ] dl
 // for the total field minus the same for the incident field alone (whose mean flux through a
-// closed circle vanishes), u = grad phi0 + grad phi1, U_s the circle's own velocity.
+// closed circle vanishes), u = grad phi0 + grad phi1, L = 3 / k. The circle moves with the body's
+// low-passed velocity U_c (BimMemo: it follows the drift, not the wave-frequency oscillation, for
+// which the mean of xi . grad phi_t would be needed as well); eta1 comes from the nodes around
+// each point.
 Vec3 WeakScatterer::far_field_force(const BodyState& b, const double* eta) const {
-  if (grid_.kind() != GridKind::Polar || nf_ == 0 || X_.rows() != nf_ + nb_) return Vec3::Zero();
-  int ring = 0;
-  for (int i = 1; i < grid_.nx(); ++i)
-    if (std::abs(grid_.axis(i) - opt_.far_field_radius) <
-        std::abs(grid_.axis(ring) - opt_.far_field_radius))
-      ring = i;
-  const double R = grid_.axis(ring), L = 3.0 / opt_.k_ref, rho = opt_.rho, g = opt_.g;
-  const int nt = grid_.ny();
+  if (nf_ == 0 || X_.rows() != nf_ + nb_) return Vec3::Zero();
+  const double R = opt_.far_field_radius, L = 3.0 / opt_.k_ref, rho = opt_.rho, g = opt_.g;
+  const int nt = std::max(32, static_cast<int>(std::round(2 * kPi * R / grid_.spec().spacing)));
   const double dl = 2 * kPi * R / nt;
-  const Vec3 Us(b.V.x(), b.V.y(), 0.0);
+  const Vec3 Uc(hist_.circle_velocity.x(), hist_.circle_velocity.y(), 0.0);
   Vec3 F = Vec3::Zero();
   for (int j = 0; j < nt; ++j) {
-    const int k = grid_.index(ring, j);
-    if (!active_[k]) continue;
-    const Vec2 off = grid_.offset(k);
-    const Vec3 n(off.x() / R, off.y() / R, 0.0);
-    const Vec2 p = b.x.head<2>() + off;
-    const double e0 = waves_.elevation(p.x(), p.y(), b.t), e1 = eta[k];
+    const double th = 2 * kPi * j / nt;
+    const Vec3 n(std::cos(th), std::sin(th), 0.0);
+    const Vec2 p = hist_.circle_centre + R * n.head<2>();
+    const double e0 = waves_.elevation(p.x(), p.y(), b.t), e1 = eta1_at(p, eta);
     Vec3 flux = 0.5 * rho * g * ((e0 + e1) * (e0 + e1) - e0 * e0) * n;
     for (size_t q = 0; q < kGx.size(); ++q) {
       const double z = -0.5 * L * (1 - kGx[q]), w = 0.5 * L * kGw[q];
       const Vec3 x(p.x(), p.y(), z);
       const Vec3 u0 = waves_.enabled() ? waves_.at(x, b.t).vel : Vec3::Zero();
       const Vec3 u = u0 + disturbance_velocity(x);
-      const Vec3 tot = u * (u - Us).dot(n) - 0.5 * u.squaredNorm() * n;
-      const Vec3 inc = u0 * (u0 - Us).dot(n) - 0.5 * u0.squaredNorm() * n;
+      const Vec3 tot = u * (u - Uc).dot(n) - 0.5 * u.squaredNorm() * n;
+      const Vec3 inc = u0 * (u0 - Uc).dot(n) - 0.5 * u0.squaredNorm() * n;
       flux += rho * w * (tot - inc);
     }
     F -= flux * dl;

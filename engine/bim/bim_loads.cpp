@@ -9,6 +9,24 @@
 
 namespace bs::bim {
 
+// The derivative at t of the quadratic through three (time, added mass) points, the last one at t:
+// (t, Ab_now_) with the last two accepted steps, or - evaluated at the last accepted step itself
+// (the start of a step) - the last three accepted steps.
+Mat6 WeakScatterer::added_mass_rate(double t) const {
+  const BimMemo& h = hist_;
+  if (!opt_.added_mass_rate_current) return (h.A_last - h.A_prev) / (h.t_last - h.t_prev);
+  auto bdf2 = [](double t0, const Mat6& A0, double t1, const Mat6& A1, double t2, const Mat6& A2) {
+    const double h1 = t2 - t1, h2 = t1 - t0;  // derivative at t2
+    return Mat6((2 * h1 + h2) / (h1 * (h1 + h2)) * A2 - (h1 + h2) / (h1 * h2) * A1 +
+                h1 / (h2 * (h1 + h2)) * A0);
+  };
+  const double tol = 1e-9 * (h.t_last - h.t_prev);
+  if (t > h.t_last + tol) return bdf2(h.t_prev, h.A_prev, h.t_last, h.A_last, t, Ab_now_);
+  if (h.accepted >= 3 && h.t_prev > h.t_prev2)
+    return bdf2(h.t_prev2, h.A_prev2, h.t_prev, h.A_prev, h.t_last, h.A_last);
+  return (h.A_last - h.A_prev) / (h.t_last - h.t_prev);
+}
+
 BimLoads WeakScatterer::body_loads(const BodyState& b, const double* eta, const Eval& e) {
   const double t = b.t, rho = opt_.rho, g = opt_.g;
   const VecX sigM = X_.col(0), sigP = X_.col(1);
@@ -50,7 +68,7 @@ BimLoads WeakScatterer::body_loads(const BodyState& b, const double* eta, const 
     L.coupling_reciprocal += rho * psi(p) * Ap * cvec;
     pressure_[p] = incident.total(c) + pmem;
     const Vec3 g1 = gM.row(p).transpose() + gP.row(p).transpose();
-    L.velocity_squared += 0.5 * rho * g1.squaredNorm() * Ap * n;
+    L.velocity_squared += 0.5 * rho * g1.squaredNorm() * Ap * gen;
   }
   L.added_mass = 0.5 * (L.added_mass_raw + L.added_mass_raw.transpose());
   const hydro::PressureLoads pl = hydro::incident_pressure_loads(wet_, waves_, t, b.x, io);
@@ -66,13 +84,14 @@ BimLoads WeakScatterer::body_loads(const BodyState& b, const double* eta, const 
   }
   Ab_now_ = hydro::to_body_axes(L.added_mass, b.R);
   if (opt_.added_mass_rate && hist_.accepted >= 2 && hist_.t_last > hist_.t_prev) {
-    const Mat6 Adot = (hist_.A_last - hist_.A_prev) / (hist_.t_last - hist_.t_prev);
+    const Mat6 Adot = added_mass_rate(t);
     Vec6 nub;
     nub << b.R.transpose() * b.V, b.R.transpose() * b.W;
     const Vec6 fb = -Adot * nub;
     L.added_mass_rate << b.R * fb.head<3>(), b.R * fb.tail<3>();
   }
   L.waterline_disturbance = waterline_force(b, eta);
+  if (opt_.disturbance_quadratic) L.quadratic = L.waterline_disturbance + L.velocity_squared;
   if (opt_.far_field_radius > 0) L.far_field = far_field_force(b, eta);
   L.wetted_area = wet_.area();
   // Displaced volume by the divergence theorem with the lid at z = 0 (exact in calm water).

@@ -59,10 +59,13 @@ class WeakScattererModel final : public HydroModel {
     o.drag_cd = drag.cd;
     o.drag_rot = drag.c_rot;
     o.drag_model = drag.model;
+    o.far_field_centre = m.init_position.head<2>();
     o.fk_quadratic = pressure.quadratic;
     o.quadrature_degree = pressure.degree;
     o.incident_terms = p.flag("hydro.bim.incident_terms");
     o.added_mass_rate = p.flag("hydro.bim.added_mass_rate");
+    o.disturbance_quadratic = p.flag("hydro.bim.disturbance_quadratic");
+    o.added_mass_rate_current = p.text("hydro.bim.added_mass_rate_scheme") == "current";
     bim_ = std::make_unique<WeakScatterer>(o, m.waves, &hull);
     const double dt = m.dt;
     if (dt > bim_->max_time_step())
@@ -78,6 +81,8 @@ class WeakScattererModel final : public HydroModel {
   }
   std::string name() const override { return "weak-scatterer"; }
   std::vector<LoadPart> load_parts() const override {
+    const bool q = bim_->options().disturbance_quadratic;
+    const std::string when = q ? "" : " (not applied: hydro.bim.disturbance_quadratic = false)";
     return {{"hydrostatic", true, "-rho g z on the wetted surface (clipped at the incident wave)"},
             {"froude_krylov", true, "incident-wave pressure on the wetted surface"},
             {"memory", true, "diffraction and radiation memory pressure p_MEM (eq. 4.16)"},
@@ -86,10 +91,9 @@ class WeakScattererModel final : public HydroModel {
              "incident-impulsive cross term"},
             {"added_mass_rate", true, "-(dA/dt) nu from the change of the wetted surface"},
             {"drag", true, "viscous drag (hydro.drag_*)"},
-            {"waterline_disturbance", false,
-             "not applied: pressure band between the incident and the disturbed waterline"},
-            {"velocity_squared", false,
-             "not applied: the disturbance-squared pressure -rho/2 |grad phi1|^2"},
+            {"waterline_disturbance", q,
+             "pressure band between the incident and the disturbed waterline" + when},
+            {"velocity_squared", q, "the disturbance-squared pressure -rho/2 |grad phi1|^2" + when},
             {"far_field", false,
              "not applied: momentum flux through a control circle (hydro.bim.far_field_radius)"}};
   }
@@ -123,8 +127,8 @@ class WeakScattererModel final : public HydroModel {
                  to_body(L.coupling + L.impulsive_incident, k.R),
                  to_body(L.added_mass_rate, k.R),
                  out.wrench_damping,
-                 force(L.waterline_disturbance),
-                 force(L.velocity_squared),
+                 to_body(L.waterline_disturbance, k.R),
+                 to_body(L.velocity_squared, k.R),
                  force(L.far_field)};
     out.wetted_area = L.wetted_area;
     out.displaced_volume = L.volume;

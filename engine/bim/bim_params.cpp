@@ -56,6 +56,14 @@ void declare_bim_params(ParamTable& t) {
   real(t, "hydro.bim.far_field_radius", "hull radii", 0.0, 0.0, 100.0,
        "radius of the control circle of the far-field (momentum-flux) drift-force probe, a "
        "diagnostic reported in summary.json's load_means (0 = off; the nearest ring is used)");
+  choice(t, "hydro.bim.added_mass_rate_scheme", "current", {"current", "lagged"},
+         "dA/dt for -(dA/dt) nu: current (second-order backward difference at the evaluation "
+         "time, from its own added mass and the last two accepted steps) or lagged (first-order "
+         "difference of the last two accepted steps)");
+  flag(t, "hydro.bim.disturbance_quadratic", false,
+       "apply the disturbance's own quadratic pressure: -rho/2 |grad phi1|^2 on the wetted "
+       "surface and the pressure band between the incident and the disturbed waterline "
+       "(the weak-scatterer ordering drops both; docs/physics.md)");
   flag(t, "hydro.bim.added_mass_rate", true,
        "include -(dA/dt) nu from the change of the wetted surface (backward difference over "
        "accepted steps)");

@@ -10,6 +10,15 @@
 
 namespace bs::bim {
 
+namespace {
+// Trapezoidal mean of f(t) over the samples (whole periods, samples at both ends).
+double window_mean(const std::vector<double>& t, const std::vector<double>& f) {
+  double s = 0;
+  for (size_t i = 0; i + 1 < f.size(); ++i) s += 0.5 * (f[i] + f[i + 1]) * (t[i + 1] - t[i]);
+  return t.size() > 1 ? s / (t.back() - t.front()) : 0.0;
+}
+}  // namespace
+
 void apply_params(const Scenario& p, StudyConfig& c) {
   c.radial = static_cast<int>(p.integer("hull.radial_sections"));
   c.vertical = static_cast<int>(p.integer("hull.vertical_sections"));
@@ -134,7 +143,7 @@ RadiationResult run_radiation(const StudyConfig& c, const std::string& mode, dou
   ForcedRun run(bim, motion, dt);
   const int steps = c.periods * spp;
   const double t_fit = (c.periods - c.fit_periods) * T;
-  std::vector<double> ts, fs;
+  std::vector<double> ts, fs, fx, wl, v2, ff;
   double ainf_sum = 0;
   int ainf_n = 0;
   RadiationResult res;
@@ -148,6 +157,10 @@ RadiationResult run_radiation(const StudyConfig& c, const std::string& mode, dou
       const Vec6 f = L.total() - L.hydrostatic - L.added_mass * m.accel;
       ts.push_back(t);
       fs.push_back(f(dof));
+      fx.push_back((L.total() - L.added_mass * m.accel)(0));
+      wl.push_back(L.waterline_disturbance(0));
+      v2.push_back(L.velocity_squared(0));
+      ff.push_back(L.far_field.x());
       ainf_sum += L.added_mass(dof, dof);
       ++ainf_n;
     }
@@ -158,6 +171,10 @@ RadiationResult run_radiation(const StudyConfig& c, const std::string& mode, dou
     }
   }
   const Vec2 ab = fourier_fit(ts, fs, omega);
+  res.mean_force = window_mean(ts, fx);
+  res.mean_waterline = window_mean(ts, wl);
+  res.mean_velocity_squared = window_mean(ts, v2);
+  res.mean_far_field = window_mean(ts, ff);
   // F = A q w^2 sin - B q w cos.
   res.ka = ka;
   res.omega = omega;
@@ -212,20 +229,14 @@ DiffractionResult run_diffraction(const StudyConfig& c, double ka, double H) {
     f3.push_back(f(2));
     k1.push_back(fk(0));
     k3.push_back(fk(2));
-    wl.push_back(L.waterline_disturbance.x());
-    v2.push_back(L.velocity_squared.x());
+    wl.push_back(L.waterline_disturbance(0));
+    v2.push_back(L.velocity_squared(0));
     ff.push_back(L.far_field.x());
   }
-  // Trapezoidal means over the fit window (whole periods, samples at both ends).
-  auto mean = [&](const std::vector<double>& f) {
-    double s = 0;
-    for (size_t i = 0; i + 1 < f.size(); ++i) s += 0.5 * (f[i] + f[i + 1]) * (ts[i + 1] - ts[i]);
-    return ts.size() > 1 ? s / (ts.back() - ts.front()) : 0.0;
-  };
-  res.mean_force = mean(f1);
-  res.mean_waterline = mean(wl);
-  res.mean_velocity_squared = mean(v2);
-  res.mean_far_field = mean(ff);
+  res.mean_force = window_mean(ts, f1);
+  res.mean_waterline = window_mean(ts, wl);
+  res.mean_velocity_squared = window_mean(ts, v2);
+  res.mean_far_field = window_mean(ts, ff);
   auto amp_phase = [&](const std::vector<double>& f, double& amp, double& ph) {
     const Vec2 ab = fourier_fit(ts, f, omega);
     amp = std::hypot(ab(0), ab(1)) / H;

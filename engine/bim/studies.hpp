@@ -58,6 +58,10 @@ struct RadiationResult {
   double added_mass_inf = 0;           // impulsive (infinite-frequency) part, normalized
   int unknowns = 0, body_panels = 0, fs_nodes = 0;
   int steps_per_period = 0;  // as used (see StudyConfig::auto_steps)
+  // Mean horizontal (x) force over the fit periods (N): the pressure force the model applies
+  // including -A accel (zero by symmetry for surge and pitch in calm water), the quadratic
+  // terms it leaves out, and the far-field momentum flux (c.far_field_radius > 0).
+  double mean_force = 0, mean_waterline = 0, mean_velocity_squared = 0, mean_far_field = 0;
   double wall_s = 0;
   BimTimings timings;
   SolveStats solver;

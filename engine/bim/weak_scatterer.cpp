@@ -16,6 +16,7 @@ namespace bs::bim {
 
 WeakScatterer::WeakScatterer(const BimOptions& opt, const Waves& waves, const geom::PanelMesh* hull)
     : opt_(opt), waves_(waves), grid_(opt.grid), solver_(opt.reuse, opt.tol, opt.max_iterations) {
+  hist_ = fresh_memo();
   if (hull) {
     hull_ = std::make_unique<geom::PanelMesh>(*hull);
     for (const Vec3& v : hull_->vertices) hull_reach_ = std::max(hull_reach_, v.head<2>().norm());
@@ -309,16 +310,29 @@ void WeakScatterer::seed_new_nodes(const std::vector<char>& old, double* y) cons
 }
 
 void WeakScatterer::accept(const BodyState& b, double* y) {
+  hist_.A_prev2 = hist_.A_prev;
+  hist_.t_prev2 = hist_.t_prev;
   hist_.A_prev = hist_.A_last;
   hist_.t_prev = hist_.t_last;
+  const double dt = hist_.accepted > 0 ? b.t - hist_.t_last : 0.0;
   hist_.A_last = Ab_now_;
   hist_.t_last = b.t;
   ++hist_.accepted;
+  // The control circle drifts with the body's low-passed velocity (first-order filter).
+  const double tau = opt_.far_field_lag * 2 * kPi / std::sqrt(opt_.g * opt_.k_ref);
+  hist_.circle_centre += dt * hist_.circle_velocity;
+  hist_.circle_velocity += std::min(1.0, dt / tau) * (b.V.head<2>() - hist_.circle_velocity);
   if (!hull_) return;
   check_disturbance(b, y);
   const std::vector<char> old = active_;
   update_mask(b);
   seed_new_nodes(old, y);
+}
+
+BimMemo WeakScatterer::fresh_memo() const {
+  BimMemo m;
+  m.circle_centre = opt_.far_field_centre;
+  return m;
 }
 
 BimMemo WeakScatterer::memo() const {
@@ -336,7 +350,7 @@ BimMemo WeakScatterer::memo() const {
 }
 
 void WeakScatterer::restore(const BodyState& b, const BimMemo* m) {
-  hist_ = m ? *m : BimMemo{};
+  hist_ = m ? *m : fresh_memo();
   Ab_now_ = hist_.A_last;
   solver_.reset();
   X_.resize(0, 0);

@@ -47,6 +47,13 @@ struct BimOptions {
   int max_iterations = 8;
   bool incident_terms = true;
   bool added_mass_rate = true;
+  // dA/dt from the added mass of the evaluation itself and of the last two accepted steps
+  // (second-order backward difference at the evaluation time); false: the first-order
+  // difference of the last two accepted steps (lagging by half a step to a step and a half).
+  bool added_mass_rate_current = true;
+  // Apply the disturbance's own quadratic pressure terms: -rho/2 |grad phi1|^2 on the wetted
+  // surface and the waterline band of the disturbance elevation (docs/physics.md).
+  bool disturbance_quadratic = false;
   // Loads that the forced-motion tools may switch off.
   bool drag = true;
   double drag_cd = 0.5, drag_rot = 0.016;
@@ -56,6 +63,8 @@ struct BimOptions {
   // Far-field momentum-flux probe: radius of the control circle (m; the nearest polar ring is
   // used; 0 = off) and the wave number that sets its depth quadrature.
   double far_field_radius = 0;
+  Vec2 far_field_centre = Vec2::Zero();  // inertial; where the control circle starts
+  double far_field_lag = 2;              // wave periods of the circle's velocity low-pass
   double k_ref = 1;
 };
 
@@ -86,17 +95,20 @@ struct BimLoads {
   //                          pressure of the band between the incident surface (where the wet
   //                          surface is clipped) and the disturbed surface;
   //   velocity_squared       +1/2 rho int |grad phi1|^2 n dS: the disturbance-squared pressure
-  //                          term the weak-scatterer pressure drops (acceleration part of the
-  //                          impulsive potential left out);
-  //   far_field              minus the momentum flux of the total wave through a control circle
-  //                          around the body (hydro.bim.far_field_radius > 0), the independent
-  //                          (Maruo) estimate of the mean horizontal force; 0 when off.
-  Vec3 waterline_disturbance = Vec3::Zero(), velocity_squared = Vec3::Zero();
+  //                          term the weak-scatterer pressure drops (phi1 = phi_M + psi);
+  //   far_field              minus the momentum flux of the total wave through a fixed control
+  //                          circle around the body's initial position
+  //                          (hydro.bim.far_field_radius > 0), the independent (Maruo) estimate
+  //                          of the mean horizontal force; 0 when off.
+  Vec6 waterline_disturbance = Vec6::Zero(), velocity_squared = Vec6::Zero();
   Vec3 far_field = Vec3::Zero();
   double wetted_area = 0, volume = 0;
+  // Applied with BimOptions::disturbance_quadratic (hydro.bim.disturbance_quadratic): the two
+  // quadratic terms of the disturbance as loads about the origin (force and moment).
+  Vec6 quadratic = Vec6::Zero();
   Vec6 total() const {
     return hydrostatic + froude_krylov + memory + coupling + impulsive_incident + added_mass_rate +
-           drag;
+           drag + quadratic;
   }
 };
 
@@ -107,9 +119,9 @@ struct BimTimings {
 
 // Everything a WeakScatterer carries from one accepted step to the next besides (eta1, Phi).
 struct BimMemo {
-  // Added mass in body axes at the last two accepted steps (for -(dA/dt) nu).
-  Mat6 A_prev = Mat6::Zero(), A_last = Mat6::Zero();
-  double t_prev = 0, t_last = 0;
+  // Added mass in body axes at the last three accepted steps (for -(dA/dt) nu).
+  Mat6 A_prev2 = Mat6::Zero(), A_prev = Mat6::Zero(), A_last = Mat6::Zero();
+  double t_prev2 = 0, t_prev = 0, t_last = 0;
   int accepted = 0;
   // Reuse solver only: its factorization, the warm starts and the pose of the last assembly.
   SolverMemory solver;
@@ -118,6 +130,10 @@ struct BimMemo {
   bool assembled = false;
   BodyState assembled_at;
   std::vector<char> assembled_mask;
+  // The far-field control circle: its centre and velocity (the body's horizontal velocity
+  // low-passed over far_field_lag wave periods, so the circle follows the drift, not the
+  // oscillation).
+  Vec2 circle_centre = Vec2::Zero(), circle_velocity = Vec2::Zero();
 };
 
 class WeakScatterer {
@@ -147,6 +163,7 @@ class WeakScatterer {
   void accept(const BodyState& b, double* y);
   // The memory after the last accepted step, and back (b: the pose of that step).
   BimMemo memo() const;
+  BimMemo fresh_memo() const;  // the memory before the first step
   void restore(const BodyState& b, const BimMemo* memo);
 
   const ReusedSolver& solver() const { return solver_; }
@@ -183,7 +200,9 @@ class WeakScatterer {
                           Eval& e);
   void memory_rate(const BodyState& b, Eval& e);
   BimLoads body_loads(const BodyState& b, const double* eta, const Eval& e);
-  Vec3 waterline_force(const BodyState& b, const double* eta) const;
+  // dA/dt (body axes) at time t of the evaluation whose added mass is Ab_now_.
+  Mat6 added_mass_rate(double t) const;
+  Vec6 waterline_force(const BodyState& b, const double* eta) const;
   double eta1_at(const Vec2& p, const double* eta) const;
   Vec3 far_field_force(const BodyState& b, const double* eta) const;
   // Gradient of the disturbance potential (memory + impulsive velocity parts) at x.
@@ -216,7 +235,7 @@ class WeakScatterer {
   std::vector<double> pressure_;
   // Added mass (body axes) of the current evaluation, and the history of accepted steps.
   Mat6 Ab_now_ = Mat6::Zero();
-  BimMemo hist_;           // only the added-mass fields are used here
+  BimMemo hist_;  // added-mass history and far-field circle (the solver fields: memo())
   double hull_reach_ = 0;  // largest horizontal distance of a hull vertex from the body axis
   std::vector<double> adv_eta_, adv_phi_;  // upwind U . grad of eta1 and Phi
   BimTimings timings_;
