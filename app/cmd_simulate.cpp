@@ -30,6 +30,9 @@ std::string description() {
       "  summary.json            mean power (and the window used), energy absorbed, drift speed,\n"
       "                          pitch/heave amplitude, encounter frequency, Stokes drift, tracer\n"
       "                          drift, wave power per metre, capture-width ratio, energy balance\n"
+      "  run.h5                  HDF5: /timeseries/<column> (the CSV's columns) with units and\n"
+      "                          description, /energy_balance per sample, /summary, the resolved\n"
+      "                          scenario as the attribute `scenario` (--format hdf5 or both)\n"
       "  scenario.resolved.toml  every parameter; loading it reproduces the run exactly\n"
       "  frames.bsrec            with --record: the frame snapshots at render.fps\n";
   return d;
@@ -40,6 +43,7 @@ int run(Args& args) {
   auto out = args.value("--out");
   auto duration = args.number("--duration", 0.0, 1e6);
   const bool record = args.flag("--record");  // render layer: frames.bsrec
+  const run::Format format = run::parse_format(args.value("--format").value_or("both"), "--format");
   std::string scenario = args.positional("SCENARIO");
   args.finish();
 
@@ -47,6 +51,7 @@ int run(Args& args) {
   if (duration) params.set("solver.duration", *duration, "--duration");
   if (out) params.set("output.dir", *out, "--out");
   run::RunOptions opt;
+  opt.format = format;
   std::unique_ptr<Progress> progress;
   opt.on_model = [&](const Model& m) {
     progress = std::make_unique<Progress>("simulate", m.duration);
@@ -73,7 +78,11 @@ int run(Args& args) {
   const run::RunResult r = run::run_scenario(params, scenario, opt);
   progress->finish();
   std::cout << r.summary_json;
-  std::cerr << "wrote " << r.dir << "/timeseries.csv, summary.json, scenario.resolved.toml";
+  std::cerr << "wrote " << r.dir << "/"
+            << (format == run::Format::csv    ? "timeseries.csv"
+                : format == run::Format::hdf5 ? "run.h5"
+                                              : "timeseries.csv, run.h5")
+            << ", summary.json, scenario.resolved.toml";
   if (record) std::cerr << ", frames.bsrec";
   std::cerr << "\n";
   return 0;
@@ -86,6 +95,8 @@ Register reg({"simulate",
               {set_option(),
                {"--out", "DIR", "output folder (overrides output.dir)"},
                {"--duration", "T", "simulated time in seconds (overrides solver.duration)"},
+               {"--format", "F",
+                "time-series files: csv (timeseries.csv), hdf5 (run.h5) or both (default)"},
                {"--record", "",
                 "also store frames.bsrec: the frame snapshots at render.fps, so that `buoyscope "
                 "render DIR` re-renders the run without simulating again"}},

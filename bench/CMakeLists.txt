@@ -12,6 +12,9 @@ foreach(src ${bench_sources})
   target_compile_definitions(${name} PRIVATE BUOYSCOPE_SOURCE_DIR="${BUOYSCOPE_SOURCE_DIR}")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 endforeach()
+# bench_sweep runs the buoyscope program.
+target_compile_definitions(bench_sweep PRIVATE BUOYSCOPE_EXE="$<TARGET_FILE:buoyscope>")
+add_dependencies(bench_sweep buoyscope)
 
 # Renderer/capture benches: bench/render_*.cpp -> bench_render (needs the render layer).
 if(TARGET buoyscope_capture)

@@ -8,7 +8,8 @@
 #   buoyscope_hydro     panel hydrodynamics and the froude-krylov model
 #   buoyscope_bim       the weak-scatterer BIM (LAPACKE, OpenBLAS)
 #   buoyscope_models    every hydro model of this build (what programs link)
-#   buoyscope_run       one run of a scenario into a run directory and its output sinks
+#   buoyscope_run       one run of a scenario into a run directory and its output sinks (HDF5)
+#   buoyscope_sweep     parameter sweeps: spec, cases, local/MPI/Slurm runners, tables
 #   render, capture, ui, script: the graphical and scripting layers, in their own folders.
 include(${BUOYSCOPE_SOURCE_DIR}/cmake/registrations.cmake)
 
@@ -61,10 +62,43 @@ add_library(buoyscope_models INTERFACE)
 add_library(buoyscope::models ALIAS buoyscope_models)
 target_link_libraries(buoyscope_models INTERFACE buoyscope_bim)
 
-# run/: one run of a scenario into a run directory (simulate, sweep cases) and its output sinks.
+# run/: one run of a scenario into a run directory (simulate, sweep cases) and its output sinks;
+# run.h5 through Debian's HDF5 C library (libhdf5-dev).
+find_package(HDF5 REQUIRED COMPONENTS C)
 buoyscope_layer(buoyscope_run run)
 add_library(buoyscope::run ALIAS buoyscope_run)
-target_link_libraries(buoyscope_run PUBLIC buoyscope_models)
+target_link_libraries(buoyscope_run PUBLIC buoyscope_models PRIVATE HDF5::HDF5)
+
+# sweep/: parameter sweeps over cases run as worker processes, locally, over MPI ranks or as Slurm
+# job-array tasks. MPI (Debian's libopenmpi-dev) is optional and lives in sweep/mpi_runner.cpp
+# alone; without it sweep/mpi_runner_none.cpp says so when a sweep is started under mpirun.
+option(BUOYSCOPE_WITH_MPI "Distribute sweeps over MPI ranks (on when MPI is found)" ON)
+set(BUOYSCOPE_HAVE_MPI OFF)
+if(BUOYSCOPE_WITH_MPI)
+  find_package(MPI COMPONENTS C QUIET)
+  if(MPI_C_FOUND)
+    set(BUOYSCOPE_HAVE_MPI ON)
+  else()
+    message(STATUS "MPI not found: `mpirun ... buoyscope sweep` is off (install libopenmpi-dev)")
+  endif()
+endif()
+set(BUOYSCOPE_HAVE_MPI ${BUOYSCOPE_HAVE_MPI} PARENT_SCOPE)
+file(GLOB sweep_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sweep/*.cpp)
+if(BUOYSCOPE_HAVE_MPI)
+  list(FILTER sweep_srcs EXCLUDE REGEX "/mpi_runner_none\\.cpp$")
+else()
+  list(FILTER sweep_srcs EXCLUDE REGEX "/mpi_runner\\.cpp$")
+endif()
+add_library(buoyscope_sweep STATIC ${sweep_srcs})
+add_library(buoyscope::sweep ALIAS buoyscope_sweep)
+target_include_directories(buoyscope_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(buoyscope_sweep PUBLIC buoyscope_run
+                      PRIVATE tomlplusplus::tomlplusplus buoyscope_warnings)
+if(BUOYSCOPE_HAVE_MPI)
+  # The C API only (mpi.h would pull in the deprecated C++ bindings).
+  target_link_libraries(buoyscope_sweep PRIVATE MPI::MPI_C)
+  target_compile_definitions(buoyscope_sweep PRIVATE OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
+endif()
 
 # Optional layers: each folder with a CMakeLists.txt of its own.
 foreach(layer render capture ui script)

@@ -32,6 +32,9 @@ buoyscope_add_test_dir(test_geometry geometry buoyscope::geometry buoyscope::hyd
 add_subdirectory(physics)
 buoyscope_add_test_dir(test_hydro hydro buoyscope::hydro)
 add_subdirectory(bim)
+find_package(HDF5 REQUIRED COMPONENTS C)
+buoyscope_add_test_dir(test_run run buoyscope::run HDF5::HDF5)
+buoyscope_add_test_dir(test_sweep sweep buoyscope::sweep)
 add_subdirectory(cli)
 
 # The graphical layers only when their targets exist (not with -DBUOYSCOPE_BUILD_RENDER=OFF).

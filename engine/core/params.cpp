@@ -364,6 +364,20 @@ void Scenario::apply_override(const std::string& assignment) {
   set(key, convert(*spec, *node, loc), loc);
 }
 
+void Scenario::set_toml(const std::string& key, const std::string& toml_value,
+                        const std::string& origin) {
+  const ParamSpec& spec = spec_or_throw(key);
+  toml::table doc;
+  try {
+    const std::string doc_text = "v = " + toml_value;
+    doc = toml::parse(std::string_view(doc_text), std::string_view(origin));
+  } catch (const toml::parse_error&) {
+    throw InputError(origin + ": " + key + " = " + toml_value +
+                     ": not a TOML value; allowed: " + spec.range_text());
+  }
+  set(key, convert(spec, *doc.get("v"), origin), origin);
+}
+
 void Scenario::set(const std::string& key, const ParamValue& v, const std::string& origin) {
   const ParamSpec& spec = spec_or_throw(key);
   // Accept an integer where a real is declared (scripts pass Python ints).

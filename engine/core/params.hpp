@@ -96,6 +96,9 @@ class Scenario {
 
   // `key=value` with TOML value syntax (bare words accepted for string parameters).
   void apply_override(const std::string& assignment);
+  // Set `key` from a value in TOML syntax ("0.8", "\"linear\"", "[0, 0, -0.1]"), validated like a
+  // scenario file's; origin is used in messages (e.g. "sweep.toml:12").
+  void set_toml(const std::string& key, const std::string& toml_value, const std::string& origin);
   // Set one value (validated against the declaration); origin is used in messages.
   void set(const std::string& key, const ParamValue& v, const std::string& origin = "api");
   void set_real(const std::string& key, double v, const std::string& origin = "api") {

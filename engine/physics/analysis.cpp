@@ -88,6 +88,20 @@ double RunAnalysis::encounter_frequency_hz() const {
   return (m_->waves.omega() - m_->waves.k() * drift_speed()) / (2 * kPi);
 }
 
+EnergyBalance energy_balance(const Sample& a, const Sample& b) {
+  // W_hydro = pressure work (hydrostatic, incident, disturbance, impulsive) + damping work
+  // (linear damping matrix and viscous drag, <= 0: dissipated).
+  const double w_hydro = b.work_hydro - a.work_hydro, w_drag = b.work_damping - a.work_damping;
+  EnergyBalance e;
+  e.pressure_work = w_hydro - w_drag;
+  e.damping_dissipated = -w_drag;
+  e.pto_absorbed = b.energy_absorbed - a.energy_absorbed;
+  e.external_work = b.work_external - a.work_external;
+  e.mechanical_energy_change = b.mechanical_energy - a.mechanical_energy;
+  e.error = e.mechanical_energy_change - (w_hydro + e.external_work - e.pto_absorbed);
+  return e;
+}
+
 std::string RunAnalysis::json() const {
   const Model& m = *m_;
   const double pw = m.waves.power_per_metre(m.rho);
@@ -138,19 +152,15 @@ std::string RunAnalysis::json() const {
   o << "  \"wave_power_per_metre_w_m\": " << num(pw) << ",\n";
   o << "  \"capture_width_ratio\": " << num(pw > 0 ? P / (pw * diameter) : 0.0) << ",\n";
   o << "  \"hull_diameter_m\": " << num(diameter) << ",\n";
-  // Over the whole run: dE_mech = W_hydro + W_ext - E_pto, W_hydro = pressure work (hydrostatic,
-  // incident, disturbance, impulsive) + damping work (linear damping matrix and viscous drag,
-  // <= 0: dissipated).
-  const Sample &a = first_, &b = last_;
-  const double w_hydro = b.work_hydro - a.work_hydro, w_drag = b.work_damping - a.work_damping;
-  const double w_ext = b.work_external - a.work_external;
-  const double e_pto = b.energy_absorbed - a.energy_absorbed;
-  const double de = b.mechanical_energy - a.mechanical_energy;
-  o << "  \"energy_balance\": {\"t0_s\": " << num(a.t) << ", \"t1_s\": " << num(b.t)
-    << ", \"pressure_work_j\": " << num(w_hydro - w_drag)
-    << ", \"damping_dissipated_j\": " << num(-w_drag) << ", \"pto_absorbed_j\": " << num(e_pto)
-    << ", \"external_work_j\": " << num(w_ext) << ", \"mechanical_energy_change_j\": " << num(de)
-    << ", \"balance_error_j\": " << num(de - (w_hydro + w_ext - e_pto)) << "}\n";
+  // Over the whole run (energy_balance: dE_mech = W_hydro + W_ext - E_pto).
+  const EnergyBalance e = energy_balance(first_, last_);
+  o << "  \"energy_balance\": {\"t0_s\": " << num(first_.t) << ", \"t1_s\": " << num(last_.t)
+    << ", \"pressure_work_j\": " << num(e.pressure_work)
+    << ", \"damping_dissipated_j\": " << num(e.damping_dissipated)
+    << ", \"pto_absorbed_j\": " << num(e.pto_absorbed)
+    << ", \"external_work_j\": " << num(e.external_work)
+    << ", \"mechanical_energy_change_j\": " << num(e.mechanical_energy_change)
+    << ", \"balance_error_j\": " << num(e.error) << "}\n";
   o << "}\n";
   return o.str();
 }

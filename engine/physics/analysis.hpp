@@ -20,6 +20,18 @@ struct AnalysisWindow {
   static AnalysisWindow for_model(const Model& m, double duration);
 };
 
+// The energy balance between two samples of a run (docs/physics.md "Summary quantities"):
+// dE_mech = W_hydro + W_ext - E_pto, W_hydro = pressure work + damping work (<= 0).
+struct EnergyBalance {
+  double pressure_work = 0;             // hydrostatic, incident, disturbance, impulsive (J)
+  double damping_dissipated = 0;        // -(work of the damping matrix and viscous drag) (J)
+  double pto_absorbed = 0;              // J
+  double external_work = 0;             // J
+  double mechanical_energy_change = 0;  // J
+  double error = 0;                     // dE_mech - (W_hydro + W_ext - E_pto) (J)
+};
+EnergyBalance energy_balance(const Sample& a, const Sample& b);
+
 class RunAnalysis {
  public:
   RunAnalysis(const Model& m, double duration);

@@ -7,6 +7,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "run/run_h5.hpp"
 #include "run/timeseries_csv.hpp"
 
 namespace bs::run {
@@ -29,6 +30,17 @@ void check_finite(const Sample& s, const std::string& source) {
 
 }  // namespace
 
+Format parse_format(const std::string& text, const std::string& option) {
+  if (text == "csv") return Format::csv;
+  if (text == "hdf5") return Format::hdf5;
+  if (text == "both") return Format::both;
+  throw InputError(option + " " + text + ": unknown format; allowed: csv, hdf5, both");
+}
+
+std::string format_name(Format f) {
+  return f == Format::csv ? "csv" : f == Format::hdf5 ? "hdf5" : "both";
+}
+
 RunResult run_scenario(const Scenario& params, const std::string& source,
                        const RunOptions& options) {
   const auto t_start = std::chrono::steady_clock::now();
@@ -41,7 +53,10 @@ RunResult run_scenario(const Scenario& params, const std::string& source,
   Simulation sim(model);
   RunAnalysis analysis(*model, model->duration);
   std::vector<std::unique_ptr<SampleSink>> sinks;
-  sinks.push_back(std::make_unique<TimeseriesCsv>(result.dir + "/timeseries.csv"));
+  if (options.format != Format::hdf5)
+    sinks.push_back(std::make_unique<TimeseriesCsv>(result.dir + "/timeseries.csv"));
+  if (options.format != Format::csv)
+    sinks.push_back(std::make_unique<RunH5>(result.dir + "/run.h5", params.to_toml()));
   for (const auto& make : options.sinks) sinks.push_back(make(*model, result.dir));
   auto on_sample = [&](const Sample& s) {
     check_finite(s, source);

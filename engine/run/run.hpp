@@ -3,8 +3,8 @@
 // 1/output.rate_hz, every sample handed to the output sinks, the exact states at the analysis
 // window's ends, then summary.json and scenario.resolved.toml. Files appear only when complete
 // (core/atomic_file.hpp): a failed run leaves the earlier outputs of the folder as they were.
-// Output formats are sinks (docs/architecture.md "Adding an output format"): timeseries.csv is
-// one (run/timeseries_csv.hpp).
+// Output formats are sinks (docs/architecture.md "Adding an output format"): timeseries.csv
+// (run/timeseries_csv.hpp) and run.h5 (run/run_h5.hpp), chosen by RunOptions::format.
 #pragma once
 
 #include <functional>
@@ -38,8 +38,15 @@ using Advance =
     std::function<void(Simulation& sim, double t_end, double rate,
                        const std::function<void(const Sample&)>& on_sample, bool include_start)>;
 
+// The time-series formats of a run: timeseries.csv, run.h5 or both (`simulate --format`).
+enum class Format { csv, hdf5, both };
+// "csv" | "hdf5" | "both"; InputError naming `option` and the choices otherwise.
+Format parse_format(const std::string& text, const std::string& option);
+std::string format_name(Format f);
+
 struct RunOptions {
-  std::vector<SinkFactory> sinks;              // besides timeseries.csv
+  Format format = Format::both;
+  std::vector<SinkFactory> sinks;              // besides those of `format`
   Advance advance;                             // empty: Simulation::advance_to
   std::function<void(double t)> progress;      // after every sample (may be empty)
   std::function<void(const Model&)> on_model;  // once the model is built (e.g. a recorder)

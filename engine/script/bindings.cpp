@@ -1,6 +1,7 @@
 // The `buoyscope` Python module, split by area as MuJoCo splits its bindings: scenarios
 // (scenario_bindings.cpp), simulations (simulation_bindings.cpp), the explorer panel, callbacks
-// and keys (panel_bindings.cpp) and rendering (render_bindings.cpp); conversions in convert.cpp.
+// and keys (panel_bindings.cpp), sweeps (sweep_bindings.cpp) and rendering (render_bindings.cpp);
+// conversions in convert.cpp.
 // The same code is compiled into the app's embedded interpreter and into the importable extension
 // module (build/python). Checked by tests/script/check_module.py against the CLI and independent
 // recomputations.
@@ -64,6 +65,7 @@ void bind_buoyscope(py::module_& m) {
   bind_simulation(m);
   bind_panel(m);
   bind_callbacks(m);
+  bind_sweep(m);
   py::module_::import("atexit").attr("register")(py::cpp_function([]() {
     registry().clear_callbacks();
     registry().explorer.reset();

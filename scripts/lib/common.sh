@@ -18,6 +18,9 @@ BUOYSCOPE_PACKAGES=(
   pybind11-dev python3-dev python3-numpy python3-matplotlib
   # real-window explorer test
   xvfb xdotool
+  # HDF5 run files and sweep tables (h5py reads them in the tests); sweeps over MPI ranks; the
+  # validate tier's single-node Slurm
+  libhdf5-dev python3-h5py libopenmpi-dev openmpi-bin slurm-wlm munge
 )
 
 install_deps() {

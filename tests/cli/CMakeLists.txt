@@ -9,7 +9,8 @@ else()
   list(FILTER cli_srcs EXCLUDE REGEX "render_commands_test\\.cpp$")
 endif()
 buoyscope_test_target(test_cli unit SOURCES ${cli_srcs} LIBS ${cli_libs})
-target_compile_definitions(test_cli PRIVATE BUOYSCOPE_EXE="$<TARGET_FILE:buoyscope>")
+target_compile_definitions(test_cli PRIVATE BUOYSCOPE_EXE="$<TARGET_FILE:buoyscope>"
+                           BUOYSCOPE_HAVE_MPI=$<BOOL:${BUOYSCOPE_HAVE_MPI}>)
 add_dependencies(test_cli buoyscope)
 
 # A program with every command and the tests' own hydro model (toy_model/), and its test: adding a
@@ -20,3 +21,22 @@ target_compile_definitions(buoyscope_toy PRIVATE BUOYSCOPE_VERSION="${PROJECT_VE
 buoyscope_test_target(test_toy_model unit SOURCES toy_model/toy_model_test.cpp LIBS buoyscope::core)
 target_compile_definitions(test_toy_model PRIVATE BUOYSCOPE_TOY_EXE="$<TARGET_FILE:buoyscope_toy>")
 add_dependencies(test_toy_model buoyscope_toy)
+
+# h5py (python3-h5py, Debian's /usr/bin/python3) reads run.h5 and sweep.h5: every column equals
+# the CSV's, units and description on every dataset.
+if(DEFINED PYTHON_EXECUTABLE)
+  set(cli_python ${PYTHON_EXECUTABLE})
+else()
+  set(cli_python /usr/bin/python3)
+endif()
+add_test(NAME cli.h5py_reads_run_and_sweep_files
+  COMMAND ${cli_python} ${CMAKE_CURRENT_SOURCE_DIR}/check_h5.py $<TARGET_FILE:buoyscope>
+          ${BUOYSCOPE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-output/check_h5)
+set_tests_properties(cli.h5py_reads_run_and_sweep_files PROPERTIES LABELS "unit")
+
+# Validate tier: a real single-node Slurm (slurm-wlm, munge) runs the generated job array and the
+# gather step; the table equals the local run's.
+add_test(NAME cli.slurm_job_array_equals_local
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/validate/slurm_sweep.sh $<TARGET_FILE:buoyscope>
+          ${BUOYSCOPE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-output/slurm_sweep)
+set_tests_properties(cli.slurm_job_array_equals_local PROPERTIES LABELS "validate" TIMEOUT 900)

@@ -1,0 +1,62 @@
+// HDF5 files of the project (run.h5 of a run, sweep.h5 of a sweep), written with Debian's HDF5 C
+// library (libhdf5-dev). Like every output (core/atomic_file.hpp) a file appears only when
+// complete: it is written to PATH.tmp and renamed to PATH by commit(); destroyed without
+// commit(), the temporary is removed and an earlier PATH stays as it was.
+//
+// Every dataset carries the string attributes `units` ("" when dimensionless) and `description`.
+// Numeric columns are float64, chunked and compressed (shuffle + deflate); strings are
+// variable-length UTF-8. Groups keep their links in creation order (h5py lists them in file
+// order). No object modification times are stored, so the same content gives the same bytes.
+// Errors are InputError naming the file and HDF5's message.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace bs::run {
+
+class H5File {
+ public:
+  explicit H5File(std::string path);
+  ~H5File();
+  H5File(const H5File&) = delete;
+  H5File& operator=(const H5File&) = delete;
+
+  const std::string& path() const { return path_; }
+
+  // A group ("/timeseries", "/summary/window"); its parents must exist.
+  void group(const std::string& name);
+  // A string attribute of an object ("/" is the file's root group).
+  void attribute(const std::string& object, const std::string& name, const std::string& value);
+  void attribute(const std::string& object, const std::string& name,
+                 const std::vector<std::string>& values);
+  void attribute(const std::string& object, const std::string& name, double value);
+
+  // 1-D datasets written at once.
+  void column(const std::string& name, const std::vector<double>& values, const std::string& units,
+              const std::string& description);
+  void column(const std::string& name, const std::vector<std::string>& values,
+              const std::string& units, const std::string& description);
+  // Scalar datasets.
+  void scalar(const std::string& name, double value, const std::string& units,
+              const std::string& description);
+  void scalar(const std::string& name, const std::string& value, const std::string& units,
+              const std::string& description);
+
+  // A growing 1-D float64 dataset (chunks of `chunk` values): append() extends it.
+  int growing(const std::string& name, const std::string& units, const std::string& description,
+              std::size_t chunk);
+  void append(int growing_id, const double* values, std::size_t n);
+
+  // Close the file and rename it into place (InputError on failure).
+  void commit();
+
+ private:
+  struct Impl;
+  std::string path_, tmp_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace bs::run

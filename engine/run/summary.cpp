@@ -1,0 +1,272 @@
+// summary.json read back; see summary.hpp.
+#include "run/summary.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <utility>
+
+#include "core/error.hpp"
+
+namespace bs::run {
+
+namespace {
+
+class Reader {
+ public:
+  Reader(const std::string& text, const std::string& source) : s_(text), source_(source) {}
+
+  std::vector<JsonScalar> document() {
+    std::vector<JsonScalar> out;
+    skip();
+    object("", out);
+    skip();
+    if (i_ != s_.size()) fail("text after the object");
+    return out;
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& what) const {
+    throw InputError(source_ + ": not a valid summary (" + what + " at offset " +
+                     std::to_string(i_) + ")");
+  }
+  void skip() {
+    while (i_ < s_.size() && (s_[i_] == ' ' || s_[i_] == '\n' || s_[i_] == '\r' || s_[i_] == '\t'))
+      ++i_;
+  }
+  void expect(char c) {
+    skip();
+    if (i_ >= s_.size() || s_[i_] != c) fail(std::string("expected '") + c + "'");
+    ++i_;
+  }
+  bool literal(const char* word) {
+    const std::string w(word);
+    if (s_.compare(i_, w.size(), w) != 0) return false;
+    i_ += w.size();
+    return true;
+  }
+  static void utf8(unsigned cp, std::string& out) {
+    if (cp < 0x80) {
+      out += static_cast<char>(cp);
+    } else if (cp < 0x800) {
+      out += static_cast<char>(0xC0 | (cp >> 6));
+      out += static_cast<char>(0x80 | (cp & 0x3F));
+    } else {
+      out += static_cast<char>(0xE0 | (cp >> 12));
+      out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
+      out += static_cast<char>(0x80 | (cp & 0x3F));
+    }
+  }
+  std::string string() {
+    expect('"');
+    std::string out;
+    while (true) {
+      if (i_ >= s_.size()) fail("unterminated string");
+      const char c = s_[i_++];
+      if (c == '"') return out;
+      if (c != '\\') {
+        out += c;
+        continue;
+      }
+      if (i_ >= s_.size()) fail("unterminated string");
+      const char e = s_[i_++];
+      switch (e) {
+        case 'n':
+          out += '\n';
+          break;
+        case 't':
+          out += '\t';
+          break;
+        case 'r':
+          out += '\r';
+          break;
+        case 'b':
+          out += '\b';
+          break;
+        case 'f':
+          out += '\f';
+          break;
+        case '"':
+        case '\\':
+        case '/':
+          out += e;
+          break;
+        case 'u': {
+          if (i_ + 4 > s_.size()) fail("bad \\u escape");
+          char* end = nullptr;
+          const std::string hex = s_.substr(i_, 4);
+          const unsigned long cp = std::strtoul(hex.c_str(), &end, 16);
+          if (*end) fail("bad \\u escape");
+          utf8(static_cast<unsigned>(cp), out);
+          i_ += 4;
+          break;
+        }
+        default:
+          fail("bad escape");
+      }
+    }
+  }
+  void value(const std::string& key, std::vector<JsonScalar>& out) {
+    skip();
+    if (i_ >= s_.size()) fail("missing value");
+    JsonScalar v;
+    v.key = key;
+    const char c = s_[i_];
+    if (c == '{') {
+      object(key, out);
+      return;
+    }
+    if (c == '[') fail("arrays are not read");
+    if (c == '"') {
+      v.kind = JsonScalar::String;
+      v.text = string();
+    } else if (literal("true")) {
+      v.kind = JsonScalar::Bool;
+      v.text = "true";
+      v.number = 1;
+    } else if (literal("false")) {
+      v.kind = JsonScalar::Bool;
+      v.text = "false";
+    } else if (literal("null")) {
+      v.kind = JsonScalar::Null;
+      v.number = std::numeric_limits<double>::quiet_NaN();
+    } else {
+      const char* begin = s_.c_str() + i_;
+      char* end = nullptr;
+      v.number = std::strtod(begin, &end);
+      if (end == begin || !std::isfinite(v.number)) fail("bad number");
+      v.kind = JsonScalar::Number;
+      v.text.assign(begin, static_cast<size_t>(end - begin));
+      i_ += static_cast<size_t>(end - begin);
+    }
+    out.push_back(std::move(v));
+  }
+  void object(const std::string& prefix, std::vector<JsonScalar>& out) {
+    expect('{');
+    skip();
+    if (i_ < s_.size() && s_[i_] == '}') {
+      ++i_;
+      return;
+    }
+    while (true) {
+      skip();
+      const std::string k = string();
+      expect(':');
+      value(prefix.empty() ? k : prefix + "." + k, out);
+      skip();
+      if (i_ < s_.size() && s_[i_] == ',') {
+        ++i_;
+        continue;
+      }
+      expect('}');
+      return;
+    }
+  }
+
+  const std::string& s_;
+  const std::string& source_;
+  size_t i_ = 0;
+};
+
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() > tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+}  // namespace
+
+std::vector<JsonScalar> json_scalars(const std::string& text, const std::string& source) {
+  return Reader(text, source).document();
+}
+
+std::string summary_unit(const std::string& key) {
+  // Longest suffix first.
+  static const std::pair<const char*, const char*> kSuffix[] = {{"_rad_per_rad", "rad/rad"},
+                                                                {"_m_per_m", "m/m"},
+                                                                {"_w_m", "W/m"},
+                                                                {"_m_s", "m/s"},
+                                                                {"_n_m", "N m"},
+                                                                {"_hz", "Hz"},
+                                                                {"_kg", "kg"},
+                                                                {"_deg", "deg"},
+                                                                {"_rad", "rad"},
+                                                                {"_w", "W"},
+                                                                {"_j", "J"},
+                                                                {"_m", "m"},
+                                                                {"_s", "s"}};
+  for (const auto& [tail, unit] : kSuffix)
+    if (ends_with(key, tail)) return unit;
+  return "";
+}
+
+std::string summary_description(const std::string& key) {
+  static const std::pair<const char*, const char*> kWhat[] = {
+      {"hydro_model", "hydro model of the run (hydro.model)"},
+      {"duration_s", "simulated time"},
+      {"window.t0_s", "start of the analysis window (whole wave periods after the ramp)"},
+      {"window.t1_s", "end of the analysis window"},
+      {"window.wave_periods", "wave periods in the analysis window (0: the whole run)"},
+      {"mean_power_w", "mean power absorbed by the PTO over the analysis window"},
+      {"energy_absorbed_j", "energy absorbed by the PTO by the end of the run"},
+      {"drift_speed_m_s", "drift speed along the wave direction over the analysis window"},
+      {"pitch_amplitude_rad", "pitch amplitude over the analysis window"},
+      {"heave_amplitude_m", "heave amplitude over the analysis window"},
+      {"pitch_rao_rad_per_rad", "pitch amplitude / (k a)"},
+      {"heave_rao_m_per_m", "heave amplitude / wave amplitude"},
+      {"wave_frequency_hz", "incident wave frequency"},
+      {"wavelength_m", "incident wavelength"},
+      {"encounter_frequency_hz", "encounter frequency (omega - k U) / 2 pi, U the drift speed"},
+      {"pitch_frequency_measured_hz", "pitch frequency from mean up-crossings in the window"},
+      {"stokes_drift_m_s", "Stokes surface drift of the incident wave"},
+      {"tracer_drift_m_s", "drift speed of the floating tracer markers"},
+      {"wave_power_per_metre_w_m", "incident wave power per metre of crest"},
+      {"capture_width_ratio", "mean power / (wave power per metre x hull diameter)"},
+      {"hull_diameter_m", "hull diameter"},
+      {"energy_balance.t0_s", "energy balance: first sample"},
+      {"energy_balance.t1_s", "energy balance: last sample"},
+      {"energy_balance.pressure_work_j", "work of the pressure loads over the run"},
+      {"energy_balance.damping_dissipated_j", "energy dissipated by damping and drag"},
+      {"energy_balance.pto_absorbed_j", "energy absorbed by the PTO over the run"},
+      {"energy_balance.external_work_j", "work of the external load over the run"},
+      {"energy_balance.mechanical_energy_change_j", "change of the mechanical energy"},
+      {"energy_balance.balance_error_j",
+       "dE_mech - (W_hydro + W_ext - E_pto): the integration's energy error"},
+  };
+  for (const auto& [k, what] : kWhat)
+    if (key == k) return what;
+  return "summary.json: " + key;
+}
+
+std::string json_quote(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    switch (c) {
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          char b[8];
+          std::snprintf(b, sizeof b, "\\u%04x", static_cast<unsigned char>(c));
+          out += b;
+        } else {
+          out += c;
+        }
+    }
+  }
+  return out + "\"";
+}
+
+}  // namespace bs::run
