@@ -117,7 +117,11 @@ H5File::H5File(std::string path)
   Hid fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
   H5Pset_obj_track_times(fcpl.get(), 0);
   H5Pset_link_creation_order(fcpl.get(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED);
-  impl_->file = H5Fcreate(tmp_.c_str(), H5F_ACC_TRUNC, fcpl.get(), H5P_DEFAULT);
+  // No HDF5 file locks: the temporary is this process's alone, and cluster file systems (NFS,
+  // Lustre) often refuse flock.
+  Hid fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  H5Pset_file_locking(fapl.get(), false, true);
+  impl_->file = H5Fcreate(tmp_.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get());
   if (impl_->file < 0) throw InputError(path_ + ": cannot write (" + h5_message() + ")");
 }
 

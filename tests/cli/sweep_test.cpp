@@ -12,6 +12,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <set>
 #include <sstream>
@@ -354,6 +355,6 @@ TEST(Sweep, ShippedSweepsAreValid) {
   // Fig. 5.24: initial angles 1.0 to 2.0 rad in 0.1 rad steps at each frequency.
   const Result r = run("sweep " + std::string(BUOYSCOPE_SOURCE_DIR) +
                        "/assets/sweeps/case1-power-frequency.toml --out " + d + "/f --dry-run");
-  for (const char* a : {"1  ", "1.1  ", "1.5  ", "1.9  ", "2  "})
+  for (const char* a : {"1\n", "1.1\n", "1.5\n", "1.9\n", "2\n"})
     EXPECT_NE(r.out.find(std::string("0.7                 ") + a), std::string::npos) << a << r.out;
 }
