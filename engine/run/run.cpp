@@ -52,6 +52,7 @@ RunResult run_scenario(const Scenario& params, const std::string& source,
 
   Simulation sim(model);
   RunAnalysis analysis(*model, model->duration);
+  analysis.set_load_parts(sim.load_parts());
   std::vector<std::unique_ptr<SampleSink>> sinks;
   if (options.format != Format::hdf5)
     sinks.push_back(std::make_unique<TimeseriesCsv>(result.dir + "/timeseries.csv"));

@@ -181,19 +181,12 @@ std::vector<JsonScalar> json_scalars(const std::string& text, const std::string&
 
 std::string summary_unit(const std::string& key) {
   // Longest suffix first.
-  static const std::pair<const char*, const char*> kSuffix[] = {{"_rad_per_rad", "rad/rad"},
-                                                                {"_m_per_m", "m/m"},
-                                                                {"_w_m", "W/m"},
-                                                                {"_m_s", "m/s"},
-                                                                {"_n_m", "N m"},
-                                                                {"_hz", "Hz"},
-                                                                {"_kg", "kg"},
-                                                                {"_deg", "deg"},
-                                                                {"_rad", "rad"},
-                                                                {"_w", "W"},
-                                                                {"_j", "J"},
-                                                                {"_m", "m"},
-                                                                {"_s", "s"}};
+  // clang-format off
+  static const std::pair<const char*, const char*> kSuffix[] = {
+      {"_rad_per_rad", "rad/rad"}, {"_m_per_m", "m/m"}, {"_w_m", "W/m"}, {"_m_s", "m/s"},
+      {"_n_m", "N m"}, {"_hz", "Hz"}, {"_kg", "kg"}, {"_deg", "deg"}, {"_rad", "rad"},
+      {"_w", "W"}, {"_j", "J"}, {"_m", "m"}, {"_n", "N"}, {"_s", "s"}};
+  // clang-format on
   for (const auto& [tail, unit] : kSuffix)
     if (ends_with(key, tail)) return unit;
   return "";
@@ -234,6 +227,22 @@ std::string summary_description(const std::string& key) {
   };
   for (const auto& [k, what] : kWhat)
     if (key == k) return what;
+  // load_means.parts.<part>.<field>: the force budget over the analysis window.
+  const std::string parts = "load_means.parts.";
+  if (key.rfind(parts, 0) == 0) {
+    const std::string rest = key.substr(parts.size());
+    const auto dot = rest.rfind('.');
+    const std::string part = rest.substr(0, dot), field = rest.substr(dot + 1);
+    if (field == "applied") return "whether the " + part + " load is applied (else a diagnostic)";
+    if (field == "along_waves_n") return "window mean of the " + part + " force along the waves";
+    return "window mean of the " + part + " force, inertial " + field.substr(0, 1);
+  }
+  if (key == "load_means.applied_sum_along_waves_n")
+    return "sum of the applied loads' window means along the waves";
+  if (key == "load_means.momentum_rate_along_waves_n")
+    return "rate of change of the momentum over the window, along the waves";
+  if (key == "load_means.closure_error_n")
+    return "|sum of the applied loads' means - dP/dt| over the window";
   return "summary.json: " + key;
 }
 

@@ -99,5 +99,7 @@ TEST(RunSummary, ScalarsUnitsAndErrors) {
   EXPECT_EQ(summary_unit("window.t0_s"), "s");
   EXPECT_EQ(summary_unit("capture_width_ratio"), "");
   EXPECT_EQ(summary_unit("window.wave_periods"), "");
+  EXPECT_EQ(summary_unit("load_means.parts.drag.x_n"), "N");
+  EXPECT_EQ(summary_unit("load_means.parts.drag.applied"), "");
   EXPECT_EQ(bs::run::json_quote("a\"b\\\n\x01"), "\"a\\\"b\\\\\\n\\u0001\"");
 }
