@@ -358,3 +358,48 @@ TEST(Sweep, ShippedSweepsAreValid) {
   for (const char* a : {"1\n", "1.1\n", "1.5\n", "1.9\n", "2\n"})
     EXPECT_NE(r.out.find(std::string("0.7                 ") + a), std::string::npos) << a << r.out;
 }
+
+TEST(Sweep, CrashedWorkerFailsItsCaseOnly) {
+  const std::string d = tmpdir("sweep-crash");
+  const std::string spec = d + "/three.toml";
+  write(spec, "base = \"" + kScen +
+                  "default.toml\"\n[set]\n\"solver.duration\" = 6.0\n"
+                  "[[axis]]\nkey = \"pto.torque\"\nvalues = [0.05, 0.1, 0.15]\n");
+  std::vector<std::string> argv = {BUOYSCOPE_EXE, "sweep", spec, "--out", d + "/sw", "-j", "1"};
+  std::vector<char*> args;
+  for (auto& a : argv) args.push_back(a.data());
+  args.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 2, (d + "/sweep.log").c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                   0644);
+  pid_t pid = -1;
+  ASSERT_EQ(posix_spawn(&pid, args[0], &fa, nullptr, args.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&fa);
+  // The first worker (case c0000) is the sweep's only child: kill it as a crash would.
+  const std::string children =
+      "/proc/" + std::to_string(pid) + "/task/" + std::to_string(pid) + "/children";
+  pid_t worker = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  while (!worker && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(30)) {
+    std::istringstream(slurp(children)) >> worker;
+    if (!worker) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ASSERT_GT(worker, 0);
+  ASSERT_EQ(::kill(worker, SIGKILL), 0);
+  int st = 0;
+  ::waitpid(pid, &st, 0);
+  const std::string log = slurp(d + "/sweep.log");
+  ASSERT_TRUE(WIFEXITED(st)) << log;
+  EXPECT_EQ(WEXITSTATUS(st), 4) << log;
+  EXPECT_NE(log.find("c0000 FAILED (exit 4): worker killed by signal 9"), std::string::npos) << log;
+  EXPECT_NE(log.find("3 cases: 2 done, 1 failed"), std::string::npos) << log;
+  const std::string table = slurp(d + "/sw/sweep.csv");
+  EXPECT_NE(table.find("c0000,failed,"), std::string::npos) << table;
+  EXPECT_NE(table.find("c0001,done,"), std::string::npos) << table;
+  EXPECT_NE(table.find("c0002,done,"), std::string::npos) << table;
+  // A rerun runs the failed case again and completes the sweep.
+  const Result r = run("sweep " + spec + " --out " + d + "/sw");
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("3 cases, 2 already done, running 1"), std::string::npos) << r.out;
+}
