@@ -121,8 +121,9 @@ void bind_sweep(py::module_& m) {
           },
           py::arg("case"), py::arg("format") = "both",
           "run one case into its folder, in this process (the files and the completion marker of "
-          "a `buoyscope sweep` worker); returns its summary dict; a failure is recorded in the "
-          "case's failed.json and raised (InputError, ModelError)")
+          "a `buoyscope sweep` worker; byte-identical to the worker's when OPENBLAS_NUM_THREADS=1 "
+          "as in the workers); returns its summary dict; a failure is recorded in the case's "
+          "failed.json and raised (InputError, ModelError)")
       .def(
           "table", [](const Sweep& s) { return structured(gather(s)); },
           "the table of the cases as they are in their folders (the columns of sweep.csv) as a "
