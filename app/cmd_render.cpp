@@ -11,6 +11,7 @@
 #include "capture/scene_source.hpp"
 #include "commands.hpp"
 #include "core/error.hpp"
+#include "core/run_files.hpp"
 #include "render/renderer.hpp"
 
 namespace bs::app {
@@ -23,8 +24,41 @@ const char* kDescription =
     "  NAME.mp4                H.264 video, fragmented MP4 (render.video, default video.mp4)\n"
     "  frame_NNNNNN.png        every N-th frame (render.png_every), N = frame number k\n"
     "  render.resolved.toml    every parameter used\n"
+    "  render.manifest         written last: every file above with its size and CRC-32\n"
     "Each option is also a [render] key. Ctrl-C stops after the current frame; the video is\n"
-    "finalized and stays playable.\n";
+    "finalized and stays playable. A rerun into DIR removes the files of the earlier render it\n"
+    "does not write again (PNGs of other frames, a video of another name).\n"
+    "RUN_DIR is checked against its run.manifest (every file present, sizes and CRC-32s) and\n"
+    "frames.bsrec record by record; a recorded run's physics is fixed, so only render.* keys\n"
+    "may be changed with --set.\n";
+
+// A recorded run: its manifest lists frames.bsrec and every file matches (a folder a rerun left
+// half way, or a flipped bit, is refused); render.* keys only.
+void check_replay(const std::string& dir, const std::vector<std::string>& sets) {
+  for (const auto& a : sets) {
+    const std::string key = a.substr(0, a.find('='));
+    if (key.rfind("render.", 0) != 0)
+      throw InputError("--set " + a + ": " + dir +
+                       " is a recorded run, whose physics is fixed; only render.* keys apply "
+                       "when rendering it (simulate again for other values: `buoyscope simulate "
+                       "SCENARIO --set " +
+                       a + " --record`)");
+  }
+  const auto m = read_manifest(dir, kRunManifest);
+  if (!m)
+    throw InputError(dir + ": no " + std::string(kRunManifest) +
+                     " (the run there did not finish, or was written by an older buoyscope); "
+                     "record it again with `buoyscope simulate SCENARIO --record --out " +
+                     dir + "`");
+  if (!m->find(capture::kRecordFile))
+    throw InputError(dir + ": the run there was simulated without --record (" +
+                     std::string(capture::kRecordFile) + " is not part of it); record it with " +
+                     "`buoyscope simulate SCENARIO --record --out " + dir + "`");
+  verify_manifest(dir, *m);
+  if (m->partial())
+    std::cerr << "note: " << dir << " holds a partial run (" << m->stopped
+              << "); rendering the frames recorded up to the stop\n";
+}
 
 int run(Args& args) {
   auto sets = args.values("--set");
@@ -50,6 +84,7 @@ int run(Args& args) {
     throw InputError(input +
                      ": a run folder needs scenario.resolved.toml (written by "
                      "`buoyscope simulate`)");
+  if (replay) check_replay(input, sets);
   Scenario params = load_scenario(scenario, sets);
   if (width) params.set("render.width", static_cast<std::int64_t>(*width), "--width");
   if (height) params.set("render.height", static_cast<std::int64_t>(*height), "--height");
@@ -111,13 +146,35 @@ int run(Args& args) {
     source = [&](long, double t) { return sim->at(t); };
   }
   make_dir(job.out_dir);
+  RunFiles files(job.out_dir, kRenderManifest, "render", {"render.resolved.toml", "frame_*.png"});
   params.write_file(job.out_dir + "/render.resolved.toml");
+  files.add("render.resolved.toml");
   render::FrameRenderer renderer;
   Progress progress("render", static_cast<double>(job.frame_count));
   capture::InterruptGuard guard;
-  const auto res = capture::run_render_job(
-      job, source, renderer, [&](long done, long) { progress.update(static_cast<double>(done)); });
+  capture::RenderResult res;
+  std::vector<std::string> written;  // files of this render, also when it stops early
+  job.written = &written;
+  try {
+    res = capture::run_render_job(job, source, renderer, [&](long done, long) {
+      progress.update(static_cast<double>(done));
+    });
+  } catch (const ModelError& e) {
+    // A simulated run that diverged: the frames up to then are kept, marked partial.
+    progress.finish();
+    for (const auto& f : written) files.add(f);
+    try {
+      files.commit("partial", e.what());
+    } catch (const InputError&) {
+    }
+    throw;
+  }
   progress.finish();
+  for (const auto& f : written) files.add(f);
+  files.commit(res.interrupted ? "partial" : "complete",
+               res.interrupted ? "interrupted after " + std::to_string(res.frames) + " of " +
+                                     std::to_string(job.frame_count) + " frames"
+                               : "");
   std::cerr << "rendered " << res.frames << " frames (" << job.view.width << " x "
             << job.view.height << " at " << job.fps << " frames/s) in " << res.seconds << " s";
   if (!job.video.empty()) std::cerr << "; video " << job.out_dir << "/" << job.video;

@@ -31,7 +31,12 @@ std::string description() {
       "                          pitch/heave amplitude, encounter frequency, Stokes drift, tracer\n"
       "                          drift, wave power per metre, capture-width ratio, energy balance\n"
       "  scenario.resolved.toml  every parameter; loading it reproduces the run exactly\n"
-      "  frames.bsrec            with --record: the frame snapshots at render.fps\n";
+      "  frames.bsrec            with --record: the frame snapshots at render.fps\n"
+      "  run.manifest            written last: every file above with its size and CRC-32\n"
+      "A rerun into DIR removes the files of the earlier run it does not write again (and the\n"
+      "videos and frames rendered from it). A run that diverges (a non-finite state) stops with\n"
+      "exit 3 naming the time, the quantity and the likely parameter; its outputs up to then are\n"
+      "kept and marked partial (summary.json \"status\": \"partial\", run.manifest).\n";
   return d;
 }
 
@@ -56,7 +61,9 @@ int run(Args& args) {
   // the snapshot at every frame time k / render.fps on the way.
 #ifdef HAVE_BUOYSCOPE_CAPTURE
   std::unique_ptr<capture::RunRecorder> recorder;
+  opt.known_outputs = {capture::kRecordFile};  // a stale recording goes when not rewritten
   if (record) {
+    opt.outputs = {capture::kRecordFile};
     opt.on_model = [&](const Model& m) {
       progress = std::make_unique<Progress>("simulate", m.duration);
       recorder = std::make_unique<capture::RunRecorder>(m.output_dir, params.real("render.fps"));
@@ -66,6 +73,7 @@ int run(Args& args) {
       recorder->advance(sim, t_end, rate, on_sample, include_start);
     };
     opt.on_complete = [&] { recorder->finish(); };
+    opt.on_partial = [&] { recorder->finish(true); };
   }
 #else
   if (record) throw InputError("--record needs a build with the render layer");
@@ -75,7 +83,12 @@ int run(Args& args) {
   std::cout << r.summary_json;
   std::cerr << "wrote " << r.dir << "/timeseries.csv, summary.json, scenario.resolved.toml";
   if (record) std::cerr << ", frames.bsrec";
-  std::cerr << "\n";
+  std::cerr << ", run.manifest\n";
+  if (!r.removed.empty()) {
+    std::cerr << "removed the earlier run's";
+    for (const auto& f : r.removed) std::cerr << " " << f;
+    std::cerr << "\n";
+  }
   return 0;
 }
 

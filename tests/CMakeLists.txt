@@ -1,7 +1,8 @@
 # Test tiers (docs/architecture.md "Tests"): one GoogleTest executable per engine layer,
 # tests/<layer>/ mirroring engine/<layer>/, the command-line tests in tests/cli/. Reference data
 # lives in tests/data/ (each file names its source). Long validations carry the ctest label
-# "validate" (scripts/validate); everything else runs in scripts/test.
+# "validate" (scripts/validate); everything else runs in scripts/test. tests/fuzz/ holds the fuzz
+# targets (their corpus replay and smoke run in the unit tier).
 find_package(GTest REQUIRED)
 include(GoogleTest)
 set(BUOYSCOPE_TESTS_DIR ${CMAKE_CURRENT_SOURCE_DIR})
@@ -44,3 +45,9 @@ foreach(layer render capture ui script)
     add_subdirectory(${layer})
   endif()
 endforeach()
+
+# Fuzz targets with their seed corpora and regressions (fuzz/CMakeLists.txt): the recording and
+# golden-list targets and the seeds need the capture layer, the panel target the session.
+if(TARGET buoyscope_capture AND TARGET buoyscope_session)
+  add_subdirectory(fuzz)
+endif()

@@ -22,6 +22,28 @@ std::string time_tag(double t) {
   std::snprintf(buf, sizeof buf, "%g", t);
   return buf;
 }
+
+// width / height of a case: absent (0: the scenario's) or a whole number in [16, 8192].
+int size_key(const toml::table& c, const char* key, const std::string& who) {
+  const toml::node* n = c.get(key);
+  if (!n) return 0;
+  const auto v = n->value_exact<std::int64_t>();
+  if (!v || *v < 16 || *v > 8192)
+    throw InputError(who + ": " + key + " must be a whole number in [16, 8192]");
+  return static_cast<int>(*v);
+}
+
+// A number of a table within [lo, hi] (absent: def).
+double number_key(const toml::table& t, const char* key, double def, double lo, double hi,
+                  const std::string& who) {
+  const toml::node* n = t.get(key);
+  if (!n) return def;
+  const auto v = n->value<double>();
+  if (!v || !(*v >= lo && *v <= hi))
+    throw InputError(who + " must be a number in [" + time_tag(lo) + ", " + time_tag(hi) + "]");
+  return *v;
+}
+
 }  // namespace
 
 GoldenList load_golden_list(const std::string& path) {
@@ -59,29 +81,52 @@ GoldenList load_golden_list(const std::string& path) {
     const std::string scen = (*c)["scenario"].value_or(std::string());
     if (scen.empty()) throw InputError(where + " (" + proto.name + "): 'scenario' is required");
     proto.scenario = (base / scen).lexically_normal().string();
-    proto.width = static_cast<int>((*c)["width"].value_or(0));
-    proto.height = static_cast<int>((*c)["height"].value_or(0));
-    if (proto.width < 0 || proto.height < 0 || proto.width > 8192 || proto.height > 8192)
-      throw InputError(where + " (" + proto.name + "): width/height must lie in [16, 8192]");
-    if (const auto* s = (*c)["set"].as_array())
-      for (const auto& e : *s) proto.sets.push_back(e.value_or(std::string()));
+    const std::string who = where + " (" + proto.name + ")";
+    proto.width = size_key(*c, "width", who);
+    proto.height = size_key(*c, "height", who);
+    if (const auto* s = (*c)["set"].as_array()) {
+      for (const auto& e : *s) {
+        const auto v = e.value_exact<std::string>();
+        if (!v) throw InputError(who + ": 'set' entries are strings (\"section.key=value\")");
+        proto.sets.push_back(*v);
+      }
+    } else if ((*c).contains("set")) {
+      throw InputError(who + ": 'set' is an array of strings");
+    }
     if (const auto* t = (*c)["tolerance"].as_table()) {
-      proto.tolerance.rms_tolerance = (*t)["rms"].value_or(proto.tolerance.rms_tolerance);
-      proto.tolerance.pixel_tolerance = static_cast<int>(
-          (*t)["pixel"].value_or(static_cast<int64_t>(proto.tolerance.pixel_tolerance)));
-      proto.tolerance.bad_fraction = (*t)["bad_fraction"].value_or(proto.tolerance.bad_fraction);
+      for (const auto& [k, v] : *t)
+        if (k != "rms" && k != "pixel" && k != "bad_fraction")
+          throw InputError(who + ": unknown tolerance key '" + std::string(k.str()) +
+                           "' (allowed: rms, pixel, bad_fraction)");
+      auto& tol = proto.tolerance;
+      tol.rms_tolerance = number_key(*t, "rms", tol.rms_tolerance, 0, 255, who + ": tolerance.rms");
+      const double px =
+          number_key(*t, "pixel", tol.pixel_tolerance, 0, 255, who + ": tolerance.pixel");
+      if (px != std::round(px))
+        throw InputError(who + ": tolerance.pixel must be a whole number of levels");
+      tol.pixel_tolerance = static_cast<int>(px);
+      tol.bad_fraction =
+          number_key(*t, "bad_fraction", tol.bad_fraction, 0, 1, who + ": tolerance.bad_fraction");
+    } else if ((*c).contains("tolerance")) {
+      throw InputError(who + ": 'tolerance' is a table, e.g. { rms = 2.0, pixel = 32 }");
     }
     std::vector<double> times;
     if (const auto* a = (*c)["times"].as_array())
       for (const auto& e : *a) {
         auto v = e.value<double>();
-        if (!v || *v < 0) throw InputError(where + " (" + proto.name + "): times must be >= 0");
+        if (!v || !(*v >= 0) || !std::isfinite(*v))
+          throw InputError(who + ": times must be finite numbers >= 0");
         times.push_back(*v);
       }
     if (times.empty()) times.push_back(0.0);
     std::vector<std::string> cams;
     if (const auto* a = (*c)["cameras"].as_array())
-      for (const auto& e : *a) cams.push_back(e.value_or(std::string()));
+      for (const auto& e : *a) {
+        const auto v = e.value_exact<std::string>();
+        if (!v || v->empty() || v->find_first_of("/\\ ") != std::string::npos)
+          throw InputError(who + ": 'cameras' entries are camera preset names");
+        cams.push_back(*v);
+      }
     if (cams.empty()) cams.push_back("");
     for (double t : times)
       for (const auto& cam : cams) {
@@ -90,6 +135,10 @@ GoldenList load_golden_list(const std::string& path) {
         s.camera = cam;
         if (times.size() > 1) s.name += "_t" + time_tag(t);
         if (cams.size() > 1) s.name += "_" + cam;
+        for (const auto& other : list.shots)
+          if (other.name == s.name)
+            throw InputError(who + ": baseline name '" + s.name +
+                             "' is used twice (each shot needs its own baseline)");
         list.shots.push_back(s);
       }
   }

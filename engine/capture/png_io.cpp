@@ -15,6 +15,20 @@
 namespace bs::capture {
 
 namespace {
+// libpng reports errors through this (instead of printing to stderr): the message and errno are
+// kept for the InputError, then it jumps back to the setjmp of the caller.
+struct PngError {
+  std::string message;
+  int err = 0;
+};
+extern "C" void png_error_fn(png_structp png, png_const_charp msg) {
+  auto* e = static_cast<PngError*>(png_get_error_ptr(png));
+  e->err = errno;
+  e->message = msg ? msg : "libpng error";
+  png_longjmp(png, 1);
+}
+extern "C" void png_warning_fn(png_structp, png_const_charp) {}
+
 struct ReadFile {
   std::FILE* f = nullptr;
   ~ReadFile() {
@@ -26,7 +40,9 @@ struct ReadFile {
 void write_png(const std::string& path, const render::Image& img, bool keep_alpha) {
   if (img.empty()) throw InputError(path + ": cannot write an empty image");
   AtomicFile file(path);
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  PngError perr;
+  png_structp png =
+      png_create_write_struct(PNG_LIBPNG_VER_STRING, &perr, &png_error_fn, &png_warning_fn);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!png || !info) {
     png_destroy_write_struct(&png, &info);
@@ -34,9 +50,12 @@ void write_png(const std::string& path, const render::Image& img, bool keep_alph
   }
   const int channels = keep_alpha ? 4 : 3;
   std::vector<png_byte> row(static_cast<size_t>(img.width) * channels);
+  errno = 0;
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_write_struct(&png, &info);
-    throw InputError(path + ": libpng write error");  // the temporary file is removed
+    // The temporary file is removed (AtomicFile); a short write says why (disk full, ...).
+    throw InputError(path + ": write failed (" +
+                     (perr.err ? std::string(std::strerror(perr.err)) : perr.message) + ")");
   }
   png_init_io(png, file.get());
   png_set_IHDR(png, info, static_cast<png_uint_32>(img.width), static_cast<png_uint_32>(img.height),
@@ -66,7 +85,9 @@ render::Image read_png(const std::string& path) {
   unsigned char sig[8];
   if (std::fread(sig, 1, 8, file.f) != 8 || png_sig_cmp(sig, 0, 8) != 0)
     throw InputError(path + ": cannot read PNG (not a PNG file)");
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  PngError perr;
+  png_structp png =
+      png_create_read_struct(PNG_LIBPNG_VER_STRING, &perr, &png_error_fn, &png_warning_fn);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!png || !info) {
     png_destroy_read_struct(&png, &info, nullptr);
@@ -74,7 +95,7 @@ render::Image read_png(const std::string& path) {
   }
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_read_struct(&png, &info, nullptr);
-    throw InputError(path + ": cannot decode PNG (corrupt data)");
+    throw InputError(path + ": cannot decode PNG (" + perr.message + ")");
   }
   png_init_io(png, file.f);
   png_set_sig_bytes(png, 8);

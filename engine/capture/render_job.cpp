@@ -116,6 +116,10 @@ class FrameWriter {
         if (job_.png_every > 0 && k % job_.png_every == 0) {
           write_png(job_.out_dir + "/" + frame_png_name(k), item.second);
           ++pngs;
+          if (job_.written) {
+            std::lock_guard<std::mutex> lock(m_);
+            job_.written->push_back(frame_png_name(k));
+          }
         }
         const double b = now();
         png_seconds += b - a;
@@ -150,7 +154,10 @@ RenderResult run_render_job(const RenderJob& job, const FrameSource& source,
                             render::FrameRenderer& renderer, const FrameDone& done) {
   RenderResult res;
   const double t0 = now();
-  std::filesystem::create_directories(job.out_dir);
+  std::error_code ec;
+  std::filesystem::create_directories(job.out_dir, ec);
+  if (ec || !std::filesystem::is_directory(job.out_dir))
+    throw InputError(job.out_dir + ": cannot create output folder (" + ec.message() + ")");
   std::unique_ptr<VideoEncoder> video;
   if (!job.video.empty()) {
     VideoSettings vs = job.video_settings;
@@ -158,6 +165,7 @@ RenderResult run_render_job(const RenderJob& job, const FrameSource& source,
     vs.height = job.view.height;
     vs.fps = job.fps;
     video = std::make_unique<VideoEncoder>(job.out_dir + "/" + job.video, vs);
+    if (job.written) job.written->push_back(job.video);
   }
   FrameWriter writer(job, video.get());
   try {
@@ -183,7 +191,11 @@ RenderResult run_render_job(const RenderJob& job, const FrameSource& source,
       writer.finish();
     } catch (...) {
     }
-    if (video) video->finish();
+    try {
+      if (video) video->finish();
+    } catch (...) {
+      // the first error is the one to report (a full disk fails the trailer too)
+    }
     throw;
   }
   writer.finish();

@@ -3,13 +3,15 @@
 // stream to the video encoder and every N-th frame to a PNG; nothing is buffered, so memory stays
 // flat; PNG writing and encoding run on a second thread, overlapping the next frame's rendering
 // (at most two frames wait). SIGINT/SIGTERM stop the loop after the current frame and the video is
-// finalized; an exception from the source (a diverging simulation) finalizes the video, then
-// propagates.
+// finalized; an exception from the source (a diverging simulation) or from writing (a full disk:
+// InputError naming the file and the cause) finalizes the video as far as it can, then
+// propagates, the first error first.
 #pragma once
 
 #include <atomic>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "capture/video_encoder.hpp"
 #include "render/renderer.hpp"
@@ -25,6 +27,9 @@ struct RenderJob {
   long first_frame = 0, frame_count = 0;
   render::RenderOptions view;
   VideoSettings video_settings;  // size and fps are taken from view and fps
+  // When set, receives the names (inside out_dir) of the files written: each PNG once it is
+  // complete, the video once started; also when the job stops early or throws.
+  std::vector<std::string>* written = nullptr;
 };
 
 struct RenderResult {

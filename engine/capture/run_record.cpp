@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "core/atomic_file.hpp"
+#include "core/crc32.hpp"
 #include "core/error.hpp"
 
 namespace bs::capture {
@@ -14,7 +15,9 @@ namespace bs::capture {
 namespace {
 
 constexpr char kMagic[9] = "BSREC001";
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;
+constexpr long kHeaderSize = 24;
+constexpr long kRecordOverhead = 13;  // tag, length, CRC
 
 struct Out {
   std::vector<unsigned char> b;
@@ -57,7 +60,14 @@ struct In {
     p += sizeof(T);
     return v;
   }
-  double d() { return get<double>(); }
+  double d() {
+    const double v = get<double>();
+    if (!std::isfinite(v)) throw InputError(where + ": a non-finite number (corrupt file)");
+    return v;
+  }
+  void done() const {
+    if (p != end) throw InputError(where + ": record longer than its contents (corrupt file)");
+  }
   Vec3 v3() {
     const double x = d(), y = d(), z = d();
     return Vec3(x, y, z);
@@ -92,15 +102,15 @@ struct In {
   }
 };
 
-void write_all(std::FILE* f, const void* p, size_t n, const std::string& path) {
-  if (std::fwrite(p, 1, n, f) != n) throw InputError(path + ": write failed (disk full?)");
-}
-
-void write_record(std::FILE* f, char tag, const Out& o, const std::string& path) {
+void write_record(AtomicFile& f, char tag, const Out& o) {
   const auto len = static_cast<std::uint64_t>(o.b.size());
-  write_all(f, &tag, 1, path);
-  write_all(f, &len, 8, path);
-  write_all(f, o.b.data(), o.b.size(), path);
+  unsigned char head[9];
+  head[0] = static_cast<unsigned char>(tag);
+  std::memcpy(head + 1, &len, 8);
+  const std::uint32_t crc = crc32(o.b.data(), o.b.size(), crc32(head, 9));
+  f.write(head, 9);
+  f.write(o.b.data(), o.b.size());
+  f.write(&crc, 4);
 }
 
 }  // namespace
@@ -110,22 +120,23 @@ RunRecorder::RunRecorder(const std::string& run_dir, double fps)
   if (!(fps > 0)) throw InputError(path_ + ": recording needs render.fps > 0");
   file_ = std::make_unique<AtomicFile>(path_);
   f_ = file_->get();
-  write_all(f_, kMagic, 8, path_);
-  write_all(f_, &kVersion, 4, path_);
-  write_all(f_, &fps_, 8, path_);
-  const std::uint32_t reserved = 0;
-  write_all(f_, &reserved, 4, path_);
+  unsigned char head[kHeaderSize];
+  std::memcpy(head, kMagic, 8);
+  std::memcpy(head + 8, &kVersion, 4);
+  std::memcpy(head + 12, &fps_, 8);
+  const std::uint32_t crc = crc32(head, 20);
+  std::memcpy(head + 20, &crc, 4);
+  file_->write(head, sizeof head);
 }
 
-RunRecorder::~RunRecorder() {
-  try {
-    finish();
-  } catch (...) {
-  }
-}
+RunRecorder::~RunRecorder() = default;  // an unfinished file_ removes its temporary
 
-void RunRecorder::finish() {
+void RunRecorder::finish(bool partial) {
   if (!f_) return;
+  Out e;
+  e.put(static_cast<std::uint64_t>(frames_));
+  e.put(static_cast<std::uint8_t>(partial));
+  write_record(*file_, 'E', e);
   f_ = nullptr;
   file_->commit();
 }
@@ -136,7 +147,7 @@ void RunRecorder::add(const FrameSnapshot& s) {
     Out h;
     h.vecs(s.hull->vertices);
     h.tris(s.hull->triangles);
-    write_record(f_, 'H', h, path_);
+    write_record(*file_, 'H', h);
     last_hull_ = s.hull.get();
   }
   Out o;
@@ -171,7 +182,7 @@ void RunRecorder::add(const FrameSnapshot& s) {
     o.vecs(w.polygon);
     o.d(w.pressure);
   }
-  write_record(f_, 'F', o, path_);
+  write_record(*file_, 'F', o);
   ++frames_;
 }
 
@@ -190,74 +201,64 @@ void RunRecorder::advance(Simulation& sim, double t_end, double rate,
   sim.advance_to(t_end, rate, on_sample, include_start);
 }
 
-RunReader::RunReader(const std::string& run_dir) : path_(run_dir + "/" + kRecordFile) {
-  f_.reset(std::fopen(path_.c_str(), "rb"));
-  if (!f_)
-    throw InputError(path_ +
-                     ": no recorded run here (record one with `buoyscope simulate "
-                     "SCENARIO --record --out " +
-                     run_dir + "`)");
-  char magic[8];
-  std::uint32_t version = 0, reserved = 0;
-  if (std::fread(magic, 1, 8, f_.get()) != 8 || std::memcmp(magic, kMagic, 8) != 0)
-    throw InputError(path_ + ": not a buoyscope recording (bad magic)");
-  if (std::fread(&version, 4, 1, f_.get()) != 1 || version != kVersion)
-    throw InputError(path_ + ": unsupported recording version " + std::to_string(version));
-  if (std::fread(&fps_, 8, 1, f_.get()) != 1 || std::fread(&reserved, 4, 1, f_.get()) != 1 ||
-      !(fps_ > 0))
-    throw InputError(path_ + ": corrupt header");
-  // Index the records; stop at a truncated tail (interrupted recording).
-  std::fseek(f_.get(), 0, SEEK_END);
-  const long size = std::ftell(f_.get());
-  long at = 24;
-  long hull = -1, tris = -1;  // latest hull record, latest frame carrying triangles
-  while (at + 9 <= size) {
-    std::fseek(f_.get(), at, SEEK_SET);
-    char tag;
-    std::uint64_t len;
-    unsigned char flag = 0;
-    if (std::fread(&tag, 1, 1, f_.get()) != 1 || std::fread(&len, 8, 1, f_.get()) != 1) break;
-    if (len > static_cast<std::uint64_t>(size - at - 9)) break;
-    if (tag == 'H') {
-      hull = at;
-    } else if (tag == 'F') {
-      if (len == 0 || std::fread(&flag, 1, 1, f_.get()) != 1) break;
-      if (flag) tris = static_cast<long>(offsets_.size());
-      offsets_.push_back(at);
-      hull_before_.push_back(hull);
-      tris_before_.push_back(tris);
-    } else {
-      throw InputError(path_ + ": unknown record '" + std::string(1, tag) + "' (corrupt file)");
-    }
-    at += 9 + static_cast<long>(len);
-  }
-  if (offsets_.empty()) throw InputError(path_ + ": the recording holds no frames");
-}
-
 namespace {
-std::vector<unsigned char> read_record(std::FILE* f, long at, char want, const std::string& path) {
-  std::fseek(f, at, SEEK_SET);
-  char tag;
-  std::uint64_t len;
-  if (std::fread(&tag, 1, 1, f) != 1 || std::fread(&len, 8, 1, f) != 1 || tag != want)
-    throw InputError(path + ": corrupt record index");
-  std::vector<unsigned char> b(len);
-  if (len && std::fread(b.data(), 1, len, f) != len) throw InputError(path + ": truncated record");
-  return b;
+
+std::string at_byte(const std::string& path, long index, long at) {
+  return path + ": record " + std::to_string(index) + " at byte " + std::to_string(at);
 }
 
+// Reads the record at `at` (tag, payload) and checks its CRC; returns the offset after it.
+long read_record(std::FILE* f, long size, long at, long index, const std::string& path, char& tag,
+                 std::vector<unsigned char>& payload) {
+  const std::string where = at_byte(path, index, at);
+  unsigned char head[9];
+  if (at + 9 > size || std::fseek(f, at, SEEK_SET) != 0 || std::fread(head, 1, 9, f) != 9)
+    throw InputError(where + ": the file ends inside a record (cut short)");
+  std::uint64_t len;
+  std::memcpy(&len, head + 1, 8);
+  if (len > static_cast<std::uint64_t>(size - at - kRecordOverhead))
+    throw InputError(where + ": the file ends inside a record (cut short or corrupt length)");
+  payload.resize(len);
+  std::uint32_t stored = 0;
+  if ((len && std::fread(payload.data(), 1, len, f) != len) || std::fread(&stored, 4, 1, f) != 1)
+    throw InputError(where + ": read error");
+  if (crc32(payload.data(), payload.size(), crc32(head, 9)) != stored)
+    throw InputError(where + ": checksum mismatch (corrupt file)");
+  tag = static_cast<char>(head[0]);
+  return at + kRecordOverhead + static_cast<long>(len);
+}
+
+std::vector<std::array<int, 3>> checked_tris(In& in, size_t vertices, const char* what) {
+  auto t = in.tris();
+  for (const auto& tri : t)
+    for (int k : tri)
+      if (k < 0 || static_cast<size_t>(k) >= vertices)
+        throw InputError(in.where + ": " + what + " index out of range (corrupt file)");
+  return t;
+}
+
+// Decodes a frame record; `tris` are the free-surface triangles in force (updated when the
+// record carries new ones); every count and index is checked against what it refers to.
 FrameSnapshot decode_frame(const std::vector<unsigned char>& b, const std::string& where,
-                           bool& tris_follow) {
+                           std::vector<std::array<int, 3>>& tris, bool& tris_follow) {
   In in{b.data(), b.data() + b.size(), where};
   FrameSnapshot s;
-  tris_follow = in.get<std::uint8_t>() != 0;
-  if (tris_follow) s.free_surface.triangles = in.tris();
+  const auto follow = in.get<std::uint8_t>();
+  if (follow > 1) throw InputError(where + ": bad triangle flag (corrupt file)");
+  tris_follow = follow != 0;
+  std::vector<std::array<int, 3>> new_tris;
+  if (tris_follow) new_tris = in.tris();
   s.t = in.d();
   s.position = in.v3();
   const double w = in.d(), x = in.d(), y = in.d(), z = in.d();
   s.orientation = Quat(w, x, y, z);
+  if (!(std::abs(s.orientation.squaredNorm() - 1) < 1e-6))
+    throw InputError(where + ": orientation is not a unit quaternion (corrupt file)");
   s.hull_radius = in.d();
-  s.pendulum = in.get<std::uint8_t>() != 0;
+  if (!(s.hull_radius > 0)) throw InputError(where + ": hull radius <= 0 (corrupt file)");
+  const auto pendulum = in.get<std::uint8_t>();
+  if (pendulum > 1) throw InputError(where + ": bad pendulum flag (corrupt file)");
+  s.pendulum = pendulum != 0;
   s.pendulum_pivot = in.v3();
   s.pendulum_bob = in.v3();
   s.pendulum_axis = in.v3();
@@ -285,52 +286,148 @@ FrameSnapshot decode_frame(const std::vector<unsigned char>& b, const std::strin
   fs.sources = in.vecs();
   fs.disturbance_eta = in.reals();
   fs.disturbance_phi = in.reals();
+  const size_t nn = fs.nodes.size();
+  if (fs.nx < 0 || fs.ny < 0 ||
+      (fs.nx > 0 && fs.ny > 0 &&
+       static_cast<std::int64_t>(fs.nx) * fs.ny != static_cast<std::int64_t>(nn)))
+    throw InputError(where + ": free-surface grid size does not match its nodes (corrupt file)");
+  if ((!fs.disturbance_eta.empty() && fs.disturbance_eta.size() != nn) ||
+      (!fs.disturbance_phi.empty() && fs.disturbance_phi.size() != nn))
+    throw InputError(where + ": free-surface fields do not match its nodes (corrupt file)");
+  if (tris_follow) {
+    for (const auto& tri : new_tris)
+      for (int k : tri)
+        if (k < 0 || static_cast<size_t>(k) >= nn)
+          throw InputError(where + ": free-surface triangle index out of range (corrupt file)");
+    tris = std::move(new_tris);
+  } else {
+    for (const auto& tri : tris)
+      for (int k : tri)
+        if (static_cast<size_t>(k) >= nn)
+          throw InputError(where + ": free-surface triangle index out of range (corrupt file)");
+  }
+  fs.triangles = tris;
   const auto n = in.count(4);
   s.wetted.resize(n);
   for (auto& wp : s.wetted) {
     wp.polygon = in.vecs();
     wp.pressure = in.d();
   }
+  in.done();
   return s;
 }
+
+std::shared_ptr<SurfaceMesh> decode_hull(const std::vector<unsigned char>& b,
+                                         const std::string& where) {
+  In in{b.data(), b.data() + b.size(), where};
+  auto m = std::make_shared<SurfaceMesh>();
+  m->vertices = in.vecs();
+  m->triangles = checked_tris(in, m->vertices.size(), "hull triangle");
+  in.done();
+  return m;
+}
+
 }  // namespace
+
+RunReader::RunReader(const std::string& run_dir) : path_(run_dir + "/" + kRecordFile) {
+  f_.reset(std::fopen(path_.c_str(), "rb"));
+  if (!f_)
+    throw InputError(path_ +
+                     ": no recorded run here (record one with `buoyscope simulate "
+                     "SCENARIO --record --out " +
+                     run_dir + "`)");
+  unsigned char head[kHeaderSize];
+  if (std::fread(head, 1, kHeaderSize, f_.get()) != kHeaderSize ||
+      std::memcmp(head, kMagic, 8) != 0)
+    throw InputError(path_ + ": not a buoyscope recording (bad magic)");
+  std::uint32_t version = 0, crc = 0;
+  std::memcpy(&version, head + 8, 4);
+  std::memcpy(&crc, head + 20, 4);
+  if (version == 1)
+    throw InputError(path_ +
+                     ": recorded by an older buoyscope (format 1, without checksums); record the "
+                     "run again with `buoyscope simulate SCENARIO --record`");
+  if (version != kVersion)
+    throw InputError(path_ + ": unsupported recording version " + std::to_string(version));
+  if (crc32(head, 20) != crc) throw InputError(path_ + ": header checksum mismatch (corrupt file)");
+  std::memcpy(&fps_, head + 12, 8);
+  if (!(fps_ > 0) || !std::isfinite(fps_)) throw InputError(path_ + ": corrupt header");
+  // Index and check every record: CRC, contents, the end record last.
+  std::fseek(f_.get(), 0, SEEK_END);
+  const long size = std::ftell(f_.get());
+  long at = kHeaderSize, index = 0;
+  long hull = -1, tris = -1;  // latest hull record, latest frame carrying triangles
+  bool ended = false;
+  std::vector<unsigned char> b;
+  std::vector<std::array<int, 3>> current_tris;
+  while (!ended) {
+    if (at >= size)
+      throw InputError(path_ + ": no end record after " + std::to_string(offsets_.size()) +
+                       " frames (the file was cut short)");
+    char tag = 0;
+    const long next = read_record(f_.get(), size, at, index, path_, tag, b);
+    const std::string where = at_byte(path_, index, at);
+    if (tag == 'H') {
+      decode_hull(b, where);
+      hull = at;
+    } else if (tag == 'F') {
+      bool follow = false;
+      decode_frame(b, where, current_tris, follow);
+      if (follow) tris = static_cast<long>(offsets_.size());
+      offsets_.push_back(at);
+      hull_before_.push_back(hull);
+      tris_before_.push_back(tris);
+    } else if (tag == 'E') {
+      In in{b.data(), b.data() + b.size(), where};
+      const auto frames = in.get<std::uint64_t>();
+      const auto partial = in.get<std::uint8_t>();
+      in.done();
+      if (frames != offsets_.size() || partial > 1)
+        throw InputError(where + ": end record does not match the frames (corrupt file)");
+      partial_ = partial != 0;
+      ended = true;
+      if (next != size) throw InputError(where + ": data after the end record (corrupt file)");
+    } else {
+      throw InputError(where + ": unknown record type (corrupt file)");
+    }
+    at = next;
+    ++index;
+  }
+  if (offsets_.empty()) throw InputError(path_ + ": the recording holds no frames");
+}
 
 FrameSnapshot RunReader::frame(long i) {
   if (i < 0 || i >= frames()) throw std::out_of_range("RunReader::frame");
   const auto idx = static_cast<size_t>(i);
+  std::fseek(f_.get(), 0, SEEK_END);
+  const long size = std::ftell(f_.get());
+  std::vector<unsigned char> b;
+  char tag = 0;
   if (hull_before_[idx] != hull_offset_) {
     hull_offset_ = hull_before_[idx];
     hull_.reset();
     if (hull_offset_ >= 0) {
-      auto b = read_record(f_.get(), hull_offset_, 'H', path_);
-      In in{b.data(), b.data() + b.size(), path_};
-      auto m = std::make_shared<SurfaceMesh>();
-      m->vertices = in.vecs();
-      m->triangles = in.tris();
-      for (const auto& t : m->triangles)
-        for (int k : t)
-          if (k < 0 || k >= static_cast<int>(m->vertices.size()))
-            throw InputError(path_ + ": hull triangle index out of range (corrupt file)");
-      hull_ = m;
+      read_record(f_.get(), size, hull_offset_, -1, path_, tag, b);
+      if (tag != 'H') throw InputError(path_ + ": changed while reading (corrupt record index)");
+      hull_ = decode_hull(b, path_);
     }
   }
-  bool follow = false;
-  FrameSnapshot s = decode_frame(read_record(f_.get(), offsets_[idx], 'F', path_), path_, follow);
-  if (follow) {
-    tris_ = s.free_surface.triangles;
-    tris_frame_ = i;
-  } else {
-    // "Same as before": the triangles of the latest frame that carried them.
-    const long src = tris_before_[idx];
-    if (src != tris_frame_ && src >= 0) {
+  // "Same as before": the triangles of the latest frame that carried them.
+  const long src = tris_before_[idx];
+  if (src != tris_frame_) {
+    tris_.clear();
+    if (src >= 0 && src != i) {
+      read_record(f_.get(), size, offsets_[static_cast<size_t>(src)], src, path_, tag, b);
       bool f2 = false;
-      tris_ = decode_frame(read_record(f_.get(), offsets_[static_cast<size_t>(src)], 'F', path_),
-                           path_, f2)
-                  .free_surface.triangles;
-      tris_frame_ = src;
+      decode_frame(b, path_, tris_, f2);
     }
-    s.free_surface.triangles = tris_;
+    tris_frame_ = src;
   }
+  read_record(f_.get(), size, offsets_[idx], i, path_, tag, b);
+  if (tag != 'F') throw InputError(path_ + ": changed while reading (corrupt record index)");
+  bool follow = false;
+  FrameSnapshot s = decode_frame(b, path_ + ": frame " + std::to_string(i), tris_, follow);
+  if (follow) tris_frame_ = i;
   s.hull = hull_;
   return s;
 }

@@ -3,8 +3,8 @@
 // same pixels as rendering the scenario directly).
 //
 // File RUN_DIR/frames.bsrec, little-endian, doubles as IEEE-754 binary64:
-//   header   "BSREC001" (8 bytes), u32 version (1), f64 fps, u32 reserved (0)
-//   records  u8 tag, u64 payload length, payload
+//   header   "BSREC001" (8 bytes), u32 version (2), f64 fps, u32 CRC-32 of the 20 bytes before
+//   records  u8 tag, u64 payload length, payload, u32 CRC-32 of tag, length and payload
 //     'H' hull mesh (body frame), written before the first frame and whenever it changes:
 //         u32 nv, nv x (f64 x, y, z), u32 nt, nt x (i32 a, b, c)
 //     'F' frame: u8 triangles_follow (0: free-surface triangles as in the previous frame),
@@ -16,7 +16,12 @@
 //         free surface: i32 nx, ny, nodes (u32 n + f64[3] each), sources (same),
 //         disturbance_eta (u32 n + f64 each), disturbance_phi (same),
 //         wetted panels: u32 n, each u32 m + m x f64[3] + f64 pressure.
-// A file cut short (interrupted run) is read up to its last complete record.
+//     'E' end, the last record: u64 frames, u8 partial (1: the run stopped early, ModelError).
+// The file is written to frames.bsrec.tmp and renamed when the recording ends (core/atomic_file),
+// so a file under the final name is complete; a reader checks every CRC, the end record and the
+// frame contents (finite numbers, indices in range) and reports the first problem (a flipped bit,
+// a cut) as an InputError naming the file, the record and its byte offset; nothing corrupt is
+// drawn. Version 1 files (no checksums) are refused with a message to record again.
 #pragma once
 
 #include <cstdio>
@@ -37,14 +42,17 @@ class RunRecorder {
  public:
   // Creates RUN_DIR/frames.bsrec (written to a temporary name, renamed by finish()).
   RunRecorder(const std::string& run_dir, double fps);
-  ~RunRecorder();  // an unfinished recording is still renamed into place (partial but valid)
+  ~RunRecorder();  // without finish() the temporary file is removed (a failed run leaves none)
   RunRecorder(const RunRecorder&) = delete;
   RunRecorder& operator=(const RunRecorder&) = delete;
 
   double fps() const { return fps_; }
   long frames() const { return frames_; }
   void add(const FrameSnapshot& s);
-  void finish();
+  // Writes the end record and renames the file into place; partial: the run stopped early (its
+  // frames up to then are kept, marked partial). Throws InputError naming the file.
+  void finish(bool partial = false);
+  const std::string& path() const { return path_; }
 
   // Advance `sim` to t_end exactly like Simulation::advance_to (same steps, same samples), and
   // record the snapshot at every frame time k / fps passed on the way (k = 0 included).
@@ -66,6 +74,7 @@ class RunReader {
  public:
   explicit RunReader(const std::string& run_dir);  // throws InputError naming the file
   double fps() const { return fps_; }
+  bool partial() const { return partial_; }  // the recorded run stopped early
   long frames() const { return static_cast<long>(offsets_.size()); }
   FrameSnapshot frame(long i);  // sequential reads are fastest
   const std::string& path() const { return path_; }
@@ -73,6 +82,7 @@ class RunReader {
  private:
   std::string path_;
   double fps_ = 0;
+  bool partial_ = false;
   std::vector<long> offsets_;      // file offset of each frame record
   std::vector<long> hull_before_;  // offset of the hull record in force for each frame
   std::vector<long> tris_before_;  // index of the latest frame carrying triangles

@@ -31,6 +31,9 @@ struct VideoEncoder::Impl {
   AVPacket* pkt = nullptr;
   SwsContext* sws = nullptr;
   int w = 0, h = 0;
+  // A write failed (a full disk): nothing more is written; the fragments so far stay playable
+  // (players decode a cut last fragment up to the cut).
+  bool broken = false;
 
   ~Impl() {
     sws_freeContext(sws);
@@ -51,7 +54,14 @@ struct VideoEncoder::Impl {
       av_packet_rescale_ts(pkt, enc->time_base, stream->time_base);
       pkt->stream_index = stream->index;
       r = av_interleaved_write_frame(fmt, pkt);
-      if (r < 0) throw std::runtime_error(path + ": write error: " + av_error(r));
+      if (r < 0) {
+        broken = true;
+        throw InputError(path + ": write failed (" + av_error(r) + ")");
+      }
+      if (fmt->pb->error < 0) {
+        broken = true;
+        throw InputError(path + ": write failed (" + av_error(fmt->pb->error) + ")");
+      }
     }
   }
 };
@@ -98,14 +108,16 @@ VideoEncoder::VideoEncoder(const std::string& path, const VideoSettings& s)
   d.stream->time_base = d.enc->time_base;
   d.stream->avg_frame_rate = rate;
   r = avio_open(&d.fmt->pb, path.c_str(), AVIO_FLAG_WRITE);
-  if (r < 0) throw InputError(path + ": cannot write: " + av_error(r));
+  if (r < 0) throw InputError(path + ": cannot write (" + av_error(r) + ")");
   AVDictionary* mux = nullptr;
   av_dict_set(&mux, "movflags", "frag_keyframe+empty_moov+default_base_moof", 0);
   d.fmt->flags |= AVFMT_FLAG_FLUSH_PACKETS;  // each finished fragment reaches the file at once
   r = avformat_write_header(d.fmt, &mux);
   av_dict_free(&mux);
-  if (r < 0) throw InputError(path + ": cannot write the MP4 header: " + av_error(r));
+  if (r < 0) throw InputError(path + ": cannot write the MP4 header (" + av_error(r) + ")");
   avio_flush(d.fmt->pb);
+  if (d.fmt->pb->error < 0)
+    throw InputError(path + ": write failed (" + av_error(d.fmt->pb->error) + ")");
   d.frame = av_frame_alloc();
   d.frame->format = AV_PIX_FMT_YUV420P;
   d.frame->width = s.width;
@@ -150,12 +162,32 @@ void VideoEncoder::finish() {
   if (finished_) return;
   finished_ = true;
   auto& d = *impl_;
+  // After a failed write (a full disk) nothing more is written: a fragmented MP4 needs no
+  // trailer to play.
+  auto stop_writing = [&] {
+    d.broken = true;
+    avio_closep(&d.fmt->pb);
+  };
+  if (d.broken) return stop_writing();
   int r = avcodec_send_frame(d.enc, nullptr);  // flush
   if (r < 0 && r != AVERROR_EOF) throw std::runtime_error(path_ + ": flush: " + av_error(r));
-  d.drain(path_);
+  try {
+    d.drain(path_);
+  } catch (const InputError&) {
+    stop_writing();
+    throw;
+  }
   r = av_write_trailer(d.fmt);
-  if (r < 0) throw std::runtime_error(path_ + ": cannot write the MP4 trailer: " + av_error(r));
-  avio_closep(&d.fmt->pb);
+  if (r >= 0) {
+    avio_flush(d.fmt->pb);
+    r = d.fmt->pb->error;
+  }
+  if (r < 0) {
+    stop_writing();
+    throw InputError(path_ + ": write failed (" + av_error(r) + ")");
+  }
+  r = avio_closep(&d.fmt->pb);
+  if (r < 0) throw InputError(path_ + ": write failed (" + av_error(r) + ")");
 }
 
 }  // namespace bs::capture

@@ -3,9 +3,19 @@
 
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <assimp/Importer.hpp>
+#include <cerrno>
+#include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -14,11 +24,16 @@
 
 namespace bs::geom {
 
-PanelMesh read_mesh(const std::string& path, double scale, const Vec3& offset) {
-  {
-    std::ifstream f(path);
-    if (!f) throw InputError(path + ": cannot open the mesh file");
-  }
+namespace {
+
+// What assimp read: vertices of all meshes concatenated, polygon faces indexing them.
+struct RawMesh {
+  std::vector<Vec3> vertices;
+  std::vector<std::vector<int>> faces;
+};
+
+// Parse with assimp (in the child process of read_raw); InputError with assimp's message.
+RawMesh parse_with_assimp(const std::string& path) {
   Assimp::Importer imp;
   imp.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   const aiScene* sc =
@@ -26,22 +41,188 @@ PanelMesh read_mesh(const std::string& path, double scale, const Vec3& offset) {
                              aiProcess_SortByPType);
   if (!sc || !sc->mRootNode)
     throw InputError(path + ": cannot read the mesh: " + imp.GetErrorString());
-  std::vector<Vec3> raw;
-  std::vector<std::vector<int>> faces;
+  RawMesh r;
   for (unsigned mi = 0; mi < sc->mNumMeshes; ++mi) {
     const aiMesh* am = sc->mMeshes[mi];
-    const int base = static_cast<int>(raw.size());
+    const int base = static_cast<int>(r.vertices.size());
     for (unsigned i = 0; i < am->mNumVertices; ++i)
-      raw.push_back(Vec3(am->mVertices[i].x, am->mVertices[i].y, am->mVertices[i].z));
+      r.vertices.push_back(Vec3(am->mVertices[i].x, am->mVertices[i].y, am->mVertices[i].z));
     for (unsigned fi = 0; fi < am->mNumFaces; ++fi) {
       const aiFace& f = am->mFaces[fi];
       if (f.mNumIndices < 3) continue;
       std::vector<int> ids;
-      for (unsigned k = 0; k < f.mNumIndices; ++k)
+      for (unsigned k = 0; k < f.mNumIndices; ++k) {
+        if (f.mIndices[k] >= am->mNumVertices)
+          throw InputError(path + ": a face refers to a vertex that does not exist");
         ids.push_back(base + static_cast<int>(f.mIndices[k]));
-      faces.push_back(std::move(ids));
+      }
+      r.faces.push_back(std::move(ids));
     }
   }
+  return r;
+}
+
+void put_bytes(std::string& b, const void* p, size_t n) {
+  b.append(static_cast<const char*>(p), n);
+}
+
+// The child's answer: u8 ok, then the mesh (u64 vertex count, xyz doubles, u64 face count, each
+// u32 n + n i32) or the error message.
+std::string encode(const RawMesh& m) {
+  std::string b(1, '\1');
+  const std::uint64_t nv = m.vertices.size(), nf = m.faces.size();
+  put_bytes(b, &nv, 8);
+  for (const auto& v : m.vertices) put_bytes(b, v.data(), 24);
+  put_bytes(b, &nf, 8);
+  for (const auto& f : m.faces) {
+    const auto n = static_cast<std::uint32_t>(f.size());
+    put_bytes(b, &n, 4);
+    put_bytes(b, f.data(), 4 * f.size());
+  }
+  return b;
+}
+
+RawMesh decode(const std::string& b, const std::string& path) {
+  size_t at = 1;
+  auto get = [&](void* p, size_t n) {
+    if (at + n > b.size()) throw InputError(path + ": the mesh reader returned a short answer");
+    std::memcpy(p, b.data() + at, n);
+    at += n;
+  };
+  RawMesh m;
+  std::uint64_t nv = 0, nf = 0;
+  get(&nv, 8);
+  if (nv > b.size() / 24) throw InputError(path + ": the mesh reader returned a bad answer");
+  m.vertices.resize(nv);
+  for (auto& v : m.vertices) get(v.data(), 24);
+  get(&nf, 8);
+  if (nf > b.size() / 4) throw InputError(path + ": the mesh reader returned a bad answer");
+  m.faces.resize(nf);
+  for (auto& f : m.faces) {
+    std::uint32_t n = 0;
+    get(&n, 4);
+    if (n > b.size() / 4) throw InputError(path + ": the mesh reader returned a bad answer");
+    f.resize(n);
+    get(f.data(), 4 * static_cast<size_t>(n));
+  }
+  return m;
+}
+
+// assimp 5.2 hangs or crashes on some malformed files (tests/fuzz found a PLY header without
+// end_header that loops for ever): the file is parsed in a child process with limits on CPU
+// time and memory; the parent reads its answer through a pipe. A reader that fails, crashes or
+// runs out of time is an InputError naming the file, never a crash or a hang of the program.
+int g_cpu_seconds = 20;
+
+RawMesh read_raw(const std::string& path) {
+  const int kCpuSeconds = g_cpu_seconds, kWallSeconds = 2 * g_cpu_seconds;
+  int fds[2];
+  if (pipe(fds) != 0) throw InputError(path + ": cannot start the mesh reader (pipe)");
+  std::fflush(nullptr);
+  const pid_t pid = fork();
+  if (pid < 0) {
+    close(fds[0]);
+    close(fds[1]);
+    throw InputError(path + ": cannot start the mesh reader (fork: " + std::strerror(errno) + ")");
+  }
+  if (pid == 0) {
+    close(fds[0]);
+    // The parent's handlers (crash reporters, Ctrl-C flags) are not the child's.
+    for (int sig : {SIGSEGV, SIGABRT, SIGBUS, SIGFPE, SIGILL, SIGINT, SIGTERM, SIGALRM, SIGXCPU})
+      signal(sig, SIG_DFL);
+    const rlimit cpu{static_cast<rlim_t>(kCpuSeconds), static_cast<rlim_t>(kCpuSeconds + 1)};
+    setrlimit(RLIMIT_CPU, &cpu);
+    std::string answer;
+    try {
+      answer = encode(parse_with_assimp(path));
+    } catch (const std::exception& e) {
+      answer = std::string(1, '\0') + e.what();
+    }
+    for (size_t done = 0; done < answer.size();) {
+      const ssize_t n = write(fds[1], answer.data() + done, answer.size() - done);
+      if (n <= 0) _exit(3);
+      done += static_cast<size_t>(n);
+    }
+    _exit(0);  // no atexit handlers or destructors of the parent's objects
+  }
+  close(fds[1]);
+  std::string answer;
+  char buf[1 << 16];
+  const auto t0 = std::chrono::steady_clock::now();
+  bool timed_out = false;
+  for (;;) {
+    pollfd p{fds[0], POLLIN, 0};
+    const int r = poll(&p, 1, 500);
+    if (r < 0 && errno == EINTR) continue;
+    if (r > 0) {
+      const ssize_t n = read(fds[0], buf, sizeof buf);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) break;
+      answer.append(buf, static_cast<size_t>(n));
+    }
+    if (std::chrono::steady_clock::now() - t0 > std::chrono::seconds(kWallSeconds)) {
+      timed_out = true;
+      kill(pid, SIGKILL);
+      break;
+    }
+  }
+  close(fds[0]);
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  const std::string bad = path + ": the mesh reader (assimp) ";
+  if (timed_out || (WIFSIGNALED(status) && WTERMSIG(status) == SIGXCPU))
+    throw InputError(bad + "did not finish within " +
+                     std::to_string(timed_out ? kWallSeconds : kCpuSeconds) +
+                     " s: the file is malformed or far too large");
+  if (WIFSIGNALED(status))
+    throw InputError(bad + "crashed on this file (" + strsignal(WTERMSIG(status)) +
+                     "): it is malformed or not a mesh file");
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || answer.empty())
+    throw InputError(bad + "failed on this file");
+  if (answer[0] == '\0') throw InputError(answer.substr(1));
+  return decode(answer, path);
+}
+
+// Fast checks of the parts of a file assimp 5.2 does not check before it loops (tests/fuzz):
+// a PLY header must end with end_header.
+void precheck(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::string head(65536, '\0');
+  f.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<size_t>(f.gcount()));
+  if (head.compare(0, 3, "ply") == 0 && (head.size() < 4 || head[3] == '\n' || head[3] == '\r')) {
+    const auto end = head.find("end_header");
+    if (end == std::string::npos)
+      throw InputError(path + ": not a valid PLY file (no end_header line in the header)");
+    const auto format = head.find("\nformat ");
+    if (format == std::string::npos || format > end)
+      throw InputError(path + ": not a valid PLY file (no format line in the header)");
+  }
+}
+
+}  // namespace
+
+void set_mesh_reader_limit(int cpu_seconds) {
+  g_cpu_seconds = std::max(1, cpu_seconds);
+}
+
+PanelMesh read_mesh(const std::string& path, double scale, const Vec3& offset) {
+  {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec))
+      throw InputError(path + (std::filesystem::exists(path, ec)
+                                   ? ": not a regular file (a mesh file is needed)"
+                                   : ": cannot open the mesh file (no such file)"));
+    std::ifstream f(path);
+    if (!f) throw InputError(path + ": cannot open the mesh file");
+  }
+  precheck(path);
+  RawMesh rm = read_raw(path);
+  std::vector<Vec3>& raw = rm.vertices;
+  std::vector<std::vector<int>>& faces = rm.faces;
+  for (const auto& v : raw)
+    if (!v.allFinite()) throw InputError(path + ": the mesh has non-finite vertex coordinates");
   if (faces.empty()) throw InputError(path + ": the file contains no polygon faces");
   // Weld coincident vertices (across meshes, and STL's per-face copies).
   Vec3 lo = raw[0], hi = raw[0];
@@ -108,6 +289,17 @@ LoadedMesh load_hull_mesh(const std::string& path, double scale, const Vec3& off
       }
     }
     r.mesh.faces = std::move(faces);
+    // The split mesh is what the panels use: it must pass the same checks (a face warped so far
+    // that its fan of triangles folds over does not).
+    const MeshCheck again = check_mesh(r.mesh);
+    if (!again.ok() || again.inward) {
+      std::ostringstream s;
+      s << path << ": unusable hull mesh: after splitting " << r.split_faces
+        << " warped faces into triangles";
+      for (const auto& e : again.errors) s << "\n  - " << e;
+      if (again.ok()) s << "\n  - the triangles face inward (faces warped too far to split)";
+      throw InputError(s.str());
+    }
   }
   return r;
 }

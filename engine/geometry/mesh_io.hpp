@@ -21,11 +21,15 @@ struct LoadedMesh {
   int source_meshes = 0;
 };
 
-// Reads and transforms; does not check.
+// Reads and transforms; does not check. assimp parses the file in a child process with a limit
+// of 20 s CPU time (40 s wall): a file it crashes or hangs on is an InputError naming the file.
 PanelMesh read_mesh(const std::string& path, double scale = 1.0, const Vec3& offset = Vec3::Zero());
 // Reads, transforms and checks; throws InputError for unusable meshes.
 LoadedMesh load_hull_mesh(const std::string& path, double scale = 1.0,
                           const Vec3& offset = Vec3::Zero());
+
+// The mesh reader's CPU-time limit in seconds (tests and fuzzing lower it).
+void set_mesh_reader_limit(int cpu_seconds);
 
 void write_obj(const PanelMesh& m, const std::string& path);
 void write_stl(const PanelMesh& m, const std::string& path);  // ASCII, fan-triangulated

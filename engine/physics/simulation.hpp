@@ -71,7 +71,9 @@ class Simulation {
   double time() const { return state_.t; }
   double dt() const { return dt_; }
 
-  // Advance one solver step (possibly split at clutch switching times).
+  // Advance one solver step (possibly split at clutch switching times). A non-finite number
+  // anywhere in the new state stops the run at once: ModelError with the time, the state
+  // component and the parameter most likely to blame; the state before the step is kept.
   void step();
   // Step until time() >= t_end - eps; calls on_sample(sample_at(k / rate)) for every k / rate
   // up to t_end not yet emitted (consecutive calls with the same rate continue the sequence;
@@ -116,6 +118,9 @@ class Simulation {
   // The mode after the event at (t, y) and the derivative there.
   ClutchState switch_mode(double t, VecX& y, const ClutchState& c, const Eval& at_switch);
   void normalize(VecX& y) const;
+  // Throws the ModelError of step() when y (the state at the step's end t) is not finite.
+  void check_finite(double t, const VecX& y) const;
+  std::string component_name(int i) const;
   void apply_prescribed(double t, VecX& y) const;
   VecX interpolate(double t, double* torque) const;
   Sample make_sample(double t, const VecX& y, double torque) const;

@@ -3,10 +3,13 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/run_files.hpp"
+#include "physics/columns.hpp"
 #include "run/timeseries_csv.hpp"
 
 namespace bs::run {
@@ -20,11 +23,54 @@ void make_dir(const std::string& dir) {
     throw InputError(dir + ": cannot create output folder (" + ec.message() + ")");
 }
 
+// The state is checked after every step (Simulation::step); this catches a derived quantity that
+// overflows from a finite state.
 void check_finite(const Sample& s, const std::string& source) {
-  if (!std::isfinite(s.position.squaredNorm() + s.q.coeffs().squaredNorm() + s.eta7_dot +
-                     s.energy_absorbed))
-    throw ModelError(s.t, source + ": the simulation diverged (non-finite state)",
-                     "try a smaller time step (solver.dt, or a larger solver.steps_per_period)");
+  for (const auto& c : sample_columns()) {
+    const double v = c.get(s);
+    if (!std::isfinite(v))
+      throw ModelError(s.t,
+                       source + ": the simulation diverged: " + c.name + " = " +
+                           (std::isnan(v) ? "NaN"
+                            : v > 0       ? "+Inf"
+                                          : "-Inf"),
+                       "likely parameter: solver.dt (try a smaller time step, or a larger "
+                       "solver.steps_per_period)");
+  }
+}
+
+std::string json_string(const std::string& s) {
+  std::string o = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') {
+      o += '\\';
+      o += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char b[8];
+      std::snprintf(b, sizeof b, "\\u%04x", static_cast<unsigned>(c));
+      o += b;
+    } else {
+      o += c;
+    }
+  }
+  return o + "\"";
+}
+
+std::string num(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.10g", x);
+  return b;
+}
+
+// summary.json of a run that stopped early: why and when, and how far the outputs go.
+std::string partial_summary(const Model& m, const std::string& error, double t_stop, long samples,
+                            double last_sample) {
+  return "{\n  \"status\": \"partial\",\n  \"stopped_at_s\": " + num(t_stop) +
+         ",\n  \"error\": " + json_string(error) +
+         ",\n  \"hydro_model\": " + json_string(m.hydro_model) +
+         ",\n  \"duration_s\": " + num(m.duration) +
+         ",\n  \"samples\": " + std::to_string(samples) +
+         ",\n  \"last_sample_s\": " + num(last_sample) + "\n}\n";
 }
 
 }  // namespace
@@ -36,6 +82,10 @@ RunResult run_scenario(const Scenario& params, const std::string& source,
   RunResult result;
   result.dir = model->output_dir;
   make_dir(result.dir);
+  std::vector<std::string> known = {"timeseries.csv", "summary.json", "scenario.resolved.toml"};
+  known.insert(known.end(), options.known_outputs.begin(), options.known_outputs.end());
+  RunFiles files(result.dir, kRunManifest, "simulate", known);
+  files.also_stale(kRenderManifest);  // videos and frames drawn from the earlier run
   if (options.on_model) options.on_model(*model);
 
   Simulation sim(model);
@@ -43,10 +93,14 @@ RunResult run_scenario(const Scenario& params, const std::string& source,
   std::vector<std::unique_ptr<SampleSink>> sinks;
   sinks.push_back(std::make_unique<TimeseriesCsv>(result.dir + "/timeseries.csv"));
   for (const auto& make : options.sinks) sinks.push_back(make(*model, result.dir));
+  long samples = 0;
+  double last_sample = 0;
   auto on_sample = [&](const Sample& s) {
     check_finite(s, source);
     for (auto& k : sinks) k->add(s);
     analysis.add(s);
+    ++samples;
+    last_sample = s.t;
     if (options.progress) options.progress(s.t);
   };
   auto advance = [&](double t_end, bool include_start) {
@@ -55,17 +109,45 @@ RunResult run_scenario(const Scenario& params, const std::string& source,
     else
       sim.advance_to(t_end, model->output_rate, on_sample, include_start);
   };
+  // Commits every output (the sinks, the hooks' files, the summary, the resolved scenario), then
+  // the manifest; removes what the earlier run left.
+  auto commit = [&](const std::string& summary, const std::string& status,
+                    const std::string& stopped) {
+    for (auto& k : sinks) {
+      k->finish(*model, analysis);
+      for (const auto& f : k->files()) files.add(f);
+    }
+    for (const auto& f : options.outputs) files.add(f);
+    write_file_atomic(result.dir + "/summary.json", summary);
+    files.add("summary.json");
+    params.write_file(result.dir + "/scenario.resolved.toml");
+    files.add("scenario.resolved.toml");
+    result.removed = files.commit(status, stopped);
+  };
   const auto& win = analysis.window();
-  advance(win.t0, true);
-  const Sample s0 = sim.sample_at(win.t0);
-  advance(model->duration, false);
-  const Sample s1 = sim.sample_at(model->duration);
+  Sample s0, s1;
+  try {
+    advance(win.t0, true);
+    s0 = sim.sample_at(win.t0);
+    advance(model->duration, false);
+    s1 = sim.sample_at(model->duration);
+  } catch (const ModelError& e) {
+    // Keep the outputs up to the stop, marked partial; the error stays the ModelError.
+    try {
+      if (options.on_partial) options.on_partial();
+      commit(partial_summary(*model, e.what(), sim.time(), samples, last_sample), "partial",
+             e.what());
+    } catch (const InputError& w) {
+      throw ModelError(std::string(e.what()) +
+                       "; the outputs up to then could not be kept: " + w.what());
+    }
+    throw ModelError(std::string(e.what()) + "; the outputs up to then are in " + result.dir +
+                     ", marked partial");
+  }
   analysis.set_window_ends(s0, s1);
   if (options.on_complete) options.on_complete();
-  for (auto& k : sinks) k->finish(*model, analysis);
   result.summary_json = analysis.json();
-  write_file_atomic(result.dir + "/summary.json", result.summary_json);
-  params.write_file(result.dir + "/scenario.resolved.toml");
+  commit(result.summary_json, "complete", "");
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   return result;
 }

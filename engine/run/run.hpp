@@ -1,8 +1,13 @@
 // One run of a scenario into a run directory, as `buoyscope simulate` does it and as every sweep
 // case does it: the simulation to solver.duration with samples at exact multiples of
 // 1/output.rate_hz, every sample handed to the output sinks, the exact states at the analysis
-// window's ends, then summary.json and scenario.resolved.toml. Files appear only when complete
-// (core/atomic_file.hpp): a failed run leaves the earlier outputs of the folder as they were.
+// window's ends, then summary.json and scenario.resolved.toml, and last run.manifest (every file
+// with its size and CRC-32, core/run_files.hpp). Files appear only when complete
+// (core/atomic_file.hpp): a failed run leaves the earlier outputs of the folder as they were. A
+// rerun removes the earlier run's files it does not write again (and the renders made from it),
+// so the folder holds one run. A run that stops with a ModelError (a non-finite state) keeps its
+// outputs up to the stop, marked partial (summary.json "status": "partial", the manifest's status),
+// then rethrows.
 // Output formats are sinks (docs/architecture.md "Adding an output format"): timeseries.csv is
 // one (run/timeseries_csv.hpp).
 #pragma once
@@ -25,7 +30,10 @@ class SampleSink {
  public:
   virtual ~SampleSink() = default;
   virtual void add(const Sample& s) = 0;
+  // Also called when the run stopped early (ModelError): the samples up to then.
   virtual void finish(const Model& model, const RunAnalysis& analysis) = 0;
+  // The names (inside the run folder) of the files finish() commits: listed in run.manifest.
+  virtual std::vector<std::string> files() const = 0;
 };
 
 // Makes a sink for a run in `dir`.
@@ -44,12 +52,16 @@ struct RunOptions {
   std::function<void(double t)> progress;      // after every sample (may be empty)
   std::function<void(const Model&)> on_model;  // once the model is built (e.g. a recorder)
   std::function<void()> on_complete;           // the run finished, before the summary is written
+  std::function<void()> on_partial;  // the run stopped with a ModelError: keep what was recorded
+  std::vector<std::string> outputs;  // files the hooks above write this time (run.manifest)
+  std::vector<std::string> known_outputs;  // files the hooks may write (stale when not rewritten)
 };
 
 struct RunResult {
   std::string dir;
   std::string summary_json;
   double wall_s = 0;
+  std::vector<std::string> removed;  // files of the earlier run in the folder, removed as stale
 };
 
 // Runs `params` (source: the scenario path, for messages and relative mesh files) into

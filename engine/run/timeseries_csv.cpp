@@ -2,12 +2,14 @@
 #include "run/timeseries_csv.hpp"
 
 #include <cstdio>
+#include <filesystem>
 
 #include "physics/columns.hpp"
 
 namespace bs::run {
 
-TimeseriesCsv::TimeseriesCsv(const std::string& path) : file_(path) {
+TimeseriesCsv::TimeseriesCsv(const std::string& path)
+    : file_(path), name_(std::filesystem::path(path).filename().string()) {
   const std::string h = column_header() + "\n";
   file_.write(h.data(), h.size());
 }

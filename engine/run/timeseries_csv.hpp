@@ -14,9 +14,11 @@ class TimeseriesCsv final : public SampleSink {
   explicit TimeseriesCsv(const std::string& path);
   void add(const Sample& s) override;
   void finish(const Model&, const RunAnalysis&) override { file_.commit(); }
+  std::vector<std::string> files() const override { return {name_}; }
 
  private:
   AtomicFile file_;
+  std::string name_;
 };
 
 }  // namespace bs::run

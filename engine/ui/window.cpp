@@ -200,6 +200,10 @@ void advance(Explorer& e, double wall) {
   } catch (const InputError& err) {
     set_status(e, err.what(), true);
     e.st.playing = false;
+  } catch (const ModelError& err) {
+    // A diverging run stops at the last finite state; reset or change a parameter to go on.
+    set_status(e, std::string("model error: ") + err.what(), true);
+    e.st.playing = false;
   }
   e.want_reset = e.want_step = false;
   if (e.opt->on_frame) e.opt->on_frame();
@@ -245,10 +249,14 @@ void save_png(Explorer& e, const render::Image& img) {
 
 void toggle_video(Explorer& e, int fw, int fh) {
   if (e.video) {
-    e.video->finish();
-    set_status(e,
-               "wrote " + e.video->path() + " (" + std::to_string(e.video->frames()) + " frames)",
-               false);
+    try {
+      e.video->finish();
+      set_status(e,
+                 "wrote " + e.video->path() + " (" + std::to_string(e.video->frames()) + " frames)",
+                 false);
+    } catch (const InputError& err) {  // a full disk: the fragments written so far stay playable
+      set_status(e, err.what(), true);
+    }
     e.video.reset();
     e.st.recording = false;
     return;

@@ -18,6 +18,7 @@
 #include "capture/png_io.hpp"
 #include "capture/run_record.hpp"
 #include "capture/video_encoder.hpp"
+#include "common/errors.hpp"
 #include "common/shell.hpp"
 #include "core/error.hpp"
 #include "geometry/hull_surface.hpp"
@@ -298,22 +299,62 @@ TEST(Record, RoundTripEveryField) {
   for (long k : {9L, 0L, 3L, 6L, 7L}) expect_same(frames[static_cast<size_t>(k)], rd.frame(k));
 }
 
-TEST(Record, TruncatedFileReadsCompleteFrames) {
+TEST(Record, CorruptOrCutFilesAreReportedNotDrawn) {
+  // Every record carries a CRC-32 and the file an end record: a flipped bit in a float, a cut
+  // and an unfinished recording are refused with the file, the record and the byte named.
   const std::string d = tmpdir("record-cut");
   auto hull =
       std::make_shared<SurfaceMesh>(geom::make_hemisphere_hull(0.25, 0.1, 8, 4).triangles());
+  const std::string f = d + "/" + capture::kRecordFile;
   {
     capture::RunRecorder rec(d, 20);
     for (int k = 0; k < 10; ++k) rec.add(synthetic(k / 20.0, hull));
   }
-  const std::string f = d + "/" + capture::kRecordFile;
-  fs::resize_file(f, fs::file_size(f) - 40);
-  capture::RunReader rd(d);
-  EXPECT_EQ(rd.frames(), 9);
-  expect_same(synthetic(8 / 20.0, hull), rd.frame(8));
-  std::ofstream(d + "/" + capture::kRecordFile) << "BSREC999";
-  EXPECT_THROW(capture::RunReader{d}, InputError);
+  EXPECT_FALSE(fs::exists(f)) << "an unfinished recording leaves no file under the final name";
+  EXPECT_FALSE(fs::exists(f + ".tmp"));
+  {
+    capture::RunRecorder rec(d, 20);
+    for (int k = 0; k < 10; ++k) rec.add(synthetic(k / 20.0, hull));
+    rec.finish();
+  }
+  std::string good;
+  {
+    std::ifstream in(f, std::ios::binary);
+    good.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  auto error_with = [&](const std::string& bytes) {
+    std::ofstream(f, std::ios::binary | std::ios::trunc) << bytes;
+    return bs::test::error_of([&] {
+      capture::RunReader rd(d);
+      for (long k = 0; k < rd.frames(); ++k) rd.frame(k);
+    });
+  };
+  EXPECT_EQ(error_with(good), "");
+  // One bit of the last frame's time (a double in the middle of the file).
+  std::string flipped = good;
+  flipped[flipped.size() - 400] ^= 0x10;
+  EXPECT_NE(error_with(flipped).find("checksum mismatch"), std::string::npos);
+  EXPECT_NE(error_with(flipped).find("at byte"), std::string::npos);
+  EXPECT_NE(error_with(good.substr(0, good.size() - 40)).find("cut short"), std::string::npos);
+  // Cut exactly before the end record: every frame record whole, still refused.
+  const size_t end_record = 9 + 8 + 1 + 4;
+  EXPECT_NE(error_with(good.substr(0, good.size() - end_record)).find("no end record"),
+            std::string::npos);
+  EXPECT_NE(error_with(good + "x").find("after the end record"), std::string::npos);
+  std::string v1 = good;
+  v1[8] = 1;
+  EXPECT_NE(error_with(v1).find("older buoyscope"), std::string::npos);
+  EXPECT_NE(error_with("BSREC999").find("bad magic"), std::string::npos);
   EXPECT_THROW(capture::RunReader{d + "/nowhere"}, InputError);
+  // A partial recording (the run stopped early) reads back, marked.
+  {
+    capture::RunRecorder rec(d, 20);
+    for (int k = 0; k < 3; ++k) rec.add(synthetic(k / 20.0, hull));
+    rec.finish(true);
+  }
+  capture::RunReader rd(d);
+  EXPECT_TRUE(rd.partial());
+  EXPECT_EQ(rd.frames(), 3);
 }
 
 TEST(Record, RecordingDoesNotChangeTheRun) {
@@ -332,6 +373,7 @@ TEST(Record, RecordingDoesNotChangeTheRun) {
     rec.advance(
         b, 1.0, 20, [&](const Sample& s) { rec_samples.push_back(s); }, true);
     rec.advance(b, 2.0, 20, [&](const Sample& s) { rec_samples.push_back(s); });
+    rec.finish();
   }
   ASSERT_EQ(plain.size(), rec_samples.size());
   for (size_t i = 0; i < plain.size(); ++i) {
