@@ -19,10 +19,15 @@ BUOYSCOPE_PACKAGES=(
   # real-window explorer test
   xvfb xdotool
 )
+# Reliability tools, installed by the scripts that use them (install_deps "${BUOYSCOPE_FUZZ_PACKAGES[@]}"):
+# libFuzzer with clang 14 (scripts/fuzz), Valgrind and heaptrack (scripts/sanitize).
+BUOYSCOPE_FUZZ_PACKAGES=(clang libclang-rt-14-dev)
+BUOYSCOPE_SANITIZE_PACKAGES=(valgrind heaptrack)
 
+# install_deps [EXTRA_PACKAGE...]: the project's packages and the extra ones, when missing.
 install_deps() {
   local missing=()
-  for p in "${BUOYSCOPE_PACKAGES[@]}"; do
+  for p in "${BUOYSCOPE_PACKAGES[@]}" "$@"; do
     if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
       missing+=("$p")
     fi

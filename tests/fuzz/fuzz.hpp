@@ -42,20 +42,21 @@ inline void require(bool ok, const char* what) {
 // A private folder for files a target writes (the code paths read files by name), on a tmpfs
 // when there is one. One per process: libFuzzer's -jobs run separate processes.
 inline const std::string& work_dir() {
-  static const std::string dir = [] {
+  // Never destroyed: the exit handler that removes the folder runs after static destructors.
+  static const std::string* dir = [] {
     const char* shm = "/dev/shm";
     std::filesystem::path base = std::filesystem::is_directory(shm)
                                      ? std::filesystem::path(shm)
                                      : std::filesystem::temp_directory_path();
-    auto d = base / ("buoyscope-fuzz-" + std::to_string(getpid()));
-    std::filesystem::create_directories(d);
+    auto* d = new std::string((base / ("buoyscope-fuzz-" + std::to_string(getpid()))).string());
+    std::filesystem::create_directories(*d);
     std::atexit([] {
       std::error_code ec;
-      std::filesystem::remove_all(work_dir(), ec);
+      std::filesystem::remove_all(*dir, ec);
     });
-    return d.string();
+    return d;
   }();
-  return dir;
+  return *dir;
 }
 
 inline std::string write_input(const std::string& name, const uint8_t* data, size_t size) {

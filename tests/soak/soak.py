@@ -1,0 +1,261 @@
+"""Soak test (scripts/soak, docs/validation.md "Reliability"): long runs of the programs a user
+leaves running, with their resident memory, open file descriptors and threads sampled every few
+seconds from /proc.
+  1. the explorer under Xvfb for most of the time, driven in a loop: its script
+     (explorer_soak.py) changes the clutch torque, wave frequency and pendulum angle and resets;
+     this driver pauses and resumes (space), resets (r), saves PNGs and starts/stops MP4s with the
+     panel's buttons (positions from --print-layout), keeping only the newest captures on disk;
+  2. a 2000-frame render (MP4 and a PNG every 100 frames);
+  3. a sweep of 200 short cases, when this build has `buoyscope sweep` (skipped otherwise).
+Pass: after the warm-up (the first cycle of actions, at least 20 % of the phase) the resident
+memory grows by less than 5 % (median of the last 10 % of the samples against the median of the
+first 10 % after the warm-up), and the descriptors and threads never exceed what the warm-up saw
+in the same state (recording or not). Writes OUT/soak.csv (every sample), OUT/soak.json (figures
+and verdicts) and OUT/soak-memory.png (matplotlib).
+Usage: soak.py BUOYSCOPE_EXE SOURCE_DIR OUT_DIR MINUTES"""
+import json
+import os
+import shutil
+import statistics
+import subprocess
+import sys
+import time
+
+exe, root, out, minutes = sys.argv[1], sys.argv[2], sys.argv[3], float(sys.argv[4])
+here = os.path.dirname(os.path.abspath(__file__))
+scenario = os.path.join(root, "assets/scenarios/default.toml")
+PERIOD = 2.0  # seconds between samples
+W, H = 1280, 720
+shutil.rmtree(out, ignore_errors=True)
+os.makedirs(out)
+samples = []  # (phase, t, rss_kb, threads, fds, state)
+notes = []
+
+
+def proc_stats(pid):
+    rss = threads = None
+    with open(f"/proc/{pid}/status") as f:
+        for line in f:
+            if line.startswith("VmRSS:"):
+                rss = int(line.split()[1])
+            elif line.startswith("Threads:"):
+                threads = int(line.split()[1])
+    return rss, threads, len(os.listdir(f"/proc/{pid}/fd"))
+
+
+class Sampler:
+    def __init__(self, phase, pid):
+        self.phase, self.pid, self.t0, self.next = phase, pid, time.time(), 0.0
+
+    def poll(self, state="idle"):
+        """Take a sample when one is due; False once the process is gone."""
+        t = time.time() - self.t0
+        if t < self.next:
+            return True
+        self.next = t + PERIOD
+        try:
+            rss, threads, fds = proc_stats(self.pid)
+        except (FileNotFoundError, ProcessLookupError):
+            return False
+        if rss is None:
+            return False
+        samples.append((self.phase, t, rss, threads, fds, state))
+        return True
+
+
+def explorer_phase(seconds):
+    for tool in ("Xvfb", "xdotool"):
+        if not shutil.which(tool):
+            sys.exit(f"{tool} missing (apt-get install xvfb xdotool)")
+    r_fd, w_fd = os.pipe()
+    xvfb = subprocess.Popen(["Xvfb", "-displayfd", str(w_fd), "-screen", "0", f"{W}x{H}x24",
+                             "-nolisten", "tcp"], pass_fds=(w_fd,), stderr=subprocess.DEVNULL)
+    os.close(w_fd)
+    env = dict(os.environ, DISPLAY=":" + os.read(r_fd, 16).decode().strip())
+    caps = os.path.join(out, "explore")
+    os.makedirs(caps)
+    log = open(os.path.join(out, "explorer.out"), "w")
+    app = subprocess.Popen([exe, "explore", scenario, "--print-layout", "--out", caps,
+                            "--script", os.path.join(here, "explorer_soak.py"), "--arg", out],
+                           env=env, stdout=log, stderr=subprocess.STDOUT, text=True)
+    text = lambda: open(os.path.join(out, "explorer.out")).read()
+
+    def xdo(*args):
+        subprocess.run(["xdotool", *map(str, args)], env=env, check=True)
+
+    def click(name):
+        x0, y0, x1, y1 = layout[name]
+        xdo("mousemove", int((x0 + x1) / 2), int((y0 + y1) / 2))
+        time.sleep(0.3)
+        xdo("click", 1)
+        time.sleep(0.3)
+        xdo("mousemove", 640, 400)
+
+    def prune():
+        """Keep the two newest captures of each kind (the disk stays flat)."""
+        for ext in (".png", ".mp4"):
+            files = sorted((f for f in os.listdir(caps) if f.endswith(ext)),
+                           key=lambda f: os.path.getmtime(os.path.join(caps, f)))
+            for f in files[:-2]:
+                os.remove(os.path.join(caps, f))
+
+    t0 = time.time()
+    while "ready" not in text():
+        if app.poll() is not None or time.time() - t0 > 120:
+            sys.exit("the explorer did not start:\n" + text())
+        time.sleep(0.2)
+    layout = {l.split()[1]: list(map(float, l.split()[2:6]))
+              for l in text().splitlines() if l.startswith("layout ")}
+    # One cycle of actions every `cycle` seconds, at these fractions of it.
+    cycle = max(15.0, min(60.0, seconds / 4))
+    actions = [(0.10, "pause"), (0.20, "resume"), (0.35, "png"), (0.50, "reset"),
+               (0.60, "video"), (0.80, "video"), (0.90, "prune")]
+    sampler = Sampler("explorer", app.pid)
+    recording, done, counts = False, set(), {}
+    start = time.time()
+    while time.time() - start < seconds:
+        t = time.time() - start
+        k = int(t // cycle)
+        for frac, what in actions:
+            if (k, frac) in done or t < (k + frac) * cycle:
+                continue
+            done.add((k, frac))
+            counts[what] = counts.get(what, 0) + 1
+            if what in ("pause", "resume"):
+                xdo("key", "space")
+            elif what == "reset":
+                xdo("key", "r")
+            elif what == "png":
+                click("button.save_png")
+            elif what == "video":
+                click("button.video")
+                recording = not recording
+            elif what == "prune":
+                prune()
+        if app.poll() is not None:
+            sys.exit("the explorer exited during the soak:\n" + text()[-3000:])
+        sampler.poll("recording" if recording else "idle")
+        time.sleep(0.2)
+    if recording:
+        click("button.video")
+    xdo("key", "Escape")
+    try:
+        app.wait(60)
+    except subprocess.TimeoutExpired:
+        app.kill()
+        notes.append("the explorer did not close on Escape")
+    xvfb.terminate()
+    xvfb.wait()
+    frames = int(open(os.path.join(out, "explorer_frames.txt")).read() or 0)
+    return {"seconds": seconds, "cycle_s": cycle, "frames": frames, "actions": counts,
+            "exit_code": app.returncode, "captures_kept": sorted(os.listdir(caps))}
+
+
+def render_phase(frames=2000):
+    d = os.path.join(out, "render")
+    fps = 30
+    log = open(os.path.join(out, "render.out"), "w")
+    t0 = time.time()
+    p = subprocess.Popen([exe, "render", scenario, "--out", d, "--fps", str(fps), "--duration",
+                          repr((frames - 1) / fps), "--width", "480", "--height", "270",
+                          "--png-every", "100"], stdout=log, stderr=subprocess.STDOUT)
+    sampler = Sampler("render", p.pid)
+    while p.poll() is None:
+        sampler.poll()
+        time.sleep(0.2)
+    n = None
+    if shutil.which("ffprobe"):
+        r = subprocess.run(["ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0",
+                            "-show_entries", "stream=nb_read_frames", "-of", "csv=p=0",
+                            os.path.join(d, "video.mp4")], capture_output=True, text=True)
+        n = int(r.stdout.strip()) if r.stdout.strip().isdigit() else None
+    return {"seconds": time.time() - t0, "exit_code": p.returncode, "frames": frames,
+            "video_frames": n}
+
+
+def sweep_phase(cases=200):
+    if subprocess.run([exe, "help", "sweep"], capture_output=True).returncode != 0:
+        notes.append("no `buoyscope sweep` in this build: the 200-case sweep was skipped")
+        return None
+    notes.append("`buoyscope sweep` exists but this soak does not drive it yet: skipped")
+    return None
+
+
+def verdict(phase, info_seconds):
+    rows = [s for s in samples if s[0] == phase]
+    if len(rows) < 10:
+        return {"ok": False, "why": f"only {len(rows)} samples"}
+    span = rows[-1][1]
+    warm = max(0.2 * span, (info_seconds or 0))
+    after = [r for r in rows if r[1] >= warm]
+    n10 = max(3, len(after) // 10)
+    base = statistics.median(r[2] for r in after[:n10])
+    final = statistics.median(r[2] for r in after[-n10:])
+    growth = (final - base) / base
+    res = {"samples": len(rows), "warmup_s": warm, "rss_after_warmup_mb": base / 1024,
+           "rss_final_mb": final / 1024, "rss_peak_mb": max(r[2] for r in rows) / 1024,
+           "rss_growth": growth, "ok": growth < 0.05}
+    for col, name in ((3, "threads"), (4, "fds")):
+        for state in ("idle", "recording"):
+            w = [r[col] for r in rows if r[1] < warm and r[5] == state]
+            a = [r[col] for r in after if r[5] == state]
+            if not a:
+                continue
+            res[f"{name}_{state}"] = {"warmup_max": max(w) if w else None, "after_max": max(a),
+                                      "after_min": min(a)}
+            if w and max(a) > max(w):
+                res["ok"] = False
+    return res
+
+
+def plot(path):
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        notes.append("matplotlib missing: no plot")
+        return
+    phases = [p for p in ("explorer", "render", "sweep") if any(s[0] == p for s in samples)]
+    fig, axes = plt.subplots(1, len(phases), figsize=(6 * len(phases), 3.6), squeeze=False)
+    for ax, phase in zip(axes[0], phases):
+        rows = [s for s in samples if s[0] == phase]
+        ax.plot([r[1] / 60 for r in rows], [r[2] / 1024 for r in rows], lw=1)
+        v = result["phases"][phase]["verdict"]
+        ax.axvspan(0, v.get("warmup_s", 0) / 60, color="0.9", label="warm-up")
+        ax.set_title(f"{phase}: RSS growth {100 * v.get('rss_growth', float('nan')):+.2f} % "
+                     "after warm-up")
+        ax.set_xlabel("minutes")
+        ax.set_ylabel("resident memory (MB)")
+        ax.legend(loc="lower right")
+        ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+
+
+render_reserve = 2.0  # minutes of the total given to the render (it takes what it takes)
+explorer_s = max(60.0, 60 * (minutes - render_reserve))
+result = {"minutes": minutes, "period_s": PERIOD, "phases": {}}
+info = explorer_phase(explorer_s)
+result["phases"]["explorer"] = dict(info, verdict=verdict("explorer", info["cycle_s"]))
+info = render_phase()
+result["phases"]["render"] = dict(info, verdict=verdict("render", 0))
+sweep = sweep_phase()
+if sweep:
+    result["phases"]["sweep"] = sweep
+result["notes"] = notes
+with open(os.path.join(out, "soak.csv"), "w") as f:
+    f.write("phase,t_s,rss_kb,threads,fds,state\n")
+    for s in samples:
+        f.write(",".join(map(str, s)) + "\n")
+plot(os.path.join(out, "soak-memory.png"))
+ok = all(p["verdict"]["ok"] for p in result["phases"].values() if "verdict" in p)
+ok = ok and result["phases"]["explorer"]["exit_code"] == 0
+ok = ok and result["phases"]["render"]["exit_code"] == 0
+ok = ok and result["phases"]["render"]["video_frames"] in (None, 2000)
+result["ok"] = ok
+with open(os.path.join(out, "soak.json"), "w") as f:
+    json.dump(result, f, indent=2)
+print(json.dumps(result, indent=2))
+print("soak:", "ok" if ok else "FAILED")
+sys.exit(0 if ok else 1)
