@@ -83,12 +83,24 @@ def explorer_phase(seconds):
     def xdo(*args):
         subprocess.run(["xdotool", *map(str, args)], env=env, check=True)
 
+    def frames_drawn():
+        with open(os.path.join(out, "explorer.out")) as f:
+            return sum(1 for l in f if l.startswith("frame "))
+
+    def wait_frame(timeout=30):
+        """Until the explorer has drawn another frame (ImGui sees one input event per frame)."""
+        start, t0 = frames_drawn(), time.time()
+        while frames_drawn() <= start and time.time() - t0 < timeout and app.poll() is None:
+            time.sleep(0.05)
+
     def click(name):
         x0, y0, x1, y1 = layout[name]
         xdo("mousemove", int((x0 + x1) / 2), int((y0 + y1) / 2))
-        time.sleep(0.3)
-        xdo("click", 1)
-        time.sleep(0.3)
+        wait_frame()
+        xdo("mousedown", 1)
+        wait_frame()
+        xdo("mouseup", 1)
+        wait_frame()
         xdo("mousemove", 640, 400)
 
     def prune():
