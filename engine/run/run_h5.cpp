@@ -1,6 +1,7 @@
 // The HDF5 run file; see run_h5.hpp.
 #include "run/run_h5.hpp"
 
+#include <filesystem>
 #include <set>
 
 #include "physics/analysis.hpp"
@@ -49,7 +50,9 @@ const std::vector<std::pair<std::string, std::string>>& RunH5::energy_datasets()
 }
 
 RunH5::RunH5(const std::string& path, std::string scenario_toml)
-    : file_(path), scenario_(std::move(scenario_toml)) {
+    : file_(path),
+      name_(std::filesystem::path(path).filename().string()),
+      scenario_(std::move(scenario_toml)) {
   file_.attribute("/", "format", "buoyscope-run 1");
   file_.group("/timeseries");
   for (const auto& c : sample_columns())

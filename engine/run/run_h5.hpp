@@ -24,6 +24,7 @@ class RunH5 final : public SampleSink {
   RunH5(const std::string& path, std::string scenario_toml);
   void add(const Sample& s) override;
   void finish(const Model& model, const RunAnalysis& analysis) override;
+  std::vector<std::string> files() const override { return {name_}; }
 
   // The /energy_balance datasets: name, description.
   static const std::vector<std::pair<std::string, std::string>>& energy_datasets();
@@ -31,6 +32,7 @@ class RunH5 final : public SampleSink {
  private:
   void flush();
   H5File file_;
+  std::string name_;  // the file's name inside the run folder
   std::string scenario_;
   std::vector<int> ids_;                  // timeseries columns, then energy datasets
   std::vector<std::vector<double>> buf_;  // one chunk per dataset
