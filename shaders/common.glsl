@@ -4,12 +4,16 @@ uniform vec3 u_eye;
 uniform vec3 u_sun_dir;  // unit vector toward the sun
 uniform float u_fog_distance;
 
-// Incident wave (FrameSnapshot::waves): eta = a cos(k d.x - w t).
+// Incident wave (FrameSnapshot::waves): eta = a cos(k d.x - w t), the first component; an
+// irregular sea adds u_wave_n further ones, each (k d_x, k d_y, w t - phase, a).
 uniform float u_wave_amp;
 uniform float u_wave_k;
 uniform float u_wave_omega;
 uniform float u_wave_t;
 uniform vec2 u_wave_dir;
+const int kWaveMore = 127;
+uniform int u_wave_n;
+uniform vec4 u_wave_c[kWaveMore];
 
 // Hull interior as a body of revolution r(z) (no water or mesh lines drawn inside the hull).
 const int kProfile = 48;
@@ -26,8 +30,28 @@ const vec3 kZenith = vec3(0.12, 0.30, 0.62);
 const vec3 kDeep = vec3(0.012, 0.05, 0.10);
 
 float wave_phase(vec2 p) { return u_wave_k * dot(u_wave_dir, p) - u_wave_omega * u_wave_t; }
-float wave_eta(vec2 p) { return u_wave_amp * cos(wave_phase(p)); }
+float wave_eta_more(vec2 p) {
+  float e = 0.0;
+  for (int i = 0; i < u_wave_n; ++i) e += u_wave_c[i].w * cos(dot(u_wave_c[i].xy, p) - u_wave_c[i].z);
+  return e;
+}
+float wave_eta(vec2 p) {
+  float e = u_wave_amp * cos(wave_phase(p));
+  if (u_wave_n > 0) e += wave_eta_more(p);
+  return e;
+}
 vec2 wave_grad(vec2 p) { return -u_wave_amp * u_wave_k * sin(wave_phase(p)) * u_wave_dir; }
+// Slope of the further components, each faded where a pixel (footprint dx, dy) spans a large
+// part of its wavelength.
+vec2 wave_grad_more(vec2 p, vec2 dx, vec2 dy) {
+  vec2 g = vec2(0.0);
+  for (int i = 0; i < u_wave_n; ++i) {
+    vec2 kv = u_wave_c[i].xy;
+    float aa = clamp(1.0 - (abs(dot(kv, dx)) + abs(dot(kv, dy))) / 2.0, 0.0, 1.0);
+    g -= u_wave_c[i].w * sin(dot(kv, p) - u_wave_c[i].z) * kv * aa;
+  }
+  return g;
+}
 
 bool inside_hull(vec3 p) {
   if (u_hull_clip == 0) return false;

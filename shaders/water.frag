@@ -23,7 +23,10 @@ void main() {
   if (u_analytic == 1) {
     // Per-fragment normal of the incident wave, faded where a pixel spans a large phase range.
     float aa = clamp(1.0 - fwidth(wave_phase(v_world.xy)) / 2.0, 0.0, 1.0);
-    n = normalize(vec3(-wave_grad(v_world.xy) * v_amp * aa, 1.0));
+    vec2 dx = dFdx(v_world.xy), dy = dFdy(v_world.xy);
+    vec3 nv = vec3(-wave_grad(v_world.xy) * v_amp * aa, 1.0);
+    if (u_wave_n > 0) nv.xy -= wave_grad_more(v_world.xy, dx, dy) * v_amp;
+    n = normalize(nv);
   } else {
     n = normalize(v_normal);
   }

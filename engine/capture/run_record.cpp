@@ -14,7 +14,7 @@ namespace bs::capture {
 namespace {
 
 constexpr char kMagic[9] = "BSREC001";
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;
 
 struct Out {
   std::vector<unsigned char> b;
@@ -156,6 +156,11 @@ void RunRecorder::add(const FrameSnapshot& s) {
   o.d(s.pendulum_mass), o.d(s.eta7), o.d(s.eta7_dot);
   o.d(s.waves.amplitude), o.d(s.waves.k), o.d(s.waves.omega);
   o.d(s.waves.direction.x()), o.d(s.waves.direction.y()), o.d(s.waves.t);
+  o.u32(static_cast<std::uint32_t>(s.waves.components.size()));
+  for (const auto& c : s.waves.components) {
+    o.d(c.amplitude), o.d(c.k), o.d(c.omega);
+    o.d(c.direction.x()), o.d(c.direction.y()), o.d(c.phase);
+  }
   o.d(s.wave_frequency_hz), o.d(s.wave_amplitude), o.d(s.clutch_torque);
   o.d(s.pto_power), o.d(s.mean_power), o.d(s.energy_absorbed);
   o.str(s.hydro_model);
@@ -201,8 +206,9 @@ RunReader::RunReader(const std::string& run_dir) : path_(run_dir + "/" + kRecord
   std::uint32_t version = 0, reserved = 0;
   if (std::fread(magic, 1, 8, f_.get()) != 8 || std::memcmp(magic, kMagic, 8) != 0)
     throw InputError(path_ + ": not a buoyscope recording (bad magic)");
-  if (std::fread(&version, 4, 1, f_.get()) != 1 || version != kVersion)
+  if (std::fread(&version, 4, 1, f_.get()) != 1 || version < 1 || version > kVersion)
     throw InputError(path_ + ": unsupported recording version " + std::to_string(version));
+  version_ = version;
   if (std::fread(&fps_, 8, 1, f_.get()) != 1 || std::fread(&reserved, 4, 1, f_.get()) != 1 ||
       !(fps_ > 0))
     throw InputError(path_ + ": corrupt header");
@@ -247,7 +253,7 @@ std::vector<unsigned char> read_record(std::FILE* f, long at, char want, const s
 }
 
 FrameSnapshot decode_frame(const std::vector<unsigned char>& b, const std::string& where,
-                           bool& tris_follow) {
+                           std::uint32_t version, bool& tris_follow) {
   In in{b.data(), b.data() + b.size(), where};
   FrameSnapshot s;
   tris_follow = in.get<std::uint8_t>() != 0;
@@ -270,6 +276,21 @@ FrameSnapshot decode_frame(const std::vector<unsigned char>& b, const std::strin
   const double dx = in.d(), dy = in.d();
   s.waves.direction = Vec2(dx, dy);
   s.waves.t = in.d();
+  if (version >= 2) {
+    const std::uint32_t n = in.get<std::uint32_t>();
+    for (std::uint32_t i = 0; i < n; ++i) {
+      WaveDescriptor::Component c;
+      c.amplitude = in.d();
+      c.k = in.d();
+      c.omega = in.d();
+      const double cx = in.d(), cy = in.d();
+      c.direction = Vec2(cx, cy);
+      c.phase = in.d();
+      s.waves.components.push_back(c);
+    }
+  } else {
+    s.waves.components.push_back({s.waves.amplitude, s.waves.k, s.waves.omega, s.waves.direction, 0.0});
+  }
   s.wave_frequency_hz = in.d();
   s.wave_amplitude = in.d();
   s.clutch_torque = in.d();
@@ -315,7 +336,7 @@ FrameSnapshot RunReader::frame(long i) {
     }
   }
   bool follow = false;
-  FrameSnapshot s = decode_frame(read_record(f_.get(), offsets_[idx], 'F', path_), path_, follow);
+  FrameSnapshot s = decode_frame(read_record(f_.get(), offsets_[idx], 'F', path_), path_, version_, follow);
   if (follow) {
     tris_ = s.free_surface.triangles;
     tris_frame_ = i;
@@ -325,7 +346,7 @@ FrameSnapshot RunReader::frame(long i) {
     if (src != tris_frame_ && src >= 0) {
       bool f2 = false;
       tris_ = decode_frame(read_record(f_.get(), offsets_[static_cast<size_t>(src)], 'F', path_),
-                           path_, f2)
+                           path_, version_, f2)
                   .free_surface.triangles;
       tris_frame_ = src;
     }

@@ -3,14 +3,16 @@
 // same pixels as rendering the scenario directly).
 //
 // File RUN_DIR/frames.bsrec, little-endian, doubles as IEEE-754 binary64:
-//   header   "BSREC001" (8 bytes), u32 version (1), f64 fps, u32 reserved (0)
+//   header   "BSREC001" (8 bytes), u32 version (2; 1 is read too), f64 fps, u32 reserved (0)
 //   records  u8 tag, u64 payload length, payload
 //     'H' hull mesh (body frame), written before the first frame and whenever it changes:
 //         u32 nv, nv x (f64 x, y, z), u32 nt, nt x (i32 a, b, c)
 //     'F' frame: u8 triangles_follow (0: free-surface triangles as in the previous frame),
 //         [u32 n + n x i32[3]], f64 t, position[3], orientation w x y z, hull_radius, u8 pendulum,
 //         pivot[3], bob[3], axis[3], pendulum_mass, eta7, eta7_dot,
-//         waves: amplitude k omega dir_x dir_y t,
+//         waves: amplitude k omega dir_x dir_y t (the reference wave),
+//         [version 2: u32 n + n x (f64 amplitude, k, omega, dir_x, dir_y, phase): the components;
+//          version 1 has the one component (amplitude, k, omega, dir)],
 //         wave_frequency_hz wave_amplitude clutch_torque pto_power mean_power energy_absorbed,
 //         str hydro_model (u32 length + bytes), markers (u32 n + n x f64[3]),
 //         free surface: i32 nx, ny, nodes (u32 n + f64[3] each), sources (same),
@@ -72,6 +74,7 @@ class RunReader {
 
  private:
   std::string path_;
+  std::uint32_t version_ = 0;
   double fps_ = 0;
   std::vector<long> offsets_;      // file offset of each frame record
   std::vector<long> hull_before_;  // offset of the hull record in force for each frame

@@ -12,13 +12,34 @@ void declare_core_params(ParamTable& t) {
   real(t, "environment.water_density", "kg/m^3", 1000.0, 1.0, 1e5, "water density");
   depth(t, "environment.depth", 0.01, 1e5, "water depth: \"infinite\" or metres");
 
-  choice(t, "waves.type", "regular", {"none", "regular"}, "incident wave field");
-  real(t, "waves.frequency_hz", "Hz", 0.9, 0.01, 20.0, "wave frequency");
-  real(t, "waves.amplitude", "m", 0.032, 0.0, 10.0, "wave amplitude (half the height)");
+  choice(t, "waves.type", "regular",
+         {"none", "regular", "jonswap", "pierson-moskowitz", "spectrum-file"},
+         "incident wave field: a regular wave, an irregular sea from a spectrum (hs, tp), or the "
+         "components of waves.file");
+  real(t, "waves.frequency_hz", "Hz", 0.9, 0.01, 20.0, "wave frequency (regular waves)");
+  real(t, "waves.amplitude", "m", 0.032, 0.0, 10.0,
+       "wave amplitude, half the height (regular waves)");
   real(t, "waves.direction_deg", "deg", 0.0, -360.0, 360.0,
-       "direction of travel, from +x toward +y");
+       "direction of travel, from +x toward +y (irregular seas: the mean direction)");
   real(t, "waves.ramp_periods", "periods", 3.0, 0.0, 1000.0,
-       "length of the smooth start ramp (0 = none)");
+       "length of the smooth start ramp in wave (peak) periods (0 = none)");
+  real(t, "waves.hs", "m", 0.064, 0.0, 20.0, "significant wave height 4 sqrt(m0) (spectra)");
+  real(t, "waves.tp", "s", 1.1, 0.05, 100.0, "peak period (spectra)");
+  real(t, "waves.gamma", "", 3.3, 1.0, 20.0, "JONSWAP peak enhancement factor (1 = PM)");
+  integer(t, "waves.components", 100, 1, 5000, "number of wave components (spectra)");
+  integer(t, "waves.seed", 1, 0, 4611686018427387904LL,
+          "random phases (and spreading directions) seed; the same seed gives the same sea");
+  choice(t, "waves.discretization", "equal-frequency", {"equal-frequency", "equal-energy"},
+         "component frequencies: a common spacing df (the record repeats after 1/df) or equal "
+         "energy per component (no repeat)");
+  vec(t, "waves.band", "", {0.5, 3.0}, 0.01, 100.0,
+      "frequency band of the components, in multiples of the peak frequency 1/tp");
+  choice(t, "waves.spreading", "none", {"none", "cos2s"},
+         "directional spreading: unidirectional or D ~ cos^2s((theta - direction) / 2)");
+  real(t, "waves.spreading_s", "", 10.0, 0.5, 1000.0, "spreading exponent s of cos2s");
+  text(t, "waves.file", "",
+       "wave component CSV (frequency_hz, amplitude_m, phase_deg, direction_deg) when type = "
+       "\"spectrum-file\"; relative paths beside the scenario first");
 
   choice(t, "hull.shape", "hemisphere", {"hemisphere", "mesh"}, "hull geometry");
   real(t, "hull.radius", "m", 0.25, 0.01, 100.0, "hemisphere radius");

@@ -13,15 +13,33 @@ IncidentPressure::IncidentPressure(const Waves& waves, double t, const IncidentP
       w_(waves.omega()),
       h_(waves.depth()),
       t_(t),
-      c0_(on_ ? waves.gravity() * waves.amplitude() / w_ : 0.0),
+      c0_(0.0),
       r_(waves.ramp(t)),
       rd_(waves.ramp_dot(t)),
-      den_(deep_ ? 1.0 : 1 + std::exp(-2 * k_ * h_)),
-      dir_(waves.direction()) {}
+      den_(1.0),
+      dir_(waves.direction()) {
+  if (!on_) return;
+  const auto& cs = waves.components();
+  if (cs.size() == 1) {  // the regular wave's arithmetic
+    k_ = cs[0].k;
+    w_ = cs[0].omega;
+    dir_ = cs[0].dir;
+    ph_ = cs[0].phase;
+    c0_ = waves.gravity() * cs[0].amplitude / w_;
+    den_ = deep_ ? 1.0 : 1 + std::exp(-2 * k_ * h_);
+    return;
+  }
+  for (const auto& c : cs)
+    comps_.push_back({c.k * c.dir.x(), c.k * c.dir.y(), c.k, c.omega * t - c.phase,
+                      waves.gravity() * c.amplitude / c.omega, c.omega,
+                      deep_ ? 1.0 : 1 + std::exp(-2 * c.k * h_)});
+}
 
 double IncidentPressure::froude_krylov(const Vec3& x) const {
   if (!on_) return 0.0;
-  const double th = k_ * (dir_.x() * x.x() + dir_.y() * x.y()) - w_ * t_;
+  if (!comps_.empty()) return froude_krylov_sum(x);
+  double th = k_ * (dir_.x() * x.x() + dir_.y() * x.y()) - w_ * t_;
+  if (ph_ != 0) th += ph_;
   const double sn = std::sin(th), cs = std::cos(th);
   double Z, Zp;
   if (deep_) {
@@ -38,6 +56,31 @@ double IncidentPressure::froude_krylov(const Vec3& x) const {
     const double u = c0_ * r_ * Z * k_ * cs, wz = c0_ * r_ * Zp * sn;
     p -= 0.5 * rho_ * (u * u + wz * wz);
   }
+  return p;
+}
+
+double IncidentPressure::froude_krylov_sum(const Vec3& x) const {
+  double phi_t = 0, ux = 0, uy = 0, wz = 0;
+  for (const Comp& c : comps_) {
+    const double th = c.kx * x.x() + c.ky * x.y() - c.wt;
+    const double sn = std::sin(th), cs = std::cos(th);
+    double Z, Zp;
+    if (deep_) {
+      Z = std::exp(c.k * x.z());
+      Zp = c.k * Z;
+    } else {
+      const double e1 = std::exp(c.k * x.z()), e2 = std::exp(-c.k * (x.z() + 2 * h_));
+      Z = (e1 + e2) / c.den;
+      Zp = c.k * (e1 - e2) / c.den;
+    }
+    phi_t += c.c0 * Z * (rd_ * sn - c.w * r_ * cs);
+    const double a = c.c0 * r_ * Z * cs;
+    ux += a * c.kx;
+    uy += a * c.ky;
+    wz += c.c0 * r_ * Zp * sn;
+  }
+  double p = -rho_ * phi_t;
+  if (quadratic_) p -= 0.5 * rho_ * (ux * ux + uy * uy + wz * wz);
   return p;
 }
 

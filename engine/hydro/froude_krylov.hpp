@@ -7,6 +7,7 @@
 #pragma once
 
 #include <functional>
+#include <vector>
 
 #include "core/types.hpp"
 #include "hydro/clip.hpp"
@@ -29,7 +30,9 @@ struct IncidentPressureOptions {
 // The incident field's pressure at one time: the one place where p_HS and p_FK are written down
 // (the loads below, the wetted-panel pressures of every model's snapshot). The terms that do not
 // depend on the point are computed once (Waves::at, specialised to phi_t and |grad phi0|^2;
-// tests/hydro/test_froude_krylov.cpp compares the two).
+// tests/hydro/test_froude_krylov.cpp compares the two). One component (a regular wave) is
+// evaluated as a regular wave always was; an irregular sea sums phi_t and grad phi0 over its
+// components before squaring.
 class IncidentPressure {
  public:
   IncidentPressure(const Waves& waves, double t, const IncidentPressureOptions& opt);
@@ -38,10 +41,17 @@ class IncidentPressure {
   double total(const Vec3& x) const { return hydrostatic(x) + froude_krylov(x); }
 
  private:
+  double froude_krylov_sum(const Vec3& x) const;
+
   double rho_, g_;
   bool on_, quadratic_, deep_;
-  double k_, w_, h_, t_, c0_, r_, rd_, den_;
+  double k_, w_, h_, t_, c0_, r_, rd_, den_, ph_ = 0;
   Vec2 dir_;
+  // More than one component: per component k d_x, k d_y, k, w t - phase, c0 = g a / w, w, den.
+  struct Comp {
+    double kx, ky, k, wt, c0, w, den;
+  };
+  std::vector<Comp> comps_;
 };
 
 // Loads on `wet` (inertial frame) about `origin`, inertial axes.

@@ -11,16 +11,101 @@ AnalysisWindow AnalysisWindow::for_model(const Model& m, double duration) {
   AnalysisWindow w;
   const double T = m.waves.period();
   const double start_min = std::max(m.waves.ramp_time(), 0.5 * duration);
-  const int n = static_cast<int>(std::floor((duration - start_min) / T + 1e-9));
+  // An irregular sea that repeats: whole repeat periods when one fits (the mean over one is the
+  // mean of the periodic record); otherwise whole peak periods.
+  double unit = T;
+  const double Tr = m.waves.irregular() ? m.sea.repeat_period : 0.0;
+  if (Tr > 0 && duration - start_min >= Tr * (1 - 1e-9)) unit = Tr;
+  const int n = static_cast<int>(std::floor((duration - start_min) / unit + 1e-9));
   w.t1 = duration;
   if (n >= 1) {
-    w.periods = n;
-    w.t0 = duration - n * T;
+    w.t0 = duration - n * unit;
+    w.periods = static_cast<int>(std::floor((w.t1 - w.t0) / T + 1e-9));
   } else {
     w.periods = 0;
     w.t0 = 0;
   }
+  w.repeat_periods = unit == Tr && n >= 1 ? n : 0;
+  // Too short to trust a mean: fewer than 5 wave periods (regular), less than one repeat period
+  // (a repeating irregular sea) or than 100 peak periods (one that does not repeat).
+  const double len = w.t1 - w.t0;
+  char buf[256];
+  if (!m.waves.enabled()) {
+  } else if (!m.waves.irregular()) {
+    if (w.periods < 5)
+      std::snprintf(buf, sizeof buf,
+                    "the analysis window holds %d whole wave periods (fewer than 5): the mean "
+                    "power is not converged; run at least %.4g s (ramp %.4g s + 10 periods)",
+                    w.periods, m.waves.ramp_time() + 10 * T, m.waves.ramp_time()),
+          w.warning = buf;
+  } else if (Tr > 0) {
+    if (w.repeat_periods < 1)
+      std::snprintf(buf, sizeof buf,
+                    "the analysis window (%.4g s) is shorter than the sea's repeat period "
+                    "%.4g s: the mean power depends on where it starts; run at least %.4g s",
+                    len, Tr, std::max(2 * Tr, m.waves.ramp_time() + Tr)),
+          w.warning = buf;
+  } else if (len < 100 * T) {
+    std::snprintf(buf, sizeof buf,
+                  "the analysis window (%.4g s) holds fewer than 100 peak periods of a sea that "
+                  "does not repeat: the mean power is a short-record estimate; run at least "
+                  "%.4g s",
+                  len, std::max(200 * T, m.waves.ramp_time() + 100 * T)),
+        w.warning = buf;
+  }
   return w;
+}
+
+static std::string json_string(const std::string& x) {
+  std::string o = "\"";
+  for (char c : x) {
+    if (c == '"' || c == '\\') o += '\\';
+    if (static_cast<unsigned char>(c) < 0x20) {
+      char b[8];
+      std::snprintf(b, sizeof b, "\\u%04x", c);
+      o += b;
+      continue;
+    }
+    o += c;
+  }
+  return o + "\"";
+}
+
+// The incident sea of an irregular run: what it was built from and what the components give.
+template <class Num>
+static std::string sea_state_json(const Model& m, Num num) {
+  const Waves& w = m.waves;
+  const SeaStateInfo& s = m.sea;
+  const double m0 = w.moment(0), mm1 = w.moment(-1);
+  // Peak: the largest spectral density a^2 / (2 df) of the components grouped by frequency.
+  std::vector<std::pair<double, double>> byf;  // (f, energy density)
+  for (const auto& c : w.components()) {
+    const double e = 0.5 * c.amplitude * c.amplitude / (c.bandwidth_hz > 0 ? c.bandwidth_hz : 1);
+    auto it = std::find_if(byf.begin(), byf.end(),
+                           [&](const auto& p) { return p.first == c.frequency_hz(); });
+    if (it == byf.end())
+      byf.emplace_back(c.frequency_hz(), e);
+    else
+      it->second += e;
+  }
+  double fp = 0, best = -1;
+  for (const auto& [f, e] : byf)
+    if (e > best) best = e, fp = f;
+  std::ostringstream o;
+  o << "  \"sea_state\": {\"type\": \"" << s.type << "\", \"discretization\": \""
+    << s.discretization << "\", \"components\": " << w.components().size()
+    << ", \"hs_m\": " << num(4 * std::sqrt(m0)) << ", \"tp_s\": " << num(fp > 0 ? 1 / fp : 0.0)
+    << ", \"te_s\": " << num(m0 > 0 ? mm1 / m0 : 0.0)
+    << ", \"wave_power_per_metre_w_m\": " << num(w.power_per_metre(m.rho))
+    << ", \"repeat_period_s\": " << (s.repeat_period > 0 ? num(s.repeat_period) : "null");
+  if (s.type != "spectrum-file")
+    o << ", \"target_hs_m\": " << num(s.target_hs) << ", \"target_tp_s\": " << num(s.target_tp)
+      << ", \"gamma\": " << num(s.gamma) << ", \"seed\": " << s.seed << ", \"spreading\": \""
+      << s.spreading << "\", \"spreading_s\": " << num(s.spreading_s);
+  else
+    o << ", \"file\": " << json_string(s.file);
+  o << "},\n";
+  return o.str();
 }
 
 RunAnalysis::RunAnalysis(const Model& m, double duration)
@@ -95,6 +180,7 @@ std::string RunAnalysis::json() const {
   const double diameter = 2 * m.hull.radius;
   auto num = [](double x) {
     if (!std::isfinite(x)) return std::string("null");
+    x += 0.0;  // -0 -> 0
     char b[64];
     std::snprintf(b, sizeof b, "%.10g", x);
     return std::string(b);
@@ -118,17 +204,26 @@ std::string RunAnalysis::json() const {
   o << "  \"hydro_model\": \"" << m.hydro_model << "\",\n";
   o << "  \"duration_s\": " << num(duration_) << ",\n";
   o << "  \"window\": {\"t0_s\": " << num(win_.t0) << ", \"t1_s\": " << num(win_.t1)
-    << ", \"wave_periods\": " << win_.periods << "},\n";
+    << ", \"wave_periods\": " << win_.periods;
+  if (m.waves.irregular()) o << ", \"repeat_periods\": " << win_.repeat_periods;
+  o << "},\n";
+  if (!win_.warning.empty()) o << "  \"window_warning\": \"" << win_.warning << "\",\n";
   o << "  \"mean_power_w\": " << num(P) << ",\n";
   o << "  \"energy_absorbed_j\": " << num(have_ends_ ? s1_.energy_absorbed : energy_end_) << ",\n";
   o << "  \"drift_speed_m_s\": " << num(drift_speed()) << ",\n";
   o << "  \"pitch_amplitude_rad\": " << num(pitch_amplitude()) << ",\n";
   o << "  \"heave_amplitude_m\": " << num(heave_amplitude()) << ",\n";
+  // A motion amplitude over the wave's has a meaning for one frequency only (null otherwise).
+  const bool rao = m.waves.enabled() && !m.waves.irregular();
   o << "  \"pitch_rao_rad_per_rad\": "
-    << num(m.waves.enabled() ? pitch_amplitude() / (m.waves.k() * m.waves.amplitude()) : 0.0)
+    << (m.waves.irregular() ? std::string("null")
+                            : num(rao ? pitch_amplitude() / (m.waves.k() * m.waves.amplitude())
+                                      : 0.0))
     << ",\n";
   o << "  \"heave_rao_m_per_m\": "
-    << num(m.waves.enabled() ? heave_amplitude() / m.waves.amplitude() : 0.0) << ",\n";
+    << (m.waves.irregular() ? std::string("null")
+                            : num(rao ? heave_amplitude() / m.waves.amplitude() : 0.0))
+    << ",\n";
   o << "  \"wave_frequency_hz\": " << num(m.wave_spec.frequency_hz) << ",\n";
   o << "  \"wavelength_m\": " << num(m.waves.wavelength()) << ",\n";
   o << "  \"encounter_frequency_hz\": " << num(encounter_frequency_hz()) << ",\n";
@@ -137,6 +232,8 @@ std::string RunAnalysis::json() const {
   if (m.marker_count > 0) o << "  \"tracer_drift_m_s\": " << num(tracer_drift()) << ",\n";
   o << "  \"wave_power_per_metre_w_m\": " << num(pw) << ",\n";
   o << "  \"capture_width_ratio\": " << num(pw > 0 ? P / (pw * diameter) : 0.0) << ",\n";
+  o << "  \"capture_width_m\": " << num(pw > 0 ? P / pw : 0.0) << ",\n";
+  if (m.waves.irregular()) o << sea_state_json(m, num);
   o << "  \"hull_diameter_m\": " << num(diameter) << ",\n";
   // Over the whole run: dE_mech = W_hydro + W_ext - E_pto, W_hydro = pressure work (hydrostatic,
   // incident, disturbance, impulsive) + damping work (linear damping matrix and viscous drag,

@@ -14,9 +14,13 @@ namespace bs {
 
 // The analysis window [t0, t1]: the last whole wave periods in the second half of the run and
 // after the ramp; the whole run when no full period fits (then `periods` = 0).
+// An irregular sea that repeats uses whole repeat periods when one fits. `warning` says when the
+// window is too short for its mean to be trusted (docs/physics.md "Summary quantities").
 struct AnalysisWindow {
   double t0 = 0, t1 = 0;
-  int periods = 0;
+  int periods = 0;         // whole wave (peak) periods in the window
+  int repeat_periods = 0;  // whole repeat periods of an irregular sea (0: none used)
+  std::string warning;     // empty when the window is long enough
   static AnalysisWindow for_model(const Model& m, double duration);
 };
 

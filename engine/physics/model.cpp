@@ -54,7 +54,8 @@ Model Model::build(const Scenario& p, const std::string& source, const Model* pr
   m.rho = p.real("environment.water_density");
   m.depth = p.real("environment.depth");
 
-  m.wave_spec.enabled = p.text("waves.type") == "regular";
+  const std::string& wave_type = p.text("waves.type");
+  m.wave_spec.enabled = wave_type != "none";
   m.wave_spec.frequency_hz = p.real("waves.frequency_hz");
   m.wave_spec.amplitude = p.real("waves.amplitude");
   m.wave_spec.direction_rad = p.real("waves.direction_deg") * kDegToRad;
@@ -63,6 +64,8 @@ Model Model::build(const Scenario& p, const std::string& source, const Model* pr
   m.wave_spec.depth = m.depth;
   if (m.wave_spec.enabled && m.gravity <= 0)
     throw InputError(source + ": waves need environment.gravity > 0");
+  m.sea.type = wave_type;
+  if (wave_type != "none" && wave_type != "regular") m.sea = build_sea_state(p, source, m.wave_spec);
   m.waves = Waves(m.wave_spec);
 
   m.hull.shape = p.text("hull.shape");
@@ -148,7 +151,7 @@ Model Model::build(const Scenario& p, const std::string& source, const Model* pr
   const auto& ms = p.vec("markers.start");
   m.marker_start = Vec2(ms[0], ms[1]);
   if (m.marker_count > 0 && !m.waves.enabled())
-    throw InputError(source + ": markers.count > 0 needs regular waves (waves.type = \"regular\")");
+    throw InputError(source + ": markers.count > 0 needs waves (waves.type other than \"none\")");
   return m;
 }
 

@@ -8,6 +8,7 @@
 #include "core/params.hpp"
 #include "core/types.hpp"
 #include "geometry/hull.hpp"
+#include "physics/sea_state.hpp"
 #include "physics/waves.hpp"
 
 namespace bs {
@@ -57,6 +58,7 @@ struct Model {
   std::string source;  // scenario file path (for messages)
   double gravity = 9.81, rho = 1000, depth = INFINITY;
   WaveSpec wave_spec;
+  SeaStateInfo sea;  // how an irregular sea was built (type "regular"/"none" otherwise)
   Waves waves;
   HullProps hull;
   PendulumProps pendulum;

@@ -420,11 +420,16 @@ FrameSnapshot Simulation::snapshot_at(double t) const {
   }
   s.eta7 = y[L::ETA];
   s.eta7_dot = y[L::ETA_DOT];
-  s.waves.amplitude = m.waves.amplitude() * m.waves.ramp(t);
+  const double ramp = m.waves.ramp(t);
+  s.waves.amplitude = m.waves.amplitude() * ramp;
   s.waves.k = m.waves.k();
   s.waves.omega = m.waves.omega();
   s.waves.direction = m.waves.direction();
   s.waves.t = t;
+  for (const WaveComponent& c : m.waves.components())
+    s.waves.components.push_back({c.amplitude * ramp, c.k, c.omega, c.dir, c.phase});
+  if (s.waves.components.empty())  // calm water: a wave of amplitude 0 (same drawing as before)
+    s.waves.components.push_back({0.0, s.waves.k, s.waves.omega, s.waves.direction, 0.0});
   for (int i = 0; i < m.marker_count; ++i)
     s.markers.push_back(y.segment<3>(marker_offset_ + 3 * i));
   s.wave_frequency_hz = m.wave_spec.frequency_hz;

@@ -1,4 +1,4 @@
-// Linear Airy waves; see waves.hpp and docs/physics.md "Waves".
+// Linear Airy waves, one or many components; see waves.hpp and docs/physics.md "Waves".
 #include "physics/waves.hpp"
 
 #include <stdexcept>
@@ -9,10 +9,40 @@ Waves::Waves(const WaveSpec& s) {
   g_ = s.gravity;
   depth_ = s.depth;
   omega_ = 2 * kPi * s.frequency_hz;
-  amplitude_ = s.enabled ? s.amplitude : 0.0;
   dir_ = Vec2(std::cos(s.direction_rad), std::sin(s.direction_rad));
-  k_ = solve_dispersion(omega_, g_ > 0 ? g_ : 9.81, depth_);
+  const double g = g_ > 0 ? g_ : 9.81;
+  k_ = solve_dispersion(omega_, g, depth_);
   ramp_time_ = s.ramp_periods * period();
+  irregular_ = !s.components.empty();
+  if (!irregular_) {
+    amplitude_ = s.enabled ? s.amplitude : 0.0;
+    if (amplitude_ > 0) {
+      WaveComponent c;
+      c.amplitude = amplitude_;
+      c.omega = omega_;
+      c.k = k_;
+      c.dir = dir_;
+      c.group_speed = group_speed();
+      comps_.push_back(c);
+    }
+    return;
+  }
+  if (!s.enabled) return;
+  double m0 = 0;
+  for (const auto& cs : s.components) {
+    if (!(cs.amplitude > 0)) continue;
+    WaveComponent c;
+    c.amplitude = cs.amplitude;
+    c.omega = 2 * kPi * cs.frequency_hz;
+    c.k = solve_dispersion(c.omega, g, depth_);
+    c.phase = cs.phase;
+    c.dir = Vec2(std::cos(cs.direction_rad), std::sin(cs.direction_rad));
+    c.bandwidth_hz = cs.bandwidth_hz;
+    c.group_speed = group_speed(c.omega, c.k, depth_);
+    comps_.push_back(c);
+    m0 += 0.5 * c.amplitude * c.amplitude;
+  }
+  amplitude_ = 2 * std::sqrt(m0);  // Hs / 2 = 2 sqrt(m0)
 }
 
 double Waves::solve_dispersion(double omega, double g, double depth) {
@@ -30,22 +60,41 @@ double Waves::solve_dispersion(double omega, double g, double depth) {
   return k;
 }
 
-double Waves::group_speed() const {
-  double c = omega_ / k_;
-  if (deep()) return 0.5 * c;
-  double kh2 = 2 * k_ * depth_;
+double Waves::group_speed(double omega, double k, double depth) {
+  double c = omega / k;
+  if (!std::isfinite(depth)) return 0.5 * c;
+  double kh2 = 2 * k * depth;
   return 0.5 * c * (1 + (kh2 > 700 ? 0.0 : kh2 / std::sinh(kh2)));
 }
 
+double Waves::group_speed() const {
+  return group_speed(omega_, k_, depth_);
+}
+
 double Waves::power_per_metre(double rho) const {
-  return 0.5 * rho * g_ * amplitude_ * amplitude_ * group_speed();
+  if (!irregular_) return 0.5 * rho * g_ * amplitude_ * amplitude_ * group_speed();
+  double p = 0;
+  for (const auto& c : comps_) p += 0.5 * rho * g_ * c.amplitude * c.amplitude * c.group_speed;
+  return p;
 }
 
 double Waves::stokes_drift(double z) const {
-  double a2 = amplitude_ * amplitude_;
-  if (deep()) return omega_ * k_ * a2 * std::exp(2 * k_ * z);
-  double sh = std::sinh(k_ * depth_);
-  return omega_ * k_ * a2 * std::cosh(2 * k_ * (z + depth_)) / (2 * sh * sh);
+  auto one = [&](double a, double w, double k) {
+    const double a2 = a * a;
+    if (deep()) return w * k * a2 * std::exp(2 * k * z);
+    const double sh = std::sinh(k * depth_);
+    return w * k * a2 * std::cosh(2 * k * (z + depth_)) / (2 * sh * sh);
+  };
+  if (!irregular_) return one(amplitude_, omega_, k_);
+  double u = 0;
+  for (const auto& c : comps_) u += one(c.amplitude, c.omega, c.k) * c.dir.dot(dir_);
+  return u;
+}
+
+double Waves::moment(int n) const {
+  double m = 0;
+  for (const auto& c : comps_) m += 0.5 * c.amplitude * c.amplitude * std::pow(c.frequency_hz(), n);
+  return m;
 }
 
 double Waves::ramp(double t) const {
@@ -65,44 +114,66 @@ double Waves::ramp_ddot(double t) const {
   return 0.5 * w * w * std::cos(w * t);
 }
 
-void Waves::profile(double z, double& Z, double& Zp) const {
-  if (deep()) {
-    Z = std::exp(k_ * z);
-    Zp = k_ * Z;
+namespace {
+// Depth profile Z(z) = cosh k(z+h) / cosh kh (deep: e^{kz}) and its z-derivative.
+void profile(double k, double depth, double z, double& Z, double& Zp) {
+  if (!std::isfinite(depth)) {
+    Z = std::exp(k * z);
+    Zp = k * Z;
     return;
   }
   // cosh k(z+h)/cosh kh and k sinh k(z+h)/cosh kh written with decaying exponentials.
-  double e1 = std::exp(k_ * z), e2 = std::exp(-k_ * (z + 2 * depth_)),
-         den = 1 + std::exp(-2 * k_ * depth_);
+  double e1 = std::exp(k * z), e2 = std::exp(-k * (z + 2 * depth)), den = 1 + std::exp(-2 * k * depth);
   Z = (e1 + e2) / den;
-  Zp = k_ * (e1 - e2) / den;
+  Zp = k * (e1 - e2) / den;
+}
+
+double component_phase(const WaveComponent& c, double x, double y, double t) {
+  double th = c.k * (c.dir.x() * x + c.dir.y() * y) - c.omega * t;
+  if (c.phase != 0) th += c.phase;
+  return th;
+}
+}  // namespace
+
+WaveSurface Waves::component_surface(const WaveComponent& c, double x, double y, double t) const {
+  WaveSurface s;
+  double th = component_phase(c, x, y, t), cs = std::cos(th), sn = std::sin(th);
+  double r = ramp(t), rd = ramp_dot(t);
+  s.eta = c.amplitude * r * cs;
+  s.eta_t = c.amplitude * (rd * cs + c.omega * r * sn);
+  s.grad = -c.amplitude * r * c.k * sn * c.dir;
+  return s;
 }
 
 WaveSurface Waves::surface(double x, double y, double t) const {
-  WaveSurface s;
-  if (amplitude_ == 0) return s;
-  double th = phase(x, y, t), c = std::cos(th), sn = std::sin(th);
-  double r = ramp(t), rd = ramp_dot(t);
-  s.eta = amplitude_ * r * c;
-  s.eta_t = amplitude_ * (rd * c + omega_ * r * sn);
-  s.grad = -amplitude_ * r * k_ * sn * dir_;
+  if (comps_.empty()) return WaveSurface{};
+  WaveSurface s = component_surface(comps_[0], x, y, t);
+  for (size_t i = 1; i < comps_.size(); ++i) {
+    const WaveSurface o = component_surface(comps_[i], x, y, t);
+    s.eta += o.eta;
+    s.eta_t += o.eta_t;
+    s.grad += o.grad;
+  }
   return s;
 }
 
 double Waves::elevation(double x, double y, double t) const {
-  if (amplitude_ == 0) return 0.0;
-  return amplitude_ * ramp(t) * std::cos(phase(x, y, t));
+  if (comps_.empty()) return 0.0;
+  const double r = ramp(t);
+  double e = comps_[0].amplitude * r * std::cos(component_phase(comps_[0], x, y, t));
+  for (size_t i = 1; i < comps_.size(); ++i)
+    e += comps_[i].amplitude * r * std::cos(component_phase(comps_[i], x, y, t));
+  return e;
 }
 
-WavePoint Waves::at(const Vec3& p, double t) const {
+WavePoint Waves::component_at(const WaveComponent& cp, const Vec3& p, double t) const {
   WavePoint w;
-  if (amplitude_ == 0) return w;
-  double th = phase(p.x(), p.y(), t), c = std::cos(th), sn = std::sin(th);
+  double th = component_phase(cp, p.x(), p.y(), t), c = std::cos(th), sn = std::sin(th);
   double r = ramp(t), rd = ramp_dot(t), rdd = ramp_ddot(t);
   double Z, Zp;
-  profile(p.z(), Z, Zp);
-  double c0 = g_ * amplitude_ / omega_;
-  double kx = k_ * dir_.x(), ky = k_ * dir_.y(), wv = omega_;
+  profile(cp.k, depth_, p.z(), Z, Zp);
+  double c0 = g_ * cp.amplitude / cp.omega;
+  double kx = cp.k * cp.dir.x(), ky = cp.k * cp.dir.y(), wv = cp.omega;
   // phi = c0 r Z sin(th), th_t = -w
   w.phi = c0 * r * Z * sn;
   w.phi_t = c0 * Z * (rd * sn - wv * r * c);
@@ -117,8 +188,24 @@ WavePoint Waves::at(const Vec3& p, double t) const {
   w.hess(0, 1) = w.hess(1, 0) = -A * Z * kx * ky * sn;
   w.hess(0, 2) = w.hess(2, 0) = A * Zp * kx * c;
   w.hess(1, 2) = w.hess(2, 1) = A * Zp * ky * c;
-  w.hess(2, 2) = A * k_ * k_ * Z * sn;
+  w.hess(2, 2) = A * cp.k * cp.k * Z * sn;
   w.phi_zz = w.hess(2, 2);
+  return w;
+}
+
+WavePoint Waves::at(const Vec3& p, double t) const {
+  if (comps_.empty()) return WavePoint{};
+  WavePoint w = component_at(comps_[0], p, t);
+  for (size_t i = 1; i < comps_.size(); ++i) {
+    const WavePoint o = component_at(comps_[i], p, t);
+    w.phi += o.phi;
+    w.phi_t += o.phi_t;
+    w.phi_tt += o.phi_tt;
+    w.vel += o.vel;
+    w.vel_t += o.vel_t;
+    w.hess += o.hess;
+    w.phi_zz += o.phi_zz;
+  }
   return w;
 }
 

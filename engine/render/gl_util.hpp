@@ -36,6 +36,7 @@ class Program {
   void set(const char* name, const Mat4f& m);
   void set(const char* name, const Eigen::Matrix3f& m);
   void set_array(const char* name, const float* v, int n) { glUniform1fv(loc(name), n, v); }
+  void set_array4(const char* name, const float* v, int n) { glUniform4fv(loc(name), n, v); }
 
  private:
   GLuint id_ = 0;

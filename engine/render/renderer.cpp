@@ -30,7 +30,8 @@ RenderOptions RenderOptions::from_params(const Scenario& p, double hull_radius) 
 
 namespace {
 
-constexpr int kProfile = 48;  // must match shaders/common.glsl
+constexpr int kProfile = 48;   // must match shaders/common.glsl
+constexpr int kWaveMore = 127;  // further wave components drawn; must match shaders/common.glsl
 const Vec3 kTopside(0.80, 0.80, 0.76);
 const Vec3 kSunDir =
     Vec3(std::cos(45 * kDegToRad) * std::cos(-150 * kDegToRad),
@@ -197,16 +198,48 @@ struct Renderer::Impl {
   }
   ~Impl() { glDeleteVertexArrays(1, &empty_vao); }
 
+  // The first component in the scalar uniforms (a regular wave exactly as it always was), the
+  // further ones (the largest kWaveMore) in u_wave_c with w t - phase reduced in double.
+  static void set_waves(Program& p, const WaveDescriptor& w) {
+    if (w.components.empty()) {
+      p.set("u_wave_amp", 0.0);
+      p.set("u_wave_k", w.k);
+      p.set("u_wave_omega", w.omega);
+      p.set("u_wave_t", w.t);
+      p.set("u_wave_dir", w.direction);
+      p.set("u_wave_n", 0);
+      return;
+    }
+    const WaveDescriptor::Component& c0 = w.components[0];
+    p.set("u_wave_amp", c0.amplitude);
+    p.set("u_wave_k", c0.k);
+    p.set("u_wave_omega", c0.omega);
+    p.set("u_wave_t", c0.phase != 0 ? w.t - c0.phase / c0.omega : w.t);
+    p.set("u_wave_dir", c0.direction);
+    std::vector<const WaveDescriptor::Component*> more;
+    for (size_t i = 1; i < w.components.size(); ++i) more.push_back(&w.components[i]);
+    if (more.size() > static_cast<size_t>(kWaveMore)) {
+      std::stable_sort(more.begin(), more.end(),
+                       [](const auto* a, const auto* b) { return a->amplitude > b->amplitude; });
+      more.resize(kWaveMore);
+    }
+    std::vector<float> v;
+    for (const auto* c : more) {
+      const double ph = std::fmod(c->omega * w.t - c->phase, 2 * kPi);
+      v.insert(v.end(), {static_cast<float>(c->k * c->direction.x()),
+                         static_cast<float>(c->k * c->direction.y()), static_cast<float>(ph),
+                         static_cast<float>(c->amplitude)});
+    }
+    p.set("u_wave_n", static_cast<int>(more.size()));
+    if (!more.empty()) p.set_array4("u_wave_c[0]", v.data(), static_cast<int>(more.size()));
+  }
+
   void set_common(Program& p, const FrameSnapshot& s, const View& v, bool hull_clip) {
     p.use();
     p.set("u_eye", v.eye);
     p.set("u_sun_dir", kSunDir);
     p.set("u_fog_distance", std::max(90.0, 40.0 * (v.eye - v.target).norm()));
-    p.set("u_wave_amp", s.waves.amplitude);
-    p.set("u_wave_k", s.waves.k);
-    p.set("u_wave_omega", s.waves.omega);
-    p.set("u_wave_t", s.waves.t);
-    p.set("u_wave_dir", s.waves.direction);
+    set_waves(p, s.waves);
     p.set("u_hull_clip", hull_clip && s.hull ? 1 : 0);
     if (s.hull) {
       p.set("u_hull_rot_t",
@@ -335,10 +368,8 @@ struct Renderer::Impl {
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i) {
         const double x = nf.centre.x() - L + i * h, y = nf.centre.y() - L + j * h;
-        const double arg = s.waves.k * (s.waves.direction.x() * x + s.waves.direction.y() * y) -
-                           s.waves.omega * s.waves.t;
-        const double eta = s.waves.amplitude * std::cos(arg);
-        const Vec2 g = -s.waves.amplitude * s.waves.k * std::sin(arg) * s.waves.direction;
+        const double eta = s.waves.elevation(x, y);
+        const Vec2 g = s.waves.gradient(x, y);
         const Vec3 q(x, y, eta);
         p[static_cast<size_t>(j * n + i)] = q;
         push(nf.v, q);

@@ -16,7 +16,7 @@ void TimeseriesCsv::add(const Sample& s) {
   char buf[32];
   std::string line;
   for (const auto& c : sample_columns()) {
-    const int n = std::snprintf(buf, sizeof buf, "%.9g", c.get(s));
+    const int n = std::snprintf(buf, sizeof buf, "%.9g", c.get(s) + 0.0);  // + 0.0: no "-0"
     if (!line.empty()) line += ',';
     line.append(buf, static_cast<size_t>(n));
   }

@@ -17,14 +17,44 @@ struct SurfaceMesh {
   std::vector<std::array<int, 3>> triangles;
 };
 
-// Incident wave description: enough for the renderer to evaluate eta0 anywhere (horizon).
+// Incident wave description: enough for the renderer to evaluate eta0 anywhere (horizon): a list
+// of components eta = sum a_i cos(k_i d_i . x - w_i t + phase_i) (one for a regular wave), and
+// the reference wave (the regular wave, or an irregular sea's peak wave number, frequency and
+// mean direction, amplitude Hs / 2) that sizes the drawn grids and the colour scale.
 struct WaveDescriptor {
-  double amplitude = 0;  // already multiplied by the start ramp at this time
+  struct Component {
+    double amplitude = 0;  // already multiplied by the start ramp at this time
+    double k = 1, omega = 1;
+    Vec2 direction = Vec2(1, 0);
+    double phase = 0;
+    double arg(double x, double y, double t) const {
+      double a = k * (direction.x() * x + direction.y() * y) - omega * t;
+      if (phase != 0) a += phase;
+      return a;
+    }
+  };
+  std::vector<Component> components;
+  double amplitude = 0;  // reference amplitude, ramped
   double k = 1, omega = 1;
   Vec2 direction = Vec2(1, 0);
   double t = 0;
   double elevation(double x, double y) const {
-    return amplitude * std::cos(k * (direction.x() * x + direction.y() * y) - omega * t);
+    double e = 0;
+    for (size_t i = 0; i < components.size(); ++i) {
+      const Component& c = components[i];
+      const double v = c.amplitude * std::cos(c.arg(x, y, t));
+      e = i == 0 ? v : e + v;
+    }
+    return e;
+  }
+  Vec2 gradient(double x, double y) const {
+    Vec2 g = Vec2::Zero();
+    for (size_t i = 0; i < components.size(); ++i) {
+      const Component& c = components[i];
+      const Vec2 v = -c.amplitude * c.k * std::sin(c.arg(x, y, t)) * c.direction;
+      g = i == 0 ? v : Vec2(g + v);
+    }
+    return g;
   }
 };
 

@@ -134,3 +134,107 @@ TEST(FkModel, SnapshotCarriesWettedPanelsAndPressures) {
   }
   EXPECT_NEAR(area, 2 * kPi * 0.0625, 0.01 * 2 * kPi * 0.0625);  // wet hemisphere 2 pi a^2
 }
+
+namespace {
+
+// Welch estimate of the one-sided spectral density of x (sampled at fs): Hann-windowed segments
+// of n samples, half overlapping, periodograms by direct DFT, averaged. Bin j is at j fs / n.
+std::vector<double> welch(const std::vector<double>& x, double fs, int n) {
+  std::vector<double> w(static_cast<size_t>(n)), psd(static_cast<size_t>(n / 2 + 1), 0.0);
+  double u = 0;
+  for (int i = 0; i < n; ++i) {
+    w[static_cast<size_t>(i)] = 0.5 * (1 - std::cos(2 * kPi * i / n));
+    u += w[static_cast<size_t>(i)] * w[static_cast<size_t>(i)];
+  }
+  double mean = 0;
+  for (double v : x) mean += v;
+  mean /= static_cast<double>(x.size());
+  int segments = 0;
+  for (size_t s = 0; s + static_cast<size_t>(n) <= x.size(); s += static_cast<size_t>(n / 2)) {
+    ++segments;
+    for (int j = 0; j <= n / 2; ++j) {
+      double re = 0, im = 0;
+      for (int i = 0; i < n; ++i) {
+        const double v = (x[s + static_cast<size_t>(i)] - mean) * w[static_cast<size_t>(i)];
+        re += v * std::cos(2 * kPi * j * i / n);
+        im -= v * std::sin(2 * kPi * j * i / n);
+      }
+      psd[static_cast<size_t>(j)] += (j == 0 || j == n / 2 ? 1 : 2) * (re * re + im * im) / (fs * u);
+    }
+  }
+  for (double& p : psd) p /= segments;
+  return psd;
+}
+
+struct IrregularRun {
+  std::shared_ptr<const Model> model;
+  std::vector<double> t, eta_hull, eta_fixed, pitch;
+};
+
+// A JONSWAP sea on the Case I buoy (froude-krylov), over the ramp and one repeat period.
+IrregularRun irregular_run(std::int64_t seed, double length = 0) {
+  Scenario p = Scenario::load_file(std::string(BUOYSCOPE_SOURCE_DIR) +
+                                   "/assets/scenarios/default.toml");
+  p.set("waves.type", std::string("jonswap"));
+  p.set("waves.components", std::int64_t{40});
+  p.set("waves.tp", 1.0);  // fp = 1 Hz: the centre of a 0.2 Hz Welch bin
+  p.set("waves.seed", seed);
+  p.set("solver.steps_per_period", std::int64_t{30});
+  IrregularRun r;
+  r.model = std::make_shared<const Model>(Model::build(p, "test"));
+  const Model& m = *r.model;
+  const double t0 = m.waves.ramp_time(), t1 = t0 + (length > 0 ? length : m.sea.repeat_period);
+  Simulation sim(r.model);
+  sim.advance_to(t1, m.output_rate, [&](const Sample& s) {
+    if (s.t < t0 - 1e-9 || s.t >= t1 - 1e-9) return;
+    r.t.push_back(s.t);
+    r.eta_hull.push_back(s.wave_elevation);
+    r.eta_fixed.push_back(m.waves.elevation(0.0, 0.0, s.t));
+    r.pitch.push_back(s.euler.y());
+  });
+  return r;
+}
+
+double significant_height(const std::vector<double>& x) {
+  double mean = 0, var = 0;
+  for (double v : x) mean += v;
+  mean /= static_cast<double>(x.size());
+  for (double v : x) var += (v - mean) * (v - mean);
+  return 4 * std::sqrt(var / static_cast<double>(x.size()));
+}
+
+}  // namespace
+
+// The elevation over a long irregular froude-krylov run (the ramp and one repeat period, 16 s): Hs
+// within 3 % of waves.hs at a fixed point (5 % at the hull, which drifts 0.4 m and sees the sea
+// Doppler-shifted), the Welch spectrum peaking in the bin of 1/tp; the same seed gives the same
+// run, another seed another.
+TEST(FkModel, IrregularSeaHasTargetHsAndPeak) {
+  IrregularRun a = irregular_run(7);
+  const Model& m = *a.model;
+  ASSERT_EQ(m.waves.components().size(), 40u);
+  ASSERT_EQ(a.t.size(), 320u);  // 20 Hz over the repeat period (16 s)
+  const double hs = m.params.real("waves.hs"), fp = 1 / m.params.real("waves.tp");
+  const double hs_fixed = significant_height(a.eta_fixed), hs_hull = significant_height(a.eta_hull);
+  std::printf("Hs target %.4f m: fixed point %.5f m (%+.2f %%), at the hull %.5f m (%+.2f %%)\n",
+              hs, hs_fixed, 100 * (hs_fixed / hs - 1), hs_hull, 100 * (hs_hull / hs - 1));
+  EXPECT_NEAR(hs_fixed, hs, 0.03 * hs);
+  EXPECT_NEAR(hs_hull, hs, 0.05 * hs);
+  const double fs = m.output_rate;
+  const int n = 100;  // 5 s segments (5 of them): bins of 0.2 Hz
+  for (const auto* x : {&a.eta_fixed, &a.eta_hull}) {
+    const std::vector<double> psd = welch(*x, fs, n);
+    const size_t peak = static_cast<size_t>(std::max_element(psd.begin(), psd.end()) - psd.begin());
+    std::printf("Welch peak bin %zu (%.3f Hz), 1/tp = %.3f Hz\n", peak, peak * fs / n, fp);
+    EXPECT_EQ(peak, static_cast<size_t>(std::lround(fp * n / fs)));
+  }
+  const IrregularRun b = irregular_run(7, 3.0), c = irregular_run(8, 3.0);
+  a.pitch.resize(b.pitch.size());
+  a.eta_hull.resize(b.eta_hull.size());
+  EXPECT_EQ(a.pitch, b.pitch);
+  EXPECT_EQ(a.eta_hull, b.eta_hull);
+  ASSERT_EQ(c.pitch.size(), a.pitch.size());
+  double diff = 0;
+  for (size_t i = 0; i < a.pitch.size(); ++i) diff = std::max(diff, std::abs(a.pitch[i] - c.pitch[i]));
+  EXPECT_GT(diff, 0.01);
+}
