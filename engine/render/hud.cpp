@@ -53,7 +53,10 @@ void Hud::layout(const FrameSnapshot& s, int width, int height) {
                    ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoSavedSettings |
                    ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav);
   ImGui::Text("t        %8.2f s", s.t);
-  if (s.wave_frequency_hz > 0)
+  if (s.wave_frequency_hz > 0 && s.waves.components.size() > 1)  // irregular: Tp, Hs = 2 a_ref
+    ImGui::Text("sea      Tp %.2f s  Hs = %.1f mm", 1 / s.wave_frequency_hz,
+                2000 * s.wave_amplitude);
+  else if (s.wave_frequency_hz > 0)
     ImGui::Text("waves    %8.3f Hz  a = %.1f mm", s.wave_frequency_hz, 1000 * s.wave_amplitude);
   else
     ImGui::Text("waves        none");

@@ -113,3 +113,31 @@ TEST(Simulation, DrawnHullComesFromTheHullSectionForEveryModel) {
   ASSERT_TRUE(s.hull);
   EXPECT_GT(s.hull->triangles.size(), 2 * 16 * 9u);  // finer than the 16 x 9 panels
 }
+
+// An irregular directional sea with every hydro model: the run reproduces from a saved State,
+// the snapshot's wave descriptor is the model's incident field (the renderer draws the same sea
+// to the horizon), and a free-surface solution sits on the summed incident elevation.
+TEST(Simulation, IrregularSeaWorksWithEveryHydroModel) {
+  for (const auto& info : hydro_models()) {
+    SCOPED_TRACE(info.name);
+    Scenario p = coarse(info.name);
+    p.set("waves.type", std::string("jonswap"));
+    p.set("waves.components", std::int64_t{12});
+    p.set("waves.spreading", std::string("cos2s"));
+    p.set("waves.ramp_periods", 0.3);
+    const bool slow = info.name == "weak-scatterer";
+    expect_restore_bit_for_bit(p, slow ? 0.3 : 1.0, slow ? 0.5 : 2.0);
+    auto model = model_of(p);
+    ASSERT_EQ(model->waves.components().size(), 12u);
+    Simulation sim(model);
+    sim.advance_to(slow ? 0.4 : 2.0, 0, nullptr);
+    const double t = sim.time();
+    const FrameSnapshot s = sim.snapshot_at(t);
+    ASSERT_EQ(s.waves.components.size(), 12u);
+    for (const Vec2& x : {Vec2(0.3, -0.2), Vec2(-40.0, 25.0), Vec2(900.0, 0.0)})
+      EXPECT_NEAR(s.waves.elevation(x.x(), x.y()), model->waves.elevation(x.x(), x.y(), t), 1e-12);
+    for (const auto& n : s.free_surface.nodes)
+      ASSERT_NEAR(n.z(), model->waves.elevation(n.x(), n.y(), t), 1e-12);
+    EXPECT_TRUE(std::isfinite(sim.sample_at(t).position.norm()));
+  }
+}
