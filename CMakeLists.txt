@@ -37,3 +37,36 @@ endif()
 if(BUOYSCOPE_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()
+
+# Installation (cmake --install build --prefix P) and the Debian package (cd build && cpack -G
+# DEB): P/bin/buoyscope, the Python module in P/lib/python3/dist-packages (Debian's python3 path
+# under /usr), and the shipped files in P/share/buoyscope/ (scenarios, scripts, sweeps, shaders),
+# which the program finds relative to itself (engine/core/resources.hpp).
+include(GNUInstallDirs)
+install(TARGETS buoyscope RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(TARGET buoyscope_python)
+  install(TARGETS buoyscope_python LIBRARY DESTINATION lib/python3/dist-packages)
+endif()
+install(DIRECTORY assets/scenarios assets/scripts DESTINATION ${CMAKE_INSTALL_DATADIR}/buoyscope)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/assets/sweeps)
+  install(DIRECTORY assets/sweeps DESTINATION ${CMAKE_INSTALL_DATADIR}/buoyscope)
+endif()
+install(DIRECTORY shaders DESTINATION ${CMAKE_INSTALL_DATADIR}/buoyscope)
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
+set(CPACK_PACKAGE_NAME buoyscope)
+set(CPACK_PACKAGE_VENDOR "buoyscope")
+set(CPACK_PACKAGE_CONTACT "buoyscope maintainers <buoyscope@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
+    "explorer for a wave-energy buoy with an internal pendulum (simulator, renderer, Python)")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+# The shared libraries' packages come from dpkg-shlibdeps (dpkg-dev); Python's are named here:
+# the module needs numpy, `buoyscope plot` matplotlib, the real-window explorer a display.
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3 (>= 3.11), python3-numpy, python3-matplotlib")
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "ffmpeg, xvfb")
+set(CPACK_DEBIAN_COMPRESSION_TYPE gzip)
+include(CPack)

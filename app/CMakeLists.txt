@@ -14,9 +14,22 @@ foreach(lib buoyscope_render buoyscope_capture buoyscope_ui buoyscope_script)
     target_compile_definitions(buoyscope_cli PRIVATE HAVE_${def}=1)
   endif()
 endforeach()
-target_compile_definitions(buoyscope_cli PRIVATE BUOYSCOPE_SOURCE_DIR="${BUOYSCOPE_SOURCE_DIR}")
 
 add_executable(buoyscope main.cpp)
 target_compile_definitions(buoyscope PRIVATE BUOYSCOPE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(buoyscope PRIVATE buoyscope_cli buoyscope_warnings)
 set_target_properties(buoyscope PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# The shipped files beside the program, as an installed program finds them
+# (core/resources.hpp): BUILD/share/buoyscope/{scenarios,scripts,sweeps,shaders} link to the
+# source tree.
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/buoyscope)
+foreach(pair "scenarios;assets/scenarios" "scripts;assets/scripts" "sweeps;assets/sweeps"
+             "shaders;shaders")
+  list(GET pair 0 name)
+  list(GET pair 1 src)
+  if(EXISTS ${BUOYSCOPE_SOURCE_DIR}/${src})
+    file(CREATE_LINK ${BUOYSCOPE_SOURCE_DIR}/${src} ${CMAKE_BINARY_DIR}/share/buoyscope/${name}
+         SYMBOLIC)
+  endif()
+endforeach()

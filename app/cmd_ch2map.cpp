@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "core/resources.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "physics/ch2_study.hpp"
@@ -14,7 +15,8 @@ namespace {
 
 const char* kDescription =
     "Chapter 2 study (prescribed hull motion, linear-damper PTO). Default scenario:\n"
-    "assets/scenarios/prescribed-ch2.toml of the source tree. Writes DIR/power_map.csv\n"
+    "scenarios/prescribed-ch2.toml of buoyscope's shipped files (share/buoyscope beside the\n"
+    "program; assets/scenarios in the source tree). Writes DIR/power_map.csv\n"
     "(lag_deg,frequency_hz,mean_power_w; mean power = energy absorbed over the simulated N "
     "periods\n"
     "/ time) and DIR/bifurcation.csv (frequency_hz,initial_angle,period_index,eta7_dot: pendulum\n"
@@ -62,8 +64,8 @@ int run(Args& args) {
   opt.bif_transient = static_cast<int>(args.integer("--bif-transient", 0, 100000).value_or(60));
   if (opt.bif_transient >= opt.bif_periods)
     throw InputError("--bif-transient must be smaller than --bif-periods");
-  std::string scenario = args.optional_positional().value_or(
-      std::string(BUOYSCOPE_SOURCE_DIR) + "/assets/scenarios/prescribed-ch2.toml");
+  const auto given = args.optional_positional();
+  const std::string scenario = given ? *given : resource_path("scenarios/prescribed-ch2.toml");
   args.finish();
   for (double f : freqs)
     if (f <= 0) throw InputError("--freqs-hz: frequencies must be > 0");

@@ -75,7 +75,10 @@ int run(Args& args) {
       return rc;
     }
     if (!host->panel()->empty()) panel = *host->panel();
-    o.on_frame = [&host] { host->call_frame_callbacks(); };
+    o.on_frame = [&host]() -> std::optional<int> {
+      host->call_frame_callbacks();
+      return host->exit_requested();
+    };
     o.on_key = [&host](const std::string& k) { return host->call_key(k); };
     o.key_help = host->key_help();
   }

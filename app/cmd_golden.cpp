@@ -47,10 +47,14 @@ int run(Args& args) {
       continue;
     }
     if (r.missing)
-      std::cout << "MISSING " << r.name << ": no baseline (run `buoyscope golden update`)\n";
+      std::cout << "MISSING " << r.name << ": no baseline (run `buoyscope golden update`); "
+                << "rendered image: " << r.images_dir << "/actual.png\n";
+    else if (r.passed)
+      std::cout << "ok      " << r.name << ": " << r.result.summary() << "\n";
     else
-      std::cout << (r.passed ? "ok      " : "FAILED  ") << r.name << ": " << r.result.summary()
-                << "\n";
+      std::cout << "FAILED  " << r.name << ": " << r.result.summary() << "; images: "
+                << r.images_dir << "/" << (r.result.size_match ? "diff.png, " : "")
+                << "actual.png, baseline.png\n";
     if (!r.passed) ++failed;
   }
   if (mode == "update")

@@ -39,6 +39,7 @@ int run(Args& args) {
   auto start = args.number("--start", 0, 1e6);
   auto duration = args.number("--duration", 0, 1e6);
   const bool hud = args.flag("--hud"), no_hud = args.flag("--no-hud");
+  const ProgressMode pmode = progress_mode(args);
   std::string input = args.positional("SCENARIO or RUN_DIR");
   args.finish();
   if (video && no_video) throw InputError("--video and --no-video exclude each other");
@@ -113,7 +114,7 @@ int run(Args& args) {
   make_dir(job.out_dir);
   params.write_file(job.out_dir + "/render.resolved.toml");
   render::FrameRenderer renderer;
-  Progress progress("render", static_cast<double>(job.frame_count));
+  Progress progress("render", static_cast<double>(job.frame_count), pmode, "frames");
   capture::InterruptGuard guard;
   const auto res = capture::run_render_job(
       job, source, renderer, [&](long done, long) { progress.update(static_cast<double>(done)); });
@@ -152,7 +153,8 @@ Register reg(
       {"--duration", "T",
        "rendered span in seconds; default up to solver.duration (render.duration)"},
       {"--hud", "", "overlay with time, wave, clutch torque and power (render.hud = true)"},
-      {"--no-hud", "", "no overlay (render.hud = false)"}},
+      {"--no-hud", "", "no overlay (render.hud = false)"},
+      progress_option()},
      run});
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "physics/columns.hpp"
 #include "physics/simulation.hpp"
 #include "run/run.hpp"
+#include "run/vtk_export.hpp"
 #ifdef HAVE_BUOYSCOPE_CAPTURE
 #include "capture/run_record.hpp"  // --record
 #endif
@@ -29,9 +30,16 @@ std::string description() {
       "\n"
       "  summary.json            mean power (and the window used), energy absorbed, drift speed,\n"
       "                          pitch/heave amplitude, encounter frequency, Stokes drift, tracer\n"
-      "                          drift, wave power per metre, capture-width ratio, energy balance\n"
+      "                          drift, wave power per metre, capture width (m and ratio),\n"
+      "                          energy balance; for an irregular sea its Hs, Tp, Te, power and\n"
+      "                          repeat period\n"
+      "  timeseries.columns.csv  name, unit and description of every column\n"
       "  scenario.resolved.toml  every parameter; loading it reproduces the run exactly\n"
-      "  frames.bsrec            with --record: the frame snapshots at render.fps\n";
+      "  frames.bsrec            with --record: the frame snapshots at render.fps\n"
+      "  vtk/run.pvd, vtk/*.vtp  with --export vtk: the frames for ParaView\n"
+      "wave_elevation is the incident sea at the hull's current x, y (it moves with the hull).\n"
+      "A mesh hull starts at the calm-water equilibrium unless initial.position is given.\n"
+      "An analysis window too short to trust its mean is flagged (window_warning).\n";
   return d;
 }
 
@@ -40,6 +48,9 @@ int run(Args& args) {
   auto out = args.value("--out");
   auto duration = args.number("--duration", 0.0, 1e6);
   const bool record = args.flag("--record");  // render layer: frames.bsrec
+  const ProgressMode pmode = progress_mode(args);
+  const auto exports = args.values("--export");
+  const auto export_rate = args.number("--export-rate", 1e-6, 1e5);
   std::string scenario = args.positional("SCENARIO");
   args.finish();
 
@@ -47,9 +58,22 @@ int run(Args& args) {
   if (duration) params.set("solver.duration", *duration, "--duration");
   if (out) params.set("output.dir", *out, "--out");
   run::RunOptions opt;
+  for (const auto& e : exports) {
+    if (e == "vtk")
+      opt.sinks.push_back(run::vtk_sink(export_rate.value_or(0.0)));
+    else
+      throw InputError("--export " + e + ": unknown format (vtk)");
+  }
+  if (export_rate && exports.empty()) throw InputError("--export-rate needs --export vtk");
   std::unique_ptr<Progress> progress;
+  auto note_start = [](const Model& m) {
+    if (m.init_at_equilibrium)
+      std::cerr << "buoyscope simulate: initial.position: calm-water equilibrium, z = "
+                << short_number(m.init_position.z()) << " m\n";
+  };
   opt.on_model = [&](const Model& m) {
-    progress = std::make_unique<Progress>("simulate", m.duration);
+    note_start(m);
+    progress = std::make_unique<Progress>("simulate", m.duration, pmode);
   };
   opt.progress = [&](double t) { progress->update(t); };
   // --record (render layer): the recorder advances with the same steps and samples and stores
@@ -58,7 +82,8 @@ int run(Args& args) {
   std::unique_ptr<capture::RunRecorder> recorder;
   if (record) {
     opt.on_model = [&](const Model& m) {
-      progress = std::make_unique<Progress>("simulate", m.duration);
+      note_start(m);
+      progress = std::make_unique<Progress>("simulate", m.duration, pmode);
       recorder = std::make_unique<capture::RunRecorder>(m.output_dir, params.real("render.fps"));
     };
     opt.advance = [&](Simulation& sim, double t_end, double rate,
@@ -73,8 +98,11 @@ int run(Args& args) {
   const run::RunResult r = run::run_scenario(params, scenario, opt);
   progress->finish();
   std::cout << r.summary_json;
-  std::cerr << "wrote " << r.dir << "/timeseries.csv, summary.json, scenario.resolved.toml";
+  for (const auto& w : r.warnings) std::cerr << "buoyscope simulate: warning: " << w << "\n";
+  std::cerr << "wrote " << r.dir
+            << "/timeseries.csv, timeseries.columns.csv, summary.json, scenario.resolved.toml";
   if (record) std::cerr << ", frames.bsrec";
+  if (!exports.empty()) std::cerr << ", vtk/run.pvd";
   std::cerr << "\n";
   return 0;
 }
@@ -88,7 +116,16 @@ Register reg({"simulate",
                {"--duration", "T", "simulated time in seconds (overrides solver.duration)"},
                {"--record", "",
                 "also store frames.bsrec: the frame snapshots at render.fps, so that `buoyscope "
-                "render DIR` re-renders the run without simulating again"}},
+                "render DIR` re-renders the run without simulating again"},
+               {"--export", "FORMAT",
+                "also write the frames for ParaView: vtk = RUN_DIR/vtk/*.vtp (hull, wetted panels "
+                "with pressure, pendulum, free surface with elevation and source strength) and "
+                "RUN_DIR/vtk/run.pvd (open it in ParaView)",
+                true},
+               {"--export-rate", "HZ",
+                "frames per second of simulated time for --export (default output.rate_hz; a "
+                "divisor of it: every n-th output sample)"},
+               progress_option()},
               run});
 
 }  // namespace

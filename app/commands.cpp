@@ -213,17 +213,47 @@ static double now_s() {
   return duration<double>(steady_clock::now().time_since_epoch()).count();
 }
 
-Progress::Progress(std::string label, double total)
-    : label_(std::move(label)), total_(total), tty_(isatty(STDERR_FILENO)), start_(now_s()) {}
+Option progress_option() {
+  return {"--progress", "MODE",
+          "auto (default: a bar on a terminal, else a line every 10 %), bar, plain or none"};
+}
+
+ProgressMode progress_mode(Args& args) {
+  const auto v = args.value("--progress");
+  if (!v || *v == "auto") return ProgressMode::Auto;
+  if (*v == "bar") return ProgressMode::Bar;
+  if (*v == "plain") return ProgressMode::Plain;
+  if (*v == "none") return ProgressMode::None;
+  throw InputError("--progress " + *v + ": expected auto, bar, plain or none");
+}
+
+Progress::Progress(std::string label, double total, ProgressMode mode, std::string unit)
+    : label_(std::move(label)),
+      unit_(std::move(unit)),
+      total_(total),
+      mode_(mode == ProgressMode::Auto
+                ? (isatty(STDERR_FILENO) ? ProgressMode::Bar : ProgressMode::Plain)
+                : mode),
+      start_(now_s()) {}
 
 void Progress::update(double done) {
-  if (!tty_ || total_ <= 0) return;
+  if (mode_ == ProgressMode::None || total_ <= 0) return;
   const double t = now_s();
-  if (t - last_ < 0.1 && done < total_) return;
-  last_ = t;
   const double f = std::clamp(done / total_, 0.0, 1.0);
   const double el = t - start_;
   const double eta = f > 1e-6 ? el * (1 - f) / f : 0.0;
+  if (mode_ == ProgressMode::Plain) {
+    const int decile = static_cast<int>(std::floor(f * 10 + 1e-9));
+    if (decile <= printed_decile_) return;
+    printed_decile_ = decile;
+    std::fprintf(stderr, "%s: %3d%% (%s of %s %s, elapsed %.1f s, ETA %.1f s)\n", label_.c_str(),
+                 10 * decile, short_number(std::min(done, total_)).c_str(),
+                 short_number(total_).c_str(), unit_.c_str(), el, eta);
+    std::fflush(stderr);
+    return;
+  }
+  if (t - last_ < 0.1 && done < total_) return;
+  last_ = t;
   const int width = 30, fill = static_cast<int>(f * width);
   std::string bar(fill, '#');
   bar += std::string(width - fill, '.');
@@ -233,9 +263,9 @@ void Progress::update(double done) {
 }
 
 void Progress::finish() {
-  if (!tty_) return;
+  if (mode_ == ProgressMode::None) return;
   update(total_);
-  std::fprintf(stderr, "\n");
+  if (mode_ == ProgressMode::Bar) std::fprintf(stderr, "\n");
 }
 
 }  // namespace bs::app

@@ -82,19 +82,27 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
 // Make a folder (and parents); throws InputError naming it.
 void make_dir(const std::string& dir);
 
-// Progress bar with ETA on a terminal (stderr), silent otherwise.
+// Progress on stderr: "bar" redraws a bar with the ETA in place (a terminal), "plain" prints a
+// line at every 10 % (logs, pipes, batch jobs), "none" is silent; "auto" is "bar" on a terminal
+// and "plain" otherwise.
+enum class ProgressMode { Auto, Bar, Plain, None };
+Option progress_option();                 // --progress auto|bar|plain|none
+ProgressMode progress_mode(Args& args);  // reads --progress (InputError for another word)
+
 class Progress {
  public:
-  Progress(std::string label, double total);
+  Progress(std::string label, double total, ProgressMode mode = ProgressMode::Auto,
+           std::string unit = "s");
   void update(double done);
   void finish();
 
  private:
-  std::string label_;
+  std::string label_, unit_;
   double total_;
-  bool tty_;
+  ProgressMode mode_;
   double start_;
   double last_ = -1;
+  int printed_decile_ = 0;
 };
 
 }  // namespace bs::app

@@ -170,6 +170,7 @@ class WeakScattererModel final : public HydroModel {
       fs.sources.push_back(fs.nodes.back() + Vec3(0, 0, g.desing(i)));
       fs.disturbance_eta.push_back(y[i]);
       fs.disturbance_phi.push_back(y[N + i]);
+      fs.source_strength.push_back(bim_->source_strength(id[i]));
     }
     for (const auto& c : g.cells()) {
       const int a = id[c[0]], b = id[c[1]], cc = id[c[2]], d = id[c[3]];

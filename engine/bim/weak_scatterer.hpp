@@ -162,6 +162,11 @@ class WeakScatterer {
   int unknowns() const { return nf_ + nb_; }
   const MatX& influence() const { return A_; }  // matrix of the last evaluation
   int active_nodes() const { return nf_; }
+  // Source strength (memory + impulsive parts) of active free-surface node j in the last
+  // evaluation (0 before the first).
+  double source_strength(int j) const {
+    return X_.rows() == nf_ + nb_ && X_.cols() >= 2 && j < nf_ ? X_(j, 0) + X_(j, 1) : 0.0;
+  }
   bool active(int node) const { return active_[node] != 0; }
 
  private:

@@ -133,6 +133,7 @@ std::vector<GoldenOutcome> run_golden(const GoldenList& list, const std::string&
       o.missing = !fs::exists(baseline);
       o.result = compare_and_report(img, baseline, out_root + "/" + shot.name, shot.tolerance);
       o.passed = !o.missing && o.result.passed;
+      if (!o.passed) o.images_dir = out_root + "/" + shot.name;
     }
     out.push_back(std::move(o));
   }

@@ -47,6 +47,7 @@ struct GoldenOutcome {
   std::string name;
   bool passed = false, missing = false;
   CompareResult result;
+  std::string images_dir;  // a failed (or missing) case's actual/diff/baseline PNGs are here
 };
 
 // Render one shot (simulating its scenario up to its time).

@@ -27,7 +27,7 @@ void declare_core_params(ParamTable& t) {
   real(t, "waves.tp", "s", 1.1, 0.05, 100.0, "peak period (spectra)");
   real(t, "waves.gamma", "", 3.3, 1.0, 20.0, "JONSWAP peak enhancement factor (1 = PM)");
   integer(t, "waves.components", 100, 1, 5000, "number of wave components (spectra)");
-  integer(t, "waves.seed", 1, 0, 4611686018427387904LL,
+  integer(t, "waves.seed", 1, 0, 4294967295LL,
           "random phases (and spreading directions) seed; the same seed gives the same sea");
   choice(t, "waves.discretization", "equal-frequency", {"equal-frequency", "equal-energy"},
          "component frequencies: a common spacing df (the record repeats after 1/df) or equal "
@@ -81,7 +81,11 @@ void declare_core_params(ParamTable& t) {
   real(t, "external.mooring_damping", "N s/m", 0.0, 0.0, 1e9,
        "soft horizontal mooring: damping of the body origin's horizontal velocity");
 
-  vec(t, "initial.position", "m", {0, 0, 0}, -1e6, 1e6, "body origin position (inertial)");
+  vec_or_word(t, "initial.position", "m", 3, {"auto", "equilibrium"}, -1e6, 1e6,
+              "body origin position (inertial) [x, y, z]; \"equilibrium\": x = y = 0 and the "
+              "calm-water equilibrium heave at the initial orientation, computed before the run; "
+              "\"auto\": equilibrium for a mesh hull, [0, 0, 0] for the hemisphere (whose "
+              "default masses float it at z = 0)");
   vec(t, "initial.euler_deg", "deg", {0, 0, 0}, -360, 360, "roll, pitch, yaw (3-2-1)");
   vec(t, "initial.velocity", "m/s", {0, 0, 0}, -1e4, 1e4, "body-frame velocity u, v, w");
   vec(t, "initial.angular_velocity", "rad/s", {0, 0, 0}, -1e4, 1e4,

@@ -78,6 +78,23 @@ inline void vec(ParamTable& t, const std::string& key, const std::string& unit,
   t.add(std::move(s));
 }
 
+// Either `length` numbers in [min, max] or one of `words`; the default is words[0].
+inline void vec_or_word(ParamTable& t, const std::string& key, const std::string& unit, int length,
+                        std::vector<std::string> words, double min, double max,
+                        const std::string& help) {
+  ParamSpec s;
+  s.key = key;
+  s.kind = ParamKind::VecOrWord;
+  s.unit = unit;
+  s.length = length;
+  s.def = words.at(0);
+  s.choices = std::move(words);
+  s.min = min;
+  s.max = max;
+  s.help = help;
+  t.add(std::move(s));
+}
+
 inline void mat3(ParamTable& t, const std::string& key, const std::string& unit,
                  std::vector<double> def, double min, double max, const std::string& help) {
   ParamSpec s;

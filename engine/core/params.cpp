@@ -28,10 +28,20 @@ std::string fmt_real(double v) {
   return s;
 }
 
+// A number in a message, as a person writes it: 0, 1000000, 0.032, 1e-06, 2.5e+09.
+std::string fmt_msg(double v) {
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  if (std::isnan(v)) return "nan";
+  if (v == 0) return "0";
+  if (std::abs(v) < 1e7 && v == std::round(v)) return std::to_string(static_cast<long long>(v));
+  char buf[64];
+  auto res = std::to_chars(buf, buf + sizeof buf, v);  // shortest round-trip form
+  return std::string(buf, res.ptr);
+}
 std::string fmt_limit(double v) {
   if (v <= -1e299) return "-inf";
   if (v >= 1e299) return "inf";
-  return fmt_real(v);
+  return fmt_msg(v);
 }
 
 size_t edit_distance(const std::string& a, const std::string& b) {
@@ -66,6 +76,8 @@ const char* kind_name(ParamKind k) {
       return "a 3x3 array of numbers";
     case ParamKind::Depth:
       return "\"infinite\" or a number";
+    case ParamKind::VecOrWord:
+      return "an array of numbers or one of the listed words";
   }
   return "?";
 }
@@ -106,6 +118,9 @@ ParamValue convert(const ParamSpec& spec, const toml::node& node, const std::str
     case ParamKind::Text:
       if (!node.is_string()) throw type_error();
       return std::string(node.as_string()->get());
+    case ParamKind::VecOrWord:
+      if (node.is_string()) return std::string(node.as_string()->get());
+      [[fallthrough]];
     case ParamKind::Vec: {
       const toml::array* arr = node.as_array();
       if (!arr || static_cast<int>(arr->size()) != spec.length) throw type_error();
@@ -134,7 +149,7 @@ void validate(const ParamSpec& spec, const ParamValue& v, const std::string& loc
                       " is out of range; allowed: " + spec.range_text());
   };
   auto check = [&](double x) {
-    if (std::isnan(x) || x < spec.min || x > spec.max) throw range_error(fmt_real(x));
+    if (std::isnan(x) || x < spec.min || x > spec.max) throw range_error(fmt_msg(x));
   };
   switch (spec.kind) {
     case ParamKind::Real:
@@ -157,6 +172,13 @@ void validate(const ParamSpec& spec, const ParamValue& v, const std::string& loc
         throw range_error("\"" + s + "\"");
       break;
     }
+    case ParamKind::VecOrWord:
+      if (const auto* w = std::get_if<std::string>(&v)) {
+        if (std::find(spec.choices.begin(), spec.choices.end(), *w) == spec.choices.end())
+          throw range_error("\"" + *w + "\"");
+        break;
+      }
+      [[fallthrough]];
     case ParamKind::Vec:
     case ParamKind::Mat3:
       for (double x : std::get<std::vector<double>>(v)) check(x);
@@ -225,6 +247,12 @@ std::string ParamSpec::range_text() const {
              fmt_limit(max) + "]" + u;
     case ParamKind::Mat3:
       return "3x3 numbers, each in [" + fmt_limit(min) + ", " + fmt_limit(max) + "]" + u;
+    case ParamKind::VecOrWord: {
+      std::string s;
+      for (size_t i = 0; i < choices.size(); ++i) s += (i ? ", \"" : "\"") + choices[i] + "\"";
+      return s + " or " + std::to_string(length) + " numbers, each in [" + fmt_limit(min) + ", " +
+             fmt_limit(max) + "]" + u;
+    }
   }
   return "";
 }
@@ -354,7 +382,7 @@ void Scenario::apply_override(const std::string& assignment) {
     doc = toml::parse(std::string_view(doc_text), std::string_view("--set"));
   } catch (const toml::parse_error&) {
     bool stringy = spec->kind == ParamKind::Choice || spec->kind == ParamKind::Text ||
-                   spec->kind == ParamKind::Depth;
+                   spec->kind == ParamKind::Depth || spec->kind == ParamKind::VecOrWord;
     if (!stringy || val.empty() || val.find_first_of("\"'\n") != std::string::npos)
       throw InputError(
           loc + ": value is not valid TOML (strings need quotes); allowed: " + spec->range_text());
@@ -371,10 +399,12 @@ void Scenario::set(const std::string& key, const ParamValue& v, const std::strin
   if ((spec.kind == ParamKind::Real || spec.kind == ParamKind::Depth) &&
       std::holds_alternative<std::int64_t>(v))
     val = static_cast<double>(std::get<std::int64_t>(v));
-  if (val.index() != spec.def.index())
+  const bool numbers = std::holds_alternative<std::vector<double>>(val);
+  if (val.index() != spec.def.index() &&
+      !(spec.kind == ParamKind::VecOrWord && (numbers || std::holds_alternative<std::string>(val))))
     throw InputError(origin + ": " + key + " must be " + kind_name(spec.kind) + " (" +
                      spec.range_text() + ")");
-  if (spec.kind == ParamKind::Vec &&
+  if ((spec.kind == ParamKind::Vec || (spec.kind == ParamKind::VecOrWord && numbers)) &&
       static_cast<int>(std::get<std::vector<double>>(val).size()) != spec.length)
     throw InputError(origin + ": " + key + " needs " + std::to_string(spec.length) + " numbers");
   if (spec.kind == ParamKind::Mat3 && std::get<std::vector<double>>(val).size() != 9)
@@ -415,6 +445,10 @@ const std::string& Scenario::text(const std::string& key) const {
 const std::vector<double>& Scenario::vec(const std::string& key) const {
   return std::get<std::vector<double>>(value(key));
 }
+std::string Scenario::word(const std::string& key) const {
+  const auto* w = std::get_if<std::string>(&value(key));
+  return w ? *w : std::string();
+}
 std::string Scenario::origin(const std::string& key) const {
   return origins_.at(key);
 }
@@ -442,6 +476,15 @@ std::string Scenario::format_value(const ParamSpec& spec, const ParamValue& v) {
     case ParamKind::Bool:
       o << (std::get<bool>(v) ? "true" : "false");
       break;
+    case ParamKind::VecOrWord:
+      if (std::holds_alternative<std::vector<double>>(v)) {
+        const auto& a = std::get<std::vector<double>>(v);
+        o << "[";
+        for (size_t i = 0; i < a.size(); ++i) o << (i ? ", " : "") << fmt_real(a[i]);
+        o << "]";
+        break;
+      }
+      [[fallthrough]];
     case ParamKind::Choice:
     case ParamKind::Text: {
       o << '"';

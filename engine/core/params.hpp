@@ -21,10 +21,12 @@ enum class ParamKind {
   Vec,     // array of `length` reals, each within [min, max]
   Mat3,    // 3x3 array of reals
   Depth,   // "infinite" or a real within [min, max]
+  VecOrWord,  // a Vec as above, or one of the words in `choices` (initial.position = "auto")
 };
 
 // double for Real/Depth (+inf = "infinite"), int64 for Int, bool, string for Choice/Text,
-// vector<double> for Vec (length n) and Mat3 (row-major, 9 values).
+// vector<double> for Vec (length n) and Mat3 (row-major, 9 values); VecOrWord holds a string
+// (one of its choices) or a vector<double>.
 using ParamValue = std::variant<double, std::int64_t, bool, std::string, std::vector<double>>;
 
 struct ParamSpec {
@@ -34,8 +36,8 @@ struct ParamSpec {
   ParamValue def;
   double min = -1e300;
   double max = 1e300;
-  std::vector<std::string> choices;  // Choice only
-  int length = 0;                    // Vec only
+  std::vector<std::string> choices;  // Choice, VecOrWord (its words)
+  int length = 0;                    // Vec, VecOrWord
   std::string help;
 
   std::string section() const;  // everything before the last '.'
@@ -107,6 +109,8 @@ class Scenario {
   bool flag(const std::string& key) const;
   const std::string& text(const std::string& key) const;
   const std::vector<double>& vec(const std::string& key) const;
+  // A VecOrWord parameter's word ("" when it holds numbers).
+  std::string word(const std::string& key) const;
   const ParamValue& value(const std::string& key) const;
   std::string origin(const std::string& key) const;
   bool is_default(const std::string& key) const;

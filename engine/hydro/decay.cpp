@@ -81,11 +81,13 @@ DecayRun run_decay(const Scenario& scenario, const std::string& source, DecayMod
           "decay");
   }
   p.set("pendulum.initial_rate", 0.0, "decay");
-  auto pos = p.vec("initial.position");
   auto eul = p.vec("initial.euler_deg");
   DecayRun run;
   double eq = 0;
   auto model0 = Model::build(p, source);
+  // The resolved start (initial.position may be "auto" or "equilibrium").
+  std::vector<double> pos = {model0.init_position.x(), model0.init_position.y(),
+                             model0.init_position.z()};
   if (mode == DecayMode::Heave) {
     const geom::PanelMesh& hull = model0.hull.geometry->mesh;
     Mat3 R = quat_from_euler(eul[0] * kDegToRad, eul[1] * kDegToRad, eul[2] * kDegToRad)

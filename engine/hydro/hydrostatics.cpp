@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "physics/model.hpp"
 
 namespace bs::hydro {
 
@@ -100,6 +101,13 @@ Equilibrium equilibrium_heave(const geom::PanelMesh& hull, const Mat3& R, const 
   e.heave = z;
   e.draft = -(zmin + z);
   return e;
+}
+
+double model_equilibrium_heave(const Model& m) {
+  const Vec3& e = m.init_euler;
+  const Mat3 R = quat_from_euler(e.x(), e.y(), e.z()).toRotationMatrix();
+  const Vec3 X(m.init_position.x(), m.init_position.y(), 0.0);
+  return equilibrium_heave(m.hull.geometry->mesh, R, X, m.rho, m.total_mass()).heave;
 }
 
 }  // namespace bs::hydro

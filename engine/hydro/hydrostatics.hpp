@@ -13,6 +13,10 @@
 #include "geometry/panels.hpp"
 #include "hydro/clip.hpp"
 
+namespace bs {
+struct Model;
+}
+
 namespace bs::hydro {
 
 struct Hydrostatics {
@@ -37,5 +41,8 @@ struct Equilibrium {
 };
 Equilibrium equilibrium_heave(const geom::PanelMesh& hull_body, const Mat3& R, const Vec3& position,
                               double rho, double mass);
+// The same for a model: its hull, initial orientation and x, y, water density and total mass
+// (HydroModelInfo::equilibrium_heave of the panel models).
+double model_equilibrium_heave(const Model& m);
 
 }  // namespace bs::hydro

@@ -246,6 +246,10 @@ std::string RunAnalysis::json() const {
   o << "  \"capture_width_m\": " << num(pw > 0 ? P / pw : 0.0) << ",\n";
   if (m.waves.irregular()) o << sea_state_json(m, num);
   o << "  \"hull_diameter_m\": " << num(diameter) << ",\n";
+  o << "  \"initial_position_m\": [" << num(m.init_position.x()) << ", "
+    << num(m.init_position.y()) << ", " << num(m.init_position.z())
+    << "], \"initial_position_is_equilibrium\": " << (m.init_at_equilibrium ? "true" : "false")
+    << ",\n";
   // Over the whole run: dE_mech = W_hydro + W_ext - E_pto, W_hydro = pressure work (hydrostatic,
   // incident, disturbance, impulsive) + damping work (linear damping matrix and viscous drag,
   // <= 0: dissipated).

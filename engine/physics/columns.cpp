@@ -32,7 +32,10 @@ const std::vector<Column>& sample_columns() {
        [](S s) { return s.pto_power; }},
       {"energy_absorbed", "J", "energy absorbed by the PTO since t = 0",
        [](S s) { return s.energy_absorbed; }},
-      {"wave_elevation", "m", "incident wave elevation at the body origin's horizontal position",
+      {"wave_elevation", "m",
+       "incident wave elevation eta0 at the hull's current horizontal position (x, y of the body "
+       "origin, moving with the hull; the undisturbed incident sea, no radiated or diffracted "
+       "waves)",
        [](S s) { return s.wave_elevation; }},
       {"work_external", "J", "work done on the hull by the external load since t = 0",
        [](S s) { return s.work_external; }},

@@ -28,6 +28,10 @@ struct HydroModelInfo {
   int params_rank = 100;  // rank of that group (params.hpp)
   // Builds the model for a run; throws InputError for a scenario it cannot run.
   std::function<std::unique_ptr<HydroModel>(const Model&)> make;
+  // The body-origin heave at which the hull floats in calm water at the model's initial
+  // orientation and x, y (initial.position = "equilibrium"); null: no equilibrium (no
+  // restoring force).
+  double (*equilibrium_heave)(const Model&) = nullptr;
 };
 
 // Register a model (static initialization, before the parameter table is first used).

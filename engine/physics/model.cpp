@@ -2,6 +2,7 @@
 #include "physics/model.hpp"
 
 #include "core/error.hpp"
+#include "physics/hydro_registry.hpp"
 
 namespace bs {
 
@@ -144,7 +145,8 @@ Model Model::build(const Scenario& p, const std::string& source, const Model* pr
                      ": hydro.model = \"prescribed\" integrates only the pendulum; "
                      "set pendulum.enabled = true");
 
-  m.init_position = v3(p.vec("initial.position"));
+  const std::string position_word = p.word("initial.position");
+  if (position_word.empty()) m.init_position = v3(p.vec("initial.position"));
   m.external.anchor = m.init_position.head<2>();
   m.init_euler = v3(p.vec("initial.euler_deg")) * kDegToRad;
   m.init_velocity = v3(p.vec("initial.velocity"));
@@ -159,6 +161,21 @@ Model Model::build(const Scenario& p, const std::string& source, const Model* pr
   m.integrator = p.text("solver.integrator") == "rk4" ? Integrator::RK4 : Integrator::AB4;
   m.output_dir = p.text("output.dir");
   m.output_rate = p.real("output.rate_hz");
+
+  // initial.position = "equilibrium" (or "auto" with a mesh hull): the calm-water equilibrium
+  // heave at the initial orientation, from the hydro model's hydrostatics.
+  if (position_word == "equilibrium" || (position_word == "auto" && m.hull.shape == "mesh")) {
+    const HydroModelInfo* info = find_hydro_model(m.hydro_model);
+    if (info && info->equilibrium_heave) {
+      m.init_position = Vec3::Zero();
+      m.init_position.z() = info->equilibrium_heave(m);
+      m.init_at_equilibrium = true;
+    } else if (position_word == "equilibrium") {
+      throw InputError(source + ": initial.position = \"equilibrium\" needs a hydro model with a "
+                       "restoring force; hydro.model = \"" + m.hydro_model +
+                       "\" has none (give initial.position = [x, y, z])");
+    }
+  }
 
   m.marker_count = static_cast<int>(p.integer("markers.count"));
   m.marker_spacing = p.real("markers.spacing");

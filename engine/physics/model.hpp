@@ -81,6 +81,7 @@ struct Model {
   // Initial state.
   Vec3 init_position = Vec3::Zero(), init_euler = Vec3::Zero(), init_velocity = Vec3::Zero(),
        init_angular_velocity = Vec3::Zero();
+  bool init_at_equilibrium = false;  // init_position.z is the computed equilibrium heave
   // Solver and output.
   double duration = 0, dt = 0, output_rate = 20;
   Integrator integrator = Integrator::AB4;

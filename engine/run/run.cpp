@@ -8,6 +8,7 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "run/timeseries_csv.hpp"
+#include "run/wave_components_csv.hpp"
 
 namespace bs::run {
 
@@ -43,7 +44,9 @@ RunResult run_scenario(const Scenario& params, const std::string& source,
   analysis.set_load_parts(sim.load_parts());
   std::vector<std::unique_ptr<SampleSink>> sinks;
   sinks.push_back(std::make_unique<TimeseriesCsv>(result.dir + "/timeseries.csv"));
+  sinks.push_back(std::make_unique<WaveComponentsCsv>(result.dir + "/wave_components.csv"));
   for (const auto& make : options.sinks) sinks.push_back(make(*model, result.dir));
+  for (auto& k : sinks) k->attach(sim);
   auto on_sample = [&](const Sample& s) {
     check_finite(s, source);
     for (auto& k : sinks) k->add(s);
@@ -65,6 +68,7 @@ RunResult run_scenario(const Scenario& params, const std::string& source,
   if (options.on_complete) options.on_complete();
   for (auto& k : sinks) k->finish(*model, analysis);
   result.summary_json = analysis.json();
+  if (!win.warning.empty()) result.warnings.push_back(win.warning);
   write_file_atomic(result.dir + "/summary.json", result.summary_json);
   params.write_file(result.dir + "/scenario.resolved.toml");
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();

@@ -26,6 +26,9 @@ class SampleSink {
   virtual ~SampleSink() = default;
   virtual void add(const Sample& s) = 0;
   virtual void finish(const Model& model, const RunAnalysis& analysis) = 0;
+  // The run's simulation, before the first sample: a frame format takes
+  // sim.snapshot_at(sample.t) in add() (the sample time lies inside the last step then).
+  virtual void attach(const Simulation& /*sim*/) {}
 };
 
 // Makes a sink for a run in `dir`.
@@ -49,6 +52,7 @@ struct RunOptions {
 struct RunResult {
   std::string dir;
   std::string summary_json;
+  std::vector<std::string> warnings;  // e.g. an analysis window too short to trust its mean
   double wall_s = 0;
 };
 

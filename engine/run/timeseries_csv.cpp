@@ -7,7 +7,7 @@
 
 namespace bs::run {
 
-TimeseriesCsv::TimeseriesCsv(const std::string& path) : file_(path) {
+TimeseriesCsv::TimeseriesCsv(const std::string& path) : path_(path), file_(path) {
   const std::string h = column_header() + "\n";
   file_.write(h.data(), h.size());
 }
@@ -22,6 +22,29 @@ void TimeseriesCsv::add(const Sample& s) {
   }
   line += '\n';
   file_.write(line.data(), line.size());
+}
+
+}  // namespace bs::run
+
+namespace bs::run {
+
+std::string TimeseriesCsv::column_description() {
+  auto field = [](const std::string& x) {
+    std::string q = "\"";
+    for (char c : x) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return q + "\"";
+  };
+  std::string t = "name,unit,description\n";
+  for (const auto& c : sample_columns())
+    t += std::string(c.name) + "," + field(c.unit) + "," + field(c.description) + "\n";
+  return t;
+}
+
+void TimeseriesCsv::finish(const Model&, const RunAnalysis&) {
+  std::string base = path_;
+  if (base.size() > 4 && base.compare(base.size() - 4, 4, ".csv") == 0) base.resize(base.size() - 4);
+  write_file_atomic(base + ".columns.csv", column_description());
+  file_.commit();
 }
 
 }  // namespace bs::run

@@ -1,5 +1,6 @@
 // timeseries.csv: one row per sample with the columns of physics/columns.hpp (%.9g), streamed to
-// a temporary file and renamed when the run completes.
+// a temporary file and renamed when the run completes; beside it timeseries.columns.csv, the
+// column description (name, unit, description: RFC 4180 CSV, the same table).
 #pragma once
 
 #include <string>
@@ -13,9 +14,13 @@ class TimeseriesCsv final : public SampleSink {
  public:
   explicit TimeseriesCsv(const std::string& path);
   void add(const Sample& s) override;
-  void finish(const Model&, const RunAnalysis&) override { file_.commit(); }
+  void finish(const Model&, const RunAnalysis&) override;
+
+  // The column description file's text.
+  static std::string column_description();
 
  private:
+  std::string path_;
   AtomicFile file_;
 };
 

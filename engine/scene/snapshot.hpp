@@ -66,6 +66,7 @@ struct FreeSurfaceSnapshot {
   std::vector<Vec3> sources;            // desingularized source points (inertial)
   std::vector<double> disturbance_eta;  // disturbance elevation at the nodes
   std::vector<double> disturbance_phi;  // disturbance potential at the nodes
+  std::vector<double> source_strength;  // strength of each node's source (m/s; may be empty)
   std::vector<std::array<int, 3>> triangles;  // connectivity of nodes (for drawing)
 };
 

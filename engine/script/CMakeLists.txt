@@ -25,23 +25,23 @@ if(TARGET buoyscope_render AND TARGET buoyscope_capture AND TARGET buoyscope_ui_
 endif()
 
 add_library(buoyscope_script_bindings OBJECT bindings.cpp convert.cpp scenario_bindings.cpp
-  simulation_bindings.cpp panel_bindings.cpp ${script_render_src})
+  simulation_bindings.cpp panel_bindings.cpp export_bindings.cpp ${script_render_src})
 target_include_directories(buoyscope_script_bindings PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(buoyscope_script_bindings PUBLIC pybind11::pybind11 buoyscope_session
-  ${script_render_libs} PRIVATE buoyscope_warnings)
+  buoyscope_run ${script_render_libs} PRIVATE buoyscope_warnings)
 set_target_properties(buoyscope_script_bindings PROPERTIES CXX_VISIBILITY_PRESET hidden)
 target_compile_definitions(buoyscope_script_bindings PRIVATE BUOYSCOPE_VERSION="${PROJECT_VERSION}")
 
 add_library(buoyscope_script STATIC host.cpp $<TARGET_OBJECTS:buoyscope_script_bindings>)
 target_include_directories(buoyscope_script PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(buoyscope_script PUBLIC buoyscope_session ${script_render_libs}
+target_link_libraries(buoyscope_script PUBLIC buoyscope_session buoyscope_run ${script_render_libs}
   PRIVATE pybind11::embed buoyscope_warnings)
 # The app needs libpython itself (the static library's users link it).
 target_link_libraries(buoyscope_script INTERFACE pybind11::embed)
 
 pybind11_add_module(buoyscope_python MODULE NO_EXTRAS module.cpp $<TARGET_OBJECTS:buoyscope_script_bindings>)
 target_include_directories(buoyscope_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(buoyscope_python PRIVATE buoyscope_session ${script_render_libs}
+target_link_libraries(buoyscope_python PRIVATE buoyscope_session buoyscope_run ${script_render_libs}
   buoyscope_warnings)
 set_target_properties(buoyscope_python PROPERTIES OUTPUT_NAME buoyscope
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)

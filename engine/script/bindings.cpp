@@ -47,7 +47,22 @@ std::string normalize_key(const std::string& key) {
 void bind_buoyscope(py::module_& m) {
   m.doc() =
       "buoyscope: scenarios, simulations, panel declarations and rendering for the wave-energy "
-      "buoy explorer (see README 'Scripting').";
+      "buoy explorer (README 'Scripting').\n\n"
+      "Scenario     all parameters of a run, validated against the parameter table\n"
+      "Simulation   one run: step, advance_to, run (-> the summary dict), timeseries, render\n"
+      "Panel        the explorer's controls (buoyscope.panel); on_frame, on_key, explorer(), "
+      "quit()\n"
+      "VideoWriter  MP4 writer; write_png, read_png, compare_images, camera_preset\n"
+      "VtkSeries    frames for ParaView (VTK XML PolyData + run.pvd)\n"
+      "parameters(), columns(), apply_mode(key)\n\n"
+      "Attributes:\n"
+      "  __version__  the buoyscope version\n"
+      "  embedded     True inside `buoyscope script` / `explore --script` (the interpreter built "
+      "into the program), False in the importable module\n"
+      "  can_render   True when this build can render frames (OSMesa); False in a build without "
+      "the renderer, where Simulation.render and VideoWriter are absent\n"
+      "  InputError   raised for bad input (a ValueError); ModelError for a model that cannot go "
+      "on (a RuntimeError)";
   m.attr("__version__") = BUOYSCOPE_VERSION;
   static py::exception<InputError> input_error(m, "InputError", PyExc_ValueError);
   static py::exception<ModelError> model_error(m, "ModelError", PyExc_RuntimeError);
@@ -64,6 +79,7 @@ void bind_buoyscope(py::module_& m) {
   bind_simulation(m);
   bind_panel(m);
   bind_callbacks(m);
+  bind_export(m);
   py::module_::import("atexit").attr("register")(py::cpp_function([]() {
     registry().clear_callbacks();
     registry().explorer.reset();

@@ -10,5 +10,6 @@ void bind_simulation(pybind11::module_& m);  // simulation_bindings.cpp
 void bind_panel(pybind11::module_& m);       // panel_bindings.cpp
 void bind_callbacks(pybind11::module_& m);   // panel_bindings.cpp
 void bind_render(pybind11::module_& m);      // render_bindings.cpp or render_bindings_none.cpp
+void bind_export(pybind11::module_& m);      // export_bindings.cpp
 
 }  // namespace bs::script

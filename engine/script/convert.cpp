@@ -24,6 +24,9 @@ py::object to_py(const ParamSpec& s, const ParamValue& v) {
     case ParamKind::Choice:
     case ParamKind::Text:
       return py::str(std::get<std::string>(v));
+    case ParamKind::VecOrWord:
+      if (const auto* w = std::get_if<std::string>(&v)) return py::str(*w);
+      return py::cast(std::get<std::vector<double>>(v));
     case ParamKind::Vec:
       return py::cast(std::get<std::vector<double>>(v));
     case ParamKind::Mat3: {
@@ -94,6 +97,9 @@ ParamValue from_py(const ParamSpec& s, const py::handle& o) {
     case ParamKind::Text:
       if (!py::isinstance<py::str>(o)) throw bad();
       return o.cast<std::string>();
+    case ParamKind::VecOrWord:
+      if (py::isinstance<py::str>(o)) return o.cast<std::string>();
+      return numbers(o, s.key);
     case ParamKind::Vec:
     case ParamKind::Mat3:
       return numbers(o, s.key);
@@ -124,6 +130,8 @@ static const char* kind_str(ParamKind k) {
       return "mat3";
     case ParamKind::Depth:
       return "depth";
+    case ParamKind::VecOrWord:
+      return "vec_or_word";
   }
   return "?";
 }
@@ -135,11 +143,12 @@ py::dict spec_dict(const ParamSpec& s) {
   d["unit"] = s.unit;
   d["default"] = to_py(s, s.def);
   if (s.kind == ParamKind::Real || s.kind == ParamKind::Int || s.kind == ParamKind::Vec ||
-      s.kind == ParamKind::Mat3 || s.kind == ParamKind::Depth) {
+      s.kind == ParamKind::Mat3 || s.kind == ParamKind::Depth ||
+      s.kind == ParamKind::VecOrWord) {
     d["min"] = s.min;
     d["max"] = s.max;
   }
-  if (s.kind == ParamKind::Choice) d["choices"] = s.choices;
+  if (s.kind == ParamKind::Choice || s.kind == ParamKind::VecOrWord) d["choices"] = s.choices;
   d["help"] = s.help;
   d["range"] = s.range_text();
   return d;

@@ -100,17 +100,33 @@ std::shared_ptr<ui::Panel> Host::panel() const {
   return registry().panel;
 }
 
+bool Host::callback_failed(py::error_already_set& e, const std::string& what) {
+  if (e.matches(PyExc_SystemExit)) {  // sys.exit(code) / buoyscope.quit(code): close
+    exit_code_ = report(e);
+    std::cerr << "buoyscope: " << what << " called sys.exit(" << *exit_code_
+              << "); closing the explorer\n";
+    return false;
+  }
+  std::cerr << "buoyscope: " << what << " raised " << e.type().attr("__name__").cast<std::string>()
+            << ":\n";
+  report(e);
+  return true;
+}
+
 bool Host::call_frame_callbacks() {
   auto& cbs = registry().frame_callbacks;
   bool ok = true;
-  for (size_t i = 0; i < cbs.size();) {
+  for (size_t i = 0; i < cbs.size() && !exit_code_;) {
     try {
       cbs[i](py::cast(registry().explorer));
       ++i;
     } catch (py::error_already_set& e) {
-      std::cerr << "buoyscope: per-frame callback raised; it is removed:\n";
-      report(e);
-      cbs.erase(cbs.begin() + static_cast<long>(i));
+      if (callback_failed(e, "a per-frame callback")) {
+        std::cerr << "buoyscope: the per-frame callback is removed; the explorer goes on\n";
+        cbs.erase(cbs.begin() + static_cast<long>(i));
+      } else {
+        ++i;
+      }
       ok = false;
     }
   }
@@ -123,8 +139,7 @@ bool Host::call_key(const std::string& key) {
     try {
       b.fn(py::cast(registry().explorer));
     } catch (py::error_already_set& e) {
-      std::cerr << "buoyscope: key '" << key << "' callback raised:\n";
-      report(e);
+      callback_failed(e, "the key '" + key + "' callback");
     }
     return true;
   }

@@ -5,8 +5,13 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
+
+namespace pybind11 {
+class error_already_set;
+}
 
 namespace bs::ui {
 class Panel;
@@ -30,15 +35,20 @@ class Host {
   void set_explorer(std::shared_ptr<ui::Session> s);
   std::shared_ptr<ui::Panel> panel() const;  // what the script declared (may be empty)
   // Calls the per-frame callbacks; a callback that raises prints its traceback and is removed.
-  // Returns false when one raised.
+  // Returns false when one raised. sys.exit(code) in a callback (per-frame or key) asks the
+  // explorer to close: exit_requested() then holds the code.
   bool call_frame_callbacks();
+  std::optional<int> exit_requested() const { return exit_code_; }
   // Runs the script binding for `key` (normalized name); false when unbound.
   bool call_key(const std::string& key);
   std::vector<std::pair<std::string, std::string>> key_help() const;  // (key, help)
 
  private:
   struct Impl;
+  // A callback raised: prints what happened; false for SystemExit (the exit code is kept).
+  bool callback_failed(pybind11::error_already_set& e, const std::string& what);
   std::unique_ptr<Impl> impl_;
+  std::optional<int> exit_code_;
 };
 
 }  // namespace bs::script

@@ -96,7 +96,8 @@ void bind_panel(py::module_& m) {
       m, "Panel",
       "Controls bound to named parameters, in sections. buoyscope.panel is the one the "
       "explorer shows; without any control the explorer shows default_panel().")
-      .def(py::init([]() { return std::make_shared<ui::Panel>(); }))
+      .def(py::init([]() { return std::make_shared<ui::Panel>(); }),
+           "Panel()\n\nAn empty panel (buoyscope.panel is the explorer's).")
       .def(
           "section",
           [](ui::Panel& p, const std::string& name) -> ui::Panel& {
@@ -121,7 +122,10 @@ void bind_panel(py::module_& m) {
           py::arg("param"), py::arg("label") = "", py::arg("unit") = "",
           py::arg("min") = py::none(), py::arg("max") = py::none(), py::arg("step") = py::none(),
           py::arg("value") = py::none(), py::arg("help") = "",
-          "Slider for a real or integer parameter; min/max/step/value in the display unit.")
+          "slider(param, label='', unit='', min=None, max=None, step=None, value=None, help='') "
+          "-> dict\n\nA slider for a real or integer parameter; min/max/step/value in the "
+          "display unit (the parameter's unit or a known conversion: rad->deg, m->cm/mm, kg->g, "
+          "rad/s->deg/s/rpm, s->ms); value is applied at start. Returns the control as a dict.")
       .def(
           "checkbox",
           [](ui::Panel& p, const std::string& param, const std::string& label,
@@ -137,7 +141,9 @@ void bind_panel(py::module_& m) {
             return control_dict(p.checkbox(param, o));
           },
           py::arg("param"), py::arg("label") = "", py::arg("value") = py::none(),
-          py::arg("help") = "")
+          py::arg("help") = "",
+          "checkbox(param, label='', value=None, help='') -> dict\n\nA checkbox for a true/false "
+          "parameter.")
       .def(
           "combo",
           [](ui::Panel& p, const std::string& param, const std::string& label,
@@ -155,16 +161,22 @@ void bind_panel(py::module_& m) {
             return control_dict(p.combo(param, o));
           },
           py::arg("param"), py::arg("label") = "", py::arg("choices") = std::vector<std::string>{},
-          py::arg("value") = py::none(), py::arg("help") = "")
-      .def("controls",
-           [](const ui::Panel& p) {
-             py::list out;
-             for (const auto& c : p.controls()) out.append(control_dict(c));
-             return out;
-           })
-      .def("sections", &ui::Panel::sections)
-      .def("clear", &ui::Panel::clear)
-      .def("__len__", [](const ui::Panel& p) { return p.controls().size(); })
+          py::arg("value") = py::none(), py::arg("help") = "",
+          "combo(param, label='', choices=[], value=None, help='') -> dict\n\nA drop-down for a "
+          "parameter with choices (all of them, or the listed subset).")
+      .def(
+          "controls",
+          [](const ui::Panel& p) {
+            py::list out;
+            for (const auto& c : p.controls()) out.append(control_dict(c));
+            return out;
+          },
+          "controls() -> list of dict\n\nThe declared controls in order.")
+      .def("sections", &ui::Panel::sections, "sections() -> list of str\n\nThe section names.")
+      .def("clear", &ui::Panel::clear, "Remove every control and section.")
+      .def(
+          "__len__", [](const ui::Panel& p) { return p.controls().size(); },
+          "Number of controls.")
       .def(
           "set",
           [](const ui::Panel& p, ui::Session& s, const std::string& param, const py::object& v) {
@@ -183,7 +195,8 @@ void bind_panel(py::module_& m) {
             if (!c) throw InputError("panel: no control for parameter '" + param + "'");
             return display_value(*c, s.params().value(param));
           },
-          py::arg("sim"), py::arg("param"))
+          py::arg("sim"), py::arg("param"),
+          "get(sim, param)\n\nThe parameter's current value in the control's display unit.")
       .def(
           "apply",
           [](const ui::Panel& p, ui::Session& s) {
@@ -193,7 +206,8 @@ void bind_panel(py::module_& m) {
           py::arg("sim"), "Apply every control's initial value (as the explorer does at start).");
   m.def(
       "default_panel", []() { return std::make_shared<ui::Panel>(ui::Panel::default_panel()); },
-      "The panel the explorer shows when the script declares no control.");
+      "default_panel() -> Panel\n\nThe panel the explorer shows when the script declares no "
+      "control (assets/scripts/panel_default.py writes it out).");
   m.attr("panel") = registry().panel;
 }
 
@@ -206,7 +220,10 @@ void bind_callbacks(py::module_& m) {
         return fn;
       },
       py::arg("fn"),
-      "Register fn(sim) to be called once per displayed explorer frame (usable as a decorator).");
+      "on_frame(fn) -> fn\n\nRegister fn(sim) to be called once per displayed explorer frame "
+      "(usable as a decorator). An exception prints its traceback and removes the callback; "
+      "sys.exit(code) (or buoyscope.quit(code)) inside it closes the explorer with that exit "
+      "code. Headless (buoyscope script) callbacks are registered but never called.");
   m.def(
       "on_key",
       [](const std::string& key, py::object fn, const std::string& help) -> py::object {
@@ -223,12 +240,29 @@ void bind_callbacks(py::module_& m) {
         return add(fn.cast<py::function>());
       },
       py::arg("key"), py::arg("fn") = py::none(), py::arg("help") = "",
-      "Bind a key in the explorer to fn(sim): on_key('p', fn) or @on_key('p').");
-  m.def("explorer", []() -> py::object {
-    if (!registry().explorer) return py::none();
-    return py::cast(registry().explorer);
-  });
-  m.def("reserved_keys", &reserved_keys);
+      "on_key(key, fn=None, help='')\n\nBind a key in the explorer to fn(sim): "
+      "on_key('p', fn) or @on_key('p'); a letter, digit or F1..F12 not in reserved_keys(). "
+      "sys.exit(code) inside fn closes the explorer, as in on_frame.");
+  m.def(
+      "explorer",
+      []() -> py::object {
+        if (!registry().explorer) return py::none();
+        return py::cast(registry().explorer);
+      },
+      "explorer() -> Simulation or None\n\nThe explorer window's simulation under `buoyscope "
+      "explore --script` (None headless); explorer().set('render.camera.preset', 'side') moves "
+      "the window's camera.");
+  m.def("reserved_keys", &reserved_keys,
+        "reserved_keys() -> list of str\n\nKeys the explorer uses itself (not bindable).");
+  m.def(
+      "quit",
+      [](int code) {
+        PyErr_SetObject(PyExc_SystemExit, py::int_(code).ptr());
+        throw py::error_already_set();
+      },
+      py::arg("code") = 0,
+      "quit(code=0)\n\nRaise SystemExit(code): in an explorer callback this closes the window "
+      "and the explorer exits with code; in a script it ends the script.");
 }
 
 }  // namespace bs::script

@@ -5,6 +5,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <optional>
 
 #include "capture/image_compare.hpp"
@@ -103,9 +104,17 @@ py::dict camera_dict(const render::CameraSpec& c) {
   return d;
 }
 
+class PyVideo;
+// The open VideoWriters, newest last: render() without a size uses the newest one's.
+std::vector<const PyVideo*>& open_videos() {
+  static std::vector<const PyVideo*> v;
+  return v;
+}
+
 class PyVideo {
  public:
-  PyVideo(const std::string& path, int w, int h, double fps, const std::string& preset, int crf) {
+  PyVideo(const std::string& path, int w, int h, double fps, const std::string& preset, int crf)
+      : path_(path), w_(w), h_(h) {
     capture::VideoSettings s;
     s.width = w;
     s.height = h;
@@ -113,20 +122,38 @@ class PyVideo {
     s.preset = preset;
     s.crf = crf;
     enc_ = std::make_unique<capture::VideoEncoder>(path, s);
+    open_videos().push_back(this);
   }
+  ~PyVideo() { forget(); }
+  PyVideo(const PyVideo&) = delete;
+  PyVideo& operator=(const PyVideo&) = delete;
   void add(const Array& a) {
-    if (!enc_) throw InputError("VideoWriter: already closed");
+    if (!enc_) throw InputError("VideoWriter.add: " + path_ + " is already closed");
+    if (a.ndim() == 3 && (a.shape(1) != w_ || a.shape(0) != h_))
+      throw InputError("VideoWriter.add: the frame is " + std::to_string(a.shape(1)) + "x" +
+                       std::to_string(a.shape(0)) + " but " + path_ + " is " + std::to_string(w_) +
+                       "x" + std::to_string(h_) + " (render with width=" + std::to_string(w_) +
+                       ", height=" + std::to_string(h_) + ")");
     enc_->add(from_numpy(a, "VideoWriter.add"));
   }
   void close() {
     if (enc_) enc_->finish();
     if (enc_) frames_ = enc_->frames();
     enc_.reset();
+    forget();
   }
   long frames() const { return enc_ ? enc_->frames() : frames_; }
+  int width() const { return w_; }
+  int height() const { return h_; }
 
  private:
+  void forget() {
+    auto& v = open_videos();
+    v.erase(std::remove(v.begin(), v.end(), this), v.end());
+  }
   std::unique_ptr<capture::VideoEncoder> enc_;
+  std::string path_;
+  int w_, h_;
   long frames_ = 0;
 };
 
@@ -142,6 +169,11 @@ render::RenderOptions frame_options(const ui::Session& s, const FrameRequest& r,
                                     const py::object& camera) {
   const double R = s.model().hull.radius;
   render::RenderOptions o = render::RenderOptions::from_params(s.params(), R);
+  // No size given: the newest open VideoWriter's (frames go into it), else render.width/height.
+  if (!r.width && !r.height && !open_videos().empty()) {
+    o.width = open_videos().back()->width();
+    o.height = open_videos().back()->height();
+  }
   if (r.width) o.width = *r.width;
   if (r.height) o.height = *r.height;
   if (o.width < 16 || o.height < 16 || o.width > 8192 || o.height > 8192)
@@ -193,13 +225,18 @@ py::array render_frame(ui::Session& s, const py::object& path, std::optional<dou
 
 void bind_render(py::module_& m) {
   m.attr("can_render") = true;
-  m.def("camera_presets", &render::camera_presets);
+  m.def("camera_presets", &render::camera_presets,
+        "camera_presets() -> list of str\n\nThe camera preset names (three-quarter, side, top, "
+        "follow, orbit).");
   m.def(
       "camera_preset",
       [](const std::string& name, double radius) {
         return camera_dict(render::camera_preset(name, radius));
       },
-      py::arg("name"), py::arg("hull_radius") = 0.25);
+      py::arg("name"), py::arg("hull_radius") = 0.25,
+      "camera_preset(name, hull_radius=0.25) -> dict\n\nA preset as a camera dict (preset, "
+      "target, azimuth_deg, elevation_deg, distance, fov_deg, follow); change values and pass it "
+      "to render(camera=...) for an orbit camera.");
 
   auto sim = py::reinterpret_borrow<py::object>(m.attr("Simulation"));
   auto cls = py::class_<ui::Session, std::shared_ptr<ui::Session>>(sim);
@@ -215,25 +252,33 @@ void bind_render(py::module_& m) {
       py::arg("height") = py::none(), py::arg("camera") = py::none(), py::arg("hud") = py::none(),
       py::arg("panel") = false, py::arg("msaa") = py::none(), py::arg("hull_style") = py::none(),
       py::arg("alpha") = false,
+      "render(path=None, t=None, width=None, height=None, camera=None, hud=None, panel=False, "
+      "msaa=None, hull_style=None, alpha=False) -> numpy.ndarray\n\n"
       "Render the state at time t (default: sim.time; a later t advances the simulation first, "
-      "the frame shows exactly t as in `buoyscope render`) with the [render] options; camera: a "
-      "preset name "
-      "or a dict (preset, target, azimuth_deg, elevation_deg, distance, fov_deg, follow); "
-      "panel=True draws the explorer panel (buoyscope.panel, or the default one) over it. "
-      "Writes a PNG when path is given; returns an (height, width, 3) uint8 array.");
-  cls.def("camera", [](const ui::Session& s) {
-    return camera_dict(render::camera_from_params(s.params(), s.model().hull.radius));
-  });
+      "the frame shows exactly t as in `buoyscope render`) with the [render] options. Size: "
+      "width/height, else the newest open VideoWriter's, else render.width x render.height. "
+      "camera: a preset name or a dict (preset, target, azimuth_deg, elevation_deg, distance, "
+      "fov_deg, follow); panel=True draws the explorer panel (buoyscope.panel, or the default "
+      "one) over it. Writes a PNG when path is given; returns an (height, width, 3) uint8 array "
+      "((height, width, 4) with alpha=True).");
+  cls.def(
+      "camera",
+      [](const ui::Session& s) {
+        return camera_dict(render::camera_from_params(s.params(), s.model().hull.radius));
+      },
+      "camera() -> dict\n\nThe camera the [render] parameters describe.");
 
   m.def(
       "write_png",
       [](const std::string& path, const Array& a) {
         capture::write_png(path, from_numpy(a, "write_png"));
       },
-      py::arg("path"), py::arg("image"));
+      py::arg("path"), py::arg("image"),
+      "write_png(path, image)\n\nWrite an (height, width, 3|4) uint8 array as PNG "
+      "(atomically).");
   m.def(
       "read_png", [](const std::string& path) { return to_numpy(capture::read_png(path), false); },
-      py::arg("path"));
+      py::arg("path"), "read_png(path) -> numpy.ndarray\n\nAn RGB PNG as (height, width, 3).");
   m.def(
       "compare_images",
       [](const Array& a, const Array& b, int pixel_tolerance, double rms_tolerance,
@@ -257,19 +302,33 @@ void bind_render(py::module_& m) {
       },
       py::arg("actual"), py::arg("baseline"), py::arg("pixel_tolerance") = 32,
       py::arg("rms_tolerance") = 2.0, py::arg("bad_fraction") = 0.002,
+      "compare_images(actual, baseline, pixel_tolerance=32, rms_tolerance=2.0, "
+      "bad_fraction=0.002) -> dict\n\n"
       "The golden-image comparison of `buoyscope golden` (RMS over RGB and the fraction of "
-      "pixels off by more than pixel_tolerance).");
+      "pixels off by more than pixel_tolerance): passed, size_match, rms, bad_fraction, "
+      "max_diff, bad_pixels, summary and diff (an image of the differences).");
 
   py::class_<PyVideo>(m, "VideoWriter",
-                      "MP4/H.264 writer (fragmented MP4: a file cut short stays playable).")
+                      "VideoWriter(path, width, height, fps=30.0, preset='veryfast', crf=20)\n\n"
+                      "MP4/H.264 writer (fragmented MP4: a file cut short stays playable). Use as "
+                      "a context manager; while it is open, Simulation.render() without a size "
+                      "renders at its size.")
       .def(py::init<const std::string&, int, int, double, const std::string&, int>(),
            py::arg("path"), py::arg("width"), py::arg("height"), py::arg("fps") = 30.0,
-           py::arg("preset") = "veryfast", py::arg("crf") = 20)
-      .def("add", &PyVideo::add, py::arg("frame"), "Append an (height, width, 3|4) uint8 frame.")
-      .def("close", &PyVideo::close)
-      .def_property_readonly("frames", &PyVideo::frames)
-      .def("__enter__", [](PyVideo& v) -> PyVideo& { return v; })
-      .def("__exit__", [](PyVideo& v, py::args) { v.close(); });
+           py::arg("preset") = "veryfast", py::arg("crf") = 20,
+           "VideoWriter(path, width, height, fps=30.0, preset='veryfast', crf=20): even sizes; "
+           "preset and crf are libx264's.")
+      .def("add", &PyVideo::add, py::arg("frame"),
+           "add(frame)\n\nAppend an (height, width, 3|4) uint8 frame of the video's size (a "
+           "frame of another size raises InputError naming both sizes).")
+      .def("close", &PyVideo::close, "Finish the file (also done by the with-statement).")
+      .def_property_readonly("frames", &PyVideo::frames, "Frames written so far.")
+      .def_property_readonly("width", &PyVideo::width, "Frame width in pixels.")
+      .def_property_readonly("height", &PyVideo::height, "Frame height in pixels.")
+      .def(
+          "__enter__", [](PyVideo& v) -> PyVideo& { return v; }, "Enter: the writer itself.")
+      .def(
+          "__exit__", [](PyVideo& v, py::args) { v.close(); }, "Exit: close().");
 }
 
 }  // namespace bs::script

@@ -5,6 +5,8 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
+
 #include "core/error.hpp"
 #include "physics/analysis.hpp"
 #include "physics/columns.hpp"
@@ -91,6 +93,7 @@ py::dict live_dict(const ui::LiveSummary& l) {
 }
 
 using SessionPtr = std::shared_ptr<ui::Session>;
+using Doubles = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
 SessionPtr make_session(const py::object& scenario, const std::vector<std::string>& sets) {
   if (py::isinstance<Scenario>(scenario)) {
@@ -107,94 +110,209 @@ SessionPtr make_session(const py::object& scenario, const std::vector<std::strin
   return std::make_shared<ui::Session>(load(path, sets), path);
 }
 
+// run(duration, progress): Session::run_to with a progress callback on the recorded samples
+// (the GIL is taken for each call; the previous on_sample hook keeps running).
+py::object run_with_progress(ui::Session& s, std::optional<double> duration,
+                             const py::object& progress) {
+  const double T = duration.value_or(s.model().duration);
+  auto previous = s.on_sample;
+  struct Restore {
+    ui::Session& s;
+    std::function<void(const Sample&)> f;
+    ~Restore() { s.on_sample = f; }
+  } restore{s, previous};
+  if (!progress.is_none()) {
+    if (!PyCallable_Check(progress.ptr()))
+      throw InputError("run(progress=...): expected a callable progress(t, duration)");
+    auto next = std::make_shared<int>(0);
+    s.on_sample = [previous, progress, T, next](const Sample& smp) {
+      if (previous) previous(smp);
+      const int pct = T > 0 ? static_cast<int>(std::floor(100 * smp.t / T + 1e-9)) : 100;
+      if (pct < *next) return;
+      *next = pct + 1;
+      py::gil_scoped_acquire gil;
+      progress(smp.t, T);
+    };
+  }
+  {
+    py::gil_scoped_release nogil;
+    s.run_to(T);
+  }
+  py::object summary = json_loads(s.summary_json());
+  if (summary.contains("window_warning") &&
+      PyErr_WarnEx(PyExc_UserWarning,
+                   ("buoyscope: " + summary["window_warning"].cast<std::string>()).c_str(),
+                   1) < 0)
+    throw py::error_already_set();  // warnings turned into errors
+  return summary;
+}
+
 }  // namespace
 
 void bind_simulation(py::module_& m) {
   py::class_<ui::Session, SessionPtr>(
       m, "Simulation",
-      "A run: parameters + immutable model + state + recorded samples (the explorer's session, "
-      "C++ bs::ui::Session). set() applies a change with its rule (live / reset / view, see "
-      "apply_mode).")
+      "Simulation(scenario=None, set=[])\n\n"
+      "One run of the buoy: the parameters, the model built from them (immutable for the run), "
+      "the state of the coupled 7-DOF simulation and the samples recorded since the last reset "
+      "(C++ bs::ui::Session, the explorer's session). Time advances with step(), advance_to(), "
+      "run_to() and run(); samples are recorded at exact multiples of 1/output.rate_hz.\n\n"
+      "A change through set() follows its apply rule (buoyscope.apply_mode): 'live' continues from "
+      "the current state, 'reset' restarts at t = 0, 'view' changes drawing only.\n\n"
+      "Example:\n"
+      "    sim = buoyscope.Simulation('assets/scenarios/default.toml', set=['pto.torque=0.12'])\n"
+      "    summary = sim.run(40.0)          # = summary.json of `simulate --duration 40`\n"
+      "    ts = sim.timeseries()            # numpy arrays, the columns of timeseries.csv")
       .def(py::init(&make_session), py::arg("scenario") = py::none(),
            py::arg("set") = std::vector<std::string>{},
-           "Simulation(scenario=None, set=[]): scenario is a Scenario, a TOML path or None.")
-      .def_property_readonly("params", [](const ui::Session& s) { return Scenario(s.params()); })
-      .def_property_readonly("time", &ui::Session::time)
-      .def_property_readonly("dt", [](const ui::Session& s) { return s.sim().dt(); })
-      .def_property_readonly("generation", &ui::Session::generation)
-      .def_property_readonly("duration", [](const ui::Session& s) { return s.model().duration; })
-      .def_property_readonly("output_rate",
-                             [](const ui::Session& s) { return s.model().output_rate; })
+           "Simulation(scenario=None, set=[])\n\n"
+           "scenario: a buoyscope.Scenario, the path of a TOML scenario, or None (defaults); "
+           "set: 'key=value' overrides in --set syntax. Raises buoyscope.InputError for a bad "
+           "value (the message names the key and the allowed range).")
+      .def_property_readonly(
+          "params", [](const ui::Session& s) { return Scenario(s.params()); },
+          "A copy of the current parameters (a buoyscope.Scenario).")
+      .def_property_readonly("time", &ui::Session::time, "Simulated time in seconds.")
+      .def_property_readonly(
+          "dt", [](const ui::Session& s) { return s.sim().dt(); },
+          "Solver time step in seconds (solver.dt, or the wave period / steps_per_period).")
+      .def_property_readonly("generation", &ui::Session::generation,
+                             "Number of resets so far (a reset clears the recorded samples).")
+      .def_property_readonly(
+          "duration", [](const ui::Session& s) { return s.model().duration; },
+          "solver.duration in seconds (the default of run()).")
+      .def_property_readonly(
+          "output_rate", [](const ui::Session& s) { return s.model().output_rate; },
+          "Sampling rate of the recorded samples in Hz (output.rate_hz).")
       .def(
           "set",
           [](ui::Session& s, const std::string& k, const py::object& v) {
             return ui::apply_name(s.set(k, from_py(spec_of(s.params(), k), v), "script"));
           },
-          py::arg("key"), py::arg("value"))
+          py::arg("key"), py::arg("value"),
+          "set(key, value) -> str\n\n"
+          "Change one parameter (validated as --set is) and apply it by its rule; returns the "
+          "rule: 'live', 'reset' or 'view'. A rejected value leaves everything unchanged.")
       .def(
           "override",
           [](ui::Session& s, const std::string& a) { return ui::apply_name(s.apply_override(a)); },
-          py::arg("assignment"))
-      .def("get",
-           [](const ui::Session& s, const std::string& k) {
-             return to_py(spec_of(s.params(), k), s.params().value(k));
-           })
-      .def("reset", &ui::Session::reset)
-      .def("step", &ui::Session::step, py::arg("n") = 1, py::call_guard<py::gil_scoped_release>())
+          py::arg("assignment"),
+          "override('key=value') -> str\n\nLike set() with --set syntax (TOML value).")
+      .def(
+          "get",
+          [](const ui::Session& s, const std::string& k) {
+            return to_py(spec_of(s.params(), k), s.params().value(k));
+          },
+          py::arg("key"), "get(key)\n\nThe current value of a parameter.")
+      .def("reset", &ui::Session::reset,
+           "Restart at t = 0 with the current parameters (clears the recorded samples).")
+      .def("step", &ui::Session::step, py::arg("n") = 1, py::call_guard<py::gil_scoped_release>(),
+           "step(n=1)\n\nAdvance n solver steps (samples on the way are recorded).")
       .def("advance_to", &ui::Session::advance_to, py::arg("t"),
            py::call_guard<py::gil_scoped_release>(),
-           "Advance to time t (samples at exact multiples of 1/output.rate_hz are recorded).")
+           "advance_to(t)\n\nAdvance to time t (samples at exact multiples of 1/output.rate_hz "
+           "are recorded).")
       .def("run_to", &ui::Session::run_to, py::arg("t"), py::call_guard<py::gil_scoped_release>(),
-           "Advance to t, keeping the exact analysis-window states so summary() equals the CLI's "
-           "summary.json for a run of duration t.")
+           "run_to(t)\n\nAdvance to t, keeping the exact states at the ends of the analysis "
+           "window, so that summary() equals the CLI's summary.json for a run of duration t.")
+      .def("run", &run_with_progress, py::arg("duration") = py::none(),
+           py::arg("progress") = py::none(),
+           "run(duration=None, progress=None) -> dict\n\n"
+           "Run to `duration` seconds (default solver.duration) and return the summary: the dict "
+           "of summary.json of `buoyscope simulate --duration duration` (mean power over the "
+           "analysis window, energy, drift, amplitudes, wave power, capture width, the sea state "
+           "of an irregular sea, energy balance). `progress(t, duration)` is called at every "
+           "1 % of the run (and at the end). A too-short analysis window is reported as "
+           "summary['window_warning'] and as a Python warning (UserWarning).")
       .def(
-          "run",
-          [](ui::Session& s, std::optional<double> duration) {
-            {
-              py::gil_scoped_release nogil;
-              s.run_to(duration.value_or(s.model().duration));
-            }
-            return json_loads(s.summary_json());
-          },
-          py::arg("duration") = py::none(),
-          "Run to `duration` (default solver.duration) and return the summary dict.")
-      .def("summary", [](const ui::Session& s) { return json_loads(s.summary_json()); })
+          "summary", [](const ui::Session& s) { return json_loads(s.summary_json()); },
+          "summary() -> dict\n\nThe summary of the run so far (duration = time); exact after "
+          "run()/run_to(), otherwise with the window ends interpolated between samples.")
       .def(
           "live_summary", [](const ui::Session& s, int n) { return live_dict(s.live_summary(n)); },
-          py::arg("max_periods") = 5)
+          py::arg("max_periods") = 5,
+          "live_summary(max_periods=5) -> dict\n\nThe explorer's summary numbers over the last "
+          "whole wave periods since the last change: t0, t1, periods, mean_power_w, "
+          "drift_speed_m_s, capture_width_ratio, pitch_amplitude_rad, heave_amplitude_m, "
+          "wave_power_per_metre_w_m.")
       .def(
           "timeseries", [](const ui::Session& s) { return timeseries(s.samples()); },
-          "Recorded samples since the last reset as a dict of numpy arrays (columns of "
-          "timeseries.csv plus work_*; 'markers' (n, count, 3) when tracers exist).")
-      .def_property_readonly_static("columns", [](py::object) { return columns(); })
-      .def("sample", [](const ui::Session& s) { return sample_dict(s.sample_now()); })
-      .def("state",
-           [](const ui::Session& s) {
-             const State& st = s.sim().state();
-             py::dict d = sample_dict(s.sample_now());
-             d["y"] = vec_np(st.y.data(), static_cast<int>(st.y.size()));
-             d["clutch"] = mode_str(st.mode);
-             d["slip_dir"] = st.slip_dir;
-             d["step"] = st.step;
-             return d;
-           })
-      .def_property_readonly("changes",
-                             [](const ui::Session& s) {
-                               py::list out;
-                               for (const auto& c : s.changes()) {
-                                 py::dict d;
-                                 d["t"] = c.t;
-                                 d["key"] = c.key;
-                                 d["value"] = c.value;
-                                 d["apply"] = ui::apply_name(c.apply);
-                                 out.append(d);
-                               }
-                               return out;
-                             })
+          "timeseries() -> dict\n\nThe recorded samples since the last reset as a dict of "
+          "numpy arrays, one per column of timeseries.csv (Simulation.columns; units in "
+          "buoyscope.columns()), plus 'markers' (n, count, 3) when tracers exist.")
+      .def_property_readonly_static(
+          "columns", [](py::object) { return columns(); },
+          "Names of the time-series columns, in the order of timeseries.csv.")
+      .def(
+          "sample", [](const ui::Session& s) { return sample_dict(s.sample_now()); },
+          "sample() -> dict\n\nThe current sample: every time-series column by name (x, y, z "
+          "are the body origin's position) plus the vectors position, quaternion (w, x, y, z), "
+          "euler (roll, pitch, yaw), velocity and angular_velocity (body frame).")
+      .def(
+          "state",
+          [](const ui::Session& s) {
+            const State& st = s.sim().state();
+            py::dict d = sample_dict(s.sample_now());
+            d["state_vector"] = vec_np(st.y.data(), static_cast<int>(st.y.size()));
+            d["clutch"] = mode_str(st.mode);
+            d["slip_dir"] = st.slip_dir;
+            d["step"] = st.step;
+            return d;
+          },
+          "state() -> dict\n\nsample() plus the solver state: state_vector (the packed "
+          "internal vector: pose, velocities, pendulum, energy integrals, the hydro model's own "
+          "state, tracers), clutch ('free', 'locked' or 'slipping'), slip_dir and step (the "
+          "number of accepted steps).")
+      .def(
+          "incident_elevation",
+          [](const ui::Session& s, const Doubles& x, const Doubles& y, std::optional<double> t) {
+            if (x.size() != y.size())
+              throw InputError("incident_elevation: x and y need the same number of points");
+            py::array_t<double> out(x.size());
+            double* o = out.mutable_data();
+            const double tt = t.value_or(s.time());
+            const Waves& w = s.model().waves;
+            for (py::ssize_t i = 0; i < x.size(); ++i) o[i] = w.elevation(x.data()[i], y.data()[i], tt);
+            return out;
+          },
+          py::arg("x"), py::arg("y"), py::arg("t") = py::none(),
+          "incident_elevation(x, y, t=None) -> numpy.ndarray\n\nThe incident sea's elevation "
+          "eta0 (m, ramp included) at the points (x, y) at time t (default sim.time): the field "
+          "every hydro model, the renderer and the exports use.")
+      .def_property_readonly(
+          "changes",
+          [](const ui::Session& s) {
+            py::list out;
+            for (const auto& c : s.changes()) {
+              py::dict d;
+              d["t"] = c.t;
+              d["key"] = c.key;
+              d["value"] = c.value;
+              d["apply"] = ui::apply_name(c.apply);
+              out.append(d);
+            }
+            return out;
+          },
+          "The changes applied so far: a list of dicts (t, key, value, apply).")
       .def("__repr__", [](const ui::Session& s) {
         return "<buoyscope.Simulation t=" + std::to_string(s.time()) + " s, " +
                std::to_string(s.samples().size()) + " samples>";
       });
+  m.def(
+      "columns",
+      []() {
+        py::list out;
+        for (const auto& c : sample_columns()) {
+          py::dict d;
+          d["name"] = c.name;
+          d["unit"] = c.unit;
+          d["description"] = c.description;
+          out.append(d);
+        }
+        return out;
+      },
+      "columns() -> list of dict\n\nThe time-series columns (name, unit, description): the "
+      "table of timeseries.csv and its timeseries.columns.csv (physics/columns.hpp).");
 }
 
 }  // namespace bs::script

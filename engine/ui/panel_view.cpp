@@ -54,7 +54,7 @@ void control(Session& s, const Control& c, UiState& st) {
   ImGui::TextUnformatted(c.label.c_str());
   help_marker(c.help + "\n(" + c.param + "; change " + rule_text(rule) + ")");
   ImGui::SameLine(label_w);
-  ImGui::SetNextItemWidth(st.panel_width - label_w - 62);
+  ImGui::SetNextItemWidth(std::max(40.0f, st.panel_now - label_w - 62));
   switch (c.type) {
     case ControlType::Slider: {
       if (const auto* iv = std::get_if<std::int64_t>(&v)) {
@@ -124,82 +124,101 @@ void plot(const char* name, const char* unit, const std::vector<float>& v, float
                    overlay, lo, hi, ImVec2(width, height));
 }
 
+// The window's rectangle (call between Begin and End).
+void window_rect(UiState::Rect& r) {
+  const ImVec2 p = ImGui::GetWindowPos(), sz = ImGui::GetWindowSize();
+  r.x0 = p.x;
+  r.y0 = p.y;
+  r.x1 = p.x + sz.x;
+  r.y1 = p.y + sz.y;
+}
+
 }  // namespace
 
 UiActions draw_panel(Session& s, const Panel& panel, UiState& st) {
   UiActions act;
   st.layout.clear();
   const ImGuiIO& io = ImGui::GetIO();
+  const float W = io.DisplaySize.x, H = io.DisplaySize.y;
+  const bool compact = W < 1000 || H < 600;
+  st.panel_now = compact ? std::clamp(0.36f * W, 200.0f, st.panel_width) : st.panel_width;
+  const float plots_w = compact ? std::clamp(0.34f * W, 180.0f, st.plots_width) : st.plots_width;
+  const ImGuiWindowFlags fixed =
+      ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoSavedSettings;
   ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
-  ImGui::SetNextWindowSize(ImVec2(st.panel_width, io.DisplaySize.y), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(st.panel_now, H), ImGuiCond_Always);
   ImGui::SetNextWindowBgAlpha(0.82f);
-  ImGui::Begin("buoyscope explorer", nullptr,
-               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
-                   ImGuiWindowFlags_NoSavedSettings);
-  const Sample now = s.sample_now();
-  ImGui::Text("t = %.2f s   dt = %.4f s   %s", s.time(), s.sim().dt(),
-              st.playing ? "playing" : "paused");
-  if (ImGui::Button(st.playing ? "Pause" : "Play")) act.toggle_play = true;
-  ImGui::SameLine();
-  if (ImGui::Button("Step")) act.step = true;
-  ImGui::SameLine();
-  if (ImGui::Button("Reset")) act.reset = true;
-  ImGui::SameLine();
-  ImGui::SetNextItemWidth(-1);
-  ImGui::SliderFloat("##timescale", &st.time_scale, 0.05f, 4.0f, "time x %.2f",
-                     ImGuiSliderFlags_Logarithmic);
-
-  for (const auto& sec : panel.sections()) {
-    if (!ImGui::CollapsingHeader(sec.c_str(), ImGuiTreeNodeFlags_DefaultOpen)) continue;
-    for (const auto& c : panel.controls())
-      if (c.section == sec) control(s, c, st);
-  }
-
-  if (ImGui::CollapsingHeader("Camera", ImGuiTreeNodeFlags_DefaultOpen)) {
-    for (const char* p : {"three-quarter", "side", "top", "follow"}) {
-      if (ImGui::RadioButton(p, st.camera == p)) act.camera = p;
-      ImGui::SameLine();
-    }
-    ImGui::NewLine();
-    ImGui::TextDisabled("drag: orbit, wheel: zoom, right-drag: pan");
-  }
-
+  const bool open = ImGui::Begin("buoyscope explorer", nullptr, fixed);
+  window_rect(st.panel_rect);
   auto rect = [&st](const char* name) {
     const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
     st.layout.push_back({name, a.x, a.y, b.x, b.y});
   };
-  if (ImGui::Button("Save PNG")) act.save_png = true;
-  rect("button.save_png");
-  ImGui::SameLine();
-  if (ImGui::Button(st.recording ? "Stop MP4" : "Start MP4")) act.toggle_video = true;
-  rect("button.video");
-  if (st.recording) {
+  if (open) {
+    ImGui::Text("t = %.2f s   dt = %.4f s   %s", s.time(), s.sim().dt(),
+                st.playing ? "playing" : "paused");
+    if (ImGui::Button(st.playing ? "Pause" : "Play")) act.toggle_play = true;
     ImGui::SameLine();
-    ImGui::TextColored(ImVec4(1, 0.3f, 0.3f, 1), "REC");
-  }
-  if (!st.status.empty()) {
-    ImGui::PushTextWrapPos(st.panel_width - 10);
-    if (st.status_error)
-      ImGui::TextColored(ImVec4(1, 0.45f, 0.35f, 1), "%s", st.status.c_str());
-    else
-      ImGui::TextDisabled("%s", st.status.c_str());
+    if (ImGui::Button("Step")) act.step = true;
+    ImGui::SameLine();
+    if (ImGui::Button("Reset")) act.reset = true;
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(-1);
+    ImGui::SliderFloat("##timescale", &st.time_scale, 0.05f, 4.0f, "time x %.2f",
+                       ImGuiSliderFlags_Logarithmic);
+    // Captures next to the run buttons: on screen at any window size.
+    if (ImGui::Button("Save PNG")) act.save_png = true;
+    rect("button.save_png");
+    ImGui::SameLine();
+    if (ImGui::Button(st.recording ? "Stop MP4" : "Start MP4")) act.toggle_video = true;
+    rect("button.video");
+    if (st.recording) {
+      ImGui::SameLine();
+      ImGui::TextColored(ImVec4(1, 0.3f, 0.3f, 1), "REC");
+    }
+    if (!st.status.empty()) {
+      ImGui::PushTextWrapPos(st.panel_now - 10);
+      if (st.status_error)
+        ImGui::TextColored(ImVec4(1, 0.45f, 0.35f, 1), "%s", st.status.c_str());
+      else
+        ImGui::TextDisabled("%s", st.status.c_str());
+      ImGui::PopTextWrapPos();
+    }
+    const ImGuiTreeNodeFlags sec_flags = compact ? 0 : ImGuiTreeNodeFlags_DefaultOpen;
+    for (const auto& sec : panel.sections()) {
+      if (!ImGui::CollapsingHeader(sec.c_str(), sec_flags)) continue;
+      for (const auto& c : panel.controls())
+        if (c.section == sec) control(s, c, st);
+    }
+    if (ImGui::CollapsingHeader("Camera", sec_flags)) {
+      for (const char* p : {"three-quarter", "side", "top", "follow"}) {
+        if (ImGui::RadioButton(p, st.camera == p)) act.camera = p;
+        ImGui::SameLine();
+      }
+      ImGui::NewLine();
+      ImGui::TextDisabled("drag: orbit, wheel: zoom, right-drag: pan");
+    }
+    ImGui::Separator();
+    ImGui::PushTextWrapPos(st.panel_now - 10);
+    ImGui::TextDisabled(
+        "keys: space play/pause, n step, r reset, 1-4 cameras, f follow, h hide panel, Esc quit");
     ImGui::PopTextWrapPos();
+    for (const auto& [k, h] : st.script_keys)
+      ImGui::TextDisabled("  %s: %s", k.c_str(), h.c_str());
   }
-  ImGui::Separator();
-  ImGui::PushTextWrapPos(st.panel_width - 10);
-  ImGui::TextDisabled(
-      "keys: space play/pause, n step, r reset, 1-4 cameras, f follow, h hide panel, Esc quit");
-  ImGui::PopTextWrapPos();
-  for (const auto& [k, h] : st.script_keys) ImGui::TextDisabled("  %s: %s", k.c_str(), h.c_str());
   ImGui::End();
 
-  // Right-hand window: live plots and summary numbers.
-  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - st.plots_width, 0), ImGuiCond_Always);
-  ImGui::SetNextWindowSize(ImVec2(st.plots_width, st.plots_height), ImGuiCond_Always);
+  // Right-hand window: live plots and summary numbers (collapsed at first in a compact window).
+  ImGui::SetNextWindowPos(ImVec2(W - plots_w, 0), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(plots_w, std::min(st.plots_height, H)), ImGuiCond_Always);
+  ImGui::SetNextWindowCollapsed(compact, ImGuiCond_Once);
   ImGui::SetNextWindowBgAlpha(0.82f);
-  ImGui::Begin("plots and summary", nullptr,
-               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
-                   ImGuiWindowFlags_NoSavedSettings);
+  const bool plots_open = ImGui::Begin("plots and summary", nullptr, fixed);
+  window_rect(st.plots_rect);
+  if (!plots_open) {
+    ImGui::End();
+    return act;
+  }
   {
     const auto& v = s.samples();
     const double t0 = s.time() - st.history_s;
@@ -213,10 +232,10 @@ UiActions draw_panel(Session& s, const Panel& panel, UiState& st) {
       power.push_back(static_cast<float>(it->pto_power));
     }
     ImGui::Text("live plots, last %.0f s", st.history_s);
-    plot("pitch", "deg", pitch, st.plots_width - 18, 42);
-    plot("heave", "cm", heave, st.plots_width - 18, 42);
-    plot("pendulum rate", "rad/s", rate, st.plots_width - 18, 42);
-    plot("PTO power", "W", power, st.plots_width - 18, 42);
+    plot("pitch", "deg", pitch, plots_w - 18, 42);
+    plot("heave", "cm", heave, plots_w - 18, 42);
+    plot("pendulum rate", "rad/s", rate, plots_w - 18, 42);
+    plot("PTO power", "W", power, plots_w - 18, 42);
   }
 
   {
@@ -232,7 +251,7 @@ UiActions draw_panel(Session& s, const Panel& panel, UiState& st) {
     } else {
       ImGui::TextDisabled("waiting for a full wave period after the ramp");
     }
-    ImGui::Text("energy absorbed     %9.3f J", now.energy_absorbed);
+    ImGui::Text("energy absorbed     %9.3f J", s.sample_now().energy_absorbed);
   }
 
   ImGui::End();

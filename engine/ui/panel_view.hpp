@@ -23,15 +23,21 @@ struct UiState {
   std::string camera = "three-quarter";
   float history_s = 10.0f;                                       // plotted time span
   std::vector<std::pair<std::string, std::string>> script_keys;  // (key, help)
-  float panel_width = 370;                                       // left window: controls
-  float plots_width = 330;                                       // right window: plots and summary
+  // Full-size windows (a window of at least 1000 x 600): left controls, right plots and summary.
+  // Smaller windows are compact: both narrower (at most ~1/3 of the width each), the sections
+  // and the plots window start collapsed, so the scene stays visible; the run buttons and
+  // Save PNG / MP4 sit at the top of the controls window, always on screen.
+  float panel_width = 370;
+  float plots_width = 330;
   float plots_height = 356;
+  float panel_now = 370;  // the controls window's width in the last layout
   // Screen rectangles of the controls from the last layout (window pixels, top-left origin).
   struct Rect {
     std::string param;
-    float x0, y0, x1, y1;
+    float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
   };
   std::vector<Rect> layout;
+  Rect panel_rect{"window.panel"}, plots_rect{"window.plots"};  // the two windows as drawn
 };
 
 struct UiActions {

@@ -29,6 +29,8 @@ namespace bs::ui {
 
 namespace {
 
+constexpr double kVideoFps = 30;  // frames per second of simulated time in the explorer's MP4
+
 std::string g_glfw_error;
 void on_glfw_error(int code, const char* msg) {
   g_glfw_error = "GLFW error " + std::to_string(code) + ": " + msg;
@@ -47,6 +49,13 @@ struct Explorer {
   std::vector<std::string> pending_keys;
   bool want_step = false, want_reset = false;
   std::unique_ptr<capture::VideoEncoder> video;
+  // The MP4 records simulated time at a fixed rate: frame k at t0 + k / fps (the simulation steps
+  // exactly 1 / fps per displayed frame while recording and playing).
+  double video_t0 = 0;
+  long video_k = 0;
+  bool video_frame_due = false;
+  double video_t = 0;  // time of the frame due
+  int exit_code = 0;
   int png_count = 0;
   size_t changes_printed = 0;
   long frame = 0;
@@ -90,9 +99,8 @@ void key_cb(GLFWwindow* w, int key, int, int action, int mods) {
 // WantCaptureMouse: that flag is one frame old when a press follows a move at once.
 bool over_panel(const Explorer& e, double x, double y) {
   if (!e.panel_visible) return false;
-  int w = 0, h = 0;
-  glfwGetWindowSize(e.win, &w, &h);
-  return x < e.st.panel_width || (x > w - e.st.plots_width && y < e.st.plots_height);
+  auto in = [&](const UiState::Rect& r) { return x >= r.x0 && x < r.x1 && y >= r.y0 && y < r.y1; };
+  return in(e.st.panel_rect) || in(e.st.plots_rect);
 }
 
 void mouse_button_cb(GLFWwindow* w, int button, int action, int) {
@@ -185,24 +193,42 @@ void set_status(Explorer& e, const std::string& msg, bool error) {
 }
 
 // Stage 1 of a frame: keys (built-in, then the script's), then the simulation advances by the
-// wall time since the last frame times the time scale (at most 0.25 s of wall time per frame).
+// wall time since the last frame times the time scale (at most 0.25 s of wall time per frame);
+// while an MP4 is recorded, by exactly one video frame (1 / fps of simulated time) instead.
 void advance(Explorer& e, double wall) {
   for (const auto& k : e.pending_keys) handle_key(e, k);
   e.pending_keys.clear();
   Session& s = *e.session;
   try {
-    if (e.want_reset) s.reset();
+    if (e.want_reset) {
+      s.reset();
+      // Recording goes on from t = 0: the next video frame is at the new start.
+      if (e.video) e.video_t0 = -static_cast<double>(e.video_k) / kVideoFps;
+    }
     if (e.want_step) {
       s.step();
       e.st.playing = false;
     }
-    if (e.st.playing) s.advance_to(s.time() + wall * e.st.time_scale);
+    e.video_frame_due = false;
+    if (e.st.playing && e.video) {
+      const double t = e.video_t0 + static_cast<double>(e.video_k) / kVideoFps;
+      if (t > s.time()) s.advance_to(t);
+      e.video_frame_due = true;
+      e.video_t = t;
+    } else if (e.st.playing) {
+      s.advance_to(s.time() + wall * e.st.time_scale);
+    }
   } catch (const InputError& err) {
     set_status(e, err.what(), true);
     e.st.playing = false;
   }
   e.want_reset = e.want_step = false;
-  if (e.opt->on_frame) e.opt->on_frame();
+  if (e.opt->on_frame) {
+    if (const std::optional<int> code = e.opt->on_frame()) {  // the script closes the window
+      e.exit_code = *code;
+      glfwSetWindowShouldClose(e.win, 1);
+    }
+  }
 }
 
 // Stage 2: the scene into the MSAA target, resolved into the window, the panel over it.
@@ -219,7 +245,8 @@ void draw(Explorer& e, int fw, int fh) {
   e.ro.height = fh;
   e.ro.camera = e.cam;
   if (e.panel_visible) e.ro.hud = false;  // the panel shows the HUD's numbers
-  const FrameSnapshot snap = s.snapshot();
+  // A video frame shows exactly its time (inside the last step), as `buoyscope render` does.
+  const FrameSnapshot snap = e.video_frame_due ? s.sim().snapshot_at(e.video_t) : s.snapshot();
   const render::View view = render::make_view(e.cam, snap.position, fw, fh, e.radius());
   if (!e.scene || e.scene->width() != fw || e.scene->height() != fh ||
       e.scene->requested_samples() != e.ro.msaa)
@@ -246,9 +273,13 @@ void save_png(Explorer& e, const render::Image& img) {
 void toggle_video(Explorer& e, int fw, int fh) {
   if (e.video) {
     e.video->finish();
-    set_status(e,
-               "wrote " + e.video->path() + " (" + std::to_string(e.video->frames()) + " frames)",
+    char span[96];
+    std::snprintf(span, sizeof span, " frames, t = %.3f - %.3f s at %d frames/s)", e.video_t0,
+                  e.video_t0 + static_cast<double>(e.video->frames() - 1) / kVideoFps,
+                  static_cast<int>(kVideoFps));
+    set_status(e, "wrote " + e.video->path() + " (" + std::to_string(e.video->frames()) + span,
                false);
+    if (e.opt->print_layout) std::printf("video %s\n", e.st.status.c_str());
     e.video.reset();
     e.st.recording = false;
     return;
@@ -257,11 +288,14 @@ void toggle_video(Explorer& e, int fw, int fh) {
   capture::VideoSettings vs;
   vs.width = fw & ~1;
   vs.height = fh & ~1;
-  vs.fps = 30;
+  vs.fps = kVideoFps;
   char name[64];
   std::snprintf(name, sizeof name, "/explore_%03d.mp4", e.png_count++);
   try {
     e.video = std::make_unique<capture::VideoEncoder>(e.opt->out_dir + name, vs);
+    e.video_t0 = e.session->time();
+    e.video_k = 0;
+    e.video_frame_due = false;
     e.st.recording = true;
     e.st.status = "recording " + e.opt->out_dir + name;
   } catch (const InputError& err) {
@@ -271,10 +305,12 @@ void toggle_video(Explorer& e, int fw, int fh) {
 
 // Stage 3: PNG of the window and the next video frame, then the panel's other actions.
 void capture_and_act(Explorer& e, const UiActions& act, int fw, int fh) {
-  if (act.save_png || e.video) {
+  const bool video_frame = e.video && e.video_frame_due;
+  if (act.save_png || video_frame) {
     const render::Image img = read_window(fw, fh);
     if (act.save_png) save_png(e, img);
-    if (e.video) {
+    if (video_frame) {
+      ++e.video_k;
       render::Image even(fw & ~1, fh & ~1);
       for (int y = 0; y < even.height; ++y)
         std::copy_n(img.pixel(0, y), static_cast<size_t>(even.width) * 4, even.pixel(0, y));
@@ -299,6 +335,8 @@ void print_layout(Explorer& e) {
   if (e.frame == 3) {
     for (const auto& r : e.st.layout)
       std::printf("layout %s %.0f %.0f %.0f %.0f\n", r.param.c_str(), r.x0, r.y0, r.x1, r.y1);
+    for (const auto* r : {&e.st.panel_rect, &e.st.plots_rect})
+      std::printf("layout %s %.0f %.0f %.0f %.0f\n", r->param.c_str(), r->x0, r->y0, r->x1, r->y1);
     std::printf("ready\n");
   }
   std::printf("frame %ld\n", e.frame);
@@ -408,7 +446,7 @@ int run_explorer(std::shared_ptr<Session> session, const Panel& panel, const Exp
   ImGui::DestroyContext(ctx);
   e.scene.reset();
   e.renderer.reset();
-  return 0;
+  return e.exit_code;
 }
 
 }  // namespace bs::ui

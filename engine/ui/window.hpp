@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -19,7 +20,8 @@ struct ExplorerOptions {
   std::string out_dir = "captures/explore";  // PNG and MP4 written here
   bool print_layout = false;  // print control rectangles and changes on stdout (tests)
   bool start_paused = false;
-  std::function<void()> on_frame;                      // script per-frame callbacks
+  // Script per-frame callbacks; a returned code closes the window (the explorer's exit code).
+  std::function<std::optional<int>()> on_frame;
   std::function<bool(const std::string& key)> on_key;  // script key bindings
   std::vector<std::pair<std::string, std::string>> key_help;
 };

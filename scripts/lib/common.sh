@@ -18,6 +18,8 @@ BUOYSCOPE_PACKAGES=(
   pybind11-dev python3-dev python3-numpy python3-matplotlib
   # real-window explorer test
   xvfb xdotool
+  # ParaView export test (VTK's reader), docs screenshot; Debian package (cpack: dpkg-shlibdeps)
+  python3-vtk9 dpkg-dev
 )
 
 install_deps() {

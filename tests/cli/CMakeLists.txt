@@ -20,3 +20,19 @@ target_compile_definitions(buoyscope_toy PRIVATE BUOYSCOPE_VERSION="${PROJECT_VE
 buoyscope_test_target(test_toy_model unit SOURCES toy_model/toy_model_test.cpp LIBS buoyscope::core)
 target_compile_definitions(test_toy_model PRIVATE BUOYSCOPE_TOY_EXE="$<TARGET_FILE:buoyscope_toy>")
 add_dependencies(test_toy_model buoyscope_toy)
+
+# The ParaView export read back with VTK's reader (Debian's python3-vtk9), the plot command, and
+# the installed tree (cmake --install into a temporary prefix, cpack -G DEB).
+if(TARGET buoyscope_python)
+  execute_process(COMMAND ${BUOYSCOPE_PYTHON} -c "import vtk" RESULT_VARIABLE no_vtk
+                  OUTPUT_QUIET ERROR_QUIET)
+  if(no_vtk EQUAL 0)
+    add_test(NAME cli.vtk_export
+      COMMAND ${BUOYSCOPE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_vtk_export.py
+              $<TARGET_FILE:buoyscope> ${BUOYSCOPE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-output/vtk_export)
+    set_tests_properties(cli.vtk_export PROPERTIES LABELS "unit" TIMEOUT 300
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
+  else()
+    message(STATUS "python3-vtk9 missing: the VTK export test is off")
+  endif()
+endif()

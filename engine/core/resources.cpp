@@ -1,0 +1,50 @@
+// Shipped files relative to the program; see resources.hpp.
+#include "core/resources.hpp"
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "core/error.hpp"
+
+namespace bs {
+
+namespace fs = std::filesystem;
+
+std::string executable_path() {
+  std::error_code ec;
+  const fs::path p = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string() : p.string();
+}
+
+std::vector<std::string> resource_dirs() {
+  std::vector<std::string> out;
+  if (const char* env = std::getenv("BUOYSCOPE_DATA_DIR"); env && *env) out.emplace_back(env);
+  const std::string exe = executable_path();
+  if (!exe.empty()) {
+    const fs::path bin = fs::path(exe).parent_path();
+    out.push_back((bin.parent_path() / "share" / "buoyscope").string());  // PREFIX/bin/..
+    out.push_back((bin / "share" / "buoyscope").string());                // build tree
+  }
+  return out;
+}
+
+std::string resource_dir() {
+  const auto dirs = resource_dirs();
+  for (const auto& d : dirs)
+    if (fs::is_directory(d)) return d;
+  std::string where;
+  for (const auto& d : dirs) where += (where.empty() ? "" : ", ") + d;
+  throw InputError("cannot find buoyscope's shipped files (scenarios, scripts); looked in " +
+                   (where.empty() ? std::string("(no program path)") : where) +
+                   "; set BUOYSCOPE_DATA_DIR to the share/buoyscope folder");
+}
+
+std::string resource_path(const std::string& rel) {
+  const std::string p = resource_dir() + "/" + rel;
+  if (!fs::exists(p)) throw InputError(p + ": missing from buoyscope's shipped files");
+  return p;
+}
+
+}  // namespace bs

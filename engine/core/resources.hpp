@@ -1,0 +1,22 @@
+// buoyscope's shipped files (scenarios/, scripts/, sweeps/, shaders/), found relative to the
+// program itself, never through a path compiled in: an installed program PREFIX/bin/buoyscope
+// reads PREFIX/share/buoyscope/, a build tree BUILD/buoyscope reads BUILD/share/buoyscope/ (links
+// to the source's assets/ and shaders/, made at configure time). BUOYSCOPE_DATA_DIR overrides
+// both (a folder with the same layout).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace bs {
+
+// The running program's file (/proc/self/exe), "" when unknown.
+std::string executable_path();
+// The folders searched, in order.
+std::vector<std::string> resource_dirs();
+// The first of resource_dirs() that exists; throws InputError naming the places searched.
+std::string resource_dir();
+// resource_dir() + "/" + rel; throws InputError when that file does not exist.
+std::string resource_path(const std::string& rel);
+
+}  // namespace bs
