@@ -3,6 +3,7 @@
 # lives in tests/data/ (each file names its source). Long validations carry the ctest label
 # "validate" (scripts/validate); everything else runs in scripts/test.
 find_package(GTest REQUIRED)
+find_package(assimp REQUIRED)  # tests/geometry reads exported scenes back
 include(GoogleTest)
 set(BUOYSCOPE_TESTS_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
@@ -28,7 +29,7 @@ function(buoyscope_add_test_dir name dir)
 endfunction()
 
 buoyscope_add_test_dir(test_core core buoyscope::core)
-buoyscope_add_test_dir(test_geometry geometry buoyscope::geometry buoyscope::hydro)
+buoyscope_add_test_dir(test_geometry geometry buoyscope::geometry buoyscope::hydro assimp::assimp)
 add_subdirectory(physics)
 buoyscope_add_test_dir(test_hydro hydro buoyscope::hydro)
 add_subdirectory(bim)

@@ -39,8 +39,10 @@ void add_cylinder(ExportMesh& m, const Vec3& a, const Vec3& b, double r, int n =
 }
 
 void add_sphere(ExportMesh& m, const Vec3& c, double r, int slices = 24, int stacks = 12) {
-  const int base = static_cast<int>(m.vertices.size());
-  for (int j = 0; j <= stacks; ++j) {
+  // One vertex at each pole, rings between.
+  const int top = static_cast<int>(m.vertices.size());
+  m.vertices.push_back(c + Vec3(0, 0, r));
+  for (int j = 1; j < stacks; ++j) {
     const double th = kPi * j / stacks;
     for (int i = 0; i < slices; ++i) {
       const double ph = 2 * kPi * i / slices;
@@ -48,14 +50,17 @@ void add_sphere(ExportMesh& m, const Vec3& c, double r, int slices = 24, int sta
                                         std::cos(th)));
     }
   }
-  for (int j = 0; j < stacks; ++j)
-    for (int i = 0; i < slices; ++i) {
-      const int i1 = (i + 1) % slices;
-      const int a = base + j * slices + i, b = base + j * slices + i1;
-      const int c0 = base + (j + 1) * slices + i, d = base + (j + 1) * slices + i1;
-      if (j > 0) m.triangles.push_back({a, c0, b});
-      if (j + 1 < stacks) m.triangles.push_back({b, c0, d});
+  const int bottom = static_cast<int>(m.vertices.size());
+  m.vertices.push_back(c - Vec3(0, 0, r));
+  auto ring = [&](int j, int i) { return top + 1 + (j - 1) * slices + (i % slices); };
+  for (int i = 0; i < slices; ++i) {
+    m.triangles.push_back({top, ring(1, i), ring(1, i + 1)});
+    m.triangles.push_back({bottom, ring(stacks - 1, i + 1), ring(stacks - 1, i)});
+    for (int j = 1; j + 1 < stacks; ++j) {
+      m.triangles.push_back({ring(j, i), ring(j + 1, i), ring(j + 1, i + 1)});
+      m.triangles.push_back({ring(j, i), ring(j + 1, i + 1), ring(j, i + 1)});
     }
+  }
 }
 
 }  // namespace

@@ -16,17 +16,18 @@ namespace bs::script {
 void bind_export(py::module_& m) {
   py::class_<run::VtkSeries>(
       m, "VtkSeries",
-      "VtkSeries(dir)\\n\\n"
+      "VtkSeries(dir)\n\n"
       "Frames for ParaView: add(sim) writes the state as VTK XML PolyData files in dir (hull, "
       "wetted panels with pressure, pendulum, free surface with elevation and source strength, "
       "the free-surface source points of the weak-scatterer model) and close() (or the end of a "
       "with-block) writes dir/run.pvd, the collection with the times. The files are those of "
-      "`buoyscope simulate --export vtk`.\\n\\n"
-      "Example:\\n"
-      "    with buoyscope.VtkSeries('captures/run/vtk') as v:\\n"
-      "        for k in range(50):\\n"
+      "`buoyscope simulate --export vtk`.\n\n"
+      "Example:\n"
+      "    with buoyscope.VtkSeries('captures/run/vtk') as v:\n"
+      "        for k in range(50):\n"
       "            v.add(sim, t=0.1 * k)")
-      .def(py::init<std::string>(), py::arg("dir"))
+      .def(py::init<std::string>(), py::arg("dir"),
+           "VtkSeries(dir): frames go into the folder dir (created); the collection is dir/run.pvd.")
       .def(
           "add",
           [](run::VtkSeries& v, ui::Session& s, std::optional<double> t) {
@@ -42,7 +43,7 @@ void bind_export(py::module_& m) {
             return v.add(s.sim().snapshot_at(at));
           },
           py::arg("sim"), py::arg("t") = py::none(),
-          "add(sim, t=None) -> list of str\\n\\nWrite the frame at t (default sim.time; a later t "
+          "add(sim, t=None) -> list of str\n\nWrite the frame at t (default sim.time; a later t "
           "advances the simulation first, the frame shows exactly t); returns the files.")
       .def("close", &run::VtkSeries::finish, "Write run.pvd (the collection of every frame).")
       .def_property_readonly("frames", &run::VtkSeries::frames, "Frames written so far.")

@@ -21,3 +21,8 @@ if(TARGET buoyscope_ui_offscreen)
             ${BUOYSCOPE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-output/shipped_scripts)
   set_tests_properties(script.shipped_scripts PROPERTIES LABELS "unit")
 endif()
+add_test(NAME script.usability
+  COMMAND ${BUOYSCOPE_PYTHON} ${script_tests}/check_usability.py $<TARGET_FILE:buoyscope>
+          ${BUOYSCOPE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-output/usability)
+set_tests_properties(script.usability PROPERTIES LABELS "unit"
+  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")

@@ -22,3 +22,12 @@ if(TARGET buoyscope_ui AND TARGET buoyscope_python)
     message(STATUS "Xvfb/xdotool missing: the real-window explorer test is off")
   endif()
 endif()
+if(TARGET buoyscope_ui AND TARGET buoyscope_python AND BUOYSCOPE_XVFB AND BUOYSCOPE_XDOTOOL)
+  # A small window: adaptive layout, MP4 in simulated time, sys.exit from a callback closes it.
+  add_test(NAME ui.explorer_small
+    COMMAND ${BUOYSCOPE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_explorer_small.py
+            $<TARGET_FILE:buoyscope> ${BUOYSCOPE_SOURCE_DIR}
+            ${CMAKE_BINARY_DIR}/test-output/explorer_small)
+  set_tests_properties(ui.explorer_small PROPERTIES LABELS "unit" TIMEOUT 180
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
+endif()
