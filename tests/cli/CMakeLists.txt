@@ -36,3 +36,7 @@ if(TARGET buoyscope_python)
     message(STATUS "python3-vtk9 missing: the VTK export test is off")
   endif()
 endif()
+add_test(NAME cli.install
+  COMMAND ${BUOYSCOPE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_install.py ${CMAKE_BINARY_DIR}
+          ${CMAKE_BINARY_DIR}/test-output/install)
+set_tests_properties(cli.install PROPERTIES LABELS "unit" TIMEOUT 300 RUN_SERIAL TRUE)
