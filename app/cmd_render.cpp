@@ -73,6 +73,7 @@ int run(Args& args) {
   auto start = args.number("--start", 0, 1e6);
   auto duration = args.number("--duration", 0, 1e6);
   const bool hud = args.flag("--hud"), no_hud = args.flag("--no-hud");
+  const ProgressMode pmode = progress_mode(args);
   std::string input = args.positional("SCENARIO or RUN_DIR");
   args.finish();
   if (video && no_video) throw InputError("--video and --no-video exclude each other");
@@ -150,7 +151,7 @@ int run(Args& args) {
   params.write_file(job.out_dir + "/render.resolved.toml");
   files.add("render.resolved.toml");
   render::FrameRenderer renderer;
-  Progress progress("render", static_cast<double>(job.frame_count));
+  Progress progress("render", static_cast<double>(job.frame_count), pmode, "frames");
   capture::InterruptGuard guard;
   capture::RenderResult res;
   std::vector<std::string> written;  // files of this render, also when it stops early
@@ -209,7 +210,8 @@ Register reg(
       {"--duration", "T",
        "rendered span in seconds; default up to solver.duration (render.duration)"},
       {"--hud", "", "overlay with time, wave, clutch torque and power (render.hud = true)"},
-      {"--no-hud", "", "no overlay (render.hud = false)"}},
+      {"--no-hud", "", "no overlay (render.hud = false)"},
+      progress_option()},
      run});
 
 }  // namespace

@@ -15,7 +15,7 @@ namespace bs::capture {
 namespace {
 
 constexpr char kMagic[9] = "BSREC001";
-constexpr std::uint32_t kVersion = 2;
+constexpr std::uint32_t kVersion = 3;
 constexpr long kHeaderSize = 24;
 constexpr long kRecordOverhead = 13;  // tag, length, CRC
 
@@ -167,6 +167,11 @@ void RunRecorder::add(const FrameSnapshot& s) {
   o.d(s.pendulum_mass), o.d(s.eta7), o.d(s.eta7_dot);
   o.d(s.waves.amplitude), o.d(s.waves.k), o.d(s.waves.omega);
   o.d(s.waves.direction.x()), o.d(s.waves.direction.y()), o.d(s.waves.t);
+  o.u32(static_cast<std::uint32_t>(s.waves.components.size()));
+  for (const auto& c : s.waves.components) {
+    o.d(c.amplitude), o.d(c.k), o.d(c.omega);
+    o.d(c.direction.x()), o.d(c.direction.y()), o.d(c.phase);
+  }
   o.d(s.wave_frequency_hz), o.d(s.wave_amplitude), o.d(s.clutch_torque);
   o.d(s.pto_power), o.d(s.mean_power), o.d(s.energy_absorbed);
   o.str(s.hydro_model);
@@ -271,6 +276,19 @@ FrameSnapshot decode_frame(const std::vector<unsigned char>& b, const std::strin
   const double dx = in.d(), dy = in.d();
   s.waves.direction = Vec2(dx, dy);
   s.waves.t = in.d();
+  const std::uint32_t n_components = in.get<std::uint32_t>();
+  if (n_components > b.size() / 48)
+    throw InputError(where + ": wave component count out of range (corrupt file)");
+  for (std::uint32_t i = 0; i < n_components; ++i) {
+    WaveDescriptor::Component c;
+    c.amplitude = in.d();
+    c.k = in.d();
+    c.omega = in.d();
+    const double cx = in.d(), cy = in.d();
+    c.direction = Vec2(cx, cy);
+    c.phase = in.d();
+    s.waves.components.push_back(c);
+  }
   s.wave_frequency_hz = in.d();
   s.wave_amplitude = in.d();
   s.clutch_torque = in.d();
@@ -343,10 +361,10 @@ RunReader::RunReader(const std::string& run_dir) : path_(run_dir + "/" + kRecord
   std::uint32_t version = 0, crc = 0;
   std::memcpy(&version, head + 8, 4);
   std::memcpy(&crc, head + 20, 4);
-  if (version == 1)
-    throw InputError(path_ +
-                     ": recorded by an older buoyscope (format 1, without checksums); record the "
-                     "run again with `buoyscope simulate SCENARIO --record`");
+  if (version == 1 || version == 2)
+    throw InputError(path_ + ": recorded by an older buoyscope (format " + std::to_string(version) +
+                     (version == 1 ? ", without checksums" : ", without the wave components") +
+                     "); record the run again with `buoyscope simulate SCENARIO --record`");
   if (version != kVersion)
     throw InputError(path_ + ": unsupported recording version " + std::to_string(version));
   if (crc32(head, 20) != crc) throw InputError(path_ + ": header checksum mismatch (corrupt file)");

@@ -3,14 +3,15 @@
 // same pixels as rendering the scenario directly).
 //
 // File RUN_DIR/frames.bsrec, little-endian, doubles as IEEE-754 binary64:
-//   header   "BSREC001" (8 bytes), u32 version (2), f64 fps, u32 CRC-32 of the 20 bytes before
+//   header   "BSREC001" (8 bytes), u32 version (3), f64 fps, u32 CRC-32 of the 20 bytes before
 //   records  u8 tag, u64 payload length, payload, u32 CRC-32 of tag, length and payload
 //     'H' hull mesh (body frame), written before the first frame and whenever it changes:
 //         u32 nv, nv x (f64 x, y, z), u32 nt, nt x (i32 a, b, c)
 //     'F' frame: u8 triangles_follow (0: free-surface triangles as in the previous frame),
 //         [u32 n + n x i32[3]], f64 t, position[3], orientation w x y z, hull_radius, u8 pendulum,
 //         pivot[3], bob[3], axis[3], pendulum_mass, eta7, eta7_dot,
-//         waves: amplitude k omega dir_x dir_y t,
+//         waves: amplitude k omega dir_x dir_y t (the reference wave),
+//         u32 n + n x (f64 amplitude, k, omega, dir_x, dir_y, phase): the sea's components,
 //         wave_frequency_hz wave_amplitude clutch_torque pto_power mean_power energy_absorbed,
 //         str hydro_model (u32 length + bytes), markers (u32 n + n x f64[3]),
 //         free surface: i32 nx, ny, nodes (u32 n + f64[3] each), sources (same),
@@ -21,7 +22,8 @@
 // so a file under the final name is complete; a reader checks every CRC, the end record and the
 // frame contents (finite numbers, indices in range) and reports the first problem (a flipped bit,
 // a cut) as an InputError naming the file, the record and its byte offset; nothing corrupt is
-// drawn. Version 1 files (no checksums) are refused with a message to record again.
+// drawn. Version 1 (no checksums) and 2 (no wave components) files are refused with a message to
+// record again.
 #pragma once
 
 #include <cstdio>

@@ -2,6 +2,7 @@
 #include "physics/model.hpp"
 
 #include "core/error.hpp"
+#include "physics/hydro_registry.hpp"
 
 namespace bs {
 
@@ -65,7 +66,8 @@ Model Model::build(const Scenario& p, const std::string& source, const Model* pr
   m.rho = p.real("environment.water_density");
   m.depth = p.real("environment.depth");
 
-  m.wave_spec.enabled = p.text("waves.type") == "regular";
+  const std::string& wave_type = p.text("waves.type");
+  m.wave_spec.enabled = wave_type != "none";
   m.wave_spec.frequency_hz = p.real("waves.frequency_hz");
   m.wave_spec.amplitude = p.real("waves.amplitude");
   m.wave_spec.direction_rad = p.real("waves.direction_deg") * kDegToRad;
@@ -74,6 +76,8 @@ Model Model::build(const Scenario& p, const std::string& source, const Model* pr
   m.wave_spec.depth = m.depth;
   if (m.wave_spec.enabled && m.gravity <= 0)
     throw InputError(source + ": waves need environment.gravity > 0");
+  m.sea.type = wave_type;
+  if (wave_type != "none" && wave_type != "regular") m.sea = build_sea_state(p, source, m.wave_spec);
   m.waves = Waves(m.wave_spec);
 
   m.hull.shape = p.text("hull.shape");
@@ -141,7 +145,8 @@ Model Model::build(const Scenario& p, const std::string& source, const Model* pr
                      ": hydro.model = \"prescribed\" integrates only the pendulum; "
                      "set pendulum.enabled = true");
 
-  m.init_position = v3(p.vec("initial.position"));
+  const std::string position_word = p.word("initial.position");
+  if (position_word.empty()) m.init_position = v3(p.vec("initial.position"));
   m.external.anchor = m.init_position.head<2>();
   m.init_euler = v3(p.vec("initial.euler_deg")) * kDegToRad;
   m.init_velocity = v3(p.vec("initial.velocity"));
@@ -157,12 +162,27 @@ Model Model::build(const Scenario& p, const std::string& source, const Model* pr
   m.output_dir = p.text("output.dir");
   m.output_rate = p.real("output.rate_hz");
 
+  // initial.position = "equilibrium" (or "auto" with a mesh hull): the calm-water equilibrium
+  // heave at the initial orientation, from the hydro model's hydrostatics.
+  if (position_word == "equilibrium" || (position_word == "auto" && m.hull.shape == "mesh")) {
+    const HydroModelInfo* info = find_hydro_model(m.hydro_model);
+    if (info && info->equilibrium_heave) {
+      m.init_position = Vec3::Zero();
+      m.init_position.z() = info->equilibrium_heave(m);
+      m.init_at_equilibrium = true;
+    } else if (position_word == "equilibrium") {
+      throw InputError(source + ": initial.position = \"equilibrium\" needs a hydro model with a "
+                       "restoring force; hydro.model = \"" + m.hydro_model +
+                       "\" has none (give initial.position = [x, y, z])");
+    }
+  }
+
   m.marker_count = static_cast<int>(p.integer("markers.count"));
   m.marker_spacing = p.real("markers.spacing");
   const auto& ms = p.vec("markers.start");
   m.marker_start = Vec2(ms[0], ms[1]);
   if (m.marker_count > 0 && !m.waves.enabled())
-    throw InputError(source + ": markers.count > 0 needs regular waves (waves.type = \"regular\")");
+    throw InputError(source + ": markers.count > 0 needs waves (waves.type other than \"none\")");
   return m;
 }
 

@@ -8,6 +8,7 @@
 #include "core/params.hpp"
 #include "core/types.hpp"
 #include "geometry/hull.hpp"
+#include "physics/sea_state.hpp"
 #include "physics/waves.hpp"
 
 namespace bs {
@@ -69,6 +70,7 @@ struct Model {
   std::string source;  // scenario file path (for messages)
   double gravity = 9.81, rho = 1000, depth = INFINITY;
   WaveSpec wave_spec;
+  SeaStateInfo sea;  // how an irregular sea was built (type "regular"/"none" otherwise)
   Waves waves;
   HullProps hull;
   PendulumProps pendulum;
@@ -79,6 +81,7 @@ struct Model {
   // Initial state.
   Vec3 init_position = Vec3::Zero(), init_euler = Vec3::Zero(), init_velocity = Vec3::Zero(),
        init_angular_velocity = Vec3::Zero();
+  bool init_at_equilibrium = false;  // init_position.z is the computed equilibrium heave
   // Solver and output.
   double duration = 0, dt = 0, output_rate = 20;
   Integrator integrator = Integrator::AB4;

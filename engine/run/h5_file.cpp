@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 
 namespace bs::run {
@@ -111,17 +112,19 @@ struct H5File::Impl {
 };
 
 H5File::H5File(std::string path)
-    : path_(std::move(path)), tmp_(path_ + ".tmp"), impl_(std::make_unique<Impl>()) {
+    : path_(std::move(path)), impl_(std::make_unique<Impl>()) {
   quiet();
   impl_->path = path_;
   Hid fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
   H5Pset_obj_track_times(fcpl.get(), 0);
   H5Pset_link_creation_order(fcpl.get(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED);
-  // No HDF5 file locks: the temporary is this process's alone, and cluster file systems (NFS,
-  // Lustre) often refuse flock.
+  // Built in memory (the core driver without a backing store) and written by commit() through
+  // AtomicFile: HDF5 never writes to the disk itself, so a full disk is an ordinary write error
+  // (HDF5 1.10 crashes at exit after a failed close of a file on disk), no file lock is taken
+  // (cluster file systems often refuse flock), and a killed run leaves no HDF5 temporary.
   Hid fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
-  H5Pset_file_locking(fapl.get(), false, true);
-  impl_->file = H5Fcreate(tmp_.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get());
+  H5Pset_fapl_core(fapl.get(), 1 << 20, false);
+  impl_->file = H5Fcreate(path_.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get());
   if (impl_->file < 0) throw InputError(path_ + ": cannot write (" + h5_message() + ")");
 }
 
@@ -129,7 +132,6 @@ H5File::~H5File() {
   if (impl_->file < 0) return;
   for (hid_t d : impl_->growing) H5Dclose(d);
   H5Fclose(impl_->file);
-  std::remove(tmp_.c_str());
 }
 
 void H5File::group(const std::string& name) {
@@ -266,19 +268,19 @@ void H5File::commit() {
   bool ok = true;
   for (hid_t d : impl_->growing) ok = H5Dclose(d) >= 0 && ok;
   impl_->growing.clear();
+  ok = H5Fflush(impl_->file, H5F_SCOPE_GLOBAL) >= 0 && ok;
+  std::string image;
+  const ssize_t n = ok ? H5Fget_file_image(impl_->file, nullptr, 0) : -1;
+  if (n > 0) {
+    image.resize(static_cast<size_t>(n));
+    ok = H5Fget_file_image(impl_->file, image.data(), image.size()) == n;
+  } else {
+    ok = false;
+  }
   ok = H5Fclose(impl_->file) >= 0 && ok;
   impl_->file = -1;
-  if (!ok) {
-    const std::string msg = h5_message();
-    std::remove(tmp_.c_str());
-    throw InputError(path_ + ": HDF5 write failed (" + msg + ")");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp_, path_, ec);
-  if (ec) {
-    std::remove(tmp_.c_str());
-    throw InputError(path_ + ": cannot write (" + ec.message() + ")");
-  }
+  if (!ok) throw InputError(path_ + ": HDF5 write failed (" + h5_message() + ")");
+  write_file_atomic(path_, image);
 }
 
 }  // namespace bs::run

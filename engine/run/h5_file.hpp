@@ -1,7 +1,8 @@
 // HDF5 files of the project (run.h5 of a run, sweep.h5 of a sweep), written with Debian's HDF5 C
 // library (libhdf5-dev). Like every output (core/atomic_file.hpp) a file appears only when
-// complete: it is written to PATH.tmp and renamed to PATH by commit(); destroyed without
-// commit(), the temporary is removed and an earlier PATH stays as it was.
+// complete: it is built in memory (HDF5's core driver) and written by commit() through
+// write_file_atomic; destroyed without commit(), nothing is written and an earlier PATH stays as
+// it was.
 //
 // Every dataset carries the string attributes `units` ("" when dimensionless) and `description`.
 // Numeric columns are float64, chunked and compressed (shuffle + deflate); strings are
@@ -55,7 +56,7 @@ class H5File {
 
  private:
   struct Impl;
-  std::string path_, tmp_;
+  std::string path_;
   std::unique_ptr<Impl> impl_;
 };
 

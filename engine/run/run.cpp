@@ -12,6 +12,7 @@
 #include "core/run_files.hpp"
 #include "physics/columns.hpp"
 #include "run/timeseries_csv.hpp"
+#include "run/wave_components_csv.hpp"
 
 namespace bs::run {
 
@@ -109,7 +110,9 @@ RunResult run_scenario(const Scenario& params, const std::string& source,
     sinks.push_back(std::make_unique<TimeseriesCsv>(result.dir + "/timeseries.csv"));
   if (options.format != Format::csv)
     sinks.push_back(std::make_unique<RunH5>(result.dir + "/run.h5", params.to_toml()));
+  sinks.push_back(std::make_unique<WaveComponentsCsv>(result.dir + "/wave_components.csv"));
   for (const auto& make : options.sinks) sinks.push_back(make(*model, result.dir));
+  for (auto& k : sinks) k->attach(sim);
   long samples = 0;
   double last_sample = 0;
   auto on_sample = [&](const Sample& s) {
@@ -164,6 +167,7 @@ RunResult run_scenario(const Scenario& params, const std::string& source,
   analysis.set_window_ends(s0, s1);
   if (options.on_complete) options.on_complete();
   result.summary_json = analysis.json();
+  if (!win.warning.empty()) result.warnings.push_back(win.warning);
   commit(result.summary_json, "complete", "");
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   return result;

@@ -34,6 +34,9 @@ class SampleSink {
   virtual void finish(const Model& model, const RunAnalysis& analysis) = 0;
   // The names (inside the run folder) of the files finish() commits: listed in run.manifest.
   virtual std::vector<std::string> files() const = 0;
+  // The run's simulation, before the first sample: a frame format takes
+  // sim.snapshot_at(sample.t) in add() (the sample time lies inside the last step then).
+  virtual void attach(const Simulation& /*sim*/) {}
 };
 
 // Makes a sink for a run in `dir`.
@@ -67,6 +70,7 @@ struct RunOptions {
 struct RunResult {
   std::string dir;
   std::string summary_json;
+  std::vector<std::string> warnings;  // e.g. an analysis window too short to trust its mean
   double wall_s = 0;
   std::vector<std::string> removed;  // files of the earlier run in the folder, removed as stale
 };

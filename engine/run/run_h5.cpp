@@ -71,8 +71,9 @@ void RunH5::add(const Sample& s) {
     have_first_ = true;
   }
   size_t k = 0;
-  for (const auto& c : sample_columns()) buf_[k++].push_back(c.get(s));
-  for (double v : energy_values(first_, s)) buf_[k++].push_back(v);
+  // + 0.0: no -0 (the CSV's values exactly)
+  for (const auto& c : sample_columns()) buf_[k++].push_back(c.get(s) + 0.0);
+  for (double v : energy_values(first_, s)) buf_[k++].push_back(v + 0.0);
   if (buf_[0].size() >= kChunk) flush();
 }
 

@@ -117,7 +117,10 @@ class Reader {
       object(key, out);
       return;
     }
-    if (c == '[') fail("arrays are not read");
+    if (c == '[') {  // an array of scalars: key[0], key[1], ...
+      array(key, out);
+      return;
+    }
     if (c == '"') {
       v.kind = JsonScalar::String;
       v.text = string();
@@ -141,6 +144,26 @@ class Reader {
       i_ += static_cast<size_t>(end - begin);
     }
     out.push_back(std::move(v));
+  }
+  void array(const std::string& key, std::vector<JsonScalar>& out) {
+    expect('[');
+    skip();
+    if (i_ < s_.size() && s_[i_] == ']') {
+      ++i_;
+      return;
+    }
+    for (int n = 0;; ++n) {
+      skip();
+      if (i_ < s_.size() && (s_[i_] == '[' || s_[i_] == '{')) fail("nested arrays are not read");
+      value(key + "[" + std::to_string(n) + "]", out);
+      skip();
+      if (i_ < s_.size() && s_[i_] == ',') {
+        ++i_;
+        continue;
+      }
+      expect(']');
+      return;
+    }
   }
   void object(const std::string& prefix, std::vector<JsonScalar>& out) {
     expect('{');
@@ -173,13 +196,21 @@ bool ends_with(const std::string& s, const std::string& tail) {
   return s.size() > tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
+// "initial_position_m" for "initial_position_m[2]": an array element is described by its array.
+std::string array_key(const std::string& key) {
+  if (key.empty() || key.back() != ']') return key;
+  const auto open = key.rfind('[');
+  return open == std::string::npos ? key : key.substr(0, open);
+}
+
 }  // namespace
 
 std::vector<JsonScalar> json_scalars(const std::string& text, const std::string& source) {
   return Reader(text, source).document();
 }
 
-std::string summary_unit(const std::string& key) {
+std::string summary_unit(const std::string& raw) {
+  const std::string key = array_key(raw);
   // Longest suffix first.
   // clang-format off
   static const std::pair<const char*, const char*> kSuffix[] = {
@@ -192,7 +223,8 @@ std::string summary_unit(const std::string& key) {
   return "";
 }
 
-std::string summary_description(const std::string& key) {
+std::string summary_description(const std::string& raw) {
+  const std::string key = array_key(raw);
   static const std::pair<const char*, const char*> kWhat[] = {
       {"hydro_model", "hydro model of the run (hydro.model)"},
       {"duration_s", "simulated time"},

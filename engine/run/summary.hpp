@@ -17,7 +17,8 @@ struct JsonScalar {
   double number = 0;  // Number: the value; Bool: 0/1; Null: NaN
 };
 
-// The scalars of a JSON object text (arrays are not expected in these files and are an error).
+// The scalars of a JSON object text; an array of scalars gives key[0], key[1], ... (nested
+// arrays are an error).
 // Throws InputError naming `source` and the offset on malformed text.
 std::vector<JsonScalar> json_scalars(const std::string& text, const std::string& source);
 

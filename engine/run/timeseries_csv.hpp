@@ -1,5 +1,6 @@
 // timeseries.csv: one row per sample with the columns of physics/columns.hpp (%.9g), streamed to
-// a temporary file and renamed when the run completes.
+// a temporary file and renamed when the run completes; beside it timeseries.columns.csv, the
+// column description (name, unit, description: RFC 4180 CSV, the same table).
 #pragma once
 
 #include <string>
@@ -13,10 +14,15 @@ class TimeseriesCsv final : public SampleSink {
  public:
   explicit TimeseriesCsv(const std::string& path);
   void add(const Sample& s) override;
-  void finish(const Model&, const RunAnalysis&) override { file_.commit(); }
-  std::vector<std::string> files() const override { return {name_}; }
+  void finish(const Model&, const RunAnalysis&) override;
+
+  // The column description file's text.
+  static std::string column_description();
+  // The CSV and its column description (name.columns.csv).
+  std::vector<std::string> files() const override;
 
  private:
+  std::string path_;
   AtomicFile file_;
   std::string name_;
 };

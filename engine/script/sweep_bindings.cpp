@@ -97,7 +97,8 @@ void bind_sweep(py::module_& m) {
       .def_property_readonly("base", [](const Sweep& s) { return s.spec().base; })
       .def_property_readonly("description", [](const Sweep& s) { return s.spec().description; })
       .def_property_readonly("keys", &Sweep::keys, "the axis and perturbed keys, in table order")
-      .def("__len__", [](const Sweep& s) { return s.cases().size(); })
+      .def(
+          "__len__", [](const Sweep& s) { return s.cases().size(); }, "the number of cases")
       .def("cases", &cases,
            "one dict per case: case (id), the axis/perturbed values, replica, status (done, "
            "failed, pending, invalid) and error")
@@ -106,7 +107,7 @@ void bind_sweep(py::module_& m) {
           py::arg("case"), "the complete Scenario of a case (InputError when it is invalid)")
       .def(
           "case_dir", [](const Sweep& s, const std::string& id) { return s.case_dir(s.find(id)); },
-          py::arg("case"))
+          py::arg("case"), "the run folder of a case (OUT/cases/<id>)")
       .def(
           "run_case",
           [](const Sweep& s, const std::string& id, const std::string& format) {

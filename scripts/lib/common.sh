@@ -21,6 +21,8 @@ BUOYSCOPE_PACKAGES=(
   # HDF5 run files and sweep tables (h5py reads them in the tests); sweeps over MPI ranks; the
   # validate tier's single-node Slurm
   libhdf5-dev python3-h5py libopenmpi-dev openmpi-bin slurm-wlm munge
+  # ParaView export test (VTK's reader), docs screenshot; Debian package (cpack: dpkg-shlibdeps)
+  python3-vtk9 dpkg-dev
 )
 # Reliability tools, installed by the scripts that use them (install_deps "${BUOYSCOPE_FUZZ_PACKAGES[@]}"):
 # libFuzzer with clang 14 (scripts/fuzz), Valgrind and heaptrack (scripts/sanitize).

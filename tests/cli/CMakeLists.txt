@@ -41,3 +41,22 @@ add_test(NAME cli.slurm_job_array_equals_local
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/validate/slurm_sweep.sh $<TARGET_FILE:buoyscope>
           ${BUOYSCOPE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-output/slurm_sweep)
 set_tests_properties(cli.slurm_job_array_equals_local PROPERTIES LABELS "validate" TIMEOUT 900)
+# The ParaView export read back with VTK's reader (Debian's python3-vtk9), the plot command, and
+# the installed tree (cmake --install into a temporary prefix, cpack -G DEB).
+if(TARGET buoyscope_python)
+  execute_process(COMMAND ${BUOYSCOPE_PYTHON} -c "import vtk" RESULT_VARIABLE no_vtk
+                  OUTPUT_QUIET ERROR_QUIET)
+  if(no_vtk EQUAL 0)
+    add_test(NAME cli.vtk_export
+      COMMAND ${BUOYSCOPE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_vtk_export.py
+              $<TARGET_FILE:buoyscope> ${BUOYSCOPE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-output/vtk_export)
+    set_tests_properties(cli.vtk_export PROPERTIES LABELS "unit" TIMEOUT 300
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
+  else()
+    message(STATUS "python3-vtk9 missing: the VTK export test is off")
+  endif()
+endif()
+add_test(NAME cli.install
+  COMMAND ${BUOYSCOPE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_install.py ${CMAKE_BINARY_DIR}
+          ${CMAKE_BINARY_DIR}/test-output/install)
+set_tests_properties(cli.install PROPERTIES LABELS "unit" TIMEOUT 300 RUN_SERIAL TRUE)

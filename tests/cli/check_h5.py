@@ -52,6 +52,9 @@ def flatten(d, prefix=""):
     for k, v in d.items():
         if isinstance(v, dict):
             yield from flatten(v, prefix + k + "/")
+        elif isinstance(v, list):  # an array: one dataset per element, key[i]
+            for i, x in enumerate(v):
+                yield f"{prefix}{k}[{i}]", x
         else:
             yield prefix + k, v
 

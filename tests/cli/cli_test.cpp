@@ -64,7 +64,7 @@ TEST(Cli, BadScenarioFilesGiveClearErrors) {
     std::string text, expect;
   } cases[] = {
       {"[waves]\nfrequncy_hz = 1.0\n", "did you mean 'waves.frequency_hz'"},
-      {"[waves]\nfrequency_hz = 99.0\n", "allowed: [0.01, 20.0] Hz"},
+      {"[waves]\nfrequency_hz = 99.0\n", "allowed: [0.01, 20] Hz"},
       {"[waves]\namplitude = \"large\"\n", "waves.amplitude must be a number"},
       {"[pto]\ntype = \"magnetic\"\n", "\"hysteresis\", \"linear\", \"none\""},
       {"[hull]\ncg = [0, 0]\n", "hull.cg must be an array of numbers"},

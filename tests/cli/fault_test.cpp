@@ -165,7 +165,7 @@ double seconds_of(const std::function<void()>& f) {
 }  // namespace
 
 TEST(Faults, DiskFullDuringSimulateKeepsTheEarlierRun) {
-  SmallDisk disk("full-simulate", 96 * 1024);
+  SmallDisk disk("full-simulate", 512 * 1024);
   const std::string out = disk.dir() + "/run";
   // A short run fits; a long recorded one does not.
   auto r = disk.run("simulate " + kDefault + " --out " + out + " --duration 0.5");
@@ -268,8 +268,9 @@ TEST(Faults, RerunLeavesNoStaleFile) {
   EXPECT_NE(r.out.find("removed the earlier run's"), std::string::npos) << r.out;
   std::vector<std::string> names;
   for (const auto& [n, bytes] : files_of(d)) names.push_back(n);
-  EXPECT_EQ(names, (std::vector<std::string>{"run.manifest", "scenario.resolved.toml",
-                                             "summary.json", "timeseries.csv"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"run.h5", "run.manifest", "scenario.resolved.toml",
+                                             "summary.json", "timeseries.columns.csv",
+                                             "timeseries.csv"}));
   EXPECT_EQ(manifest_problem(d, bs::kRunManifest), "");
   r = run("render " + d + " --no-video");
   EXPECT_EQ(r.code, 2);

@@ -164,7 +164,9 @@ TEST(Sweep, MpiRanksGiveTheLocalResultsByteForByte) {
     EXPECT_EQ(mpi.at(path), bytes) << path;
     ++compared;
   }
-  EXPECT_EQ(compared, 6u * 5u + 2u);  // 5 files per case, sweep.csv, sweep.h5
+  // 7 files per case (timeseries.csv and .columns.csv, run.h5, summary.json, the resolved
+  // scenario, run.manifest, done.json), sweep.csv, sweep.h5
+  EXPECT_EQ(compared, 6u * 7u + 2u);
 }
 
 TEST(Sweep, KilledSweepResumesToTheSameTable) {

@@ -44,7 +44,7 @@ TEST(Params, OutOfRangeNamesRange) {
   auto msg = error_of([] { Scenario::load_string("[waves]\nfrequency_hz = 50\n", "r.toml"); });
   EXPECT_NE(msg.find("r.toml:2"), std::string::npos) << msg;
   EXPECT_NE(msg.find("waves.frequency_hz"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("[0.01, 20.0] Hz"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("[0.01, 20] Hz"), std::string::npos) << msg;
 }
 
 TEST(Params, WrongTypeAndBadChoice) {

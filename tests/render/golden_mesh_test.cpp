@@ -52,6 +52,7 @@ TEST(GoldenMesh, SparHullFromObjFile) {
   s.waves.omega = 2 * kPi * 0.9;
   s.waves.k = s.waves.omega * s.waves.omega / 9.81;
   s.waves.t = s.t;
+  s.waves.components = {{s.waves.amplitude, s.waves.k, s.waves.omega, s.waves.direction, 0.0}};
   s.wave_amplitude = 0.03;
   render::RenderOptions o;
   o.width = 480;

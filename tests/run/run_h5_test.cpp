@@ -86,6 +86,7 @@ TEST(RunH5, ColumnsEnergySummaryScenario) {
       std::vector<bs::Sample>* out;
       void add(const bs::Sample& s) override { out->push_back(s); }
       void finish(const bs::Model&, const bs::RunAnalysis&) override {}
+      std::vector<std::string> files() const override { return {}; }
     };
     auto k = std::make_unique<Keep>();
     k->out = &samples;
@@ -164,13 +165,14 @@ TEST(RunH5, AtomicAndErrors) {
   {
     bs::run::H5File f(path);  // destroyed without commit(): the earlier file stays
     f.column("/v", std::vector<double>{4, 5}, "m", "two");
-    EXPECT_TRUE(fs::exists(path + ".tmp"));
+    EXPECT_EQ(slurp(path), before);  // built in memory: nothing on disk before commit()
   }
   EXPECT_FALSE(fs::exists(path + ".tmp"));
   EXPECT_EQ(slurp(path), before);
   EXPECT_NE(bs::test::error_of([&] {
               bs::run::H5File f(d + "/no/such/dir/x.h5");
-            }).find(d + "/no/such/dir/x.h5: cannot write"),
+              f.commit();
+            }).find(d + "/no/such/dir/x.h5"),
             std::string::npos);
   bs::run::H5File f(d + "/y.h5");
   f.column("/v", std::vector<double>{1}, "", "");

@@ -26,3 +26,8 @@ add_test(NAME script.sweep
           ${BUOYSCOPE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-output/check_sweep)
 set_tests_properties(script.sweep PROPERTIES LABELS "unit"
   ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
+add_test(NAME script.usability
+  COMMAND ${BUOYSCOPE_PYTHON} ${script_tests}/check_usability.py $<TARGET_FILE:buoyscope>
+          ${BUOYSCOPE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-output/usability)
+set_tests_properties(script.usability PROPERTIES LABELS "unit"
+  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")

@@ -36,7 +36,7 @@ scenario = ROOT + "/assets/scenarios/default.toml"
 sc = bs.Scenario(scenario, set=["pto.torque=0.12"])
 check(sc["pto.torque"] == 0.12 and sc.origin("pto.torque").startswith("--set"), "--set override")
 check(sc["waves.frequency_hz"] == 0.9, "scenario value")
-raises(lambda: sc.set("pto.torque", -1.0), "[0.0, 1e+06] N m")
+raises(lambda: sc.set("pto.torque", -1.0), "[0, 1000000] N m")
 raises(lambda: sc.set("pto.torqe", 1.0), "did you mean 'pto.torque'")
 raises(lambda: sc.set("hydro.model", "magic"), "prescribed")
 raises(lambda: sc.set("pendulum.enabled", 1), "pendulum.enabled")

@@ -33,7 +33,7 @@ with open(out + "/timeseries.csv") as f:
     lines = f.read().splitlines()
 cols = lines[0].split(",")
 ts = sim.timeseries()
-mine = [",".join("%.9g" % ts[c][i] for c in cols) for i in range(len(ts["t"]))]
+mine = [",".join("%.9g" % (ts[c][i] + 0.0) for c in cols) for i in range(len(ts["t"]))]
 bad = [i for i, (a, b) in enumerate(zip(mine, lines[1:])) if a != b]
 ok = len(mine) == len(lines) - 1 and not bad
 print(f"rows: script {len(mine)}, CLI {len(lines) - 1}; differing rows: {len(bad)}")

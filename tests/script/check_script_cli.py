@@ -31,7 +31,7 @@ with tempfile.TemporaryDirectory() as tmp:
     with open(p, "w") as f:
         f.write("sim = bs.Simulation()\n\nsim.set('pto.torque', -2.0)\n")
     r = run(p)
-    check(r.returncode == 2 and "range.py\", line 3" in r.stderr and "[0.0, 1e+06]" in r.stderr,
+    check(r.returncode == 2 and "range.py\", line 3" in r.stderr and "[0, 1000000]" in r.stderr,
           "InputError exit 2", r)
 
     p = os.path.join(tmp, "exit.py")

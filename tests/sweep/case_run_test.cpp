@@ -77,7 +77,7 @@ TEST(SweepCaseRun, MarkerFailureAndStaleness) {
   r = run_case(sw, bad, bs::run::Format::csv);
   EXPECT_EQ(r.status, Status::failed);
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.error.find("waves.frequency_hz = -1.0 is out of range"), std::string::npos)
+  EXPECT_NE(r.error.find("waves.frequency_hz = -1 is out of range"), std::string::npos)
       << r.error;
   const CaseRecord f = read_case(sw, bad);
   EXPECT_EQ(f.status, Status::failed);

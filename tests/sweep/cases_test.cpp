@@ -72,7 +72,7 @@ TEST(SweepCases, InvalidValueMakesOnlyThatCaseInvalid) {
   const std::string& e = sw.cases()[1].error;
   EXPECT_NE(e.find("test-inline.toml:2 [[axis]] waves.frequency_hz value 2"), std::string::npos)
       << e;
-  EXPECT_NE(e.find("waves.frequency_hz = -1.0 is out of range; allowed"), std::string::npos) << e;
+  EXPECT_NE(e.find("waves.frequency_hz = -1 is out of range; allowed"), std::string::npos) << e;
   EXPECT_EQ(sw.cases()[1].values[0].text, "-1");  // as written in the file (shortest form)
   EXPECT_EQ(bs::test::error_of([&] { sw.scenario(sw.cases()[1]); }), e);
   // A wrong type is an invalid case too, with the parameter's kind in the message.
@@ -86,7 +86,7 @@ TEST(SweepCases, InvalidValueMakesOnlyThatCaseInvalid) {
 TEST(SweepCases, SetErrorsStopTheSweep) {
   EXPECT_NE(bs::test::error_of([] {
               make("[set]\n\"waves.amplitude\" = -1.0\n");
-            }).find("test-inline.toml:3 [set]: waves.amplitude = -1.0 is out of range"),
+            }).find("test-inline.toml:3 [set]: waves.amplitude = -1 is out of range"),
             std::string::npos);
 }
 

@@ -81,9 +81,14 @@ TEST(RunSummary, ScalarsUnitsAndErrors) {
   EXPECT_EQ(v[3].key, "o.in.b");
   EXPECT_EQ(v[3].kind, bs::run::JsonScalar::Bool);
   EXPECT_EQ(v[4].kind, bs::run::JsonScalar::Null);
+  const auto arr = bs::run::json_scalars("{\"p_m\": [1, 2.5]}", "t.json");
+  ASSERT_EQ(arr.size(), 2u);
+  EXPECT_EQ(arr[1].key, "p_m[1]");
+  EXPECT_EQ(arr[1].number, 2.5);
+  EXPECT_EQ(bs::run::summary_unit("p_m[1]"), "m");
   EXPECT_NE(bs::test::error_of([] {
-              bs::run::json_scalars("{\"a\": [1]}", "t.json");
-            }).find("t.json: not a valid summary (arrays are not read"),
+              bs::run::json_scalars("{\"a\": [[1]]}", "t.json");
+            }).find("t.json: not a valid summary (nested arrays are not read"),
             std::string::npos);
   EXPECT_NE(bs::test::error_of([] { bs::run::json_scalars("{\"a\": 1", "t.json"); }).find("t.json"),
             std::string::npos);

@@ -33,7 +33,7 @@ TEST(ToyModel, ListedAndItsParametersValidated) {
                       "case3-no-pendulum.toml --set hydro.model=toy --set "
                       "hydro.toy.stiffness=-1 --out /tmp/bs-toy-bad");
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.out.find("hydro.toy.stiffness = -1.0 is out of range"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("hydro.toy.stiffness = -1 is out of range"), std::string::npos) << r.out;
 }
 
 TEST(ToyModel, SimulateHeavesAtTheDampedNaturalFrequency) {
