@@ -2,6 +2,7 @@
 #include "hydro/fk_model.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "hydro/options.hpp"
 #include "scene/snapshot.hpp"
@@ -20,6 +21,7 @@ FkOptions FkOptions::from(const Model& m) {
     for (int j = 0; j < 6; ++j) o.damping(i, j) = B[6 * i + j];
   o.added_mass_interval = static_cast<int>(p.integer("hydro.added_mass_interval"));
   o.tangent_plane = p.text("hydro.added_mass_plane") == "local-tangent";
+  o.added_mass_rate = p.flag("hydro.added_mass_rate");
   o.far_factor = p.real("hydro.far_field_factor");
   return o;
 }
@@ -42,13 +44,29 @@ std::vector<LoadPart> FroudeKrylovModel::load_parts() const {
           {"froude_krylov", true, "incident-wave pressure on the wetted surface"},
           {"drag", true, "viscous drag (hydro.drag_*)"},
           {"linear_damping", true, "-B nu (hydro.damping)"},
-          {"added_mass_coupling", true, "Kirchhoff force -C_A(nu) nu of the added mass"}};
+          {"added_mass_coupling", true, "Kirchhoff force -C_A(nu) nu of the added mass"},
+          {"added_mass_rate", true, "-(dA/dt) nu: momentum change of the changing added mass"}};
 }
 
 void FroudeKrylovModel::initial_state(double* y) const {
+  std::fill(y, y + state_size(), 0.0);
   Eigen::Map<Mat6> A(y);
   A = compute_added_mass(init_).matrix;
-  y[36] = 0;
+  y[kTimes] = init_.t;
+  y[kSamples] = 1;
+}
+
+Mat6 FroudeKrylovModel::added_mass_rate(const double* y, double t) const {
+  const int n = static_cast<int>(std::lround(y[kSamples]));
+  if (!opt_.added_mass_rate || n < 2) return Mat6::Zero();
+  const Eigen::Map<const Mat6> A0(y), A1(y + kPrev), A2(y + kPrev2);
+  const double t0 = y[kTimes], t1 = y[kTimes + 1], t2 = y[kTimes + 2];
+  if (n == 2) return (A0 - A1) / (t0 - t1);
+  // Lagrange basis derivatives at t for the nodes t0 (newest), t1, t2.
+  const double l0 = ((t - t1) + (t - t2)) / ((t0 - t1) * (t0 - t2));
+  const double l1 = ((t - t0) + (t - t2)) / ((t1 - t0) * (t1 - t2));
+  const double l2 = ((t - t0) + (t - t1)) / ((t2 - t0) * (t2 - t1));
+  return l0 * A0 + l1 * A1 + l2 * A2;
 }
 
 void FroudeKrylovModel::wet_surface(const BodyKinematics& b, WetSurface& wet) const {
@@ -112,9 +130,16 @@ void FroudeKrylovModel::evaluate(const BodyKinematics& b, const double* y, Hydro
   const Vec6 ph = A_ * nu;
   Vec6 kirch;
   kirch << -b.w.cross(ph.head<3>()), -b.v.cross(ph.head<3>()) - b.w.cross(ph.tail<3>());
-  out.wrench = out.wrench_hydrostatic + out.wrench_froude_krylov + out.wrench_damping + kirch;
-  out.parts = {out.wrench_hydrostatic, out.wrench_froude_krylov, to_body(d.wrench),
-               -opt_.damping * nu, kirch};
+  // d(A nu)/dt = A nu_dot + (dA/dt) nu: the second part, -(dA/dt) nu, on the right-hand side.
+  const Vec6 rate = y ? Vec6(-added_mass_rate(y, b.t) * nu) : Vec6::Zero();
+  out.wrench =
+      out.wrench_hydrostatic + out.wrench_froude_krylov + out.wrench_damping + kirch + rate;
+  out.parts = {out.wrench_hydrostatic,
+               out.wrench_froude_krylov,
+               to_body(d.wrench),
+               -opt_.damping * nu,
+               kirch,
+               rate};
   out.added_mass = A_;
   out.wetted_area = wet_.area();
   // Displaced volume: buoyancy-equivalent volume of the hydrostatic force.
@@ -126,8 +151,15 @@ void FroudeKrylovModel::on_step_accepted(const BodyKinematics& b, double* y) {
   y[36] += 1;
   const long steps = std::lround(y[36]);
   if (opt_.added_mass_interval > 0 && steps % opt_.added_mass_interval == 0) {
+    // Shift the samples: newest -> previous -> the one before.
+    std::copy(y + kPrev, y + kPrev + 36, y + kPrev2);
+    std::copy(y, y + 36, y + kPrev);
+    y[kTimes + 2] = y[kTimes + 1];
+    y[kTimes + 1] = y[kTimes];
     Eigen::Map<Mat6> A(y);
     A = compute_added_mass(b).matrix;
+    y[kTimes] = b.t;
+    y[kSamples] = std::min(3.0, y[kSamples] + 1);
     ++updates_;
   }
 }

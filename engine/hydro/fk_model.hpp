@@ -3,7 +3,8 @@
 // (eq. 4.16 without the disturbance potentials) integrated on the wet part; infinite-frequency
 // added mass of the wetted hull from source panels with phi = 0 on the local free-surface plane
 // (eq. 4.17, on the left-hand side, refreshed every hydro.added_mass_interval steps) with its
-// Kirchhoff (rotational coupling) force -C_A(nu) nu; linear radiation damping -B nu; viscous
+// Kirchhoff (rotational coupling) force -C_A(nu) nu and the momentum change of a changing added
+// mass -(dA/dt) nu (hydro.added_mass_rate); linear radiation damping -B nu; viscous
 // drag (drag.hpp). Diffraction and wave memory are the BIM's. docs/physics.md "Froude-Krylov
 // model"; registered by hydro/register.cpp. Checked against: hydrostatics, added mass and FK tests
 // (tests/hydro), Case III free decay and regular-wave response (tests/hydro/test_fk_model.cpp).
@@ -28,6 +29,7 @@ struct FkOptions {
   Mat6 damping = Mat6::Zero();  // body frame, about the origin
   int added_mass_interval = 1;  // steps; 0 = once
   bool tangent_plane = true;    // phi = 0 plane: local tangent of eta0 (else z = 0)
+  bool added_mass_rate = true;  // -(dA/dt) nu from the last three added-mass samples
   double far_factor = 3.0;
   static FkOptions from(const Model& m);
 };
@@ -38,9 +40,11 @@ class FroudeKrylovModel final : public HydroModel {
   FroudeKrylovModel(const Model& m, geom::PanelMesh hull, const FkOptions& opt);
   std::string name() const override { return "froude-krylov"; }
   std::vector<LoadPart> load_parts() const override;
-  // Own state: the current added mass (36, column-major) and the accepted-step counter, so that
-  // a saved State reproduces the run bit for bit (both have zero time derivative).
-  int state_size() const override { return 37; }
+  // Own state (zero time derivative; a saved State reproduces the run bit for bit): the current
+  // added mass (36, column-major), the accepted-step counter, the two earlier added-mass samples
+  // and the times of all three, and how many samples there are (for dA/dt).
+  static constexpr int kPrev = 37, kPrev2 = 73, kTimes = 109, kSamples = 112;
+  int state_size() const override { return 113; }
   void initial_state(double* y) const override;
   void evaluate(const BodyKinematics& body, const double* y, HydroOutput& out,
                 double* ydot) override;
@@ -56,6 +60,9 @@ class FroudeKrylovModel final : public HydroModel {
 
  private:
   void wet_surface(const BodyKinematics& body, WetSurface& wet) const;
+  // dA/dt at time t: the derivative of the parabola through the last three samples (a line
+  // through two; zero with one).
+  Mat6 added_mass_rate(const double* y, double t) const;
 
   Waves waves_;
   BodyKinematics init_;

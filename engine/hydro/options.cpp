@@ -23,6 +23,9 @@ void declare_hydro_params(ParamTable& t) {
       "F = -B nu");
   integer(t, "hydro.added_mass_interval", 10, 0, 1000000,
           "recompute the added mass every N steps (0 = once, at the start)");
+  flag(t, "hydro.added_mass_rate", true,
+       "froude-krylov: include -(dA/dt) nu, the momentum change of the added mass as the wetted "
+       "surface changes (dA/dt from the last three added-mass samples)");
   choice(t, "hydro.added_mass_plane", "local-tangent", {"local-tangent", "mean-surface"},
          "phi = 0 plane of the impulsive problem: tangent plane of the incident surface at the "
          "body origin, or z = 0");

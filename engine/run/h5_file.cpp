@@ -111,8 +111,7 @@ struct H5File::Impl {
   }
 };
 
-H5File::H5File(std::string path)
-    : path_(std::move(path)), impl_(std::make_unique<Impl>()) {
+H5File::H5File(std::string path) : path_(std::move(path)), impl_(std::make_unique<Impl>()) {
   quiet();
   impl_->path = path_;
   Hid fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose);

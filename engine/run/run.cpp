@@ -8,9 +8,9 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
-#include "run/run_h5.hpp"
 #include "core/run_files.hpp"
 #include "physics/columns.hpp"
+#include "run/run_h5.hpp"
 #include "run/timeseries_csv.hpp"
 #include "run/wave_components_csv.hpp"
 

@@ -45,7 +45,8 @@ std::string TimeseriesCsv::column_description() {
 namespace {
 // timeseries.csv -> timeseries.columns.csv
 std::string columns_name(std::string base) {
-  if (base.size() > 4 && base.compare(base.size() - 4, 4, ".csv") == 0) base.resize(base.size() - 4);
+  if (base.size() > 4 && base.compare(base.size() - 4, 4, ".csv") == 0)
+    base.resize(base.size() - 4);
   return base + ".columns.csv";
 }
 }  // namespace
@@ -55,6 +56,8 @@ void TimeseriesCsv::finish(const Model&, const RunAnalysis&) {
   file_.commit();
 }
 
-std::vector<std::string> TimeseriesCsv::files() const { return {name_, columns_name(name_)}; }
+std::vector<std::string> TimeseriesCsv::files() const {
+  return {name_, columns_name(name_)};
+}
 
 }  // namespace bs::run

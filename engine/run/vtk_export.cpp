@@ -52,8 +52,8 @@ void cells(std::string& o, const char* tag, const std::vector<std::vector<long>>
     offs += std::to_string(off) + " ";
   }
   o += std::string("      <") + tag + ">\n";
-  o += "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n          " + conn +
-       "\n        </DataArray>\n";
+  o += "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n          " +
+       conn + "\n        </DataArray>\n";
   o += "        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n          " + offs +
        "\n        </DataArray>\n";
   o += std::string("      </") + tag + ">\n";

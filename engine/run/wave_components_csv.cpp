@@ -14,16 +14,17 @@ std::string WaveComponentsCsv::text(const Model& m) {
   const bool spectrum = sea.type == "jonswap" || sea.type == "pierson-moskowitz";
   std::unique_ptr<Spectrum> S;
   if (spectrum) S = std::make_unique<Spectrum>(sea.type, sea.target_hs, sea.target_tp, sea.gamma);
-  std::string o = "frequency_hz,amplitude_m,phase_deg,direction_deg,bandwidth_hz,target_density_m2_hz\n";
+  std::string o =
+      "frequency_hz,amplitude_m,phase_deg,direction_deg,bandwidth_hz,target_density_m2_hz\n";
   char line[256];
   for (const auto& c : m.waves.components()) {
     const double f = c.frequency_hz();
-    const double target = S                     ? (*S)(f)
+    const double target = S                    ? (*S)(f)
                           : c.bandwidth_hz > 0 ? 0.5 * c.amplitude * c.amplitude / c.bandwidth_hz
                                                : 0.0;
     std::snprintf(line, sizeof line, "%.17g,%.17g,%.17g,%.17g,%.9g,%.9g\n", f, c.amplitude,
-                  c.phase / kDegToRad, std::atan2(c.dir.y(), c.dir.x()) / kDegToRad,
-                  c.bandwidth_hz, target);
+                  c.phase / kDegToRad, std::atan2(c.dir.y(), c.dir.x()) / kDegToRad, c.bandwidth_hz,
+                  target);
     o += line;
   }
   return o;

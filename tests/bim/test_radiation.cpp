@@ -62,5 +62,28 @@ TEST(Radiation, CoarseHeaveAgainstHulmeAndHaskind) {
   EXPECT_NEAR(B_haskind / norm, r.damping, 0.10 * r.damping);
 }
 
+// Mean drift force on the fixed hemisphere: the near-field pressure integral the model applies,
+// with the two quadratic terms the weak-scatterer pressure leaves out (waterline band of the
+// disturbance, -rho/2 |grad phi_1|^2), against the far-field momentum flux through a control
+// circle of the same solution (Maruo). The two are independent evaluations of one quantity; the
+// full-resolution table over ka is in docs/validation.md.
+TEST(Diffraction, CoarseMeanDriftNearFieldMatchesFarField) {
+  StudyConfig c = coarse();
+  c.inner_radius = 0.6;
+  c.far_field_radius = 3.0;
+  const double a = 0.01;
+  DiffractionResult d = run_diffraction(c, 1.0, a);
+  const double scale = c.rho * c.g * a * a * c.radius;  // F / (rho g a^2 R)
+  const double near = d.mean_force / scale;
+  const double quad = (d.mean_waterline + d.mean_velocity_squared) / scale;
+  const double far = d.mean_far_field / scale;
+  std::printf(
+      "coarse drift ka 1: near %.4f, + waterline and |grad phi|^2 %.4f = %.4f, far field %.4f "
+      "(%+.1f %%), %.1f s\n",
+      near, quad, near + quad, far, 100 * ((near + quad) / far - 1), d.wall_s);
+  ASSERT_GT(far, 0.1);  // down-wave (0.49 on the finer grid of docs/validation.md)
+  EXPECT_NEAR(near + quad, far, 0.10 * far);
+}
+
 }  // namespace
 }  // namespace bs::bim

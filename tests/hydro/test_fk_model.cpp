@@ -159,7 +159,8 @@ std::vector<double> welch(const std::vector<double>& x, double fs, int n) {
         re += v * std::cos(2 * kPi * j * i / n);
         im -= v * std::sin(2 * kPi * j * i / n);
       }
-      psd[static_cast<size_t>(j)] += (j == 0 || j == n / 2 ? 1 : 2) * (re * re + im * im) / (fs * u);
+      psd[static_cast<size_t>(j)] +=
+          (j == 0 || j == n / 2 ? 1 : 2) * (re * re + im * im) / (fs * u);
     }
   }
   for (double& p : psd) p /= segments;
@@ -173,8 +174,8 @@ struct IrregularRun {
 
 // A JONSWAP sea on the Case I buoy (froude-krylov), over the ramp and one repeat period.
 IrregularRun irregular_run(std::int64_t seed, double length = 0) {
-  Scenario p = Scenario::load_file(std::string(BUOYSCOPE_SOURCE_DIR) +
-                                   "/assets/scenarios/default.toml");
+  Scenario p =
+      Scenario::load_file(std::string(BUOYSCOPE_SOURCE_DIR) + "/assets/scenarios/default.toml");
   p.set("waves.type", std::string("jonswap"));
   p.set("waves.components", std::int64_t{40});
   p.set("waves.tp", 1.0);  // fp = 1 Hz: the centre of a 0.2 Hz Welch bin
@@ -235,6 +236,40 @@ TEST(FkModel, IrregularSeaHasTargetHsAndPeak) {
   EXPECT_EQ(a.eta_hull, b.eta_hull);
   ASSERT_EQ(c.pitch.size(), a.pitch.size());
   double diff = 0;
-  for (size_t i = 0; i < a.pitch.size(); ++i) diff = std::max(diff, std::abs(a.pitch[i] - c.pitch[i]));
+  for (size_t i = 0; i < a.pitch.size(); ++i)
+    diff = std::max(diff, std::abs(a.pitch[i] - c.pitch[i]));
   EXPECT_GT(diff, 0.01);
+}
+
+// The default scenario (the demo's run) drifts down-wave, faster than the Stokes drift, with the
+// encounter frequency pulled down towards the pitch resonance; without the momentum change of
+// the changing added mass, -(dA/dt) nu, the same run drifts up-wave (docs/physics.md
+// "Froude-Krylov model", docs/validation.md "Drift force budget").
+TEST(FkModel, DefaultScenarioDriftsDownWaveThroughTheAddedMassRate) {
+  const std::string path = std::string(BUOYSCOPE_SOURCE_DIR) + "/assets/scenarios/default.toml";
+  auto drift_of = [&](bool rate, double& fe, double& stokes) {
+    Scenario p = Scenario::load_file(path);
+    p.set("hydro.added_mass_rate", rate);
+    p.set("solver.duration", 40.0);
+    auto model = std::make_shared<const Model>(Model::build(p, path));
+    Simulation sim(model);
+    RunAnalysis a(*model, model->duration);
+    auto on = [&](const Sample& s) { a.add(s); };
+    sim.advance_to(a.window().t0, model->output_rate, on, true);
+    const Sample s0 = sim.sample_at(a.window().t0);
+    sim.advance_to(model->duration, model->output_rate, on);
+    a.set_window_ends(s0, sim.sample_at(model->duration));
+    fe = a.encounter_frequency_hz();
+    stokes = model->waves.stokes_drift(0.0);
+    return a.drift_speed();
+  };
+  double fe = 0, fe_off = 0, stokes = 0;
+  const double u = drift_of(true, fe, stokes), u_off = drift_of(false, fe_off, stokes);
+  std::printf(
+      "default: drift %.4f m/s (%.1fx Stokes), encounter %.3f Hz; without dA/dt %.4f m/s, "
+      "encounter %.3f Hz\n",
+      u, u / stokes, fe, u_off, fe_off);
+  EXPECT_GT(u, 2.0 * stokes);
+  EXPECT_LT(fe, 0.88);  // the 0.9 Hz wave met at a lower frequency, towards the 0.8 Hz resonance
+  EXPECT_LT(u_off, u - 2.0 * stokes);
 }
