@@ -60,7 +60,7 @@ void declare_bim_params(ParamTable& t) {
          "dA/dt for -(dA/dt) nu: current (second-order backward difference at the evaluation "
          "time, from its own added mass and the last two accepted steps) or lagged (first-order "
          "difference of the last two accepted steps)");
-  flag(t, "hydro.bim.disturbance_quadratic", false,
+  flag(t, "hydro.bim.disturbance_quadratic", true,
        "apply the disturbance's own quadratic pressure: -rho/2 |grad phi1|^2 on the wetted "
        "surface and the pressure band between the incident and the disturbed waterline "
        "(the weak-scatterer ordering drops both; docs/physics.md)");

@@ -13,7 +13,7 @@ void declare_hydro_params(ParamTable& t) {
        "translational drag coefficient on the projected wetted area (Sec. 5.9: 0.5)");
   real(t, "hydro.drag_rotation", "", 0.016, 0.0, 100.0,
        "rotational drag coefficient C in M = -1/2 rho C R_w^5 |w| w (Sec. 5.9: 0.016)");
-  choice(t, "hydro.drag_model", "centroid", {"panel", "centroid"},
+  choice(t, "hydro.drag_model", "panel", {"panel", "centroid"},
          "translational drag: panel (each wet panel facing its relative flow, -1/2 rho Cd A "
          "(n.u_r)+ u_r) or centroid (projected area at the wetted-area centroid)");
   std::vector<double> B(36, 0.0);

@@ -96,7 +96,13 @@ TEST(FkModel, PitchResponsePeaksNearNaturalFrequency) {
   }
   std::printf("peak at %.2f Hz (encounter %.3f Hz), pitch natural frequency %.3f Hz\n", f_best,
               fe_best, fn);
-  EXPECT_NEAR(fe_best, fn, 0.05);
+  // The peak is at the wave frequency nearest the pitch resonance; the drift it drives pulls
+  // the encounter frequency to just below the resonance (the dissertation's lock-in, Fig. 5.23:
+  // ~0.76 Hz against 0.80 Hz). Before the model drifted (no -(dA/dt) nu) the encounter frequency
+  // of the peak itself was within 0.05 Hz of fn.
+  EXPECT_NEAR(f_best, fn, 0.05);
+  EXPECT_LT(fe_best, fn);
+  EXPECT_GT(fe_best, fn - 0.1);
   EXPECT_GT(best, 1.5 * rao_lo);
   EXPECT_GT(best, 1.5 * rao_hi);
 }
@@ -272,4 +278,26 @@ TEST(FkModel, DefaultScenarioDriftsDownWaveThroughTheAddedMassRate) {
   EXPECT_GT(u, 2.0 * stokes);
   EXPECT_LT(fe, 0.88);  // the 0.9 Hz wave met at a lower frequency, towards the 0.8 Hz resonance
   EXPECT_LT(u_off, u - 2.0 * stokes);
+}
+
+// Every shipped floating scenario, as shipped, drifts down-wave at least at the Stokes drift.
+TEST(FkModel, ShippedFloatingScenariosDriftDownWave) {
+  for (const char* name : {"default.toml", "case1-pendulum-1kg.toml", "case2-pendulum-0.25kg.toml",
+                           "case3-no-pendulum.toml"}) {
+    const std::string path = std::string(BUOYSCOPE_SOURCE_DIR) + "/assets/scenarios/" + name;
+    Scenario p = Scenario::load_file(path);
+    auto model = std::make_shared<const Model>(Model::build(p, path));
+    Simulation sim(model);
+    RunAnalysis a(*model, model->duration);
+    auto on = [&](const Sample& s) { a.add(s); };
+    sim.advance_to(a.window().t0, model->output_rate, on, true);
+    const Sample s0 = sim.sample_at(a.window().t0);
+    sim.advance_to(model->duration, model->output_rate, on);
+    a.set_window_ends(s0, sim.sample_at(model->duration));
+    const double stokes = model->waves.stokes_drift(0.0);
+    std::printf("%s (%s): drift %.4f m/s = %.1f x Stokes, encounter %.3f Hz\n", name,
+                model->hydro_model.c_str(), a.drift_speed(), a.drift_speed() / stokes,
+                a.encounter_frequency_hz());
+    EXPECT_GT(a.drift_speed(), stokes) << name;
+  }
 }
