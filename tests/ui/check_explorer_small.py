@@ -2,7 +2,8 @@
 the plots window collapsed, Save PNG and Start MP4 inside the window, most of the scene
 uncovered); Start/Stop MP4 records simulated time at 30 frames/s (frame count = simulated span x
 30 + 1, checked against the simulation times the script dumps before and after); a key callback
-that calls sys.exit(3) closes the explorer with exit code 3 and says so.
+that calls sys.exit(3) closes the explorer with exit code 3 and says so; a per-frame callback that
+raises is reported with its error and removed, one that calls sys.exit(5) closes the explorer.
 Usage: check_explorer_small.py BUOYSCOPE_EXE SOURCE_DIR OUT_DIR (PYTHONPATH = build/python)."""
 import json
 import os
@@ -157,6 +158,42 @@ try:
         pass
     check(app.returncode == 3, f"sys.exit(3) in a callback: explorer exits 3 (rc {app.returncode})")
     check("called sys.exit(3); closing the explorer" in text(), "and says so")
+
+    # Per-frame callbacks: one that raises is removed with its error printed in full (not an
+    # empty line after "raised"), the explorer goes on; sys.exit(5) in another closes it.
+    with open(out + "/frames.py", "w") as f:
+        f.write('''import sys
+n = [0, 0]
+
+
+@bs.on_frame
+def bad(sim):
+    n[0] += 1
+    if n[0] == 3:
+        raise ValueError("boom at frame 3")
+
+
+@bs.on_frame
+def stop(sim):
+    n[1] += 1
+    if n[1] >= 8:
+        sys.exit(5)
+''')
+    with open(out + "/frames.out", "w") as log2:
+        app = subprocess.Popen([exe, "explore", root + "/assets/scenarios/default.toml", "--size",
+                                f"{W}x{H}", "--out", out, "--script", out + "/frames.py"],
+                               env=env, stdout=log2, stderr=subprocess.STDOUT, text=True)
+        try:
+            app.wait(60)
+        except subprocess.TimeoutExpired:
+            pass
+    said = open(out + "/frames.out").read()
+    check(app.returncode == 5, f"sys.exit(5) in an on_frame callback: explorer exits 5 "
+          f"(rc {app.returncode})")
+    check("a per-frame callback called sys.exit(5); closing the explorer" in said, "and says so")
+    check(re.search(r"a per-frame callback raised ValueError:\n(.*\n)*ValueError: boom at frame 3",
+                    said) is not None and "callback is removed; the explorer goes on" in said,
+          "a raising on_frame callback: its error printed after the colon, then removed")
 finally:
     if app and app.poll() is None:
         app.kill()
