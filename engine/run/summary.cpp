@@ -211,6 +211,8 @@ std::vector<JsonScalar> json_scalars(const std::string& text, const std::string&
 
 std::string summary_unit(const std::string& raw) {
   const std::string key = array_key(raw);
+  // Keys whose suffix is not a unit: the cos-2s exponent s is dimensionless.
+  if (key == "sea_state.spreading_s") return "";
   // Longest suffix first.
   // clang-format off
   static const std::pair<const char*, const char*> kSuffix[] = {
@@ -247,6 +249,35 @@ std::string summary_description(const std::string& raw) {
       {"wave_power_per_metre_w_m", "incident wave power per metre of crest"},
       {"capture_width_ratio", "mean power / (wave power per metre x hull diameter)"},
       {"hull_diameter_m", "hull diameter"},
+      {"capture_width_m", "mean power / wave power per metre: the crest width the PTO absorbs"},
+      {"initial_position_m", "initial body-origin position, inertial x, y, z"},
+      {"initial_position_is_equilibrium",
+       "1 when the initial position is the computed calm-water equilibrium"},
+      {"window.repeat_periods", "whole repeat periods of the irregular sea in the analysis window"},
+      {"window_warning", "why the analysis window is too short to trust its means"},
+      {"status", "partial: the run stopped early (error, stopped_at_s)"},
+      {"stopped_at_s", "simulated time at which the run stopped"},
+      {"error", "why the run stopped"},
+      {"samples", "time-series samples written"},
+      {"last_sample_s", "time of the last sample written"},
+      {"sea_state.type", "incident sea (waves.type)"},
+      {"sea_state.discretization", "component frequencies (waves.discretization)"},
+      {"sea_state.components", "number of wave components summed"},
+      {"sea_state.hs_m", "significant wave height 4 sqrt(m0) of the components"},
+      {"sea_state.tp_s", "peak period: the components' frequency of largest spectral density"},
+      {"sea_state.te_s", "energy period m-1 / m0 of the components"},
+      {"sea_state.wave_power_per_metre_w_m",
+       "incident wave power per metre of crest, summed over the components"},
+      {"sea_state.repeat_period_s", "the sea repeats after this time (1/df; NaN: no repeat)"},
+      {"sea_state.target_hs_m", "significant wave height asked for (waves.hs)"},
+      {"sea_state.target_tp_s", "peak period asked for (waves.tp)"},
+      {"sea_state.gamma", "JONSWAP peak enhancement factor (waves.gamma)"},
+      {"sea_state.seed", "random phase seed (waves.seed)"},
+      {"sea_state.spreading", "directional spreading (waves.spreading)"},
+      {"sea_state.spreading_s", "cos-2s spreading exponent s (waves.spreading_s)"},
+      {"sea_state.file", "wave component file (waves.file)"},
+      {"load_means.window_t0_s", "start of the load-mean window"},
+      {"load_means.window_t1_s", "end of the load-mean window"},
       {"energy_balance.t0_s", "energy balance: first sample"},
       {"energy_balance.t1_s", "energy balance: last sample"},
       {"energy_balance.pressure_work_j", "work of the pressure loads over the run"},

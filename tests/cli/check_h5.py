@@ -1,7 +1,8 @@
 """h5py (python3-h5py) reads the HDF5 files of buoyscope: run.h5 of `simulate` and of every sweep
 case (each /timeseries column equals the CSV's column, the summary equals summary.json, the
 energy balance closes per sample, the resolved scenario is the attribute) and sweep.h5 (each
-column equals sweep.csv); every dataset has units and description.
+column equals sweep.csv), also for an irregular, directional sea; every dataset has units and a
+description of its own.
     check_h5.py BUOYSCOPE SOURCE_DIR WORK_DIR"""
 import csv
 import json
@@ -43,6 +44,9 @@ def check_attributes(f, name):
             check("units" in obj.attrs, f"{name}:{path} has no units")
             check("description" in obj.attrs, f"{name}:{path} has no description")
             check(isinstance(obj.attrs.get("units"), str), f"{name}:{path} units not a string")
+            what = obj.attrs.get("description", "")
+            check(isinstance(what, str) and what and not what.startswith("summary.json: "),
+                  f"{name}:{path} has no description of its own ({what!r})")
 
     f.visititems(visit)
     return n
@@ -144,6 +148,20 @@ r = run("simulate", os.path.join(src, "assets/scenarios/default.toml"), "--durat
         "--out", os.path.join(work, "only-h5"), "--format", "hdf5")
 check(not os.path.exists(os.path.join(work, "only-h5", "timeseries.csv")), "--format hdf5")
 check(os.path.exists(os.path.join(work, "only-h5", "run.h5")), "--format hdf5: run.h5")
+
+# an irregular, directional sea: its sea_state summary with units (the cos-2s exponent has none)
+irr = os.path.join(work, "irregular")
+r = run("simulate", os.path.join(src, "assets/scenarios/default.toml"), "--duration", "2",
+        "--out", irr, "--progress", "none", "--set", "waves.type=jonswap", "--set",
+        "waves.components=12", "--set", "waves.spreading=cos2s")
+check(r.returncode == 0, "irregular simulate: " + r.stderr)
+check_run(irr)
+with h5py.File(os.path.join(irr, "run.h5"), "r") as f:
+    units = {k: f["summary/sea_state/" + k].attrs["units"] for k in f["summary/sea_state"]}
+    check(units.get("hs_m") == "m" and units.get("tp_s") == "s" and units.get("te_s") == "s" and
+          units.get("wave_power_per_metre_w_m") == "W/m" and units.get("spreading_s") == "" and
+          units.get("gamma") == "", f"{irr}: sea_state units {units}")
+    check(f["summary/capture_width_m"].attrs["units"] == "m", f"{irr}: capture_width_m units")
 
 # a sweep with a failed case
 spec = os.path.join(work, "s.toml")

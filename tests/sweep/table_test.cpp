@@ -106,5 +106,9 @@ TEST(RunSummary, ScalarsUnitsAndErrors) {
   EXPECT_EQ(summary_unit("window.wave_periods"), "");
   EXPECT_EQ(summary_unit("load_means.parts.drag.x_n"), "N");
   EXPECT_EQ(summary_unit("load_means.parts.drag.applied"), "");
+  EXPECT_EQ(summary_unit("sea_state.te_s"), "s");
+  EXPECT_EQ(summary_unit("sea_state.spreading_s"), "");  // the cos-2s exponent, not seconds
+  EXPECT_EQ(bs::run::summary_description("sea_state.spreading_s").rfind("summary.json", 0),
+            std::string::npos);
   EXPECT_EQ(bs::run::json_quote("a\"b\\\n\x01"), "\"a\\\"b\\\\\\n\\u0001\"");
 }
