@@ -1,7 +1,8 @@
 """The installed program: `cmake --install BUILD --prefix P` into a temporary prefix, then from a
 folder outside the source and build trees: P/bin/buoyscope simulate (a shipped scenario from
 P/share/buoyscope), render, ch2-map (its default scenario found beside the program, no path
-compiled in) and plot (the shipped plot script), and `import buoyscope` with
+compiled in), sweep --dry-run of a shipped sweep and plot (the shipped plot script), and
+`import buoyscope` with
 P/lib/python3/dist-packages on the path (the module comes from P). Then `cpack -G DEB`: the
 package holds the same tree under /usr and depends on the shared libraries' packages
 (dpkg-shlibdeps) and on python3-numpy and python3-matplotlib.
@@ -40,7 +41,7 @@ share = prefix + "/share/buoyscope"
 py = prefix + "/lib/python3/dist-packages"
 for f in (exe, share + "/scenarios/default.toml", share + "/scenarios/prescribed-ch2.toml",
           share + "/scripts/plot_run.py", share + "/scripts/panel_default.py",
-          share + "/shaders/water.frag"):
+          share + "/shaders/water.frag", share + "/sweeps/case3-frequency.toml"):
     check(os.path.exists(f), f"installed {os.path.relpath(f, prefix)}")
 mods = [f for f in os.listdir(py) if f.startswith("buoyscope") and f.endswith(".so")] \
     if os.path.isdir(py) else []
@@ -59,6 +60,10 @@ r = run([exe, "ch2-map", "--out", work + "/ch2", "--lags-deg", "0:0:1", "--freqs
         env=env)
 check(r.returncode == 0 and os.path.exists(work + "/ch2/power_map.csv"),
       "installed ch2-map finds its default scenario beside the program")
+r = run([exe, "sweep", share + "/sweeps/case3-frequency.toml", "--out", work + "/sweep",
+         "--dry-run"], env=env)
+check(r.returncode == 0 and "c0007" in r.stdout and not os.path.exists(work + "/sweep/sweep.csv"),
+      "installed sweep file (its base scenario relative to it) lists its 8 cases")
 r = run([exe, "plot", work + "/run"], env=env)
 check(r.returncode == 0 and os.path.exists(work + "/run/plots/motions.png"),
       "installed plot finds its script")
@@ -87,11 +92,12 @@ if debs:
     info = run(["dpkg-deb", "-f", deb, "Depends"]).stdout
     print("Depends:", info.strip())
     for dep in ("libosmesa6", "libglfw3", "libassimp5", "libpython3.11", "libavcodec",
-                "libpng16-16", "libopenblas", "python3-numpy", "python3-matplotlib"):
+                "libpng16-16", "libopenblas", "libhdf5", "python3-numpy", "python3-matplotlib"):
         check(dep in info, f"depends on {dep}")
     files = run(["dpkg-deb", "-c", deb]).stdout
     for f in ("./usr/bin/buoyscope", "./usr/share/buoyscope/scenarios/default.toml",
-              "./usr/share/buoyscope/scripts/plot_run.py", "./usr/lib/python3/dist-packages/buoyscope"):
+              "./usr/share/buoyscope/scripts/plot_run.py", "./usr/share/buoyscope/sweeps/ch2-map.toml",
+              "./usr/lib/python3/dist-packages/buoyscope"):
         check(f in files, f"package has {f}")
 
 print("check_install:", "FAILED" if failures else "ok")
