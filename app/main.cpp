@@ -1,6 +1,8 @@
 // buoyscope: command-line entry point. Dispatches to the registered commands and turns the three
 // kinds of failure (core/error.hpp) into one message and an exit code each: 2 for the user's
 // input, 3 for a model that cannot go on, 4 for an internal error. Never a crash.
+#include <malloc.h>
+
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -78,6 +80,14 @@ int run(const Command& c, std::vector<std::string> args) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Keep large scratch blocks on the heap: the Froude-Krylov added-mass update rebuilds its dense
+  // source problem (~150 x 150 doubles) every few steps, and with glibc's defaults each such block
+  // was mmapped and unmapped, or trimmed off the heap top after its free, on every rebuild: ~90000
+  // page faults and 40 % of the CPU time of a 60 s Case III run (docs/validation.md "Sweep
+  // speed"). Results are unchanged (same bytes); freed memory up to the trim threshold stays with
+  // the process.
+  mallopt(M_MMAP_THRESHOLD, 64 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h" ||
       (args[0] == "help" && args.size() == 1)) {
