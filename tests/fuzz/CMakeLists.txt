@@ -52,6 +52,7 @@ buoyscope_fuzz_target(golden golden_fuzz.cpp 4000 golden LIBS buoyscope::capture
 find_package(tomlplusplus REQUIRED)
 buoyscope_fuzz_target(panel panel_fuzz.cpp 4000 panel
                       LIBS buoyscope_session tomlplusplus::tomlplusplus)
+buoyscope_fuzz_target(sweep sweep_fuzz.cpp 2000 sweep LIBS buoyscope::sweep)
 buoyscope_fuzz_target(recording recording_fuzz.cpp 2000 recording
                       LIBS buoyscope::capture buoyscope::render)
 

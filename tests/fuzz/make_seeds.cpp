@@ -12,6 +12,7 @@
 //              run on a coarse grid (free-surface nodes, sources and fields)
 //   panel      the default panel (ui::Panel::default_panel) as the TOML of panel_fuzz.cpp
 //   golden     tests/golden/golden.toml
+//   sweep      assets/sweeps/*.toml
 // fuzz_seeds --dict FILE writes a libFuzzer dictionary of the parameter keys (scripts/fuzz).
 #include <cstdint>
 #include <cstdio>
@@ -287,11 +288,14 @@ void dictionary(const std::string& path) {
   std::set<std::string> words = {"true", "false", "infinite", "nan", "inf",   "=",
                                  "[[",   "]]",    "\"\"\"",   "'''", "1e300", "-0.0"};
   for (const char* k :
-       {"baselines", "[[case]]", "name",      "scenario", "times", "cameras",      "width",
-        "height",    "set",      "tolerance", "rms",      "pixel", "bad_fraction", "[[control]]",
-        "[[move]]",  "type",     "slider",    "checkbox", "combo", "section",      "param",
-        "label",     "unit",     "min",       "max",      "step",  "value",        "help",
-        "choices",   "deg",      "cm",        "rpm"})
+       {"baselines",    "[[case]]",    "name",     "scenario",  "times",    "cameras",
+        "width",        "height",      "set",      "tolerance", "rms",      "pixel",
+        "bad_fraction", "[[control]]", "[[move]]", "type",      "slider",   "checkbox",
+        "combo",        "section",     "param",    "label",     "unit",     "min",
+        "max",          "step",        "value",    "help",      "choices",  "deg",
+        "cm",           "rpm",         "base",     "combine",   "grid",     "zip",
+        "description",  "[[axis]]",    "key",      "values",    "linspace", "logspace",
+        "[[perturb]]",  "normal",      "uniform",  "replicas",  "seed",     "[set]"})
     words.insert(k);
   for (const auto& spec : bs::ParamTable::global().all()) {
     words.insert(spec.key);
@@ -330,6 +334,11 @@ int main(int argc, char** argv) {
     fs::create_directories(out + "/golden");
     fs::copy_file(kRoot + "/tests/golden/golden.toml", out + "/golden/golden.toml",
                   fs::copy_options::overwrite_existing);
+    fs::create_directories(out + "/sweep");
+    for (const auto& e : fs::directory_iterator(kRoot + "/assets/sweeps"))
+      if (e.path().extension() == ".toml")
+        fs::copy_file(e.path(), out + "/sweep/" + e.path().filename().string(),
+                      fs::copy_options::overwrite_existing);
   } catch (const std::exception& e) {
     std::cerr << "fuzz_seeds: " << e.what() << "\n";
     return 1;
