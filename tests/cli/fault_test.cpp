@@ -1,8 +1,8 @@
 // Faults, end to end on the real binary (docs/validation.md "Reliability"): a full disk and an
-// unwritable output folder during simulate, render and script (exit 2 naming the path and the
-// cause, earlier outputs intact, no partial file under a final name but the fragmented MP4, which
-// stays decodable); a rerun leaves no stale file of the earlier run; SIGKILL at random points of
-// `simulate --record` and `render` leaves only complete files (each byte-identical to the
+// unwritable output folder during simulate, render, script and sweep (exit 2 naming the path and
+// the cause, earlier outputs intact, no partial file under a final name but the fragmented MP4,
+// which stays decodable); a rerun leaves no stale file of the earlier run; SIGKILL at random points
+// of `simulate --record` and `render` leaves only complete files (each byte-identical to the
 // uninterrupted run's or to the earlier run's) and a rerun recovers; a flipped bit in a recorded
 // run is reported; a non-finite state stops the run with a ModelError and keeps its outputs up to
 // then, marked partial; a recorded run refuses physics keys.
@@ -223,6 +223,66 @@ TEST(Faults, DiskFullDuringRenderAndScript) {
   }
 }
 
+// A sweep file of `cases` clutch torques over default.toml, `seconds` of simulated time each.
+std::string sweep_file(const std::string& name, int cases, double seconds) {
+  const std::string path = tmpdir(name) + "/sweep.toml";
+  std::ofstream f(path);
+  f << "base = \"" << kDefault << "\"\n[set]\n\"solver.duration\" = " << seconds
+    << "\n[[axis]]\nkey = \"pto.torque\"\nlinspace = [0.05, 0.2, " << cases << "]\n";
+  return path;
+}
+
+// Every regular file under a folder, recursively, with its bytes.
+std::map<std::string, std::string> tree_of(const std::string& dir) {
+  std::map<std::string, std::string> m;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) m[fs::relative(e.path(), dir).string()] = slurp(e.path().string());
+  return m;
+}
+
+TEST(Faults, DiskFullDuringSweep) {
+  SmallDisk disk("full-sweep", 512 * 1024);
+  // An earlier sweep that fits, then one whose run.h5 files do not (each about 580 kB).
+  const std::string small = sweep_file("sweep-small", 2, 0.2);
+  const std::string earlier = disk.dir() + "/earlier";
+  auto r = disk.run("sweep " + small + " --out " + earlier + " --format csv");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto before = tree_of(earlier);
+  const std::string big = sweep_file("sweep-big", 3, 4.0);
+  const std::string out = disk.dir() + "/sweep";
+  r = disk.run("sweep " + big + " --out " + out + " -j 2 --format both");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find(out + "/"), std::string::npos) << "names the path: " << r.out;
+  EXPECT_NE(r.out.find(disk.cause()), std::string::npos) << "names the cause: " << r.out;
+  EXPECT_EQ(r.out.find("internal error"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("exit 4"), std::string::npos) << "no worker crashed: " << r.out;
+  // Each case is done with a run folder matching its manifest, failed with the cause, or pending.
+  int failed = 0;
+  for (const auto& e : fs::directory_iterator(out + "/cases")) {
+    const std::string c = e.path().string();
+    EXPECT_FALSE(has_temporaries(c)) << c;
+    if (fs::exists(c + "/done.json")) {
+      EXPECT_EQ(manifest_problem(c, bs::kRunManifest), "") << c;
+    } else {
+      // Failed with the cause in failed.json and the report ("cID FAILED (exit 2): ..."), or
+      // pending (no marker: a rerun runs it) when the sweep stopped because even a failed.json
+      // did not fit ("buoyscope sweep: error: PATH: write failed (CAUSE)").
+      ++failed;
+      const std::string id = e.path().filename().string();
+      if (fs::exists(c + "/failed.json")) {
+        const std::string why = slurp(c + "/failed.json");
+        EXPECT_NE(why.find(disk.cause()), std::string::npos) << c << ": " << why;
+      } else {
+        EXPECT_NE(r.out.find("buoyscope sweep: error: " + out + "/"), std::string::npos)
+            << id << " has no marker but the sweep did not stop:\n"
+            << r.out;
+      }
+    }
+  }
+  EXPECT_GE(failed, 1);
+  EXPECT_EQ(tree_of(earlier), before) << "the earlier sweep is untouched";
+}
+
 TEST(Faults, UnwritableOutputFolder) {
   const bool root = geteuid() == 0;
   SmallDisk ro("read-only", 64 * 1024, true);
@@ -239,7 +299,9 @@ TEST(Faults, UnwritableOutputFolder) {
        {"simulate " + kDefault + " --duration 0.2 --out " + dir,
         "simulate " + kDefault + " --duration 0.2 --out " + dir + "/sub",
         "render " + kDefault + " --duration 0.2 --width 64 --height 36 --out " + dir,
-        "script " + py + " " + kDefault + " " + dir}) {
+        "script " + py + " " + kDefault + " " + dir,
+        "sweep " + sweep_file("ro-sweep", 2, 0.2) + " --out " + dir,
+        "sweep " + sweep_file("ro-sweep-sub", 2, 0.2) + " --out " + dir + "/sub"}) {
     auto r = run(cmd);
     EXPECT_EQ(r.code, 2) << cmd << "\n" << r.out;
     EXPECT_NE(r.out.find(dir), std::string::npos) << r.out;
@@ -268,9 +330,9 @@ TEST(Faults, RerunLeavesNoStaleFile) {
   EXPECT_NE(r.out.find("removed the earlier run's"), std::string::npos) << r.out;
   std::vector<std::string> names;
   for (const auto& [n, bytes] : files_of(d)) names.push_back(n);
-  EXPECT_EQ(names, (std::vector<std::string>{"run.h5", "run.manifest", "scenario.resolved.toml",
-                                             "summary.json", "timeseries.columns.csv",
-                                             "timeseries.csv"}));
+  EXPECT_EQ(names,
+            (std::vector<std::string>{"run.h5", "run.manifest", "scenario.resolved.toml",
+                                      "summary.json", "timeseries.columns.csv", "timeseries.csv"}));
   EXPECT_EQ(manifest_problem(d, bs::kRunManifest), "");
   r = run("render " + d + " --no-video");
   EXPECT_EQ(r.code, 2);
