@@ -6,7 +6,8 @@ seconds from /proc.
      this driver pauses and resumes (space), resets (r), saves PNGs and starts/stops MP4s with the
      panel's buttons (positions from --print-layout), keeping only the newest captures on disk;
   2. a 2000-frame render (MP4 and a PNG every 100 frames);
-  3. a sweep of 200 short cases, when this build has `buoyscope sweep` (skipped otherwise).
+  3. a sweep of 200 short cases (2 s of simulated time each, two workers), when this build has
+     `buoyscope sweep` (skipped otherwise); the coordinator process is sampled.
 Pass: after the warm-up (the first cycle of actions, at least 20 % of the phase) the resident
 memory grows by less than 5 % (median of the last 10 % of the samples against the median of the
 first 10 % after the warm-up), and the descriptors and threads never exceed what the warm-up saw
@@ -186,11 +187,36 @@ def render_phase(frames=2000):
 
 
 def sweep_phase(cases=200):
+    """A sweep of `cases` short cases (2 s each, a 20 x 10 grid of torque and wave frequency),
+    two workers at once; the sampled process is the coordinator that starts the workers,
+    gathers their results and writes the table."""
     if subprocess.run([exe, "help", "sweep"], capture_output=True).returncode != 0:
         notes.append("no `buoyscope sweep` in this build: the 200-case sweep was skipped")
         return None
-    notes.append("`buoyscope sweep` exists but this soak does not drive it yet: skipped")
-    return None
+    n_torque = 20
+    n_freq = cases // n_torque
+    spec = os.path.join(out, "soak-sweep.toml")
+    with open(spec, "w") as f:
+        f.write(f'base = "{scenario}"\ncombine = "grid"\n[set]\n"solver.duration" = 2.0\n'
+                f'[[axis]]\nkey = "pto.torque"\nlinspace = [0.05, 0.2, {n_torque}]\n'
+                f'[[axis]]\nkey = "waves.frequency_hz"\nlinspace = [0.6, 1.3, {n_freq}]\n')
+    d = os.path.join(out, "sweep")
+    log = open(os.path.join(out, "sweep.out"), "w")
+    t0 = time.time()
+    p = subprocess.Popen([exe, "sweep", spec, "--out", d, "-j", "2", "--format", "csv"],
+                         stdout=log, stderr=subprocess.STDOUT)
+    sampler = Sampler("sweep", p.pid)
+    while p.poll() is None:
+        sampler.poll()
+        time.sleep(0.2)
+    done = sum(os.path.exists(os.path.join(d, "cases", c, "done.json"))
+               for c in os.listdir(os.path.join(d, "cases"))) if os.path.isdir(
+                   os.path.join(d, "cases")) else 0
+    rows = 0
+    if os.path.exists(os.path.join(d, "sweep.csv")):
+        rows = sum(1 for _ in open(os.path.join(d, "sweep.csv"))) - 1
+    return {"seconds": time.time() - t0, "exit_code": p.returncode, "cases": n_torque * n_freq,
+            "cases_done": done, "table_rows": rows}
 
 
 def verdict(phase, info_seconds):
@@ -245,7 +271,8 @@ def plot(path):
     fig.savefig(path, dpi=110)
 
 
-render_reserve = 2.0  # minutes of the total given to the render (it takes what it takes)
+# Minutes of the total given to the render and the sweep (they take what they take).
+render_reserve = 3.0
 explorer_s = max(60.0, 60 * (minutes - render_reserve))
 result = {"minutes": minutes, "period_s": PERIOD, "phases": {}}
 info = explorer_phase(explorer_s)
@@ -254,7 +281,7 @@ info = render_phase()
 result["phases"]["render"] = dict(info, verdict=verdict("render", 0))
 sweep = sweep_phase()
 if sweep:
-    result["phases"]["sweep"] = sweep
+    result["phases"]["sweep"] = dict(sweep, verdict=verdict("sweep", 0))
 result["notes"] = notes
 with open(os.path.join(out, "soak.csv"), "w") as f:
     f.write("phase,t_s,rss_kb,threads,fds,state\n")
@@ -265,6 +292,9 @@ ok = all(p["verdict"]["ok"] for p in result["phases"].values() if "verdict" in p
 ok = ok and result["phases"]["explorer"]["exit_code"] == 0
 ok = ok and result["phases"]["render"]["exit_code"] == 0
 ok = ok and result["phases"]["render"]["video_frames"] in (None, 2000)
+if sweep:
+    ok = ok and sweep["exit_code"] == 0 and sweep["cases_done"] == sweep["cases"]
+    ok = ok and sweep["table_rows"] == sweep["cases"]
 result["ok"] = ok
 with open(os.path.join(out, "soak.json"), "w") as f:
     json.dump(result, f, indent=2)
