@@ -1,14 +1,19 @@
 // `buoyscope explore SCENARIO [--script FILE.py]`: the interactive explorer window. The script
 // (optional) runs first with buoyscope.explorer() set to the window's simulation; it declares
-// the panel (buoyscope.panel), per-frame callbacks and key bindings. Without a display the
-// command stops with a message naming the headless commands (exit 2).
+// the panel (buoyscope.panel), per-frame callbacks and key bindings.
+// `buoyscope explore RUN_DIR [RUN_DIR ...]`: recorded runs (`simulate --record`) on a timeline,
+// side by side; the folders are checked before any window opens. Without a display the command
+// stops with a message naming the headless commands (exit 2).
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include "commands.hpp"
 #include "core/error.hpp"
 
 #if defined(HAVE_BUOYSCOPE_UI)
+#include "ui/recorded_run.hpp"
+#include "ui/timeline.hpp"
 #include "ui/window.hpp"
 #endif
 #if defined(HAVE_BUOYSCOPE_SCRIPT)
@@ -17,6 +22,12 @@
 
 namespace bs::app {
 namespace {
+
+#if defined(HAVE_BUOYSCOPE_UI)
+constexpr double kSpeedMin = ui::Timeline::kMinSpeed, kSpeedMax = ui::Timeline::kMaxSpeed;
+#else
+constexpr double kSpeedMin = 0, kSpeedMax = 1e9;  // no window: explore stops anyway
+#endif
 
 const char* kDescription =
     "Opens the explorer window: the scene drawn by the same renderer as `buoyscope render`,\n"
@@ -34,8 +45,47 @@ const char* kDescription =
     "r reset, 1-4 camera presets (three-quarter, side, top, follow), f follow on/off, h hide\n"
     "the panel, Esc quit; scripts add their own (buoyscope.on_key).\n\n"
     "Without --script the panel is the default one (assets/scripts/panel_default.py: wave\n"
-    "frequency, wave amplitude, clutch torque, initial angle, pendulum mass, hydro model).\n"
+    "frequency, wave amplitude, clutch torque, initial angle, pendulum mass, hydro model).\n\n"
+    "Recorded runs: `explore RUN_DIR [RUN_DIR ...]` (1 to 4 folders of `buoyscope simulate\n"
+    "--record`, or sweep cases) shows the recorded frames, nothing is simulated, so expensive\n"
+    "runs play at full speed. Each folder is checked like `render RUN_DIR` does. The panel has\n"
+    "a timeline: play/pause, step a frame back or forward, to the start or end, speed\n"
+    "0.1x-10x and a slider to scrub; the frame shown at time t is the recorded frame\n"
+    "floor(t x render.fps), the same pixels as `buoyscope render RUN_DIR` at that frame.\n"
+    "Plots show the whole runs, overlaid in each run's colour, with the time cursor; a click\n"
+    "or drag in a plot seeks. Several runs are drawn side by side, one view per run (left to\n"
+    "right in the order given, all with the same camera), labelled in the run's colour; the\n"
+    "legend lists the parameters that differ between them (from their\n"
+    "scenario.resolved.toml). The runs must be recorded at the same render.fps. Keys: space\n"
+    "play/pause, left/right (or n) step, r to the start; cameras, h, Esc as above.\n"
+    "--set takes render.* keys only (a recorded run's physics is fixed); --script, Start MP4\n"
+    "and live changes are for scenarios (MP4 of a run: `buoyscope render RUN_DIR`).\n\n"
     "Needs a display; headless: `buoyscope render`, `buoyscope script`, or xvfb-run -a.\n";
+
+#if defined(HAVE_BUOYSCOPE_UI)
+// `explore RUN_DIR ...`: render.* --set keys only, no script.
+int run_recorded(const std::vector<std::string>& dirs, const std::vector<std::string>& sets,
+                 const std::optional<std::string>& script, ui::ExplorerOptions& o) {
+  if (script)
+    throw InputError("--script " + *script +
+                     ": scripts drive a live scenario; recorded runs have no simulation to "
+                     "script (open SCENARIO.toml instead, or use `buoyscope script`)");
+  for (const auto& a : sets)
+    if (a.substr(0, a.find('=')).rfind("render.", 0) != 0)
+      throw InputError("--set " + a +
+                       ": recorded runs have fixed physics; only render.* keys apply (simulate "
+                       "again for other values: `buoyscope simulate SCENARIO --set " +
+                       a + " --record`)");
+  auto runs = ui::open_recorded_runs(dirs);
+  for (auto& r : runs) {
+    if (!r->stopped().empty())
+      std::cerr << "note: " << r->dir() << " holds a partial run (" << r->stopped()
+                << "); showing the frames recorded up to the stop\n";
+    for (const auto& a : sets) r->params().apply_override(a);
+  }
+  return ui::run_explorer(runs, o);
+}
+#endif
 
 int run(Args& args) {
   auto sets = args.values("--set");
@@ -45,8 +95,20 @@ int run(Args& args) {
   auto out = args.value("--out");
   const bool paused = args.flag("--paused");
   const bool print_layout = args.flag("--print-layout");
-  std::string scenario = args.positional("SCENARIO");
+  auto time = args.number("--time", 0, 1e9);
+  auto speed = args.number("--speed", kSpeedMin, kSpeedMax);
+  std::string scenario = args.positional("SCENARIO or RUN_DIR");
+  std::vector<std::string> dirs{scenario};
+  while (auto more = args.optional_positional()) dirs.push_back(*more);
   args.finish();
+  const bool recorded = std::filesystem::is_directory(scenario);
+  if (!recorded && dirs.size() > 1)
+    throw InputError("explore " + dirs[1] + ": several arguments are recorded run folders; " +
+                     scenario + " is a scenario file (open one scenario, or 1 to 4 run folders)");
+  if (!recorded && (time || speed))
+    throw InputError(std::string(time ? "--time" : "--speed") +
+                     ": the timeline is for recorded runs (explore RUN_DIR ...); a live "
+                     "scenario plays with the panel's time scale");
 #if defined(HAVE_BUOYSCOPE_UI)
   ui::ExplorerOptions o;
   if (size) {
@@ -61,6 +123,9 @@ int run(Args& args) {
   if (out) o.out_dir = *out;
   o.start_paused = paused;
   o.print_layout = print_layout;
+  if (time) o.start_time = *time;
+  if (speed) o.speed = *speed;
+  if (recorded) return run_recorded(dirs, sets, script, o);
   auto session = std::make_shared<ui::Session>(load_scenario(scenario, sets), scenario);
   ui::Panel panel = ui::Panel::default_panel();
 #if defined(HAVE_BUOYSCOPE_SCRIPT)
@@ -99,6 +164,7 @@ int run(Args& args) {
   (void)out;
   (void)paused;
   (void)print_layout;
+  (void)recorded;
   throw InputError(
       "this build has no explorer window (the renderer or GLFW was missing at "
       "configure time); headless: `buoyscope simulate`, `buoyscope script`");
@@ -108,7 +174,7 @@ int run(Args& args) {
 Register reg(
     {"explore",
      "interactive explorer window (ImGui panel, optional Python script)",
-     "SCENARIO.toml",
+     "SCENARIO.toml | RUN_DIR [RUN_DIR ...]",
      kDescription,
      {{"--script", "FILE.py",
        "declares the panel, per-frame callbacks and keys (README 'Scripting'); runs first, with "
@@ -118,6 +184,10 @@ Register reg(
       {"--size", "WxH", "window size (default 1280x720)"},
       {"--out", "DIR", "folder of the saved PNGs and MP4s (default captures/explore)"},
       {"--paused", "", "start paused"},
+      {"--time", "T",
+       "recorded runs: start the timeline at T seconds (snapped to a recorded frame; default "
+       "0)"},
+      {"--speed", "X", "recorded runs: playback speed, 0.1 to 10 (default 1)"},
       {"--print-layout", "",
        "print the controls' window rectangles and every applied change on stdout (tests/ui)"}},
      run});

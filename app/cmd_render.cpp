@@ -44,19 +44,9 @@ void check_replay(const std::string& dir, const std::vector<std::string>& sets) 
                        "SCENARIO --set " +
                        a + " --record`)");
   }
-  const auto m = read_manifest(dir, kRunManifest);
-  if (!m)
-    throw InputError(dir + ": no " + std::string(kRunManifest) +
-                     " (the run there did not finish, or was written by an older buoyscope); "
-                     "record it again with `buoyscope simulate SCENARIO --record --out " +
-                     dir + "`");
-  if (!m->find(capture::kRecordFile))
-    throw InputError(dir + ": the run there was simulated without --record (" +
-                     std::string(capture::kRecordFile) + " is not part of it); record it with " +
-                     "`buoyscope simulate SCENARIO --record --out " + dir + "`");
-  verify_manifest(dir, *m);
-  if (m->partial())
-    std::cerr << "note: " << dir << " holds a partial run (" << m->stopped
+  const std::string stopped = capture::verify_recorded_run(dir);
+  if (!stopped.empty())
+    std::cerr << "note: " << dir << " holds a partial run (" << stopped
               << "); rendering the frames recorded up to the stop\n";
 }
 

@@ -9,8 +9,24 @@
 #include "core/atomic_file.hpp"
 #include "core/crc32.hpp"
 #include "core/error.hpp"
+#include "core/run_files.hpp"
 
 namespace bs::capture {
+
+std::string verify_recorded_run(const std::string& dir) {
+  const auto m = read_manifest(dir, kRunManifest);
+  if (!m)
+    throw InputError(dir + ": no " + std::string(kRunManifest) +
+                     " (the run there did not finish, or was written by an older buoyscope); "
+                     "record it again with `buoyscope simulate SCENARIO --record --out " +
+                     dir + "`");
+  if (!m->find(kRecordFile))
+    throw InputError(dir + ": the run there was simulated without --record (" +
+                     std::string(kRecordFile) + " is not part of it); record it with " +
+                     "`buoyscope simulate SCENARIO --record --out " + dir + "`");
+  verify_manifest(dir, *m);
+  return m->partial() ? (m->stopped.empty() ? std::string("stopped early") : m->stopped) : "";
+}
 
 namespace {
 

@@ -40,6 +40,12 @@ namespace bs::capture {
 
 inline constexpr const char* kRecordFile = "frames.bsrec";
 
+// RUN_DIR as a recorded run to read (`render RUN_DIR`, `explore RUN_DIR`): its run.manifest lists
+// frames.bsrec and every listed file matches (a folder a rerun left half way, or a flipped bit,
+// is refused: InputError naming the folder and how to record it again). Returns why the run
+// stopped when it is partial, "" when complete.
+std::string verify_recorded_run(const std::string& run_dir);
+
 class RunRecorder {
  public:
   // Creates RUN_DIR/frames.bsrec (written to a temporary name, renamed by finish()).

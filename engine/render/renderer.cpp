@@ -30,7 +30,7 @@ RenderOptions RenderOptions::from_params(const Scenario& p, double hull_radius) 
 
 namespace {
 
-constexpr int kProfile = 48;   // must match shaders/common.glsl
+constexpr int kProfile = 48;    // must match shaders/common.glsl
 constexpr int kWaveMore = 127;  // further wave components drawn; must match shaders/common.glsl
 const Vec3 kTopside(0.80, 0.80, 0.76);
 const Vec3 kSunDir =
@@ -695,10 +695,10 @@ void OffscreenTarget::bind() {
   glViewport(0, 0, w_, h_);
 }
 
-void OffscreenTarget::resolve_to(unsigned framebuffer) {
+void OffscreenTarget::resolve_to(unsigned framebuffer, int x, int y) {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_ms_);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
-  glBlitFramebuffer(0, 0, w_, h_, 0, 0, w_, h_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBlitFramebuffer(0, 0, w_, h_, x, y, x + w_, y + h_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 

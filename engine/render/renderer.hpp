@@ -60,8 +60,8 @@ class OffscreenTarget {
   OffscreenTarget& operator=(const OffscreenTarget&) = delete;
   void bind();            // draw into it
   void read(Image& out);  // resolve, read back, flip rows to top-down
-  // Resolve into another framebuffer of the same size (0: the window's).
-  void resolve_to(unsigned framebuffer);
+  // Resolve into another framebuffer (0: the window's), its lower-left corner at (x, y) there.
+  void resolve_to(unsigned framebuffer, int x = 0, int y = 0);
   int width() const { return w_; }
   int height() const { return h_; }
   int samples() const { return samples_; }

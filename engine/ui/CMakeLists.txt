@@ -1,7 +1,7 @@
 # buoyscope_session - the explorer's GL-free core: panel declarations validated against the
 # parameter table and the Session (Scenario + Model + Simulation with per-parameter apply rules).
 # Used by the Python module (engine/script) and the window (buoyscope_ui below).
-add_library(buoyscope_session STATIC panel.cpp session.cpp)
+add_library(buoyscope_session STATIC panel.cpp session.cpp timeline.cpp compare.cpp)
 target_include_directories(buoyscope_session PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(buoyscope_session PUBLIC buoyscope_models PRIVATE buoyscope_warnings)
 
@@ -13,7 +13,7 @@ if(NOT TARGET buoyscope_render OR NOT TARGET buoyscope_imgui_gl3)
 endif()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(UI_IMGUI REQUIRED IMPORTED_TARGET imgui)
-add_library(buoyscope_ui_offscreen STATIC panel_view.cpp offscreen.cpp)
+add_library(buoyscope_ui_offscreen STATIC panel_view.cpp replay_view.cpp offscreen.cpp)
 target_link_libraries(buoyscope_ui_offscreen PUBLIC buoyscope_session buoyscope_render
   PRIVATE buoyscope_imgui_gl3 PkgConfig::UI_IMGUI buoyscope_warnings)
 
@@ -22,6 +22,6 @@ if(NOT glfw3_FOUND)
   message(STATUS "GLFW 3.3 not found (libglfw3-dev): no explorer window")
   return()
 endif()
-add_library(buoyscope_ui STATIC window.cpp)
+add_library(buoyscope_ui STATIC window.cpp recorded_run.cpp)
 target_link_libraries(buoyscope_ui PUBLIC buoyscope_ui_offscreen buoyscope_capture
   PRIVATE buoyscope_imgui_gl3 PkgConfig::UI_IMGUI glfw buoyscope_warnings)

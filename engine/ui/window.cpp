@@ -24,6 +24,9 @@
 #include "render/gl_context.hpp"
 #include "render/renderer.hpp"
 #include "ui/panel_view.hpp"
+#include "ui/recorded_run.hpp"
+#include "ui/replay_view.hpp"
+#include "ui/timeline.hpp"
 
 namespace bs::ui {
 
@@ -37,7 +40,15 @@ void on_glfw_error(int code, const char* msg) {
 }
 
 struct Explorer {
-  std::shared_ptr<Session> session;
+  std::shared_ptr<Session> session;  // a live scenario, or null for recorded runs
+  // Recorded runs (`explore RUN_DIR ...`): the timeline and one view of the scene per run, left
+  // to right, each drawn like a headless frame of that run and resolved into its part.
+  std::vector<RecordedRun*> runs;
+  std::vector<const RunTrace*> traces;
+  std::unique_ptr<Timeline> timeline;
+  std::vector<std::unique_ptr<render::Renderer>> run_renderers;
+  std::vector<std::unique_ptr<render::OffscreenTarget>> run_views;
+  std::vector<float> split;  // x of each run's view (window pixels)
   const Panel* panel = nullptr;
   const ExplorerOptions* opt = nullptr;
   GLFWwindow* win = nullptr;
@@ -66,7 +77,10 @@ struct Explorer {
   render::RenderOptions ro;
   render::CameraSpec param_cam;  // the camera the parameters last asked for
 
-  double radius() const { return session->model().hull.radius; }
+  bool replay() const { return !session; }
+  double radius() const {
+    return session ? session->model().hull.radius : runs.front()->hull_radius();
+  }
   void set_camera(const std::string& preset) {
     cam = render::camera_preset(preset, radius());
     st.camera = preset;
@@ -81,6 +95,8 @@ std::string key_name(int key) {
   if (key >= GLFW_KEY_F1 && key <= GLFW_KEY_F12) return "f" + std::to_string(key - GLFW_KEY_F1 + 1);
   if (key == GLFW_KEY_SPACE) return "space";
   if (key == GLFW_KEY_ESCAPE) return "escape";
+  if (key == GLFW_KEY_LEFT) return "left";
+  if (key == GLFW_KEY_RIGHT) return "right";
   return "";
 }
 
@@ -166,7 +182,24 @@ bool same_camera(const render::CameraSpec& a, const render::CameraSpec& b) {
          a.follow == b.follow;
 }
 
+// Keys of the recorded-run timeline; false for the keys both modes share.
+bool handle_replay_key(Explorer& e, const std::string& k) {
+  Timeline& tl = *e.timeline;
+  if (k == "space")
+    tl.toggle();
+  else if (k == "right" || k == "n")
+    tl.step(1);
+  else if (k == "left")
+    tl.step(-1);
+  else if (k == "r")
+    tl.seek(0);
+  else
+    return false;
+  return true;
+}
+
 void handle_key(Explorer& e, const std::string& k) {
+  if (e.replay() && handle_replay_key(e, k)) return;
   if (k == "space") {
     e.st.playing = !e.st.playing;
   } else if (k == "n") {
@@ -182,7 +215,7 @@ void handle_key(Explorer& e, const std::string& k) {
     e.set_camera(presets[k[0] - '1']);
   } else if (k == "f") {
     e.cam.follow = !e.cam.follow;
-  } else if (e.opt->on_key) {
+  } else if (e.opt->on_key && !e.replay()) {
     e.opt->on_key(k);
   }
 }
@@ -198,6 +231,10 @@ void set_status(Explorer& e, const std::string& msg, bool error) {
 void advance(Explorer& e, double wall) {
   for (const auto& k : e.pending_keys) handle_key(e, k);
   e.pending_keys.clear();
+  if (e.replay()) {  // recorded runs: the timeline moves, nothing is simulated
+    e.timeline->advance(wall);
+    return;
+  }
   Session& s = *e.session;
   try {
     if (e.want_reset) {
@@ -235,8 +272,41 @@ void advance(Explorer& e, double wall) {
   }
 }
 
+// Stage 2 for recorded runs: run i's frame at the timeline's time into its own MSAA target of
+// its part of the window (exactly a headless frame of that size), resolved side by side.
+void draw_runs(Explorer& e, int fw, int fh) {
+  const size_t n = e.runs.size();
+  e.run_views.resize(n);
+  e.split.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    const int x0 = static_cast<int>(static_cast<long>(fw) * i / n);
+    const int x1 = static_cast<int>(static_cast<long>(fw) * (i + 1) / n);
+    const int w = std::max(1, x1 - x0);
+    e.split[i] = static_cast<float>(x0);
+    RecordedRun& run = *e.runs[i];
+    const long k = std::lround(std::floor(e.timeline->time() * run.fps() + 1e-9));
+    const FrameSnapshot& snap = run.frame(k);
+    render::RenderOptions ro = render::RenderOptions::from_params(run.params(), run.hull_radius());
+    ro.width = w;
+    ro.height = fh;
+    ro.camera = e.cam;
+    if (e.panel_visible) ro.hud = false;
+    auto& target = e.run_views[i];
+    if (!target || target->width() != w || target->height() != fh ||
+        target->requested_samples() != ro.msaa)
+      target = std::make_unique<render::OffscreenTarget>(w, fh, ro.msaa);
+    target->bind();
+    const render::View view = render::make_view(e.cam, snap.position, w, fh, run.hull_radius());
+    e.run_renderers[i]->draw(snap, view, ro, w, fh);
+    target->resolve_to(0, x0, 0);
+  }
+  glViewport(0, 0, fw, fh);
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
 // Stage 2: the scene into the MSAA target, resolved into the window, the panel over it.
 void draw(Explorer& e, int fw, int fh) {
+  if (e.replay()) return draw_runs(e, fw, fh);
   Session& s = *e.session;
   e.ro = render::RenderOptions::from_params(s.params(), e.radius());
   // A script (or a panel control) changing render.camera.* moves the window's camera.
@@ -275,6 +345,7 @@ void save_png(Explorer& e, const render::Image& img) {
 }
 
 void toggle_video(Explorer& e, int fw, int fh) {
+  if (e.replay()) return;  // recorded runs: `buoyscope render RUN_DIR` writes their MP4
   if (e.video) {
     try {
       e.video->finish();
@@ -348,6 +419,12 @@ void print_layout(Explorer& e) {
     std::printf("ready\n");
   }
   std::printf("frame %ld\n", e.frame);
+  if (e.replay()) {
+    std::printf("time t=%.6f frame=%ld %s speed=%.3f\n", e.timeline->time(), e.timeline->frame(),
+                e.timeline->playing() ? "playing" : "paused", e.timeline->speed());
+    std::fflush(stdout);
+    return;
+  }
   const auto& ch = e.session->changes();
   for (; e.changes_printed < ch.size(); ++e.changes_printed) {
     const Change& c = ch[e.changes_printed];
@@ -407,7 +484,9 @@ void frame_loop(Explorer& e) {
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
     UiActions act;
-    if (e.panel_visible) act = draw_panel(*e.session, *e.panel, e.st);
+    if (e.panel_visible)
+      act = e.replay() ? draw_replay_panel(*e.timeline, e.traces, e.st, e.split)
+                       : draw_panel(*e.session, *e.panel, e.st);
     ImGui::Render();
     draw(e, fw, fh);
     capture_and_act(e, act, fw, fh);
@@ -420,11 +499,11 @@ void frame_loop(Explorer& e) {
 
 }  // namespace
 
-int run_explorer(std::shared_ptr<Session> session, const Panel& panel, const ExplorerOptions& o) {
+namespace {
+
+// Opens the window, runs the frame loop, closes it; `view` gives the starting camera.
+int run_window(Explorer& e, const ExplorerOptions& o, const Scenario& view) {
   glfwSetErrorCallback(on_glfw_error);
-  Explorer e;
-  e.session = session;
-  e.panel = &panel;
   e.opt = &o;
   e.win = open_window(o);
   struct Close {
@@ -436,6 +515,8 @@ int run_explorer(std::shared_ptr<Session> session, const Panel& panel, const Exp
   } close{e.win};
   glfwSetWindowUserPointer(e.win, &e);
   e.renderer = std::make_unique<render::Renderer>();
+  for (size_t i = 0; i < e.runs.size(); ++i)
+    e.run_renderers.push_back(std::make_unique<render::Renderer>());
   IMGUI_CHECKVERSION();
   ImGuiContext* ctx = ImGui::CreateContext();
   ImGui::SetCurrentContext(ctx);
@@ -443,18 +524,45 @@ int run_explorer(std::shared_ptr<Session> session, const Panel& panel, const Exp
   ImGui::StyleColorsDark();
   ImGui_ImplGlfw_InitForOpenGL(e.win, true);  // chains to the callbacks above
   ImGui_ImplOpenGL3_Init("#version 330 core");
-  e.ro = render::RenderOptions::from_params(session->params(), e.radius());
+  e.ro = render::RenderOptions::from_params(view, e.radius());
   e.cam = e.param_cam = e.ro.camera;
   e.st.camera = e.ro.camera.preset;
-  e.st.playing = !o.start_paused;
   e.st.script_keys = o.key_help;
   frame_loop(e);
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext(ctx);
   e.scene.reset();
+  e.run_views.clear();
+  e.run_renderers.clear();
   e.renderer.reset();
   return e.exit_code;
+}
+
+}  // namespace
+
+int run_explorer(std::shared_ptr<Session> session, const Panel& panel, const ExplorerOptions& o) {
+  Explorer e;
+  e.session = session;
+  e.panel = &panel;
+  e.st.playing = !o.start_paused;
+  return run_window(e, o, session->params());
+}
+
+int run_explorer(std::vector<std::unique_ptr<RecordedRun>>& runs, const ExplorerOptions& o) {
+  if (runs.empty()) throw std::logic_error("run_explorer: no recorded run");
+  Explorer e;
+  double end = 0;
+  for (auto& r : runs) {
+    e.runs.push_back(r.get());
+    e.traces.push_back(&r->trace());
+    end = std::max(end, r->duration());
+  }
+  e.timeline = std::make_unique<Timeline>(end, 1.0 / runs.front()->fps());
+  e.timeline->seek(o.start_time);
+  e.timeline->set_speed(o.speed);
+  if (!o.start_paused) e.timeline->play();
+  return run_window(e, o, runs.front()->params());
 }
 
 }  // namespace bs::ui

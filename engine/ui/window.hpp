@@ -1,6 +1,7 @@
 // The explorer window (`buoyscope explore`): GLFW 3.3, OpenGL 3.3 core, the same Renderer as the
-// headless path, the ImGui panel (panel_view), mouse orbit camera, PNG and MP4 capture. Script
-// hooks come in as plain callbacks so this library does not depend on Python.
+// headless path, a live scenario (the ImGui panel of panel_view) or recorded runs on a timeline
+// (replay_view), mouse orbit camera, PNG and MP4 capture. Script hooks come in as plain
+// callbacks so this library does not depend on Python.
 #pragma once
 
 #include <functional>
@@ -20,6 +21,8 @@ struct ExplorerOptions {
   std::string out_dir = "captures/explore";  // PNG and MP4 written here
   bool print_layout = false;  // print control rectangles and changes on stdout (tests)
   bool start_paused = false;
+  double start_time = 0;  // recorded runs: the timeline's first time (s)
+  double speed = 1;       // recorded runs: playback speed (0.1 - 10)
   // Script per-frame callbacks; a returned code closes the window (the explorer's exit code).
   std::function<std::optional<int>()> on_frame;
   std::function<bool(const std::string& key)> on_key;  // script key bindings
@@ -29,5 +32,10 @@ struct ExplorerOptions {
 // Runs until the window closes; returns the exit code. Throws InputError when no window can be
 // opened (no display), with a message pointing to the headless commands.
 int run_explorer(std::shared_ptr<Session> session, const Panel& panel, const ExplorerOptions& o);
+
+class RecordedRun;
+// Recorded runs (ui/recorded_run.hpp) on a timeline, side by side; the window shows each run's
+// recorded frames (no simulation) with the recorded-run panel (ui/replay_view.hpp).
+int run_explorer(std::vector<std::unique_ptr<RecordedRun>>& runs, const ExplorerOptions& o);
 
 }  // namespace bs::ui

@@ -31,3 +31,13 @@ if(TARGET buoyscope_ui AND TARGET buoyscope_python AND BUOYSCOPE_XVFB AND BUOYSC
   set_tests_properties(ui.explorer_small PROPERTIES LABELS "unit" TIMEOUT 180
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
 endif()
+if(TARGET buoyscope_ui AND TARGET buoyscope_python AND BUOYSCOPE_XVFB AND BUOYSCOPE_XDOTOOL)
+  # Recorded runs: bad input, timeline (start time, scrub by click, step, play), pixels equal to
+  # `render RUN_DIR`, two runs side by side.
+  add_test(NAME ui.explorer_runs
+    COMMAND ${BUOYSCOPE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_explorer_runs.py
+            $<TARGET_FILE:buoyscope> ${BUOYSCOPE_SOURCE_DIR}
+            ${CMAKE_BINARY_DIR}/test-output/explorer_runs)
+  set_tests_properties(ui.explorer_runs PROPERTIES LABELS "unit" TIMEOUT 180
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
+endif()
