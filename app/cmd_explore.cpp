@@ -57,7 +57,8 @@ const char* kDescription =
     "right in the order given, all with the same camera), labelled in the run's colour; the\n"
     "legend lists the parameters that differ between them (from their\n"
     "scenario.resolved.toml). The runs must be recorded at the same render.fps. Keys: space\n"
-    "play/pause, left/right (or n) step, r to the start; cameras, h, Esc as above.\n"
+    "play/pause, left/right (or n) step, r to the start; cameras, h, Esc as above. A run\n"
+    "recorded with the default camera starts with the follow camera.\n"
     "--set takes render.* keys only (a recorded run's physics is fixed); --script, Start MP4\n"
     "and live changes are for scenarios (MP4 of a run: `buoyscope render RUN_DIR`).\n\n"
     "Needs a display; headless: `buoyscope render`, `buoyscope script`, or xvfb-run -a.\n";
@@ -81,7 +82,12 @@ int run_recorded(const std::vector<std::string>& dirs, const std::vector<std::st
     if (!r->stopped().empty())
       std::cerr << "note: " << r->dir() << " holds a partial run (" << r->stopped()
                 << "); showing the frames recorded up to the stop\n";
-    for (const auto& a : sets) r->params().apply_override(a);
+    // Runs drift: a run recorded with the default camera starts with the follow camera, as the
+    // live explorer does (--set render.camera.preset=... chooses another).
+    Scenario& p = r->params();
+    const ParamSpec& cam = *p.table().find("render.camera.preset");
+    if (p.value(cam.key) == cam.def) p.set(cam.key, std::string("follow"), "explorer default");
+    for (const auto& a : sets) p.apply_override(a);
   }
   return ui::run_explorer(runs, o);
 }

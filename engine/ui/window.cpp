@@ -273,14 +273,20 @@ void advance(Explorer& e, double wall) {
 }
 
 // Stage 2 for recorded runs: run i's frame at the timeline's time into its own MSAA target of
-// its part of the window (exactly a headless frame of that size), resolved side by side.
+// its part of the window (exactly a headless frame of that size), resolved side by side. Several
+// runs share the part right of the controls while the panel shows (the whole window without it);
+// one run has the whole window, as a live scenario does.
 void draw_runs(Explorer& e, int fw, int fh) {
   const size_t n = e.runs.size();
   e.run_views.resize(n);
   e.split.resize(n);
+  const int left = n > 1 && e.panel_visible ? std::clamp(static_cast<int>(e.st.panel_rect.x1), 0,
+                                                         fw - static_cast<int>(n))
+                                            : 0;
+  const long span = fw - left;
   for (size_t i = 0; i < n; ++i) {
-    const int x0 = static_cast<int>(static_cast<long>(fw) * i / n);
-    const int x1 = static_cast<int>(static_cast<long>(fw) * (i + 1) / n);
+    const int x0 = left + static_cast<int>(span * static_cast<long>(i) / static_cast<long>(n));
+    const int x1 = left + static_cast<int>(span * static_cast<long>(i + 1) / static_cast<long>(n));
     const int w = std::max(1, x1 - x0);
     e.split[i] = static_cast<float>(x0);
     RecordedRun& run = *e.runs[i];
@@ -299,6 +305,14 @@ void draw_runs(Explorer& e, int fw, int fh) {
     const render::View view = render::make_view(e.cam, snap.position, w, fh, run.hull_radius());
     e.run_renderers[i]->draw(snap, view, ro, w, fh);
     target->resolve_to(0, x0, 0);
+  }
+  if (left > 0) {  // the strip under the controls window
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(0, 0, left, fh);
+    glClearColor(0.08f, 0.09f, 0.11f, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
   }
   glViewport(0, 0, fw, fh);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());

@@ -5,7 +5,7 @@ Two short runs are recorded (`simulate --record`, initial pendulum angle 1.5 vs 
   - one run: --time starts the timeline on that frame; a click on the timeline slider (xdotool)
     moves the time cursor to a recorded frame near the click; right/left arrows step one frame;
     with the panel hidden the window shows the same pixels as `buoyscope render RUN_DIR` of
-    that frame (golden tolerance: RMS <= 2.0, at most 0.2 % of the pixels off by > 32 levels);
+    that frame (the explorer's follow camera) (golden tolerance: RMS <= 2.0, at most 0.2 % of the pixels off by > 32 levels);
     space plays (the time advances) and pauses;
   - two runs: each half of the window equals `render` of its own run at half width, and the
     halves differ from each other (two different hulls/pendulums are drawn, not one twice).
@@ -56,7 +56,7 @@ def reference(name, t, width):
     d = f"{out}/ref_{name}_{width}"
     k = round(t * FPS)
     p = run("render", runs[name], "--out", d, "--no-video", "--png-every", 1, "--width", width,
-            "--height", H, "--start", t, "--duration", 0.5 / FPS, "--progress", "none")
+            "--height", H, "--camera", "follow", "--start", t, "--duration", 0.5 / FPS, "--progress", "none")
     check(p.returncode == 0, f"render {name} t={t}" +
           ("" if p.returncode == 0 else f" (rc {p.returncode}) {p.stderr[-300:]}"))
     return bs.read_png(f"{d}/frame_{k:06d}.png")
