@@ -71,12 +71,6 @@ int run_recorded(const std::vector<std::string>& dirs, const std::vector<std::st
     throw InputError("--script " + *script +
                      ": scripts drive a live scenario; recorded runs have no simulation to "
                      "script (open SCENARIO.toml instead, or use `buoyscope script`)");
-  for (const auto& a : sets)
-    if (a.substr(0, a.find('=')).rfind("render.", 0) != 0)
-      throw InputError("--set " + a +
-                       ": recorded runs have fixed physics; only render.* keys apply (simulate "
-                       "again for other values: `buoyscope simulate SCENARIO --set " +
-                       a + " --record`)");
   auto runs = ui::open_recorded_runs(dirs);
   for (auto& r : runs) {
     if (!r->stopped().empty())
@@ -84,10 +78,9 @@ int run_recorded(const std::vector<std::string>& dirs, const std::vector<std::st
                 << "); showing the frames recorded up to the stop\n";
     // Runs drift: a run recorded with the default camera starts with the follow camera, as the
     // live explorer does (--set render.camera.preset=... chooses another).
-    Scenario& p = r->params();
-    const ParamSpec& cam = *p.table().find("render.camera.preset");
-    if (p.value(cam.key) == cam.def) p.set(cam.key, std::string("follow"), "explorer default");
-    for (const auto& a : sets) p.apply_override(a);
+    const ParamSpec& cam = *r->params().table().find("render.camera.preset");
+    if (r->params().value(cam.key) == cam.def) r->set_render(cam.key + "=follow");
+    for (const auto& a : sets) r->set_render(a);
   }
   return ui::run_explorer(runs, o);
 }

@@ -22,6 +22,6 @@ if(NOT glfw3_FOUND)
   message(STATUS "GLFW 3.3 not found (libglfw3-dev): no explorer window")
   return()
 endif()
-add_library(buoyscope_ui STATIC window.cpp recorded_run.cpp)
+add_library(buoyscope_ui STATIC window.cpp recorded_run.cpp render_child.cpp)
 target_link_libraries(buoyscope_ui PUBLIC buoyscope_ui_offscreen buoyscope_capture
   PRIVATE buoyscope_imgui_gl3 PkgConfig::UI_IMGUI glfw buoyscope_warnings)

@@ -56,6 +56,16 @@ RecordedRun::RecordedRun(const std::string& dir) : dir_(dir) {
   }
 }
 
+void RecordedRun::set_render(const std::string& a) {
+  if (a.substr(0, a.find('=')).rfind("render.", 0) != 0)
+    throw InputError("--set " + a +
+                     ": recorded runs have fixed physics; only render.* keys apply (simulate "
+                     "again for other values: `buoyscope simulate SCENARIO --set " +
+                     a + " --record`)");
+  params_.apply_override(a);
+  render_sets_.push_back(a);
+}
+
 double RecordedRun::duration() const {
   return static_cast<double>(reader_->frames() - 1) / reader_->fps();
 }

@@ -21,7 +21,10 @@ class RecordedRun {
 
   const std::string& dir() const { return dir_; }
   const Scenario& params() const { return params_; }
-  Scenario& params() { return params_; }  // render.* overrides (--set)
+  // A render.* override (`key=value`, --set of explore); kept for the videos made with
+  // `buoyscope render` (render_sets()). InputError for another key or a bad value.
+  void set_render(const std::string& assignment);
+  const std::vector<std::string>& render_sets() const { return render_sets_; }
   double fps() const { return reader_->fps(); }
   double duration() const;  // time of the last recorded frame
   long frames() const { return reader_->frames(); }
@@ -39,6 +42,7 @@ class RecordedRun {
   std::unique_ptr<capture::RunReader> reader_;
   double radius_ = 0.25;
   std::string stopped_;
+  std::vector<std::string> render_sets_;
   RunTrace trace_;
   long cached_ = -1;
   FrameSnapshot frame_;

@@ -116,6 +116,23 @@ void timeline_controls(Timeline& tl, UiState& st) {
   push_rect(st, "timeline");
 }
 
+// In / out marks and Save MP4 (videos made by `buoyscope render`, identical to it).
+void range_controls(Timeline& tl, RangeExport& r, UiActions& act, UiState& st) {
+  const double out = r.t_out < 0 ? tl.end() : r.t_out;
+  if (ImGui::Button("Set in")) r.t_in = tl.frame_time();
+  ImGui::SameLine();
+  if (ImGui::Button("Set out")) r.t_out = tl.frame_time();
+  ImGui::SameLine();
+  ImGui::Text("MP4 of %.2f - %.2f s", r.t_in, out);
+  ImGui::SameLine();
+  if (r.running) {
+    ImGui::ProgressBar(static_cast<float>(r.progress), ImVec2(-1, 0));
+  } else {
+    if (ImGui::Button("Save MP4")) act.toggle_video = true;
+    push_rect(st, "button.video");
+  }
+}
+
 void legend(const std::vector<const RunTrace*>& runs, float wrap) {
   for (const RunTrace* r : runs) {
     ImGui::ColorButton(("##c" + r->name).c_str(),
@@ -135,7 +152,7 @@ void legend(const std::vector<const RunTrace*>& runs, float wrap) {
 }  // namespace
 
 UiActions draw_replay_panel(Timeline& tl, const std::vector<const RunTrace*>& runs, UiState& st,
-                            const std::vector<float>& split) {
+                            const std::vector<float>& split, RangeExport& range) {
   UiActions act;
   st.layout.clear();
   const ImGuiIO& io = ImGui::GetIO();
@@ -158,6 +175,8 @@ UiActions draw_replay_panel(Timeline& tl, const std::vector<const RunTrace*>& ru
     timeline_controls(tl, st);
     if (ImGui::Button("Save PNG")) act.save_png = true;
     push_rect(st, "button.save_png");
+    ImGui::SameLine();
+    range_controls(tl, range, act, st);
     if (!st.status.empty()) {
       ImGui::PushTextWrapPos(st.panel_now - 10);
       if (st.status_error)
@@ -180,8 +199,9 @@ UiActions draw_replay_panel(Timeline& tl, const std::vector<const RunTrace*>& ru
     ImGui::Separator();
     ImGui::PushTextWrapPos(st.panel_now - 10);
     ImGui::TextDisabled(
-        "keys: space play/pause, left/right step a frame, r to the start, 1-4 cameras, f follow, "
-        "h hide panel, Esc quit. Recorded runs: nothing is simulated; each frame is the "
+        "keys: space play/pause, left/right step a frame, r to the start, i / o set in / out, m "
+        "Save MP4, 1-4 cameras, f follow, h hide panel, Esc quit. Recorded runs: nothing is "
+        "simulated; each frame is the "
         "recording's, as `buoyscope render RUN_DIR` draws it.");
     ImGui::PopTextWrapPos();
   }

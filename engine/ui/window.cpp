@@ -25,6 +25,7 @@
 #include "render/renderer.hpp"
 #include "ui/panel_view.hpp"
 #include "ui/recorded_run.hpp"
+#include "ui/render_child.hpp"
 #include "ui/replay_view.hpp"
 #include "ui/timeline.hpp"
 
@@ -49,6 +50,14 @@ struct Explorer {
   std::vector<std::unique_ptr<render::Renderer>> run_renderers;
   std::vector<std::unique_ptr<render::OffscreenTarget>> run_views;
   std::vector<float> split;  // x of each run's view (window pixels)
+  // Save MP4 of a range: one `buoyscope render` child per run, one after the other.
+  RangeExport range;
+  std::vector<std::vector<std::string>> export_jobs;  // argv of the renders still to start
+  std::vector<std::string> export_written;
+  size_t export_total = 0;
+  bool export_failed = false;
+  std::unique_ptr<RenderChild> export_child;
+  std::string status_printed;
   const Panel* panel = nullptr;
   const ExplorerOptions* opt = nullptr;
   GLFWwindow* win = nullptr;
@@ -58,7 +67,7 @@ struct Explorer {
   bool dragging = false, panning = false;
   double last_x = 0, last_y = 0;
   std::vector<std::string> pending_keys;
-  bool want_step = false, want_reset = false;
+  bool want_step = false, want_reset = false, want_export = false;
   std::unique_ptr<capture::VideoEncoder> video;
   // The MP4 records simulated time at a fixed rate: frame k at t0 + k / fps (the simulation steps
   // exactly 1 / fps per displayed frame while recording and playing).
@@ -193,9 +202,86 @@ bool handle_replay_key(Explorer& e, const std::string& k) {
     tl.step(-1);
   else if (k == "r")
     tl.seek(0);
+  else if (k == "i")
+    e.range.t_in = tl.frame_time();
+  else if (k == "o")
+    e.range.t_out = tl.frame_time();
+  else if (k == "m")
+    e.want_export = true;
   else
     return false;
   return true;
+}
+
+void set_status(Explorer& e, const std::string& msg, bool error) {
+  e.st.status = msg;
+  e.st.status_error = error;
+}
+
+// Save MP4 of [in, out] for each run: `buoyscope render RUN_DIR --start IN --duration D` into
+// OUT/<run>_<in>-<out>s, with the run's render overrides and the window's camera preset.
+void start_export(Explorer& e) {
+  if (e.export_child || !e.export_jobs.empty()) return;
+  const double t_in = std::min(e.range.t_in, e.range.t_out < 0 ? e.timeline->end() : e.range.t_out);
+  const double t_out =
+      std::max(e.range.t_in, e.range.t_out < 0 ? e.timeline->end() : e.range.t_out);
+  char span[64], num[2][32];
+  std::snprintf(span, sizeof span, "_%.3f-%.3fs", t_in, t_out);
+  std::snprintf(num[0], sizeof num[0], "%.17g", t_in);
+  std::snprintf(num[1], sizeof num[1], "%.17g", t_out - t_in + 0.5 / e.runs.front()->fps());
+  e.export_written.clear();
+  for (RecordedRun* r : e.runs) {
+    const std::string out = e.opt->out_dir + "/" + r->trace().name + span;
+    std::vector<std::string> argv{
+        "/proc/self/exe", "render",     r->dir(), "--out",      out,  "--start",
+        num[0],           "--duration", num[1],   "--progress", "bar"};
+    for (const auto& a : r->render_sets()) argv.insert(argv.end(), {"--set", a});
+    for (const char* p : {"three-quarter", "side", "top", "follow"})
+      if (e.st.camera == p) argv.insert(argv.end(), {"--camera", p});
+    e.export_jobs.push_back(argv);
+    e.export_written.push_back(out + "/video.mp4");
+  }
+  e.export_total = e.export_jobs.size();
+  e.export_failed = false;
+  e.range.running = true;
+  e.range.progress = 0;
+}
+
+// Each frame: the running render's progress; the next one when it is done; the outcome.
+void poll_export(Explorer& e) {
+  if (e.export_child && e.export_child->poll()) {
+    const int rc = e.export_child->exit_code();
+    const std::string msg = e.export_child->last_message();
+    e.export_child.reset();
+    if (rc != 0) {
+      e.export_failed = true;
+      set_status(e, "Save MP4 failed (render exit " + std::to_string(rc) + "): " + msg, true);
+      e.export_jobs.clear();
+    }
+  }
+  if (!e.export_child && !e.export_jobs.empty()) {
+    try {
+      e.export_child = std::make_unique<RenderChild>(e.export_jobs.front());
+      e.export_jobs.erase(e.export_jobs.begin());
+    } catch (const InputError& err) {
+      e.export_failed = true;
+      set_status(e, err.what(), true);
+      e.export_jobs.clear();
+    }
+  }
+  if (!e.range.running) return;
+  const size_t done = e.export_total - e.export_jobs.size() - (e.export_child ? 1 : 0);
+  e.range.progress =
+      (static_cast<double>(done) + (e.export_child ? e.export_child->progress() : 0.0)) /
+      static_cast<double>(std::max<size_t>(1, e.export_total));
+  if (!e.export_child && e.export_jobs.empty()) {
+    e.range.running = false;
+    if (!e.export_failed) {
+      std::string files;
+      for (const auto& f : e.export_written) files += (files.empty() ? "" : ", ") + f;
+      set_status(e, "wrote " + files, false);
+    }
+  }
 }
 
 void handle_key(Explorer& e, const std::string& k) {
@@ -220,11 +306,6 @@ void handle_key(Explorer& e, const std::string& k) {
   }
 }
 
-void set_status(Explorer& e, const std::string& msg, bool error) {
-  e.st.status = msg;
-  e.st.status_error = error;
-}
-
 // Stage 1 of a frame: keys (built-in, then the script's), then the simulation advances by the
 // wall time since the last frame times the time scale (at most 0.25 s of wall time per frame);
 // while an MP4 is recorded, by exactly one video frame (1 / fps of simulated time) instead.
@@ -233,6 +314,9 @@ void advance(Explorer& e, double wall) {
   e.pending_keys.clear();
   if (e.replay()) {  // recorded runs: the timeline moves, nothing is simulated
     e.timeline->advance(wall);
+    if (e.want_export) start_export(e);
+    e.want_export = false;
+    poll_export(e);
     return;
   }
   Session& s = *e.session;
@@ -359,7 +443,10 @@ void save_png(Explorer& e, const render::Image& img) {
 }
 
 void toggle_video(Explorer& e, int fw, int fh) {
-  if (e.replay()) return;  // recorded runs: `buoyscope render RUN_DIR` writes their MP4
+  if (e.replay()) {  // recorded runs: Save MP4 of the marked range
+    e.want_export = true;
+    return;
+  }
   if (e.video) {
     try {
       e.video->finish();
@@ -436,6 +523,10 @@ void print_layout(Explorer& e) {
   if (e.replay()) {
     std::printf("time t=%.6f frame=%ld %s speed=%.3f\n", e.timeline->time(), e.timeline->frame(),
                 e.timeline->playing() ? "playing" : "paused", e.timeline->speed());
+    if (e.st.status != e.status_printed) {
+      e.status_printed = e.st.status;
+      std::printf("status %s\n", e.st.status.c_str());
+    }
     std::fflush(stdout);
     return;
   }
@@ -499,7 +590,7 @@ void frame_loop(Explorer& e) {
     ImGui::NewFrame();
     UiActions act;
     if (e.panel_visible)
-      act = e.replay() ? draw_replay_panel(*e.timeline, e.traces, e.st, e.split)
+      act = e.replay() ? draw_replay_panel(*e.timeline, e.traces, e.st, e.split, e.range)
                        : draw_panel(*e.session, *e.panel, e.st);
     ImGui::Render();
     draw(e, fw, fh);

@@ -6,6 +6,7 @@ Two short runs are recorded (`simulate --record`, initial pendulum angle 1.5 vs 
     moves the time cursor to a recorded frame near the click; right/left arrows step one frame;
     with the panel hidden the window shows the same pixels as `buoyscope render RUN_DIR` of
     that frame (the explorer's follow camera) (golden tolerance: RMS <= 2.0, at most 0.2 % of the pixels off by > 32 levels);
+    Save MP4 of a marked range (keys i, o, m) equals `render --start --duration` byte for byte;
     space plays (the time advances) and pauses;
   - two runs: each half of the window equals `render` of its own run at half width, and the
     halves differ from each other (two different hulls/pendulums are drawn, not one twice).
@@ -185,6 +186,21 @@ try:
     ref = reference("run_a", t, W)
     check(same(shot, ref, "window vs render RUN_DIR")["passed"],
           f"the window at t = {t} shows `render RUN_DIR`'s frame {k}")
+    # Save MP4 of [1.4, 1.7] s (keys i, o, m): made by `buoyscope render`, so byte-identical.
+    xdo("key", "i")
+    for _ in range(3):
+        xdo("key", "Right")
+    xdo("key", "o")
+    wait_frames()
+    xdo("key", "m")
+    wait_for(lambda: "status wrote" in text() or "status Save MP4 failed" in text(), 90,
+             "Save MP4")
+    video = f"{out}/one/run_a_{t:.3f}-{t + 0.3:.3f}s/video.mp4"
+    p = run("render", runs["run_a"], "--out", out + "/ref_mp4", "--camera", "follow", "--start",
+            t, "--duration", 0.3, "--progress", "none")
+    check(p.returncode == 0 and os.path.exists(video) and
+          open(video, "rb").read() == open(out + "/ref_mp4/video.mp4", "rb").read(),
+          f"Save MP4 of [{t}, {t + 0.3:.1f}] s equals `render --start --duration` byte for byte")
     xdo("key", "r")
     xdo("key", "space")
     time.sleep(1.0)
