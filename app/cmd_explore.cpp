@@ -59,8 +59,12 @@ const char* kDescription =
     "scenario.resolved.toml). The runs must be recorded at the same render.fps. Keys: space\n"
     "play/pause, left/right (or n) step, r to the start; cameras, h, Esc as above. A run\n"
     "recorded with the default camera starts with the follow camera.\n"
-    "--set takes render.* keys only (a recorded run's physics is fixed); --script, Start MP4\n"
-    "and live changes are for scenarios (MP4 of a run: `buoyscope render RUN_DIR`).\n\n"
+    "Save MP4 (key m) writes the range between the in and out marks (Set in / Set out, keys\n"
+    "i / o; default the whole run) of each run into DIR/<run>_<in>-<out>s/video.mp4 by\n"
+    "running `buoyscope render RUN_DIR --start IN --duration D` with the run's render\n"
+    "settings and the window's camera preset (so it is that command's video, byte for byte),\n"
+    "in the background with a progress bar. --set takes render.* keys only (a recorded run's\n"
+    "physics is fixed); --script and live changes are for scenarios.\n\n"
     "Needs a display; headless: `buoyscope render`, `buoyscope script`, or xvfb-run -a.\n";
 
 #if defined(HAVE_BUOYSCOPE_UI)
