@@ -123,14 +123,14 @@ void range_controls(Timeline& tl, RangeExport& r, UiActions& act, UiState& st) {
   ImGui::SameLine();
   if (ImGui::Button("Set out")) r.t_out = tl.frame_time();
   ImGui::SameLine();
-  ImGui::Text("MP4 of %.2f - %.2f s", r.t_in, out);
-  ImGui::SameLine();
   if (r.running) {
     ImGui::ProgressBar(static_cast<float>(r.progress), ImVec2(-1, 0));
   } else {
     if (ImGui::Button("Save MP4")) act.toggle_video = true;
     push_rect(st, "button.video");
   }
+  ImGui::TextDisabled("MP4 of %.2f - %.2f s (buoyscope render)", std::min(r.t_in, out),
+                      std::max(r.t_in, out));
 }
 
 void legend(const std::vector<const RunTrace*>& runs, float wrap) {
@@ -175,6 +175,8 @@ UiActions draw_replay_panel(Timeline& tl, const std::vector<const RunTrace*>& ru
     timeline_controls(tl, st);
     if (ImGui::Button("Save PNG")) act.save_png = true;
     push_rect(st, "button.save_png");
+    ImGui::SameLine();
+    ImGui::TextDisabled("|");
     ImGui::SameLine();
     range_controls(tl, range, act, st);
     if (!st.status.empty()) {
