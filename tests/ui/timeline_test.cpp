@@ -54,11 +54,12 @@ TEST(Timeline, SeekSnapsToFramesAndStepPauses) {
   tl.seek(99);
   EXPECT_EQ(tl.time(), 3.0);
   EXPECT_EQ(tl.frame(), 90);
+  tl.seek(2.0);
   tl.play();
   tl.step(-2);
   EXPECT_FALSE(tl.playing());
-  EXPECT_EQ(tl.frame(), 88);
-  tl.step(5);  // clamped at the last frame
+  EXPECT_EQ(tl.frame(), 58);
+  tl.step(1000);  // clamped at the last frame
   EXPECT_EQ(tl.frame(), 90);
   tl.step(-1000);
   EXPECT_EQ(tl.frame(), 0);
