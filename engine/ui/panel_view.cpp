@@ -203,7 +203,8 @@ UiActions draw_panel(Session& s, const Panel& panel, UiState& st) {
     ImGui::TextDisabled(
         "keys: space play/pause, n step, r reset, 1-4 cameras, f follow, h hide panel, Esc quit");
     ImGui::PopTextWrapPos();
-    for (const auto& [k, h] : st.script_keys) ImGui::TextDisabled("  %s: %s", k.c_str(), h.c_str());
+    for (const auto& [k, h] : st.script_keys)
+      ImGui::TextDisabled("  %s: %s", k.c_str(), h.c_str());
   }
   ImGui::End();
 
