@@ -24,6 +24,10 @@
 #include "render/gl_context.hpp"
 #include "render/renderer.hpp"
 #include "ui/panel_view.hpp"
+#include "ui/recorded_run.hpp"
+#include "ui/render_child.hpp"
+#include "ui/replay_view.hpp"
+#include "ui/timeline.hpp"
 
 namespace bs::ui {
 
@@ -37,7 +41,23 @@ void on_glfw_error(int code, const char* msg) {
 }
 
 struct Explorer {
-  std::shared_ptr<Session> session;
+  std::shared_ptr<Session> session;  // a live scenario, or null for recorded runs
+  // Recorded runs (`explore RUN_DIR ...`): the timeline and one view of the scene per run, left
+  // to right, each drawn like a headless frame of that run and resolved into its part.
+  std::vector<RecordedRun*> runs;
+  std::vector<const RunTrace*> traces;
+  std::unique_ptr<Timeline> timeline;
+  std::vector<std::unique_ptr<render::Renderer>> run_renderers;
+  std::vector<std::unique_ptr<render::OffscreenTarget>> run_views;
+  std::vector<float> split;  // x of each run's view (window pixels)
+  // Save MP4 of a range: one `buoyscope render` child per run, one after the other.
+  RangeExport range;
+  std::vector<std::vector<std::string>> export_jobs;  // argv of the renders still to start
+  std::vector<std::string> export_written;
+  size_t export_total = 0;
+  bool export_failed = false;
+  std::unique_ptr<RenderChild> export_child;
+  std::string status_printed;
   const Panel* panel = nullptr;
   const ExplorerOptions* opt = nullptr;
   GLFWwindow* win = nullptr;
@@ -47,7 +67,7 @@ struct Explorer {
   bool dragging = false, panning = false;
   double last_x = 0, last_y = 0;
   std::vector<std::string> pending_keys;
-  bool want_step = false, want_reset = false;
+  bool want_step = false, want_reset = false, want_export = false;
   std::unique_ptr<capture::VideoEncoder> video;
   // The MP4 records simulated time at a fixed rate: frame k at t0 + k / fps (the simulation steps
   // exactly 1 / fps per displayed frame while recording and playing).
@@ -66,7 +86,10 @@ struct Explorer {
   render::RenderOptions ro;
   render::CameraSpec param_cam;  // the camera the parameters last asked for
 
-  double radius() const { return session->model().hull.radius; }
+  bool replay() const { return !session; }
+  double radius() const {
+    return session ? session->model().hull.radius : runs.front()->hull_radius();
+  }
   void set_camera(const std::string& preset) {
     cam = render::camera_preset(preset, radius());
     st.camera = preset;
@@ -81,6 +104,8 @@ std::string key_name(int key) {
   if (key >= GLFW_KEY_F1 && key <= GLFW_KEY_F12) return "f" + std::to_string(key - GLFW_KEY_F1 + 1);
   if (key == GLFW_KEY_SPACE) return "space";
   if (key == GLFW_KEY_ESCAPE) return "escape";
+  if (key == GLFW_KEY_LEFT) return "left";
+  if (key == GLFW_KEY_RIGHT) return "right";
   return "";
 }
 
@@ -166,7 +191,101 @@ bool same_camera(const render::CameraSpec& a, const render::CameraSpec& b) {
          a.follow == b.follow;
 }
 
+// Keys of the recorded-run timeline; false for the keys both modes share.
+bool handle_replay_key(Explorer& e, const std::string& k) {
+  Timeline& tl = *e.timeline;
+  if (k == "space")
+    tl.toggle();
+  else if (k == "right" || k == "n")
+    tl.step(1);
+  else if (k == "left")
+    tl.step(-1);
+  else if (k == "r")
+    tl.seek(0);
+  else if (k == "i")
+    e.range.t_in = tl.frame_time();
+  else if (k == "o")
+    e.range.t_out = tl.frame_time();
+  else if (k == "m")
+    e.want_export = true;
+  else
+    return false;
+  return true;
+}
+
+void set_status(Explorer& e, const std::string& msg, bool error) {
+  e.st.status = msg;
+  e.st.status_error = error;
+}
+
+// Save MP4 of [in, out] for each run: `buoyscope render RUN_DIR --start IN --duration D` into
+// OUT/<run>_<in>-<out>s, with the run's render overrides and the window's camera preset.
+void start_export(Explorer& e) {
+  if (e.export_child || !e.export_jobs.empty()) return;
+  const double t_in = std::min(e.range.t_in, e.range.t_out < 0 ? e.timeline->end() : e.range.t_out);
+  const double t_out =
+      std::max(e.range.t_in, e.range.t_out < 0 ? e.timeline->end() : e.range.t_out);
+  char span[64], num[2][32];
+  std::snprintf(span, sizeof span, "_%.3f-%.3fs", t_in, t_out);
+  std::snprintf(num[0], sizeof num[0], "%.17g", t_in);
+  std::snprintf(num[1], sizeof num[1], "%.17g", t_out - t_in + 0.5 / e.runs.front()->fps());
+  e.export_written.clear();
+  for (RecordedRun* r : e.runs) {
+    const std::string out = e.opt->out_dir + "/" + r->trace().name + span;
+    std::vector<std::string> argv{
+        "/proc/self/exe", "render",     r->dir(), "--out",      out,  "--start",
+        num[0],           "--duration", num[1],   "--progress", "bar"};
+    for (const auto& a : r->render_sets()) argv.insert(argv.end(), {"--set", a});
+    for (const char* p : {"three-quarter", "side", "top", "follow"})
+      if (e.st.camera == p) argv.insert(argv.end(), {"--camera", p});
+    e.export_jobs.push_back(argv);
+    e.export_written.push_back(out + "/video.mp4");
+  }
+  e.export_total = e.export_jobs.size();
+  e.export_failed = false;
+  e.range.running = true;
+  e.range.progress = 0;
+}
+
+// Each frame: the running render's progress; the next one when it is done; the outcome.
+void poll_export(Explorer& e) {
+  if (e.export_child && e.export_child->poll()) {
+    const int rc = e.export_child->exit_code();
+    const std::string msg = e.export_child->last_message();
+    e.export_child.reset();
+    if (rc != 0) {
+      e.export_failed = true;
+      set_status(e, "Save MP4 failed (render exit " + std::to_string(rc) + "): " + msg, true);
+      e.export_jobs.clear();
+    }
+  }
+  if (!e.export_child && !e.export_jobs.empty()) {
+    try {
+      e.export_child = std::make_unique<RenderChild>(e.export_jobs.front());
+      e.export_jobs.erase(e.export_jobs.begin());
+    } catch (const InputError& err) {
+      e.export_failed = true;
+      set_status(e, err.what(), true);
+      e.export_jobs.clear();
+    }
+  }
+  if (!e.range.running) return;
+  const size_t done = e.export_total - e.export_jobs.size() - (e.export_child ? 1 : 0);
+  e.range.progress =
+      (static_cast<double>(done) + (e.export_child ? e.export_child->progress() : 0.0)) /
+      static_cast<double>(std::max<size_t>(1, e.export_total));
+  if (!e.export_child && e.export_jobs.empty()) {
+    e.range.running = false;
+    if (!e.export_failed) {
+      std::string files;
+      for (const auto& f : e.export_written) files += (files.empty() ? "" : ", ") + f;
+      set_status(e, "wrote " + files, false);
+    }
+  }
+}
+
 void handle_key(Explorer& e, const std::string& k) {
+  if (e.replay() && handle_replay_key(e, k)) return;
   if (k == "space") {
     e.st.playing = !e.st.playing;
   } else if (k == "n") {
@@ -182,14 +301,9 @@ void handle_key(Explorer& e, const std::string& k) {
     e.set_camera(presets[k[0] - '1']);
   } else if (k == "f") {
     e.cam.follow = !e.cam.follow;
-  } else if (e.opt->on_key) {
+  } else if (e.opt->on_key && !e.replay()) {
     e.opt->on_key(k);
   }
-}
-
-void set_status(Explorer& e, const std::string& msg, bool error) {
-  e.st.status = msg;
-  e.st.status_error = error;
 }
 
 // Stage 1 of a frame: keys (built-in, then the script's), then the simulation advances by the
@@ -198,6 +312,13 @@ void set_status(Explorer& e, const std::string& msg, bool error) {
 void advance(Explorer& e, double wall) {
   for (const auto& k : e.pending_keys) handle_key(e, k);
   e.pending_keys.clear();
+  if (e.replay()) {  // recorded runs: the timeline moves, nothing is simulated
+    e.timeline->advance(wall);
+    if (e.want_export) start_export(e);
+    e.want_export = false;
+    poll_export(e);
+    return;
+  }
   Session& s = *e.session;
   try {
     if (e.want_reset) {
@@ -235,8 +356,55 @@ void advance(Explorer& e, double wall) {
   }
 }
 
+// Stage 2 for recorded runs: run i's frame at the timeline's time into its own MSAA target of
+// its part of the window (exactly a headless frame of that size), resolved side by side. Several
+// runs share the part right of the controls while the panel shows (the whole window without it);
+// one run has the whole window, as a live scenario does.
+void draw_runs(Explorer& e, int fw, int fh) {
+  const size_t n = e.runs.size();
+  e.run_views.resize(n);
+  e.split.resize(n);
+  const int left = n > 1 && e.panel_visible ? std::clamp(static_cast<int>(e.st.panel_rect.x1), 0,
+                                                         fw - static_cast<int>(n))
+                                            : 0;
+  const long span = fw - left;
+  for (size_t i = 0; i < n; ++i) {
+    const int x0 = left + static_cast<int>(span * static_cast<long>(i) / static_cast<long>(n));
+    const int x1 = left + static_cast<int>(span * static_cast<long>(i + 1) / static_cast<long>(n));
+    const int w = std::max(1, x1 - x0);
+    e.split[i] = static_cast<float>(x0);
+    RecordedRun& run = *e.runs[i];
+    const long k = std::lround(std::floor(e.timeline->time() * run.fps() + 1e-9));
+    const FrameSnapshot& snap = run.frame(k);
+    render::RenderOptions ro = render::RenderOptions::from_params(run.params(), run.hull_radius());
+    ro.width = w;
+    ro.height = fh;
+    ro.camera = e.cam;
+    if (e.panel_visible) ro.hud = false;
+    auto& target = e.run_views[i];
+    if (!target || target->width() != w || target->height() != fh ||
+        target->requested_samples() != ro.msaa)
+      target = std::make_unique<render::OffscreenTarget>(w, fh, ro.msaa);
+    target->bind();
+    const render::View view = render::make_view(e.cam, snap.position, w, fh, run.hull_radius());
+    e.run_renderers[i]->draw(snap, view, ro, w, fh);
+    target->resolve_to(0, x0, 0);
+  }
+  if (left > 0) {  // the strip under the controls window
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(0, 0, left, fh);
+    glClearColor(0.08f, 0.09f, 0.11f, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
+  }
+  glViewport(0, 0, fw, fh);
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
 // Stage 2: the scene into the MSAA target, resolved into the window, the panel over it.
 void draw(Explorer& e, int fw, int fh) {
+  if (e.replay()) return draw_runs(e, fw, fh);
   Session& s = *e.session;
   e.ro = render::RenderOptions::from_params(s.params(), e.radius());
   // A script (or a panel control) changing render.camera.* moves the window's camera.
@@ -275,6 +443,10 @@ void save_png(Explorer& e, const render::Image& img) {
 }
 
 void toggle_video(Explorer& e, int fw, int fh) {
+  if (e.replay()) {  // recorded runs: Save MP4 of the marked range
+    e.want_export = true;
+    return;
+  }
   if (e.video) {
     try {
       e.video->finish();
@@ -348,6 +520,16 @@ void print_layout(Explorer& e) {
     std::printf("ready\n");
   }
   std::printf("frame %ld\n", e.frame);
+  if (e.replay()) {
+    std::printf("time t=%.6f frame=%ld %s speed=%.3f\n", e.timeline->time(), e.timeline->frame(),
+                e.timeline->playing() ? "playing" : "paused", e.timeline->speed());
+    if (e.st.status != e.status_printed) {
+      e.status_printed = e.st.status;
+      std::printf("status %s\n", e.st.status.c_str());
+    }
+    std::fflush(stdout);
+    return;
+  }
   const auto& ch = e.session->changes();
   for (; e.changes_printed < ch.size(); ++e.changes_printed) {
     const Change& c = ch[e.changes_printed];
@@ -407,7 +589,9 @@ void frame_loop(Explorer& e) {
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
     UiActions act;
-    if (e.panel_visible) act = draw_panel(*e.session, *e.panel, e.st);
+    if (e.panel_visible)
+      act = e.replay() ? draw_replay_panel(*e.timeline, e.traces, e.st, e.split, e.range)
+                       : draw_panel(*e.session, *e.panel, e.st);
     ImGui::Render();
     draw(e, fw, fh);
     capture_and_act(e, act, fw, fh);
@@ -420,11 +604,11 @@ void frame_loop(Explorer& e) {
 
 }  // namespace
 
-int run_explorer(std::shared_ptr<Session> session, const Panel& panel, const ExplorerOptions& o) {
+namespace {
+
+// Opens the window, runs the frame loop, closes it; `view` gives the starting camera.
+int run_window(Explorer& e, const ExplorerOptions& o, const Scenario& view) {
   glfwSetErrorCallback(on_glfw_error);
-  Explorer e;
-  e.session = session;
-  e.panel = &panel;
   e.opt = &o;
   e.win = open_window(o);
   struct Close {
@@ -436,6 +620,8 @@ int run_explorer(std::shared_ptr<Session> session, const Panel& panel, const Exp
   } close{e.win};
   glfwSetWindowUserPointer(e.win, &e);
   e.renderer = std::make_unique<render::Renderer>();
+  for (size_t i = 0; i < e.runs.size(); ++i)
+    e.run_renderers.push_back(std::make_unique<render::Renderer>());
   IMGUI_CHECKVERSION();
   ImGuiContext* ctx = ImGui::CreateContext();
   ImGui::SetCurrentContext(ctx);
@@ -443,18 +629,45 @@ int run_explorer(std::shared_ptr<Session> session, const Panel& panel, const Exp
   ImGui::StyleColorsDark();
   ImGui_ImplGlfw_InitForOpenGL(e.win, true);  // chains to the callbacks above
   ImGui_ImplOpenGL3_Init("#version 330 core");
-  e.ro = render::RenderOptions::from_params(session->params(), e.radius());
+  e.ro = render::RenderOptions::from_params(view, e.radius());
   e.cam = e.param_cam = e.ro.camera;
   e.st.camera = e.ro.camera.preset;
-  e.st.playing = !o.start_paused;
   e.st.script_keys = o.key_help;
   frame_loop(e);
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext(ctx);
   e.scene.reset();
+  e.run_views.clear();
+  e.run_renderers.clear();
   e.renderer.reset();
   return e.exit_code;
+}
+
+}  // namespace
+
+int run_explorer(std::shared_ptr<Session> session, const Panel& panel, const ExplorerOptions& o) {
+  Explorer e;
+  e.session = session;
+  e.panel = &panel;
+  e.st.playing = !o.start_paused;
+  return run_window(e, o, session->params());
+}
+
+int run_explorer(std::vector<std::unique_ptr<RecordedRun>>& runs, const ExplorerOptions& o) {
+  if (runs.empty()) throw std::logic_error("run_explorer: no recorded run");
+  Explorer e;
+  double end = 0;
+  for (auto& r : runs) {
+    e.runs.push_back(r.get());
+    e.traces.push_back(&r->trace());
+    end = std::max(end, r->duration());
+  }
+  e.timeline = std::make_unique<Timeline>(end, 1.0 / runs.front()->fps());
+  e.timeline->seek(o.start_time);
+  e.timeline->set_speed(o.speed);
+  if (!o.start_paused) e.timeline->play();
+  return run_window(e, o, runs.front()->params());
 }
 
 }  // namespace bs::ui
