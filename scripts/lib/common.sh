@@ -23,6 +23,8 @@ BUOYSCOPE_PACKAGES=(
   libhdf5-dev python3-h5py libopenmpi-dev openmpi-bin slurm-wlm munge
   # ParaView export test (VTK's reader), docs screenshot; Debian package (cpack: dpkg-shlibdeps)
   python3-vtk9 dpkg-dev
+  # the dissertation report's test (headless page load and screenshot)
+  chromium
 )
 # Reliability tools, installed by the scripts that use them (install_deps "${BUOYSCOPE_FUZZ_PACKAGES[@]}"):
 # libFuzzer with clang 14 (scripts/fuzz), Valgrind and heaptrack (scripts/sanitize).

@@ -31,3 +31,10 @@ add_test(NAME script.usability
           ${BUOYSCOPE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-output/usability)
 set_tests_properties(script.usability PROPERTIES LABELS "unit"
   ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
+if(TARGET buoyscope_ui_offscreen)
+  # The dissertation report at --tier smoke (builds it twice, opens it in headless Chromium).
+  add_test(NAME script.report_dissertation
+    COMMAND ${BUOYSCOPE_PYTHON} ${script_tests}/check_report.py $<TARGET_FILE:buoyscope>
+            ${BUOYSCOPE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-output/report_dissertation)
+  set_tests_properties(script.report_dissertation PROPERTIES LABELS "unit")
+endif()
