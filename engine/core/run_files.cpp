@@ -12,6 +12,7 @@
 #include "core/atomic_file.hpp"
 #include "core/crc32.hpp"
 #include "core/error.hpp"
+#include "core/quote.hpp"
 
 namespace bs {
 
@@ -28,23 +29,6 @@ std::string hex32(std::uint32_t v) {
 bool plain_name(const std::string& n) {
   return !n.empty() && n != "." && n != ".." && n.find('/') == std::string::npos &&
          n.find('\0') == std::string::npos;
-}
-
-std::string quoted(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      o += '\\';
-      o += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char b[8];
-      std::snprintf(b, sizeof b, "\\u%04x", static_cast<unsigned>(c));
-      o += b;
-    } else {
-      o += c;
-    }
-  }
-  return o + "\"";
 }
 
 // "frame_*.png" matches "frame_000012.png".
@@ -67,11 +51,11 @@ const ManifestFile* Manifest::find(const std::string& name) const {
 std::string Manifest::to_text() const {
   std::ostringstream o;
   o << "# buoyscope manifest: the files of one run, written after all of them\n";
-  o << "producer = " << quoted(producer) << "\n";
-  o << "status = " << quoted(status) << "\n";
-  if (!stopped.empty()) o << "stopped = " << quoted(stopped) << "\n";
+  o << "producer = " << quote_string(producer) << "\n";
+  o << "status = " << quote_string(status) << "\n";
+  if (!stopped.empty()) o << "stopped = " << quote_string(stopped) << "\n";
   for (const auto& f : files)
-    o << "\n[[file]]\nname = " << quoted(f.name) << "\nbytes = " << f.bytes << "\ncrc32 = \""
+    o << "\n[[file]]\nname = " << quote_string(f.name) << "\nbytes = " << f.bytes << "\ncrc32 = \""
       << hex32(f.crc32) << "\"\n";
   return o.str();
 }

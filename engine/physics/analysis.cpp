@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "core/quote.hpp"
+
 namespace bs {
 
 AnalysisWindow AnalysisWindow::for_model(const Model& m, double duration) {
@@ -56,21 +58,6 @@ AnalysisWindow AnalysisWindow::for_model(const Model& m, double duration) {
   return w;
 }
 
-static std::string json_string(const std::string& x) {
-  std::string o = "\"";
-  for (char c : x) {
-    if (c == '"' || c == '\\') o += '\\';
-    if (static_cast<unsigned char>(c) < 0x20) {
-      char b[8];
-      std::snprintf(b, sizeof b, "\\u%04x", c);
-      o += b;
-      continue;
-    }
-    o += c;
-  }
-  return o + "\"";
-}
-
 // The incident sea of an irregular run: what it was built from and what the components give.
 template <class Num>
 static std::string sea_state_json(const Model& m, Num num) {
@@ -103,7 +90,7 @@ static std::string sea_state_json(const Model& m, Num num) {
       << ", \"gamma\": " << num(s.gamma) << ", \"seed\": " << s.seed << ", \"spreading\": \""
       << s.spreading << "\", \"spreading_s\": " << num(s.spreading_s);
   else
-    o << ", \"file\": " << json_string(s.file);
+    o << ", \"file\": " << quote_string(s.file);
   o << "},\n";
   return o.str();
 }
@@ -241,9 +228,9 @@ std::string RunAnalysis::json() const {
   // A motion amplitude over the wave's has a meaning for one frequency only (null otherwise).
   const bool rao = m.waves.enabled() && !m.waves.irregular();
   o << "  \"pitch_rao_rad_per_rad\": "
-    << (m.waves.irregular() ? std::string("null")
-                            : num(rao ? pitch_amplitude() / (m.waves.k() * m.waves.amplitude())
-                                      : 0.0))
+    << (m.waves.irregular()
+            ? std::string("null")
+            : num(rao ? pitch_amplitude() / (m.waves.k() * m.waves.amplitude()) : 0.0))
     << ",\n";
   o << "  \"heave_rao_m_per_m\": "
     << (m.waves.irregular() ? std::string("null")
@@ -260,8 +247,8 @@ std::string RunAnalysis::json() const {
   o << "  \"capture_width_m\": " << num(pw > 0 ? P / pw : 0.0) << ",\n";
   if (m.waves.irregular()) o << sea_state_json(m, num);
   o << "  \"hull_diameter_m\": " << num(diameter) << ",\n";
-  o << "  \"initial_position_m\": [" << num(m.init_position.x()) << ", "
-    << num(m.init_position.y()) << ", " << num(m.init_position.z())
+  o << "  \"initial_position_m\": [" << num(m.init_position.x()) << ", " << num(m.init_position.y())
+    << ", " << num(m.init_position.z())
     << "], \"initial_position_is_equilibrium\": " << (m.init_at_equilibrium ? "true" : "false")
     << ",\n";
   // Over the whole run (energy_balance: dE_mech = W_hydro + W_ext - E_pto).

@@ -8,6 +8,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/quote.hpp"
 #include "core/run_files.hpp"
 #include "physics/columns.hpp"
 #include "run/run_h5.hpp"
@@ -41,23 +42,6 @@ void check_finite(const Sample& s, const std::string& source) {
   }
 }
 
-std::string json_string(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      o += '\\';
-      o += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char b[8];
-      std::snprintf(b, sizeof b, "\\u%04x", static_cast<unsigned>(c));
-      o += b;
-    } else {
-      o += c;
-    }
-  }
-  return o + "\"";
-}
-
 std::string num(double x) {
   char b[32];
   std::snprintf(b, sizeof b, "%.10g", x);
@@ -68,8 +52,8 @@ std::string num(double x) {
 std::string partial_summary(const Model& m, const std::string& error, double t_stop, long samples,
                             double last_sample) {
   return "{\n  \"status\": \"partial\",\n  \"stopped_at_s\": " + num(t_stop) +
-         ",\n  \"error\": " + json_string(error) +
-         ",\n  \"hydro_model\": " + json_string(m.hydro_model) +
+         ",\n  \"error\": " + quote_string(error) +
+         ",\n  \"hydro_model\": " + quote_string(m.hydro_model) +
          ",\n  \"duration_s\": " + num(m.duration) +
          ",\n  \"samples\": " + std::to_string(samples) +
          ",\n  \"last_sample_s\": " + num(last_sample) + "\n}\n";

@@ -27,7 +27,4 @@ std::string summary_unit(const std::string& key);
 // What a summary key is (for the description attributes of HDF5 files).
 std::string summary_description(const std::string& key);
 
-// A JSON string literal of `s` (quotes and escapes).
-std::string json_quote(const std::string& s);
-
 }  // namespace bs::run

@@ -13,6 +13,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/quote.hpp"
 #include "run/summary.hpp"
 
 namespace bs::sweep {
@@ -116,9 +117,9 @@ CaseRecord read_case(const Sweep& sweep, const Case& c) {
 void record_failure(const Sweep& sweep, const Case& c, int exit_code, const std::string& error) {
   const std::string dir = sweep.case_dir(c);
   make_dirs(dir);
-  write_file_atomic(dir + "/failed.json", "{\"case\": " + run::json_quote(c.id) +
+  write_file_atomic(dir + "/failed.json", "{\"case\": " + quote_string(c.id) +
                                               ", \"exit_code\": " + std::to_string(exit_code) +
-                                              ", \"error\": " + run::json_quote(error) + "}\n");
+                                              ", \"error\": " + quote_string(error) + "}\n");
 }
 
 CaseRecord run_case(const Sweep& sweep, const Case& c, run::Format format) {
@@ -135,7 +136,7 @@ CaseRecord run_case(const Sweep& sweep, const Case& c, run::Format format) {
     run::RunOptions opt;
     opt.format = format;
     const run::RunResult res = run::run_scenario(s, sweep.spec().base, opt);
-    write_file_atomic(dir + "/done.json", "{\"case\": " + run::json_quote(c.id) +
+    write_file_atomic(dir + "/done.json", "{\"case\": " + quote_string(c.id) +
                                               ", \"scenario_digest\": \"" + digest(s.to_toml()) +
                                               "\"}\n");
     r.status = Status::done;

@@ -20,7 +20,19 @@ using namespace bs::hydro;
 namespace {
 const std::string kCase3 =
     std::string(BUOYSCOPE_SOURCE_DIR) + "/assets/scenarios/case3-no-pendulum.toml";
+
+// Runs a model to its duration, feeding the analysis as `simulate` does (window ends exact).
+RunAnalysis run_and_analyse(const std::shared_ptr<const Model>& model) {
+  Simulation sim(model);
+  RunAnalysis a(*model, model->duration);
+  auto on = [&](const Sample& s) { a.add(s); };
+  sim.advance_to(a.window().t0, model->output_rate, on, true);
+  const Sample s0 = sim.sample_at(a.window().t0);
+  sim.advance_to(model->duration, model->output_rate, on);
+  a.set_window_ends(s0, sim.sample_at(model->duration));
+  return a;
 }
+}  // namespace
 
 TEST(FkModel, CaseThreeDecayFrequenciesInBands) {
   Scenario p = Scenario::load_file(kCase3);
@@ -76,13 +88,7 @@ TEST(FkModel, PitchResponsePeaksNearNaturalFrequency) {
     q.set("waves.amplitude", 0.031);
     q.set("solver.duration", 30.0);
     auto model = std::make_shared<const Model>(Model::build(q, kCase3));
-    Simulation sim(model);
-    RunAnalysis a(*model, model->duration);
-    auto on = [&](const Sample& s) { a.add(s); };
-    sim.advance_to(a.window().t0, model->output_rate, on, true);
-    const Sample s0 = sim.sample_at(a.window().t0);
-    sim.advance_to(model->duration, model->output_rate, on);
-    a.set_window_ends(s0, sim.sample_at(model->duration));
+    RunAnalysis a = run_and_analyse(model);
     const double rao = a.pitch_amplitude() / (model->waves.k() * model->waves.amplitude());
     std::printf("f %.2f Hz: pitch RAO %.3f, drift %.4f m/s, encounter %.3f Hz\n", f, rao,
                 a.drift_speed(), a.encounter_frequency_hz());
@@ -258,13 +264,7 @@ TEST(FkModel, DefaultScenarioDriftsDownWaveThroughTheAddedMassRate) {
     p.set("hydro.added_mass_rate", rate);
     p.set("solver.duration", 40.0);
     auto model = std::make_shared<const Model>(Model::build(p, path));
-    Simulation sim(model);
-    RunAnalysis a(*model, model->duration);
-    auto on = [&](const Sample& s) { a.add(s); };
-    sim.advance_to(a.window().t0, model->output_rate, on, true);
-    const Sample s0 = sim.sample_at(a.window().t0);
-    sim.advance_to(model->duration, model->output_rate, on);
-    a.set_window_ends(s0, sim.sample_at(model->duration));
+    RunAnalysis a = run_and_analyse(model);
     fe = a.encounter_frequency_hz();
     stokes = model->waves.stokes_drift(0.0);
     return a.drift_speed();
@@ -287,13 +287,7 @@ TEST(FkModel, ShippedFloatingScenariosDriftDownWave) {
     const std::string path = std::string(BUOYSCOPE_SOURCE_DIR) + "/assets/scenarios/" + name;
     Scenario p = Scenario::load_file(path);
     auto model = std::make_shared<const Model>(Model::build(p, path));
-    Simulation sim(model);
-    RunAnalysis a(*model, model->duration);
-    auto on = [&](const Sample& s) { a.add(s); };
-    sim.advance_to(a.window().t0, model->output_rate, on, true);
-    const Sample s0 = sim.sample_at(a.window().t0);
-    sim.advance_to(model->duration, model->output_rate, on);
-    a.set_window_ends(s0, sim.sample_at(model->duration));
+    RunAnalysis a = run_and_analyse(model);
     const double stokes = model->waves.stokes_drift(0.0);
     std::printf("%s (%s): drift %.4f m/s = %.1f x Stokes, encounter %.3f Hz\n", name,
                 model->hydro_model.c_str(), a.drift_speed(), a.drift_speed() / stokes,

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "common/errors.hpp"
+#include "core/quote.hpp"
 #include "run/summary.hpp"
 
 using namespace bs::sweep;
@@ -110,5 +111,5 @@ TEST(RunSummary, ScalarsUnitsAndErrors) {
   EXPECT_EQ(summary_unit("sea_state.spreading_s"), "");  // the cos-2s exponent, not seconds
   EXPECT_EQ(bs::run::summary_description("sea_state.spreading_s").rfind("summary.json", 0),
             std::string::npos);
-  EXPECT_EQ(bs::run::json_quote("a\"b\\\n\x01"), "\"a\\\"b\\\\\\n\\u0001\"");
+  EXPECT_EQ(bs::quote_string("a\"b\\\n\x01"), "\"a\\\"b\\\\\\n\\u0001\"");
 }
