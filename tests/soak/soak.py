@@ -195,9 +195,9 @@ def sweep_phase(cases=200):
         return None
     n_torque = 20
     n_freq = cases // n_torque
-    spec = os.path.join(out, "soak-sweep.toml")
+    spec = os.path.join(out, "soak-sweep.toml")  # base: absolute (the spec is not beside it)
     with open(spec, "w") as f:
-        f.write(f'base = "{scenario}"\ncombine = "grid"\n[set]\n"solver.duration" = 2.0\n'
+        f.write(f'base = "{os.path.abspath(scenario)}"\ncombine = "grid"\n[set]\n"solver.duration" = 2.0\n'
                 f'[[axis]]\nkey = "pto.torque"\nlinspace = [0.05, 0.2, {n_torque}]\n'
                 f'[[axis]]\nkey = "waves.frequency_hz"\nlinspace = [0.6, 1.3, {n_freq}]\n')
     d = os.path.join(out, "sweep")
