@@ -33,6 +33,7 @@ import buoyscope as bs  # noqa: E402
 ASSETS = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SCENARIOS = os.path.join(ASSETS, "scenarios")
 FRAME_SIZE = (640, 360)
+FRAME_CAMERA = "follow"  # the drifting hull stays in view
 
 # The dissertation's stated values (J. G. Bretl, 2009), each with where it says so. Nothing else
 # in the report is typed in: every other number comes from the runs.
@@ -81,10 +82,10 @@ TIERS = {
     "smoke": dict(model="froude-krylov", s4_freqs=[0.8], s4_duration=12.0,
                   s6_freqs=[0.8], s6_duration=12.0, decay_duration=8.0,
                   s7_freqs=[0.9], s7_angles=[1.5], s7_duration=12.0),
-    "quick": dict(model="froude-krylov", s4_freqs=[0.65, 0.8, 1.0], s4_duration=40.0,
-                  s6_freqs=list(np.linspace(0.65, 1.0, 8)), s6_duration=60.0,
-                  decay_duration=15.0, s7_freqs=[0.7, 0.8, 0.9, 1.0, 1.1],
-                  s7_angles=[1.0, 1.5, 2.0], s7_duration=60.0),
+    "quick": dict(model="froude-krylov", s4_freqs=list(np.linspace(0.65, 1.0, 8)),
+                  s4_duration=40.0, s6_freqs=list(np.linspace(0.65, 1.0, 8)), s6_duration=60.0,
+                  decay_duration=15.0, s7_freqs=list(np.linspace(0.7, 1.1, 9)),
+                  s7_angles=list(np.linspace(1.0, 2.0, 11)), s7_duration=60.0),
     "full": dict(model="weak-scatterer", s4_freqs=list(np.linspace(0.65, 1.0, 8)),
                  s4_duration=60.0, s6_freqs=list(np.linspace(0.65, 1.0, 15)),
                  s6_duration=60.0, decay_duration=15.0,
@@ -151,11 +152,11 @@ class Report:
         rel = os.path.join("frames", name + ".png")
         stamp_path = os.path.join(self.out, rel + ".json")
         stamp = dict(done=open(os.path.join(case_dir, "done.json")).read(), t=t,
-                     size=list(FRAME_SIZE))
+                     size=list(FRAME_SIZE), camera=FRAME_CAMERA)
         if not (os.path.exists(stamp_path) and os.path.exists(os.path.join(self.out, rel))
                 and json.load(open(stamp_path)) == stamp):
             sim = bs.Simulation(sw.scenario(case))
-            sim.render(os.path.join(self.out, rel), t=t, camera="three-quarter",
+            sim.render(os.path.join(self.out, rel), t=t, camera=FRAME_CAMERA,
                        width=FRAME_SIZE[0], height=FRAME_SIZE[1])
             with open(stamp_path, "w") as f:
                 json.dump(stamp, f)
@@ -237,7 +238,7 @@ def section6(rep):
                  drift_over_stokes=float(r), encounter_frequency_hz=float(e),
                  pitch_amplitude_rad=float(p))
             for a, b, s, r, e, p in zip(f, u, us, ratio, fe, pitch)]
-    fig, ax = plt.subplots(1, 3, figsize=(13, 4))
+    fig, ax = plt.subplots(1, 4, figsize=(16, 4))
     ax[0].plot(f, ratio, "o-", label="buoyscope")
     ax[0].axhline(1, color="grey", lw=0.8, ls=":", label="Stokes drift")
     ax[0].axhline(STATED["fast_ratio"]["value"], color="tab:red", lw=0.8, ls="--",
@@ -254,6 +255,12 @@ def section6(rep):
     ax[1].set_xlabel("wave frequency (Hz)")
     ax[1].set_ylabel("encounter frequency (Hz)")
     ax[1].set_title("Fig. 5.23: encounter frequency")
+    ax[3].plot(fe, ratio, "o", label="buoyscope")
+    ax[3].axvline(STATED["lockin_fe"]["value"], color="tab:red", lw=0.8, ls="--",
+                  label="dissertation: peak drift at f_e ~0.76 Hz (Sec. 5.7)")
+    ax[3].set_xlabel("encounter frequency (Hz)")
+    ax[3].set_ylabel("drift speed / Stokes drift (-)")
+    ax[3].set_title("Figs. 5.7, 5.23: drift vs encounter frequency")
     ax[2].plot(f, pitch, "o-", label="buoyscope")
     ax[2].axhline(STATED["fast_pitch"]["value"], color="tab:red", lw=0.8, ls="--",
                   label="dissertation: ~0.6 rad with fast drift (Sec. 5.7)")
@@ -283,7 +290,9 @@ def section6(rep):
                 figures=[dict(src=plot, caption="Left: drift over the Stokes drift, where the "
                               "dissertation's experiment is an order of magnitude above it near "
                               "resonance. Middle: a lock-in shows as a flat encounter frequency "
-                              "below the no-drift diagonal. Right: pitch amplitude.")],
+                              "below the no-drift diagonal. Third: pitch amplitude. Right: the drift "
+                              "against the encounter frequency, where the dissertation's peak "
+                              "lies just below the pitch resonance.")],
                 frames=[dict(src=frame, t=tf, caption=f"The case with the largest drift "
                              f"({float(f[k]):.3g} Hz, {case}) at its peak pitch, t = {tf:.2f} s.")])
 
