@@ -174,6 +174,19 @@ LocalResult run_local(const Sweep& sweep, const std::vector<const Case*>& todo,
     e.running = static_cast<int>(running.size());
     if (opt.on_event) opt.on_event(e);
   };
+  // An error of the coordinator itself (e.g. a full disk while it records a failure) ends the
+  // sweep, but only after the running workers have ended on their own: killed mid-write (their
+  // parent-death signal) they would leave temporaries in their case folders.
+  struct WaitForWorkers {
+    std::vector<Running>& running;
+    ~WaitForWorkers() {
+      for (const auto& w : running) {
+        int st = 0;
+        while (::waitpid(w.pid, &st, 0) < 0 && errno == EINTR) {
+        }
+      }
+    }
+  } wait_for_workers{running};
   while (next < todo.size() || !running.empty()) {
     if (g_stop && !stopping) {
       stopping = true;
