@@ -4,6 +4,7 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/statvfs.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -127,6 +128,12 @@ pid_t spawn(const Sweep& sweep, const Case& c, const LocalOptions& opt,
   return pid;
 }
 
+// True when the file system of `dir` has no free block left for this user.
+bool no_space_left(const std::string& dir) {
+  struct statvfs fs {};
+  return ::statvfs(dir.c_str(), &fs) == 0 && fs.f_bavail == 0;
+}
+
 // The record of a worker that ended with wait status `st`.
 CaseRecord reap(const Sweep& sweep, const Case& c, int st, bool stopping) {
   const std::string log = sweep.case_dir(c) + "/worker.log";
@@ -151,8 +158,17 @@ CaseRecord reap(const Sweep& sweep, const Case& c, int st, bool stopping) {
           " without recording the case";
   }
   const std::string out = tail(log);
-  if (!out.empty()) why += ": " + out;
-  record_failure(sweep, c, kExitInternal, why);
+  if (!out.empty()) {
+    why += ": " + out;
+  } else if (no_space_left(sweep.case_dir(c))) {
+    // Not even the worker's log could be written: say why the folder refuses writes.
+    why += " (its error could not be written: " + std::string(std::strerror(ENOSPC)) + ")";
+  }
+  // A worker that ended with an input/model error's status keeps that kind; else internal.
+  const int code = WIFEXITED(st) && (WEXITSTATUS(st) == kExitInput || WEXITSTATUS(st) == kExitModel)
+                       ? WEXITSTATUS(st)
+                       : kExitInternal;
+  record_failure(sweep, c, code, why);
   return read_case(sweep, c);
 }
 
