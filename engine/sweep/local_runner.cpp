@@ -107,7 +107,13 @@ pid_t spawn(const Sweep& sweep, const Case& c, const LocalOptions& opt,
   posix_spawn_file_actions_init(&fa);
   posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&fa, 2, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  // The worker's stderr: opened here with a few blocks reserved (size unchanged), so that its
+  // error message fits even when the disk fills up during the case.
+  const int log_fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (log_fd < 0)
+    throw InputError(log + ": cannot write (" + std::string(std::strerror(errno)) + ")");
+  (void)::fallocate(log_fd, FALLOC_FL_KEEP_SIZE, 0, 16384);
+  posix_spawn_file_actions_adddup2(&fa, log_fd, 2);
   posix_spawnattr_t at;
   posix_spawnattr_init(&at);
   sigset_t none, deflt;
@@ -124,6 +130,7 @@ pid_t spawn(const Sweep& sweep, const Case& c, const LocalOptions& opt,
   const int err = posix_spawn(&pid, argv[0].c_str(), &fa, &at, args.data(), envp.data());
   posix_spawn_file_actions_destroy(&fa);
   posix_spawnattr_destroy(&at);
+  ::close(log_fd);
   if (err != 0) throw InputError(argv[0] + ": cannot start a worker (" + std::strerror(err) + ")");
   return pid;
 }
