@@ -11,6 +11,17 @@
 
 namespace bs::ui {
 
+// The panel's camera section (live and recorded-run explorers): presets and the mouse help.
+void camera_section(const UiState& st, UiActions& act, int flags) {
+  if (!ImGui::CollapsingHeader("Camera", flags)) return;
+  for (const char* p : {"three-quarter", "side", "top", "follow"}) {
+    if (ImGui::RadioButton(p, st.camera == p)) act.camera = p;
+    ImGui::SameLine();
+  }
+  ImGui::NewLine();
+  ImGui::TextDisabled("drag: orbit, wheel: zoom, right-drag: pan");
+}
+
 namespace {
 
 void help_marker(const std::string& text) {
@@ -190,21 +201,13 @@ UiActions draw_panel(Session& s, const Panel& panel, UiState& st) {
       for (const auto& c : panel.controls())
         if (c.section == sec) control(s, c, st);
     }
-    if (ImGui::CollapsingHeader("Camera", sec_flags)) {
-      for (const char* p : {"three-quarter", "side", "top", "follow"}) {
-        if (ImGui::RadioButton(p, st.camera == p)) act.camera = p;
-        ImGui::SameLine();
-      }
-      ImGui::NewLine();
-      ImGui::TextDisabled("drag: orbit, wheel: zoom, right-drag: pan");
-    }
+    camera_section(st, act, sec_flags);
     ImGui::Separator();
     ImGui::PushTextWrapPos(st.panel_now - 10);
     ImGui::TextDisabled(
         "keys: space play/pause, n step, r reset, 1-4 cameras, f follow, h hide panel, Esc quit");
     ImGui::PopTextWrapPos();
-    for (const auto& [k, h] : st.script_keys)
-      ImGui::TextDisabled("  %s: %s", k.c_str(), h.c_str());
+    for (const auto& [k, h] : st.script_keys) ImGui::TextDisabled("  %s: %s", k.c_str(), h.c_str());
   }
   ImGui::End();
 

@@ -50,4 +50,7 @@ struct UiActions {
 // a rejected value is reported in state.status.
 UiActions draw_panel(Session& session, const Panel& panel, UiState& state);
 
+// The panel's camera section (live and recorded-run explorers): presets and the mouse help.
+void camera_section(const UiState& st, UiActions& act, int flags);
+
 }  // namespace bs::ui

@@ -190,14 +190,7 @@ UiActions draw_replay_panel(Timeline& tl, const std::vector<const RunTrace*>& ru
     const ImGuiTreeNodeFlags sec = compact ? 0 : ImGuiTreeNodeFlags_DefaultOpen;
     if (ImGui::CollapsingHeader(runs.size() > 1 ? "Runs (left to right)" : "Run", sec))
       legend(runs, st.panel_now - 10);
-    if (ImGui::CollapsingHeader("Camera", sec)) {
-      for (const char* p : {"three-quarter", "side", "top", "follow"}) {
-        if (ImGui::RadioButton(p, st.camera == p)) act.camera = p;
-        ImGui::SameLine();
-      }
-      ImGui::NewLine();
-      ImGui::TextDisabled("drag: orbit, wheel: zoom, right-drag: pan");
-    }
+    camera_section(st, act, sec);
     ImGui::Separator();
     ImGui::PushTextWrapPos(st.panel_now - 10);
     ImGui::TextDisabled(
