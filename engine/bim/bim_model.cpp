@@ -80,6 +80,7 @@ class WeakScattererModel final : public HydroModel {
                        "inner_radius or beach_width");
   }
   std::string name() const override { return "weak-scatterer"; }
+  bool expensive() const override { return true; }
   std::vector<LoadPart> load_parts() const override {
     const bool q = bim_->options().disturbance_quadratic;
     const std::string when = q ? "" : " (not applied: hydro.bim.disturbance_quadratic = false)";

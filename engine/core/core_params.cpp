@@ -97,6 +97,11 @@ void declare_core_params(ParamTable& t) {
           "steps per wave period when dt = 0 (Sec. 4.6: Tp/100)");
   choice(t, "solver.integrator", "ab4", {"ab4", "rk4"},
          "Adams-Bashforth 4 with RK4 start, or classical RK4");
+  choice(t, "solver.event_hydro", "auto", {"auto", "evaluated", "interpolated"},
+         "hydrodynamic loads inside a step with a clutch event and in the multistep restart after "
+         "it: evaluated (the model at every event probe and RK4 stage), interpolated (linear in "
+         "time between the step's own evaluations; two per restart step), auto = interpolated "
+         "for models whose evaluation is expensive (weak-scatterer), evaluated otherwise");
 
   text(t, "output.dir", "captures/run", "output folder (the CLI's --out overrides)");
   real(t, "output.rate_hz", "Hz", 20.0, 0.01, 1e5, "time-series sampling rate");

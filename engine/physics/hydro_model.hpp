@@ -93,6 +93,12 @@ class HydroModel {
   virtual void restore(const BodyKinematics& /*body*/, const double* /*y*/,
                        const HydroMemo* /*memo*/) {}
 
+  // An evaluation costs far more than the rigid-body dynamics (it solves a field problem, e.g.
+  // the weak-scatterer BIM): with solver.event_hydro = auto the solver then interpolates the
+  // model's output inside steps with clutch events instead of evaluating it at every event
+  // probe and RK4 stage (docs/physics.md "Clutch events with interpolated hydrodynamics").
+  virtual bool expensive() const { return false; }
+
   // Models that impose the hull motion instead of integrating it.
   virtual bool prescribes_hull() const { return false; }
   virtual PrescribedMotion prescribed(double /*t*/) const { return {}; }

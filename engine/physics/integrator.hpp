@@ -15,10 +15,11 @@ inline VecX ab4_step(const VecX& y, double h, const std::vector<VecX>& H) {
   return y + h / 24.0 * (55.0 * H[n - 1] - 59.0 * H[n - 2] + 37.0 * H[n - 3] - 9.0 * H[n - 4]);
 }
 
-// One classical RK4 step of y' = f(t, y); f(t, y) returns the derivative.
+// One classical RK4 step of y' = f(t, y); f(t, y) returns the derivative. k1: f(t, y) when the
+// caller has it (then f is called three times), else null.
 template <class F>
-VecX rk4_step(F&& f, double t, const VecX& y, double h) {
-  const VecX k1 = f(t, y);
+VecX rk4_step(F&& f, double t, const VecX& y, double h, const VecX* k1_known = nullptr) {
+  const VecX k1 = k1_known ? *k1_known : f(t, y);
   VecX y2 = y + 0.5 * h * k1;
   const VecX k2 = f(t + 0.5 * h, y2);
   VecX y3 = y + 0.5 * h * k2;

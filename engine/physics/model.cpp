@@ -159,6 +159,7 @@ Model Model::build(const Scenario& p, const std::string& source, const Model* pr
     throw InputError(source + ": solver.dt (" + std::to_string(m.dt) +
                      " s) is longer than solver.duration");
   m.integrator = p.text("solver.integrator") == "rk4" ? Integrator::RK4 : Integrator::AB4;
+  m.event_hydro = p.text("solver.event_hydro");
   m.output_dir = p.text("output.dir");
   m.output_rate = p.real("output.rate_hz");
 

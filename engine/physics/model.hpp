@@ -85,6 +85,7 @@ struct Model {
   // Solver and output.
   double duration = 0, dt = 0, output_rate = 20;
   Integrator integrator = Integrator::AB4;
+  std::string event_hydro = "auto";  // solver.event_hydro: auto | evaluated | interpolated
   std::string output_dir;
   // Tracer markers.
   int marker_count = 0;

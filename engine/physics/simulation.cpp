@@ -72,7 +72,11 @@ void Simulation::init() {
   state_.mode = c.mode;
   state_.slip_dir = c.dir;
   segments_.clear();
-  state_.pto_torque = derivative(0.0, state_.y, c).pto_torque;
+  interpolate_events_ =
+      m.event_hydro == "interpolated" || (m.event_hydro == "auto" && hydro_->expensive());
+  const Eval e0 = derivative(0.0, state_.y, c);
+  state_.pto_torque = e0.pto_torque;
+  state_.hydro_now = e0.hydro;
   state_.hydro_memo = hydro_->memo();
 }
 
@@ -137,8 +141,14 @@ Simulation::Eval Simulation::derivative(double t, const VecX& y, const ClutchSta
   }
   const BodyKinematics kin = kinematics(t, *yp);
   HydroOutput hy;
-  hydro_->evaluate(kin, n_hydro_ ? yp->data() + L::HYDRO : nullptr, hy,
-                   n_hydro_ ? e.f.data() + L::HYDRO : nullptr);
+  double* ydot = n_hydro_ ? e.f.data() + L::HYDRO : nullptr;
+  if (hold_) {
+    held_hydro(t, hy, ydot);
+    ++counters_.interpolated;
+  } else {
+    hydro_->evaluate(kin, n_hydro_ ? yp->data() + L::HYDRO : nullptr, hy, ydot);
+    ++counters_.evaluations;
+  }
 
   Vec7 nu;
   nu << kin.v, kin.w, (*yp)[L::ETA_DOT];
@@ -208,7 +218,29 @@ Simulation::Eval Simulation::derivative(double t, const VecX& y, const ClutchSta
   Eigen::Map<Vec3>(imp + 3 * n_model_parts_) = kin.R * (-hy.added_mass * nud.head<6>()).head<3>();
   Eigen::Map<Vec3>(imp + 3 * n_model_parts_ + 3) = kin.R * fext.head<3>();
   Eigen::Map<Vec3>(imp + 3 * n_model_parts_ + 6) = Vec3(0, 0, -m.total_mass() * m.gravity);
+  e.hydro = std::move(hy);
   return e;
+}
+
+void Simulation::held_hydro(double t, HydroOutput& out, double* ydot) const {
+  const HydroHold& H = *hold_;
+  const double s = H.t1 > H.t0 ? std::clamp((t - H.t0) / (H.t1 - H.t0), 0.0, 1.0) : 0.0;
+  const HydroOutput &a = H.a->hydro, &b = H.b->hydro;
+  out = a;
+  if (ydot)
+    for (int i = 0; i < n_hydro_; ++i)
+      ydot[i] = (1 - s) * H.a->f[L::HYDRO + i] + s * H.b->f[L::HYDRO + i];
+  if (s == 0) return;
+  auto mix = [s](auto& x, const auto& p, const auto& q) { x = p + s * (q - p); };
+  mix(out.wrench, a.wrench, b.wrench);
+  mix(out.added_mass, a.added_mass, b.added_mass);
+  mix(out.wrench_hydrostatic, a.wrench_hydrostatic, b.wrench_hydrostatic);
+  mix(out.wrench_froude_krylov, a.wrench_froude_krylov, b.wrench_froude_krylov);
+  mix(out.wrench_damping, a.wrench_damping, b.wrench_damping);
+  for (size_t k = 0; k < out.parts.size() && k < b.parts.size(); ++k)
+    mix(out.parts[k], a.parts[k], b.parts[k]);
+  mix(out.wetted_area, a.wetted_area, b.wetted_area);
+  mix(out.displaced_volume, a.displaced_volume, b.displaced_volume);
 }
 
 double Simulation::clutch_torque_needed(double t, const VecX& y) {
@@ -217,14 +249,35 @@ double Simulation::clutch_torque_needed(double t, const VecX& y) {
   return derivative(t, y0, {ClutchMode::Locked, 0}).hold_torque;
 }
 
-VecX Simulation::rk4(double t, const VecX& y, double h, const ClutchState& c) {
-  VecX out = rk4_step([&](double tt, const VecX& yy) { return derivative(tt, yy, c).f; }, t, y, h);
+VecX Simulation::rk4(double t, const VecX& y, double h, const ClutchState& c, const VecX* k1) {
+  VecX out =
+      rk4_step([&](double tt, const VecX& yy) { return derivative(tt, yy, c).f; }, t, y, h, k1);
   normalize(out);
   apply_prescribed(t + h, out);
   return out;
 }
 
-VecX Simulation::propose(double t, const VecX& y, double h, const ClutchState& c, bool full_step) {
+VecX Simulation::restart_step(double t, const VecX& y, const Eval& e0, double h,
+                              const ClutchState& c, Eval& e1) {
+  const HydroHold held{t, t, &e0, &e0};
+  VecX yp;
+  {
+    HoldScope scope(*this, held, true);
+    yp = rk4(t, y, h, c, &e0.f);
+  }
+  const Eval ep = derivative(t + h, yp, c);
+  const HydroHold lin{t, t + h, &e0, &ep};
+  VecX y1;
+  {
+    HoldScope scope(*this, lin, true);
+    y1 = rk4(t, y, h, c, &e0.f);
+  }
+  e1 = derivative(t + h, y1, c);
+  return y1;
+}
+
+VecX Simulation::propose(double t, const VecX& y, double h, const ClutchState& c, bool full_step,
+                         const VecX* k1) {
   const auto& H = state_.history;
   if (model_->integrator == Integrator::AB4 && full_step && H.size() >= 4) {
     VecX y1 = ab4_step(y, h, H);
@@ -232,7 +285,7 @@ VecX Simulation::propose(double t, const VecX& y, double h, const ClutchState& c
     apply_prescribed(t + h, y1);
     return y1;
   }
-  return rk4(t, y, h, c);
+  return rk4(t, y, h, c, k1);
 }
 
 void Simulation::commit(double t0, const VecX& y0, const Eval& e0, double t1, const VecX& y1,
@@ -246,7 +299,7 @@ double Simulation::locate_switch(double t, const VecX& y, const Eval& e0, double
     return clutch_.event(c, yy[L::ETA_DOT], ee.hold_torque);
   };
   auto probe = [&](double tau) {
-    ys = rk4(t, y, tau, c);
+    ys = rk4(t, y, tau, c, interpolate_events_ ? &e0.f : nullptr);
     es = derivative(t + tau, ys, c);
     return g(ys, es);
   };
@@ -347,24 +400,36 @@ void Simulation::step() {
     e_t.f = state_.history.back();  // f at the current state, kept from the last step
     e_t.pto_torque = state_.pto_torque;
     e_t.hold_torque = state_.pto_torque;
+    e_t.hydro = state_.hydro_now;
   } else {
     e_t = derivative(t, y, c);
   }
   int events = 0;
   bool full_step = true;
+  const bool ab4 = model_->integrator == Integrator::AB4;
   while (t < t_end - 1e-12 * h) {
     const double hh = t_end - t;
-    const VecX y1 = propose(t, y, hh, c, full_step);
-    const Eval e1 = derivative(t + hh, y1, c);
+    VecX y1;
+    Eval e1;
+    if (interpolate_events_ && ab4 && !(full_step && state_.history.size() >= 4)) {
+      y1 = restart_step(t, y, e_t, hh, c, e1);
+    } else {
+      y1 = propose(t, y, hh, c, full_step, interpolate_events_ ? &e_t.f : nullptr);
+      e1 = derivative(t + hh, y1, c);
+    }
     const bool event = clutch_.has_events(c) && events < kMaxEventsPerStep &&
                        clutch_.event(c, y1[L::ETA_DOT], e1.hold_torque) < 0;
     if (!event) {
       commit(t, y, e_t, t + hh, y1, e1);
       t += hh;
       y = y1;
-      e_t = e1;
+      e_t = std::move(e1);
       break;
     }
+    // Locate the switch and change mode; with interpolated loads the hydro output inside
+    // (t, t + hh] is taken between the two evaluations at its ends (no model evaluation).
+    const HydroHold hold{t, t + hh, &e_t, &e1};
+    HoldScope scope(*this, hold, interpolate_events_);
     VecX yc = y1;
     Eval ec = e1;
     const double tau = locate_switch(t, y, e_t, hh, e1, c, yc, ec);
@@ -372,6 +437,7 @@ void Simulation::step() {
     t += tau;
     y = yc;
     ++events;
+    ++counters_.events;
     c = switch_mode(t, y, c, ec);
     e_t = derivative(t, y, c);
     state_.history.clear();
@@ -386,7 +452,9 @@ void Simulation::step() {
   state_.history.push_back(e_t.f);
   if (state_.history.size() > 4) state_.history.erase(state_.history.begin());
   state_.pto_torque = e_t.pto_torque;
+  state_.hydro_now = std::move(e_t.hydro);
   ++state_.step;
+  ++counters_.steps;
   hydro_->on_step_accepted(kinematics(state_.t, state_.y),
                            n_hydro_ ? state_.y.data() + L::HYDRO : nullptr);
   state_.hydro_memo = hydro_->memo();

@@ -25,6 +25,7 @@ struct State {
   int slip_dir = 0;           // +1 / -1 while slipping
   std::vector<VecX> history;  // derivatives at the last grid points, newest (= now) last
   double pto_torque = 0;      // PTO torque at the current state
+  HydroOutput hydro_now;      // the hydro model's output at the current state (with history)
   long step = 0;
   std::shared_ptr<const HydroMemo> hydro_memo;  // the hydro model's memory (HydroModel::memo)
 };
@@ -104,6 +105,15 @@ class Simulation {
   // of the linear momentum of hull and pendulum.
   const std::vector<LoadPart>& load_parts() const { return parts_; }
 
+  // Work counters since construction (benchmarks, tests): accepted steps, hydro model
+  // evaluations, located clutch events, derivatives taken with interpolated loads.
+  struct Counters {
+    long steps = 0, evaluations = 0, events = 0, interpolated = 0;
+  };
+  const Counters& counters() const { return counters_; }
+  // Whether loads are interpolated inside event steps (solver.event_hydro resolved).
+  bool interpolates_events() const { return interpolate_events_; }
+
  private:
   struct Segment {
     double t0, t1;
@@ -114,13 +124,42 @@ class Simulation {
     VecX f;
     double pto_torque = 0;
     double hold_torque = 0;
+    HydroOutput hydro;  // the hydro model's output used in f
+  };
+  // The hydro model's output (and state rates) inside a step taken linearly in time between two
+  // evaluations a (at t0) and b (at t1) instead of evaluated; t1 == t0: held at a.
+  struct HydroHold {
+    double t0 = 0, t1 = 0;
+    const Eval* a = nullptr;
+    const Eval* b = nullptr;
+  };
+  // Sets hold_ for the lifetime of the guard (none when `on` is false).
+  class HoldScope {
+   public:
+    HoldScope(Simulation& s, const HydroHold& h, bool on) : s_(s), prev_(s.hold_) {
+      if (on) s_.hold_ = &h;
+    }
+    ~HoldScope() { s_.hold_ = prev_; }
+
+   private:
+    Simulation& s_;
+    const HydroHold* prev_;
   };
 
   void init();
   Eval derivative(double t, const VecX& y, const ClutchState& c);
-  VecX rk4(double t, const VecX& y, double h, const ClutchState& c);
+  // k1: the derivative at (t, y) in mode c when known (saves an evaluation), else null.
+  VecX rk4(double t, const VecX& y, double h, const ClutchState& c, const VecX* k1 = nullptr);
+  // The hydro output at time t under hold_ (interpolated), with the model's state rates.
+  void held_hydro(double t, HydroOutput& out, double* ydot) const;
+  // A step without usable AB4 history when loads are interpolated: RK4 with the hydro output
+  // held at e0, one evaluation at the predicted end, RK4 again with the output interpolated
+  // between e0 and it, and the evaluation at the corrected end (returned in e1).
+  VecX restart_step(double t, const VecX& y, const Eval& e0, double h, const ClutchState& c,
+                    Eval& e1);
   // One step from (t, y) to t + h in mode c: AB4 when the history allows, else RK4.
-  VecX propose(double t, const VecX& y, double h, const ClutchState& c, bool full_step);
+  VecX propose(double t, const VecX& y, double h, const ClutchState& c, bool full_step,
+               const VecX* k1 = nullptr);
   // Locate the clutch event inside (t, t + h] (ys holds the step's end on entry); returns the
   // time from t and, in ys and es, the state and derivative there.
   double locate_switch(double t, const VecX& y, const Eval& e0, double h, const Eval& e1,
@@ -145,7 +184,10 @@ class Simulation {
   int n_hydro_ = 0, marker_offset_ = 0, impulse_offset_ = 0, n_ = 0;
   std::vector<LoadPart> parts_;
   int n_model_parts_ = 0;
-  std::vector<Segment> segments_;  // pieces of the last accepted step
+  std::vector<Segment> segments_;    // pieces of the last accepted step
+  bool interpolate_events_ = false;  // solver.event_hydro resolved for this model
+  const HydroHold* hold_ = nullptr;  // set while loads are interpolated (HoldScope)
+  Counters counters_;
   double sample_rate_ = 0;
   long next_k_ = -1;
 };

@@ -69,6 +69,61 @@ TEST(Simulation, SavedStateReproducesTheDefaultScenario) {
   expect_restore_bit_for_bit(scenario("default.toml"), 4.0, 8.0);
 }
 
+TEST(Simulation, SavedStateReproducesRunWithInterpolatedEventLoads) {
+  Scenario p = coarse("froude-krylov");
+  p.apply_override("solver.event_hydro=\"interpolated\"");
+  expect_restore_bit_for_bit(p, 2.0, 4.0);
+}
+
+TEST(Simulation, SavedStateReproducesRunWithTheMixedPrecisionSolver) {
+  Scenario p = coarse("weak-scatterer");
+  p.apply_override("hydro.bim.solver=\"mixed\"");
+  expect_restore_bit_for_bit(p, 0.6, 1.0);
+}
+
+// Clutch events with the hydro loads interpolated between the step's own evaluations
+// (solver.event_hydro = interpolated): no model evaluation at event probes and RK4 stages, and
+// a difference from the evaluated loads that is a small part of the time-step error itself
+// (default Case I scenario, froude-krylov model, 8 s with the pendulum slipping and locking).
+TEST(Simulation, InterpolatedEventLoadsSaveEvaluationsWithinTheTimeStepError) {
+  auto run = [](const std::string& mode, int steps_per_period, double* evals_per_step) {
+    Scenario p = scenario("default.toml");
+    p.apply_override("solver.event_hydro=\"" + mode + "\"");
+    p.set("solver.steps_per_period", static_cast<long>(steps_per_period));
+    Simulation sim(model_of(p));
+    EXPECT_EQ(sim.interpolates_events(), mode == "interpolated");
+    sim.advance_to(8.0, 0, nullptr);
+    const Simulation::Counters& n = sim.counters();
+    EXPECT_GT(n.events, 5) << mode;
+    *evals_per_step = static_cast<double>(n.evaluations) / static_cast<double>(n.steps);
+    if (mode == "evaluated") {
+      EXPECT_EQ(n.interpolated, 0);
+    } else {
+      EXPECT_GT(n.interpolated, 0);
+    }
+    return sim.state().y[StateLayout::E_PTO];
+  };
+  double ev_fine = 0, ev_coarse = 0, in_fine = 0;
+  const double e_fine = run("evaluated", 200, &ev_fine);
+  const double e_coarse = run("evaluated", 100, &ev_coarse);
+  const double i_fine = run("interpolated", 200, &in_fine);
+  // Event probes and RK4 restarts evaluate the model; interpolated: two evaluations per restart
+  // step, one per AB4 step.
+  EXPECT_LT(in_fine - 1.0, 0.5 * (ev_fine - 1.0))
+      << "evaluations per step " << ev_fine << " / " << in_fine;
+  const double step_error = std::abs(e_fine - e_coarse);
+  EXPECT_LT(std::abs(i_fine - e_fine), 0.1 * step_error)
+      << "PTO energy evaluated " << e_fine << " J, interpolated " << i_fine << " J, at T/100 "
+      << e_coarse << " J";
+  EXPECT_LT(std::abs(i_fine - e_fine), 1e-3 * e_fine);
+}
+
+// The weak-scatterer model (expensive) interpolates by default; the others evaluate.
+TEST(Simulation, EventLoadsAreInterpolatedByDefaultOnlyForExpensiveModels) {
+  EXPECT_TRUE(Simulation(model_of(coarse("weak-scatterer"))).interpolates_events());
+  EXPECT_FALSE(Simulation(model_of(coarse("froude-krylov"))).interpolates_events());
+}
+
 TEST(Simulation, AdoptedStateRestartsHistoryAndReevaluatesTheClutch) {
   Scenario p = coarse("froude-krylov");
   auto model = model_of(p);
