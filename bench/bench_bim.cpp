@@ -38,12 +38,13 @@ struct Split {
 static double g_tol = 1e-9;
 static int g_iter = 8;
 
-static Split measure(int npw, bool reuse, int steps, MatX* matrix) {
+static Split measure(int npw, bool reuse, int steps, MatX* matrix, bool mixed = false) {
   bim::StudyConfig c;
   c.radius = 0.25;
   c.freeboard = 0.10;
   c.nodes_per_wavelength = npw;
   c.reuse = reuse;
+  c.mixed = mixed;
   c.tol = g_tol;
   c.max_iterations = g_iter;
   const double omega = 2 * kPi * 0.9;
@@ -133,23 +134,60 @@ int main(int argc, char** argv) {
                 d.geo_asm, d.solve, d.fs, d.loads, d.total, d.factorizations, d.sweeps);
     std::printf("      solve time ratio dense/reuse: %.2f, step ratio %.2f\n", d.solve / r.solve,
                 d.total / r.total);
+    Split x = measure(npw, false, steps, nullptr, true);
+    bim::SingleLU slu;
+    t0 = Clock::now();
+    slu.factor(A);
+    const double t_slu = since(t0);
+    std::printf("%5d %6d | %-7s %9.4f %9.4f %9.4f %9.4f %9.4f %6ld %7ld | %9.4f (sgetrf)\n", npw,
+                x.N, "mixed", x.geo_asm, x.solve, x.fs, x.loads, x.total, x.factorizations,
+                x.sweeps, t_slu);
+    std::printf("      solve time ratio dense/mixed: %.2f, step ratio %.2f\n", d.solve / x.solve,
+                d.total / x.total);
     std::fflush(stdout);
   }
   if (ref_seconds > 0) {
-    Scenario p =
-        Scenario::load_file(std::string(BUOYSCOPE_SOURCE_DIR) + "/assets/scenarios/default.toml");
-    p.set("hydro.model", std::string("weak-scatterer"));
-    p.set("solver.duration", ref_seconds);
-    auto model = std::make_shared<const Model>(Model::build(p, "default.toml"));
-    Simulation sim(model);
-    const auto t0 = Clock::now();
-    sim.advance_to(ref_seconds, 0, nullptr);
-    const double s = since(t0);
-    std::printf(
-        "reference run (Case I 0.9 Hz 3.2 cm, Tp/100, 16x9, 30 npw): %.1f s simulated in "
-        "%.1f s wall (%.3f s per step) -> 60 s run about %.0f s (%.1f min)\n",
-        ref_seconds, s, s / static_cast<double>(sim.state().step), 60.0 * s / ref_seconds,
-        s / ref_seconds);
+    // The default settings first (the line scripts read), then each way of treating the loads
+    // inside clutch-event steps and each linear solver, side by side.
+    struct Variant {
+      const char* label;
+      std::vector<std::pair<std::string, std::string>> set;
+    };
+    const std::vector<Variant> variants = {
+        {"default", {}},
+        {"event_hydro=evaluated solver=dense-lu",
+         {{"solver.event_hydro", "evaluated"}, {"hydro.bim.solver", "dense-lu"}}},
+        {"event_hydro=interpolated solver=dense-lu",
+         {{"solver.event_hydro", "interpolated"}, {"hydro.bim.solver", "dense-lu"}}},
+        {"event_hydro=interpolated solver=mixed",
+         {{"solver.event_hydro", "interpolated"}, {"hydro.bim.solver", "mixed"}}},
+    };
+    for (const Variant& v : variants) {
+      Scenario p =
+          Scenario::load_file(std::string(BUOYSCOPE_SOURCE_DIR) + "/assets/scenarios/default.toml");
+      p.set("hydro.model", std::string("weak-scatterer"));
+      p.set("solver.duration", ref_seconds);
+      for (const auto& kv : v.set) p.set(kv.first, kv.second);
+      auto model = std::make_shared<const Model>(Model::build(p, "default.toml"));
+      Simulation sim(model);
+      const auto t0 = Clock::now();
+      sim.advance_to(ref_seconds, 0, nullptr);
+      const double s = since(t0);
+      const double steps = static_cast<double>(sim.state().step);
+      const Simulation::Counters& n = sim.counters();
+      if (&v == &variants.front())
+        std::printf(
+            "reference run (Case I 0.9 Hz 3.2 cm, Tp/100, 16x9, 30 npw): %.1f s simulated in "
+            "%.1f s wall (%.3f s per step) -> 60 s run about %.0f s (%.1f min)\n",
+            ref_seconds, s, s / steps, 60.0 * s / ref_seconds, s / ref_seconds);
+      std::printf(
+          "reference run variant %-42s: %.1f s wall, %.4f s per step, %.2f evaluations per "
+          "step, %ld clutch events, %ld interpolated derivatives, x %.3f m, pto energy %.6f J "
+          "-> 60 s about %.0f s\n",
+          v.label, s, s / steps, n.evaluations / steps, n.events, n.interpolated,
+          sim.state().y[StateLayout::X], sim.state().y[StateLayout::E_PTO], 60.0 * s / ref_seconds);
+      std::fflush(stdout);
+    }
   }
   return 0;
 }

@@ -2,67 +2,84 @@
 // normal-velocity rows at the body collocation points, for the desingularized free-surface point
 // sources and the Hess-Smith body panels (with their bulge to the smooth hull); plus the matrices
 // that give the vertical velocity at the nodes and the potential and gradient at the panels.
+// The columns are independent and computed on the cores OpenBLAS uses (bim/parallel.hpp).
+#include <cblas.h>
+
+#include <algorithm>
+
+#include "bim/parallel.hpp"
 #include "bim/weak_scatterer.hpp"
 #include "hydro/hess_smith.hpp"
 
 namespace bs::bim {
 
+int assembly_threads() {
+  return std::max(1, openblas_get_num_threads());
+}
+
+// Column j < nf_: the free-surface point source j; column nf_ + q: the body panel q.
 void WeakScatterer::assemble() {
   const int N = nf_ + nb_;
   A_.resize(N, N);
   Gz_.resize(nf_, N);
   Pb_.resize(nb_, N);
   for (auto& G : Gb_) G.resize(nb_, N);
-  // Free-surface point sources.
-  for (int j = 0; j < nf_; ++j) {
-    const Vec3 xi = source_[fs_index_[j]];
-    for (int i = 0; i < nf_; ++i) {
-      const Vec3 d = node_[fs_index_[i]] - xi;
-      const double r2 = d.squaredNorm(), r = std::sqrt(r2);
-      A_(i, j) = 1.0 / r;
-      Gz_(i, j) = -d.z() / (r2 * r);
-    }
-    for (int p = 0; p < nb_; ++p) {
-      const hydro::Influence f = hydro::point_source(xi, curved_wet_.collocation[p]);
-      A_(nf_ + p, j) = f.grad.dot(wet_.geom[p].normal);
-      Pb_(p, j) = f.phi;
-      for (int c = 0; c < 3; ++c) Gb_[c](p, j) = f.grad(c);
-    }
+  parallel_columns(N, assembly_threads(), [this](int col) {
+    if (col < nf_)
+      assemble_source_column(col);
+    else
+      assemble_panel_column(col - nf_);
+  });
+}
+
+void WeakScatterer::assemble_source_column(int j) {
+  const Vec3 xi = source_[fs_index_[j]];
+  for (int i = 0; i < nf_; ++i) {
+    const Vec3 d = node_[fs_index_[i]] - xi;
+    const double r2 = d.squaredNorm(), r = std::sqrt(r2);
+    A_(i, j) = 1.0 / r;
+    Gz_(i, j) = -d.z() / (r2 * r);
   }
-  // Body source panels.
-  for (int q = 0; q < nb_; ++q) {
-    const Vec3* v = wet_.poly(q);
-    const int nv = wet_.size(q);
-    const geom::PanelGeom& g = wet_.geom[q];
-    const int col = nf_ + q;
-    for (int i = 0; i < nf_; ++i) {
-      const Vec3& x = node_[fs_index_[i]];
-      const hydro::Influence f = hydro::source_panel(v, nv, g, x, opt_.far_factor);
+  for (int p = 0; p < nb_; ++p) {
+    const hydro::Influence f = hydro::point_source(xi, curved_wet_.collocation[p]);
+    A_(nf_ + p, j) = f.grad.dot(wet_.geom[p].normal);
+    Pb_(p, j) = f.phi;
+    for (int c = 0; c < 3; ++c) Gb_[c](p, j) = f.grad(c);
+  }
+}
+
+void WeakScatterer::assemble_panel_column(int q) {
+  const Vec3* v = wet_.poly(q);
+  const int nv = wet_.size(q);
+  const geom::PanelGeom& g = wet_.geom[q];
+  const int col = nf_ + q;
+  for (int i = 0; i < nf_; ++i) {
+    const Vec3& x = node_[fs_index_[i]];
+    const hydro::Influence f = hydro::source_panel(v, nv, g, x, opt_.far_factor);
+    const hydro::Influence c = curved_wet_.bulge(q, wet_, x, opt_.far_factor);
+    A_(i, col) = f.phi + c.phi;
+    Gz_(i, col) = f.grad.z() + c.grad.z();
+  }
+  for (int p = 0; p < nb_; ++p) {
+    const geom::PanelGeom& gp = wet_.geom[p];
+    hydro::Influence f;
+    if (p == q) {
+      f = hydro::source_panel_exact(v, nv, g, gp.centroid);
+      // On the fluid (+n) side: normal part -2 pi, in-plane part as computed.
+      // Curvature term of the true curved patch (as in hydro/added_mass.hpp).
+      const double dn = -2 * kPi - 0.5 * curved_wet_.curvature[p] * f.phi;
+      f.grad = f.grad - f.grad.dot(gp.normal) * gp.normal + dn * gp.normal;
+    } else {
+      // Flat panel + its bulge to the smooth hull, at the lifted collocation point.
+      const Vec3& x = curved_wet_.collocation[p];
+      f = hydro::source_panel(v, nv, g, x, opt_.far_factor);
       const hydro::Influence c = curved_wet_.bulge(q, wet_, x, opt_.far_factor);
-      A_(i, col) = f.phi + c.phi;
-      Gz_(i, col) = f.grad.z() + c.grad.z();
+      f.phi += c.phi;
+      f.grad += c.grad;
     }
-    for (int p = 0; p < nb_; ++p) {
-      const geom::PanelGeom& gp = wet_.geom[p];
-      hydro::Influence f;
-      if (p == q) {
-        f = hydro::source_panel_exact(v, nv, g, gp.centroid);
-        // On the fluid (+n) side: normal part -2 pi, in-plane part as computed.
-        // Curvature term of the true curved patch (as in hydro/added_mass.hpp).
-        const double dn = -2 * kPi - 0.5 * curved_wet_.curvature[p] * f.phi;
-        f.grad = f.grad - f.grad.dot(gp.normal) * gp.normal + dn * gp.normal;
-      } else {
-        // Flat panel + its bulge to the smooth hull, at the lifted collocation point.
-        const Vec3& x = curved_wet_.collocation[p];
-        f = hydro::source_panel(v, nv, g, x, opt_.far_factor);
-        const hydro::Influence c = curved_wet_.bulge(q, wet_, x, opt_.far_factor);
-        f.phi += c.phi;
-        f.grad += c.grad;
-      }
-      A_(nf_ + p, col) = f.grad.dot(gp.normal);
-      Pb_(p, col) = f.phi;
-      for (int c = 0; c < 3; ++c) Gb_[c](p, col) = f.grad(c);
-    }
+    A_(nf_ + p, col) = f.grad.dot(gp.normal);
+    Pb_(p, col) = f.phi;
+    for (int c = 0; c < 3; ++c) Gb_[c](p, col) = f.grad(c);
   }
 }
 

@@ -42,14 +42,18 @@ void declare_bim_params(ParamTable& t) {
        "free-surface nodes closer than this many local spacings to the waterline are left out");
   real(t, "hydro.bim.far_field_factor", "", 4.0, 0.0, 1000.0,
        "body source panels act as point sources beyond this many panel diameters");
-  choice(t, "hydro.bim.solver", "dense-lu", {"dense-lu", "reuse"},
+  choice(t, "hydro.bim.solver", "dense-lu", {"dense-lu", "reuse", "mixed"},
          "linear solve each evaluation: reuse (the last LU preconditions lockstep GMRES "
-         "warm-started from the last solution; refactor when it does not converge) or dense-lu "
-         "(factorize every evaluation)");
+         "warm-started from the last solution; refactor when it does not converge), dense-lu "
+         "(factorize every evaluation) or mixed (single-precision LU every evaluation, "
+         "double-precision iterative refinement of every column to solver_tolerance, a "
+         "double-precision LU when it does not converge)");
   real(t, "hydro.bim.solver_tolerance", "", 1e-9, 1e-15, 1e-2,
-       "reuse solver: relative residual at which the iteration stops");
+       "reuse and mixed solvers: relative residual |B - A X| / |B| (mixed: of every column) at "
+       "which the iteration stops");
   integer(t, "hydro.bim.solver_max_iterations", 8, 1, 200,
-          "reuse solver: GMRES iterations before the matrix is factorized afresh");
+          "reuse solver: GMRES iterations before the matrix is factorized afresh; mixed: "
+          "refinement sweeps before the double-precision LU");
   flag(t, "hydro.bim.incident_terms", true,
        "keep the incident-wave coupling terms of the weak-scatterer free-surface conditions "
        "(eq. 4.10/4.13); off gives the classical linear conditions on z = eta0");

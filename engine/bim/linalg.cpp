@@ -1,9 +1,12 @@
 // Dense LU (LAPACKE/OpenBLAS) and the reused-factorization block solver; see linalg.hpp.
+// The LAPACKE _work entry points skip LAPACKE's NaN scan of the whole matrix on every call (6 %
+// of a BIM evaluation in the profile); the influence matrix is checked finite before the solve.
 #include "bim/linalg.hpp"
 
 #include <cblas.h>
 #include <lapacke.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -11,11 +14,12 @@ namespace bs::bim {
 
 void DenseLU::factor(const MatX& A) {
   if (A.rows() != A.cols()) throw std::runtime_error("DenseLU: matrix not square");
+  if (!A.allFinite()) throw std::runtime_error("DenseLU: matrix not finite");
   n_ = static_cast<int>(A.rows());
   lu_ = A;
   ipiv_.assign(n_, 0);
   if (n_ == 0) return;
-  int info = LAPACKE_dgetrf(LAPACK_COL_MAJOR, n_, n_, lu_.data(), n_, ipiv_.data());
+  int info = LAPACKE_dgetrf_work(LAPACK_COL_MAJOR, n_, n_, lu_.data(), n_, ipiv_.data());
   if (info != 0) {
     n_ = 0;
     throw std::runtime_error("DenseLU: dgetrf failed (info " + std::to_string(info) + ")");
@@ -25,9 +29,33 @@ void DenseLU::factor(const MatX& A) {
 void DenseLU::solve_in_place(MatX& B) const {
   if (B.rows() != n_) throw std::runtime_error("DenseLU: right-hand side has the wrong size");
   if (n_ == 0 || B.cols() == 0) return;
-  int info = LAPACKE_dgetrs(LAPACK_COL_MAJOR, 'N', n_, static_cast<int>(B.cols()), lu_.data(), n_,
-                            ipiv_.data(), B.data(), n_);
+  int info = LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, 'N', n_, static_cast<int>(B.cols()), lu_.data(),
+                                 n_, ipiv_.data(), B.data(), n_);
   if (info != 0) throw std::runtime_error("DenseLU: dgetrs failed");
+}
+
+void SingleLU::factor(const MatX& A) {
+  if (A.rows() != A.cols()) throw std::runtime_error("SingleLU: matrix not square");
+  if (!A.allFinite()) throw std::runtime_error("SingleLU: matrix not finite");
+  n_ = static_cast<int>(A.rows());
+  lu_ = A.cast<float>();
+  ipiv_.assign(n_, 0);
+  if (n_ == 0) return;
+  int info = LAPACKE_sgetrf_work(LAPACK_COL_MAJOR, n_, n_, lu_.data(), n_, ipiv_.data());
+  if (info != 0) {
+    n_ = 0;
+    throw std::runtime_error("SingleLU: sgetrf failed (info " + std::to_string(info) + ")");
+  }
+}
+
+void SingleLU::solve_in_place(MatX& B) const {
+  if (B.rows() != n_) throw std::runtime_error("SingleLU: right-hand side has the wrong size");
+  if (n_ == 0 || B.cols() == 0) return;
+  work_ = B.cast<float>();
+  int info = LAPACKE_sgetrs_work(LAPACK_COL_MAJOR, 'N', n_, static_cast<int>(B.cols()), lu_.data(),
+                                 n_, ipiv_.data(), work_.data(), n_);
+  if (info != 0) throw std::runtime_error("SingleLU: sgetrs failed");
+  B = work_.cast<double>();
 }
 
 void gemm(double alpha, const MatX& A, const MatX& B, double beta, MatX& C) {
@@ -51,8 +79,52 @@ void ReusedSolver::factor(const MatX& A) {
   ++stats_.factorizations;
 }
 
+void ReusedSolver::solve_mixed(const MatX& A, const MatX& B, MatX& X, bool unchanged) {
+  const int m = static_cast<int>(B.cols());
+  if (!(unchanged && slu_current_ && slu_.size() == A.rows())) {
+    slu_current_ = false;
+    lu_current_ = false;
+    try {
+      slu_.factor(A);
+      slu_current_ = true;
+      ++stats_.factorizations;
+    } catch (const std::runtime_error&) {
+      // Singular in single precision: the double-precision LU decides (and throws if singular).
+    }
+  }
+  if (slu_current_) {
+    VecX bnorm = B.colwise().norm().transpose();
+    X = B;
+    slu_.solve_in_place(X);
+    MatX R(B.rows(), m);
+    for (int it = 0; it <= max_it_; ++it) {
+      R = B;
+      gemm(-1.0, A, X, 1.0, R);
+      double worst = 0;
+      for (int c = 0; c < m; ++c)
+        worst = std::max(worst, bnorm(c) > 0 ? R.col(c).norm() / bnorm(c) : R.col(c).norm());
+      stats_.last_residual = worst;
+      if (worst <= tol_) return;
+      if (!(worst < 1e300) || it == max_it_) break;
+      slu_.solve_in_place(R);
+      X += R;
+      ++stats_.sweeps;
+    }
+  }
+  // Not converged (or singular in single precision): double-precision LU of A.
+  ++stats_.fallbacks;
+  if (!(unchanged && lu_current_ && lu_ && lu_->size() == A.rows())) factor(A);
+  X = B;
+  lu_->solve_in_place(X);
+  stats_.last_residual = 0;
+}
+
 void ReusedSolver::solve(const MatX& A, const MatX& B, MatX& X, bool unchanged) {
   ++stats_.solves;
+  if (mixed_) {
+    solve_mixed(A, B, X, unchanged);
+    return;
+  }
   const bool have_lu = lu_ && !lu_->empty() && lu_->size() == A.rows();
   if (have_lu && unchanged && lu_current_) {
     X = B;

@@ -7,9 +7,14 @@
 //                 multi-column dgetrs per iteration), warm-started from the last solution; it
 //                 factorizes A afresh when the true residual is above the tolerance after
 //                 max_iterations iterations.
+//   mixed         (ReusedSolver with mixed = true) factorizes A in single precision (sgetrf,
+//                 half the time of dgetrf) and refines every column in double precision:
+//                 X += LU32^-1 (B - A X) until each column's residual |B - A X| / |B| is below
+//                 the tolerance; after max_iterations it falls back to a double-precision LU.
 // Checked against: Eigen's PartialPivLU on random and BIM-like matrices (tests/bim/test_linalg).
 #pragma once
 
+#include <Eigen/Core>
 #include <memory>
 #include <vector>
 
@@ -32,8 +37,26 @@ class DenseLU {
   std::vector<int> ipiv_;
 };
 
+// Single-precision LU (LAPACKE sgetrf / sgetrs) of a double matrix, for mixed precision.
+class SingleLU {
+ public:
+  // Factorize a single-precision copy of A. Throws std::runtime_error when singular.
+  void factor(const MatX& A);
+  bool empty() const { return n_ == 0; }
+  int size() const { return n_; }
+  // Overwrites B (n x m) with LU32^-1 B (rounded to single precision on the way).
+  void solve_in_place(MatX& B) const;
+
+ private:
+  int n_ = 0;
+  Eigen::MatrixXf lu_;
+  std::vector<int> ipiv_;
+  mutable Eigen::MatrixXf work_;
+};
+
 struct SolveStats {
   long solves = 0, factorizations = 0, sweeps = 0;
+  long fallbacks = 0;  // mixed: solves that needed the double-precision LU
   double last_residual = 0;
 };
 
@@ -47,8 +70,9 @@ struct SolverMemory {
 class ReusedSolver {
  public:
   // reuse = false: factorize every call (the dense-LU baseline).
-  ReusedSolver(bool reuse = true, double tol = 1e-9, int max_iterations = 8)
-      : reuse_(reuse), tol_(tol), max_it_(max_iterations) {}
+  // mixed = true (with reuse = false): single-precision LU + double-precision refinement.
+  ReusedSolver(bool reuse = true, double tol = 1e-9, int max_iterations = 8, bool mixed = false)
+      : reuse_(reuse && !mixed), mixed_(mixed), tol_(tol), max_it_(max_iterations) {}
   // Solve A X = B. X holds the warm start on entry (same shape as B, or empty for none) and
   // the solution on return. unchanged = true promises that A is the matrix of the previous
   // call (then the stored factorization, when it is of A, solves directly).
@@ -57,6 +81,7 @@ class ReusedSolver {
   void reset() {
     lu_.reset();
     lu_current_ = false;
+    slu_current_ = false;
   }
   const SolveStats& stats() const { return stats_; }
   bool reuses() const { return reuse_; }
@@ -69,11 +94,16 @@ class ReusedSolver {
  private:
   // Factorize A into the stored LU (a new one when a memory still shares the old one).
   void factor(const MatX& A);
+  // The mixed-precision solve (see the top of this file).
+  void solve_mixed(const MatX& A, const MatX& B, MatX& X, bool unchanged);
   bool reuse_;
+  bool mixed_;
   double tol_;
   int max_it_;
   std::shared_ptr<DenseLU> lu_;  // never modified while a SolverMemory shares it
   bool lu_current_ = false;      // the factorization is of the last matrix passed
+  SingleLU slu_;                 // mixed: the single-precision factorization
+  bool slu_current_ = false;     // ... of the last matrix passed
   SolveStats stats_;
 };
 

@@ -43,6 +43,7 @@ void apply_params(const Scenario& p, StudyConfig& c) {
         ": the first ring of free-surface nodes would be masked with the waterplane");
   c.far_field_radius = p.real("hydro.bim.far_field_radius") * c.radius;
   c.reuse = p.text("hydro.bim.solver") == "reuse";
+  c.mixed = p.text("hydro.bim.solver") == "mixed";
   c.tol = p.real("hydro.bim.solver_tolerance");
   c.max_iterations = static_cast<int>(p.integer("hydro.bim.solver_max_iterations"));
 }
@@ -69,6 +70,7 @@ BimOptions make_options(const StudyConfig& c, double omega) {
   o.far_factor = c.far_field_factor;
   o.waterplane_margin = c.waterplane_margin;
   o.reuse = c.reuse;
+  o.mixed = c.mixed;
   o.tol = c.tol;
   o.max_iterations = c.max_iterations;
   o.drag = false;

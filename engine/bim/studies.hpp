@@ -33,6 +33,7 @@ struct StudyConfig {
   double ld = 2, alpha = 1, ld_ref = 1;  // as hydro.bim.desing_*
   double waterplane_margin = 0.1, far_field_factor = 4;
   bool reuse = false;  // dense LU every evaluation (measured faster, docs/validation.md)
+  bool mixed = false;  // single-precision LU + double refinement (hydro.bim.solver = mixed)
   double tol = 1e-9;
   int max_iterations = 8;
   int steps_per_period = 100;

@@ -15,7 +15,7 @@
 namespace bs::bim {
 
 WeakScatterer::WeakScatterer(const BimOptions& opt, const Waves& waves, const geom::PanelMesh* hull)
-    : opt_(opt), waves_(waves), grid_(opt.grid), solver_(opt.reuse, opt.tol, opt.max_iterations) {
+    : opt_(opt), waves_(waves), grid_(opt.grid), solver_(opt.reuse, opt.tol, opt.max_iterations, opt.mixed) {
   hist_ = fresh_memo();
   if (hull) {
     hull_ = std::make_unique<geom::PanelMesh>(*hull);

@@ -43,6 +43,7 @@ struct BimOptions {
   double far_factor = 4.0;         // body panels: monopole beyond this many diameters
   double waterplane_margin = 0.1;  // of the local node spacing (hydro.bim.waterplane_margin)
   bool reuse = true;
+  bool mixed = false;  // single-precision LU + double refinement (linalg.hpp)
   double tol = 1e-9;
   int max_iterations = 8;
   bool incident_terms = true;
@@ -199,6 +200,8 @@ class WeakScatterer {
   // the matrix is unchanged.
   bool assemble_if_moved(const BodyState& b);
   void assemble();
+  void assemble_source_column(int j);  // free-surface source j (column j)
+  void assemble_panel_column(int q);   // body panel q (column nf_ + q)
   void right_hand_sides(const BodyState& b, const double* Phi, Eval& e) const;
   void solve(const BodyState& b, const MatX& B, MatX& X, bool unchanged);
   void free_surface_rates(const BodyState& b, const double* eta, const double* Phi, double* ydot,

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
+#include <Eigen/QR>
+#include <cmath>
 
 #include "bim/linalg.hpp"
 
@@ -66,6 +68,55 @@ TEST(Linalg, DenseModeFactorizesEveryCall) {
   MatX X;
   for (int i = 0; i < 3; ++i) s.solve(A, B, X);
   EXPECT_EQ(s.stats().factorizations, 3);
+}
+
+TEST(Linalg, MixedPrecisionReachesTheToleranceInEveryColumn) {
+  const int n = 200;
+  MatX A = test_matrix(n, 13, 0), B = MatX::Random(n, 15);
+  B.col(3) *= 1e-6;  // a small column must be refined to its own relative tolerance
+  ReusedSolver s(false, 1e-12, 8, true);
+  MatX X;
+  s.solve(A, B, X);
+  EXPECT_EQ(s.stats().factorizations, 1);
+  EXPECT_EQ(s.stats().fallbacks, 0);
+  EXPECT_GT(s.stats().sweeps, 0);  // the single-precision solve alone is not enough
+  MatX Xe = Eigen::PartialPivLU<MatX>(A).solve(B);
+  for (int c = 0; c < B.cols(); ++c)
+    EXPECT_LT((X.col(c) - Xe.col(c)).norm() / Xe.col(c).norm(), 1e-11) << "column " << c;
+  EXPECT_LE(s.stats().last_residual, 1e-12);
+  // The same matrix again (unchanged = true): no new factorization.
+  MatX X2;
+  s.solve(A, B, X2, true);
+  EXPECT_EQ(s.stats().factorizations, 1);
+  EXPECT_LT((X2 - Xe).norm() / Xe.norm(), 1e-11);
+}
+
+TEST(Linalg, MixedPrecisionFallsBackToDoubleOnAnIllConditionedMatrix) {
+  // Condition number ~1e9: single precision cannot refine (eps32 * cond > 1); the double LU
+  // takes over and the answer is as good as a double solve.
+  const int n = 60;
+  std::srand(17);
+  MatX Q = Eigen::HouseholderQR<MatX>(MatX::Random(n, n)).householderQ();
+  VecX sv = VecX::LinSpaced(n, 0, -9).unaryExpr([](double e) { return std::pow(10.0, e); });
+  MatX A = Q * sv.asDiagonal() * Q.transpose();
+  MatX B = MatX::Random(n, 4);
+  ReusedSolver s(false, 1e-12, 6, true);
+  MatX X;
+  s.solve(A, B, X);
+  EXPECT_EQ(s.stats().fallbacks, 1);
+  MatX Xe = Eigen::PartialPivLU<MatX>(A).solve(B);
+  EXPECT_LT((X - Xe).norm() / Xe.norm(), 1e-5);
+  // Backward stable like the double solve: its residual is within a small factor of Eigen's.
+  EXPECT_LT((A * X - B).norm(), 10 * (A * Xe - B).norm() + 1e-14 * B.norm());
+}
+
+TEST(Linalg, NonFiniteMatrixIsReported) {
+  MatX A = MatX::Identity(5, 5);
+  A(2, 3) = std::nan("");
+  DenseLU lu;
+  EXPECT_THROW(lu.factor(A), std::runtime_error);
+  SingleLU slu;
+  EXPECT_THROW(slu.factor(A), std::runtime_error);
 }
 
 TEST(Linalg, GemmMatchesEigen) {
