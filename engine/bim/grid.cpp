@@ -96,6 +96,23 @@ FreeSurfaceGrid::FreeSurfaceGrid(const GridSpec& s) : spec_(s) {
   }
 }
 
+void lagrange_derivative_weights(const double* x, int at, double* w) {
+  const double x0 = x[at];
+  for (int a = 0; a < 4; ++a) {
+    if (a == at) {
+      double s = 0;
+      for (int b = 0; b < 4; ++b)
+        if (b != at) s += 1.0 / (x0 - x[b]);
+      w[a] = s;
+      continue;
+    }
+    double p = 1.0 / (x[a] - x0);
+    for (int b = 0; b < 4; ++b)
+      if (b != a && b != at) p *= (x0 - x[b]) / (x[a] - x[b]);
+    w[a] = p;
+  }
+}
+
 double FreeSurfaceGrid::d_axis(const double* f, const std::vector<char>& active, int k, int dim,
                                int side) const {
   const bool periodic = dim == 1 && kind() == GridKind::Polar;
@@ -107,8 +124,24 @@ double FreeSurfaceGrid::d_axis(const double* f, const std::vector<char>& active,
   const double dth = 2 * kPi / ny_;
   auto pos = [&](int m) { return periodic ? m * dth : (dim == 0 ? ax_[m] : ax_[m]); };
   bool L = ok(i - 1), R = ok(i + 1);
-  // Upwind: the second-order one-sided difference from the requested side when that side has two
-  // active neighbours (else the usual choice, central where possible).
+  // Upwind-biased: two nodes on the requested side and one on the other, third order (the
+  // Lagrange derivative weights on the actual node positions).
+  if (side != 0 && L && R && ok(i + 2 * side)) {
+    const int m[4] = {i - side, i, i + side, i + 2 * side};
+    double x[4], w[4];
+    for (int a = 0; a < 4; ++a) x[a] = pos(m[a]);
+    lagrange_derivative_weights(x, 1, w);
+    double d = 0;
+    for (int a = 0; a < 4; ++a) d += w[a] * f[at(m[a])];
+    return d;
+  }
+  // No active node on the requested side (the first ring where the relative flow comes out of
+  // the hull, an edge of the mask): nothing upwind to take values from; the downwind one-sided
+  // difference would be anti-dissipative (it grows the innermost ring at U > 0.2 m/s). The node
+  // keeps its value as it moves with the grid, i.e. with the body.
+  if (side != 0 && !ok(i + side)) return 0.0;
+  // Else upwind: the second-order one-sided difference from the requested side when that side has
+  // two active neighbours (else the usual choice, central where possible).
   if (side > 0 && R && ok(i + 2)) L = false;
   if (side < 0 && L && ok(i - 2)) R = false;
   if (L && R) {

@@ -39,6 +39,10 @@ struct GridSpec {
   double ld = 2, alpha = 1, ref = 1;  // desingularization law (hydro.bim.desing_* defaults)
 };
 
+// Weights w of the derivative at x[at] of the cubic through the four points x[0..3]:
+// f'(x[at]) = sum w[a] f[a] (Lagrange basis derivatives; distinct nodes in any order).
+void lagrange_derivative_weights(const double* x, int at, double* w);
+
 class FreeSurfaceGrid {
  public:
   FreeSurfaceGrid() = default;
@@ -68,10 +72,11 @@ class FreeSurfaceGrid {
   // (second order where two neighbours exist, else first order) next to inactive nodes and at
   // edges; polar: grad = f_r e_r + f_theta / r e_theta.
   void gradient(const double* f, const std::vector<char>& active, std::vector<Vec2>& g) const;
-  // U . grad f at every active node with second-order upwind differences (the side along +U,
-  // where f_t = U . grad f takes its values from): the moving-grid term of the free-surface
-  // conditions. Central differences there grow a mode next to the waterline once the body
-  // moves fast (docs/validation.md, coupled Case I).
+  // U . grad f at every active node, per grid direction: third-order upwind-biased differences
+  // (nodes i-1, i, i+1, i+2 with i+1, i+2 on the side along +U, where f_t = U . grad f takes its
+  // values from); second-order one-sided, or central, where the mask or the grid edge cuts that
+  // stencil; zero where no active node lies on the upwind side (inflow from the hull). The
+  // moving-grid term of the free-surface conditions (docs/physics.md "Moving-grid term").
   void advection(const double* f, const std::vector<char>& active, const Vec2& U,
                  std::vector<double>& out) const;
 

@@ -85,11 +85,24 @@ TEST(Grid, UpwindAdvectionIsExactForQuadraticsAndTakesTheUpwindSide) {
   const Vec2 U(0.3, -0.2);
   std::vector<double> adv;
   g.advection(f.data(), active, U, adv);
+  // The neighbour of node k one grid line along direction dim towards sign s, if active.
+  auto upwind_active = [&](int k, int dim, int s) {
+    const int i = g.ix(k) + (dim == 0 ? s : 0), j = g.iy(k) + (dim == 1 ? s : 0);
+    return i >= 0 && j >= 0 && i < g.nx() && j < g.ny() && active[g.index(i, j)];
+  };
+  int exact = 0, dropped = 0;
   for (int k = 0; k < g.size(); ++k) {
     if (!active[k]) continue;
     const Vec2 p = g.offset(k);
-    EXPECT_NEAR(adv[k], U.dot(Vec2(2 + p.x(), -3 + 0.5 * p.y())), 1e-9) << k;
+    const bool ux = upwind_active(k, 0, 1), uy = upwind_active(k, 1, -1);
+    // A direction without an active node upwind (the grid's +x edge, the hole's -y side)
+    // contributes nothing; the others are exact for quadratics.
+    const double want = (ux ? U.x() * (2 + p.x()) : 0.0) + (uy ? U.y() * (-3 + 0.5 * p.y()) : 0.0);
+    EXPECT_NEAR(adv[k], want, 1e-9) << k;
+    ++(ux && uy ? exact : dropped);
   }
+  EXPECT_GT(exact, 5 * dropped);
+  EXPECT_GT(dropped, 0);
   // f_t = U . grad f takes values from the +U side: at the last node before the jump the
   // forward difference (U_x > 0) sees it, the backward one (U_x < 0) does not.
   int k0 = -1;
@@ -99,8 +112,68 @@ TEST(Grid, UpwindAdvectionIsExactForQuadraticsAndTakesTheUpwindSide) {
   ASSERT_GE(k0, 0);
   g.advection(step.data(), active, Vec2(1, 0), adv);
   EXPECT_GT(adv[k0], 1.0);
+  const double seen = adv[k0];
+  // The biased stencil has one node on the downwind side, with a smaller weight (1/3 of the
+  // nearest upwind node's on a uniform axis).
   g.advection(step.data(), active, Vec2(-1, 0), adv);
-  EXPECT_EQ(adv[k0], 0.0);
+  EXPECT_LT(std::abs(adv[k0]), 0.5 * seen);
+}
+
+TEST(Grid, DerivativeWeightsAreExactForCubicsOnUnevenNodes) {
+  const double x[4] = {-0.07, 0.0, 0.05, 0.13};
+  for (int at = 0; at < 4; ++at) {
+    double w[4];
+    lagrange_derivative_weights(x, at, w);
+    double d = 0;
+    for (int a = 0; a < 4; ++a) d += w[a] * (1 - 2 * x[a] + 3 * x[a] * x[a] - 5 * x[a] * x[a] * x[a]);
+    EXPECT_NEAR(d, -2 + 6 * x[at] - 15 * x[at] * x[at], 1e-10) << at;
+  }
+}
+
+// AB4 on the moving-grid term alone, f_t = U . grad f - nu f (nu: the beach), on the polar grid
+// with the body's hole, at a Courant number U dt / h_min = 0.12: inside the stability region of
+// AB4 with the upwind-biased stencil (limit 0.22 on a uniform axis), outside it for the fully
+// one-sided second-order stencil (limit 0.075; docs/physics.md "Moving-grid term"), which grows
+// a noisy field without bound (x 30 every 300 steps here). The boundary closures let noise
+// grow transiently (to ~20 x), but not exponentially: the peak over steps 900-1200 stays at
+// the peak over 300-600.
+TEST(Grid, MovingGridTermIsStableWithAb4AtTwiceTheOneSidedLimit) {
+  GridSpec s = spec();
+  s.kind = GridKind::Polar;
+  s.hole_radius = 0.27;
+  s.near_spacing = 0.06;
+  s.near_stretch = 1.15;
+  s.spacing = 0.08;
+  FreeSurfaceGrid g(s);
+  const Vec2 U(0.25, 0.1);
+  const double dt = 0.12 * g.min_spacing() / U.norm();
+  std::vector<char> active(g.size(), 1);
+  std::srand(21);
+  std::vector<double> f(g.size());
+  for (double& v : f) v = std::rand() / static_cast<double>(RAND_MAX) - 0.5;
+  std::vector<std::vector<double>> hist;
+  double mid = 0, late = 0;
+  for (int n = 0; n < 1200; ++n) {
+    std::vector<double> r;
+    g.advection(f.data(), active, U, r);
+    for (int k = 0; k < g.size(); ++k) r[k] -= g.damping(k) * f[k];
+    hist.push_back(r);
+    if (hist.size() > 4) hist.erase(hist.begin());
+    for (int k = 0; k < g.size(); ++k) {
+      if (hist.size() < 4) {
+        f[k] += dt * r[k];  // start (Euler: three steps only)
+      } else {
+        f[k] += dt / 24 * (55 * hist[3][k] - 59 * hist[2][k] + 37 * hist[1][k] - 9 * hist[0][k]);
+      }
+    }
+    double peak = 0;
+    for (double v : f) peak = std::max(peak, std::abs(v));
+    if (n >= 300 && n < 600) mid = std::max(mid, peak);
+    if (n >= 900) late = std::max(late, peak);
+  }
+  EXPECT_LT(late, 1.5 * mid) << "the moving-grid term grows under AB4 (peak " << mid << " -> "
+                             << late << ")";
+  EXPECT_LT(late, 100.0);
 }
 
 TEST(Grid, PolarRingsAndGradient) {

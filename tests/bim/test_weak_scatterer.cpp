@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "bim/studies.hpp"
+#include "bim/forced.hpp"
 #include "bim/weak_scatterer.hpp"
 #include "core/error.hpp"
 #include "geometry/hull.hpp"
@@ -45,6 +46,61 @@ TEST(WeakScatterer, BreakdownOfTheFreeSurfaceIsReported) {
     EXPECT_NE(m.find("0.6"), std::string::npos) << m;
     EXPECT_NE(m.find("tilt 28.6"), std::string::npos) << m;
   }
+}
+
+// The moving-grid term at a fast drift: the hull carried down-wave at a constant 0.39 m/s
+// (Courant number U dt / h_min = 0.07 on the default near spacing) while pitching 0.3 rad in
+// Case I waves, 600 steps. Two ways this broke down at the innermost ring (measured, both
+// ModelErrors within 90-300 steps): the downwind one-sided difference on the lee side, where the
+// relative flow comes out of the hull (already at 0.22 m/s), and the fully one-sided
+// second-order stencil inside, outside AB4's stability region together with the gravity-wave
+// modes (limit ~0.045 at omega_max dt = 0.25; the upwind-biased stencil's is ~0.10). The
+// disturbance must stay at the size of the incident wave (docs/physics.md "Moving-grid term").
+TEST(WeakScatterer, FastDriftKeepsTheInnermostNodesStable) {
+  StudyConfig c;
+  c.radius = 0.25;
+  c.radial = 8;
+  c.vertical = 4;
+  c.nodes_per_wavelength = 10;
+  c.near_spacing = 0.0625;  // the default next to the hull (a quarter of its radius)
+  c.inner_radius = 0.5;
+  c.beach_width = 0.5;
+  const double omega = 2 * kPi * 0.9;
+  BimOptions o = make_options(c, omega);
+  WaveSpec ws;
+  ws.frequency_hz = 0.9;
+  ws.amplitude = 0.032;
+  ws.ramp_periods = 1.0;
+  Waves waves(ws);
+  geom::PanelMesh hull = geom::hemisphere_panels(0.25, 0.1, c.radial, c.vertical, true);
+  WeakScatterer bim(o, waves, &hull);
+  const double dt = 2 * kPi / omega / 100;
+  const double cfl = 0.07;
+  const double U = cfl * bim.grid().min_spacing() / dt;
+  auto motion = [&](double t) {
+    ForcedState m;
+    m.body.t = t;
+    const double s = std::sin(omega * t), co = std::cos(omega * t);
+    m.body.x = Vec3(U * t, 0, 0);
+    m.body.V = Vec3(U, 0, 0);
+    m.body.R = Eigen::AngleAxisd(0.3 * s, Vec3::UnitY()).toRotationMatrix();
+    m.body.W = Vec3(0, 0.3 * omega * co, 0);
+    m.accel << 0, 0, 0, 0, -0.3 * omega * omega * s, 0;
+    return m;
+  };
+  ForcedRun run(bim, motion, dt);
+  double worst = 0;
+  const int n = bim.grid().size();
+  for (int i = 0; i < 600; ++i) {
+    try {
+      run.step();
+    } catch (const std::exception& e) {
+      FAIL() << "step " << i << ", U = " << U << " m/s: " << e.what();
+    }
+    for (int k = 0; k < n; ++k)
+      if (bim.active(k)) worst = std::max(worst, std::abs(run.state()[k]));
+  }
+  EXPECT_LT(worst, 0.1) << "U = " << U << " m/s, h_min = " << bim.grid().min_spacing() << " m";
 }
 
 }  // namespace
