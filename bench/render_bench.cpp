@@ -59,6 +59,22 @@ int main(int argc, char** argv) {
     std::printf("render+readback %dx%d (msaa %d, hud on): %.1f ms/frame wall, %.1f ms CPU\n", w, h,
                 o.msaa, ms, cms);
   }
+  // Where the time goes: the same frames with the GL waited for after every pass.
+  for (auto [w, h] : {std::pair{1280, 720}, std::pair{1920, 1080}}) {
+    o.width = w;
+    o.height = h;
+    render::PassTimes pt;
+    fr.set_profile(&pt);
+    for (int k = 0; k < n; ++k) fr.render(snaps[static_cast<size_t>(k)], o, img);
+    fr.set_profile(nullptr);
+    const double f = 1000.0 / static_cast<double>(pt.frames);
+    std::printf(
+        "profile %dx%d (ms/frame): clear %.1f, sky %.1f, hull+pendulum %.1f, water near %.1f, "
+        "water far %.1f, wireframe+points %.1f, post-AA %.1f, hud %.1f, resolve %.1f, "
+        "readback %.1f\n",
+        w, h, pt.clear * f, pt.sky * f, pt.bodies * f, pt.water_near * f, pt.water_far * f,
+        pt.wireframe * f, pt.aa * f, pt.hud * f, pt.resolve * f, pt.readback * f);
+  }
   o.width = 1280;
   o.height = 720;
   fr.render(snaps[0], o, img);

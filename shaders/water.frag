@@ -1,5 +1,8 @@
 // Water shading: colour by elevation (near field), Fresnel reflection of the sky, sun glint,
 // partial transparency so the submerged hull and pendulum show through.
+// Variants (defines): FAR_FIELD - the far field, which never meets the hull (no clipping, so the
+// depth test can run before shading); FLAT_SEA - the far field beyond the wave fade, where the
+// surface is flat and level (v_amp = 0: the same colour without evaluating any wave).
 uniform int u_analytic;
 uniform int u_color_by_elevation;
 uniform float u_elev_scale;  // elevation mapped to the ends of the colour ramp
@@ -18,8 +21,13 @@ vec3 ramp(float s) {  // s in [-1, 1]: trough deep blue -> mid teal -> crest pal
 }
 
 void main() {
+#if !defined(FAR_FIELD)
   if (inside_hull(v_world)) discard;
+#endif
   vec3 n;
+#if defined(FLAT_SEA)
+  n = vec3(0.0, 0.0, 1.0);
+#else
   if (u_analytic == 1) {
     // Per-fragment normal of the incident wave, faded where a pixel spans a large phase range.
     float aa = clamp(1.0 - fwidth(wave_phase(v_world.xy)) / 2.0, 0.0, 1.0);
@@ -30,6 +38,7 @@ void main() {
   } else {
     n = normalize(v_normal);
   }
+#endif
   vec3 v = normalize(u_eye - v_world);
   if (dot(n, v) < 0.0) n = -n;
   float cosv = max(dot(n, v), 0.0);
@@ -43,7 +52,8 @@ void main() {
   vec3 body = base * (0.55 * ambient(n) + 0.45 * kSun * diff);
   vec3 refl = sky_color(reflect(-v, n));
   vec3 h = normalize(v + u_sun_dir);
-  vec3 glint = kSun * pow(max(dot(n, h), 0.0), 2500.0) * 1.5;
+  // pow(x, 2500) as exp(-2500 (1 - x)): one transcendental; equal to 0.5 % where it is visible.
+  vec3 glint = kSun * exp(min(-2500.0 * (1.0 - dot(n, h)), 0.0)) * 1.5;
   vec3 c = mix(body, refl, fres * 0.85) + glint;
   float alpha = mix(u_alpha, 1.0, fres);
   frag = finish(fog(c, v_world), alpha);

@@ -18,12 +18,19 @@ void main() {
   vec3 n = a_normal;
   float e = a_elev;
   v_amp = 1.0;
+#if defined(FLAT_SEA)
+  v_amp = 0.0;
+  e = 0.0;
+  p.z = 0.0;
+  n = vec3(0.0, 0.0, 1.0);
+#else
   if (u_analytic == 1) {
     v_amp = 1.0 - smoothstep(u_fade_start, u_fade_end, length(p.xy - u_grid_center));
     e = wave_eta(p.xy) * v_amp;
     p.z = e;
     n = vec3(0.0, 0.0, 1.0);
   }
+#endif
   v_world = p;
   v_normal = n;
   v_elev = e;

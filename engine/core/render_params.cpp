@@ -12,7 +12,11 @@ void declare_render_params(ParamTable& t) {
   real(t, "render.fps", "1/s", 30.0, 1.0, 240.0, "frames per second; frame k shows t = k / fps");
   real(t, "render.start", "s", 0.0, 0.0, 1e6, "time of the first frame");
   real(t, "render.duration", "s", 0.0, 0.0, 1e6, "rendered time span (0 = up to solver.duration)");
-  integer(t, "render.msaa", 4, 1, 16, "multisample anti-aliasing samples (1 = off)");
+  integer(t, "render.msaa", 1, 1, 16,
+          "multisample anti-aliasing samples (1 = off; more than 1 replaces render.fxaa)");
+  flag(t, "render.fxaa", true,
+       "post-process (FXAA-type) anti-aliasing of the scene when render.msaa = 1; far cheaper "
+       "than multisampling on the software renderer");
   flag(t, "render.hud", true, "draw the overlay with time, wave frequency, torque and power");
   choice(t, "render.hull_style", "cutaway", {"cutaway", "transparent", "opaque"},
          "hull drawing: wedge facing the camera cut away, semi-transparent, or solid");

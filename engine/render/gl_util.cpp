@@ -1,21 +1,22 @@
 // Shader compilation with readable errors, uniform lookup, interleaved vertex buffers.
 #include "render/gl_util.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace bs::render {
 
 namespace {
 
-std::string source_of(const std::string& name) {
+std::string source_of(const std::string& name, const std::string& defines) {
   const char* common = embedded_shader("common.glsl");
   const char* body = embedded_shader(name);
   if (!common || !body) throw std::runtime_error("shader not embedded: " + name);
-  return std::string("#version 330 core\n") + common + "\n#line 1\n" + body;
+  return std::string("#version 330 core\n") + defines + common + "\n#line 1\n" + body;
 }
 
-GLuint compile(GLenum type, const std::string& name) {
-  const std::string src = source_of(name);
+GLuint compile(GLenum type, const std::string& name, const std::string& defines) {
+  const std::string src = source_of(name, defines);
   GLuint s = glCreateShader(type);
   const char* p = src.c_str();
   glShaderSource(s, 1, &p, nullptr);
@@ -33,8 +34,9 @@ GLuint compile(GLenum type, const std::string& name) {
 
 }  // namespace
 
-Program::Program(const std::string& vert, const std::string& frag) {
-  GLuint vs = compile(GL_VERTEX_SHADER, vert), fs = compile(GL_FRAGMENT_SHADER, frag);
+Program::Program(const std::string& vert, const std::string& frag, const std::string& defines) {
+  GLuint vs = compile(GL_VERTEX_SHADER, vert, defines),
+         fs = compile(GL_FRAGMENT_SHADER, frag, defines);
   id_ = glCreateProgram();
   glAttachShader(id_, vs);
   glAttachShader(id_, fs);
@@ -132,11 +134,20 @@ void Mesh::upload(const std::vector<float>& v, const std::vector<unsigned>& idx)
 }
 
 void Mesh::draw(GLenum mode) const {
+  draw(mode, 0, index_count_ > 0 ? index_count_ : vertex_count_);
+}
+
+void Mesh::draw(GLenum mode, int first, int count) const {
+  const int n = index_count_ > 0 ? index_count_ : vertex_count_;
+  first = std::clamp(first, 0, n);
+  count = std::clamp(count, 0, n - first);
+  if (count == 0) return;
   glBindVertexArray(vao_);
   if (index_count_ > 0)
-    glDrawElements(mode, index_count_, GL_UNSIGNED_INT, nullptr);
-  else if (vertex_count_ > 0)
-    glDrawArrays(mode, 0, vertex_count_);
+    glDrawElements(mode, count, GL_UNSIGNED_INT,
+                   reinterpret_cast<const void*>(static_cast<size_t>(first) * sizeof(unsigned)));
+  else
+    glDrawArrays(mode, first, count);
   glBindVertexArray(0);
 }
 

@@ -18,7 +18,8 @@ const char* embedded_shader(const std::string& name);
 class Program {
  public:
   Program() = default;
-  Program(const std::string& vert, const std::string& frag);  // file names in shaders/
+  // File names in shaders/; defines ("#define X\n" lines) go before common.glsl.
+  Program(const std::string& vert, const std::string& frag, const std::string& defines = "");
   ~Program();
   Program(Program&& o) noexcept;
   Program& operator=(Program&& o) noexcept;
@@ -54,6 +55,8 @@ class Mesh {
 
   void upload(const std::vector<float>& vertices, const std::vector<unsigned>& indices = {});
   void draw(GLenum mode) const;
+  void draw(GLenum mode, int first, int count) const;  // indices (or vertices) [first, +count)
+  int index_count() const { return index_count_; }
   int vertex_count() const { return vertex_count_; }
 
  private:

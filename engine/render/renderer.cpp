@@ -4,6 +4,7 @@
 #include <glad/gl.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <map>
 #include <stdexcept>
@@ -19,6 +20,7 @@ RenderOptions RenderOptions::from_params(const Scenario& p, double hull_radius) 
   o.width = static_cast<int>(p.integer("render.width"));
   o.height = static_cast<int>(p.integer("render.height"));
   o.msaa = static_cast<int>(p.integer("render.msaa"));
+  o.fxaa = p.flag("render.fxaa");
   o.hud = p.flag("render.hud");
   o.hull_style = p.text("render.hull_style");
   o.wireframe = p.flag("render.wireframe");
@@ -166,6 +168,25 @@ HullProfile hull_profile(const SurfaceMesh& mesh) {
   return p;
 }
 
+double wall_now() {
+  using namespace std::chrono;
+  return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
+
+// Adds the time since the previous lap to a PassTimes field, after waiting for the GL.
+struct Lap {
+  PassTimes* p;
+  double t;
+  explicit Lap(PassTimes* pt) : p(pt), t(pt ? wall_now() : 0) {}
+  void operator()(double PassTimes::*field) {
+    if (!p) return;
+    glFinish();
+    const double n = wall_now();
+    p->*field += n - t;
+    t = n;
+  }
+};
+
 Mat4f translate_rotate(const Vec3& t, const Mat3& R) {
   Mat4f m = Mat4f::Identity();
   m.block<3, 3>(0, 0) = R.cast<float>();
@@ -179,7 +200,13 @@ struct Renderer::Impl {
   Program sky{"sky.vert", "sky.frag"};
   Program lit{"lit.vert", "lit.frag"};
   Program water{"water.vert", "water.frag"};
+  Program water_far{"water.vert", "water.frag", "#define FAR_FIELD\n"};
+  Program water_flat{"water.vert", "water.frag", "#define FAR_FIELD\n#define FLAT_SEA\n"};
   Program line{"line.vert", "line.frag"};
+  Program fxaa{"sky.vert", "fxaa.frag"};
+  // The scene's own single-sample target for the post-process anti-aliasing.
+  GLuint scene_fbo = 0, scene_color = 0, scene_depth = 0;
+  int scene_w = 0, scene_h = 0;
   Mesh sphere, cylinder, hull;
   Mesh near{{3, 3, 1}}, far{{3, 3, 1}};
   Mesh wire{{3}}, nodes{{3}}, sources{{3}};
@@ -188,15 +215,73 @@ struct Renderer::Impl {
   std::shared_ptr<const SurfaceMesh> hull_hold;
   HullProfile profile;
   std::unique_ptr<Hud> hud;
-  // Far-field cache key.
+  // Far-field cache key; the far field's indices from far_flat_first on lie beyond the wave fade.
   std::vector<float> far_key;
+  int far_flat_first = 0;
+  PassTimes* profile_times = nullptr;
 
   Impl() {
     make_sphere(sphere, 32, 16);
     make_cylinder(cylinder, 24);
     glGenVertexArrays(1, &empty_vao);
   }
-  ~Impl() { glDeleteVertexArrays(1, &empty_vao); }
+  ~Impl() {
+    glDeleteVertexArrays(1, &empty_vao);
+    free_scene_target();
+  }
+
+  void free_scene_target() {
+    if (scene_fbo) glDeleteFramebuffers(1, &scene_fbo);
+    if (scene_color) glDeleteTextures(1, &scene_color);
+    if (scene_depth) glDeleteRenderbuffers(1, &scene_depth);
+    scene_fbo = scene_color = scene_depth = 0;
+    scene_w = scene_h = 0;
+  }
+
+  // Binds the scene texture target (w x h), creating it on first use or a size change.
+  void bind_scene_target(int w, int h) {
+    if (w != scene_w || h != scene_h) {
+      free_scene_target();
+      glGenTextures(1, &scene_color);
+      glBindTexture(GL_TEXTURE_2D, scene_color);
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+      glBindTexture(GL_TEXTURE_2D, 0);
+      glGenRenderbuffers(1, &scene_depth);
+      glBindRenderbuffer(GL_RENDERBUFFER, scene_depth);
+      glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, w, h);
+      glGenFramebuffers(1, &scene_fbo);
+      glBindFramebuffer(GL_FRAMEBUFFER, scene_fbo);
+      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, scene_color, 0);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                                scene_depth);
+      if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        throw std::runtime_error("OpenGL: anti-aliasing framebuffer incomplete");
+      scene_w = w;
+      scene_h = h;
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, scene_fbo);
+  }
+
+  // The scene texture filtered into framebuffer fb (viewport w x h).
+  void draw_fxaa(GLuint fb, int w, int h) {
+    glBindFramebuffer(GL_FRAMEBUFFER, fb);
+    glViewport(0, 0, w, h);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_BLEND);
+    fxaa.use();
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, scene_color);
+    fxaa.set("u_scene", 0);
+    fxaa.set("u_texel", Vec2(1.0 / w, 1.0 / h));
+    glBindVertexArray(empty_vao);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(0);
+    glBindTexture(GL_TEXTURE_2D, 0);
+  }
 
   // The first component in the scalar uniforms (a regular wave exactly as it always was), the
   // further ones (the largest kWaveMore) in u_wave_c with w t - phase reduced in double.
@@ -401,10 +486,13 @@ struct Renderer::Impl {
     for (int j = nc; j > 0; --j) nf.loop.push_back(at(0, j));
   }
 
-  // Far field: rings scaled geometrically from the boundary loop out to ~3 km; fine rings (cells
-  // about as long as wide) while the waves still displace the surface, then rings with a quarter
-  // of the points (the surface is flat there, so the T-junctions of the transition leave no gaps)
-  // growing fast: far fewer tiny triangles to rasterize. Rebuilt only when the loop moved.
+  // Far field: rings scaled from the boundary loop out to ~3 km; fine rings while the waves still
+  // displace the surface (spaced geometrically, cells about as long as wide, but never closer
+  // than a tenth of the wavelength: the rings near the loop need not be finer than the waves),
+  // then rings with a quarter of the points (the surface is flat there, so the T-junctions of the
+  // transition leave no gaps) growing fast: far fewer tiny triangles to rasterize. Everything
+  // from the transition on lies beyond the fade (far_flat_first). Rebuilt only when the loop
+  // moved.
   void build_far_field(const std::vector<Vec2>& loop, const Vec2& centre, double fade_end) {
     std::vector<float> key;
     for (const auto& q : loop) {
@@ -438,12 +526,14 @@ struct Renderer::Impl {
     double scale = 1;
     unsigned prev = 0;
     ring(scale, 1);
+    const double min_step = 0.1 * fade_end / 4;  // a tenth of the wavelength (fade_end = 4 lambda)
     while (r0 * scale < 1.05 * fade_end) {
-      scale *= g_fine;
+      scale = std::max(scale * g_fine, scale + min_step / r0);
       ring(scale, 1);
       strip(prev, prev + static_cast<unsigned>(m), static_cast<unsigned>(m));
       prev += static_cast<unsigned>(m);
     }
+    far_flat_first = static_cast<int>(fi.size());
     const size_t step = m % 4 == 0 ? 4 : 1;
     const unsigned mc = static_cast<unsigned>(m / step);
     scale *= 1.25;
@@ -566,7 +656,7 @@ struct Renderer::Impl {
 
   // Water: near field coloured by elevation, far field to the horizon (translucent).
   void draw_water(const FrameSnapshot& s, const View& view, const RenderOptions& o, const Mat4f& vp,
-                  double R) {
+                  double R, Lap& lap) {
     const double lambda = s.waves.k > 0 ? 2 * kPi / s.waves.k : 1.0;
     const Vec2 centre = build_surface(s, o, 4 * lambda);
     const double scale = std::max({s.wave_amplitude, s.waves.amplitude, 0.05 * R});
@@ -581,13 +671,26 @@ struct Renderer::Impl {
     water.set("u_elev_scale", scale);
     water.set("u_alpha", 0.55f);
     near.draw(GL_TRIANGLES);
-    water.set("u_analytic", 1);
-    water.set("u_grid_center", centre);
-    water.set("u_fade_start", 2 * lambda);
-    water.set("u_fade_end", 4 * lambda);
-    water.set("u_alpha", 0.80f);
-    far.draw(GL_TRIANGLES);
+    lap(&PassTimes::water_near);
+    // The far field never reaches the hull: no clipping (so no discard, and the depth test runs
+    // before shading); beyond the fade the flat variant skips the waves.
+    for (Program* p : {&water_far, &water_flat}) {
+      set_common(*p, s, view, false);
+      p->set("u_view_proj", vp);
+      p->set("u_color_by_elevation", 1);
+      p->set("u_elev_scale", scale);
+      p->set("u_analytic", 1);
+      p->set("u_grid_center", centre);
+      p->set("u_fade_start", 2 * lambda);
+      p->set("u_fade_end", 4 * lambda);
+      p->set("u_alpha", 0.80f);
+      if (p == &water_far)
+        far.draw(GL_TRIANGLES, 0, far_flat_first);
+      else
+        far.draw(GL_TRIANGLES, far_flat_first, far.index_count() - far_flat_first);
+    }
     glDisable(GL_POLYGON_OFFSET_FILL);
+    lap(&PassTimes::water_far);
   }
 
   // Source mesh: wireframe, nodes and source points (blended, no depth writes).
@@ -612,6 +715,11 @@ struct Renderer::Impl {
 
   void draw(const FrameSnapshot& s, const View& view, const RenderOptions& o, int w, int h) {
     update_hull(s);
+    GLint target_fb = 0, target_samples = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target_fb);
+    glGetIntegerv(GL_SAMPLES, &target_samples);
+    const bool post_aa = o.fxaa && o.msaa <= 1 && target_samples <= 1;
+    if (post_aa) bind_scene_target(w, h);
     glViewport(0, 0, w, h);
     glDisable(GL_CULL_FACE);
     glDisable(GL_BLEND);
@@ -619,25 +727,35 @@ struct Renderer::Impl {
     glDepthMask(GL_TRUE);
     glClearColor(0, 0, 0, 1);
     glClearDepth(1.0);
+    Lap lap(profile_times);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    lap(&PassTimes::clear);
     const Mat4f vp = view.view_proj();
     const double R = s.hull_radius > 0 ? s.hull_radius : 0.25;
     draw_background(s, view, vp);
+    lap(&PassTimes::sky);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);
     draw_pendulum_and_markers(s, view, vp, R);
     draw_hull(s, view, o);
-    draw_water(s, view, o, vp, R);
+    lap(&PassTimes::bodies);
+    draw_water(s, view, o, vp, R, lap);
     if (o.wireframe) draw_source_mesh(s, view, vp, h);
+    lap(&PassTimes::wireframe);
     glDisable(GL_BLEND);
     if (o.hull_style == "transparent") {
       set_common(lit, s, view, false);
       hull_pass(s, 2, 0.38f);
     }
+    lap(&PassTimes::bodies);
+    if (post_aa) draw_fxaa(static_cast<GLuint>(target_fb), w, h);
+    lap(&PassTimes::aa);
     if (o.hud) {
       if (!hud) hud = std::make_unique<Hud>();
       hud->draw(s, w, h);
     }
+    lap(&PassTimes::hud);
+    if (profile_times) ++profile_times->frames;
   }
 };
 
@@ -650,6 +768,10 @@ void Renderer::draw(const FrameSnapshot& s, const RenderOptions& o, int w, int h
 
 void Renderer::draw(const FrameSnapshot& s, const View& v, const RenderOptions& o, int w, int h) {
   impl_->draw(s, v, o, w, h);
+}
+
+void Renderer::set_profile(PassTimes* p) {
+  impl_->profile_times = p;
 }
 
 OffscreenTarget::OffscreenTarget(int width, int height, int samples)
@@ -695,6 +817,10 @@ void OffscreenTarget::bind() {
   glViewport(0, 0, w_, h_);
 }
 
+void OffscreenTarget::resolve() {
+  resolve_to(fbo_);
+}
+
 void OffscreenTarget::resolve_to(unsigned framebuffer, int x, int y) {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_ms_);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
@@ -704,6 +830,10 @@ void OffscreenTarget::resolve_to(unsigned framebuffer, int x, int y) {
 
 void OffscreenTarget::read(Image& out) {
   resolve_to(fbo_);
+  read_resolved(out);
+}
+
+void OffscreenTarget::read_resolved(Image& out) {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
   if (out.width != w_ || out.height != h_) out = Image(w_, h_);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -725,7 +855,13 @@ struct FrameRenderer::Impl {
   OsMesaContext ctx;
   Renderer renderer;
   std::unique_ptr<OffscreenTarget> target;
+  PassTimes* profile = nullptr;
 };
+
+void FrameRenderer::set_profile(PassTimes* p) {
+  impl_->profile = p;
+  impl_->renderer.set_profile(p);
+}
 
 FrameRenderer::FrameRenderer() : impl_(std::make_unique<Impl>()) {}
 FrameRenderer::~FrameRenderer() = default;
@@ -741,7 +877,11 @@ void FrameRenderer::render(const FrameSnapshot& s, const RenderOptions& o, Image
     t = std::make_unique<OffscreenTarget>(o.width, o.height, o.msaa);
   t->bind();
   impl_->renderer.draw(s, o, o.width, o.height);
-  t->read(out);
+  Lap lap(impl_->profile);
+  t->resolve();
+  lap(&PassTimes::resolve);
+  t->read_resolved(out);
+  lap(&PassTimes::readback);
 }
 
 Image FrameRenderer::render(const FrameSnapshot& s, const RenderOptions& o) {

@@ -4,7 +4,9 @@
 //
 // Draw order (chosen for correct blending without sorting): sky -> pendulum and markers (opaque)
 // -> hull (opaque/cut-away, or its wetted part when transparent) -> water near field and far field
-// (translucent) -> source-mesh wireframe and points -> dry hull part (transparent style) -> HUD.
+// (translucent) -> source-mesh wireframe and points -> dry hull part (transparent style) ->
+// post-process anti-aliasing (fxaa: the scene was drawn into the renderer's own texture, now
+// filtered into the bound framebuffer) -> HUD.
 #pragma once
 
 #include <memory>
@@ -19,7 +21,8 @@ namespace bs::render {
 
 struct RenderOptions {
   int width = 1280, height = 720;
-  int msaa = 4;
+  int msaa = 1;      // multisample count of the target (OffscreenTarget); > 1 turns fxaa off
+  bool fxaa = true;  // post-process anti-aliasing of the scene (not the HUD) when msaa == 1
   bool hud = true;
   std::string hull_style = "cutaway";  // cutaway | transparent | opaque
   bool wireframe = true;
@@ -33,6 +36,15 @@ struct RenderOptions {
 
 class Hud;
 
+// Wall seconds spent in each pass, accumulated over frames while profiling is on (the renderer
+// then waits for the GL after every pass: profiling slows frames down, it is for bench_render).
+struct PassTimes {
+  double clear = 0, sky = 0, bodies = 0, water_near = 0, water_far = 0, wireframe = 0, aa = 0,
+         hud = 0;
+  double resolve = 0, readback = 0;
+  long frames = 0;
+};
+
 class Renderer {
  public:
   Renderer();  // needs a current context with GL loaded (load_gl)
@@ -43,6 +55,8 @@ class Renderer {
   // Draw the scene and (when o.hud) the overlay into the bound framebuffer, viewport w x h.
   void draw(const FrameSnapshot& s, const RenderOptions& o, int w, int h);
   void draw(const FrameSnapshot& s, const View& v, const RenderOptions& o, int w, int h);
+  // nullptr = no profiling (default).
+  void set_profile(PassTimes* p);
 
  private:
   struct Impl;
@@ -58,8 +72,10 @@ class OffscreenTarget {
   ~OffscreenTarget();
   OffscreenTarget(const OffscreenTarget&) = delete;
   OffscreenTarget& operator=(const OffscreenTarget&) = delete;
-  void bind();            // draw into it
-  void read(Image& out);  // resolve, read back, flip rows to top-down
+  void bind();                     // draw into it
+  void read(Image& out);           // resolve, read back, flip rows to top-down
+  void resolve();                  // into the single-sample target
+  void read_resolved(Image& out);  // read back (after resolve), flip rows to top-down
   // Resolve into another framebuffer (0: the window's), its lower-left corner at (x, y) there.
   void resolve_to(unsigned framebuffer, int x = 0, int y = 0);
   int width() const { return w_; }
@@ -81,6 +97,8 @@ class FrameRenderer {
   void render(const FrameSnapshot& s, const RenderOptions& o, Image& out);
   Image render(const FrameSnapshot& s, const RenderOptions& o);
   std::string context_description() const;
+  // Per-pass wall times accumulate into *p (nullptr: off); see PassTimes.
+  void set_profile(PassTimes* p);
 
  private:
   struct Impl;

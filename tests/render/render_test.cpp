@@ -278,15 +278,20 @@ TEST(Render, NoStateLeaksBetweenFrames) {
   EXPECT_EQ(again.rgba, first.rgba);
 }
 
-TEST(Render, MultisamplingSmoothsEdges) {
+TEST(Render, MultisamplingAndPostProcessSmoothEdges) {
   FrameSnapshot s = empty_scene();
   add_pendulum(s, Vec3(0, 0, 0.8), Vec3(0, 0, 0.3));
   s.pendulum_mass = 50;
   auto o = orbit(-90, 10, 1.5, Vec3(0, 0, 0.3));
   o.msaa = 1;
+  o.fxaa = false;
   const Image hard = renderer().render(s, o);
+  o.fxaa = true;
+  const Image post = renderer().render(s, o);
   o.msaa = 4;
   const Image soft = renderer().render(s, o);
+  o.fxaa = false;
+  EXPECT_EQ(renderer().render(s, o).rgba, soft.rgba);  // with msaa > 1, fxaa does nothing
   auto colours = [](const Image& img) {
     std::set<std::uint32_t> c;
     for (int y = 0; y < img.height; ++y)
@@ -297,6 +302,13 @@ TEST(Render, MultisamplingSmoothsEdges) {
     return c.size();
   };
   EXPECT_GT(colours(soft), colours(hard) + 20);
+  EXPECT_GT(colours(post), colours(hard) + 20);
+  // The post-process filter only touches edges: away from the pendulum the pixels are unchanged.
+  long same = 0, total = 0;
+  for (int y = 0; y < hard.height; ++y)
+    for (int x = 0; x < 40; ++x, ++total)
+      same += std::memcmp(hard.pixel(x, y), post.pixel(x, y), 4) == 0;
+  EXPECT_GT(same, total * 9 / 10);
 }
 
 TEST(Camera, PresetsAndErrors) {
