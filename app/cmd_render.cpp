@@ -5,6 +5,8 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <optional>
+#include <utility>
 
 #include "capture/render_job.hpp"
 #include "capture/run_record.hpp"
@@ -30,7 +32,12 @@ const char* kDescription =
     "does not write again (PNGs of other frames, a video of another name).\n"
     "RUN_DIR is checked against its run.manifest (every file present, sizes and CRC-32s) and\n"
     "frames.bsrec record by record; a recorded run's physics is fixed, so only render.* keys\n"
-    "may be changed with --set.\n";
+    "may be changed with --set.\n"
+    "A long render can be split into frame ranges rendered by separate processes or nodes:\n"
+    "  buoyscope render S.toml --frames 0:900 --out part0 &\n"
+    "  buoyscope render S.toml --frames 900:1800 --out part1\n"
+    "  buoyscope join video.mp4 part0/video.mp4 part1/video.mp4\n"
+    "Every frame is the one the single render shows (each part simulates from t = 0).\n";
 
 // A recorded run: its manifest lists frames.bsrec and every file matches (a folder a rerun left
 // half way, or a flipped bit, is refused); render.* keys only.
@@ -50,6 +57,26 @@ void check_replay(const std::string& dir, const std::vector<std::string>& sets) 
               << "); rendering the frames recorded up to the stop\n";
 }
 
+// --frames A:B: whole numbers 0 <= A < B.
+std::pair<long, long> frame_range(const std::string& text) {
+  const auto bad = [&] {
+    return InputError("--frames " + text +
+                      ": expected A:B with whole numbers 0 <= A < B (frames k = A ... B-1, each "
+                      "at t = k / fps)");
+  };
+  const size_t colon = text.find(':');
+  if (colon == std::string::npos) throw bad();
+  auto number = [&](const std::string& part) {
+    if (part.empty() || part.size() > 12 ||
+        part.find_first_not_of("0123456789") != std::string::npos)
+      throw bad();
+    return std::stol(part);
+  };
+  const long a = number(text.substr(0, colon)), b = number(text.substr(colon + 1));
+  if (b <= a) throw bad();
+  return {a, b};
+}
+
 int run(Args& args) {
   auto sets = args.values("--set");
   auto out = args.value("--out");
@@ -62,12 +89,16 @@ int run(Args& args) {
   auto camera = args.value("--camera");
   auto start = args.number("--start", 0, 1e6);
   auto duration = args.number("--duration", 0, 1e6);
+  auto frames = args.value("--frames");
   const bool hud = args.flag("--hud"), no_hud = args.flag("--no-hud");
   const ProgressMode pmode = progress_mode(args);
   std::string input = args.positional("SCENARIO or RUN_DIR");
   args.finish();
   if (video && no_video) throw InputError("--video and --no-video exclude each other");
   if (hud && no_hud) throw InputError("--hud and --no-hud exclude each other");
+  if (frames && (start || duration))
+    throw InputError("--frames and --start/--duration exclude each other");
+  const std::pair<long, long> range = frames ? frame_range(*frames) : std::pair{-1L, -1L};
 
   const bool replay = std::filesystem::is_directory(input);
   const std::string scenario = replay ? input + "/scenario.resolved.toml" : input;
@@ -125,7 +156,17 @@ int run(Args& args) {
   }
   job.first_frame = static_cast<long>(std::ceil(t_start * job.fps - 1e-9));
   long last = static_cast<long>(std::floor(t_end * job.fps + 1e-9));
+  if (frames) last = static_cast<long>(std::floor(model->duration * job.fps + 1e-9));
   if (reader) last = std::min(last, (reader->frames() - 1) / stride);
+  if (frames) {
+    if (range.second - 1 > last)
+      throw InputError("--frames " + *frames + ": frame " + std::to_string(range.second - 1) +
+                       " (t = " + short_number(static_cast<double>(range.second - 1) / job.fps) +
+                       " s) lies after the last frame of the run, " + std::to_string(last) +
+                       " (t = " + short_number(static_cast<double>(last) / job.fps) + " s)");
+    job.first_frame = range.first;
+    last = range.second - 1;
+  }
   job.frame_count = std::max(0L, last - job.first_frame + 1);
   if (job.frame_count == 0) throw InputError(input + ": no frame falls into the rendered span");
 
@@ -199,6 +240,10 @@ Register reg(
       {"--start", "T", "first frame time in seconds (render.start)"},
       {"--duration", "T",
        "rendered span in seconds; default up to solver.duration (render.duration)"},
+      {"--frames", "A:B",
+       "render only frames k = A ... B-1 (t = k / fps), instead of --start/--duration: one part "
+       "of a render split over processes or nodes, each into its own --out folder; `buoyscope "
+       "join` puts the parts' videos together losslessly"},
       {"--hud", "", "overlay with time, wave, clutch torque and power (render.hud = true)"},
       {"--no-hud", "", "no overlay (render.hud = false)"},
       progress_option()},

@@ -10,6 +10,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdio>
@@ -172,6 +173,48 @@ TEST(RenderCli, BadInputExitsTwoWithMessage) {
   r = run("render " + d);  // a folder without a recorded run
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.out.find("scenario.resolved.toml"), std::string::npos) << r.out;
+}
+
+// A render split into frame ranges (separate processes) and joined equals the single render
+// frame for frame: lossless H.264 (crf 0), so the decoded frames (framemd5: time stamp, size and
+// MD5 of every frame) are the rendered pictures themselves.
+TEST(RenderCli, FrameRangesJoinedEqualTheSingleRender) {
+  const std::string d = tmpdir("join");
+  const std::string common = kSmall + "--set render.video_crf=0 --progress none ";
+  ASSERT_EQ(run("render " + kDefault + common + "--frames 0:12 --out " + d + "/all").code, 0);
+  ASSERT_EQ(run("render " + kDefault + common + "--frames 0:5 --out " + d + "/p0").code, 0);
+  auto r = run("render " + kDefault + common + "--frames 5:12 --out " + d + "/p1");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(probe(d + "/p1/video.mp4"), "160,90,10/1,7\n");
+  r = run("join " + d + "/joined.mp4 " + d + "/p0/video.mp4 " + d + "/p1/video.mp4");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("12 frames"), std::string::npos) << r.out;
+  auto frames = [](const std::string& f) {
+    return sh("ffmpeg -v error -i '" + f + "' -f framemd5 - | grep -v '^#'");
+  };
+  const std::string single = frames(d + "/all/video.mp4");
+  EXPECT_EQ(std::count(single.begin(), single.end(), '\n'), 12);
+  EXPECT_EQ(frames(d + "/joined.mp4"), single);
+  // Parts of renders with other settings, bad ranges: exit 2, nothing written.
+  ASSERT_EQ(run("render " + kDefault + kSmall + "--frames 5:12 --out " + d + "/q1").code, 0);
+  r = run("join " + d + "/bad.mp4 " + d + "/p0/video.mp4 " + d + "/q1/video.mp4");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("q1/video.mp4: the H.264 header"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(d + "/bad.mp4"));
+  EXPECT_FALSE(fs::exists(d + "/bad.mp4.tmp"));
+  r = run("join " + d + "/bad.mp4 " + d + "/p0/render.resolved.toml");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("render.resolved.toml"), std::string::npos) << r.out;
+  for (const char* bad : {"5:5", "7:3", "x:4", "4"}) {
+    r = run("render " + kDefault + kSmall + "--frames " + bad + " --out " + d + "/bad");
+    EXPECT_EQ(r.code, 2) << bad;
+    EXPECT_NE(r.out.find("0 <= A < B"), std::string::npos) << r.out;
+  }
+  r = run("render " + kDefault + kSmall + "--frames 0:100000 --out " + d + "/bad");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("after the last frame"), std::string::npos) << r.out;
+  r = run("render " + kDefault + kSmall + "--frames 0:4 --start 1 --out " + d + "/bad");
+  EXPECT_EQ(r.code, 2);
 }
 
 TEST(GoldenCli, CheckFailsOnWrongBaselineAndWritesImages) {
