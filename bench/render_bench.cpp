@@ -68,12 +68,18 @@ int main(int argc, char** argv) {
     for (int k = 0; k < n; ++k) fr.render(snaps[static_cast<size_t>(k)], o, img);
     fr.set_profile(nullptr);
     const double f = 1000.0 / static_cast<double>(pt.frames);
-    std::printf(
-        "profile %dx%d (ms/frame): clear %.1f, sky %.1f, hull+pendulum %.1f, water near %.1f, "
-        "water far %.1f, wireframe+points %.1f, post-AA %.1f, hud %.1f, resolve %.1f, "
-        "readback %.1f\n",
-        w, h, pt.clear * f, pt.sky * f, pt.bodies * f, pt.water_near * f, pt.water_far * f,
-        pt.wireframe * f, pt.aa * f, pt.hud * f, pt.resolve * f, pt.readback * f);
+    const render::PassTime* t[] = {&pt.clear,     &pt.sky,       &pt.bodies, &pt.water_near,
+                                   &pt.water_far, &pt.wireframe, &pt.aa,     &pt.hud,
+                                   &pt.resolve,   &pt.readback};
+    for (const bool wall : {true, false}) {
+      double v[10];
+      for (int i = 0; i < 10; ++i) v[i] = f * (wall ? t[i]->wall : t[i]->cpu);
+      std::printf(
+          "profile %dx%d (ms/frame %s): clear %.1f, sky %.1f, hull+pendulum %.1f, water near "
+          "%.1f, water far %.1f, wireframe+points %.1f, post-AA %.1f, hud %.1f, resolve %.1f, "
+          "readback %.1f\n",
+          w, h, wall ? "wall" : "CPU", v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8], v[9]);
+    }
   }
   o.width = 1280;
   o.height = 720;

@@ -21,11 +21,11 @@ void main() {
   float lo = min(lm, min(min(nw, ne), min(sw, se)));
   float hi = max(lm, max(max(nw, ne), max(sw, se)));
   vec2 dir = vec2(-((nw + ne) - (sw + se)), (nw + sw) - (ne + se));
-  float reduce = max(0.03125 * (nw + ne + sw + se), 1.0 / 128.0);
-  float scale = 1.0 / (min(abs(dir.x), abs(dir.y)) + reduce);
-  dir = clamp(dir * scale, vec2(-4.0), vec2(4.0)) * u_texel;
-  vec3 a = 0.5 * (textureLod(u_scene, uv - dir * (1.0 / 6.0), 0.0).rgb +
-                  textureLod(u_scene, uv + dir * (1.0 / 6.0), 0.0).rgb);
+  // The neighbour pair along the edge (one of the four directions through the pixel).
+  vec2 ad = abs(dir);
+  ivec2 along = ivec2(ad.x > 0.4142 * ad.y ? sign(dir.x) : 0.0, ad.y > 0.4142 * ad.x ? sign(dir.y) : 0.0);
+  vec3 a = 0.5 * m.rgb + 0.25 * (texelFetch(u_scene, ip + along, 0).rgb +
+                                 texelFetch(u_scene, ip - along, 0).rgb);
   // Flat regions (small local contrast) keep their pixel.
   float edge = step(max(0.05, 0.12 * hi), hi - lo);
   frag = vec4(mix(m.rgb, a, edge), m.a);

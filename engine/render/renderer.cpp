@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <map>
 #include <stdexcept>
 
@@ -173,17 +174,30 @@ double wall_now() {
   return duration<double>(steady_clock::now().time_since_epoch()).count();
 }
 
+double cpu_now() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 // Adds the time since the previous lap to a PassTimes field, after waiting for the GL.
 struct Lap {
   PassTimes* p;
-  double t;
-  explicit Lap(PassTimes* pt) : p(pt), t(pt ? wall_now() : 0) {}
-  void operator()(double PassTimes::*field) {
+  double t = 0, c = 0;
+  explicit Lap(PassTimes* pt) : p(pt) {
+    if (p) {
+      t = wall_now();
+      c = cpu_now();
+    }
+  }
+  void operator()(PassTime PassTimes::*field) {
     if (!p) return;
     glFinish();
-    const double n = wall_now();
-    p->*field += n - t;
+    const double n = wall_now(), nc = cpu_now();
+    (p->*field).wall += n - t;
+    (p->*field).cpu += nc - c;
     t = n;
+    c = nc;
   }
 };
 

@@ -36,12 +36,15 @@ struct RenderOptions {
 
 class Hud;
 
-// Wall seconds spent in each pass, accumulated over frames while profiling is on (the renderer
-// then waits for the GL after every pass: profiling slows frames down, it is for bench_render).
+// Seconds spent in each pass, accumulated over frames while profiling is on (the renderer then
+// waits for the GL after every pass: profiling slows frames down, it is for bench_render). Each
+// pass has its wall time and the process CPU time (all threads, llvmpipe's included: less
+// sensitive to other load on the machine).
+struct PassTime {
+  double wall = 0, cpu = 0;
+};
 struct PassTimes {
-  double clear = 0, sky = 0, bodies = 0, water_near = 0, water_far = 0, wireframe = 0, aa = 0,
-         hud = 0;
-  double resolve = 0, readback = 0;
+  PassTime clear, sky, bodies, water_near, water_far, wireframe, aa, hud, resolve, readback;
   long frames = 0;
 };
 
