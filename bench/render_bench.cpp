@@ -5,7 +5,9 @@
 // usage: bench_render [frames (default 40)] [preset (default veryfast)] [msaa (default 4)]
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
@@ -79,6 +81,62 @@ int main(int argc, char** argv) {
           "%.1f, water far %.1f, wireframe+points %.1f, post-AA %.1f, hud %.1f, resolve %.1f, "
           "readback %.1f\n",
           w, h, wall ? "wall" : "CPU", v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8], v[9]);
+    }
+  }
+  // Anti-aliasing: cost and error against a 16-sample reference (2560x1440 with 4x MSAA, 2x2 box
+  // downsampled), HUD off, mean absolute difference in 8-bit levels over RGB and the share of
+  // pixels off by more than 8 levels; with the wireframe (whose one-pixel lines are half as wide
+  // in the reference) and without (polygon edges only).
+  for (const bool wire : {true, false}) {
+    render::RenderOptions q = o;
+    q.hud = false;
+    q.wireframe = wire;
+    q.width = 2560;
+    q.height = 1440;
+    q.msaa = 4;
+    const render::Image big = fr.render(snaps[0], q);
+    q.width = 1280;
+    q.height = 720;
+    render::Image ref(1280, 720);
+    for (int y = 0; y < 720; ++y)
+      for (int x = 0; x < 1280; ++x)
+        for (int c = 0; c < 4; ++c) {
+          int sum = 0;
+          for (int dy = 0; dy < 2; ++dy)
+            for (int dx = 0; dx < 2; ++dx) sum += big.pixel(2 * x + dx, 2 * y + dy)[c];
+          ref.pixel(x, y)[c] = static_cast<std::uint8_t>((sum + 2) / 4);
+        }
+    struct Mode {
+      const char* name;
+      int msaa;
+      bool fxaa;
+    };
+    for (const Mode m : {Mode{"none", 1, false}, Mode{"fxaa", 1, true}, Mode{"msaa 2", 2, false},
+                         Mode{"msaa 4", 4, false}}) {
+      q.msaa = m.msaa;
+      q.fxaa = m.fxaa;
+      fr.render(snaps[0], q, img);
+      const int reps = 4;
+      const double t0 = now(), c0 = cpu();
+      for (int k = 0; k < reps; ++k) fr.render(snaps[0], q, img);
+      const double ms = 1000 * (now() - t0) / reps, cms = 1000 * (cpu() - c0) / reps;
+      double err = 0;
+      long off = 0;
+      for (size_t i = 0; i < img.rgba.size(); i += 4) {
+        int worst = 0;
+        for (size_t c = 0; c < 3; ++c) {
+          const int d = std::abs(int(img.rgba[i + c]) - int(ref.rgba[i + c]));
+          err += d;
+          worst = std::max(worst, d);
+        }
+        off += worst > 8;
+      }
+      const double px = static_cast<double>(img.rgba.size() / 4);
+      std::printf(
+          "anti-aliasing 1280x720 %-6s %s: %.1f ms/frame wall, %.1f ms CPU; error vs 16 "
+          "samples %.2f levels, %.2f %% of pixels off by > 8\n",
+          m.name, wire ? "(wireframe on) " : "(wireframe off)", ms, cms, err / (3 * px),
+          100.0 * static_cast<double>(off) / px);
     }
   }
   o.width = 1280;

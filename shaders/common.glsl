@@ -53,9 +53,10 @@ vec2 wave_grad_more(vec2 p, vec2 dx, vec2 dy) {
   return g;
 }
 
-bool inside_hull(vec3 p) {
+// Body-frame position: affine in p, so a vertex shader can pass it on as a varying (exact).
+vec3 hull_body(vec3 p) { return u_hull_rot_t * (p - u_hull_pos); }
+bool inside_hull_body(vec3 b) {
   if (u_hull_clip == 0) return false;
-  vec3 b = u_hull_rot_t * (p - u_hull_pos);
   if (b.z <= u_hull_zmin || b.z >= u_hull_zmax) return false;
   float s = (b.z - u_hull_zmin) / (u_hull_zmax - u_hull_zmin) * float(kProfile - 1);
   int i = int(floor(s));
@@ -63,15 +64,12 @@ bool inside_hull(vec3 p) {
   float r = mix(u_hull_profile[i], u_hull_profile[j], s - float(i));
   return length(b.xy) < r * 0.995;
 }
+bool inside_hull(vec3 p) { return inside_hull_body(hull_body(p)); }
 
 // Kept cheap for llvmpipe: sqrt and products instead of pow where the exponent allows.
 vec3 sky_color(vec3 dir) {
-  vec3 c;
-  if (dir.z >= 0.0) {
-    c = mix(kHorizon, kZenith, sqrt(dir.z));
-  } else {
-    c = mix(kHorizon, kDeep, sqrt(sqrt(-dir.z)));
-  }
+  float r = sqrt(abs(dir.z));
+  vec3 c = dir.z >= 0.0 ? mix(kHorizon, kZenith, r) : mix(kHorizon, kDeep, sqrt(r));
   float s = max(dot(dir, u_sun_dir), 0.0);
   float s4 = (s * s) * (s * s);
   c += kSun * (0.9 * smoothstep(0.9990, 0.9997, s) + 0.05 * s4 * s4 * s4);

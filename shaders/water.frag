@@ -11,6 +11,8 @@ in vec3 v_world;
 in vec3 v_normal;
 in float v_elev;
 in float v_amp;
+in vec3 v_body;
+in float v_phase;
 out vec4 frag;
 
 vec3 ramp(float s) {  // s in [-1, 1]: trough deep blue -> mid teal -> crest pale cyan
@@ -22,7 +24,7 @@ vec3 ramp(float s) {  // s in [-1, 1]: trough deep blue -> mid teal -> crest pal
 
 void main() {
 #if !defined(FAR_FIELD)
-  if (inside_hull(v_world)) discard;
+  if (inside_hull_body(v_body)) discard;
 #endif
   vec3 n;
 #if defined(FLAT_SEA)
@@ -30,10 +32,12 @@ void main() {
 #else
   if (u_analytic == 1) {
     // Per-fragment normal of the incident wave, faded where a pixel spans a large phase range.
-    float aa = clamp(1.0 - fwidth(wave_phase(v_world.xy)) / 2.0, 0.0, 1.0);
-    vec2 dx = dFdx(v_world.xy), dy = dFdy(v_world.xy);
-    vec3 nv = vec3(-wave_grad(v_world.xy) * v_amp * aa, 1.0);
-    if (u_wave_n > 0) nv.xy -= wave_grad_more(v_world.xy, dx, dy) * v_amp;
+    float aa = clamp(1.0 - fwidth(v_phase) / 2.0, 0.0, 1.0);
+    vec3 nv = vec3(u_wave_amp * u_wave_k * sin(v_phase) * u_wave_dir * v_amp * aa, 1.0);
+    if (u_wave_n > 0) {
+      vec2 dx = dFdx(v_world.xy), dy = dFdy(v_world.xy);
+      nv.xy -= wave_grad_more(v_world.xy, dx, dy) * v_amp;
+    }
     n = normalize(nv);
   } else {
     n = normalize(v_normal);

@@ -13,6 +13,8 @@ out vec3 v_world;
 out vec3 v_normal;
 out float v_elev;
 out float v_amp;  // remaining fraction of the wave (far field)
+out vec3 v_body;  // body-frame position (hull clipping of the near field)
+out float v_phase;  // phase of the first wave component (affine in position: exact)
 void main() {
   vec3 p = a_pos;
   vec3 n = a_normal;
@@ -32,6 +34,10 @@ void main() {
   }
 #endif
   v_world = p;
+#if !defined(FAR_FIELD)
+  v_body = hull_body(p);
+#endif
+  v_phase = wave_phase(p.xy);
   v_normal = n;
   v_elev = e;
   gl_Position = u_view_proj * vec4(p, 1.0);

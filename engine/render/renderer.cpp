@@ -280,13 +280,16 @@ struct Renderer::Impl {
     glBindFramebuffer(GL_FRAMEBUFFER, scene_fbo);
   }
 
-  // The scene texture filtered into framebuffer fb (viewport w x h).
-  void draw_fxaa(GLuint fb, int w, int h) {
+  // The scene texture filtered into framebuffer fb (viewport w x h), the sky put under it in the
+  // same pass (see draw_background).
+  void draw_fxaa(const FrameSnapshot& s, const View& view, const Mat4f& vp, GLuint fb, int w,
+                 int h) {
     glBindFramebuffer(GL_FRAMEBUFFER, fb);
     glViewport(0, 0, w, h);
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_BLEND);
-    fxaa.use();
+    set_common(fxaa, s, view, false);
+    fxaa.set("u_inv_view_proj", Mat4f(vp.inverse()));
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, scene_color);
     fxaa.set("u_scene", 0);
@@ -589,14 +592,19 @@ struct Renderer::Impl {
     return nf.centre;
   }
 
-  // Sky and deep-sea background (one full-screen triangle, no depth).
+  // Sky and deep-sea background (one full-screen triangle, no depth), put under what was drawn:
+  // the scene's alpha is its coverage (clear 0, "over" blending accumulates it), so adding the
+  // sky weighted by 1 - alpha gives the same picture as drawing the sky first.
   void draw_background(const FrameSnapshot& s, const View& view, const Mat4f& vp) {
     glDisable(GL_DEPTH_TEST);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE_MINUS_DST_ALPHA, GL_ONE);
     set_common(sky, s, view, false);
     sky.set("u_inv_view_proj", Mat4f(vp.inverse()));
     glBindVertexArray(empty_vao);
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glBindVertexArray(0);
+    glDisable(GL_BLEND);
   }
 
   // Pendulum (shaft, hub, arm, bob) and tracer markers.
@@ -632,7 +640,7 @@ struct Renderer::Impl {
     const Mat4f model = translate_rotate(s.position, s.orientation.toRotationMatrix());
     if (alpha < 1) {
       glEnable(GL_BLEND);
-      glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+      glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
       glDepthMask(GL_FALSE);
       glEnable(GL_CULL_FACE);
       glCullFace(GL_FRONT);
@@ -675,7 +683,7 @@ struct Renderer::Impl {
     const Vec2 centre = build_surface(s, o, 4 * lambda);
     const double scale = std::max({s.wave_amplitude, s.waves.amplitude, 0.05 * R});
     glEnable(GL_BLEND);
-    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(1.0f, 1.0f);
     set_common(water, s, view, true);
@@ -708,11 +716,17 @@ struct Renderer::Impl {
   }
 
   // Source mesh: wireframe, nodes and source points (blended, no depth writes).
-  void draw_source_mesh(const FrameSnapshot& s, const View& view, const Mat4f& vp, int h) {
+  // Single-sampled (smooth): point edges drawn with their coverage. (Lines with theirs,
+  // GL_LINE_SMOOTH, cost llvmpipe three times the plain lines: measured, not used.)
+  void draw_source_mesh(const FrameSnapshot& s, const View& view, const Mat4f& vp, int h,
+                        bool smooth) {
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     glDepthMask(GL_FALSE);
     set_common(line, s, view, true);
     line.set("u_view_proj", vp);
     line.set("u_round", 0);
+    line.set("u_smooth", smooth ? 1 : 0);
     line.set("u_color", 0.85f, 0.93f, 1.0f, 0.20f);
     wire.draw(GL_LINES);
     glEnable(GL_PROGRAM_POINT_SIZE);
@@ -739,22 +753,21 @@ struct Renderer::Impl {
     glDisable(GL_BLEND);
     glDisable(GL_SCISSOR_TEST);
     glDepthMask(GL_TRUE);
-    glClearColor(0, 0, 0, 1);
+    glClearColor(0, 0, 0, 0);
     glClearDepth(1.0);
     Lap lap(profile_times);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
     lap(&PassTimes::clear);
     const Mat4f vp = view.view_proj();
     const double R = s.hull_radius > 0 ? s.hull_radius : 0.25;
-    draw_background(s, view, vp);
-    lap(&PassTimes::sky);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);
     draw_pendulum_and_markers(s, view, vp, R);
     draw_hull(s, view, o);
     lap(&PassTimes::bodies);
     draw_water(s, view, o, vp, R, lap);
-    if (o.wireframe) draw_source_mesh(s, view, vp, h);
+    if (o.wireframe && !post_aa)
+      draw_source_mesh(s, view, vp, h, target_samples <= 1 && o.msaa <= 1);
     lap(&PassTimes::wireframe);
     glDisable(GL_BLEND);
     if (o.hull_style == "transparent") {
@@ -762,8 +775,25 @@ struct Renderer::Impl {
       hull_pass(s, 2, 0.38f);
     }
     lap(&PassTimes::bodies);
-    if (post_aa) draw_fxaa(static_cast<GLuint>(target_fb), w, h);
-    lap(&PassTimes::aa);
+    if (post_aa) {
+      draw_fxaa(s, view, vp, static_cast<GLuint>(target_fb), w, h);
+      lap(&PassTimes::aa);
+      if (o.wireframe) {  // over the filtered picture (it would blur the lines), scene depth
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, scene_fbo);
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(target_fb));
+        glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+        glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target_fb));
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_LEQUAL);
+        draw_source_mesh(s, view, vp, h, true);
+        glDisable(GL_BLEND);
+        glDisable(GL_DEPTH_TEST);
+        lap(&PassTimes::wireframe);
+      }
+    } else {
+      draw_background(s, view, vp);
+      lap(&PassTimes::sky);
+    }
     if (o.hud) {
       if (!hud) hud = std::make_unique<Hud>();
       hud->draw(s, w, h);

@@ -2,11 +2,14 @@
 // currently bound framebuffer. Context creation is elsewhere (gl_context.hpp), so the explorer's
 // GLFW window and the headless OSMesa path share this code.
 //
-// Draw order (chosen for correct blending without sorting): sky -> pendulum and markers (opaque)
-// -> hull (opaque/cut-away, or its wetted part when transparent) -> water near field and far field
-// (translucent) -> source-mesh wireframe and points -> dry hull part (transparent style) ->
-// post-process anti-aliasing (fxaa: the scene was drawn into the renderer's own texture, now
-// filtered into the bound framebuffer) -> HUD.
+// Draw order (chosen for correct blending without sorting): pendulum and markers (opaque) -> hull
+// (opaque/cut-away, or its wetted part when transparent) -> water near field and far field
+// (translucent) -> source-mesh wireframe and points -> dry hull part (transparent style) -> sky
+// put under all of it (the alpha channel holds the coverage; with fxaa in the same full-screen
+// pass as the post-process anti-aliasing: the scene was drawn into the renderer's own texture,
+// now filtered into the bound framebuffer; the wireframe and points come after the filter, which
+// would blur them, depth-tested against the scene's depth) -> HUD. Single-sampled, lines and
+// point edges are drawn with their coverage (smooth).
 #pragma once
 
 #include <memory>

@@ -303,12 +303,17 @@ TEST(Render, MultisamplingAndPostProcessSmoothEdges) {
   };
   EXPECT_GT(colours(soft), colours(hard) + 20);
   EXPECT_GT(colours(post), colours(hard) + 20);
-  // The post-process filter only touches edges: away from the pendulum the pixels are unchanged.
+  // The post-process filter only touches edges: away from the pendulum the pixels stay within
+  // rounding (the sky is put under the scene in the filter's pass) of the unfiltered ones.
   long same = 0, total = 0;
   for (int y = 0; y < hard.height; ++y)
-    for (int x = 0; x < 40; ++x, ++total)
-      same += std::memcmp(hard.pixel(x, y), post.pixel(x, y), 4) == 0;
-  EXPECT_GT(same, total * 9 / 10);
+    for (int x = 0; x < 40; ++x, ++total) {
+      int d = 0;
+      for (int c = 0; c < 4; ++c)
+        d = std::max(d, std::abs(hard.pixel(x, y)[c] - post.pixel(x, y)[c]));
+      same += d <= 1;
+    }
+  EXPECT_GT(same, total * 99 / 100);
 }
 
 TEST(Camera, PresetsAndErrors) {
