@@ -381,6 +381,7 @@ void draw_runs(Explorer& e, int fw, int fh) {
     ro.height = fh;
     ro.camera = e.cam;
     if (e.panel_visible) ro.hud = false;
+    if (e.dragging || e.panning) ro.msaa = 1;  // interactive frame rate first (see draw)
     auto& target = e.run_views[i];
     if (!target || target->width() != w || target->height() != fh ||
         target->requested_samples() != ro.msaa)
@@ -417,6 +418,9 @@ void draw(Explorer& e, int fw, int fh) {
   e.ro.height = fh;
   e.ro.camera = e.cam;
   if (e.panel_visible) e.ro.hud = false;  // the panel shows the HUD's numbers
+  // Interactive frame rate first: no multisampling while the camera is dragged (the frames of a
+  // recording keep full quality; a still window is the headless frame again).
+  if ((e.dragging || e.panning) && !e.video) e.ro.msaa = 1;
   // A video frame shows exactly its time (inside the last step), as `buoyscope render` does.
   const FrameSnapshot snap = e.video_frame_due ? s.sim().snapshot_at(e.video_t) : s.snapshot();
   const render::View view = render::make_view(e.cam, snap.position, fw, fh, e.radius());
