@@ -219,7 +219,7 @@ struct Renderer::Impl {
   Program line{"line.vert", "line.frag"};
   Program fxaa{"sky.vert", "fxaa.frag"};
   // The scene's own single-sample target for the post-process anti-aliasing.
-  GLuint scene_fbo = 0, scene_color = 0, scene_depth = 0;
+  GLuint scene_fbo = 0, scene_color = 0, scene_depth = 0, scene_depth_attached = 0;
   int scene_w = 0, scene_h = 0;
   Mesh sphere, cylinder, hull;
   Mesh near{{3, 3, 1}}, far{{3, 3, 1}};
@@ -253,7 +253,7 @@ struct Renderer::Impl {
   }
 
   // Binds the scene texture target (w x h), creating it on first use or a size change.
-  void bind_scene_target(int w, int h) {
+  void bind_scene_target(int w, int h, GLuint target_fb) {
     if (w != scene_w || h != scene_h) {
       free_scene_target();
       glGenTextures(1, &scene_color);
@@ -276,8 +276,33 @@ struct Renderer::Impl {
         throw std::runtime_error("OpenGL: anti-aliasing framebuffer incomplete");
       scene_w = w;
       scene_h = h;
+      scene_depth_attached = scene_depth;
     }
+    // The target's own depth-stencil buffer, when it has one of this size, is shared: the lines
+    // drawn into the target after the filter then test against the scene without a copy.
+    GLuint depth = scene_depth;
+    if (target_fb != 0) {
+      glBindFramebuffer(GL_FRAMEBUFFER, target_fb);
+      GLint type = GL_NONE, name = 0, rw = 0, rh = 0, rs = 0;
+      glGetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT,
+                                            GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &type);
+      if (type == GL_RENDERBUFFER) {
+        glGetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT,
+                                              GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME, &name);
+        glBindRenderbuffer(GL_RENDERBUFFER, static_cast<GLuint>(name));
+        glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_WIDTH, &rw);
+        glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_HEIGHT, &rh);
+        glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_SAMPLES, &rs);
+        GLint fmt = 0;
+        glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_INTERNAL_FORMAT, &fmt);
+        if (rw == w && rh == h && rs <= 1 && fmt == GL_DEPTH24_STENCIL8)
+          depth = static_cast<GLuint>(name);
+      }
+    }
+    // Attached every frame: a target made anew may reuse a deleted buffer's name.
     glBindFramebuffer(GL_FRAMEBUFFER, scene_fbo);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth);
+    scene_depth_attached = depth;
   }
 
   // The scene texture filtered into framebuffer fb (viewport w x h), the sky put under it in the
@@ -747,7 +772,7 @@ struct Renderer::Impl {
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target_fb);
     glGetIntegerv(GL_SAMPLES, &target_samples);
     const bool post_aa = o.fxaa && o.msaa <= 1 && target_samples <= 1;
-    if (post_aa) bind_scene_target(w, h);
+    if (post_aa) bind_scene_target(w, h, static_cast<GLuint>(target_fb));
     glViewport(0, 0, w, h);
     glDisable(GL_CULL_FACE);
     glDisable(GL_BLEND);
@@ -779,9 +804,11 @@ struct Renderer::Impl {
       draw_fxaa(s, view, vp, static_cast<GLuint>(target_fb), w, h);
       lap(&PassTimes::aa);
       if (o.wireframe) {  // over the filtered picture (it would blur the lines), scene depth
-        glBindFramebuffer(GL_READ_FRAMEBUFFER, scene_fbo);
-        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(target_fb));
-        glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+        if (scene_depth_attached == scene_depth) {  // the target's depth is not shared
+          glBindFramebuffer(GL_READ_FRAMEBUFFER, scene_fbo);
+          glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(target_fb));
+          glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+        }
         glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target_fb));
         glEnable(GL_DEPTH_TEST);
         glDepthFunc(GL_LEQUAL);
