@@ -2,9 +2,14 @@
 // currently bound framebuffer. Context creation is elsewhere (gl_context.hpp), so the explorer's
 // GLFW window and the headless OSMesa path share this code.
 //
-// Draw order (chosen for correct blending without sorting): sky -> pendulum and markers (opaque)
-// -> hull (opaque/cut-away, or its wetted part when transparent) -> water near field and far field
-// (translucent) -> source-mesh wireframe and points -> dry hull part (transparent style) -> HUD.
+// Draw order (chosen for correct blending without sorting): pendulum and markers (opaque) -> hull
+// (opaque/cut-away, or its wetted part when transparent) -> water near field and far field
+// (translucent) -> source-mesh wireframe and points -> dry hull part (transparent style) -> sky
+// put under all of it (the alpha channel holds the coverage; with fxaa in the same full-screen
+// pass as the post-process anti-aliasing: the scene was drawn into the renderer's own texture,
+// now filtered into the bound framebuffer; the wireframe and points come after the filter, which
+// would blur them, depth-tested against the scene's depth) -> HUD. Single-sampled, lines and
+// point edges are drawn with their coverage (smooth).
 #pragma once
 
 #include <memory>
@@ -19,7 +24,8 @@ namespace bs::render {
 
 struct RenderOptions {
   int width = 1280, height = 720;
-  int msaa = 4;
+  int msaa = 1;      // multisample count of the target (OffscreenTarget); > 1 turns fxaa off
+  bool fxaa = true;  // post-process anti-aliasing of the scene (not the HUD) when msaa == 1
   bool hud = true;
   std::string hull_style = "cutaway";  // cutaway | transparent | opaque
   bool wireframe = true;
@@ -33,6 +39,18 @@ struct RenderOptions {
 
 class Hud;
 
+// Seconds spent in each pass, accumulated over frames while profiling is on (the renderer then
+// waits for the GL after every pass: profiling slows frames down, it is for bench_render). Each
+// pass has its wall time and the process CPU time (all threads, llvmpipe's included: less
+// sensitive to other load on the machine).
+struct PassTime {
+  double wall = 0, cpu = 0;
+};
+struct PassTimes {
+  PassTime clear, sky, bodies, water_near, water_far, wireframe, aa, hud, resolve, readback;
+  long frames = 0;
+};
+
 class Renderer {
  public:
   Renderer();  // needs a current context with GL loaded (load_gl)
@@ -43,6 +61,8 @@ class Renderer {
   // Draw the scene and (when o.hud) the overlay into the bound framebuffer, viewport w x h.
   void draw(const FrameSnapshot& s, const RenderOptions& o, int w, int h);
   void draw(const FrameSnapshot& s, const View& v, const RenderOptions& o, int w, int h);
+  // nullptr = no profiling (default).
+  void set_profile(PassTimes* p);
 
  private:
   struct Impl;
@@ -58,8 +78,10 @@ class OffscreenTarget {
   ~OffscreenTarget();
   OffscreenTarget(const OffscreenTarget&) = delete;
   OffscreenTarget& operator=(const OffscreenTarget&) = delete;
-  void bind();            // draw into it
-  void read(Image& out);  // resolve, read back, flip rows to top-down
+  void bind();                     // draw into it
+  void read(Image& out);           // resolve, read back, flip rows to top-down
+  void resolve();                  // into the single-sample target
+  void read_resolved(Image& out);  // read back (after resolve), flip rows to top-down
   // Resolve into another framebuffer (0: the window's), its lower-left corner at (x, y) there.
   void resolve_to(unsigned framebuffer, int x = 0, int y = 0);
   int width() const { return w_; }
@@ -81,6 +103,8 @@ class FrameRenderer {
   void render(const FrameSnapshot& s, const RenderOptions& o, Image& out);
   Image render(const FrameSnapshot& s, const RenderOptions& o);
   std::string context_description() const;
+  // Per-pass wall times accumulate into *p (nullptr: off); see PassTimes.
+  void set_profile(PassTimes* p);
 
  private:
   struct Impl;
