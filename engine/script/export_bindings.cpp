@@ -26,8 +26,9 @@ void bind_export(py::module_& m) {
       "    with buoyscope.VtkSeries('captures/run/vtk') as v:\n"
       "        for k in range(50):\n"
       "            v.add(sim, t=0.1 * k)")
-      .def(py::init<std::string>(), py::arg("dir"),
-           "VtkSeries(dir): frames go into the folder dir (created); the collection is dir/run.pvd.")
+      .def(
+          py::init<std::string>(), py::arg("dir"),
+          "VtkSeries(dir): frames go into the folder dir (created); the collection is dir/run.pvd.")
       .def(
           "add",
           [](run::VtkSeries& v, ui::Session& s, std::optional<double> t) {
@@ -36,11 +37,11 @@ void bind_export(py::module_& m) {
               s.advance_to(*t);
             }
             const double at = t.value_or(s.time());
-            if (at < s.time() - s.sim().dt() * (1 + 1e-9) || at < 0)
+            if ((!s.live() && at < s.time() - s.dt() * (1 + 1e-9)) || at < 0)
               throw InputError("VtkSeries.add(t=" + std::to_string(at) +
                                "): t is before the last solver step (t = " +
                                std::to_string(s.time()) + " s); frames go forward in time");
-            return v.add(s.sim().snapshot_at(at));
+            return v.add(s.snapshot_at(at));
           },
           py::arg("sim"), py::arg("t") = py::none(),
           "add(sim, t=None) -> list of str\n\nWrite the frame at t (default sim.time; a later t "

@@ -186,19 +186,20 @@ render::RenderOptions frame_options(const ui::Session& s, const FrameRequest& r,
 }
 
 // The frame at exactly t (inside the last solver step), as `buoyscope render` does: a later t
-// advances the simulation first.
+// advances the simulation first. In the explorer window (the run on its worker) the frame shown
+// at t: any computed time.
 FrameSnapshot snapshot_at(ui::Session& s, std::optional<double> t) {
-  if (!t) return s.sim().snapshot_at(s.time());
+  if (!t) return s.snapshot_at(s.time());
   if (*t > s.time()) {
     py::gil_scoped_release nogil;
     s.advance_to(*t);
   }
-  const double step = s.sim().dt();
-  if (*t < s.time() - step * (1 + 1e-9) || *t < 0)
+  const double step = s.dt();
+  if ((!s.live() && *t < s.time() - step * (1 + 1e-9)) || *t < 0)
     throw InputError("render(t=" + std::to_string(*t) +
                      "): t is before the last solver step (t = " + std::to_string(s.time()) +
                      " s); frames go forward in time (reset() to start again)");
-  return s.sim().snapshot_at(*t);
+  return s.snapshot_at(*t);
 }
 
 py::array render_frame(ui::Session& s, const py::object& path, std::optional<double> t,

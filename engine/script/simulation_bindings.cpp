@@ -141,8 +141,7 @@ py::object run_with_progress(ui::Session& s, std::optional<double> duration,
   py::object summary = json_loads(s.summary_json());
   if (summary.contains("window_warning") &&
       PyErr_WarnEx(PyExc_UserWarning,
-                   ("buoyscope: " + summary["window_warning"].cast<std::string>()).c_str(),
-                   1) < 0)
+                   ("buoyscope: " + summary["window_warning"].cast<std::string>()).c_str(), 1) < 0)
     throw py::error_already_set();  // warnings turned into errors
   return summary;
 }
@@ -174,7 +173,7 @@ void bind_simulation(py::module_& m) {
           "A copy of the current parameters (a buoyscope.Scenario).")
       .def_property_readonly("time", &ui::Session::time, "Simulated time in seconds.")
       .def_property_readonly(
-          "dt", [](const ui::Session& s) { return s.sim().dt(); },
+          "dt", [](const ui::Session& s) { return s.dt(); },
           "Solver time step in seconds (solver.dt, or the wave period / steps_per_period).")
       .def_property_readonly("generation", &ui::Session::generation,
                              "Number of resets so far (a reset clears the recorded samples).")
@@ -251,7 +250,7 @@ void bind_simulation(py::module_& m) {
       .def(
           "state",
           [](const ui::Session& s) {
-            const State& st = s.sim().state();
+            const State st = s.state();
             py::dict d = sample_dict(s.sample_now());
             d["state_vector"] = vec_np(st.y.data(), static_cast<int>(st.y.size()));
             d["clutch"] = mode_str(st.mode);
@@ -272,7 +271,8 @@ void bind_simulation(py::module_& m) {
             double* o = out.mutable_data();
             const double tt = t.value_or(s.time());
             const Waves& w = s.model().waves;
-            for (py::ssize_t i = 0; i < x.size(); ++i) o[i] = w.elevation(x.data()[i], y.data()[i], tt);
+            for (py::ssize_t i = 0; i < x.size(); ++i)
+              o[i] = w.elevation(x.data()[i], y.data()[i], tt);
             return out;
           },
           py::arg("x"), py::arg("y"), py::arg("t") = py::none(),

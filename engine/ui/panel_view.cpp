@@ -144,6 +144,33 @@ void window_rect(UiState::Rect& r) {
   r.y1 = p.y + sz.y;
 }
 
+// The live run's timeline: a bar up to the worker's horizon, filled as far as it has computed,
+// the shown time as a cursor; a click or drag on the computed part seeks (scrub back, or forward
+// to what is computed).
+void live_timeline(const Session& s, const LiveRun& live, UiState& st, UiActions& act) {
+  const double c = std::max(0.0, live.computed());
+  const double span = std::max({c, s.time() + live.ahead(), 1e-6});
+  const ImVec2 p = ImGui::GetCursorScreenPos();
+  const float w = std::max(40.0f, ImGui::GetContentRegionAvail().x), h = 14;
+  ImGui::InvisibleButton("##live_timeline", ImVec2(w, h));
+  if (ImGui::IsItemActive()) {
+    const double f = std::clamp((ImGui::GetIO().MousePos.x - p.x) / w, 0.0f, 1.0f);
+    act.seek = std::min(c, f * span);
+  }
+  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+  st.layout.push_back({"timeline.live", a.x, a.y, b.x, b.y});
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const auto x_of = [&](double t) { return p.x + static_cast<float>(t / span) * w; };
+  dl->AddRectFilled(p, ImVec2(p.x + w, p.y + h), IM_COL32(45, 48, 56, 255));
+  dl->AddRectFilled(p, ImVec2(x_of(c), p.y + h), IM_COL32(60, 110, 170, 255));
+  dl->AddLine(ImVec2(x_of(s.time()), p.y - 2), ImVec2(x_of(s.time()), p.y + h + 2),
+              IM_COL32(255, 220, 90, 255), 2.0f);
+  const bool edge = s.time() + 0.5 / live.fps() >= c;
+  ImGui::TextDisabled("computed to %.2f s (%.1f s ahead)%s", c, c - s.time(),
+                      edge && st.playing ? ", waiting" : "");
+  if (!live.error().empty()) ImGui::TextColored(ImVec4(1, 0.45f, 0.35f, 1), "worker stopped");
+}
+
 }  // namespace
 
 UiActions draw_panel(Session& s, const Panel& panel, UiState& st) {
@@ -166,8 +193,9 @@ UiActions draw_panel(Session& s, const Panel& panel, UiState& st) {
     st.layout.push_back({name, a.x, a.y, b.x, b.y});
   };
   if (open) {
-    ImGui::Text("t = %.2f s   dt = %.4f s   %s", s.time(), s.sim().dt(),
+    ImGui::Text("t = %.2f s   dt = %.4f s   %s", s.time(), s.dt(),
                 st.playing ? "playing" : "paused");
+    if (const LiveRun* live = s.live()) live_timeline(s, *live, st, act);
     if (ImGui::Button(st.playing ? "Pause" : "Play")) act.toggle_play = true;
     ImGui::SameLine();
     if (ImGui::Button("Step")) act.step = true;
@@ -205,7 +233,11 @@ UiActions draw_panel(Session& s, const Panel& panel, UiState& st) {
     ImGui::Separator();
     ImGui::PushTextWrapPos(st.panel_now - 10);
     ImGui::TextDisabled(
-        "keys: space play/pause, n step, r reset, 1-4 cameras, f follow, h hide panel, Esc quit");
+        "live: applies at the shown time, drops what was computed after it; resets: the run "
+        "starts again at t = 0");
+    ImGui::TextDisabled(
+        "keys: space play/pause, n or right step, left back, r reset, 1-4 cameras, f follow, h "
+        "hide panel, Esc quit");
     ImGui::PopTextWrapPos();
     for (const auto& [k, h] : st.script_keys) ImGui::TextDisabled("  %s: %s", k.c_str(), h.c_str());
   }

@@ -34,7 +34,97 @@ Session::Session(Scenario params, std::string source)
   rebuild(false);
 }
 
+Simulation& Session::sim() {
+  if (!sim_) throw std::logic_error("Session::sim(): the simulation runs on the worker");
+  return *sim_;
+}
+
+const Simulation& Session::sim() const {
+  if (!sim_) throw std::logic_error("Session::sim(): the simulation runs on the worker");
+  return *sim_;
+}
+
+void Session::run_on_worker(double ahead_s) {
+  live_ = std::make_unique<LiveRun>(model_, params_.real("render.fps"), ahead_s);
+  sim_.reset();
+  shown_ = 0;
+  samples_.clear();
+  started_ = false;
+  ends_ = {};
+  segment_start_ = 0;
+  ++generation_;
+  if (!live_->wait_for(0)) live_->rethrow_error();
+}
+
+// On the worker: a live change hands the new model to the worker at the shown frame; anything
+// else restarts it at t = 0. The first frame of a restarted run is waited for, so a model the
+// Simulation refuses is reported here (and the old one goes on).
+void Session::rebuild_on_worker(bool live) {
+  auto model = std::make_shared<const Model>(Model::build(params_, source_, model_.get()));
+  if (live && live_->frames() > 0) {
+    const double ts = live_->change(model, shown_);
+    model_ = model;
+    ends_ = {};
+    segment_start_ = ts;
+    return;
+  }
+  live_->restart(model);
+  if (!live_->wait_for(0) && live_->frames() == 0) {
+    try {
+      live_->rethrow_error();
+    } catch (...) {
+      live_->restart(model_);
+      throw;
+    }
+  }
+  model_ = model;
+  shown_ = 0;
+  samples_.clear();
+  started_ = false;
+  ends_ = {};
+  segment_start_ = 0;
+  ++generation_;
+}
+
+void Session::show_samples(double t) {
+  while (!samples_.empty() && samples_.back().t > t) samples_.pop_back();
+  const size_t n = samples_.size();
+  live_->samples_between(samples_.empty() ? -1.0 : samples_.back().t, t, samples_);
+  if (on_sample)
+    for (size_t i = n; i < samples_.size(); ++i) on_sample(samples_[i]);
+}
+
+double Session::show(double t) {
+  if (!live_) return time();
+  const double c = live_->computed();
+  if (c < 0 || !std::isfinite(t)) return shown_;
+  const double fps = live_->fps();
+  const long k = static_cast<long>(std::floor(std::clamp(t, 0.0, c) * fps + 1e-9));
+  shown_ = std::min(c, static_cast<double>(k) / fps);
+  show_samples(shown_);
+  live_->set_horizon(shown_);
+  return shown_;
+}
+
+State Session::state() const {
+  if (!live_) return sim_->state();
+  LiveFrame f;
+  if (!live_->frame_at(shown_, f)) live_->rethrow_error();
+  return f.state;
+}
+
+FrameSnapshot Session::snapshot_at(double t) const {
+  if (!live_) return sim_->snapshot_at(t);
+  LiveFrame f;
+  if (!live_->frame_at(t, f)) {
+    live_->wait_for(0);
+    if (!live_->frame_at(t, f)) live_->rethrow_error();
+  }
+  return f.snap;
+}
+
 void Session::rebuild(bool live) {
+  if (live_) return rebuild_on_worker(live);
   auto model = std::make_shared<const Model>(Model::build(params_, source_, model_.get()));
   if (!live || !sim_ || sim_->state().step == 0) {
     // Fresh run at t = 0 (a live change before the first step is the same as a restart).
@@ -70,7 +160,8 @@ Apply Session::set(const std::string& key, const ParamValue& v, const std::strin
     throw;
   }
   const ParamSpec* spec = params_.table().find(key);
-  changes_.push_back({time(), key, Scenario::format_value(*spec, params_.value(key)), a});
+  changes_.push_back({a == Apply::Live ? segment_start_ : time(), key,
+                      Scenario::format_value(*spec, params_.value(key)), a});
   return a;
 }
 
@@ -97,11 +188,19 @@ void Session::record(const Sample& s) {
 }
 
 void Session::flush_pending() {
-  if (!started_) return;
+  if (!started_ || !sim_) return;
   sim_->advance_to(sim_->time(), model_->output_rate, [this](const Sample& s) { record(s); });
 }
 
 void Session::advance_to(double t_end) {
+  if (live_) {
+    if (!live_->wait_for(t_end)) {
+      live_->rethrow_error();
+      throw ModelError("the live run stopped at t = " + std::to_string(live_->computed()) + " s");
+    }
+    show(t_end);
+    return;
+  }
   const bool first = !started_;
   started_ = true;
   sim_->advance_to(
@@ -109,6 +208,7 @@ void Session::advance_to(double t_end) {
 }
 
 void Session::step(int n) {
+  if (live_) return advance_to(shown_ + n / live_->fps());
   for (int i = 0; i < n; ++i) {
     if (!started_) advance_to(sim_->time());  // the t = 0 sample
     sim_->step();
@@ -117,6 +217,7 @@ void Session::step(int n) {
 }
 
 void Session::run_to(double t_end) {
+  if (live_) return advance_to(t_end);
   const AnalysisWindow w = AnalysisWindow::for_model(*model_, t_end);
   const double eps = 1e-9 * sim_->dt();
   const int gen = generation_;
@@ -136,7 +237,14 @@ void Session::run_to(double t_end) {
 }
 
 FrameSnapshot Session::snapshot() const {
-  return sim_->snapshot_at(sim_->time());
+  return snapshot_at(time());
+}
+
+Sample Session::sample_now() const {
+  if (!live_) return sim_->sample_now();
+  LiveFrame f;
+  if (!live_->frame_at(shown_, f)) live_->rethrow_error();
+  return f.sample;
 }
 
 Sample interpolate_samples(const std::vector<Sample>& s, double t) {
@@ -160,14 +268,14 @@ Sample interpolate_samples(const std::vector<Sample>& s, double t) {
 std::string Session::summary_json() const {
   const double T = time();
   RunAnalysis a(*model_, T);
-  a.set_load_parts(sim_->load_parts());
+  a.set_load_parts(live_ ? live_->load_parts() : sim_->load_parts());
   for (const auto& s : samples_) a.add(s);
   const bool exact = ends_.valid && std::abs(ends_.t1 - T) <= 1e-9 * std::max(1.0, T);
   const auto& w = a.window();
   if (exact) {
     a.set_window_ends(ends_.s0, ends_.s1);
   } else {
-    Sample s1 = sim_->sample_now();
+    Sample s1 = sample_now();
     Sample s0 = interpolate_samples(samples_, w.t0);
     if (!samples_.empty() && w.t0 < samples_.front().t) s0 = samples_.front();
     a.set_window_ends(s0, s1);

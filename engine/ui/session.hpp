@@ -10,6 +10,13 @@
 //           frequency change resets because the Model, the time step (T / steps_per_period) and
 //           the wave field are immutable per run; a reset is exact and reproducible.
 //   View  - render.* and output.dir: no effect on the simulation.
+// Synchronous by default (scripts, tests: step/advance_to compute on the caller's thread). The
+// explorer window calls run_on_worker(): the simulation then runs on a worker thread ahead of the
+// display (ui/live_run.hpp) and the session shows the computed run at a display time: time() is
+// the shown frame's time, samples() the samples up to it, show() moves it (scrub back, play what
+// is computed, wait at the edge), advance_to/step wait for the worker; a reset-type change
+// restarts the worker, a live change applies at the shown frame (its solver step boundary) and
+// drops what was computed after it. The results are those of the synchronous session.
 // GL-free and Python-free.
 #pragma once
 
@@ -22,6 +29,7 @@
 #include "core/params.hpp"
 #include "physics/model.hpp"
 #include "physics/simulation.hpp"
+#include "ui/live_run.hpp"
 
 namespace bs::ui {
 
@@ -54,9 +62,24 @@ class Session {
   const std::string& source() const { return source_; }
   std::shared_ptr<const Model> model_ptr() const { return model_; }
   const Model& model() const { return *model_; }
-  Simulation& sim() { return *sim_; }
-  const Simulation& sim() const { return *sim_; }
-  double time() const { return sim_->time(); }
+  // The synchronous session's simulation (std::logic_error on the worker: use dt(), state(),
+  // snapshot_at()).
+  Simulation& sim();
+  const Simulation& sim() const;
+  double time() const { return live_ ? shown_ : sim_->time(); }
+  double dt() const { return model_->dt; }
+  // The solver State at time() (on the worker: the shown frame's State, its step boundary).
+  State state() const;
+  // The render snapshot at t inside the last solver step (on the worker: the frame shown at t).
+  FrameSnapshot snapshot_at(double t) const;
+
+  // Runs the simulation on a worker thread from now on (a fresh run at t = 0), frames at
+  // render.fps, at most ahead_s simulated seconds ahead of the display.
+  void run_on_worker(double ahead_s);
+  const LiveRun* live() const { return live_.get(); }
+  // Worker: shows the frame at t (clamped to [0, computed], snapped to the frame before it);
+  // returns the time shown. Synchronous: no effect, returns time().
+  double show(double t);
   // Counts resets (a reset clears the recorded samples).
   int generation() const { return generation_; }
 
@@ -69,6 +92,8 @@ class Session {
   void reset();
 
   // Advance; samples at exact multiples of 1 / output.rate_hz are recorded (t = 0 included).
+  // On the worker: step shows n frames later, advance_to waits for the worker and shows t
+  // (ModelError when the worker stopped before t).
   void step(int n = 1);
   void advance_to(double t_end);
   // Like advance_to, but also captures the exact states at the ends of the analysis window of a
@@ -77,7 +102,7 @@ class Session {
 
   const std::vector<Sample>& samples() const { return samples_; }
   const std::vector<Change>& changes() const { return changes_; }
-  Sample sample_now() const { return sim_->sample_now(); }
+  Sample sample_now() const;
   FrameSnapshot snapshot() const;
 
   // RunAnalysis summary of the run so far (duration = time()). Exact window ends when the last
@@ -91,12 +116,16 @@ class Session {
 
  private:
   void rebuild(bool live);
+  void rebuild_on_worker(bool live);
+  void show_samples(double t);
   void record(const Sample& s);
   void flush_pending();
   Scenario params_;
   std::string source_;
   std::shared_ptr<const Model> model_;
-  std::unique_ptr<Simulation> sim_;
+  std::unique_ptr<Simulation> sim_;  // null on the worker
+  std::unique_ptr<LiveRun> live_;
+  double shown_ = 0;  // on the worker: the time shown
   std::vector<Sample> samples_;
   std::vector<Change> changes_;
   bool started_ = false;

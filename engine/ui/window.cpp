@@ -33,7 +33,7 @@ namespace bs::ui {
 
 namespace {
 
-constexpr double kVideoFps = 30;  // frames per second of simulated time in the explorer's MP4
+// The explorer's MP4 of a live scenario: the worker's frames, render.fps of simulated time.
 
 std::string g_glfw_error;
 void on_glfw_error(int code, const char* msg) {
@@ -75,6 +75,12 @@ struct Explorer {
   long video_k = 0;
   bool video_frame_due = false;
   double video_t = 0;  // time of the frame due
+  // Live scenario: the display clock (continuous; the frame shown is the computed one at or
+  // before it, so the display waits at the computed edge while playing).
+  double live_t = 0, live_shown = 0;
+  int live_generation = -1;
+  std::string live_error_shown;
+  double seek = -1;  // a time chosen on the panel's timeline
   int exit_code = 0;
   int png_count = 0;
   size_t changes_printed = 0;
@@ -87,6 +93,7 @@ struct Explorer {
   render::CameraSpec param_cam;  // the camera the parameters last asked for
 
   bool replay() const { return !session; }
+  double video_fps() const { return session->live()->fps(); }
   double radius() const {
     return session ? session->model().hull.radius : runs.front()->hull_radius();
   }
@@ -288,8 +295,10 @@ void handle_key(Explorer& e, const std::string& k) {
   if (e.replay() && handle_replay_key(e, k)) return;
   if (k == "space") {
     e.st.playing = !e.st.playing;
-  } else if (k == "n") {
+  } else if (k == "n" || k == "right") {
     e.want_step = true;
+  } else if (k == "left") {
+    e.seek = std::max(0.0, e.session->time() - 1 / e.video_fps());
   } else if (k == "r") {
     e.want_reset = true;
   } else if (k == "h") {
@@ -306,6 +315,54 @@ void handle_key(Explorer& e, const std::string& k) {
   }
 }
 
+// The live scenario's display: the worker computes ahead; the display clock moves by the wall
+// time x the time scale while playing and the frame shown is the last computed one at or before
+// it (waiting at the computed edge); a video frame is due when its time has been computed.
+void advance_live(Explorer& e, double wall) {
+  Session& s = *e.session;
+  const double fps = e.video_fps();
+  if (s.generation() != e.live_generation || s.time() != e.live_shown) e.live_t = s.time();
+  e.live_generation = s.generation();
+  if (e.want_reset) {
+    s.reset();
+    e.live_t = 0;
+    // Recording goes on from t = 0: the next video frame is at the new start.
+    if (e.video) e.video_t0 = -static_cast<double>(e.video_k) / fps;
+  }
+  if (e.seek >= 0) {
+    e.live_t = e.seek;
+    e.st.playing = false;
+  }
+  if (e.want_step) {
+    e.live_t = s.time() + 1 / fps;
+    e.st.playing = false;
+  }
+  const double computed = s.live()->computed();
+  e.video_frame_due = false;
+  if (e.st.playing && e.video) {
+    const double t = e.video_t0 + static_cast<double>(e.video_k) / fps;
+    if (t <= computed + 1e-9 / fps) {
+      e.live_t = t;
+      e.video_frame_due = true;
+      e.video_t = t;
+    }
+  } else if (e.st.playing) {
+    e.live_t = std::min(e.live_t + wall * e.st.time_scale, std::max(0.0, computed));
+  }
+  e.live_shown = s.show(e.live_t);
+  if (e.video_frame_due && std::abs(e.live_shown - e.video_t) > 1e-9) e.video_frame_due = false;
+  e.seek = -1;
+  e.live_generation = s.generation();
+  // A diverging run: the worker stops at the last finite state; scrub back, reset or change a
+  // parameter to go on.
+  const std::string err = s.live()->error();
+  if (!err.empty() && err != e.live_error_shown && e.live_t >= computed) {
+    set_status(e, "model error: " + err, true);
+    e.st.playing = false;
+  }
+  e.live_error_shown = err;
+}
+
 // Stage 1 of a frame: keys (built-in, then the script's), then the simulation advances by the
 // wall time since the last frame times the time scale (at most 0.25 s of wall time per frame);
 // while an MP4 is recorded, by exactly one video frame (1 / fps of simulated time) instead.
@@ -319,26 +376,8 @@ void advance(Explorer& e, double wall) {
     poll_export(e);
     return;
   }
-  Session& s = *e.session;
   try {
-    if (e.want_reset) {
-      s.reset();
-      // Recording goes on from t = 0: the next video frame is at the new start.
-      if (e.video) e.video_t0 = -static_cast<double>(e.video_k) / kVideoFps;
-    }
-    if (e.want_step) {
-      s.step();
-      e.st.playing = false;
-    }
-    e.video_frame_due = false;
-    if (e.st.playing && e.video) {
-      const double t = e.video_t0 + static_cast<double>(e.video_k) / kVideoFps;
-      if (t > s.time()) s.advance_to(t);
-      e.video_frame_due = true;
-      e.video_t = t;
-    } else if (e.st.playing) {
-      s.advance_to(s.time() + wall * e.st.time_scale);
-    }
+    advance_live(e, wall);
   } catch (const InputError& err) {
     set_status(e, err.what(), true);
     e.st.playing = false;
@@ -417,8 +456,8 @@ void draw(Explorer& e, int fw, int fh) {
   e.ro.height = fh;
   e.ro.camera = e.cam;
   if (e.panel_visible) e.ro.hud = false;  // the panel shows the HUD's numbers
-  // A video frame shows exactly its time (inside the last step), as `buoyscope render` does.
-  const FrameSnapshot snap = e.video_frame_due ? s.sim().snapshot_at(e.video_t) : s.snapshot();
+  // The frame at exactly its time k / render.fps, as `buoyscope render` draws it.
+  const FrameSnapshot snap = s.snapshot();
   const render::View view = render::make_view(e.cam, snap.position, fw, fh, e.radius());
   if (!e.scene || e.scene->width() != fw || e.scene->height() != fh ||
       e.scene->requested_samples() != e.ro.msaa)
@@ -451,9 +490,9 @@ void toggle_video(Explorer& e, int fw, int fh) {
     try {
       e.video->finish();
       char span[96];
-      std::snprintf(span, sizeof span, " frames, t = %.3f - %.3f s at %d frames/s)", e.video_t0,
-                    e.video_t0 + static_cast<double>(e.video->frames() - 1) / kVideoFps,
-                    static_cast<int>(kVideoFps));
+      std::snprintf(span, sizeof span, " frames, t = %.3f - %.3f s at %g frames/s)", e.video_t0,
+                    e.video_t0 + static_cast<double>(e.video->frames() - 1) / e.video_fps(),
+                    e.video_fps());
       set_status(e, "wrote " + e.video->path() + " (" + std::to_string(e.video->frames()) + span,
                  false);
       if (e.opt->print_layout) std::printf("video %s\n", e.st.status.c_str());
@@ -468,7 +507,7 @@ void toggle_video(Explorer& e, int fw, int fh) {
   capture::VideoSettings vs;
   vs.width = fw & ~1;
   vs.height = fh & ~1;
-  vs.fps = kVideoFps;
+  vs.fps = e.video_fps();
   char name[64];
   std::snprintf(name, sizeof name, "/explore_%03d.mp4", e.png_count++);
   try {
@@ -508,6 +547,7 @@ void capture_and_act(Explorer& e, const UiActions& act, int fw, int fh) {
   if (act.step) e.want_step = true;
   if (act.reset) e.want_reset = true;
   if (!act.camera.empty()) e.set_camera(act.camera);
+  if (act.seek >= 0) e.seek = act.seek;
 }
 
 // --print-layout (tests/ui): the controls' rectangles once, then every frame and change.
@@ -530,6 +570,8 @@ void print_layout(Explorer& e) {
     std::fflush(stdout);
     return;
   }
+  std::printf("live t=%.6f computed=%.6f %s\n", e.session->time(), e.session->live()->computed(),
+              e.st.playing ? "playing" : "paused");
   const auto& ch = e.session->changes();
   for (; e.changes_printed < ch.size(); ++e.changes_printed) {
     const Change& c = ch[e.changes_printed];
@@ -648,6 +690,7 @@ int run_window(Explorer& e, const ExplorerOptions& o, const Scenario& view) {
 
 int run_explorer(std::shared_ptr<Session> session, const Panel& panel, const ExplorerOptions& o) {
   Explorer e;
+  session->run_on_worker(o.ahead_s);
   e.session = session;
   e.panel = &panel;
   e.st.playing = !o.start_paused;

@@ -3,7 +3,9 @@ xdotool, check the simulation picked up the new value (change log and the explor
 parameters), then capture the screen (Xvfb -fbdir) and compare the scene between the panels
 with the headless frame of the same state, using the golden-image comparison and tolerance of
 `buoyscope golden` (RMS <= 2.0, at most 0.2 % of the pixels off by more than 32 levels). Also:
-a mouse drag orbits the camera and preset key 1 restores it; Save PNG and Start/Stop MP4.
+a mouse drag orbits the camera and preset key 1 restores it; Save PNG and Start/Stop MP4; the
+live run's timeline (the worker ahead of the display, a frame back, a live change at the shown
+frame, a click on the bar scrubs back).
 Usage: check_explorer_xvfb.py BUOYSCOPE_EXE SOURCE_DIR OUT_DIR (PYTHONPATH = build/python)."""
 import json
 import os
@@ -117,9 +119,11 @@ try:
     bs.write_png(out + "/window.png", screen)
 
     sim = bs.Simulation(out + "/explorer_params.toml")
-    sim.advance_to(state["t"])
-    check(sim.time == state["t"], f"headless run reaches the same time {sim.time!r}")
-    head = sim.render(out + "/headless.png", width=W, height=H, hud=False)
+    # The window shows the worker's frame at exactly t = k / render.fps (as `render` does).
+    check(abs(state["t"] * 30 - round(state["t"] * 30)) < 1e-9,
+          f"the window shows a frame time k / fps: {state['t']!r}")
+    head = sim.render(out + "/headless.png", t=state["t"], width=W, height=H, hud=False)
+    check(abs(sim.time - state["t"]) <= sim.dt, f"headless run reaches the same time {sim.time!r}")
     xa, xb = 380, W - 340  # between the panels
     res = bs.compare_images(np.ascontiguousarray(screen[:, xa:xb]),
                             np.ascontiguousarray(head[:, xa:xb]))
@@ -152,7 +156,7 @@ try:
 
     # A script changing render.camera.* moves the window's camera.
     xdo("key", "v")
-    side_head = sim.render(width=W, height=H, hud=False, camera="side")
+    side_head = sim.render(t=state["t"], width=W, height=H, hud=False, camera="side")
     wait_frames(3)
     scr = read_xwd(out + "/fb/Xvfb_screen0")
     res_side = bs.compare_images(np.ascontiguousarray(scr[:, xa:xb]),
@@ -193,6 +197,42 @@ try:
               f"Start/Stop MP4 writes a decodable video ({p.stdout.strip()})")
     else:
         check(os.path.exists(out + "/explore_001.mp4"), "MP4 written")
+    # The live run's timeline: the worker is ahead of the display; left steps a frame back; a
+    # live change (script key t: pto.torque) applies at the shown frame; a click on the
+    # timeline's bar scrubs back.
+    def last_live():
+        l = [x.split() for x in text().splitlines() if x.startswith("live ")][-1]
+        return float(l[1][2:]), float(l[2][9:]), l[3]
+    xdo("key", "space")
+    wait_frames(3)
+    t_a, c_a, mode = last_live()
+    if mode == "playing":
+        xdo("key", "space")
+        wait_frames(3)
+        t_a, c_a, mode = last_live()
+    check(mode == "paused" and c_a > t_a, f"paused at t = {t_a}, the worker computed to {c_a}")
+    xdo("key", "Left")
+    wait_frames(3)
+    t_b, _, _ = last_live()
+    check(abs(t_b - (t_a - 1 / 30)) < 2e-6, f"left steps one frame back: {t_a} -> {t_b}")
+    xdo("key", "t")
+    wait_for(lambda: "pto.torque=" in text(), 10, "the live change")
+    line = [l for l in text().splitlines() if "pto.torque=" in l][-1]
+    t_ch = float(line.split("t=")[1].split()[0])
+    check("(live)" in line and abs(t_ch - t_b) <= sim.dt + 2e-6,
+          f"a live change applies at the shown frame t = {t_b}: {line}")
+    wait_frames(3)
+    t_c, c_c, _ = last_live()
+    check(t_c == t_b and c_c >= t_b, f"the display stays at {t_c}; computed again to {c_c}")
+    bx0, by0, bx1, by1 = layout["timeline.live"]
+    xdo("mousemove", int(bx0 + 2), int((by0 + by1) / 2))
+    wait_frames()
+    xdo("mousedown", 1)
+    wait_frames()
+    xdo("mouseup", 1)
+    wait_frames(3)
+    t_d, _, _ = last_live()
+    check(t_d < t_c and t_d < 0.5, f"a click at the timeline's start scrubs back to {t_d}")
     xdo("key", "Escape")
     try:
         app.wait(10)

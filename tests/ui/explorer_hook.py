@@ -28,3 +28,8 @@ exec(open(sys.argv[2]).read())
 @bs.on_key("v", help="side camera through the parameters")
 def side(sim):
     sim.set("render.camera.preset", "side")
+
+
+@bs.on_key("t", help="live clutch-torque change")
+def torque(sim):
+    sim.set("pto.torque", 0.3)
