@@ -1,6 +1,7 @@
 // One run of a scenario into its run directory; see run.hpp.
 #include "run/run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -153,6 +154,79 @@ RunResult run_scenario(const Scenario& params, const std::string& source,
   result.summary_json = analysis.json();
   if (!win.warning.empty()) result.warnings.push_back(win.warning);
   commit(result.summary_json, "complete", "");
+  result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  return result;
+}
+
+RunResult write_computed_run(const Scenario& params, const Model& model,
+                             const std::vector<Sample>& samples,
+                             const std::vector<LoadPart>& load_parts, const std::string& dir,
+                             const std::string& producer, const std::string& extra_json,
+                             const RunOptions& options) {
+  if (samples.empty()) throw InputError(dir + ": nothing computed yet to save");
+  const auto t_start = std::chrono::steady_clock::now();
+  RunResult result;
+  result.dir = dir;
+  make_dir(dir);
+  std::vector<std::string> known = {"timeseries.csv", "run.h5", "summary.json",
+                                    "scenario.resolved.toml"};
+  known.insert(known.end(), options.known_outputs.begin(), options.known_outputs.end());
+  RunFiles files(dir, kRunManifest, producer, known);
+  files.also_stale(kRenderManifest);
+  const double T = samples.back().t;
+  RunAnalysis analysis(model, T);
+  analysis.set_load_parts(load_parts);
+  std::vector<std::unique_ptr<SampleSink>> sinks;
+  if (options.format != Format::hdf5)
+    sinks.push_back(std::make_unique<TimeseriesCsv>(dir + "/timeseries.csv"));
+  if (options.format != Format::csv)
+    sinks.push_back(std::make_unique<RunH5>(dir + "/run.h5", params.to_toml()));
+  sinks.push_back(std::make_unique<WaveComponentsCsv>(dir + "/wave_components.csv"));
+  for (const auto& make : options.sinks) sinks.push_back(make(model, dir));
+  for (const auto& x : samples) {
+    check_finite(x, dir);
+    for (auto& k : sinks) k->add(x);
+    analysis.add(x);
+  }
+  // Window ends between the recorded samples (a computed run keeps no solver state).
+  const double t0 = analysis.window().t0;
+  auto it = std::lower_bound(samples.begin(), samples.end(), t0,
+                             [](const Sample& a, double t) { return a.t < t; });
+  Sample s0 = it == samples.end() ? samples.back() : *it;
+  if (it != samples.begin() && it != samples.end() && it->t > t0) {
+    const Sample& a = *(it - 1);
+    const double u = (t0 - a.t) / (it->t - a.t);
+    s0 = a;
+    s0.t = t0;
+    s0.position = (1 - u) * a.position + u * it->position;
+    s0.energy_absorbed = (1 - u) * a.energy_absorbed + u * it->energy_absorbed;
+    s0.work_external = (1 - u) * a.work_external + u * it->work_external;
+    s0.work_hydro = (1 - u) * a.work_hydro + u * it->work_hydro;
+    s0.work_damping = (1 - u) * a.work_damping + u * it->work_damping;
+    s0.mechanical_energy = (1 - u) * a.mechanical_energy + u * it->mechanical_energy;
+    s0.momentum = (1 - u) * a.momentum + u * it->momentum;
+    for (size_t i = 0; i < s0.impulse.size() && i < it->impulse.size(); ++i)
+      s0.impulse[i] = (1 - u) * a.impulse[i] + u * it->impulse[i];
+  }
+  analysis.set_window_ends(s0, samples.back());
+  if (options.on_complete) options.on_complete();
+  std::string j = analysis.json();
+  const size_t last = j.rfind('}');
+  const size_t prev = j.find_last_not_of(" \n", last - 1);
+  j.insert(prev + 1, ",\n  \"window_ends\": \"interpolated\"" +
+                         (extra_json.empty() ? std::string() : ",\n  " + extra_json));
+  result.summary_json = j;
+  if (!analysis.window().warning.empty()) result.warnings.push_back(analysis.window().warning);
+  for (auto& k : sinks) {
+    k->finish(model, analysis);
+    for (const auto& f : k->files()) files.add(f);
+  }
+  for (const auto& f : options.outputs) files.add(f);
+  write_file_atomic(dir + "/summary.json", j);
+  files.add("summary.json");
+  params.write_file(dir + "/scenario.resolved.toml");
+  files.add("scenario.resolved.toml");
+  result.removed = files.commit("complete", "");
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   return result;
 }

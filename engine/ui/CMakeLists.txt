@@ -26,5 +26,5 @@ if(NOT glfw3_FOUND)
   return()
 endif()
 add_library(buoyscope_ui STATIC window.cpp recorded_run.cpp render_child.cpp)
-target_link_libraries(buoyscope_ui PUBLIC buoyscope_ui_offscreen buoyscope_capture
+target_link_libraries(buoyscope_ui PUBLIC buoyscope_ui_offscreen buoyscope_capture buoyscope_run
   PRIVATE buoyscope_imgui_gl3 PkgConfig::UI_IMGUI glfw buoyscope_warnings)

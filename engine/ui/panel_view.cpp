@@ -211,6 +211,11 @@ UiActions draw_panel(Session& s, const Panel& panel, UiState& st) {
     ImGui::SameLine();
     if (ImGui::Button(st.recording ? "Stop MP4" : "Start MP4")) act.toggle_video = true;
     rect("button.video");
+    if (s.live()) {
+      ImGui::SameLine();
+      if (ImGui::Button("Save recording")) act.save_recording = true;
+      rect("button.save_recording");
+    }
     if (st.recording) {
       ImGui::SameLine();
       ImGui::TextColored(ImVec4(1, 0.3f, 0.3f, 1), "REC");

@@ -43,8 +43,9 @@ struct UiState {
 struct UiActions {
   bool toggle_play = false, step = false, reset = false;
   bool save_png = false, toggle_video = false;
-  std::string camera;  // a preset chosen
-  double seek = -1;    // live scenario: a time chosen on the timeline
+  bool save_recording = false;  // live scenario: write what is computed as a run folder
+  std::string camera;           // a preset chosen
+  double seek = -1;             // live scenario: a time chosen on the timeline
 };
 
 // Draws the panel window (left edge, full height). Control edits go through Session::set;

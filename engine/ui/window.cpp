@@ -18,11 +18,13 @@
 #include <stdexcept>
 
 #include "capture/png_io.hpp"
+#include "capture/run_record.hpp"
 #include "capture/video_encoder.hpp"
 #include "core/error.hpp"
 #include "render/camera.hpp"
 #include "render/gl_context.hpp"
 #include "render/renderer.hpp"
+#include "run/run.hpp"
 #include "ui/panel_view.hpp"
 #include "ui/recorded_run.hpp"
 #include "ui/render_child.hpp"
@@ -83,6 +85,7 @@ struct Explorer {
   double seek = -1;  // a time chosen on the panel's timeline
   int exit_code = 0;
   int png_count = 0;
+  int run_count = 0;
   size_t changes_printed = 0;
   long frame = 0;
   // Drawing: the scene goes into an MSAA target exactly like a headless frame and is resolved
@@ -481,6 +484,61 @@ void save_png(Explorer& e, const render::Image& img) {
   }
 }
 
+// The live changes since the last reset (the run restarted then) as summary.json's
+// "explorer_changes": each applied at its time t, so the saved run is described exactly.
+std::string changes_json(const Session& s) {
+  const auto& ch = s.changes();
+  size_t first = 0;
+  for (size_t i = 0; i < ch.size(); ++i)
+    if (ch[i].apply == Apply::Reset) first = i + 1;
+  std::string j = "\"explorer_changes\": [";
+  bool any = false;
+  for (size_t i = first; i < ch.size(); ++i) {
+    if (ch[i].apply != Apply::Live) continue;
+    char t[32];
+    std::snprintf(t, sizeof t, "%.17g", ch[i].t);
+    j += std::string(any ? ", " : "") + "{\"t\": " + t + ", \"key\": \"" + ch[i].key +
+         "\", \"value\": \"" + ch[i].value + "\"}";
+    any = true;
+  }
+  return j + "]";
+}
+
+// Save recording (live scenario): what the worker has computed, written like `simulate --record`
+// (time series, summary, resolved scenario, frames.bsrec, run.manifest, each file through
+// core/atomic_file) into OUT/run_NNN, so `explore` and `render` open it.
+void save_recording(Explorer& e) {
+  Session& s = *e.session;
+  const LiveRun& live = *s.live();
+  char name[64];
+  std::snprintf(name, sizeof name, "/run_%03d", e.run_count++);
+  const std::string dir = e.opt->out_dir + name;
+  try {
+    const std::vector<FrameSnapshot> frames = live.all_frames();
+    std::vector<Sample> samples = live.all_samples();
+    if (frames.empty()) throw InputError(dir + ": nothing computed yet to save");
+    while (!samples.empty() && samples.back().t > frames.back().t) samples.pop_back();
+    Scenario p = s.params();
+    p.set("output.dir", dir, "Save recording");
+    run::RunOptions o;
+    o.outputs = o.known_outputs = {capture::kRecordFile};
+    const bool partial = !live.error().empty() && live.computed() <= frames.back().t;
+    o.on_complete = [&] {
+      capture::RunRecorder rec(dir, live.fps());
+      for (const auto& f : frames) rec.add(f);
+      rec.finish(partial);
+    };
+    run::write_computed_run(p, s.model(), samples, live.load_parts(), dir, "explore",
+                            changes_json(s), o);
+    char what[128];
+    std::snprintf(what, sizeof what, " (t = 0 - %.3f s, %zu frames)", frames.back().t,
+                  frames.size());
+    set_status(e, "saved the run to " + dir + what, false);
+  } catch (const InputError& err) {
+    set_status(e, err.what(), true);
+  }
+}
+
 void toggle_video(Explorer& e, int fw, int fh) {
   if (e.replay()) {  // recorded runs: Save MP4 of the marked range
     e.want_export = true;
@@ -543,6 +601,7 @@ void capture_and_act(Explorer& e, const UiActions& act, int fw, int fh) {
     }
   }
   if (act.toggle_video) toggle_video(e, fw, fh);
+  if (act.save_recording && !e.replay()) save_recording(e);
   if (act.toggle_play) e.st.playing = !e.st.playing;
   if (act.step) e.want_step = true;
   if (act.reset) e.want_reset = true;
@@ -572,6 +631,10 @@ void print_layout(Explorer& e) {
   }
   std::printf("live t=%.6f computed=%.6f %s\n", e.session->time(), e.session->live()->computed(),
               e.st.playing ? "playing" : "paused");
+  if (e.st.status != e.status_printed) {
+    e.status_printed = e.st.status;
+    std::printf("status %s\n", e.st.status.c_str());
+  }
   const auto& ch = e.session->changes();
   for (; e.changes_printed < ch.size(); ++e.changes_printed) {
     const Change& c = ch[e.changes_printed];

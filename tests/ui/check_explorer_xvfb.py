@@ -233,6 +233,20 @@ try:
     wait_frames(3)
     t_d, _, _ = last_live()
     check(t_d < t_c and t_d < 0.5, f"a click at the timeline's start scrubs back to {t_d}")
+    # Save recording: what the worker computed, as a run folder `render` opens.
+    click("button.save_recording")
+    wait_for(lambda: "status saved the run to" in text(), 20, "Save recording")
+    run_dir = out + "/run_000"
+    check(os.path.exists(run_dir + "/frames.bsrec") and os.path.exists(run_dir + "/run.manifest"),
+          "Save recording writes frames.bsrec and run.manifest")
+    summary = json.load(open(run_dir + "/summary.json"))
+    check([c["key"] for c in summary.get("explorer_changes", [])] == ["pto.torque"],
+          f"the saved summary lists the live change: {summary.get('explorer_changes')}")
+    p = subprocess.run([exe, "render", run_dir, "--out", out + "/saved_render", "--duration",
+                        "0.05", "--set", "render.width=160", "--set", "render.height=96"],
+                       capture_output=True, text=True)
+    check(p.returncode == 0 and os.path.exists(out + "/saved_render/video.mp4"),
+          f"render RUN_DIR opens the saved run (exit {p.returncode}) {p.stderr[-300:]}")
     xdo("key", "Escape")
     try:
         app.wait(10)
