@@ -30,3 +30,11 @@ if(TARGET buoyscope_capture)
     set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
   endforeach()
 endif()
+
+# The explorer's frame loop with a live worker: bench/explore_bench.cpp -> bench_explore.
+if(TARGET buoyscope_ui_offscreen)
+  add_executable(bench_explore ${CMAKE_CURRENT_SOURCE_DIR}/explore_bench.cpp)
+  target_link_libraries(bench_explore PRIVATE buoyscope_ui_offscreen buoyscope_warnings)
+  target_compile_definitions(bench_explore PRIVATE BUOYSCOPE_SOURCE_DIR="${BUOYSCOPE_SOURCE_DIR}")
+  set_target_properties(bench_explore PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+endif()
