@@ -98,18 +98,24 @@ int run(Args& args) {
   auto out = args.value("--out");
   const bool paused = args.flag("--paused");
   const bool print_layout = args.flag("--print-layout");
+  const bool overlay = args.flag("--overlay");
   auto time = args.number("--time", 0, 1e9);
   auto speed = args.number("--speed", kSpeedMin, kSpeedMax);
+  auto ahead = args.number("--ahead", 0.1, 3600);
   std::string scenario = args.positional("SCENARIO or RUN_DIR");
   std::vector<std::string> dirs{scenario};
   while (auto more = args.optional_positional()) dirs.push_back(*more);
   args.finish();
   const bool recorded = std::filesystem::is_directory(scenario);
+  if (recorded && ahead)
+    throw InputError("--ahead: recorded runs are computed already; --ahead is for a scenario");
   if (!recorded && dirs.size() > 1)
     throw InputError("explore " + dirs[1] + ": several arguments are recorded run folders; " +
                      scenario + " is a scenario file (open one scenario, or 1 to 4 run folders)");
-  if (!recorded && (time || speed))
-    throw InputError(std::string(time ? "--time" : "--speed") +
+  if (!recorded && (time || speed || overlay))
+    throw InputError(std::string(time    ? "--time"
+                                 : speed ? "--speed"
+                                         : "--overlay") +
                      ": the timeline is for recorded runs (explore RUN_DIR ...); a live "
                      "scenario plays with the panel's time scale");
 #if defined(HAVE_BUOYSCOPE_UI)
@@ -126,8 +132,10 @@ int run(Args& args) {
   if (out) o.out_dir = *out;
   o.start_paused = paused;
   o.print_layout = print_layout;
+  o.overlay = overlay;
   if (time) o.start_time = *time;
   if (speed) o.speed = *speed;
+  if (ahead) o.ahead_s = *ahead;
   if (recorded) return run_recorded(dirs, sets, script, o);
   auto session = std::make_shared<ui::Session>(load_scenario(scenario, sets), scenario);
   ui::Panel panel = ui::Panel::default_panel();
@@ -168,6 +176,7 @@ int run(Args& args) {
   (void)paused;
   (void)print_layout;
   (void)recorded;
+  (void)overlay;
   throw InputError(
       "this build has no explorer window (the renderer or GLFW was missing at "
       "configure time); headless: `buoyscope simulate`, `buoyscope script`");
@@ -191,6 +200,12 @@ Register reg(
        "recorded runs: start the timeline at T seconds (snapped to a recorded frame; default "
        "0)"},
       {"--speed", "X", "recorded runs: playback speed, 0.1 to 10 (default 1)"},
+      {"--overlay", "",
+       "recorded runs: start with the runs overlaid in one scene, each hull and pendulum in its "
+       "run's colour (the panel switches between side by side and overlay)"},
+      {"--ahead", "T",
+       "live scenario: how far the worker computes ahead of the display, in simulated seconds "
+       "(default 10)"},
       {"--print-layout", "",
        "print the controls' window rectangles and every applied change on stdout (tests/ui)"}},
      run});

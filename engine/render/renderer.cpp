@@ -280,6 +280,26 @@ struct Renderer::Impl {
     draw_lit(sphere, translate_rotate(c, Mat3::Identity() * r), color, 1.0f, 64.0f);
   }
 
+  Vec3 topside = kTopside;  // the hull's colour above the wetted part (an overlay tint)
+
+  // The overlay's other bodies (RenderOptions::bodies), each in its tint; wet_pass 2: the dry
+  // parts of transparent hulls (after the water).
+  void draw_bodies(const View& view, const RenderOptions& o, const Mat4f& vp, double R,
+                   int wet_pass) {
+    for (const auto& b : o.bodies) {
+      if (!b.snap) continue;
+      update_hull(*b.snap);
+      topside = b.tint;
+      if (wet_pass == 2) {
+        set_common(lit, *b.snap, view, false);
+        hull_pass(*b.snap, 2, 0.38f);
+        continue;
+      }
+      draw_pendulum_and_markers(*b.snap, view, vp, R, 0.75 * b.tint);
+      draw_hull(*b.snap, view, o);
+    }
+  }
+
   void update_hull(const FrameSnapshot& s) {
     if (s.hull.get() == hull_key) return;
     hull_key = s.hull.get();
@@ -497,7 +517,7 @@ struct Renderer::Impl {
 
   // Pendulum (shaft, hub, arm, bob) and tracer markers.
   void draw_pendulum_and_markers(const FrameSnapshot& s, const View& view, const Mat4f& vp,
-                                 double R) {
+                                 double R, const Vec3& bob_color = Vec3(0.80, 0.10, 0.06)) {
     set_common(lit, s, view, false);
     lit.set("u_view_proj", vp);
     lit.set("u_cut", 0);
@@ -512,7 +532,7 @@ struct Renderer::Impl {
       draw_sphere(s.pendulum_pivot, 0.07 * R, Vec3(0.35, 0.36, 0.40));
       draw_cylinder(s.pendulum_pivot, s.pendulum_bob, 0.025 * R, Vec3(0.70, 0.72, 0.75));
       const double rb = std::cbrt(3 * std::max(s.pendulum_mass, 0.0) / (4 * kPi * 7850.0));
-      draw_sphere(s.pendulum_bob, std::clamp(rb, 0.08 * R, 0.3 * R), Vec3(0.80, 0.10, 0.06));
+      draw_sphere(s.pendulum_bob, std::clamp(rb, 0.08 * R, 0.3 * R), bob_color);
     }
     for (const auto& m : s.markers) draw_sphere(m, 0.06 * R, Vec3(0.95, 0.60, 0.05));
   }
@@ -532,14 +552,14 @@ struct Renderer::Impl {
       glDepthMask(GL_FALSE);
       glEnable(GL_CULL_FACE);
       glCullFace(GL_FRONT);
-      draw_lit(hull, model, kTopside, alpha, 32.0f);
+      draw_lit(hull, model, topside, alpha, 32.0f);
       glCullFace(GL_BACK);
-      draw_lit(hull, model, kTopside, alpha, 32.0f);
+      draw_lit(hull, model, topside, alpha, 32.0f);
       glDisable(GL_CULL_FACE);
       glDepthMask(GL_TRUE);
       glDisable(GL_BLEND);
     } else {
-      draw_lit(hull, model, kTopside, 1.0f, 32.0f);
+      draw_lit(hull, model, topside, 1.0f, 32.0f);
     }
     lit.set("u_wet_tint", 0);
     lit.set("u_wet_pass", 0);
@@ -625,15 +645,23 @@ struct Renderer::Impl {
     draw_background(s, view, vp);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);
-    draw_pendulum_and_markers(s, view, vp, R);
+    topside = o.tint.value_or(kTopside);
+    draw_pendulum_and_markers(s, view, vp, R,
+                              o.tint ? Vec3(0.75 * *o.tint) : Vec3(0.80, 0.10, 0.06));
     draw_hull(s, view, o);
+    draw_bodies(view, o, vp, R, 0);
+    update_hull(s);
+    topside = o.tint.value_or(kTopside);
     draw_water(s, view, o, vp, R);
     if (o.wireframe) draw_source_mesh(s, view, vp, h);
     glDisable(GL_BLEND);
     if (o.hull_style == "transparent") {
       set_common(lit, s, view, false);
       hull_pass(s, 2, 0.38f);
+      draw_bodies(view, o, vp, R, 2);
+      update_hull(s);
     }
+    topside = kTopside;
     if (o.hud) {
       if (!hud) hud = std::make_unique<Hud>();
       hud->draw(s, w, h);

@@ -8,7 +8,9 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "core/params.hpp"
 #include "render/camera.hpp"
@@ -26,6 +28,16 @@ struct RenderOptions {
   double surface_half_width = 0;  // 0 = max(4 R, wavelength / 2)
   int surface_cells = 48;
   CameraSpec camera;
+  // Same-scene overlay (the explorer with several recorded runs): each body (hull, pendulum,
+  // markers) of `bodies` is drawn into this frame's scene in its tint (topside and bob colour);
+  // water, sky and free surface are the frame's own. `tint` (when set) colours the frame's own
+  // body the same way. Empty / unset: the frame as always.
+  struct Body {
+    const FrameSnapshot* snap = nullptr;
+    Vec3 tint = Vec3::Ones();
+  };
+  std::vector<Body> bodies;
+  std::optional<Vec3> tint;
 
   // [render] and [render.camera] of a scenario (hull_radius scales the camera presets).
   static RenderOptions from_params(const Scenario& p, double hull_radius);

@@ -144,12 +144,13 @@ void window_rect(UiState::Rect& r) {
   r.y1 = p.y + sz.y;
 }
 
-// The live run's timeline: a bar up to the worker's horizon, filled as far as it has computed,
+// The live run's timeline: a bar over the run, filled as far as the worker has computed,
 // the shown time as a cursor; a click or drag on the computed part seeks (scrub back, or forward
 // to what is computed).
 void live_timeline(const Session& s, const LiveRun& live, UiState& st, UiActions& act) {
   const double c = std::max(0.0, live.computed());
-  const double span = std::max({c, s.time() + live.ahead(), 1e-6});
+  // The bar spans solver.duration (or further once the run goes past it).
+  const double span = std::max({c, s.time() + live.ahead(), s.model().duration, 1e-6});
   const ImVec2 p = ImGui::GetCursorScreenPos();
   const float w = std::max(40.0f, ImGui::GetContentRegionAvail().x), h = 14;
   ImGui::InvisibleButton("##live_timeline", ImVec2(w, h));
@@ -166,7 +167,7 @@ void live_timeline(const Session& s, const LiveRun& live, UiState& st, UiActions
   dl->AddLine(ImVec2(x_of(s.time()), p.y - 2), ImVec2(x_of(s.time()), p.y + h + 2),
               IM_COL32(255, 220, 90, 255), 2.0f);
   const bool edge = s.time() + 0.5 / live.fps() >= c;
-  ImGui::TextDisabled("computed to %.2f s (%.1f s ahead)%s", c, c - s.time(),
+  ImGui::TextDisabled("computed to %.2f s (%.1f s ahead) of %.0f s%s", c, c - s.time(), span,
                       edge && st.playing ? ", waiting" : "");
   if (!live.error().empty()) ImGui::TextColored(ImVec4(1, 0.45f, 0.35f, 1), "worker stopped");
 }

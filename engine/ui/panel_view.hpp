@@ -21,7 +21,8 @@ struct UiState {
   std::string status;  // last message: saved file, error of a change
   bool status_error = false;
   std::string camera = "three-quarter";
-  float history_s = 10.0f;                                       // plotted time span
+  bool overlay = false;     // recorded runs: all in one scene, each body in its run's colour
+  float history_s = 10.0f;  // plotted time span
   std::vector<std::pair<std::string, std::string>> script_keys;  // (key, help)
   // Full-size windows (a window of at least 1000 x 600): left controls, right plots and summary.
   // Smaller windows are compact: both narrower (at most ~1/3 of the width each), the sections

@@ -164,9 +164,12 @@ UiActions draw_replay_panel(Timeline& tl, const std::vector<const RunTrace*>& ru
       ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoSavedSettings;
   if (split.size() == runs.size() && runs.size() > 1) {
     ImDrawList* bg = ImGui::GetBackgroundDrawList();
-    for (size_t i = 0; i < runs.size(); ++i)
-      bg->AddText(ImVec2(split[i] + 8, H - 8 - ImGui::GetTextLineHeight()),
-                  colour_u32(runs[i]->colour), runs[i]->name.c_str());
+    const float line = ImGui::GetTextLineHeight();
+    for (size_t i = 0; i < runs.size(); ++i) {  // overlay: the labels stacked in one corner
+      const float rows = st.overlay ? static_cast<float>(runs.size() - i) : 1.0f;
+      bg->AddText(ImVec2(split[i] + 8, H - 8 - rows * line), colour_u32(runs[i]->colour),
+                  runs[i]->name.c_str());
+    }
   }
   ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(st.panel_now, H), ImGuiCond_Always);
@@ -188,8 +191,19 @@ UiActions draw_replay_panel(Timeline& tl, const std::vector<const RunTrace*>& ru
       ImGui::PopTextWrapPos();
     }
     const ImGuiTreeNodeFlags sec = compact ? 0 : ImGuiTreeNodeFlags_DefaultOpen;
-    if (ImGui::CollapsingHeader(runs.size() > 1 ? "Runs (left to right)" : "Run", sec))
+    const char* runs_title = runs.size() < 2 ? "Run"
+                             : st.overlay    ? "Runs (overlaid)"
+                                             : "Runs (left to right)";
+    if (ImGui::CollapsingHeader(runs_title, sec)) {
+      if (runs.size() > 1) {  // side by side, or one scene with each body in its run's colour
+        if (ImGui::RadioButton("side by side", !st.overlay)) st.overlay = false;
+        push_rect(st, "layout.side_by_side");
+        ImGui::SameLine();
+        if (ImGui::RadioButton("overlay", st.overlay)) st.overlay = true;
+        push_rect(st, "layout.overlay");
+      }
       legend(runs, st.panel_now - 10);
+    }
     camera_section(st, act, sec);
     ImGui::Separator();
     ImGui::PushTextWrapPos(st.panel_now - 10);

@@ -402,8 +402,46 @@ void advance(Explorer& e, double wall) {
 // its part of the window (exactly a headless frame of that size), resolved side by side. Several
 // runs share the part right of the controls while the panel shows (the whole window without it);
 // one run has the whole window, as a live scenario does.
+// Overlay (several runs in one scene): the first run's frame over the whole window, the other
+// runs' bodies drawn into it, each hull and pendulum in its run's colour.
+void draw_overlay(Explorer& e, int fw, int fh) {
+  const size_t n = e.runs.size();
+  e.run_views.resize(1);
+  e.split.assign(n, e.panel_visible ? e.st.panel_rect.x1 : 0.0f);  // the labels, stacked
+  std::vector<const FrameSnapshot*> snaps;
+  for (RecordedRun* run : e.runs) {
+    const long k = std::lround(std::floor(e.timeline->time() * run->fps() + 1e-9));
+    snaps.push_back(&run->frame(k));
+  }
+  RecordedRun& first = *e.runs.front();
+  render::RenderOptions ro =
+      render::RenderOptions::from_params(first.params(), first.hull_radius());
+  ro.width = fw;
+  ro.height = fh;
+  ro.camera = e.cam;
+  if (e.panel_visible) ro.hud = false;
+  auto tint = [&](size_t i) {
+    const auto& c = e.traces[i]->colour;
+    return Vec3(c[0], c[1], c[2]);
+  };
+  ro.tint = tint(0);
+  for (size_t i = 1; i < n; ++i) ro.bodies.push_back({snaps[i], tint(i)});
+  auto& target = e.run_views[0];
+  if (!target || target->width() != fw || target->height() != fh ||
+      target->requested_samples() != ro.msaa)
+    target = std::make_unique<render::OffscreenTarget>(fw, fh, ro.msaa);
+  target->bind();
+  const render::View view =
+      render::make_view(e.cam, snaps[0]->position, fw, fh, first.hull_radius());
+  e.run_renderers[0]->draw(*snaps[0], view, ro, fw, fh);
+  target->resolve_to(0);
+  glViewport(0, 0, fw, fh);
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
 void draw_runs(Explorer& e, int fw, int fh) {
   const size_t n = e.runs.size();
+  if (n > 1 && e.st.overlay) return draw_overlay(e, fw, fh);
   e.run_views.resize(n);
   e.split.resize(n);
   const int left = n > 1 && e.panel_visible ? std::clamp(static_cast<int>(e.st.panel_rect.x1), 0,
@@ -773,6 +811,7 @@ int run_explorer(std::vector<std::unique_ptr<RecordedRun>>& runs, const Explorer
   e.timeline->seek(o.start_time);
   e.timeline->set_speed(o.speed);
   if (!o.start_paused) e.timeline->play();
+  e.st.overlay = o.overlay && runs.size() > 1;
   return run_window(e, o, runs.front()->params());
 }
 

@@ -23,6 +23,7 @@ struct ExplorerOptions {
   bool start_paused = false;
   double start_time = 0;  // recorded runs: the timeline's first time (s)
   double speed = 1;       // recorded runs: playback speed (0.1 - 10)
+  bool overlay = false;   // recorded runs: start with the runs overlaid in one scene
   double ahead_s = 10;    // live scenario: how far the worker computes ahead of the display (s)
   // Script per-frame callbacks; a returned code closes the window (the explorer's exit code).
   std::function<std::optional<int>()> on_frame;

@@ -322,3 +322,30 @@ TEST(Camera, MatricesMapTargetToScreenCentre) {
   EXPECT_NEAR(n.z() / n.w(), -1, 1e-5);
   EXPECT_NEAR(f.z() / f.w(), 1, 1e-4);
 }
+
+TEST(Render, OverlayDrawsEachBodyInItsTint) {
+  // Two runs' bodies in one scene (the explorer's overlay), seen from above: the frame's own
+  // hull at the origin tinted orange, the other run's hull 0.7 m along +x tinted blue. Each hull
+  // shows its tint where it is, and without the overlay the second place is water.
+  FrameSnapshot a = empty_scene();
+  a.hull = std::make_shared<SurfaceMesh>(geom::make_hemisphere_hull(0.25, 0.1, 32, 12).triangles());
+  FrameSnapshot b = a;
+  b.position = Vec3(0.7, 0, 0);
+  auto o = orbit(-90, 90, 3.0, Vec3(0.35, 0, 0), 320, 180);
+  o.hull_style = "opaque";
+  const Image plain = renderer().render(a, o);
+  o.tint = Vec3(1.0, 0.55, 0.1);
+  o.bodies.push_back({&b, Vec3(0.2, 0.55, 1.0)});
+  const Image both = renderer().render(a, o);
+  dump("overlay", both);
+  // A deck point of each hull, off the pendulum.
+  const auto* pa = at(both, project(o, Vec3(-0.15, 0.1, 0.1)));
+  const auto* pb = at(both, project(o, Vec3(0.55, 0.1, 0.1)));
+  const auto* pw = at(plain, project(o, Vec3(0.55, 0.1, 0.1)));
+  EXPECT_GT(pa[0], pa[2] + 60) << "the frame's hull in its orange tint";
+  EXPECT_GT(pb[2], pb[0] + 60) << "the second hull in its blue tint";
+  const auto* qa = at(plain, project(o, Vec3(-0.15, 0.1, 0.1)));
+  EXPECT_LT(std::abs(qa[0] - qa[2]), 40) << "untinted hull without the overlay";
+  EXPECT_GT(std::abs(pb[0] - pw[0]) + std::abs(pb[1] - pw[1]) + std::abs(pb[2] - pw[2]), 60)
+      << "no second hull without the overlay";
+}

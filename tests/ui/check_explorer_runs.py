@@ -230,6 +230,35 @@ try:
     check(not same(left, right, "left vs right")["passed"],
           "the two halves differ (two runs drawn, not one twice)")
     stop()
+
+    # Two runs overlaid in one scene (--overlay), each body in its run's colour; the panel's
+    # "side by side" choice splits them again.
+    layout = start("overlay", runs["run_a"], runs["run_b"], "--time", "1.5", "--overlay")
+    xdo("mousemove", 640, 600)
+    bs.write_png(out + "/overlay_panel.png", screen())
+    xdo("key", "h")
+    shot = screen()
+    bs.write_png(out + "/overlay_window.png", shot)
+    px = shot.reshape(-1, 3).astype(int)
+    orange = int(np.sum((px[:, 0] > 150) & (px[:, 0] > px[:, 2] + 80) & (px[:, 1] > px[:, 2] + 30)))
+    check(orange > 500, f"the first run's hull in its orange ({orange} pixels)")
+    check(not same(shot, reference("run_a", 1.5, W), "overlay vs render run_a")["passed"],
+          "the overlay is not the first run alone")
+    xdo("key", "h")
+    wait_frames(2)
+    bx0, by0, bx1, by1 = layout["layout.side_by_side"]
+    xdo("mousemove", int((bx0 + bx1) / 2), int((by0 + by1) / 2))
+    wait_frames()
+    xdo("mousedown", 1)
+    wait_frames()
+    xdo("mouseup", 1)
+    wait_frames()
+    xdo("mousemove", 640, 600)
+    xdo("key", "h")
+    shot = screen()
+    check(same(shot[:, : W // 2], reference("run_a", 1.5, W // 2), "left after switching")["passed"],
+          "choosing side by side in the panel splits the runs again")
+    stop()
 finally:
     if app and app.poll() is None:
         app.kill()
