@@ -77,17 +77,16 @@ const char* kDescription =
     "running `buoyscope render RUN_DIR --start IN --duration D` with the run's render\n"
     "settings and the window's camera preset (so it is that command's video, byte for byte),\n"
     "in the background with a progress bar. --set takes render.* keys only (a recorded run's\n"
-    "physics is fixed); --script and live changes are for scenarios.\n\n"
+    "physics is fixed). A --script here gets buoyscope.explorer() = the recorded-run explorer\n"
+    "(time, play/pause, speed, overlay, shown: the runs drawn) and its on_frame / on_key\n"
+    "callbacks; panels of parameter controls and live changes are for scenarios.\n\n"
     "Needs a display; headless: `buoyscope render`, `buoyscope script`, or xvfb-run -a.\n";
 
 #if defined(HAVE_BUOYSCOPE_UI)
 // `explore RUN_DIR ...`: render.* --set keys only, no script.
 int run_recorded(const std::vector<std::string>& dirs, const std::vector<std::string>& sets,
-                 const std::optional<std::string>& script, ui::ExplorerOptions& o) {
-  if (script)
-    throw InputError("--script " + *script +
-                     ": scripts drive a live scenario; recorded runs have no simulation to "
-                     "script (open SCENARIO.toml instead, or use `buoyscope script`)");
+                 const std::optional<std::string>& script,
+                 const std::vector<std::string>& script_args, ui::ExplorerOptions& o) {
   auto runs = ui::open_recorded_runs(dirs);
   for (auto& r : runs) {
     if (!r->stopped().empty())
@@ -99,6 +98,35 @@ int run_recorded(const std::vector<std::string>& dirs, const std::vector<std::st
     if (r->params().value(cam.key) == cam.def) r->set_render(cam.key + "=follow");
     for (const auto& a : sets) r->set_render(a);
   }
+  // A script drives the timeline, the layout and the runs drawn (buoyscope.explorer()).
+  o.replay_control = std::make_shared<ui::ReplayControl>();
+  ui::fill_replay_control(*o.replay_control, runs, o.overlay);
+#if defined(HAVE_BUOYSCOPE_SCRIPT)
+  std::unique_ptr<script::Host> host;
+  if (script) {
+    host = std::make_unique<script::Host>();
+    host->set_replay(o.replay_control);
+    const int rc = host->run_file(*script, script_args);
+    if (rc != 0) {
+      std::cerr << "buoyscope explore: the script " << *script << " failed (exit " << rc
+                << "); the window is not opened\n";
+      return rc;
+    }
+    if (!host->panel()->empty())
+      throw InputError("--script " + *script +
+                       ": a panel of parameter controls is for a live scenario; recorded runs "
+                       "have fixed parameters (use buoyscope.explorer() for the timeline)");
+    o.on_frame = [&host]() -> std::optional<int> {
+      host->call_frame_callbacks();
+      return host->exit_requested();
+    };
+    o.on_key = [&host](const std::string& k) { return host->call_key(k); };
+    o.key_help = host->key_help();
+  }
+#else
+  if (script) throw InputError("--script: this build has no Python scripting");
+  (void)script_args;
+#endif
   return ui::run_explorer(runs, o);
 }
 #endif
@@ -125,12 +153,14 @@ int run(Args& args) {
   if (!recorded && dirs.size() > 1)
     throw InputError("explore " + dirs[1] + ": several arguments are recorded run folders; " +
                      scenario + " is a scenario file (open one scenario, or 1 to 4 run folders)");
-  if (!recorded && (time || speed || overlay))
-    throw InputError(std::string(time    ? "--time"
-                                 : speed ? "--speed"
-                                         : "--overlay") +
+  if (!recorded && (time || speed))
+    throw InputError(std::string(time ? "--time" : "--speed") +
                      ": the timeline is for recorded runs (explore RUN_DIR ...); a live "
                      "scenario plays with the panel's time scale");
+  if (!recorded && overlay)
+    throw InputError(
+        "--overlay: overlays recorded runs (explore RUN_DIR RUN_DIR ...); a live "
+        "scenario is one run");
 #if defined(HAVE_BUOYSCOPE_UI)
   ui::ExplorerOptions o;
   if (size) {
@@ -149,7 +179,7 @@ int run(Args& args) {
   if (time) o.start_time = *time;
   if (speed) o.speed = *speed;
   if (ahead) o.ahead_s = *ahead;
-  if (recorded) return run_recorded(dirs, sets, script, o);
+  if (recorded) return run_recorded(dirs, sets, script, script_args, o);
   auto session = std::make_shared<ui::Session>(load_scenario(scenario, sets), scenario);
   ui::Panel panel = ui::Panel::default_panel();
 #if defined(HAVE_BUOYSCOPE_SCRIPT)
@@ -203,7 +233,8 @@ Register reg(
      kDescription,
      {{"--script", "FILE.py",
        "declares the panel, per-frame callbacks and keys (README 'Scripting'); runs first, with "
-       "buoyscope.explorer() set to the window's simulation"},
+       "buoyscope.explorer() set to the window's simulation (recorded runs: the recorded-run "
+       "explorer: time, play/pause, speed, overlay, the runs shown)"},
       {"--arg", "A", "an argument of the script (its sys.argv)", true},
       set_option(),
       {"--size", "WxH", "window size (default 1280x720)"},

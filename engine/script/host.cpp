@@ -55,6 +55,7 @@ Host::Host() : impl_(std::make_unique<Impl>()) {
 Host::~Host() {
   registry().clear_callbacks();
   registry().explorer.reset();
+  registry().replay.reset();
   registry().panel->clear();
   impl_->mod = py::module_();
 }
@@ -96,6 +97,10 @@ void Host::set_explorer(std::shared_ptr<ui::Session> s) {
   registry().explorer = std::move(s);
 }
 
+void Host::set_replay(std::shared_ptr<ui::ReplayControl> r) {
+  registry().replay = std::move(r);
+}
+
 std::shared_ptr<ui::Panel> Host::panel() const {
   return registry().panel;
 }
@@ -118,7 +123,7 @@ bool Host::call_frame_callbacks() {
   bool ok = true;
   for (size_t i = 0; i < cbs.size() && !exit_code_;) {
     try {
-      cbs[i](py::cast(registry().explorer));
+      cbs[i](registry().explorer_object());
       ++i;
     } catch (py::error_already_set& e) {
       if (callback_failed(e, "a per-frame callback")) {
@@ -137,7 +142,7 @@ bool Host::call_key(const std::string& key) {
   for (auto& b : registry().keys) {
     if (b.key != key) continue;
     try {
-      b.fn(py::cast(registry().explorer));
+      b.fn(registry().explorer_object());
     } catch (py::error_already_set& e) {
       callback_failed(e, "the key '" + key + "' callback");
     }

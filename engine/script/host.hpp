@@ -16,6 +16,7 @@ class error_already_set;
 namespace bs::ui {
 class Panel;
 class Session;
+struct ReplayControl;
 }  // namespace bs::ui
 
 namespace bs::script {
@@ -33,6 +34,8 @@ class Host {
 
   // Explorer integration.
   void set_explorer(std::shared_ptr<ui::Session> s);
+  // The recorded-run explorer's controls (`explore RUN_DIR ... --script`).
+  void set_replay(std::shared_ptr<ui::ReplayControl> r);
   std::shared_ptr<ui::Panel> panel() const;  // what the script declared (may be empty)
   // Calls the per-frame callbacks; a callback that raises prints its traceback and is removed.
   // Returns false when one raised. sys.exit(code) in a callback (per-frame or key) asks the

@@ -175,8 +175,7 @@ void bind_panel(py::module_& m) {
       .def("sections", &ui::Panel::sections, "sections() -> list of str\n\nThe section names.")
       .def("clear", &ui::Panel::clear, "Remove every control and section.")
       .def(
-          "__len__", [](const ui::Panel& p) { return p.controls().size(); },
-          "Number of controls.")
+          "__len__", [](const ui::Panel& p) { return p.controls().size(); }, "Number of controls.")
       .def(
           "set",
           [](const ui::Panel& p, ui::Session& s, const std::string& param, const py::object& v) {
@@ -243,15 +242,48 @@ void bind_callbacks(py::module_& m) {
       "on_key(key, fn=None, help='')\n\nBind a key in the explorer to fn(sim): "
       "on_key('p', fn) or @on_key('p'); a letter, digit or F1..F12 not in reserved_keys(). "
       "sys.exit(code) inside fn closes the explorer, as in on_frame.");
+  py::class_<ui::ReplayControl, std::shared_ptr<ui::ReplayControl>>(
+      m, "RecordedExplorer",
+      "The recorded-run explorer (`buoyscope explore RUN_DIR ... --script FILE.py`): its "
+      "timeline, layout and the runs drawn; buoyscope.explorer() returns it. Changes show in the "
+      "next frame.")
+      .def_property_readonly(
+          "runs", [](const ui::ReplayControl& r) { return r.names; },
+          "The run folders' names, in the order given on the command line.")
+      .def_property_readonly(
+          "dirs", [](const ui::ReplayControl& r) { return r.dirs; }, "The run folders.")
+      .def_property(
+          "time", [](const ui::ReplayControl& r) { return r.tl().time(); },
+          [](ui::ReplayControl& r, double t) { r.tl().seek(t); },
+          "The timeline's time (s); setting it seeks (snapped to a recorded frame).")
+      .def_property_readonly(
+          "end", [](const ui::ReplayControl& r) { return r.tl().end(); },
+          "Time of the last recorded frame (s).")
+      .def_property_readonly(
+          "playing", [](const ui::ReplayControl& r) { return r.tl().playing(); },
+          "Whether the timeline plays.")
+      .def(
+          "play", [](ui::ReplayControl& r) { r.tl().play(); }, "Play (from the start at the end).")
+      .def(
+          "pause", [](ui::ReplayControl& r) { r.tl().pause(); }, "Pause.")
+      .def_property(
+          "speed", [](const ui::ReplayControl& r) { return r.tl().speed(); },
+          [](ui::ReplayControl& r, double s) { r.tl().set_speed(s); },
+          "Playback speed, 0.1 to 10 (clamped).")
+      .def_property(
+          "overlay", [](const ui::ReplayControl& r) { return r.overlay; },
+          [](ui::ReplayControl& r, bool o) { r.overlay = o; },
+          "True: the runs drawn share one scene, each hull and pendulum in its run's colour; "
+          "False: side by side.")
+      .def_property("shown", &ui::ReplayControl::shown_runs, &ui::ReplayControl::show,
+                    "Indices (into runs) of the runs drawn, side by side or overlaid, e.g. "
+                    "[0, 2]; at least one.");
   m.def(
-      "explorer",
-      []() -> py::object {
-        if (!registry().explorer) return py::none();
-        return py::cast(registry().explorer);
-      },
-      "explorer() -> Simulation or None\n\nThe explorer window's simulation under `buoyscope "
-      "explore --script` (None headless); explorer().set('render.camera.preset', 'side') moves "
-      "the window's camera.");
+      "explorer", []() { return registry().explorer_object(); },
+      "explorer() -> Simulation, RecordedExplorer or None\n\nUnder `buoyscope explore SCENARIO "
+      "--script` the window's simulation (explorer().set('render.camera.preset', 'side') moves "
+      "the window's camera); under `buoyscope explore RUN_DIR ... --script` the recorded-run "
+      "explorer (time, play/pause, speed, overlay, shown); None headless.");
   m.def("reserved_keys", &reserved_keys,
         "reserved_keys() -> list of str\n\nKeys the explorer uses itself (not bindable).");
   m.def(

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "ui/panel.hpp"
+#include "ui/replay_control.hpp"
 #include "ui/session.hpp"
 
 namespace bs::script {
@@ -24,7 +25,15 @@ struct Registry {
   std::shared_ptr<ui::Panel> panel = std::make_shared<ui::Panel>();
   std::vector<pybind11::function> frame_callbacks;
   std::vector<KeyBinding> keys;
-  std::shared_ptr<ui::Session> explorer;  // set by `buoyscope explore`
+  std::shared_ptr<ui::Session> explorer;      // set by `buoyscope explore SCENARIO`
+  std::shared_ptr<ui::ReplayControl> replay;  // set by `buoyscope explore RUN_DIR ...`
+  // What callbacks get and buoyscope.explorer() returns: the session, the recorded-run
+  // explorer, or None.
+  pybind11::object explorer_object() const {
+    if (replay) return pybind11::cast(replay);
+    if (explorer) return pybind11::cast(explorer);
+    return pybind11::none();
+  }
   void clear_callbacks() {
     frame_callbacks.clear();
     keys.clear();

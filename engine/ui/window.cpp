@@ -46,8 +46,11 @@ struct Explorer {
   std::shared_ptr<Session> session;  // a live scenario, or null for recorded runs
   // Recorded runs (`explore RUN_DIR ...`): the timeline and one view of the scene per run, left
   // to right, each drawn like a headless frame of that run and resolved into its part.
-  std::vector<RecordedRun*> runs;
+  std::vector<RecordedRun*> runs;  // the runs drawn (ReplayControl::shown of all_runs)
   std::vector<const RunTrace*> traces;
+  std::vector<RecordedRun*> all_runs;
+  std::vector<const RunTrace*> all_traces;
+  std::shared_ptr<ReplayControl> control;
   std::unique_ptr<Timeline> timeline;
   std::vector<std::unique_ptr<render::Renderer>> run_renderers;
   std::vector<std::unique_ptr<render::OffscreenTarget>> run_views;
@@ -313,7 +316,7 @@ void handle_key(Explorer& e, const std::string& k) {
     e.set_camera(presets[k[0] - '1']);
   } else if (k == "f") {
     e.cam.follow = !e.cam.follow;
-  } else if (e.opt->on_key && !e.replay()) {
+  } else if (e.opt->on_key) {
     e.opt->on_key(k);
   }
 }
@@ -374,6 +377,21 @@ void advance(Explorer& e, double wall) {
   e.pending_keys.clear();
   if (e.replay()) {  // recorded runs: the timeline moves, nothing is simulated
     e.timeline->advance(wall);
+    if (e.opt->on_frame) {
+      if (const std::optional<int> code = e.opt->on_frame()) {
+        e.exit_code = *code;
+        glfwSetWindowShouldClose(e.win, 1);
+      }
+    }
+    // The script's choices (buoyscope.explorer()): layout and the runs drawn.
+    e.st.overlay = e.control->overlay;
+    e.runs.clear();
+    e.traces.clear();
+    for (size_t i = 0; i < e.all_runs.size(); ++i)
+      if (e.control->shown[i]) {
+        e.runs.push_back(e.all_runs[i]);
+        e.traces.push_back(e.all_traces[i]);
+      }
     if (e.want_export) start_export(e);
     e.want_export = false;
     poll_export(e);
@@ -735,6 +753,7 @@ void frame_loop(Explorer& e) {
     if (e.panel_visible)
       act = e.replay() ? draw_replay_panel(*e.timeline, e.traces, e.st, e.split, e.range)
                        : draw_panel(*e.session, *e.panel, e.st);
+    if (e.replay()) e.control->overlay = e.st.overlay;  // the panel's choice
     ImGui::Render();
     draw(e, fw, fh);
     capture_and_act(e, act, fw, fh);
@@ -798,10 +817,25 @@ int run_explorer(std::shared_ptr<Session> session, const Panel& panel, const Exp
   return run_window(e, o, session->params());
 }
 
+void fill_replay_control(ReplayControl& c, const std::vector<std::unique_ptr<RecordedRun>>& runs,
+                         bool overlay) {
+  if (c.names.size() == runs.size()) return;  // filled before the script ran
+  c.names.clear();
+  c.dirs.clear();
+  for (const auto& r : runs) {
+    c.names.push_back(r->trace().name);
+    c.dirs.push_back(r->dir());
+  }
+  c.shown.assign(runs.size(), true);
+  c.overlay = overlay && runs.size() > 1;
+}
+
 int run_explorer(std::vector<std::unique_ptr<RecordedRun>>& runs, const ExplorerOptions& o) {
   if (runs.empty()) throw std::logic_error("run_explorer: no recorded run");
   Explorer e;
   double end = 0;
+  e.control = o.replay_control ? o.replay_control : std::make_shared<ReplayControl>();
+  fill_replay_control(*e.control, runs, o.overlay);
   for (auto& r : runs) {
     e.runs.push_back(r.get());
     e.traces.push_back(&r->trace());
@@ -811,7 +845,13 @@ int run_explorer(std::vector<std::unique_ptr<RecordedRun>>& runs, const Explorer
   e.timeline->seek(o.start_time);
   e.timeline->set_speed(o.speed);
   if (!o.start_paused) e.timeline->play();
-  e.st.overlay = o.overlay && runs.size() > 1;
+  e.all_runs = e.runs;
+  e.all_traces = e.traces;
+  e.control->timeline = e.timeline.get();
+  struct Detach {  // the script's object outlives the window's timeline
+    ReplayControl& c;
+    ~Detach() { c.timeline = nullptr; }
+  } detach{*e.control};
   return run_window(e, o, runs.front()->params());
 }
 

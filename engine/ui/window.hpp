@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "ui/panel.hpp"
+#include "ui/replay_control.hpp"
 #include "ui/session.hpp"
 
 namespace bs::ui {
@@ -24,7 +25,9 @@ struct ExplorerOptions {
   double start_time = 0;  // recorded runs: the timeline's first time (s)
   double speed = 1;       // recorded runs: playback speed (0.1 - 10)
   bool overlay = false;   // recorded runs: start with the runs overlaid in one scene
-  double ahead_s = 10;    // live scenario: how far the worker computes ahead of the display (s)
+  // Recorded runs: shared with a script (buoyscope.explorer()); the window fills it.
+  std::shared_ptr<ReplayControl> replay_control;
+  double ahead_s = 10;  // live scenario: how far the worker computes ahead of the display (s)
   // Script per-frame callbacks; a returned code closes the window (the explorer's exit code).
   std::function<std::optional<int>()> on_frame;
   std::function<bool(const std::string& key)> on_key;  // script key bindings
@@ -39,5 +42,8 @@ class RecordedRun;
 // Recorded runs (ui/recorded_run.hpp) on a timeline, side by side; the window shows each run's
 // recorded frames (no simulation) with the recorded-run panel (ui/replay_view.hpp).
 int run_explorer(std::vector<std::unique_ptr<RecordedRun>>& runs, const ExplorerOptions& o);
+// The runs' names and folders, all shown, overlaid when `overlay` (before a script runs).
+void fill_replay_control(ReplayControl& c, const std::vector<std::unique_ptr<RecordedRun>>& runs,
+                         bool overlay);
 
 }  // namespace bs::ui

@@ -11,6 +11,7 @@ Two short runs are recorded (`simulate --record`, initial pendulum angle 1.5 vs 
   - two runs: each half of the window equals `render` of its own run at half width, and the
     halves differ from each other (two different hulls/pendulums are drawn, not one twice).
 Usage: check_explorer_runs.py BUOYSCOPE_EXE SOURCE_DIR OUT_DIR (PYTHONPATH = build/python)."""
+import json
 import os
 import shutil
 import subprocess
@@ -23,6 +24,7 @@ import buoyscope as bs
 from xwd import read_xwd
 
 exe, root, out = sys.argv[1], sys.argv[2], sys.argv[3]
+here = os.path.dirname(os.path.abspath(__file__))
 W, H = 1280, 720
 FPS, T_END = 10, 2.0
 shutil.rmtree(out, ignore_errors=True)
@@ -72,7 +74,9 @@ for args, expect in (
         ([scenario, "--time", "1"], "recorded runs"),
         ([runs["run_a"], "--script", root + "/assets/scripts/panel_default.py"], "--script"),
         ([runs["run_a"]] * 5, "1 to 4"),
-        ([runs["run_a"], "--speed", "20"], "--speed")):
+        ([runs["run_a"], "--speed", "20"], "--speed"),
+        ([runs["run_a"], "--ahead", "5"], "--ahead"),
+        ([scenario, "--overlay"], "--overlay")):
     p = run("explore", *args, env=no_display)
     check(p.returncode == 2 and expect in p.stderr,
           f"explore {' '.join(a.replace(out, 'OUT') for a in args)}: exit 2 naming '{expect}' "
@@ -258,6 +262,30 @@ try:
     shot = screen()
     check(same(shot[:, : W // 2], reference("run_a", 1.5, W // 2), "left after switching")["passed"],
           "choosing side by side in the panel splits the runs again")
+    stop()
+
+    # A script (buoyscope.explorer(): the recorded-run explorer) chooses the runs drawn, the
+    # layout and the time.
+    start("scripted", runs["run_a"], runs["run_b"], "--script", here + "/replay_hook.py",
+          "--arg", out)
+    wait_for(lambda: abs(timeline()[0] - 1.2) < 1e-9, 10, "the script's seek")
+    xdo("key", "c")
+    wait_for(lambda: os.path.exists(out + "/replay_state.json"), 10, "the state dump")
+    time.sleep(0.2)
+    rs = json.load(open(out + "/replay_state.json"))
+    check(rs["runs"] == ["run_a", "run_b"] and rs["shown"] == [1] and not rs["overlay"] and
+          abs(rs["time"] - 1.2) < 1e-9 and abs(rs["end"] - 2.0) < 1e-9 and not rs["playing"],
+          f"the script sees and sets the explorer: {rs}")
+    xdo("mousemove", 640, 600)
+    xdo("key", "h")
+    shot = screen()
+    check(same(shot, reference("run_b", 1.2, W), "scripted: run_b alone")["passed"],
+          "shown = [1]: the window is the second run alone, as `render` draws it")
+    xdo("key", "v")
+    shot = screen()
+    px = shot.reshape(-1, 3).astype(int)
+    orange = int(np.sum((px[:, 0] > 150) & (px[:, 0] > px[:, 2] + 80) & (px[:, 1] > px[:, 2] + 30)))
+    check(orange > 500, f"key v (shown = [0, 1], overlay): the first run's orange ({orange})")
     stop()
 finally:
     if app and app.poll() is None:
