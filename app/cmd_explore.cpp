@@ -78,15 +78,17 @@ const char* kDescription =
     "settings and the window's camera preset (so it is that command's video, byte for byte),\n"
     "in the background with a progress bar. --set takes render.* keys only (a recorded run's\n"
     "physics is fixed). A --script here gets buoyscope.explorer() = the recorded-run explorer\n"
-    "(time, play/pause, speed, overlay, shown: the runs drawn) and its on_frame / on_key\n"
-    "callbacks; panels of parameter controls and live changes are for scenarios.\n\n"
+    "(time, play/pause, speed, overlay, shown: the runs drawn, open: one more run) and its\n"
+    "on_frame / on_key callbacks; panels of parameter controls and live changes are for\n"
+    "scenarios.\n\n"
     "Needs a display; headless: `buoyscope render`, `buoyscope script`, or xvfb-run -a.\n";
 
 #if defined(HAVE_BUOYSCOPE_UI)
 // `explore RUN_DIR ...`: render.* --set keys only, no script.
-int run_recorded(const std::vector<std::string>& dirs, const std::vector<std::string>& sets,
-                 const std::optional<std::string>& script,
-                 const std::vector<std::string>& script_args, ui::ExplorerOptions& o) {
+// The runs of `dirs` checked and prepared: partial runs noted, the follow camera for a run
+// recorded with the default one, the render.* --set keys.
+std::vector<std::unique_ptr<ui::RecordedRun>> prepare_runs(const std::vector<std::string>& dirs,
+                                                           const std::vector<std::string>& sets) {
   auto runs = ui::open_recorded_runs(dirs);
   for (auto& r : runs) {
     if (!r->stopped().empty())
@@ -98,9 +100,29 @@ int run_recorded(const std::vector<std::string>& dirs, const std::vector<std::st
     if (r->params().value(cam.key) == cam.def) r->set_render(cam.key + "=follow");
     for (const auto& a : sets) r->set_render(a);
   }
+  return runs;
+}
+
+int run_recorded(const std::vector<std::string>& dirs, const std::vector<std::string>& sets,
+                 const std::optional<std::string>& script,
+                 const std::vector<std::string>& script_args, ui::ExplorerOptions& o) {
+  auto runs = prepare_runs(dirs, sets);
+  o.reopen = [sets](const std::vector<std::string>& d) { return prepare_runs(d, sets); };
   // A script drives the timeline, the layout and the runs drawn (buoyscope.explorer()).
   o.replay_control = std::make_shared<ui::ReplayControl>();
   ui::fill_replay_control(*o.replay_control, runs, o.overlay);
+  // Before the window: buoyscope.explorer().open(DIR) adds a folder to those given.
+  o.replay_control->open = [&runs, &o](const std::string& dir) {
+    std::vector<std::string> d = o.replay_control->dirs;
+    d.push_back(dir);
+    auto fresh = o.reopen(d);
+    std::vector<bool> shown = o.replay_control->shown;
+    shown.push_back(true);
+    runs = std::move(fresh);
+    o.replay_control->names.clear();
+    ui::fill_replay_control(*o.replay_control, runs, o.replay_control->overlay);
+    o.replay_control->shown = shown;
+  };
 #if defined(HAVE_BUOYSCOPE_SCRIPT)
   std::unique_ptr<script::Host> host;
   if (script) {

@@ -275,6 +275,16 @@ void bind_callbacks(py::module_& m) {
           [](ui::ReplayControl& r, bool o) { r.overlay = o; },
           "True: the runs drawn share one scene, each hull and pendulum in its run's colour; "
           "False: side by side.")
+      .def(
+          "open",
+          [](ui::ReplayControl& r, const std::string& dir) {
+            if (!r.open) throw InputError("explorer.open: the explorer has closed");
+            r.open(dir);
+          },
+          py::arg("dir"),
+          "open(dir)\n\nOpen one more recorded run (1 to 4 in all), drawn at once; InputError "
+          "(nothing changed) for a folder that is not a recorded run or cannot be shown with "
+          "the others (another render.fps).")
       .def_property("shown", &ui::ReplayControl::shown_runs, &ui::ReplayControl::show,
                     "Indices (into runs) of the runs drawn, side by side or overlaid, e.g. "
                     "[0, 2]; at least one.");

@@ -5,6 +5,7 @@
 // GL-free.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,10 @@ struct ReplayControl {
   std::vector<std::string> dirs;
   std::vector<bool> shown;  // the runs drawn (side by side or overlaid); at least one
   bool overlay = false;
+  // Opens one more run folder (1 to 4 in all) as if it had been given on the command line, drawn
+  // at once; InputError (nothing changed) when it cannot be shown with the others. Set by
+  // `explore` (before the window opens) and by the window.
+  std::function<void(const std::string& dir)> open;
 
   // Which runs are drawn, by index into names; InputError for an empty list, an index out of
   // range or a repeated one.

@@ -817,6 +817,33 @@ int run_explorer(std::shared_ptr<Session> session, const Panel& panel, const Exp
   return run_window(e, o, session->params());
 }
 
+namespace {
+
+// The window's runs after ReplayControl::open: every list, the timeline (same time, speed and
+// state, the end of the longest run) and a renderer per run.
+void adopt_runs(Explorer& e, std::vector<std::unique_ptr<RecordedRun>>& runs) {
+  e.all_runs.clear();
+  e.all_traces.clear();
+  double end = 0;
+  for (auto& r : runs) {
+    e.all_runs.push_back(r.get());
+    e.all_traces.push_back(&r->trace());
+    end = std::max(end, r->duration());
+  }
+  e.runs = e.all_runs;
+  e.traces = e.all_traces;
+  auto tl = std::make_unique<Timeline>(end, e.timeline->frame_dt());
+  tl->seek(e.timeline->time());
+  tl->set_speed(e.timeline->speed());
+  if (e.timeline->playing()) tl->play();
+  e.timeline = std::move(tl);
+  e.control->timeline = e.timeline.get();
+  while (e.run_renderers.size() < runs.size())
+    e.run_renderers.push_back(std::make_unique<render::Renderer>());
+}
+
+}  // namespace
+
 void fill_replay_control(ReplayControl& c, const std::vector<std::unique_ptr<RecordedRun>>& runs,
                          bool overlay) {
   if (c.names.size() == runs.size()) return;  // filled before the script ran
@@ -848,9 +875,25 @@ int run_explorer(std::vector<std::unique_ptr<RecordedRun>>& runs, const Explorer
   e.all_runs = e.runs;
   e.all_traces = e.traces;
   e.control->timeline = e.timeline.get();
-  struct Detach {  // the script's object outlives the window's timeline
+  e.control->open = [&e, &runs, &o](const std::string& dir) {
+    if (!o.reopen) throw InputError("explorer.open: not available in this window");
+    std::vector<std::string> dirs = e.control->dirs;
+    dirs.push_back(dir);
+    auto fresh = o.reopen(dirs);  // InputError: nothing changed
+    std::vector<bool> shown = e.control->shown;
+    shown.push_back(true);
+    runs = std::move(fresh);
+    e.control->names.clear();
+    fill_replay_control(*e.control, runs, e.control->overlay);
+    e.control->shown = shown;
+    adopt_runs(e, runs);
+  };
+  struct Detach {  // the script's object outlives the window's timeline and runs
     ReplayControl& c;
-    ~Detach() { c.timeline = nullptr; }
+    ~Detach() {
+      c.timeline = nullptr;
+      c.open = nullptr;
+    }
   } detach{*e.control};
   return run_window(e, o, runs.front()->params());
 }

@@ -17,6 +17,8 @@
 
 namespace bs::ui {
 
+class RecordedRun;
+
 struct ExplorerOptions {
   int width = 1280, height = 720;
   std::string out_dir = "captures/explore";  // PNG and MP4 written here
@@ -27,6 +29,9 @@ struct ExplorerOptions {
   bool overlay = false;   // recorded runs: start with the runs overlaid in one scene
   // Recorded runs: shared with a script (buoyscope.explorer()); the window fills it.
   std::shared_ptr<ReplayControl> replay_control;
+  // Recorded runs: the runs of these folders, checked and prepared as `explore` does (the
+  // window's ReplayControl::open calls it with the folders so far plus the new one).
+  std::function<std::vector<std::unique_ptr<RecordedRun>>(const std::vector<std::string>&)> reopen;
   double ahead_s = 10;  // live scenario: how far the worker computes ahead of the display (s)
   // Script per-frame callbacks; a returned code closes the window (the explorer's exit code).
   std::function<std::optional<int>()> on_frame;

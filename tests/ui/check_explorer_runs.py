@@ -286,6 +286,20 @@ try:
     px = shot.reshape(-1, 3).astype(int)
     orange = int(np.sum((px[:, 0] > 150) & (px[:, 0] > px[:, 2] + 80) & (px[:, 1] > px[:, 2] + 30)))
     check(orange > 500, f"key v (shown = [0, 1], overlay): the first run's orange ({orange})")
+    os.remove(out + "/replay_state.json")
+    xdo("key", "u")  # open run_a once more (and a folder that is no run: refused)
+    wait_frames(3)
+    xdo("key", "c")
+    wait_for(lambda: os.path.exists(out + "/replay_state.json"), 10, "the state dump")
+    time.sleep(0.2)
+    rs = json.load(open(out + "/replay_state.json"))
+    err = open(out + "/open_error.txt").read() if os.path.exists(out + "/open_error.txt") else ""
+    check(rs["runs"] == ["run_a", "run_b", "run_a"] and rs["shown"] == [0, 1, 2] and
+          abs(rs["time"] - 1.2) < 1e-9 and "no_such_run" in err,
+          f"explorer.open adds a run at the same time; a bad folder is refused: {rs['runs']}, "
+          f"{rs['shown']}, {err[:80]}")
+    shot = screen()
+    check(app.poll() is None, "the window goes on with three runs")
     stop()
 finally:
     if app and app.poll() is None:

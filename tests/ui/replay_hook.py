@@ -1,6 +1,6 @@
 """Recorded-run explorer script used by check_explorer_runs.py: before the window opens it
 draws only the second run; at the first frame it seeks to 1.2 s; key c writes the explorer's
-state, key v shows both runs overlaid."""
+state, key v shows both runs overlaid, key u opens the first folder once more."""
 import json
 import sys
 
@@ -24,6 +24,16 @@ def dump(e):
         json.dump({"runs": e.runs, "dirs": e.dirs, "time": e.time, "end": e.end,
                    "overlay": e.overlay, "shown": e.shown, "playing": e.playing,
                    "speed": e.speed, "frames": frames[0]}, f)
+
+
+@bs.on_key("u", help="open the first run's folder once more")
+def more(e):
+    e.open(e.dirs[0])
+    try:
+        e.open(e.dirs[0] + "/no_such_run")
+    except Exception as err:  # InputError: refused, nothing changed
+        with open(out + "/open_error.txt", "w") as f:
+            f.write(str(err))
 
 
 @bs.on_key("v", help="both runs overlaid")
