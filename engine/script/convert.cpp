@@ -143,7 +143,8 @@ py::dict spec_dict(const ParamSpec& s) {
   d["unit"] = s.unit;
   d["default"] = to_py(s, s.def);
   if (s.kind == ParamKind::Real || s.kind == ParamKind::Int || s.kind == ParamKind::Vec ||
-      s.kind == ParamKind::Mat3 || s.kind == ParamKind::Depth || s.kind == ParamKind::VecOrWord) {
+      s.kind == ParamKind::Mat3 || s.kind == ParamKind::Depth ||
+      s.kind == ParamKind::VecOrWord) {
     d["min"] = s.min;
     d["max"] = s.max;
   }
