@@ -18,11 +18,13 @@
 #include <stdexcept>
 
 #include "capture/png_io.hpp"
+#include "capture/run_record.hpp"
 #include "capture/video_encoder.hpp"
 #include "core/error.hpp"
 #include "render/camera.hpp"
 #include "render/gl_context.hpp"
 #include "render/renderer.hpp"
+#include "run/run.hpp"
 #include "ui/panel_view.hpp"
 #include "ui/recorded_run.hpp"
 #include "ui/render_child.hpp"
@@ -33,7 +35,7 @@ namespace bs::ui {
 
 namespace {
 
-constexpr double kVideoFps = 30;  // frames per second of simulated time in the explorer's MP4
+// The explorer's MP4 of a live scenario: the worker's frames, render.fps of simulated time.
 
 std::string g_glfw_error;
 void on_glfw_error(int code, const char* msg) {
@@ -44,8 +46,11 @@ struct Explorer {
   std::shared_ptr<Session> session;  // a live scenario, or null for recorded runs
   // Recorded runs (`explore RUN_DIR ...`): the timeline and one view of the scene per run, left
   // to right, each drawn like a headless frame of that run and resolved into its part.
-  std::vector<RecordedRun*> runs;
+  std::vector<RecordedRun*> runs;  // the runs drawn (ReplayControl::shown of all_runs)
   std::vector<const RunTrace*> traces;
+  std::vector<RecordedRun*> all_runs;
+  std::vector<const RunTrace*> all_traces;
+  std::shared_ptr<ReplayControl> control;
   std::unique_ptr<Timeline> timeline;
   std::vector<std::unique_ptr<render::Renderer>> run_renderers;
   std::vector<std::unique_ptr<render::OffscreenTarget>> run_views;
@@ -75,8 +80,15 @@ struct Explorer {
   long video_k = 0;
   bool video_frame_due = false;
   double video_t = 0;  // time of the frame due
+  // Live scenario: the display clock (continuous; the frame shown is the computed one at or
+  // before it, so the display waits at the computed edge while playing).
+  double live_t = 0, live_shown = 0;
+  int live_generation = -1;
+  std::string live_error_shown;
+  double seek = -1;  // a time chosen on the panel's timeline
   int exit_code = 0;
   int png_count = 0;
+  int run_count = 0;
   size_t changes_printed = 0;
   long frame = 0;
   // Drawing: the scene goes into an MSAA target exactly like a headless frame and is resolved
@@ -87,6 +99,7 @@ struct Explorer {
   render::CameraSpec param_cam;  // the camera the parameters last asked for
 
   bool replay() const { return !session; }
+  double video_fps() const { return session->live()->fps(); }
   double radius() const {
     return session ? session->model().hull.radius : runs.front()->hull_radius();
   }
@@ -288,8 +301,10 @@ void handle_key(Explorer& e, const std::string& k) {
   if (e.replay() && handle_replay_key(e, k)) return;
   if (k == "space") {
     e.st.playing = !e.st.playing;
-  } else if (k == "n") {
+  } else if (k == "n" || k == "right") {
     e.want_step = true;
+  } else if (k == "left") {
+    e.seek = std::max(0.0, e.session->time() - 1 / e.video_fps());
   } else if (k == "r") {
     e.want_reset = true;
   } else if (k == "h") {
@@ -301,9 +316,57 @@ void handle_key(Explorer& e, const std::string& k) {
     e.set_camera(presets[k[0] - '1']);
   } else if (k == "f") {
     e.cam.follow = !e.cam.follow;
-  } else if (e.opt->on_key && !e.replay()) {
+  } else if (e.opt->on_key) {
     e.opt->on_key(k);
   }
+}
+
+// The live scenario's display: the worker computes ahead; the display clock moves by the wall
+// time x the time scale while playing and the frame shown is the last computed one at or before
+// it (waiting at the computed edge); a video frame is due when its time has been computed.
+void advance_live(Explorer& e, double wall) {
+  Session& s = *e.session;
+  const double fps = e.video_fps();
+  if (s.generation() != e.live_generation || s.time() != e.live_shown) e.live_t = s.time();
+  e.live_generation = s.generation();
+  if (e.want_reset) {
+    s.reset();
+    e.live_t = 0;
+    // Recording goes on from t = 0: the next video frame is at the new start.
+    if (e.video) e.video_t0 = -static_cast<double>(e.video_k) / fps;
+  }
+  if (e.seek >= 0) {
+    e.live_t = e.seek;
+    e.st.playing = false;
+  }
+  if (e.want_step) {
+    e.live_t = s.time() + 1 / fps;
+    e.st.playing = false;
+  }
+  const double computed = s.live()->computed();
+  e.video_frame_due = false;
+  if (e.st.playing && e.video) {
+    const double t = e.video_t0 + static_cast<double>(e.video_k) / fps;
+    if (t <= computed + 1e-9 / fps) {
+      e.live_t = t;
+      e.video_frame_due = true;
+      e.video_t = t;
+    }
+  } else if (e.st.playing) {
+    e.live_t = std::min(e.live_t + wall * e.st.time_scale, std::max(0.0, computed));
+  }
+  e.live_shown = s.show(e.live_t);
+  if (e.video_frame_due && std::abs(e.live_shown - e.video_t) > 1e-9) e.video_frame_due = false;
+  e.seek = -1;
+  e.live_generation = s.generation();
+  // A diverging run: the worker stops at the last finite state; scrub back, reset or change a
+  // parameter to go on.
+  const std::string err = s.live()->error();
+  if (!err.empty() && err != e.live_error_shown && e.live_t >= computed) {
+    set_status(e, "model error: " + err, true);
+    e.st.playing = false;
+  }
+  e.live_error_shown = err;
 }
 
 // Stage 1 of a frame: keys (built-in, then the script's), then the simulation advances by the
@@ -314,31 +377,28 @@ void advance(Explorer& e, double wall) {
   e.pending_keys.clear();
   if (e.replay()) {  // recorded runs: the timeline moves, nothing is simulated
     e.timeline->advance(wall);
+    if (e.opt->on_frame) {
+      if (const std::optional<int> code = e.opt->on_frame()) {
+        e.exit_code = *code;
+        glfwSetWindowShouldClose(e.win, 1);
+      }
+    }
+    // The script's choices (buoyscope.explorer()): layout and the runs drawn.
+    e.st.overlay = e.control->overlay;
+    e.runs.clear();
+    e.traces.clear();
+    for (size_t i = 0; i < e.all_runs.size(); ++i)
+      if (e.control->shown[i]) {
+        e.runs.push_back(e.all_runs[i]);
+        e.traces.push_back(e.all_traces[i]);
+      }
     if (e.want_export) start_export(e);
     e.want_export = false;
     poll_export(e);
     return;
   }
-  Session& s = *e.session;
   try {
-    if (e.want_reset) {
-      s.reset();
-      // Recording goes on from t = 0: the next video frame is at the new start.
-      if (e.video) e.video_t0 = -static_cast<double>(e.video_k) / kVideoFps;
-    }
-    if (e.want_step) {
-      s.step();
-      e.st.playing = false;
-    }
-    e.video_frame_due = false;
-    if (e.st.playing && e.video) {
-      const double t = e.video_t0 + static_cast<double>(e.video_k) / kVideoFps;
-      if (t > s.time()) s.advance_to(t);
-      e.video_frame_due = true;
-      e.video_t = t;
-    } else if (e.st.playing) {
-      s.advance_to(s.time() + wall * e.st.time_scale);
-    }
+    advance_live(e, wall);
   } catch (const InputError& err) {
     set_status(e, err.what(), true);
     e.st.playing = false;
@@ -360,8 +420,46 @@ void advance(Explorer& e, double wall) {
 // its part of the window (exactly a headless frame of that size), resolved side by side. Several
 // runs share the part right of the controls while the panel shows (the whole window without it);
 // one run has the whole window, as a live scenario does.
+// Overlay (several runs in one scene): the first run's frame over the whole window, the other
+// runs' bodies drawn into it, each hull and pendulum in its run's colour.
+void draw_overlay(Explorer& e, int fw, int fh) {
+  const size_t n = e.runs.size();
+  e.run_views.resize(1);
+  e.split.assign(n, e.panel_visible ? e.st.panel_rect.x1 : 0.0f);  // the labels, stacked
+  std::vector<const FrameSnapshot*> snaps;
+  for (RecordedRun* run : e.runs) {
+    const long k = std::lround(std::floor(e.timeline->time() * run->fps() + 1e-9));
+    snaps.push_back(&run->frame(k));
+  }
+  RecordedRun& first = *e.runs.front();
+  render::RenderOptions ro =
+      render::RenderOptions::from_params(first.params(), first.hull_radius());
+  ro.width = fw;
+  ro.height = fh;
+  ro.camera = e.cam;
+  if (e.panel_visible) ro.hud = false;
+  auto tint = [&](size_t i) {
+    const auto& c = e.traces[i]->colour;
+    return Vec3(c[0], c[1], c[2]);
+  };
+  ro.tint = tint(0);
+  for (size_t i = 1; i < n; ++i) ro.bodies.push_back({snaps[i], tint(i)});
+  auto& target = e.run_views[0];
+  if (!target || target->width() != fw || target->height() != fh ||
+      target->requested_samples() != ro.msaa)
+    target = std::make_unique<render::OffscreenTarget>(fw, fh, ro.msaa);
+  target->bind();
+  const render::View view =
+      render::make_view(e.cam, snaps[0]->position, fw, fh, first.hull_radius());
+  e.run_renderers[0]->draw(*snaps[0], view, ro, fw, fh);
+  target->resolve_to(0);
+  glViewport(0, 0, fw, fh);
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
 void draw_runs(Explorer& e, int fw, int fh) {
   const size_t n = e.runs.size();
+  if (n > 1 && e.st.overlay) return draw_overlay(e, fw, fh);
   e.run_views.resize(n);
   e.split.resize(n);
   const int left = n > 1 && e.panel_visible ? std::clamp(static_cast<int>(e.st.panel_rect.x1), 0,
@@ -421,8 +519,8 @@ void draw(Explorer& e, int fw, int fh) {
   // Interactive frame rate first: no multisampling while the camera is dragged (the frames of a
   // recording keep full quality; a still window is the headless frame again).
   if ((e.dragging || e.panning) && !e.video) e.ro.msaa = 1;
-  // A video frame shows exactly its time (inside the last step), as `buoyscope render` does.
-  const FrameSnapshot snap = e.video_frame_due ? s.sim().snapshot_at(e.video_t) : s.snapshot();
+  // The frame at exactly its time k / render.fps, as `buoyscope render` draws it.
+  const FrameSnapshot snap = s.snapshot();
   const render::View view = render::make_view(e.cam, snap.position, fw, fh, e.radius());
   if (!e.scene || e.scene->width() != fw || e.scene->height() != fh ||
       e.scene->requested_samples() != e.ro.msaa)
@@ -446,6 +544,61 @@ void save_png(Explorer& e, const render::Image& img) {
   }
 }
 
+// The live changes since the last reset (the run restarted then) as summary.json's
+// "explorer_changes": each applied at its time t, so the saved run is described exactly.
+std::string changes_json(const Session& s) {
+  const auto& ch = s.changes();
+  size_t first = 0;
+  for (size_t i = 0; i < ch.size(); ++i)
+    if (ch[i].apply == Apply::Reset) first = i + 1;
+  std::string j = "\"explorer_changes\": [";
+  bool any = false;
+  for (size_t i = first; i < ch.size(); ++i) {
+    if (ch[i].apply != Apply::Live) continue;
+    char t[32];
+    std::snprintf(t, sizeof t, "%.17g", ch[i].t);
+    j += std::string(any ? ", " : "") + "{\"t\": " + t + ", \"key\": \"" + ch[i].key +
+         "\", \"value\": \"" + ch[i].value + "\"}";
+    any = true;
+  }
+  return j + "]";
+}
+
+// Save recording (live scenario): what the worker has computed, written like `simulate --record`
+// (time series, summary, resolved scenario, frames.bsrec, run.manifest, each file through
+// core/atomic_file) into OUT/run_NNN, so `explore` and `render` open it.
+void save_recording(Explorer& e) {
+  Session& s = *e.session;
+  const LiveRun& live = *s.live();
+  char name[64];
+  std::snprintf(name, sizeof name, "/run_%03d", e.run_count++);
+  const std::string dir = e.opt->out_dir + name;
+  try {
+    const std::vector<FrameSnapshot> frames = live.all_frames();
+    std::vector<Sample> samples = live.all_samples();
+    if (frames.empty()) throw InputError(dir + ": nothing computed yet to save");
+    while (!samples.empty() && samples.back().t > frames.back().t) samples.pop_back();
+    Scenario p = s.params();
+    p.set("output.dir", dir, "Save recording");
+    run::RunOptions o;
+    o.outputs = o.known_outputs = {capture::kRecordFile};
+    const bool partial = !live.error().empty() && live.computed() <= frames.back().t;
+    o.on_complete = [&] {
+      capture::RunRecorder rec(dir, live.fps());
+      for (const auto& f : frames) rec.add(f);
+      rec.finish(partial);
+    };
+    run::write_computed_run(p, s.model(), samples, live.load_parts(), dir, "explore",
+                            changes_json(s), o);
+    char what[128];
+    std::snprintf(what, sizeof what, " (t = 0 - %.3f s, %zu frames)", frames.back().t,
+                  frames.size());
+    set_status(e, "saved the run to " + dir + what, false);
+  } catch (const InputError& err) {
+    set_status(e, err.what(), true);
+  }
+}
+
 void toggle_video(Explorer& e, int fw, int fh) {
   if (e.replay()) {  // recorded runs: Save MP4 of the marked range
     e.want_export = true;
@@ -455,9 +608,9 @@ void toggle_video(Explorer& e, int fw, int fh) {
     try {
       e.video->finish();
       char span[96];
-      std::snprintf(span, sizeof span, " frames, t = %.3f - %.3f s at %d frames/s)", e.video_t0,
-                    e.video_t0 + static_cast<double>(e.video->frames() - 1) / kVideoFps,
-                    static_cast<int>(kVideoFps));
+      std::snprintf(span, sizeof span, " frames, t = %.3f - %.3f s at %g frames/s)", e.video_t0,
+                    e.video_t0 + static_cast<double>(e.video->frames() - 1) / e.video_fps(),
+                    e.video_fps());
       set_status(e, "wrote " + e.video->path() + " (" + std::to_string(e.video->frames()) + span,
                  false);
       if (e.opt->print_layout) std::printf("video %s\n", e.st.status.c_str());
@@ -472,7 +625,7 @@ void toggle_video(Explorer& e, int fw, int fh) {
   capture::VideoSettings vs;
   vs.width = fw & ~1;
   vs.height = fh & ~1;
-  vs.fps = kVideoFps;
+  vs.fps = e.video_fps();
   char name[64];
   std::snprintf(name, sizeof name, "/explore_%03d.mp4", e.png_count++);
   try {
@@ -508,10 +661,12 @@ void capture_and_act(Explorer& e, const UiActions& act, int fw, int fh) {
     }
   }
   if (act.toggle_video) toggle_video(e, fw, fh);
+  if (act.save_recording && !e.replay()) save_recording(e);
   if (act.toggle_play) e.st.playing = !e.st.playing;
   if (act.step) e.want_step = true;
   if (act.reset) e.want_reset = true;
   if (!act.camera.empty()) e.set_camera(act.camera);
+  if (act.seek >= 0) e.seek = act.seek;
 }
 
 // --print-layout (tests/ui): the controls' rectangles once, then every frame and change.
@@ -533,6 +688,12 @@ void print_layout(Explorer& e) {
     }
     std::fflush(stdout);
     return;
+  }
+  std::printf("live t=%.6f computed=%.6f %s\n", e.session->time(), e.session->live()->computed(),
+              e.st.playing ? "playing" : "paused");
+  if (e.st.status != e.status_printed) {
+    e.status_printed = e.st.status;
+    std::printf("status %s\n", e.st.status.c_str());
   }
   const auto& ch = e.session->changes();
   for (; e.changes_printed < ch.size(); ++e.changes_printed) {
@@ -596,6 +757,7 @@ void frame_loop(Explorer& e) {
     if (e.panel_visible)
       act = e.replay() ? draw_replay_panel(*e.timeline, e.traces, e.st, e.split, e.range)
                        : draw_panel(*e.session, *e.panel, e.st);
+    if (e.replay()) e.control->overlay = e.st.overlay;  // the panel's choice
     ImGui::Render();
     draw(e, fw, fh);
     capture_and_act(e, act, fw, fh);
@@ -652,16 +814,59 @@ int run_window(Explorer& e, const ExplorerOptions& o, const Scenario& view) {
 
 int run_explorer(std::shared_ptr<Session> session, const Panel& panel, const ExplorerOptions& o) {
   Explorer e;
+  session->run_on_worker(o.ahead_s);
   e.session = session;
   e.panel = &panel;
   e.st.playing = !o.start_paused;
   return run_window(e, o, session->params());
 }
 
+namespace {
+
+// The window's runs after ReplayControl::open: every list, the timeline (same time, speed and
+// state, the end of the longest run) and a renderer per run.
+void adopt_runs(Explorer& e, std::vector<std::unique_ptr<RecordedRun>>& runs) {
+  e.all_runs.clear();
+  e.all_traces.clear();
+  double end = 0;
+  for (auto& r : runs) {
+    e.all_runs.push_back(r.get());
+    e.all_traces.push_back(&r->trace());
+    end = std::max(end, r->duration());
+  }
+  e.runs = e.all_runs;
+  e.traces = e.all_traces;
+  auto tl = std::make_unique<Timeline>(end, e.timeline->frame_dt());
+  tl->seek(e.timeline->time());
+  tl->set_speed(e.timeline->speed());
+  if (e.timeline->playing()) tl->play();
+  e.timeline = std::move(tl);
+  e.control->timeline = e.timeline.get();
+  while (e.run_renderers.size() < runs.size())
+    e.run_renderers.push_back(std::make_unique<render::Renderer>());
+}
+
+}  // namespace
+
+void fill_replay_control(ReplayControl& c, const std::vector<std::unique_ptr<RecordedRun>>& runs,
+                         bool overlay) {
+  if (c.names.size() == runs.size()) return;  // filled before the script ran
+  c.names.clear();
+  c.dirs.clear();
+  for (const auto& r : runs) {
+    c.names.push_back(r->trace().name);
+    c.dirs.push_back(r->dir());
+  }
+  c.shown.assign(runs.size(), true);
+  c.overlay = overlay && runs.size() > 1;
+}
+
 int run_explorer(std::vector<std::unique_ptr<RecordedRun>>& runs, const ExplorerOptions& o) {
   if (runs.empty()) throw std::logic_error("run_explorer: no recorded run");
   Explorer e;
   double end = 0;
+  e.control = o.replay_control ? o.replay_control : std::make_shared<ReplayControl>();
+  fill_replay_control(*e.control, runs, o.overlay);
   for (auto& r : runs) {
     e.runs.push_back(r.get());
     e.traces.push_back(&r->trace());
@@ -671,6 +876,29 @@ int run_explorer(std::vector<std::unique_ptr<RecordedRun>>& runs, const Explorer
   e.timeline->seek(o.start_time);
   e.timeline->set_speed(o.speed);
   if (!o.start_paused) e.timeline->play();
+  e.all_runs = e.runs;
+  e.all_traces = e.traces;
+  e.control->timeline = e.timeline.get();
+  e.control->open = [&e, &runs, &o](const std::string& dir) {
+    if (!o.reopen) throw InputError("explorer.open: not available in this window");
+    std::vector<std::string> dirs = e.control->dirs;
+    dirs.push_back(dir);
+    auto fresh = o.reopen(dirs);  // InputError: nothing changed
+    std::vector<bool> shown = e.control->shown;
+    shown.push_back(true);
+    runs = std::move(fresh);
+    e.control->names.clear();
+    fill_replay_control(*e.control, runs, e.control->overlay);
+    e.control->shown = shown;
+    adopt_runs(e, runs);
+  };
+  struct Detach {  // the script's object outlives the window's timeline and runs
+    ReplayControl& c;
+    ~Detach() {
+      c.timeline = nullptr;
+      c.open = nullptr;
+    }
+  } detach{*e.control};
   return run_window(e, o, runs.front()->params());
 }
 
