@@ -9,54 +9,64 @@
 #include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace bs::bim {
 
-void DenseLU::factor(const MatX& A) {
-  if (A.rows() != A.cols()) throw std::runtime_error("DenseLU: matrix not square");
-  if (!A.allFinite()) throw std::runtime_error("DenseLU: matrix not finite");
+namespace {
+int getrf(int n, double* a, int* ipiv) {
+  return LAPACKE_dgetrf_work(LAPACK_COL_MAJOR, n, n, a, n, ipiv);
+}
+int getrf(int n, float* a, int* ipiv) {
+  return LAPACKE_sgetrf_work(LAPACK_COL_MAJOR, n, n, a, n, ipiv);
+}
+int getrs(int n, int m, const double* a, const int* ipiv, double* b) {
+  return LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, 'N', n, m, a, n, ipiv, b, n);
+}
+int getrs(int n, int m, const float* a, const int* ipiv, float* b) {
+  return LAPACKE_sgetrs_work(LAPACK_COL_MAJOR, 'N', n, m, a, n, ipiv, b, n);
+}
+template <class Scalar>
+const char* lu_name() {
+  return std::is_same_v<Scalar, double> ? "DenseLU" : "SingleLU";
+}
+}  // namespace
+
+template <class Scalar>
+void PivotedLU<Scalar>::factor(const MatX& A) {
+  const std::string who = lu_name<Scalar>();
+  if (A.rows() != A.cols()) throw std::runtime_error(who + ": matrix not square");
+  if (!A.allFinite()) throw std::runtime_error(who + ": matrix not finite");
   n_ = static_cast<int>(A.rows());
-  lu_ = A;
+  lu_ = A.template cast<Scalar>();
   ipiv_.assign(n_, 0);
   if (n_ == 0) return;
-  int info = LAPACKE_dgetrf_work(LAPACK_COL_MAJOR, n_, n_, lu_.data(), n_, ipiv_.data());
+  const int info = getrf(n_, lu_.data(), ipiv_.data());
   if (info != 0) {
     n_ = 0;
-    throw std::runtime_error("DenseLU: dgetrf failed (info " + std::to_string(info) + ")");
+    throw std::runtime_error(who + ": getrf failed (info " + std::to_string(info) + ")");
   }
 }
 
-void DenseLU::solve_in_place(MatX& B) const {
-  if (B.rows() != n_) throw std::runtime_error("DenseLU: right-hand side has the wrong size");
+template <class Scalar>
+void PivotedLU<Scalar>::solve_in_place(MatX& B) const {
+  const std::string who = lu_name<Scalar>();
+  if (B.rows() != n_) throw std::runtime_error(who + ": right-hand side has the wrong size");
   if (n_ == 0 || B.cols() == 0) return;
-  int info = LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, 'N', n_, static_cast<int>(B.cols()), lu_.data(),
-                                 n_, ipiv_.data(), B.data(), n_);
-  if (info != 0) throw std::runtime_error("DenseLU: dgetrs failed");
-}
-
-void SingleLU::factor(const MatX& A) {
-  if (A.rows() != A.cols()) throw std::runtime_error("SingleLU: matrix not square");
-  if (!A.allFinite()) throw std::runtime_error("SingleLU: matrix not finite");
-  n_ = static_cast<int>(A.rows());
-  lu_ = A.cast<float>();
-  ipiv_.assign(n_, 0);
-  if (n_ == 0) return;
-  int info = LAPACKE_sgetrf_work(LAPACK_COL_MAJOR, n_, n_, lu_.data(), n_, ipiv_.data());
-  if (info != 0) {
-    n_ = 0;
-    throw std::runtime_error("SingleLU: sgetrf failed (info " + std::to_string(info) + ")");
+  const int m = static_cast<int>(B.cols());
+  int info = 0;
+  if constexpr (std::is_same_v<Scalar, double>) {
+    info = getrs(n_, m, lu_.data(), ipiv_.data(), B.data());
+  } else {
+    work_ = B.cast<Scalar>();
+    info = getrs(n_, m, lu_.data(), ipiv_.data(), work_.data());
+    B = work_.template cast<double>();
   }
+  if (info != 0) throw std::runtime_error(who + ": getrs failed");
 }
 
-void SingleLU::solve_in_place(MatX& B) const {
-  if (B.rows() != n_) throw std::runtime_error("SingleLU: right-hand side has the wrong size");
-  if (n_ == 0 || B.cols() == 0) return;
-  work_ = B.cast<float>();
-  int info = LAPACKE_sgetrs_work(LAPACK_COL_MAJOR, 'N', n_, static_cast<int>(B.cols()), lu_.data(),
-                                 n_, ipiv_.data(), work_.data(), n_);
-  if (info != 0) throw std::runtime_error("SingleLU: sgetrs failed");
-  B = work_.cast<double>();
-}
+template class PivotedLU<double>;
+template class PivotedLU<float>;
 
 void gemm(double alpha, const MatX& A, const MatX& B, double beta, MatX& C) {
   const int m = static_cast<int>(A.rows()), k = static_cast<int>(A.cols()),

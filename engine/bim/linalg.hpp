@@ -22,9 +22,13 @@
 
 namespace bs::bim {
 
-class DenseLU {
+// LU with partial pivoting (LAPACKE getrf / getrs) of a copy of a double matrix stored in
+// Scalar: DenseLU (double) and SingleLU (float, for mixed precision; right-hand sides are
+// rounded to single precision on the way).
+template <class Scalar>
+class PivotedLU {
  public:
-  // Factorize a copy of A (square). Throws std::runtime_error when A is singular.
+  // Factorize a copy of A (square). Throws std::runtime_error when A is singular or not finite.
   void factor(const MatX& A);
   bool empty() const { return n_ == 0; }
   int size() const { return n_; }
@@ -32,27 +36,14 @@ class DenseLU {
   void solve_in_place(MatX& B) const;
 
  private:
+  using Mat = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
   int n_ = 0;
-  MatX lu_;
+  Mat lu_;
   std::vector<int> ipiv_;
+  mutable Mat work_;  // SingleLU: the right-hand sides in single precision
 };
-
-// Single-precision LU (LAPACKE sgetrf / sgetrs) of a double matrix, for mixed precision.
-class SingleLU {
- public:
-  // Factorize a single-precision copy of A. Throws std::runtime_error when singular.
-  void factor(const MatX& A);
-  bool empty() const { return n_ == 0; }
-  int size() const { return n_; }
-  // Overwrites B (n x m) with LU32^-1 B (rounded to single precision on the way).
-  void solve_in_place(MatX& B) const;
-
- private:
-  int n_ = 0;
-  Eigen::MatrixXf lu_;
-  std::vector<int> ipiv_;
-  mutable Eigen::MatrixXf work_;
-};
+using DenseLU = PivotedLU<double>;
+using SingleLU = PivotedLU<float>;
 
 struct SolveStats {
   long solves = 0, factorizations = 0, sweeps = 0;
