@@ -84,6 +84,28 @@ const char* kDescription =
     "Needs a display; headless: `buoyscope render`, `buoyscope script`, or xvfb-run -a.\n";
 
 #if defined(HAVE_BUOYSCOPE_UI)
+#if defined(HAVE_BUOYSCOPE_SCRIPT)
+// Runs the --script file; a non-zero exit status means the window is not opened.
+int run_script(script::Host& host, const std::string& script,
+               const std::vector<std::string>& script_args) {
+  const int rc = host.run_file(script, script_args);
+  if (rc != 0)
+    std::cerr << "buoyscope explore: the script " << script << " failed (exit " << rc
+              << "); the window is not opened\n";
+  return rc;
+}
+
+// The window calls the script's frame callbacks and key bindings and lists its keys.
+void connect_script(script::Host& host, ui::ExplorerOptions& o) {
+  o.on_frame = [&host]() -> std::optional<int> {
+    host.call_frame_callbacks();
+    return host.exit_requested();
+  };
+  o.on_key = [&host](const std::string& k) { return host.call_key(k); };
+  o.key_help = host.key_help();
+}
+#endif
+
 // `explore RUN_DIR ...`: render.* --set keys only, no script.
 // The runs of `dirs` checked and prepared: partial runs noted, the follow camera for a run
 // recorded with the default one, the render.* --set keys.
@@ -128,22 +150,12 @@ int run_recorded(const std::vector<std::string>& dirs, const std::vector<std::st
   if (script) {
     host = std::make_unique<script::Host>();
     host->set_replay(o.replay_control);
-    const int rc = host->run_file(*script, script_args);
-    if (rc != 0) {
-      std::cerr << "buoyscope explore: the script " << *script << " failed (exit " << rc
-                << "); the window is not opened\n";
-      return rc;
-    }
+    if (const int rc = run_script(*host, *script, script_args)) return rc;
     if (!host->panel()->empty())
       throw InputError("--script " + *script +
                        ": a panel of parameter controls is for a live scenario; recorded runs "
                        "have fixed parameters (use buoyscope.explorer() for the timeline)");
-    o.on_frame = [&host]() -> std::optional<int> {
-      host->call_frame_callbacks();
-      return host->exit_requested();
-    };
-    o.on_key = [&host](const std::string& k) { return host->call_key(k); };
-    o.key_help = host->key_help();
+    connect_script(*host, o);
   }
 #else
   if (script) throw InputError("--script: this build has no Python scripting");
@@ -209,19 +221,9 @@ int run(Args& args) {
   if (script) {
     host = std::make_unique<script::Host>();
     host->set_explorer(session);
-    const int rc = host->run_file(*script, script_args);
-    if (rc != 0) {
-      std::cerr << "buoyscope explore: the script " << *script << " failed (exit " << rc
-                << "); the window is not opened\n";
-      return rc;
-    }
+    if (const int rc = run_script(*host, *script, script_args)) return rc;
     if (!host->panel()->empty()) panel = *host->panel();
-    o.on_frame = [&host]() -> std::optional<int> {
-      host->call_frame_callbacks();
-      return host->exit_requested();
-    };
-    o.on_key = [&host](const std::string& k) { return host->call_key(k); };
-    o.key_help = host->key_help();
+    connect_script(*host, o);
   }
 #else
   if (script) throw InputError("--script: this build has no Python scripting");

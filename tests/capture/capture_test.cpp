@@ -19,6 +19,7 @@
 #include "capture/run_record.hpp"
 #include "capture/video_encoder.hpp"
 #include "common/errors.hpp"
+#include "common/files.hpp"
 #include "common/shell.hpp"
 #include "core/error.hpp"
 #include "geometry/hull_surface.hpp"
@@ -30,10 +31,7 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string tmpdir(const std::string& name) {
-  fs::path d = fs::path(BUOYSCOPE_BINARY_DIR) / "test-tmp" / ("capture-" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d.string();
+  return bs::test::fresh_tmpdir("capture-" + name);
 }
 
 using bs::test::sh;

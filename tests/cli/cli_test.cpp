@@ -11,9 +11,12 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/files.hpp"
 #include "common/shell.hpp"
 
 namespace fs = std::filesystem;
+
+using bs::test::slurp;
 
 namespace {
 
@@ -23,23 +26,13 @@ Result run(const std::string& args) {
 }
 
 std::string tmpdir(const std::string& name) {
-  fs::path d = fs::path(BUOYSCOPE_BINARY_DIR) / "test-tmp" / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d.string();
+  return bs::test::fresh_tmpdir(name);
 }
 
 std::string write(const std::string& dir, const std::string& name, const std::string& text) {
   std::string p = dir + "/" + name;
   std::ofstream(p) << text;
   return p;
-}
-
-std::string slurp(const std::string& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 const std::string kScen = std::string(BUOYSCOPE_SOURCE_DIR) + "/assets/scenarios/";

@@ -31,11 +31,14 @@
 
 #include "capture/png_io.hpp"
 #include "common/errors.hpp"
+#include "common/files.hpp"
 #include "common/shell.hpp"
 #include "core/run_files.hpp"
 
 namespace fs = std::filesystem;
 extern char** environ;
+
+using bs::test::slurp;
 
 namespace {
 
@@ -48,13 +51,6 @@ std::string tmpdir(const std::string& name) {
   fs::remove_all(d);
   fs::create_directories(d);
   return d.string();
-}
-
-std::string slurp(const std::string& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 // Every regular file of a folder with its bytes.

@@ -21,10 +21,13 @@
 
 #include "capture/image_compare.hpp"
 #include "capture/png_io.hpp"
+#include "common/files.hpp"
 #include "common/shell.hpp"
 
 namespace fs = std::filesystem;
 extern char** environ;
+
+using bs::test::slurp;
 
 namespace {
 
@@ -38,17 +41,7 @@ std::string probe(const std::string& path) {
 }
 
 std::string tmpdir(const std::string& name) {
-  fs::path d = fs::path(BUOYSCOPE_BINARY_DIR) / "test-tmp" / ("render-" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d.string();
-}
-
-std::string slurp(const std::string& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return bs::test::fresh_tmpdir("render-" + name);
 }
 
 const std::string kDefault = std::string(BUOYSCOPE_SOURCE_DIR) + "/assets/scenarios/default.toml";

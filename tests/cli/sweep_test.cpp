@@ -18,11 +18,14 @@
 #include <sstream>
 #include <thread>
 
+#include "common/files.hpp"
 #include "common/shell.hpp"
 
 namespace fs = std::filesystem;
 
 extern char** environ;
+
+using bs::test::slurp;
 
 namespace {
 
@@ -32,17 +35,7 @@ Result run(const std::string& args) {
 }
 
 std::string tmpdir(const std::string& name) {
-  fs::path d = fs::path(BUOYSCOPE_BINARY_DIR) / "test-tmp" / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d.string();
-}
-
-std::string slurp(const std::string& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return bs::test::fresh_tmpdir(name);
 }
 
 void write(const std::string& p, const std::string& text) {

@@ -13,9 +13,12 @@
 #include <regex>
 #include <sstream>
 
+#include "common/files.hpp"
 #include "common/shell.hpp"
 
 namespace fs = std::filesystem;
+
+using bs::test::slurp;
 
 namespace {
 
@@ -25,17 +28,7 @@ Result run(const std::string& args) {
 }
 
 std::string tmpdir(const std::string& name) {
-  fs::path d = fs::path(BUOYSCOPE_BINARY_DIR) / "test-tmp" / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d.string();
-}
-
-std::string slurp(const std::string& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return bs::test::fresh_tmpdir(name);
 }
 
 void write(const std::string& p, const std::string& text) {
@@ -116,11 +109,13 @@ TEST(Usability, ProgressLinesWithoutATerminal) {
 TEST(Usability, NoNegativeZeroAndColumnDescription) {
   const std::string d = tmpdir("negzero");
   // Calm water, no pendulum motion: many exact zeros, some of them negative in the arithmetic.
-  ASSERT_EQ(run("simulate " + kScen +
-                " --duration 1 --progress none --set waves.type=none --set pendulum.initial_angle=0 "
-                "--out " + d)
-                .code,
-            0);
+  ASSERT_EQ(
+      run("simulate " + kScen +
+          " --duration 1 --progress none --set waves.type=none --set pendulum.initial_angle=0 "
+          "--out " +
+          d)
+          .code,
+      0);
   const std::string csv = slurp(d + "/timeseries.csv"), json = slurp(d + "/summary.json");
   EXPECT_FALSE(std::regex_search(csv, std::regex("(^|,)-0(,|\n)"))) << "CSV has -0";
   EXPECT_FALSE(std::regex_search(json, std::regex("[ \\[]-0[,}\\]\n]"))) << json;
@@ -131,7 +126,8 @@ TEST(Usability, NoNegativeZeroAndColumnDescription) {
   std::istringstream in(desc);
   std::string line;
   std::getline(in, line);
-  while (std::getline(in, line)) names += (names.empty() ? "" : ",") + line.substr(0, line.find(','));
+  while (std::getline(in, line))
+    names += (names.empty() ? "" : ",") + line.substr(0, line.find(','));
   EXPECT_EQ(names, header);
   EXPECT_TRUE(has(desc, "pto_power,\"W\",")) << desc;
   EXPECT_TRUE(has(desc, "wave_elevation,\"m\",\"incident wave elevation eta0 at the hull's"));
@@ -174,8 +170,8 @@ TEST(Usability, MeshHullStartsAtEquilibrium) {
   const Result e = run(base + " --set initial.position=[0,0,0.01] --out " + d + "/b");
   EXPECT_TRUE(has(slurp(d + "/b/summary.json"), "\"initial_position_is_equilibrium\": false"));
   EXPECT_FALSE(has(e.out, "calm-water equilibrium"));
-  const Result v = run(base + " --set hydro.model=none --set initial.position=equilibrium --out " +
-                       d + "/c");
+  const Result v =
+      run(base + " --set hydro.model=none --set initial.position=equilibrium --out " + d + "/c");
   EXPECT_EQ(v.code, 2);
   EXPECT_TRUE(has(v.out, "initial.position = \"equilibrium\" needs a hydro model with a restoring"))
       << v.out;
@@ -186,17 +182,21 @@ TEST(Usability, MeshHullStartsAtEquilibrium) {
 
 TEST(Usability, IrregularSeaSummaryAndComponentFile) {
   const std::string d = tmpdir("irregular");
-  const std::string sea = " --set waves.type=jonswap --set waves.components=12 --set waves.seed=3"
-                          " --set waves.hs=0.05 --set waves.tp=1.2 --set solver.steps_per_period=40";
-  const Result r = run("simulate " + kScen + " --duration 14 --progress none --out " + d + "/a" + sea);
+  const std::string sea =
+      " --set waves.type=jonswap --set waves.components=12 --set waves.seed=3"
+      " --set waves.hs=0.05 --set waves.tp=1.2 --set solver.steps_per_period=40";
+  const Result r =
+      run("simulate " + kScen + " --duration 14 --progress none --out " + d + "/a" + sea);
   ASSERT_EQ(r.code, 0) << r.out;
   const std::string js = slurp(d + "/a/summary.json");
-  EXPECT_TRUE(has(js, "\"sea_state\": {\"type\": \"jonswap\", \"discretization\": "
-                      "\"equal-frequency\", \"components\": 12")) << js;
+  EXPECT_TRUE(has(js,
+                  "\"sea_state\": {\"type\": \"jonswap\", \"discretization\": "
+                  "\"equal-frequency\", \"components\": 12"))
+      << js;
   const double hs = json_number(js, "hs_m"), tp = json_number(js, "tp_s");
   const double te = json_number(js, "te_s"), J = json_number(js, "wave_power_per_metre_w_m");
   EXPECT_NEAR(hs, 0.05, 0.003);
-  const double df = 2.5 / 1.2 / 12;  // band [0.5, 3] fp in 12 components
+  const double df = 2.5 / 1.2 / 12;               // band [0.5, 3] fp in 12 components
   EXPECT_NEAR(1 / tp, 1 / 1.2, 0.5 * df + 1e-9);  // the component nearest the peak
   EXPECT_LT(te, tp);
   EXPECT_GT(te, 0.8 * tp);
@@ -212,8 +212,9 @@ TEST(Usability, IrregularSeaSummaryAndComponentFile) {
   // the defaults of dt, ramp and window would differ), the same run.
   const std::string comp = d + "/a/wave_components.csv";
   ASSERT_TRUE(fs::exists(comp));
-  const std::string same = " --duration 12 --progress none --set solver.dt=0.025"
-                           " --set waves.ramp_periods=0";
+  const std::string same =
+      " --duration 12 --progress none --set solver.dt=0.025"
+      " --set waves.ramp_periods=0";
   ASSERT_EQ(run("simulate " + kScen + same + sea + " --out " + d + "/s").code, 0);
   const Result f = run("simulate " + kScen + same + " --out " + d +
                        "/b --set waves.type=spectrum-file --set waves.file='\"" + comp + "\"'");
@@ -295,7 +296,8 @@ TEST(Usability, ExportEveryFormat) {
   for (const char* f : {"gltf", "glb", "obj", "ply"}) {
     const Result r = run(std::string("export ") + d + " --time 0.5 --format " + f);
     ASSERT_EQ(r.code, 0) << r.out;
-    EXPECT_TRUE(has(r.out, "5 meshes: hull wetted pendulum_arm pendulum_bob free_surface")) << r.out;
+    EXPECT_TRUE(has(r.out, "5 meshes: hull wetted pendulum_arm pendulum_bob free_surface"))
+        << r.out;
     EXPECT_TRUE(has(r.out, "frames.bsrec (frame 15)")) << r.out;  // 0.5 s at 30 frames/s
     EXPECT_TRUE(fs::exists(d + "/export/t0.5." + f));
   }

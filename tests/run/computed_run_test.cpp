@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/files.hpp"
 #include "core/error.hpp"
 #include "physics/simulation.hpp"
 #include "run/run.hpp"
@@ -15,20 +16,12 @@
 namespace fs = std::filesystem;
 using namespace bs;
 
+using bs::test::slurp;
+
 namespace {
 
 std::string tmpdir(const std::string& name) {
-  fs::path d = fs::path(BUOYSCOPE_BINARY_DIR) / "test-tmp" / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d.string();
-}
-
-std::string slurp(const std::string& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return bs::test::fresh_tmpdir(name);
 }
 
 }  // namespace

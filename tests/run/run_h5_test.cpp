@@ -15,26 +15,19 @@
 #include <thread>
 
 #include "common/errors.hpp"
+#include "common/files.hpp"
 #include "physics/columns.hpp"
 #include "run/h5_file.hpp"
 #include "run/run.hpp"
 
 namespace fs = std::filesystem;
 
+using bs::test::slurp;
+
 namespace {
 
 std::string tmpdir(const std::string& name) {
-  fs::path d = fs::path(BUOYSCOPE_BINARY_DIR) / "test-tmp" / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d.string();
-}
-
-std::string slurp(const std::string& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return bs::test::fresh_tmpdir(name);
 }
 
 std::vector<double> read_doubles(hid_t f, const std::string& name) {

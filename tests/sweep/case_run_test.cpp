@@ -12,25 +12,18 @@
 #include <sstream>
 
 #include "common/errors.hpp"
+#include "common/files.hpp"
 #include "sweep/distribute.hpp"
 
 namespace fs = std::filesystem;
 using namespace bs::sweep;
 
+using bs::test::slurp;
+
 namespace {
 
 std::string tmpdir(const std::string& name) {
-  fs::path d = fs::path(BUOYSCOPE_BINARY_DIR) / "test-tmp" / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d.string();
-}
-
-std::string slurp(const std::string& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return bs::test::fresh_tmpdir(name);
 }
 
 Sweep make(const std::string& out, const std::string& duration = "0.5") {
@@ -77,8 +70,7 @@ TEST(SweepCaseRun, MarkerFailureAndStaleness) {
   r = run_case(sw, bad, bs::run::Format::csv);
   EXPECT_EQ(r.status, Status::failed);
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.error.find("waves.frequency_hz = -1 is out of range"), std::string::npos)
-      << r.error;
+  EXPECT_NE(r.error.find("waves.frequency_hz = -1 is out of range"), std::string::npos) << r.error;
   const CaseRecord f = read_case(sw, bad);
   EXPECT_EQ(f.status, Status::failed);
   EXPECT_EQ(f.exit_code, 2);

@@ -9,19 +9,15 @@
 #include <sstream>
 #include <vector>
 
+#include "common/files.hpp"
 #include "common/shell.hpp"
+
+using bs::test::slurp;
 
 namespace {
 
 const std::string kExe = BUOYSCOPE_TOY_EXE;
 const std::string kScen = std::string(BUOYSCOPE_SOURCE_DIR) + "/assets/scenarios/";
-
-std::string slurp(const std::string& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 }  // namespace
 
