@@ -87,7 +87,7 @@ TIERS = {
                   decay_duration=15.0, s7_freqs=list(np.linspace(0.7, 1.1, 9)),
                   s7_angles=list(np.linspace(1.0, 2.0, 11)), s7_duration=60.0),
     "full": dict(model="weak-scatterer", s4_freqs=list(np.linspace(0.65, 1.0, 8)),
-                 s4_duration=60.0, s6_freqs=list(np.linspace(0.65, 1.0, 15)),
+                 s4_duration=60.0, s6_freqs=list(np.linspace(0.65, 1.0, 8)),
                  s6_duration=60.0, decay_duration=15.0,
                  s7_freqs=list(np.linspace(0.7, 1.1, 9)), s7_angles=list(np.linspace(1.0, 2.0, 11)),
                  s7_duration=60.0),

@@ -8,10 +8,11 @@ seconds from /proc.
   2. a 2000-frame render (MP4 and a PNG every 100 frames);
   3. a sweep of 200 short cases (2 s of simulated time each, two workers), when this build has
      `buoyscope sweep` (skipped otherwise); the coordinator process is sampled.
-Pass: after the warm-up (the first cycle of actions, at least 20 % of the phase) the resident
-memory grows by less than 5 % (median of the last 10 % of the samples against the median of the
-first 10 % after the warm-up), and the descriptors and threads never exceed what the warm-up saw
-in the same state (recording or not). Writes OUT/soak.csv (every sample), OUT/soak.json (figures
+Pass: after the warm-up (the first full cycle of actions, a capture included, and at least 20 %
+of the phase) the resident memory grows by less than 5 %, compared in the same state: the median
+of the last 10 % of the idle samples (no MP4 being encoded) against the median of the first 10 %
+of the idle samples after the warm-up, and the same for the recording samples when there are
+enough; the descriptors and threads never exceed what the warm-up saw in the same state. Writes OUT/soak.csv (every sample), OUT/soak.json (figures
 and verdicts) and OUT/soak-memory.png (matplotlib).
 Usage: soak.py BUOYSCOPE_EXE SOURCE_DIR OUT_DIR MINUTES"""
 import json
@@ -125,6 +126,7 @@ def explorer_phase(seconds):
                (0.60, "video"), (0.80, "video"), (0.90, "prune")]
     sampler = Sampler("explorer", app.pid)
     recording, done, counts = False, set(), {}
+    warmup_s = None  # the end of the first cycle: every action (a capture included) seen once
     start = time.time()
     while time.time() - start < seconds:
         t = time.time() - start
@@ -145,6 +147,8 @@ def explorer_phase(seconds):
                 recording = not recording
             elif what == "prune":
                 prune()
+                if warmup_s is None:
+                    warmup_s = time.time() - start
         if app.poll() is not None:
             sys.exit("the explorer exited during the soak:\n" + text()[-3000:])
         sampler.poll("recording" if recording else "idle")
@@ -160,7 +164,8 @@ def explorer_phase(seconds):
     xvfb.terminate()
     xvfb.wait()
     frames = int(open(os.path.join(out, "explorer_frames.txt")).read() or 0)
-    return {"seconds": seconds, "cycle_s": cycle, "frames": frames, "actions": counts,
+    return {"seconds": seconds, "cycle_s": cycle, "warmup_s": warmup_s or seconds,
+            "frames": frames, "actions": counts,
             "exit_code": app.returncode, "captures_kept": sorted(os.listdir(caps))}
 
 
@@ -220,19 +225,32 @@ def sweep_phase(cases=200):
 
 
 def verdict(phase, info_seconds):
+    """Growth compares like with like: the idle samples (no capture being encoded) of the first
+    10 % after the warm-up against the idle samples of the last 10 %, so that an encoder's
+    buffers at either end do not count as growth. The recording samples are compared the same
+    way when there are enough of them (reported, and failing too)."""
     rows = [s for s in samples if s[0] == phase]
     if len(rows) < 10:
         return {"ok": False, "why": f"only {len(rows)} samples"}
     span = rows[-1][1]
     warm = max(0.2 * span, (info_seconds or 0))
     after = [r for r in rows if r[1] >= warm]
-    n10 = max(3, len(after) // 10)
-    base = statistics.median(r[2] for r in after[:n10])
-    final = statistics.median(r[2] for r in after[-n10:])
-    growth = (final - base) / base
-    res = {"samples": len(rows), "warmup_s": warm, "rss_after_warmup_mb": base / 1024,
-           "rss_final_mb": final / 1024, "rss_peak_mb": max(r[2] for r in rows) / 1024,
-           "rss_growth": growth, "ok": growth < 0.05}
+    res = {"samples": len(rows), "warmup_s": warm,
+           "rss_peak_mb": max(r[2] for r in rows) / 1024, "ok": True}
+    for state in ("idle", "recording"):
+        a = [r for r in after if r[5] == state]
+        if len(a) < 10 and state == "recording":
+            continue
+        if len(a) < 6:
+            return {"ok": False, "why": f"only {len(a)} {state} samples after the warm-up"}
+        n10 = max(3, len(a) // 10)
+        base = statistics.median(r[2] for r in a[:n10])
+        final = statistics.median(r[2] for r in a[-n10:])
+        growth = (final - base) / base
+        key = "" if state == "idle" else "_recording"
+        res.update({f"rss{key}_after_warmup_mb": base / 1024, f"rss{key}_final_mb": final / 1024,
+                    f"rss{key}_growth": growth})
+        res["ok"] = res["ok"] and growth < 0.05
     for col, name in ((3, "threads"), (4, "fds")):
         for state in ("idle", "recording"):
             w = [r[col] for r in rows if r[1] < warm and r[5] == state]
@@ -258,7 +276,12 @@ def plot(path):
     fig, axes = plt.subplots(1, len(phases), figsize=(6 * len(phases), 3.6), squeeze=False)
     for ax, phase in zip(axes[0], phases):
         rows = [s for s in samples if s[0] == phase]
-        ax.plot([r[1] / 60 for r in rows], [r[2] / 1024 for r in rows], lw=1)
+        ax.plot([r[1] / 60 for r in rows], [r[2] / 1024 for r in rows], lw=0.6, color="0.6")
+        for state, color in (("idle", "tab:blue"), ("recording", "tab:red")):
+            pts = [r for r in rows if r[5] == state]
+            if pts and (state == "idle" or phase == "explorer"):
+                ax.plot([r[1] / 60 for r in pts], [r[2] / 1024 for r in pts], ".", ms=2,
+                        color=color, label=state + (" (MP4 encoding)" if state != "idle" else ""))
         v = result["phases"][phase]["verdict"]
         ax.axvspan(0, v.get("warmup_s", 0) / 60, color="0.9", label="warm-up")
         ax.set_title(f"{phase}: RSS growth {100 * v.get('rss_growth', float('nan')):+.2f} % "
@@ -276,7 +299,7 @@ render_reserve = 3.0
 explorer_s = max(60.0, 60 * (minutes - render_reserve))
 result = {"minutes": minutes, "period_s": PERIOD, "phases": {}}
 info = explorer_phase(explorer_s)
-result["phases"]["explorer"] = dict(info, verdict=verdict("explorer", info["cycle_s"]))
+result["phases"]["explorer"] = dict(info, verdict=verdict("explorer", info["warmup_s"]))
 info = render_phase()
 result["phases"]["render"] = dict(info, verdict=verdict("render", 0))
 sweep = sweep_phase()
