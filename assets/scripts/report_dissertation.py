@@ -86,9 +86,12 @@ TIERS = {
                   s4_duration=40.0, s6_freqs=list(np.linspace(0.65, 1.0, 8)), s6_duration=60.0,
                   decay_duration=15.0, s7_freqs=list(np.linspace(0.7, 1.1, 9)),
                   s7_angles=list(np.linspace(1.0, 2.0, 11)), s7_duration=60.0),
+    # Weak-scatterer s6: 110 steps per period keeps the 0.65 Hz step (T / 110 = 0.0140 s) under
+    # the free-surface grid's stability limit at the default discretization (0.0144 s; the
+    # model refuses T / 100 = 0.0154 s), the same steps per period at every frequency.
     "full": dict(model="weak-scatterer", s4_freqs=list(np.linspace(0.65, 1.0, 8)),
                  s4_duration=60.0, s6_freqs=list(np.linspace(0.65, 1.0, 8)),
-                 s6_duration=60.0, decay_duration=15.0,
+                 s6_duration=60.0, s6_set={"solver.steps_per_period": 110}, decay_duration=15.0,
                  s7_freqs=list(np.linspace(0.7, 1.1, 9)), s7_angles=list(np.linspace(1.0, 2.0, 11)),
                  s7_duration=60.0),
 }
@@ -222,8 +225,8 @@ def section4(rep):
 def section6(rep):
     c = rep.cfg
     sw, t = rep.sweep("s6-case3-frequency", "case3-no-pendulum.toml",
-                      {"waves.amplitude": 0.032, "solver.duration": c["s6_duration"],
-                       "hydro.model": c["model"]},
+                      dict({"waves.amplitude": 0.032, "solver.duration": c["s6_duration"],
+                            "hydro.model": c["model"]}, **c.get("s6_set", {})),
                       [("waves.frequency_hz", c["s6_freqs"])],
                       "Case III drift vs wave frequency (Figs. 5.22, 5.23)")
     order = np.argsort(t["waves.frequency_hz"])
