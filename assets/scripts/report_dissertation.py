@@ -5,12 +5,13 @@ self-contained HTML report (README "Report").
                      [-j N]
 
 Writes DIR/index.html (plain HTML, relative links, no network), DIR/report.json (every number
-of the HTML), DIR/plots/*.png (matplotlib), DIR/frames/*.png (rendered frames) and DIR/sweeps/
-(the sweep files of the tier and their case folders). The studies run through the sweep engine
-(`buoyscope sweep`, -j N workers): a rerun skips the cases that are done and reruns only the
-changed ones. Tiers: smoke (seconds; one short case per section, for the test), quick (minutes
-on 2 cores; the froude-krylov model), full (hours; the sweep grids of assets/sweeps/, the
-weak-scatterer model for the free-motion studies). The sections the report does not have yet
+of the HTML), DIR/plots/*.png (matplotlib), DIR/frames/*.png (rendered frames), DIR/videos/*.mp4
+(H.264, sections 5-7) and DIR/sweeps/ (the sweep files of the tier and their case folders).
+The studies run through the sweep engine (`buoyscope sweep`, -j N workers): a rerun skips the
+cases that are done and reruns only the changed ones; frames and videos are reused while their
+case and times are unchanged. Tiers: smoke (seconds; one short case per section, for the
+test), quick (minutes on 2 cores; the froude-krylov model), full (hours; the sweep grids of
+assets/sweeps/, the weak-scatterer model for the free-motion studies). The sections the report does not have yet
 are listed as "not yet" in its table of contents.
 """
 import argparse
@@ -109,7 +110,7 @@ class Report:
         self.out, self.tier, self.jobs = out, tier, jobs
         self.cfg = TIERS[tier]
         self.exe = os.readlink("/proc/self/exe")
-        for d in ("plots", "frames", "sweeps"):
+        for d in ("plots", "frames", "videos", "sweeps"):
             os.makedirs(os.path.join(out, d), exist_ok=True)
 
     def sweep(self, name, base, sets, axes, description):
@@ -161,6 +162,40 @@ class Report:
             with open(stamp_path, "w") as f:
                 json.dump(stamp, f)
         return rel, t
+
+    def video(self, sw, case, name, column="pitch"):
+        """An MP4 (H.264, FRAME_SIZE, the follow camera: the buoy, the pendulum and the
+        free-surface mesh) of the tier's video_seconds of case around the peak of |column| in its
+        analysis window, to videos/NAME.mp4; returns dict(src, t0, t1, frames). Reused while its
+        stamp (the case's done.json, the times, size, rate and camera) is unchanged."""
+        case_dir = sw.case_dir(case)
+        ts = np.genfromtxt(os.path.join(case_dir, "timeseries.csv"), delimiter=",", names=True)
+        win = json.load(open(os.path.join(case_dir, "summary.json")))["window"]
+        w0, w1 = win["t0_s"], min(win["t1_s"], float(ts["t"][-1]))
+        inside = (ts["t"] >= w0) & (ts["t"] <= w1)
+        peak = float(ts["t"][inside][int(np.argmax(np.abs(ts[column][inside])))])
+        fps = self.cfg["video_fps"]
+        n = max(2, int(round(min(self.cfg["video_seconds"], w1 - w0) * fps)))
+        t0 = min(max(w0, peak - 0.5 * n / fps), w1 - (n - 1) / fps)
+        t0 = max(0.0, round(t0 * fps) / fps)
+        times = [t0 + i / fps for i in range(n)]
+        rel = os.path.join("videos", name + ".mp4")
+        path = os.path.join(self.out, rel)
+        stamp_path = path + ".json"
+        stamp = dict(done=open(os.path.join(case_dir, "done.json")).read(), t0=t0, frames=n,
+                     fps=fps, size=list(FRAME_SIZE), camera=FRAME_CAMERA)
+        if not (os.path.exists(stamp_path) and os.path.exists(path)
+                and json.load(open(stamp_path)) == stamp):
+            os.makedirs(os.path.dirname(path), exist_ok=True)
+            sim = bs.Simulation(sw.scenario(case))
+            part = os.path.join(self.out, "videos", name + ".part.mp4")
+            with bs.VideoWriter(part, FRAME_SIZE[0], FRAME_SIZE[1], fps=float(fps)) as v:
+                for t in times:
+                    v.add(sim.render(t=t, camera=FRAME_CAMERA))
+            os.replace(part, path)
+            with open(stamp_path, "w") as f:
+                json.dump(stamp, f)
+        return dict(src=rel, t0=times[0], t1=times[-1], frames=n)
 
     def savefig(self, fig, name):
         rel = os.path.join("plots", name + ".png")
@@ -219,13 +254,181 @@ def section4(rep):
                              "wave elevation at the hull in the analysis window).")])
 
 
+# Section 5's statements (Sec. 5.7, the text around Table 5.2 and Figs. 5.7-5.14; the table's own
+# numbers were an image and are lost, FACTS.md): only what the text says in numbers.
+STATED.update({
+    "fe_080": dict(value=0.76, unit="Hz", ref="Sec. 5.7, Fig. 5.10 (Run 43)",
+                   text="in 0.80 Hz waves the drift shifted the encounter frequency to 0.76 Hz"),
+    "fe_085": dict(value=0.76, unit="Hz", ref="Sec. 5.7, Fig. 5.11 (Run 41)",
+                   text="in 0.85 Hz waves the drift shifts the encounter frequency to resonance "
+                        "and past it, to a steady 0.76 Hz"),
+    "fe_065": dict(value=0.65, unit="Hz", ref="Sec. 5.7, Fig. 5.8",
+                   text="at 0.65 Hz the drift (double the Stokes drift) does not significantly "
+                        "change the encounter frequency"),
+})
+
+# The dissertation's time-series figure of each wave frequency (Figs. 5.8-5.14).
+S5_FIGURES = {0.65: "5.8", 0.75: "5.9", 0.80: "5.10", 0.85: "5.11", 0.90: "5.12", 0.95: "5.13",
+              1.0: "5.14"}
+
+# Section 5 and the videos, per tier: the frequencies of section 5 (cases of the s6 sweep, which
+# runs them once for both sections) and the length and rate of every section's video.
+for _tier, _extra in {
+        "smoke": dict(s5_freqs=[0.8], video_seconds=1.0, video_fps=10),
+        "quick": dict(s5_freqs=list(np.linspace(0.65, 1.0, 8)), video_seconds=8.0, video_fps=25),
+        "full": dict(s5_freqs=list(np.linspace(0.65, 1.0, 8)), video_seconds=8.0, video_fps=25),
+}.items():
+    TIERS[_tier].update(_extra)
+
+
+def case3_sweep(rep):
+    """Case III in 3.2 cm regular waves over the s6 frequencies (the numerical runs of Sec. 5.9):
+    the sweep of sections 5 and 6 (the second to ask finds its cases done)."""
+    c = rep.cfg
+    return rep.sweep("s6-case3-frequency", "case3-no-pendulum.toml",
+                     {"waves.amplitude": 0.032, "solver.duration": c["s6_duration"],
+                      "hydro.model": c["model"]},
+                     [("waves.frequency_hz", c["s6_freqs"])],
+                     "Case III drift vs wave frequency (Figs. 5.22, 5.23)")
+
+
+def s5_timeseries(rep, sw, case, freq):
+    """Figs. 5.8-5.14 from one run: heave, roll and pitch (top), surge (bottom), the analysis
+    window of summary.json dashed."""
+    d = sw.case_dir(case)
+    ts = np.genfromtxt(os.path.join(d, "timeseries.csv"), delimiter=",", names=True)
+    win = json.load(open(os.path.join(d, "summary.json")))["window"]
+    fig_no = next((n for fr, n in S5_FIGURES.items() if abs(fr - freq) < 1e-6), None)
+    fig, ax = plt.subplots(2, 1, figsize=(9, 5.2), sharex=True)
+    ax[0].plot(ts["t"], ts["pitch"], lw=0.9, label="pitch")
+    ax[0].plot(ts["t"], ts["roll"], lw=0.9, label="roll")
+    ax[0].set_ylabel("angle (rad)")
+    hv = ax[0].twinx()
+    hv.plot(ts["t"], ts["z"], color="tab:green", lw=0.9, label="heave")
+    hv.set_ylabel("heave z (m)")
+    ax[1].plot(ts["t"], ts["x"], lw=0.9, color="tab:purple", label="surge x")
+    ax[1].set_ylabel("surge x (m)")
+    ax[1].set_xlabel("time (s)")
+    for a in ax:
+        for tw in (win["t0_s"], win["t1_s"]):
+            a.axvline(tw, color="k", ls="--", lw=0.8)
+        a.grid(alpha=0.3)
+    ax[1].plot([], [], "k--", lw=0.8, label="analysis window (summary.json)")
+    h0, l0 = ax[0].get_legend_handles_labels()
+    h1, l1 = hv.get_legend_handles_labels()
+    ax[0].legend(h0 + h1, l0 + l1, fontsize=7, loc="upper right")
+    ax[1].legend(fontsize=7, loc="upper left")
+    ax[0].set_title(f"{freq:.3g} Hz" + (f" (the dissertation's Fig. {fig_no})" if fig_no else ""))
+    name = "s5_timeseries_%03d" % round(freq * 100)
+    caption = (f"{freq:.3g} Hz ({case}): heave, roll and pitch above, surge below; the dashed "
+               "lines bracket the analysis window of the numbers in the table"
+               + (f", as in the dissertation's Fig. {fig_no}." if fig_no else "."))
+    return dict(src=rep.savefig(fig, name), caption=caption)
+
+
+def section5(rep):
+    c = rep.cfg
+    sw, t = case3_sweep(rep)
+    f_all = t["waves.frequency_hz"]
+    want = np.array(c["s5_freqs"])
+    keep = [i for i in np.argsort(f_all) if np.min(np.abs(want - f_all[i])) < 1e-6]
+    if not keep:
+        sys.exit("report_dissertation: s5: none of the s5 frequencies is a done case of the "
+                 "s6 sweep")
+    t = t[keep]
+    f, u, us = t["waves.frequency_hz"], t["drift_speed_m_s"], t["stokes_drift_m_s"]
+    fe, pitch = t["encounter_frequency_hz"], t["pitch_amplitude_rad"]
+    rao = t["pitch_rao_rad_per_rad"]
+    ratio = u / us
+    k = int(np.argmax(ratio))
+
+    def at(freq, values):
+        near = np.nonzero(np.abs(f - freq) < 1e-6)[0]
+        return float(values[near[0]]) if len(near) else None
+
+    rows = [dict(wave_frequency_hz=float(t["waves.frequency_hz"][i]),
+                 wave_amplitude_m=float(sw.scenario(str(t["case"][i]))["waves.amplitude"]),
+                 pitch_amplitude_rad=float(pitch[i]), pitch_rao=float(rao[i]),
+                 heave_amplitude_m=float(t["heave_amplitude_m"][i]),
+                 drift_speed_m_s=float(u[i]), encounter_frequency_hz=float(fe[i]),
+                 stokes_drift_m_s=float(us[i]), drift_over_stokes=float(ratio[i]))
+            for i in range(len(f))]
+    fig, ax = plt.subplots(1, 4, figsize=(16, 4))
+    ax[0].plot(f, rao, "o-", label="buoyscope")
+    ax[0].axvline(STATED["pitch_exp"]["value"], color="grey", lw=0.8, ls=":",
+                  label="measured pitch natural frequency 0.79 Hz (Sec. 5.4)")
+    ax[0].set_xlabel("wave frequency (Hz)")
+    ax[0].set_ylabel("pitch RAO: pitch amplitude / (k a) (-)")
+    ax[0].set_title("Table 5.2: pitch RAO")
+    ax[1].plot(f, u * 1000, "o-", label="buoyscope drift")
+    ax[1].plot(f, us * 1000, "s:", color="grey", label="Stokes drift w k a^2 (eq. 5.1)")
+    ax[1].set_xlabel("wave frequency (Hz)")
+    ax[1].set_ylabel("drift speed (mm/s)")
+    ax[1].set_title("Table 5.2: drift speed")
+    ax[2].plot(f, fe, "o-", label="buoyscope")
+    ax[2].plot(f, f, color="grey", lw=0.8, ls=":", label="no drift (f_e = f)")
+    for key, fr in (("fe_065", 0.65), ("fe_080", 0.80), ("fe_085", 0.85)):
+        ax[2].plot([fr], [STATED[key]["value"]], "r^", label=None if key != "fe_065" else
+                   "dissertation (Sec. 5.7, Figs. 5.8, 5.10, 5.11)")
+    ax[2].set_xlabel("wave frequency (Hz)")
+    ax[2].set_ylabel("encounter frequency (Hz)")
+    ax[2].set_title("Table 5.2: encounter frequency")
+    ax[3].plot(fe, ratio, "o", label="buoyscope")
+    ax[3].axvline(STATED["lockin_fe"]["value"], color="tab:red", lw=0.8, ls="--",
+                  label="dissertation: peak at f_e ~0.76 Hz (Sec. 5.7)")
+    ax[3].axhline(STATED["fast_ratio"]["value"], color="tab:red", lw=0.8, ls=":",
+                  label="dissertation: ~10x Stokes near resonance")
+    ax[3].plot([], [], " ", label="dissertation: ~2x at 0.65 Hz (Fig. 5.8)")
+    ax[3].set_xlabel("encounter frequency (Hz)")
+    ax[3].set_ylabel("drift speed / Stokes drift (-)")
+    ax[3].set_title("Fig. 5.7: nondimensional drift")
+    for a in ax:
+        a.grid(alpha=0.3)
+        a.legend(fontsize=7)
+    plot = rep.savefig(fig, "s5_table52")
+    series = [s5_timeseries(rep, sw, str(t["case"][i]), float(f[i])) for i in range(len(f))]
+    j = int(np.argmax(rao))
+    case = str(t["case"][j])
+    frame, tf = rep.frame(sw, case, "s5_peak_rao")
+    video = rep.video(sw, case, "s5_peak_rao")
+    return dict(model=c["model"] + " (3.2 cm waves as the dissertation's numerical runs, Sec. "
+                "5.9; the experiment of Table 5.2 had 3.1 cm in the steady part of its wave "
+                "groups; the cases are those of section 6)",
+                compare=[row("encounter frequency in 0.80 Hz waves", "fe_080", at(0.80, fe), "Hz"),
+                         row("encounter frequency in 0.85 Hz waves", "fe_085", at(0.85, fe), "Hz"),
+                         row("encounter frequency in 0.65 Hz waves", "fe_065", at(0.65, fe), "Hz"),
+                         row("drift / Stokes drift at 0.65 Hz", "ratio_065", at(0.65, ratio), "-"),
+                         row("encounter frequency at the largest drift / Stokes", "lockin_fe",
+                             float(fe[k]), "Hz"),
+                         row("pitch amplitude at the largest drift / Stokes", "fast_pitch",
+                             float(pitch[k]), "rad"),
+                         row("largest drift / Stokes drift", "fast_ratio", float(ratio[k]), "-")],
+                columns=[("wave_frequency_hz", "wave frequency", "Hz"),
+                         ("wave_amplitude_m", "wave amplitude", "m"),
+                         ("pitch_amplitude_rad", "pitch amplitude", "rad"),
+                         ("pitch_rao", "pitch RAO", "-"),
+                         ("heave_amplitude_m", "heave amplitude", "m"),
+                         ("drift_speed_m_s", "drift speed", "m/s"),
+                         ("encounter_frequency_hz", "encounter frequency", "Hz"),
+                         ("stokes_drift_m_s", "Stokes drift", "m/s"),
+                         ("drift_over_stokes", "drift / Stokes", "-")],
+                rows=rows,
+                figures=[dict(src=plot, caption="Table 5.2 as plots: the pitch RAO (pitch "
+                              "amplitude over the wave slope k a), the drift beside the Stokes "
+                              "drift, the encounter frequency (red: the dissertation's stated "
+                              "values) and, right, Fig. 5.7: the drift over the Stokes drift "
+                              "against the encounter frequency, whose experimental peak lies "
+                              "just below the 0.79 Hz pitch resonance.")] + series,
+                frames=[dict(src=frame, t=tf, caption=f"The case with the largest pitch RAO "
+                             f"({float(f[j]):.3g} Hz, {case}) at its peak pitch, t = {tf:.2f} s.")],
+                videos=[dict(video, caption=f"The case with the largest pitch RAO "
+                             f"({float(f[j]):.3g} Hz, {case}), t = {video['t0']:.2f}-"
+                             f"{video['t1']:.2f} s around its peak pitch, follow camera.")])
+
+
 def section6(rep):
     c = rep.cfg
-    sw, t = rep.sweep("s6-case3-frequency", "case3-no-pendulum.toml",
-                      {"waves.amplitude": 0.032, "solver.duration": c["s6_duration"],
-                       "hydro.model": c["model"]},
-                      [("waves.frequency_hz", c["s6_freqs"])],
-                      "Case III drift vs wave frequency (Figs. 5.22, 5.23)")
+    sw, t = case3_sweep(rep)
     order = np.argsort(t["waves.frequency_hz"])
     t = t[order]
     f, u, us = t["waves.frequency_hz"], t["drift_speed_m_s"], t["stokes_drift_m_s"]
@@ -273,6 +476,7 @@ def section6(rep):
     plot = rep.savefig(fig, "s6_drift")
     case = str(t["case"][k])
     frame, tf = rep.frame(sw, case, "s6_peak_drift")
+    video = rep.video(sw, case, "s6_peak_drift")
     return dict(model=c["model"],
                 compare=[row("largest drift / Stokes drift", "fast_ratio", float(ratio[k]), "-"),
                          row("encounter frequency at the largest drift", "lockin_fe",
@@ -294,7 +498,11 @@ def section6(rep):
                               "against the encounter frequency, where the dissertation's peak "
                               "lies just below the pitch resonance.")],
                 frames=[dict(src=frame, t=tf, caption=f"The case with the largest drift "
-                             f"({float(f[k]):.3g} Hz, {case}) at its peak pitch, t = {tf:.2f} s.")])
+                             f"({float(f[k]):.3g} Hz, {case}) at its peak pitch, t = {tf:.2f} s.")],
+                videos=[dict(video, caption=f"The case with the largest drift ({float(f[k]):.3g} "
+                             f"Hz, {case}), t = {video['t0']:.2f}-{video['t1']:.2f} s around its "
+                             "peak pitch, follow camera: the hull moving down-wave with the "
+                             "waves.")])
 
 
 def section7(rep):
@@ -341,6 +549,7 @@ def section7(rep):
     k = int(np.argmax(power))
     case = str(t["case"][k])
     frame, tf = rep.frame(sw, case, "s7_peak_power")
+    video = rep.video(sw, case, "s7_peak_power", column="pto_power")
     return dict(model=c["model"],
                 compare=[row("R^2 of mean power on the pitch amplitude", "power_r2", r2,
                              "-")],
@@ -356,7 +565,11 @@ def section7(rep):
                               "its least-squares line.")],
                 frames=[dict(src=frame, t=tf, caption=f"The run with the most power "
                              f"({float(f[k]):.3g} Hz, initial angle {float(ang[k]):.3g} rad, "
-                             f"{case}) at its peak pitch, t = {tf:.2f} s.")])
+                             f"{case}) at its peak pitch, t = {tf:.2f} s.")],
+                videos=[dict(video, caption=f"The run with the most power ({float(f[k]):.3g} Hz, "
+                             f"initial angle {float(ang[k]):.3g} rad, {case}), t = "
+                             f"{video['t0']:.2f}-{video['t1']:.2f} s around its peak PTO power, "
+                             "follow camera: the pendulum against the clutch.")])
 
 
 def decay(rep, mode):
@@ -408,7 +621,7 @@ def section8(rep):
                 frames=[dict(src=rel, t=0.0, caption="The Case III hull at rest in calm water.")])
 
 
-BUILDERS = {"s4": section4, "s6": section6, "s7": section7, "s8": section8}
+BUILDERS = {"s4": section4, "s5": section5, "s6": section6, "s7": section7, "s8": section8}
 
 
 def fmt(v):
@@ -447,6 +660,10 @@ def section_html(report, sid, title, ref):
     for fig in s["figures"] + s["frames"]:
         out.append(f'<figure><img src="{html.escape(fig["src"])}" alt="{html.escape(fig["src"])}">'
                    f"<figcaption>{html.escape(fig['caption'])}</figcaption></figure>")
+    for vid in s.get("videos", []):
+        out.append(f'<figure><video controls preload="metadata" width="{FRAME_SIZE[0]}" '
+                   f'height="{FRAME_SIZE[1]}" src="{html.escape(vid["src"])}"></video>'
+                   f"<figcaption>{html.escape(vid['caption'])}</figcaption></figure>")
     out.append("<details><summary>every run of this section</summary><table><tr>"
                + "".join(f"<th>{html.escape(lab)}{' (' + u + ')' if u else ''}</th>"
                          for _, lab, u in s["columns"]) + "</tr>")

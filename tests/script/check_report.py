@@ -1,9 +1,11 @@
 """The dissertation report (assets/scripts/report_dissertation.py) at --tier smoke: it builds;
-every image the HTML references exists and is not blank; report.json parses and every number the
-HTML shows is the report.json value its cell names; each computed section has its h2, plot and
-frame, the others are listed as "not yet" with no section; a rerun reuses the finished sweep
-cases; headless Chromium loads the page with every image decoded (natural sizes > 0) and its
-full-page screenshot is not blank.
+every image the HTML references exists and is not blank; every video exists, is H.264 (yuv420p,
+the frame size) with the frame count report.json names (ffprobe) and its middle frame is not
+blank; report.json parses and every number the HTML shows is the report.json value its cell
+names; each computed section has its h2, plot and frame (sections 5-7 a video), the others are
+listed as "not yet" with no section; a rerun reuses the finished sweep cases, frames and videos;
+headless Chromium loads the page with every image decoded (natural sizes > 0) and every video's
+metadata read (its video size), and its full-page screenshot is not blank.
     check_report.py BUOYSCOPE SOURCE_DIR WORK_DIR"""
 import html
 import json
@@ -65,6 +67,33 @@ for src in srcs:
     p = os.path.join(out, html.unescape(src))
     check(not os.path.isabs(src) and os.path.exists(p) and not_blank(p), f"image {src}")
 
+# Videos: H.264 in MP4 (what a browser <video> plays), the frame count of report.json, and a
+# middle frame that is a picture.
+vsrcs = re.findall(r'<video [^>]*src="([^"]+)"', page)
+listed = [v for s in report["sections"].values() for v in s.get("videos", [])]
+check(len(vsrcs) == len(listed) and len(vsrcs) >= 3, f"{len(vsrcs)} videos ({len(listed)} in "
+      "report.json)")
+for v in listed:
+    p = os.path.join(out, v["src"])
+    check(not os.path.isabs(v["src"]) and os.path.exists(p) and html.escape(v["src"]) in vsrcs,
+          f"video {v['src']} exists and is in the HTML")
+    if not os.path.exists(p):
+        continue
+    r = subprocess.run(["ffprobe", "-v", "error", "-select_streams", "v:0", "-count_frames",
+                        "-show_entries", "stream=codec_name,pix_fmt,width,height,nb_read_frames",
+                        "-of", "json", p], capture_output=True, text=True)
+    st = (json.loads(r.stdout or "{}").get("streams") or [{}])[0]
+    check(r.returncode == 0 and st.get("codec_name") == "h264" and st.get("pix_fmt") == "yuv420p"
+          and (st.get("width"), st.get("height")) == (640, 360)
+          and int(st.get("nb_read_frames", -1)) == v["frames"],
+          f"video {v['src']} decodes: {st} {r.stderr[-300:]} (report.json: {v['frames']} frames)")
+    png = os.path.join(work, os.path.basename(p) + ".mid.png")
+    r = subprocess.run(["ffmpeg", "-v", "error", "-y", "-i", p, "-vf",
+                        f"select=eq(n\\,{v['frames'] // 2})", "-frames:v", "1", png],
+                       capture_output=True, text=True)
+    check(r.returncode == 0 and os.path.exists(png) and not_blank(png),
+          f"video {v['src']}: middle frame not blank {r.stderr[-300:]}")
+
 cells = re.findall(r'data-json="([^"]+)">([^<]*)<', page)
 check(len(cells) > 20, f"{len(cells)} numbers in the HTML")
 bad = []
@@ -84,6 +113,12 @@ for sid, s in report["sections"].items():
     check(len(s["figures"]) >= 1 and len(s["frames"]) >= 1, f"{sid}: a plot and a frame")
     check(all(r["buoyscope"] is None or np.isfinite(r["buoyscope"]) for r in s["compare"]),
           f"{sid}: finite comparison values")
+for sid in ("s5", "s6", "s7"):
+    check(len(report["sections"].get(sid, {}).get("videos", [])) >= 1, f"{sid}: a video")
+# Section 5: a time-series figure (Figs. 5.8-5.14) per frequency of its table.
+s5 = report["sections"].get("s5", {})
+check(len(s5.get("rows", [])) >= 1 and len(s5["figures"]) == 1 + len(s5["rows"]),
+      "s5: Table 5.2 plot and one time-series figure per frequency")
 for sid in report["not_yet"]:
     check(f'<h2 id="{sid}">' not in page and sid not in report["sections"], f"{sid}: absent")
 check(page.count("not yet</li>") == len(report["not_yet"]), "not-yet sections listed")
@@ -94,10 +129,12 @@ check(abs(s4["ratio"] - 1) < 0.05, f"s4: tracer drift / Stokes drift {s4['ratio'
 # A rerun reuses the finished cases: their completion markers are not rewritten.
 markers = [os.path.join(d, "done.json") for d, _, files in os.walk(os.path.join(out, "sweeps"))
            if "done.json" in files]
+markers += [os.path.join(out, v["src"]) for v in listed]
 before = {m: os.stat(m).st_mtime_ns for m in markers}
-check(len(markers) >= 3, f"{len(markers)} finished sweep cases")
+check(len(markers) >= 3 + len(listed), f"{len(markers) - len(listed)} finished sweep cases")
 if build():
-    check({m: os.stat(m).st_mtime_ns for m in markers} == before, "rerun reuses the cases")
+    check({m: os.stat(m).st_mtime_ns for m in markers} == before,
+          "rerun reuses the cases and the videos")
 
 # Headless Chromium: a copy of the page with a probe that writes each image's natural size into
 # the DOM (the report itself has no script).
@@ -107,16 +144,27 @@ if chromium:
     with open(probe, "w") as f:
         f.write(page.replace("</body>", "<script>window.addEventListener('load',()=>{"
                              "document.body.setAttribute('data-sizes',Array.from(document.images)"
-                             ".map(i=>i.naturalWidth+'x'+i.naturalHeight).join(' '));});"
+                             ".map(i=>i.naturalWidth+'x'+i.naturalHeight).join(' '));"
+                             "const vs=Array.from(document.querySelectorAll('video'));"
+                             "Promise.all(vs.map(v=>v.readyState>=1?0:new Promise(r=>{"
+                             "v.addEventListener('loadedmetadata',r);"
+                             "v.addEventListener('error',r);}))).then(()=>document.body"
+                             ".setAttribute('data-videos',vs.map(v=>v.error?'error'+v.error.code"
+                             ":v.videoWidth+'x'+v.videoHeight).join(' ')));});"
                              "</script></body>"))
     flags = [chromium, "--headless", "--no-sandbox", "--disable-gpu", "--allow-file-access-from-files",
              f"--user-data-dir={work}/chromium-profile"]
-    dom = subprocess.run(flags + ["--dump-dom", "file://" + probe], capture_output=True,
-                         text=True, timeout=120).stdout
+    dom = subprocess.run(flags + ["--virtual-time-budget=10000", "--dump-dom",
+                                  "file://" + probe], capture_output=True, text=True,
+                         timeout=120).stdout
     m = re.search(r'data-sizes="([^"]*)"', dom)
     sizes = m.group(1).split() if m else []
     check(len(sizes) == len(srcs) and all(not s.startswith("0x") for s in sizes),
           f"Chromium decodes every image: {sizes}")
+    m = re.search(r'data-videos="([^"]*)"', dom)
+    vsizes = m.group(1).split() if m else []
+    check(len(vsizes) == len(vsrcs) and all(s == "640x360" for s in vsizes),
+          f"Chromium reads every video: {vsizes}")
     shot = os.path.join(work, "screenshot.png")
     subprocess.run(flags + ["--window-size=1200,3000", f"--screenshot={shot}",
                             "file://" + os.path.join(out, "index.html")], capture_output=True,
