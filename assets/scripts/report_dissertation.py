@@ -166,7 +166,8 @@ class Report:
     def video(self, sw, case, name, column="pitch"):
         """An MP4 (H.264, FRAME_SIZE, the follow camera: the buoy, the pendulum and the
         free-surface mesh) of the tier's video_seconds of case around the peak of |column| in its
-        analysis window, to videos/NAME.mp4; returns dict(src, t0, t1, frames). Reused while its
+        analysis window, to videos/NAME.mp4, its first frame to videos/NAME.png (the poster the
+        page shows before it plays); returns dict(src, poster, t0, t1, frames). Reused while its
         stamp (the case's done.json, the times, size, rate and camera) is unchanged."""
         case_dir = sw.case_dir(case)
         ts = np.genfromtxt(os.path.join(case_dir, "timeseries.csv"), delimiter=",", names=True)
@@ -180,22 +181,27 @@ class Report:
         t0 = max(0.0, round(t0 * fps) / fps)
         times = [t0 + i / fps for i in range(n)]
         rel = os.path.join("videos", name + ".mp4")
+        poster = os.path.join("videos", name + ".png")
         path = os.path.join(self.out, rel)
         stamp_path = path + ".json"
         stamp = dict(done=open(os.path.join(case_dir, "done.json")).read(), t0=t0, frames=n,
                      fps=fps, size=list(FRAME_SIZE), camera=FRAME_CAMERA)
         if not (os.path.exists(stamp_path) and os.path.exists(path)
+                and os.path.exists(os.path.join(self.out, poster))
                 and json.load(open(stamp_path)) == stamp):
             os.makedirs(os.path.dirname(path), exist_ok=True)
             sim = bs.Simulation(sw.scenario(case))
             part = os.path.join(self.out, "videos", name + ".part.mp4")
             with bs.VideoWriter(part, FRAME_SIZE[0], FRAME_SIZE[1], fps=float(fps)) as v:
-                for t in times:
-                    v.add(sim.render(t=t, camera=FRAME_CAMERA))
+                for i, t in enumerate(times):
+                    img = sim.render(t=t, camera=FRAME_CAMERA)
+                    v.add(img)
+                    if i == 0:
+                        bs.write_png(os.path.join(self.out, poster), img)
             os.replace(part, path)
             with open(stamp_path, "w") as f:
                 json.dump(stamp, f)
-        return dict(src=rel, t0=times[0], t1=times[-1], frames=n)
+        return dict(src=rel, poster=poster, t0=times[0], t1=times[-1], frames=n)
 
     def savefig(self, fig, name):
         rel = os.path.join("plots", name + ".png")
@@ -378,7 +384,8 @@ def section5(rep):
                   label="dissertation: peak at f_e ~0.76 Hz (Sec. 5.7)")
     ax[3].axhline(STATED["fast_ratio"]["value"], color="tab:red", lw=0.8, ls=":",
                   label="dissertation: ~10x Stokes near resonance")
-    ax[3].plot([], [], " ", label="dissertation: ~2x at 0.65 Hz (Fig. 5.8)")
+    ax[3].plot([STATED["fe_065"]["value"]], [STATED["ratio_065"]["value"]], "r^",
+               label="dissertation: ~2x at 0.65 Hz, f_e ~0.65 Hz (Fig. 5.8)")
     ax[3].set_xlabel("encounter frequency (Hz)")
     ax[3].set_ylabel("drift speed / Stokes drift (-)")
     ax[3].set_title("Fig. 5.7: nondimensional drift")
@@ -662,7 +669,8 @@ def section_html(report, sid, title, ref):
                    f"<figcaption>{html.escape(fig['caption'])}</figcaption></figure>")
     for vid in s.get("videos", []):
         out.append(f'<figure><video controls preload="metadata" width="{FRAME_SIZE[0]}" '
-                   f'height="{FRAME_SIZE[1]}" src="{html.escape(vid["src"])}"></video>'
+                   f'height="{FRAME_SIZE[1]}" src="{html.escape(vid["src"])}" '
+                   f'poster="{html.escape(vid["poster"])}"></video>'
                    f"<figcaption>{html.escape(vid['caption'])}</figcaption></figure>")
     out.append("<details><summary>every run of this section</summary><table><tr>"
                + "".join(f"<th>{html.escape(lab)}{' (' + u + ')' if u else ''}</th>"

@@ -1,8 +1,8 @@
 """The dissertation report (assets/scripts/report_dissertation.py) at --tier smoke: it builds;
 every image the HTML references exists and is not blank; every video exists, is H.264 (yuv420p,
-the frame size) with the frame count report.json names (ffprobe) and its middle frame is not
-blank; report.json parses and every number the HTML shows is the report.json value its cell
-names; each computed section has its h2, plot and frame (sections 5-7 a video), the others are
+the frame size) with the frame count report.json names (ffprobe), its middle frame and its
+poster are not blank; report.json parses and every number the HTML shows is the report.json
+value its cell names; each computed section has its h2, plot and frame (sections 5-7 a video), the others are
 listed as "not yet" with no section; a rerun reuses the finished sweep cases, frames and videos;
 headless Chromium loads the page with every image decoded (natural sizes > 0) and every video's
 metadata read (its video size), and its full-page screenshot is not blank.
@@ -77,6 +77,9 @@ for v in listed:
     p = os.path.join(out, v["src"])
     check(not os.path.isabs(v["src"]) and os.path.exists(p) and html.escape(v["src"]) in vsrcs,
           f"video {v['src']} exists and is in the HTML")
+    poster = os.path.join(out, v["poster"])
+    check(f'poster="{html.escape(v["poster"])}"' in page and os.path.exists(poster)
+          and not_blank(poster), f"video poster {v['poster']}")
     if not os.path.exists(p):
         continue
     r = subprocess.run(["ffprobe", "-v", "error", "-select_streams", "v:0", "-count_frames",
