@@ -14,7 +14,8 @@ of the last 10 % of the idle samples (no MP4 being encoded) against the median o
 of the idle samples after the warm-up, and the same for the recording samples when there are
 enough; the descriptors and threads never exceed what the warm-up saw in the same state. Writes OUT/soak.csv (every sample), OUT/soak.json (figures
 and verdicts) and OUT/soak-memory.png (matplotlib).
-Usage: soak.py BUOYSCOPE_EXE SOURCE_DIR OUT_DIR MINUTES"""
+Usage: soak.py BUOYSCOPE_EXE SOURCE_DIR OUT_DIR MINUTES
+       soak.py --verdict OUT_DIR   (judge the samples of a finished soak again: soak.json, plot)"""
 import json
 import os
 import shutil
@@ -23,13 +24,20 @@ import subprocess
 import sys
 import time
 
-exe, root, out, minutes = sys.argv[1], sys.argv[2], sys.argv[3], float(sys.argv[4])
+REVERDICT = len(sys.argv) == 3 and sys.argv[1] == "--verdict"
+if REVERDICT:  # soak.py --verdict OUT_DIR: judge a finished soak's samples again
+    exe, root, out, minutes = None, None, sys.argv[2], None
+elif len(sys.argv) == 5:
+    exe, root, out, minutes = sys.argv[1], sys.argv[2], sys.argv[3], float(sys.argv[4])
+else:
+    sys.exit(__doc__)
 here = os.path.dirname(os.path.abspath(__file__))
-scenario = os.path.join(root, "assets/scenarios/default.toml")
+scenario = os.path.join(root or "", "assets/scenarios/default.toml")
 PERIOD = 2.0  # seconds between samples
 W, H = 1280, 720
-shutil.rmtree(out, ignore_errors=True)
-os.makedirs(out)
+if not REVERDICT:
+    shutil.rmtree(out, ignore_errors=True)
+    os.makedirs(out)
 samples = []  # (phase, t, rss_kb, threads, fds, state)
 notes = []
 
@@ -251,15 +259,22 @@ def verdict(phase, info_seconds):
         res.update({f"rss{key}_after_warmup_mb": base / 1024, f"rss{key}_final_mb": final / 1024,
                     f"rss{key}_growth": growth})
         res["ok"] = res["ok"] and growth < 0.05
+    # Descriptors and threads: growth is a rise of the typical count (median of the last tenth
+    # of the same-state samples after the warm-up against the first tenth), or a floor above
+    # anything the warm-up saw; a single sample catching a file being written (one descriptor
+    # more for a moment) is a peak, reported but not growth.
     for col, name in ((3, "threads"), (4, "fds")):
         for state in ("idle", "recording"):
             w = [r[col] for r in rows if r[1] < warm and r[5] == state]
             a = [r[col] for r in after if r[5] == state]
             if not a:
                 continue
+            n10 = max(3, len(a) // 10)
+            first, last = statistics.median(a[:n10]), statistics.median(a[-n10:])
             res[f"{name}_{state}"] = {"warmup_max": max(w) if w else None, "after_max": max(a),
-                                      "after_min": min(a)}
-            if w and max(a) > max(w):
+                                      "after_min": min(a), "first_median": first,
+                                      "last_median": last}
+            if last > first or (w and min(a) > max(w)):
                 res["ok"] = False
     return res
 
@@ -296,20 +311,32 @@ def plot(path):
 
 # Minutes of the total given to the render and the sweep (they take what they take).
 render_reserve = 3.0
-explorer_s = max(60.0, 60 * (minutes - render_reserve))
-result = {"minutes": minutes, "period_s": PERIOD, "phases": {}}
-info = explorer_phase(explorer_s)
-result["phases"]["explorer"] = dict(info, verdict=verdict("explorer", info["warmup_s"]))
-info = render_phase()
-result["phases"]["render"] = dict(info, verdict=verdict("render", 0))
-sweep = sweep_phase()
-if sweep:
-    result["phases"]["sweep"] = dict(sweep, verdict=verdict("sweep", 0))
-result["notes"] = notes
-with open(os.path.join(out, "soak.csv"), "w") as f:
-    f.write("phase,t_s,rss_kb,threads,fds,state\n")
-    for s in samples:
-        f.write(",".join(map(str, s)) + "\n")
+if REVERDICT:
+    result = json.load(open(os.path.join(out, "soak.json")))
+    with open(os.path.join(out, "soak.csv")) as f:
+        next(f)
+        for line in f:
+            ph, t, rss, th, fd, st = line.strip().split(",")
+            samples.append((ph, float(t), int(rss), int(th), int(fd), st))
+    for ph, info in result["phases"].items():
+        info["verdict"] = verdict(ph, info.get("warmup_s", 0) if ph == "explorer" else 0)
+    sweep = result["phases"].get("sweep")
+    notes = result.get("notes", [])
+else:
+    explorer_s = max(60.0, 60 * (minutes - render_reserve))
+    result = {"minutes": minutes, "period_s": PERIOD, "phases": {}}
+    info = explorer_phase(explorer_s)
+    result["phases"]["explorer"] = dict(info, verdict=verdict("explorer", info["warmup_s"]))
+    info = render_phase()
+    result["phases"]["render"] = dict(info, verdict=verdict("render", 0))
+    sweep = sweep_phase()
+    if sweep:
+        result["phases"]["sweep"] = dict(sweep, verdict=verdict("sweep", 0))
+    result["notes"] = notes
+    with open(os.path.join(out, "soak.csv"), "w") as f:
+        f.write("phase,t_s,rss_kb,threads,fds,state\n")
+        for s in samples:
+            f.write(",".join(map(str, s)) + "\n")
 plot(os.path.join(out, "soak-memory.png"))
 ok = all(p["verdict"]["ok"] for p in result["phases"].values() if "verdict" in p)
 ok = ok and result["phases"]["explorer"]["exit_code"] == 0
