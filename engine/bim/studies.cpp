@@ -2,6 +2,8 @@
 #include "bim/studies.hpp"
 
 #include <chrono>
+#include <cmath>
+#include <complex>
 #include <stdexcept>
 
 #include "bim/forced.hpp"
@@ -253,6 +255,93 @@ DiffractionResult run_diffraction(const StudyConfig& c, double ka, double H) {
   amp_phase(k1, res.surge_fk_amp, dummy);
   res.wall_s = std::chrono::duration<double>(Clock::now() - t_start).count();
   return res;
+}
+
+HumpSamples run_hump(const GridSpec& gs, double A, double s, double dt, double t_end,
+                     const std::vector<double>& radii) {
+  if (!(A > 0) || !(s > 0) || !(dt > 0) || !(t_end >= 0))
+    throw InputError("hump: need amplitude, width and time step > 0 and a duration >= 0");
+  BimOptions o;
+  o.grid = gs;
+  WeakScatterer bim(o, Waves(), nullptr);
+  auto motion = [](double t) {
+    ForcedState m;
+    m.body.t = t;
+    return m;
+  };
+  ForcedRun run(bim, motion, dt);
+  const FreeSurfaceGrid& g = bim.grid();
+  for (int k = 0; k < g.size(); ++k)
+    run.state()(k) = A * std::exp(-g.offset(k).squaredNorm() / (s * s));
+  HumpSamples out;
+  std::vector<int> probe;
+  for (double r : radii) {
+    int best = 0;
+    for (int k = 0; k < g.size(); ++k)
+      if ((g.offset(k) - Vec2(r, 0)).norm() < (g.offset(best) - Vec2(r, 0)).norm()) best = k;
+    probe.push_back(best);
+    out.radius.push_back(g.offset(best).norm());
+  }
+  out.eta.assign(probe.size(), {});
+  const int steps = static_cast<int>(std::round(t_end / dt));
+  for (int n = 0; n <= steps; ++n) {
+    out.t.push_back(run.time());
+    for (size_t p = 0; p < probe.size(); ++p) out.eta[p].push_back(run.state()(probe[p]));
+    if (n < steps) run.step();
+  }
+  return out;
+}
+
+BeachRings run_beach(const StudyConfig& c, double ka, double amplitude) {
+  if (!(ka > 0) || !(amplitude > 0) || c.periods < 3)
+    throw InputError("beach: need ka > 0, amplitude > 0 and >= 3 periods");
+  const auto t0 = Clock::now();
+  BeachRings out;
+  out.ka = ka;
+  out.amplitude = amplitude;
+  out.omega = std::sqrt(ka * c.g / c.radius);
+  out.k = ka / c.radius;
+  const double omega = out.omega, T = 2 * kPi / omega;
+  BimOptions o = make_options(c, omega);
+  geom::PanelMesh hull = hull_of(c);
+  WeakScatterer bim(o, Waves(), &hull);
+  auto motion = [&](double t) {
+    ForcedState m;
+    m.body.t = t;
+    double rd, rdd;
+    const double r = start_ramp(t, 2 * T, &rd, &rdd);
+    m.body.x.z() = amplitude * r * std::sin(omega * t);
+    m.body.V.z() = amplitude * (rd * std::sin(omega * t) + r * omega * std::cos(omega * t));
+    return m;
+  };
+  const int steps_per_period = time_steps(bim, c, T), periods = c.periods;
+  out.steps_per_period = steps_per_period;
+  ForcedRun run(bim, motion, T / steps_per_period);
+  const FreeSurfaceGrid& g = bim.grid();
+  std::vector<int> rings;
+  for (int i = 0; i < g.nx(); ++i) {
+    const double r = g.offset(g.index(i, 0)).norm();
+    if (r >= 2.0 * c.radius && r <= g.spec().inner_half) {
+      rings.push_back(i);
+      out.radius.push_back(r);
+    }
+  }
+  if (rings.empty()) throw InputError("beach: no ring of the inner region beyond 2 R");
+  out.ring_amplitude.assign(rings.size(), 0.0);
+  for (int n = 0; n < periods * steps_per_period; ++n) {
+    run.step();
+    if (n >= (periods - 1) * steps_per_period) {
+      const std::complex<double> e = std::polar(1.0, omega * run.time());  // on e^{-i w t}
+      for (size_t q = 0; q < rings.size(); ++q) {
+        double mean = 0;
+        for (int j = 0; j < g.ny(); ++j) mean += run.state()(g.index(rings[q], j));
+        out.ring_amplitude[q] += mean / g.ny() * e * (2.0 / steps_per_period);
+      }
+    }
+  }
+  out.unknowns = bim.unknowns();
+  out.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  return out;
 }
 
 }  // namespace bs::bim

@@ -11,7 +11,9 @@
 // docs/physics.md "Weak-scatterer BIM"; docs/validation.md for the checks.
 #pragma once
 
+#include <complex>
 #include <string>
+#include <vector>
 
 #include "bim/weak_scatterer.hpp"
 #include "core/params.hpp"
@@ -85,5 +87,31 @@ struct DiffractionResult {
   double wall_s = 0;
 };
 DiffractionResult run_diffraction(const StudyConfig& c, double ka, double wave_amplitude);
+
+// Free surface alone (no body, calm deep water): the initial hump eta(r, 0) = A exp(-r^2 / s^2),
+// phi = 0, on the grid gs, stepped at dt to t_end; eta at the grid nodes nearest to the points
+// (r, 0) of `radii`, at every step (the linear Cauchy-Poisson problem; tests/bim and the
+// `free-surface` command compare it with the quadrature of the exact solution).
+struct HumpSamples {
+  std::vector<double> radius;            // per probe: the node's distance from the centre, m
+  std::vector<double> t;                 // s, every step from 0
+  std::vector<std::vector<double>> eta;  // [probe][step], m
+};
+HumpSamples run_hump(const GridSpec& gs, double A, double s, double dt, double t_end,
+                     const std::vector<double>& radii);
+
+// Numerical beach: the hemisphere of c heaving x3 = amplitude r(t) sin(w t) (r: the start ramp
+// over 2 periods) at ka for c.periods periods at T / c.steps_per_period (raised to the stability
+// limit with c.auto_steps, as run_radiation); over the last period the complex amplitude on
+// e^{-i w t} of the ring mean of eta1 (its axisymmetric part) on every ring of the inner region
+// at r >= 2 R. An outgoing-only field is C H0^(1)(k r) there.
+struct BeachRings {
+  double ka = 0, omega = 0, k = 0, amplitude = 0;
+  std::vector<double> radius;                        // m
+  std::vector<std::complex<double>> ring_amplitude;  // m
+  int steps_per_period = 0, unknowns = 0;
+  double wall_s = 0;
+};
+BeachRings run_beach(const StudyConfig& c, double ka, double amplitude);
 
 }  // namespace bs::bim

@@ -5,56 +5,30 @@
 #include <cstdio>
 
 #include "bim/bim_util.hpp"
-#include "bim/forced.hpp"
+#include "bim/studies.hpp"
 
 namespace bs::bim {
 namespace {
 
 struct HumpResult {
   double max_err = 0, peak = 0;
-  std::vector<double> err_at, ref_max_at;  // per probe: max |bim - ref|, max |ref|
 };
 
+// bim::run_hump (the `hump` command's run) against the quadrature.
 HumpResult run_hump(const GridSpec& gs, double s, double dt, double t_end,
                     const std::vector<double>& radii, bool print) {
-  BimOptions o;
-  o.grid = gs;
-  WeakScatterer bim(o, Waves(), nullptr);
-  auto motion = [](double t) {
-    ForcedState m;
-    m.body.t = t;
-    return m;
-  };
-  ForcedRun run(bim, motion, dt);
-  const FreeSurfaceGrid& g = bim.grid();
   const double A = 0.01;
-  for (int k = 0; k < g.size(); ++k)
-    run.state()(k) = A * std::exp(-g.offset(k).squaredNorm() / (s * s));
-  // Nodes nearest to the requested radii along +x.
-  std::vector<int> probe;
-  for (double r : radii) {
-    int best = 0;
-    for (int k = 0; k < g.size(); ++k)
-      if ((g.offset(k) - Vec2(r, 0)).norm() < (g.offset(best) - Vec2(r, 0)).norm()) best = k;
-    probe.push_back(best);
-  }
+  const HumpSamples h = bim::run_hump(gs, A, s, dt, t_end, radii);
   HumpResult res;
   res.peak = A;
-  res.err_at.assign(probe.size(), 0.0);
-  res.ref_max_at.assign(probe.size(), 0.0);
-  const int steps = static_cast<int>(std::round(t_end / dt));
-  for (int n = 0; n <= steps; ++n) {
-    const double t = run.time();
-    for (size_t p = 0; p < probe.size(); ++p) {
-      const double r = g.offset(probe[p]).norm();
-      const double ref = test::cauchy_poisson(r, t, A, s, 9.81);
-      const double got = run.state()(probe[p]);
+  for (size_t n = 0; n < h.t.size(); ++n) {
+    for (size_t p = 0; p < h.radius.size(); ++p) {
+      const double ref = test::cauchy_poisson(h.radius[p], h.t[n], A, s, 9.81);
+      const double got = h.eta[p][n];
       res.max_err = std::max(res.max_err, std::abs(got - ref));
-      res.err_at[p] = std::max(res.err_at[p], std::abs(got - ref));
-      res.ref_max_at[p] = std::max(res.ref_max_at[p], t > 0.3 ? std::abs(ref) : 0.0);
-      if (print && n % 25 == 0) std::printf("t %.2f r %.3f bim %+.5f ref %+.5f\n", t, r, got, ref);
+      if (print && n % 25 == 0)
+        std::printf("t %.2f r %.3f bim %+.5f ref %+.5f\n", h.t[n], h.radius[p], got, ref);
     }
-    if (n < steps) run.step();
   }
   return res;
 }

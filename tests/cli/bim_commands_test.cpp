@@ -1,7 +1,8 @@
-// The `radiation` and `diffraction` commands: bad input exits 2 with a message naming the
-// option; a tiny run writes the documented CSV columns with finite numbers.
+// The `radiation`, `diffraction`, `hump` and `beach` commands: bad input exits 2 with a message
+// naming the option; a tiny run writes the documented CSV columns with finite numbers.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -78,6 +79,73 @@ TEST(BimCli, TinyRadiationRunWritesCsv) {
   EXPECT_GT(a, 0.2);
   EXPECT_LT(a, 1.0);
   EXPECT_GT(b, 0.0);
+}
+
+TEST(BimCli, HumpAndBeachRejectBadInput) {
+  std::string err;
+  EXPECT_EQ(run("hump --duration 1", &err), 2);
+  EXPECT_NE(err.find("--out"), std::string::npos) << err;
+  EXPECT_EQ(run("hump --out /tmp/x.csv --probes 0,abc", &err), 2);
+  EXPECT_NE(err.find("--probes"), std::string::npos) << err;
+  EXPECT_EQ(run("hump --out /tmp/x.csv --dt 0", &err), 2);
+  EXPECT_NE(err.find("--dt"), std::string::npos) << err;
+  EXPECT_EQ(run("hump --out /tmp/x.csv --set hydro.bim.desing_ld=-3", &err), 2);
+  EXPECT_NE(err.find("hydro.bim.desing_ld"), std::string::npos) << err;
+  EXPECT_EQ(run("beach --radius 1 --out /tmp/x.csv", &err), 2);
+  EXPECT_NE(err.find("--ka"), std::string::npos) << err;
+  EXPECT_EQ(run("beach --radius 1 --ka 1 --amplitude -1 --out /tmp/x.csv", &err), 2);
+  EXPECT_NE(err.find("--amplitude"), std::string::npos) << err;
+}
+
+// The hump at its centre starts at A exp(-r^2 / s^2) and falls (Cauchy-Poisson: eta(0, t)
+// decreases at first); the tiny beach run has rings with a finite, non-zero wave on them.
+TEST(BimCli, TinyHumpAndBeachRunsWriteCsv) {
+  const std::string hump = std::string(BUOYSCOPE_BINARY_DIR) + "/bim_cli_hump.csv";
+  std::remove(hump.c_str());
+  ASSERT_EQ(run("hump --duration 0.2 --dt 0.02 --spacing 0.15 --probes 0 --out " + hump), 0);
+  std::ifstream in(hump);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "probe,r,t,eta");
+  int rows = 0;
+  double first = 0, last = 0, r0 = 0;
+  while (std::getline(in, line)) {
+    double q, r, t, eta;
+    char c;
+    std::istringstream s(line);
+    ASSERT_TRUE(s >> q >> c >> r >> c >> t >> c >> eta) << line;
+    (rows == 0 ? first : last) = eta;
+    r0 = r;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 11);
+  EXPECT_LT(r0, 0.15);  // the node nearest to the centre
+  EXPECT_NEAR(first, 0.01 * std::exp(-r0 * r0 / (0.4 * 0.4)), 1e-9);
+  EXPECT_LT(last, first);
+  EXPECT_GT(last, -first);
+
+  const std::string beach = std::string(BUOYSCOPE_BINARY_DIR) + "/bim_cli_beach.csv";
+  std::remove(beach.c_str());
+  const std::string sets =
+      " --set hydro.bim.nodes_per_wavelength=8 --set hydro.bim.beach_width=0.5"
+      " --set hydro.bim.inner_radius=0.8 --set hull.radial_sections=8"
+      " --set hull.vertical_sections=4";
+  ASSERT_EQ(run("beach --radius 0.5 --ka 1 --periods 3 --fit-periods 1 --out " + beach + sets), 0);
+  std::ifstream in2(beach);
+  std::getline(in2, line);
+  EXPECT_EQ(line.rfind("ka,omega,k,amplitude,r,re,im", 0), 0u) << line;
+  rows = 0;
+  while (std::getline(in2, line)) {
+    double ka, w, k, a, r, re, im;
+    char c;
+    std::istringstream s(line);
+    ASSERT_TRUE(s >> ka >> c >> w >> c >> k >> c >> a >> c >> r >> c >> re >> c >> im) << line;
+    EXPECT_GE(r, 1.0);
+    EXPECT_TRUE(std::isfinite(re) && std::isfinite(im));
+    EXPECT_GT(std::hypot(re, im), 0.0);
+    ++rows;
+  }
+  EXPECT_GE(rows, 1);
 }
 
 }  // namespace

@@ -1,0 +1,93 @@
+// `buoyscope hump`: the free surface of the weak-scatterer BIM alone - an initial Gaussian hump
+// spreading in calm deep water (the linear Cauchy-Poisson problem), as CSV
+// (engine/bim/studies.hpp run_hump).
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "bim/studies.hpp"
+#include "commands.hpp"
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+#include "core/params.hpp"
+
+namespace bs::app {
+namespace {
+
+const char* kDescription =
+    "Free surface only (no body), calm deep water: eta(r, 0) = A exp(-r^2 / s^2), phi = 0, on a\n"
+    "cartesian grid of --spacing (inner region to 1.5 m, beach 1.0 m, growth 1.1, damping\n"
+    "4 1/s; the desingularization of hydro.bim.desing_* from --set), stepped at --dt. Writes\n"
+    "probe,r,t,eta: the elevation at the grid nodes nearest to the points (r, 0) of --probes\n"
+    "(r: the node's distance from the centre, m) at every step. The linear reference is the\n"
+    "Cauchy-Poisson integral eta = A s^2 / 2 int k exp(-k^2 s^2 / 4) J0(k r) cos(sqrt(g k) t) "
+    "dk.\n";
+
+std::vector<double> number_list(const std::string& opt, const std::string& s) {
+  std::vector<double> out;
+  std::istringstream in(s);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    char* end = nullptr;
+    const double x = std::strtod(item.c_str(), &end);
+    if (item.empty() || *end || !(x >= 0) || x > 1.5)
+      throw InputError(opt + " " + s + ": expected a comma-separated list of radii in [0, 1.5] m");
+    out.push_back(x);
+  }
+  if (out.empty()) throw InputError(opt + ": empty list");
+  return out;
+}
+
+int run(Args& args) {
+  auto sets = args.values("--set");
+  auto out = args.value("--out");
+  const double duration = args.number("--duration", 0.0, 100.0).value_or(1.2);
+  const double dt = args.number("--dt", 1e-4, 1.0).value_or(0.02);
+  const double amp = args.number("--amplitude", 1e-6, 1.0).value_or(0.01);
+  const double width = args.number("--width", 0.05, 1.0).value_or(0.4);
+  const double spacing = args.number("--spacing", 0.02, 0.5).value_or(0.1);
+  const auto probes = number_list("--probes", args.value("--probes").value_or("0,0.3,0.6"));
+  args.finish();
+  if (!out) throw InputError("hump: --out F.csv is required");
+  Scenario p;
+  for (const auto& a : sets) p.apply_override(a);
+  bim::GridSpec gs;
+  gs.spacing = spacing;
+  gs.inner_half = 1.5;
+  gs.beach_width = 1.0;
+  gs.stretch = 1.1;
+  gs.damping_peak = 4.0;
+  gs.ld = p.real("hydro.bim.desing_ld");
+  gs.alpha = p.real("hydro.bim.desing_alpha");
+  gs.ref = p.real("hydro.bim.desing_ref");
+  const bim::HumpSamples h = bim::run_hump(gs, amp, width, dt, duration, probes);
+  std::ostringstream csv;
+  csv << "probe,r,t,eta\n";
+  char line[128];
+  for (size_t q = 0; q < h.radius.size(); ++q)
+    for (size_t n = 0; n < h.t.size(); ++n) {
+      std::snprintf(line, sizeof line, "%zu,%.9g,%.9g,%.9g\n", q, h.radius[q], h.t[n], h.eta[q][n]);
+      csv << line;
+    }
+  write_file_atomic(*out, csv.str());
+  std::cerr << "wrote " << *out << " (" << h.radius.size() << " probes, " << h.t.size()
+            << " steps)\n";
+  return 0;
+}
+
+Register reg({"hump",
+              "BIM free surface alone: a Gaussian hump spreading (Cauchy-Poisson), CSV",
+              "",
+              kDescription,
+              {set_option(),
+               {"--out", "F.csv", "output CSV (required)"},
+               {"--duration", "T", "simulated time, s (default 1.2)"},
+               {"--dt", "DT", "time step, s (default 0.02)"},
+               {"--amplitude", "A", "hump height, m (default 0.01)"},
+               {"--width", "S", "hump width s, m (default 0.4)"},
+               {"--spacing", "H", "grid spacing of the inner region, m (default 0.1)"},
+               {"--probes", "R,R,...", "probe radii, m (default 0,0.3,0.6)"}},
+              run});
+
+}  // namespace
+}  // namespace bs::app
