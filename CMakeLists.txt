@@ -40,8 +40,9 @@ endif()
 
 # Installation (cmake --install build --prefix P) and the Debian package (cd build && cpack -G
 # DEB): P/bin/buoyscope, the Python module in P/lib/python3/dist-packages (Debian's python3 path
-# under /usr), and the shipped files in P/share/buoyscope/ (scenarios, scripts, sweeps, shaders),
-# which the program finds relative to itself (engine/core/resources.hpp).
+# under /usr), and the shipped files in P/share/buoyscope/ (scenarios, scripts, sweeps, shaders,
+# and data/: Hulme's tables, which the dissertation report reads), which the program finds
+# relative to itself (engine/core/resources.hpp).
 include(GNUInstallDirs)
 install(TARGETS buoyscope RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(TARGET buoyscope_python)
@@ -52,6 +53,8 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/assets/sweeps)
   install(DIRECTORY assets/sweeps DESTINATION ${CMAKE_INSTALL_DATADIR}/buoyscope)
 endif()
 install(DIRECTORY shaders DESTINATION ${CMAKE_INSTALL_DATADIR}/buoyscope)
+install(FILES tests/data/hulme-1982-hemisphere-heave.csv tests/data/hulme-1982-hemisphere-surge.csv
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/buoyscope/data)
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
 

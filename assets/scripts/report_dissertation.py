@@ -38,6 +38,16 @@ FRAME_CAMERA = "follow"  # the drifting hull stays in view
 # The dissertation's stated values (J. G. Bretl, 2009), each with where it says so. Nothing else
 # in the report is typed in: every other number comes from the runs.
 STATED = {
+    "ch2_zero_lag": dict(value=0.0, unit="-", ref="Sec. 2.2, eq. 2.5",
+                         text="with pitch in phase with the wave slope the body-x components of "
+                              "gravity and surge cancel, so the pendulum needs a pitch phase lag "
+                              "to be excited"),
+    "ch2_rotation": dict(value=1.0, unit="-", ref="Sec. 2.2, Fig. 2.2",
+                         text="the pendulum motion at the peak power is continuous rotation with "
+                              "a mean angular frequency equal to the forcing frequency"),
+    "sec35_difference": dict(value=0.02, unit="rad", ref="Sec. 3.5, Fig. 3.3",
+                             text="the largest difference between the 7-DOF model and Adams View "
+                                  "(in the pendulum angle) is 0.02 rad"),
     "tracer_ratio": dict(value=1.0, unit="-", ref="Sec. 5.3, Fig. 5.4",
                          text="measured marker drift agrees well with the second-order Stokes "
                               "drift w k a^2 (eq. 5.1)"),
@@ -80,13 +90,27 @@ SECTIONS = [
 # What each tier runs: the grid of every sweep, the simulated time and the hydro model.
 TIERS = {
     "smoke": dict(model="froude-krylov", s4_freqs=[0.8], s4_duration=12.0,
+                  s1_lags="0,90", s1_freqs="0.8,1.0", s1_bif_freqs="0.8,1.0", s1_bif_angles="1.5",
+                  s1_bif_periods=20, s1_bif_transient=10, s2_duration=4.0, s2_step=0.005,
+                  s3_heave_ka=[1.0], s3_surge_ka=[], s3_grid="tiny", s3_periods=4,
+                  s3_convergence_modes=[], s3_hump=True, s3_beach=False,
                   s6_freqs=[0.8], s6_duration=12.0, decay_duration=8.0,
                   s7_freqs=[0.9], s7_angles=[1.5], s7_duration=12.0),
     "quick": dict(model="froude-krylov", s4_freqs=list(np.linspace(0.65, 1.0, 8)),
+                  s1_lags="0:180:30", s1_freqs="0.5:1.5:0.1", s1_bif_freqs="0.5:1.5:0.05",
+                  s1_bif_angles="0.5,2.5", s1_bif_periods=60, s1_bif_transient=30,
+                  s2_duration=20.0, s2_step=0.005, s3_heave_ka=[0.5, 1.0, 2.0],
+                  s3_surge_ka=[0.5, 1.0], s3_grid="coarse", s3_periods=6,
+                  s3_convergence_modes=["heave"], s3_hump=True, s3_beach=True,
                   s4_duration=40.0, s6_freqs=list(np.linspace(0.65, 1.0, 8)), s6_duration=60.0,
                   decay_duration=15.0, s7_freqs=list(np.linspace(0.7, 1.1, 9)),
                   s7_angles=list(np.linspace(1.0, 2.0, 11)), s7_duration=60.0),
     "full": dict(model="weak-scatterer", s4_freqs=list(np.linspace(0.65, 1.0, 8)),
+                 s1_lags=None, s1_freqs=None, s1_bif_freqs=None, s1_bif_angles=None,
+                 s1_bif_periods=None, s1_bif_transient=None, s2_duration=20.0, s2_step=0.001,
+                 s3_heave_ka=[0.2, 0.5, 1.0, 1.4, 2.0], s3_surge_ka=[0.5, 1.0, 1.4],
+                 s3_grid="default", s3_periods=8,
+                 s3_convergence_modes=["heave", "surge"], s3_hump=True, s3_beach=True,
                  s4_duration=60.0, s6_freqs=list(np.linspace(0.65, 1.0, 15)),
                  s6_duration=60.0, decay_duration=15.0,
                  s7_freqs=list(np.linspace(0.7, 1.1, 9)), s7_angles=list(np.linspace(1.0, 2.0, 11)),
@@ -178,6 +202,694 @@ def row(quantity, stated, ours, unit, relative=True):
     rel = None if diff is None or not relative else diff / s["value"]
     return dict(quantity=quantity, unit=unit, dissertation=s["value"], ref=s["ref"],
                 statement=s["text"], buoyscope=ours, difference=diff, relative_difference=rel)
+
+
+# ------------------------------------------------------------------ sections 1-3 (Chs. 2-4)
+def run_cached(rep, name, args, outputs):
+    """Runs `buoyscope ARGS` unless the same command already wrote OUTPUTS: DIR/sweeps/NAME.json
+    stamps the arguments, the program's version and the text of the scenario files named in
+    them (a rerun after a change redoes only the changed commands). Returns the wall seconds of
+    the run that wrote the outputs."""
+    stamp_path = os.path.join(rep.out, "sweeps", name + ".json")
+    files = {a: open(a).read() for a in args if a.endswith(".toml") and os.path.exists(a)}
+    stamp = dict(args=args, version=bs.__version__, files=files)
+    if os.path.exists(stamp_path) and all(os.path.exists(o) for o in outputs):
+        old = json.load(open(stamp_path))
+        if {k: old.get(k) for k in stamp} == stamp:
+            return old["wall_s"]
+    t0 = time.time()
+    r = subprocess.run([rep.exe] + args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                       text=True)
+    if r.returncode != 0:
+        sys.exit(f"report_dissertation: buoyscope {' '.join(args)} failed (exit "
+                 f"{r.returncode}):\n" + r.stdout[-3000:])
+    stamp["wall_s"] = round(time.time() - t0, 2)
+    with open(stamp_path + ".tmp", "w") as f:
+        json.dump(stamp, f)
+    os.replace(stamp_path + ".tmp", stamp_path)
+    return stamp["wall_s"]
+
+
+def reference_row(quantity, value, ref, statement, ours, unit):
+    """A comparison row against an independent reference where the dissertation gives no number
+    (its figure compares with the same reference): the same fields as row()."""
+    diff = None if ours is None else ours - value
+    rel = None if diff is None or value == 0 else diff / value
+    return dict(quantity=quantity, unit=unit, dissertation=value, ref=ref, statement=statement,
+                buoyscope=ours, difference=diff, relative_difference=rel)
+
+
+def render_once(rep, name, scenario, t, camera):
+    """Renders scenario at time t to frames/NAME.png unless the same frame is there: stamped
+    with the scenario's text, t, the camera, the size and the program's version. Returns the
+    relative path."""
+    rel = os.path.join("frames", name + ".png")
+    stamp_path = os.path.join(rep.out, rel + ".json")
+    stamp = dict(scenario=scenario.to_toml(), t=t, camera=camera, size=list(FRAME_SIZE),
+                 version=bs.__version__)
+    if not (os.path.exists(stamp_path) and os.path.exists(os.path.join(rep.out, rel))
+            and json.load(open(stamp_path)) == stamp):
+        bs.Simulation(scenario).render(os.path.join(rep.out, rel), t=t, camera=camera,
+                                       width=FRAME_SIZE[0], height=FRAME_SIZE[1])
+        with open(stamp_path, "w") as f:
+            json.dump(stamp, f)
+    return rel
+
+
+def section1(rep):
+    c = rep.cfg
+    scenario = os.path.join(SCENARIOS, "prescribed-ch2.toml")
+    out = os.path.join(rep.out, "sweeps", "s1-ch2-map")
+    args = ["ch2-map", scenario, "--out", out]
+    for opt, key in (("--lags-deg", "s1_lags"), ("--freqs-hz", "s1_freqs"),
+                     ("--bif-freqs-hz", "s1_bif_freqs"), ("--bif-angles", "s1_bif_angles"),
+                     ("--bif-periods", "s1_bif_periods"), ("--bif-transient", "s1_bif_transient")):
+        if c[key] is not None:  # None: the command's default (Ch. 2's grid)
+            args += [opt, str(c[key])]
+    pm_path, bif_path = os.path.join(out, "power_map.csv"), os.path.join(out, "bifurcation.csv")
+    run_cached(rep, "s1-ch2-map", args, [pm_path, bif_path])
+    pm = np.genfromtxt(pm_path, delimiter=",", names=True)
+    bif = np.genfromtxt(bif_path, delimiter=",", names=True)
+    lags, freqs = np.unique(pm["lag_deg"]), np.unique(pm["frequency_hz"])
+    P = np.full((len(lags), len(freqs)), np.nan)
+    for r in pm:
+        P[np.searchsorted(lags, r["lag_deg"]), np.searchsorted(freqs, r["frequency_hz"])] = \
+            r["mean_power_w"]
+    i, j = np.unravel_index(np.nanargmax(P), P.shape)
+    lag_pk, f_pk, p_pk = float(lags[i]), float(freqs[j]), float(P[i, j])
+    best = np.nanmax(P, axis=0)
+    zero = P[0] if lags[0] == 0 else None
+    zero_ratio = None if zero is None else float(np.max(zero[best > 0] / best[best > 0]))
+    # The pendulum at the map's peak: the same prescribed run, its mean rate over the second
+    # half against the forcing frequency.
+    base = bs.Scenario(scenario)
+    periods = 10  # ch2-map's default --periods, as in Ch. 2
+    sets = [f"hydro.pitch_phase_lag_deg={lag_pk!r}", f"waves.frequency_hz={f_pk!r}",
+            f"solver.duration={periods / f_pk!r}"]
+    sim = bs.Simulation(base, set=sets)
+    sim.advance_to(periods / f_pk)
+    ts = sim.timeseries()
+    half = ts["t"] >= ts["t"][-1] / 2
+    th, eh = ts["t"][half], ts["eta7"][half]
+    rate = (eh[-1] - eh[0]) / (th[-1] - th[0])
+    rotation = float(abs(rate) / (2 * np.pi * f_pk))
+    last = ts["t"] >= ts["t"][-1] - 1 / f_pk
+    t_frame = float(ts["t"][last][np.argmax(np.abs(ts["pitch"][last]))])
+    # Is the map's power the steady state? The same run continued to 6 x the map's periods:
+    # the rms pendulum rate over the map's periods and over the last of them.
+    long = bs.Simulation(base, set=sets[:2] + [f"solver.duration={6 * periods / f_pk!r}"])
+    long.advance_to(6 * periods / f_pk)
+    tl = long.timeseries()
+    rms_map = float(np.sqrt(np.mean(tl["eta7_dot"][tl["t"] <= periods / f_pk] ** 2)))
+    rms_late = float(np.sqrt(np.mean(tl["eta7_dot"][tl["t"] >= 5 * periods / f_pk] ** 2)))
+    bif_lag = float(base["hydro.pitch_phase_lag_deg"])
+    rows = [dict(frequency_hz=float(f), best_lag_deg=float(lags[np.nanargmax(P[:, k])]),
+                 max_power_w=float(best[k]),
+                 zero_lag_power_w=None if zero is None else float(zero[k]))
+            for k, f in enumerate(freqs)]
+
+    fig, ax = plt.subplots(1, 2, figsize=(13, 4.3))
+    df = (freqs[1] - freqs[0]) / 2 if len(freqs) > 1 else 0.05
+    dl = (lags[1] - lags[0]) / 2 if len(lags) > 1 else 15
+    im = ax[0].imshow(P, origin="lower", aspect="auto", cmap="viridis",
+                      extent=[freqs[0] - df, freqs[-1] + df, lags[0] - dl, lags[-1] + dl])
+    fig.colorbar(im, ax=ax[0], label="mean power (W)")
+    ax[0].plot([f_pk], [lag_pk], "r*", ms=12, label=f"buoyscope peak {p_pk:.3g} W")
+    if zero is not None:
+        ax[0].axhline(0, color="w", lw=3, ls="--",
+                      label="dissertation: no excitation at zero lag (eq. 2.5)")
+    ax[0].set_xlabel("wave frequency (Hz)")
+    ax[0].set_ylabel("pitch phase lag (deg)")
+    ax[0].set_title("Fig. 2.2: mean power, 1 kg, r = 0.25 m")
+    ax[0].legend(fontsize=7, loc="upper right")
+    for a0 in sorted(set(bif["initial_angle"])):
+        sel = bif["initial_angle"] == a0
+        ax[1].plot(bif["frequency_hz"][sel], bif["eta7_dot"][sel], ".", ms=3,
+                   label=f"buoyscope, initial angle {a0:g} rad")
+    fb = np.array([bif["frequency_hz"].min(), bif["frequency_hz"].max()])
+    ax[1].plot(fb, 2 * np.pi * fb, "r--", lw=0.8,
+               label="dissertation: rotation at the forcing frequency, +-2 pi f (Sec. 2.2)")
+    ax[1].plot(fb, -2 * np.pi * fb, "r--", lw=0.8)
+    ax[1].set_xlabel("wave frequency (Hz)")
+    ax[1].set_ylabel("pendulum rate, once per period (rad/s)")
+    ax[1].set_title(f"Fig. 2.3: bifurcation diagram, lag {bif_lag:g} deg")
+    if bif_lag in lags:
+        tw = ax[1].twinx()
+        tw.plot(freqs, P[np.searchsorted(lags, bif_lag)], "k-", lw=0.8,
+                label=f"mean power at {bif_lag:g} deg (map)")
+        tw.set_ylabel("mean power (W)")
+        tw.legend(fontsize=7, loc="lower right")
+    ax[1].legend(fontsize=7, loc="upper left")
+    for a in ax:
+        a.grid(alpha=0.3)
+    plot = rep.savefig(fig, "s1_power_map")
+
+    frame_sc = bs.Scenario(scenario, set=sets)
+    rel = render_once(rep, "s1_peak_power", frame_sc, t_frame, FRAME_CAMERA)
+    return dict(model="prescribed (hull motion imposed: surge and heave RAO 1, pitch k a lagging "
+                      "the wave slope; linear-damper PTO c = 0.02 N m s; `buoyscope ch2-map`)",
+                compare=[row("power at zero lag / the best lag's, largest over the frequencies",
+                             "ch2_zero_lag", zero_ratio, "-", relative=False),
+                         row(f"mean pendulum rate / forcing frequency at the map's peak "
+                             f"({f_pk:.3g} Hz, {lag_pk:g} deg)", "ch2_rotation", rotation, "-")],
+                columns=[("frequency_hz", "wave frequency", "Hz"),
+                         ("best_lag_deg", "lag of the most power", "deg"),
+                         ("max_power_w", "most power", "W"),
+                         ("zero_lag_power_w", "power at zero lag", "W")],
+                rows=rows,
+                figures=[dict(src=plot, caption="Left: mean PTO power over the simulated "
+                              "periods for each pitch phase lag and wave frequency (10 periods at "
+                              "T/1000 as in Ch. 2); the zero-lag row is where eq. 2.5 cancels the "
+                              "first-order excitation. Right: the pendulum rate sampled once per "
+                              "wave period after the transient, one colour per initial angle: a "
+                              "single point per frequency is a periodic response, a vertical "
+                              "smear quasi-periodic or chaotic motion; points near the dashed "
+                              "lines are rotation at the forcing frequency, where the black "
+                              "power curve should be high. At the map's peak the rms pendulum "
+                              f"rate is {rms_map:.3g} rad/s over the map's {periods} periods "
+                              f"and {rms_late:.3g} rad/s over periods {5 * periods}-"
+                              f"{6 * periods} of a longer run: a rate that falls this way "
+                              "means the map's power is the release transient of the initial "
+                              "angle, not a steady response.")],
+                frames=[dict(src=rel, t=t_frame, caption=f"The map's peak ({f_pk:.3g} Hz, lag "
+                             f"{lag_pk:g} deg) at peak pitch in the last period, t = "
+                             f"{t_frame:.2f} s.")])
+
+
+# The independent formulation of Sec. 3.5 (a port of the oracle of tests/physics/dynamics_test):
+# Lagrange's equations in inertial coordinates q = (X, Y, Z, roll, pitch, yaw, eta7) with 3-2-1
+# Euler angles (R = Rz(yaw) Ry(pitch) Rx(roll)), the mass matrix from the position Jacobians of
+# the hull CG and the pendulum point mass and the angular-velocity Jacobian, dM/dq by central
+# differences, M qdd = Q + dT/dq - Mdot qd, RK4. It shares nothing with buoyscope's body-frame
+# quaternion formulation but the parameters.
+def _rot(axis, a):
+    c, s = np.cos(a), np.sin(a)
+    o, z = np.ones_like(a), np.zeros_like(a)
+    m = {0: [[o, z, z], [z, c, -s], [z, s, c]], 1: [[c, z, s], [z, o, z], [-s, z, c]],
+         2: [[c, -s, z], [s, c, z], [z, z, o]]}[axis]
+    return np.stack([np.stack(r, -1) for r in m], -2)
+
+
+def _skew(v):
+    return np.array([[0, -v[2], v[1]], [v[2], 0, -v[0]], [-v[1], v[0], 0]], float)
+
+
+class LagrangeOracle:
+    def __init__(self, hull_mass, mass, g, cg, pivot, inertia_cg, plane, arm, moment, omega):
+        self.M, self.m, self.g, self.arm, self.omega = hull_mass, mass, g, arm, omega
+        self.rg, self.pivot, self.moment = (np.asarray(v, float) for v in (cg, pivot, moment))
+        self.Ig, self.plane = np.asarray(inertia_cg, float), np.asarray(plane, float)
+
+    def jacobians(self, q):
+        """For a batch q (n, 7): the Jacobians (n, 3, 7) of the CG, the pendulum mass and the
+        inertial angular velocity, and R (n, 3, 3)."""
+        n = q.shape[0]
+        A, B, C = _rot(2, q[:, 5]), _rot(1, q[:, 4]), _rot(0, q[:, 3])
+        AB = A @ B
+        R = AB @ C
+        dR = [AB @ _skew([1, 0, 0]) @ C, A @ _skew([0, 1, 0]) @ B @ C, _skew([0, 0, 1]) @ R]
+        e = q[:, 6]
+        r = self.pivot + self.arm * np.stack([np.cos(e), np.sin(e), np.zeros(n)], -1) @ self.plane.T
+        r_e = self.arm * np.stack([-np.sin(e), np.cos(e), np.zeros(n)], -1) @ self.plane.T
+        JG, Jm, Jw = np.zeros((n, 3, 7)), np.zeros((n, 3, 7)), np.zeros((n, 3, 7))
+        JG[:, :, :3] = Jm[:, :, :3] = np.eye(3)
+        for k in range(3):
+            JG[:, :, 3 + k] = dR[k] @ self.rg
+            Jm[:, :, 3 + k] = np.einsum("nij,nj->ni", dR[k], r)
+        Jm[:, :, 6] = np.einsum("nij,nj->ni", R, r_e)
+        Jw[:, :, 3] = AB[:, :, 0]  # omega = yaw' z + pitch' (Rz y) + roll' (Rz Ry x)
+        Jw[:, :, 4] = A[:, :, 1]
+        Jw[:, 2, 5] = 1.0
+        return JG, Jm, Jw, R
+
+    def mass(self, q):
+        JG, Jm, Jw, R = self.jacobians(q)
+        T = lambda a: np.swapaxes(a, 1, 2)  # noqa: E731
+        I = R @ self.Ig @ T(R)
+        return self.M * T(JG) @ JG + T(Jw) @ I @ Jw + self.m * T(Jm) @ Jm, (JG, Jm, Jw, R)
+
+    def accel(self, t, q, qd, h=1e-6):
+        qs = np.repeat(q[None], 15, axis=0)
+        qs[1:8] += h * np.eye(7)
+        qs[8:] -= h * np.eye(7)
+        Ms, (JG, Jm, Jw, R) = self.mass(qs)
+        dM = (Ms[1:8] - Ms[8:]) / (2 * h)  # dM / dq_k
+        Mdot = np.einsum("kij,k->ij", dM, qd)
+        dTdq = 0.5 * np.einsum("i,kij,j->k", qd, dM, qd)
+        Q = -(self.M * self.g * JG[0, 2] + self.m * self.g * Jm[0, 2])
+        Q = Q + Jw[0].T @ (R[0] @ (self.moment * np.cos(self.omega * t)))  # body-frame moment
+        return np.linalg.solve(Ms[0], Q + dTdq - Mdot @ qd)
+
+    def run(self, q0, t_end, h, every):
+        """RK4 at step h from rest at q0; returns the times and q every `every` steps."""
+        q, qd = np.array(q0, float), np.zeros(7)
+        ts, qs = [0.0], [q.copy()]
+        for k in range(int(round(t_end / h))):
+            t = k * h
+            a1 = self.accel(t, q, qd)
+            a2 = self.accel(t + h / 2, q + h / 2 * qd, qd + h / 2 * a1)
+            a3 = self.accel(t + h / 2, q + h / 2 * (qd + h / 2 * a1), qd + h / 2 * a2)
+            a4 = self.accel(t + h, q + h * (qd + h / 2 * a2), qd + h * a3)
+            q = q + h * qd + h * h / 6 * (a1 + a2 + a3)
+            qd = qd + h / 6 * (a1 + 2 * a2 + 2 * a3 + a4)
+            if (k + 1) % every == 0:
+                ts.append((k + 1) * h)
+                qs.append(q.copy())
+        return np.array(ts), np.array(qs)
+
+
+def section2(rep):
+    c = rep.cfg
+    sc = bs.Scenario(os.path.join(SCENARIOS, "vacuum-pitch-moment.toml"))
+    sc["pendulum.initial_angle"] = 0.3  # off the symmetry plane: all seven DOF couple
+    sc["solver.duration"] = c["s2_duration"]
+    for key in ("external.force", "initial.velocity", "initial.angular_velocity"):
+        if np.any(np.asarray(sc[key], float)):
+            raise bs.InputError(f"s2: the independent formulation assumes {key} = 0")
+    sim = bs.Simulation(sc)
+    sim.advance_to(c["s2_duration"])
+    ts = sim.timeseries()
+    inertia = np.asarray(sc["hull.inertia"], float).reshape(3, 3)
+    if not np.any(inertia):  # zero: from the gyration radii, as engine/physics/model.cpp
+        inertia = np.diag(sc["hull.mass"] * np.asarray(sc["hull.gyration_radii"]) ** 2)
+    oracle = LagrangeOracle(sc["hull.mass"], sc["pendulum.mass"], sc["environment.gravity"],
+                            sc["hull.cg"], sc["pendulum.pivot"], inertia,
+                            _rot(0, np.radians(sc["pendulum.plane_angle_deg"])),
+                            sc["pendulum.arm_length"], sc["external.moment"],
+                            sc["external.frequency_rad_s"])
+    h = c["s2_step"]
+    every = max(1, int(round(1 / (sc["output.rate_hz"] * h))))
+    q0 = np.zeros(7)
+    q0[6] = sc["pendulum.initial_angle"]
+    t0 = time.time()
+    to, qo = oracle.run(q0, c["s2_duration"], h, every)
+    oracle_s = time.time() - t0
+    t = ts["t"]
+    ref = {name: np.interp(t, to, qo[:, k]) for k, name in
+           ((3, "roll"), (4, "pitch"), (5, "yaw"), (6, "eta7"))}
+    diff = {name: np.abs(np.remainder(ts[name] - ref[name] + np.pi, 2 * np.pi) - np.pi)
+            for name in ref}
+    d_eta = float(diff["eta7"].max())
+    d_euler = float(max(diff[n].max() for n in ("roll", "pitch", "yaw")))
+    rows = [dict(coordinate=n, largest_excursion_rad=float(np.max(np.abs(ref[n] - ref[n][0]))),
+                 largest_difference_rad=float(diff[n].max())) for n in ("eta7", "roll", "pitch",
+                                                                        "yaw")]
+    fig, ax = plt.subplots(1, 3, figsize=(15, 4))
+    ax[0].plot(t, ts["eta7"], lw=1.5, label="buoyscope")
+    ax[0].plot(t, ref["eta7"], "k--", lw=0.8, label="independent Lagrange formulation")
+    ax[0].set_ylabel("pendulum angle eta7 (rad)")
+    ax[0].set_title("Fig. 3.3: pendulum angle")
+    for n, col in (("roll", "tab:blue"), ("pitch", "tab:orange"), ("yaw", "tab:green")):
+        ax[1].plot(t, ts[n], color=col, lw=1.5, label=f"{n}, buoyscope")
+        ax[1].plot(t, ref[n], "k--", lw=0.6)
+    ax[1].plot([], [], "k--", lw=0.6, label="independent Lagrange formulation")
+    ax[1].set_ylabel("3-2-1 Euler angle (rad)")
+    ax[1].set_title("hull orientation")
+    for n in ("eta7", "roll", "pitch", "yaw"):
+        ax[2].semilogy(t[1:], np.maximum(diff[n][1:], 1e-16), lw=0.8, label=f"|d {n}|")
+    ax[2].axhline(STATED["sec35_difference"]["value"], color="tab:red", ls="--", lw=0.8,
+                  label="dissertation: 0.02 rad vs Adams View (Sec. 3.5)")
+    ax[2].set_ylabel("|buoyscope - independent| (rad)")
+    ax[2].set_title("differences")
+    for a in ax:
+        a.set_xlabel("time (s)")
+        a.grid(alpha=0.3)
+        a.legend(fontsize=7)
+    plot = rep.savefig(fig, "s2_seven_dof")
+    k = int(np.argmax(np.abs(ts["pitch"])))
+    tf = float(t[k])
+    # The hull falls freely (no water): a side camera aimed at where it is then.
+    camera = dict(preset="side", target=[float(ts[a][k]) for a in ("x", "y", "z")])
+    rel = render_once(rep, "s2_peak_pitch", sc, tf, camera)
+    return dict(model=f"none (vacuum: gravity and the body-frame moment F5 = cos(5.2 t) N m only; "
+                      f"buoyscope's {sc['solver.integrator']} at dt = {sim.dt:g} s) against "
+                      f"Lagrange's equations in inertial coordinates (X, 3-2-1 Euler angles, "
+                      f"eta7) written in numpy in this script, RK4 at {h:g} s "
+                      f"({oracle_s:.1f} s)",
+                compare=[row("largest pendulum-angle difference to the independent formulation",
+                             "sec35_difference", d_eta, "rad"),
+                         row("largest Euler-angle difference to the independent formulation",
+                             "sec35_difference", d_euler, "rad")],
+                columns=[("coordinate", "coordinate", ""),
+                         ("largest_excursion_rad", "largest excursion from the start", "rad"),
+                         ("largest_difference_rad", "largest difference", "rad")],
+                rows=rows,
+                figures=[dict(src=plot, caption=f"The Case I hull and 1 kg pendulum in vacuum "
+                              f"for {c['s2_duration']:g} s from eta7 = 0.3 rad, driven by a "
+                              "body-frame pitch moment cos(5.2 t): buoyscope (solid) and the "
+                              "independent formulation (dashed) on top of each other; right, "
+                              "their differences against the dissertation's 0.02 rad against "
+                              "Adams View.")],
+                frames=[dict(src=rel, t=tf, caption=f"The falling hull (seen from the side, "
+                             f"{-float(ts['z'][k]):.0f} m below its start) at its peak pitch, t = "
+                             f"{tf:.2f} s, with the pendulum.")])
+
+
+def simpson(a, b, n):
+    """The nodes and weights of Simpson's rule on [a, b] with n (even) panels."""
+    x = np.linspace(a, b, n + 1)
+    w = np.full(n + 1, 2.0)
+    w[1::2] = 4.0
+    w[[0, -1]] = 1.0
+    return x, w * (b - a) / (3 * n)
+
+
+def bessel_j0_y0(x):
+    """J0 and Y0 of an array x > 0 from their integral forms (numpy only):
+    J0 = 1/pi int_0^pi cos(x sin t) dt, Y0 = 1/pi int_0^pi sin(x sin t) dt
+    - 2/pi int_0^inf exp(-x sinh t) dt (Simpson's rule)."""
+    x = np.asarray(x, float)[..., None]
+    th, w = simpson(0, np.pi, 400)
+    j0 = (np.cos(x * np.sin(th)) @ w) / np.pi
+    s, ws = simpson(0, 12, 4800)
+    y0 = (np.sin(x * np.sin(th)) @ w) / np.pi - 2 / np.pi * (np.exp(-x * np.sinh(s)) @ ws)
+    return j0, y0
+
+
+def cauchy_poisson(r, t, A, s, g):
+    """The linear deep-water spreading of eta(r, 0) = A exp(-r^2 / s^2), phi = 0:
+    eta = A s^2 / 2 int_0^inf k exp(-k^2 s^2 / 4) J0(k r) cos(sqrt(g k) t) dk (Simpson's rule
+    to k = 14 / s), for one r and an array t."""
+    k, w = simpson(0, 14 / s, 3000)
+    j0 = bessel_j0_y0(k * r)[0] if r > 0 else np.ones_like(k)
+    f = k * np.exp(-k * k * s * s / 4) * j0
+    return A * s * s / 2 * (np.cos(np.sqrt(g * k)[None, :] * np.asarray(t)[:, None]) @ (f * w))
+
+
+def hulme_table(mode):
+    """Hulme (1982) from the repository's copy: tests/data in the source tree, data/ beside the
+    scripts in an installed share folder."""
+    name = f"hulme-1982-hemisphere-{mode}.csv"
+    for d in (os.path.join(ASSETS, "data"), os.path.join(os.path.dirname(ASSETS), "tests",
+                                                         "data")):
+        path = os.path.join(d, name)
+        if os.path.exists(path):
+            lines = [ln for ln in open(path) if not ln.startswith("#")]
+            return path, np.genfromtxt(lines, delimiter=",", names=True)
+    sys.exit(f"report_dissertation: {name} not found in {ASSETS}/data or the source tree's "
+             "tests/data")
+
+
+# The radiation discretizations: "tiny" the grid of tests/cli/bim_commands_test.cpp (8 x 4 body
+# panels, 8 nodes per wavelength; the smoke tier), "coarse" the unit-tier grid of tests/bim/test_radiation.cpp
+# (12 x 6 body panels, 10 nodes per wavelength, inner region 0.5 and beach 1.0 wavelengths),
+# "default" the dissertation's (Sec. 4.6: 16 x 9, 30 nodes per wavelength, T/100).
+S3_GRIDS = {"tiny": ["hull.radial_sections=8", "hull.vertical_sections=4",
+                     "hydro.bim.nodes_per_wavelength=8", "hydro.bim.inner_radius=0.4",
+                     "hydro.bim.beach_width=0.5"],
+            "coarse": ["hull.radial_sections=12", "hull.vertical_sections=6",
+                       "hydro.bim.nodes_per_wavelength=10", "hydro.bim.inner_radius=0.5",
+                       "hydro.bim.beach_width=1.0"],
+            "default": []}
+# The convergence sets about each grid (App. C.1): steps per period, body panels (radial x
+# vertical), free-surface nodes per wavelength; the middle value is the grid's own.
+S3_CONVERGENCE = {"coarse": dict(steps=[80, 100, 160], body=[(8, 4), (12, 6), (16, 9)],
+                                 surface=[8, 10, 15]),
+                  "default": dict(steps=[80, 100, 200], body=[(8, 4), (16, 9), (24, 13)],
+                                  surface=[15, 30, 45])}
+
+
+def radiation_job(rep, mode, ka, grid, extra=(), steps=None):
+    """The `buoyscope radiation` run of one ka on a grid (S3_GRIDS) with extra --set and an
+    explicit step count (None: the command's default, raised to the stability limit): a job
+    for run_jobs, named by its settings."""
+    c = rep.cfg
+    name = f"s3-{mode}-ka{ka:g}-{grid}" + "".join(
+        "-" + e.split(".")[-1].replace("_sections", "").replace("nodes_per_wavelength", "npw")
+        .replace("=", "") for e in extra) + ("" if steps is None else f"-spp{steps}")
+    csv = os.path.join(rep.out, "sweeps", name + ".csv")
+    args = ["radiation", "--radius", "1", "--mode", mode, "--ka", repr(float(ka)), "--out", csv,
+            "--periods", str(c["s3_periods"]), "--fit-periods", "3" if c["s3_periods"] >= 6
+            else "2"]
+    if steps is not None:
+        args += ["--steps-per-period", str(steps)]
+    for s in list(S3_GRIDS[grid]) + list(extra):
+        args += ["--set", s]
+    return name, args, [csv]
+
+
+def run_jobs(rep, jobs):
+    """Runs the (name, args, outputs) jobs with run_cached, -j of them at a time; returns their
+    wall seconds by name."""
+    from concurrent.futures import ThreadPoolExecutor
+    unique = {name: (args, outputs) for name, args, outputs in jobs}
+    with ThreadPoolExecutor(max_workers=rep.jobs) as pool:
+        futures = {name: pool.submit(run_cached, rep, name, args, outputs)
+                   for name, (args, outputs) in unique.items()}
+        return {name: f.result() for name, f in futures.items()}
+
+
+def radiation_result(job, walls):
+    name, _, (csv,) = job
+    r = np.genfromtxt(csv, delimiter=",", names=True)
+    return dict(added_mass=float(r["added_mass"]), damping=float(r["damping"]),
+                added_mass_inf=float(r["added_mass_inf"]), unknowns=int(r["unknowns"]),
+                wall_s=float(walls[name]))
+
+
+def section3(rep):
+    c = rep.cfg
+    grid = c["s3_grid"]
+    tables = {m: hulme_table(m) for m in ("heave", "surge")}
+    # Every run of the section first, -j at a time: the Hulme points, the convergence sets
+    # about the grid's own (App. C.1; ka = 1), the hump and the beach.
+    hulme_jobs = {(mode, float(ka)): radiation_job(rep, mode, ka, grid)
+                  for mode, kas in (("heave", c["s3_heave_ka"]), ("surge", c["s3_surge_ka"]))
+                  for ka in kas}
+    conv_jobs = {}
+    if c["s3_convergence_modes"]:
+        cs = S3_CONVERGENCE[grid]
+        mid = dict(steps=cs["steps"][1], body=cs["body"][1], surface=cs["surface"][1])
+        for mode in c["s3_convergence_modes"]:
+            for kind in ("steps", "body", "surface"):
+                for v in cs[kind]:
+                    p = dict(mid, **{kind: v})
+                    extra = [f"hull.radial_sections={p['body'][0]}",
+                             f"hull.vertical_sections={p['body'][1]}",
+                             f"hydro.bim.nodes_per_wavelength={p['surface']}"]
+                    conv_jobs[(mode, kind, v)] = radiation_job(rep, mode, 1.0, grid, extra,
+                                                               p["steps"])
+    A0, s0 = 0.01, 0.4  # the hump's height and width (m)
+    hump_csv = os.path.join(rep.out, "sweeps", "s3-hump.csv")
+    beach_csv = os.path.join(rep.out, "sweeps", "s3-beach.csv")
+    other = []
+    if c["s3_hump"]:
+        other.append(("s3-hump", ["hump", "--amplitude", repr(A0), "--width", repr(s0), "--out",
+                                  hump_csv], [hump_csv]))
+    if c["s3_beach"]:
+        other.append(("s3-beach", ["beach", "--radius", "1", "--ka", "1", "--periods", "8",
+                                   "--fit-periods", "1", "--steps-per-period", "70", "--out",
+                                   beach_csv, "--set", "hull.radial_sections=12", "--set",
+                                   "hull.vertical_sections=6", "--set",
+                                   "hydro.bim.nodes_per_wavelength=12", "--set",
+                                   "hydro.bim.inner_radius=1.0"], [beach_csv]))
+    walls = run_jobs(rep, list(hulme_jobs.values()) + list(conv_jobs.values()) + other)
+    runs = {key: radiation_result(job, walls) for key, job in hulme_jobs.items()}
+    compare, rows = [], []
+    for (mode, ka), r in runs.items():
+        path, tab = tables[mode]
+        near = np.nonzero(np.abs(tab["ka"] - ka) < 1e-9)[0]
+        hA = float(tab["added_mass"][near[0]]) if len(near) else None
+        hB = float(tab["damping"][near[0]]) if len(near) else None
+        rows.append(dict(mode=mode, ka=ka, added_mass=r["added_mass"], hulme_added_mass=hA,
+                         damping=r["damping"], hulme_damping=hB, unknowns=r["unknowns"],
+                         wall_s=r["wall_s"]))
+        if hA is None:
+            continue
+        table = "Table 1" if mode == "heave" else "Table 2"
+        fig = "Fig. 4.4" if mode == "heave" else "Fig. 4.5"
+        what = "A33" if mode == "heave" else "A11"
+        for q, v, ours, lab in ((what, hA, r["added_mass"], "added mass"),
+                                (what.replace("A", "B"), hB, r["damping"], "damping")):
+            compare.append(reference_row(
+                f"{mode} {lab} {q} at ka = {ka:g}", v,
+                f"Hulme (1982) {table} ({os.path.relpath(path, os.path.dirname(ASSETS))}); "
+                f"the dissertation's {fig} compares with it, no number in its text",
+                f"Hulme's {mode} {lab}, normalized by rho 2/3 pi a^3"
+                + ("" if lab == "added mass" else " omega"), ours, "-"))
+
+    conv = {}
+    for (mode, kind, v), job in conv_jobs.items():
+        r = radiation_result(job, walls)
+        conv.setdefault(mode, dict(steps=[], body=[], surface=[]))[kind].append((v, r))
+        rows.append(dict(mode=f"{mode}, convergence: {kind} "
+                         f"{v if kind != 'body' else '%dx%d' % v}", ka=1.0,
+                         added_mass=r["added_mass"], hulme_added_mass=None,
+                         damping=r["damping"], hulme_damping=None, unknowns=r["unknowns"],
+                         wall_s=r["wall_s"]))
+
+    # Cauchy-Poisson: the free surface alone, a Gaussian hump (`buoyscope hump`, the grid of
+    # tests/bim/test_free_surface.cpp), against the quadrature of the linear solution here.
+    hump = None
+    if c["s3_hump"]:
+        wall = walls["s3-hump"]
+        hd = np.genfromtxt(hump_csv, delimiter=",", names=True)
+        probes = []
+        for q in sorted(set(int(v) for v in hd["probe"])):
+            sel = hd["probe"] == q
+            r, t = float(hd["r"][sel][0]), hd["t"][sel]
+            probes.append(dict(r=r, t=t, eta=hd["eta"][sel],
+                               ref=cauchy_poisson(r, t, A0, s0, 9.81)))
+        err = max(float(np.max(np.abs(p["eta"] - p["ref"]))) for p in probes) / A0
+        hump = dict(probes=probes, error=err)
+        compare.append(reference_row(
+            "Gaussian hump: largest |BIM - Cauchy-Poisson| / initial height", 0.0,
+            "Cauchy-Poisson integral (linear theory; no number in the dissertation)",
+            "the linear spreading of an initial hump in deep water, by quadrature in this "
+            "script", err, "-"))
+        rows += [dict(mode=f"hump, probe at r = {p['r']:.3f} m", ka=None,
+                      added_mass=None, hulme_added_mass=None, damping=None, hulme_damping=None,
+                      unknowns=None, wall_s=wall) for p in probes]
+    # The beach: the heaving hemisphere's ring wave (`buoyscope beach`, the grid of
+    # tests/bim/test_beach.cpp) fitted here as C_out H0(1)(kr) + C_in H0(2)(kr).
+    beach = None
+    if c["s3_beach"]:
+        wall = walls["s3-beach"]
+        bd = np.genfromtxt(beach_csv, delimiter=",", names=True)
+        k, w, amp = float(bd["k"][0]), float(bd["omega"][0]), float(bd["amplitude"][0])
+        z = bd["re"] + 1j * bd["im"]
+        j0, y0 = bessel_j0_y0(k * bd["r"])
+        H = np.stack([j0 + 1j * y0, j0 - 1j * y0], axis=1)
+        C = np.linalg.lstsq(H, z, rcond=None)[0]
+        reflection = float(abs(C[1]) / abs(C[0]))
+        g, rho = 9.81, 1000.0
+        P = 2 * rho * g * abs(C[0]) ** 2 * (g / (2 * w)) / k
+        B = float(2 * P / (w * w * amp * amp) / (rho * 2 / 3 * np.pi * w))
+        _, tab = tables["heave"]
+        hB = float(tab["damping"][np.nonzero(np.abs(tab["ka"] - 1.0) < 1e-9)[0][0]])
+        beach = dict(r=bd["r"], z=z, H=H, C=C)
+        compare.append(reference_row(
+            "beach: reflected / outgoing wave amplitude |C_in / C_out|", 0.0,
+            "an outgoing-only field (no number in the dissertation; its beach follows Lee, "
+            "Sec. 4.5)", "a beach that absorbs the radiated wave reflects nothing", reflection,
+            "-"))
+        compare.append(reference_row(
+            "beach: heave damping from the radiated wave's power, ka = 1", hB,
+            "Hulme (1982) Table 1", "the outgoing wave carries the body's radiated power, "
+            "B = 2 P / (omega^2 X^2), normalized by rho 2/3 pi a^3 omega", B, "-"))
+        rows.append(dict(mode=f"beach, {len(bd)} rings", ka=1.0,
+                         added_mass=None, hulme_added_mass=None, damping=B, hulme_damping=hB,
+                         unknowns=int(bd["unknowns"][0]), wall_s=wall))
+
+    figures = []
+    fig, ax = plt.subplots(1, 2, figsize=(12, 4))
+    for mode, mk in (("heave", "o"), ("surge", "s")):
+        path, tab = tables[mode]
+        ax[0].plot(tab["ka"], tab["added_mass"], "-", lw=0.8,
+                   label=f"Hulme (1982) {mode} (the reference of Figs. 4.4-4.5)")
+        ax[1].plot(tab["ka"], tab["damping"], "-", lw=0.8,
+                   label=f"Hulme (1982) {mode} (the reference of Figs. 4.4-4.5)")
+        pts = [(ka, r) for (m, ka), r in runs.items() if m == mode]
+        if pts:
+            ax[0].plot([p[0] for p in pts], [p[1]["added_mass"] for p in pts], mk,
+                       label=f"buoyscope {mode} ({grid} grid)")
+            ax[1].plot([p[0] for p in pts], [p[1]["damping"] for p in pts], mk,
+                       label=f"buoyscope {mode} ({grid} grid)")
+    ax[0].set_ylabel("added mass / (rho 2/3 pi a^3) (-)")
+    ax[1].set_ylabel("damping / (rho 2/3 pi a^3 omega) (-)")
+    ax[0].set_title("Figs. 4.4-4.5: added mass of the hemisphere")
+    ax[1].set_title("Figs. 4.4-4.5: damping of the hemisphere")
+    for a in ax:
+        a.set_xlim(0, 2.6)
+        a.set_xlabel("ka = omega^2 a / g (-)")
+        a.grid(alpha=0.3)
+        a.legend(fontsize=7)
+    figures.append(dict(src=rep.savefig(fig, "s3_hulme"), caption="Forced heave and surge of "
+                        "the floating hemisphere in calm water (`buoyscope radiation`, the "
+                        f"{grid} grid), the Fourier fit after the transient, against Hulme's "
+                        "(1982) tables; the dissertation finds its heave damping over- and its "
+                        "surge damping under-predicted at the higher frequencies (Sec. 4.6)."))
+    if conv:
+        modes = list(conv)
+        fig, ax = plt.subplots(len(modes), 3, figsize=(14, 3.6 * len(modes)), squeeze=False)
+        for i, mode in enumerate(modes):
+            _, tab = tables[mode]
+            at1 = np.nonzero(np.abs(tab["ka"] - 1.0) < 1e-9)[0][0]
+            for j, (kind, xlabel) in enumerate((("steps", "time steps per period"),
+                                                ("body", "body panels (radial x vertical)"),
+                                                ("surface", "free-surface nodes per wavelength"))):
+                pts = conv[mode][kind]
+                x = [v[0] * v[1] if kind == "body" else v for v, _ in pts]
+                a = ax[i, j]
+                a.plot(x, [r["added_mass"] for _, r in pts], "o-", label="added mass, buoyscope")
+                a.plot(x, [r["damping"] for _, r in pts], "s-", label="damping, buoyscope")
+                a.axhline(tab["added_mass"][at1], color="tab:blue", ls="--", lw=0.8,
+                          label="added mass, Hulme (1982)")
+                a.axhline(tab["damping"][at1], color="tab:orange", ls="--", lw=0.8,
+                          label="damping, Hulme (1982)")
+                if kind == "body":
+                    a.set_xticks(x)
+                    a.set_xticklabels([f"{v[0]}x{v[1]}" for v, _ in pts])
+                a.set_xlabel(xlabel)
+                a.set_ylabel("normalized coefficient (-)")
+                a.set_title(f"App. C.1: {mode}, ka = 1, {kind}")
+                a.grid(alpha=0.3)
+                a.legend(fontsize=6)
+        figures.append(dict(src=rep.savefig(fig, "s3_convergence"), caption="Convergence at "
+                            "ka = 1 (like the dissertation's App. C.1, Figs. C.1-C.4): each "
+                            "setting varied about the grid's own with the others held; the "
+                            "dashed lines are Hulme's values."))
+
+    if hump or beach:
+        panels = [p for p in ("hump", "beach") if (hump if p == "hump" else beach)]
+        fig, axs = plt.subplots(1, len(panels), figsize=(6 * len(panels), 4), squeeze=False)
+        ax = dict(zip(panels, axs[0]))
+        if hump:
+            for p in hump["probes"]:
+                ln, = ax["hump"].plot(p["t"], p["eta"] * 1000, lw=1.5,
+                                 label=f"BIM, r = {p['r']:.2f} m")
+                ax["hump"].plot(p["t"], p["ref"] * 1000, "--", color=ln.get_color(), lw=0.8)
+            ax["hump"].plot([], [], "k--", lw=0.8, label="Cauchy-Poisson (linear theory)")
+            ax["hump"].set_xlabel("time (s)")
+            ax["hump"].set_ylabel("free-surface elevation (mm)")
+            ax["hump"].set_title(f"Gaussian hump: largest error {100 * hump['error']:.2f} % of A")
+        if beach:
+            order = np.argsort(beach["r"])
+            r, z = beach["r"][order], beach["z"][order]
+            ax["beach"].plot(r, z.real * 1000, "o", label="BIM ring mean, Re")
+            ax["beach"].plot(r, z.imag * 1000, "s", label="BIM ring mean, Im")
+            out_only = (beach["H"][order, 0] * beach["C"][0]) * 1000
+            ax["beach"].plot(r, out_only.real, "k-", lw=0.8, label="outgoing part C_out H0(1)(kr), Re")
+            ax["beach"].plot(r, out_only.imag, "k--", lw=0.8, label="outgoing part, Im")
+            ax["beach"].set_xlabel("distance from the axis r (m; a = 1 m)")
+            ax["beach"].set_ylabel("complex wave amplitude (mm)")
+            ax["beach"].set_title("numerical beach: heave at ka = 1, the inner region")
+        for a in ax.values():
+            a.grid(alpha=0.3)
+            a.legend(fontsize=7)
+        figures.append(dict(src=rep.savefig(fig, "s3_free_surface"), caption="Left: a 1 cm "
+                            "Gaussian hump (s = 0.4 m) spreading on the free-surface grid alone "
+                            "(`buoyscope hump`), solid, against the linear Cauchy-Poisson "
+                            "solution, dashed. Right: the ring-mean wave of the heaving "
+                            "hemisphere over its last period (`buoyscope beach`) and the "
+                            "outgoing Hankel wave fitted to it; a reflection from the beach "
+                            "would show as the difference."))
+
+    # The frame: the Case III hull released from a 3 cm heave offset in calm water, coupled to
+    # the weak-scatterer model on the coarse grid, when the radiated ring wave has left it.
+    sc = bs.Scenario(os.path.join(SCENARIOS, "case3-no-pendulum.toml"))
+    sc["waves.amplitude"] = 0.0
+    sc["hydro.model"] = "weak-scatterer"
+    frame_grid = "coarse" if grid == "default" else grid
+    for s in S3_GRIDS[frame_grid]:
+        sc.override(s)
+    sc["initial.position"] = [0.0, 0.0, -0.03]
+    t_frame = 0.6
+    rel = render_once(rep, "s3_heave_release", sc, t_frame, "side")
+    return dict(model=f"weak-scatterer BIM, forced motion of the unit hemisphere ({grid} grid; "
+                      "`buoyscope radiation`)",
+                compare=compare,
+                columns=[("mode", "run", ""), ("ka", "ka", "-"),
+                         ("added_mass", "added mass", "-"),
+                         ("hulme_added_mass", "Hulme", "-"), ("damping", "damping", "-"),
+                         ("hulme_damping", "Hulme", "-"), ("unknowns", "unknowns", ""),
+                         ("wall_s", "wall", "s")],
+                rows=rows, figures=figures,
+                frames=[dict(src=rel, t=t_frame, caption="The Case III hull released from 3 cm "
+                             "below its equilibrium in calm water (weak-scatterer model, "
+                             f"{frame_grid} grid) at t = {t_frame:g} s, with the free-surface "
+                             "source mesh (the points above the surface are its desingularized "
+                             "sources).")])
 
 
 def section4(rep):
@@ -408,7 +1120,8 @@ def section8(rep):
                 frames=[dict(src=rel, t=0.0, caption="The Case III hull at rest in calm water.")])
 
 
-BUILDERS = {"s4": section4, "s6": section6, "s7": section7, "s8": section8}
+BUILDERS = {"s1": section1, "s2": section2, "s3": section3, "s4": section4, "s6": section6,
+            "s7": section7, "s8": section8}
 
 
 def fmt(v):

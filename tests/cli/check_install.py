@@ -41,7 +41,8 @@ share = prefix + "/share/buoyscope"
 py = prefix + "/lib/python3/dist-packages"
 for f in (exe, share + "/scenarios/default.toml", share + "/scenarios/prescribed-ch2.toml",
           share + "/scripts/plot_run.py", share + "/scripts/panel_default.py",
-          share + "/shaders/water.frag", share + "/sweeps/case3-frequency.toml"):
+          share + "/shaders/water.frag", share + "/sweeps/case3-frequency.toml",
+          share + "/data/hulme-1982-hemisphere-heave.csv"):
     check(os.path.exists(f), f"installed {os.path.relpath(f, prefix)}")
 mods = [f for f in os.listdir(py) if f.startswith("buoyscope") and f.endswith(".so")] \
     if os.path.isdir(py) else []

@@ -2,7 +2,9 @@
 every image the HTML references exists and is not blank; report.json parses and every number the
 HTML shows is the report.json value its cell names; each computed section has its h2, plot and
 frame, the others are listed as "not yet" with no section; a rerun reuses the finished sweep
-cases; headless Chromium loads the page with every image decoded (natural sizes > 0) and its
+cases; the smoke runs of sections 1-4 show their physics (zero-lag cancellation, the 7-DOF check,
+Hulme's heave coefficients and the Cauchy-Poisson hump, the tracers at the Stokes drift);
+headless Chromium loads the page with every image decoded (natural sizes > 0) and its
 full-page screenshot is not blank.
     check_report.py BUOYSCOPE SOURCE_DIR WORK_DIR"""
 import html
@@ -90,6 +92,21 @@ check(page.count("not yet</li>") == len(report["not_yet"]), "not-yet sections li
 # What the smoke runs must show (the physics of the cheap sections): tracers at the Stokes drift.
 s4 = report["sections"]["s4"]["rows"][0]
 check(abs(s4["ratio"] - 1) < 0.05, f"s4: tracer drift / Stokes drift {s4['ratio']:.4f}")
+# s1: no excitation at zero pitch lag (eq. 2.5); s2: the 7-DOF motion equals the independent
+# Lagrange formulation; s3: the coarse heave run near Hulme, the hump near Cauchy-Poisson.
+s1 = report["sections"]["s1"]["compare"][0]
+check(s1["buoyscope"] is not None and s1["buoyscope"] < 0.2,
+      f"s1: zero-lag power / best {s1['buoyscope']}")
+s2 = report["sections"]["s2"]["compare"]
+check(all(r["buoyscope"] < 1e-4 for r in s2),
+      "s2: 7-DOF vs Lagrange " + ", ".join("%.2e" % r["buoyscope"] for r in s2))
+s3 = {r["quantity"]: r for r in report["sections"]["s3"]["compare"]}
+for q in ("heave added mass A33 at ka = 1", "heave damping B33 at ka = 1"):
+    check(q in s3 and abs(s3[q]["relative_difference"]) < 0.15,
+          f"s3: {q} within 15 % of Hulme (coarse): {s3.get(q, {}).get('relative_difference')}")
+hump = [r for q, r in s3.items() if q.startswith("Gaussian hump")]
+check(len(hump) == 1 and hump[0]["buoyscope"] < 0.05,
+      f"s3: hump within 5 % of Cauchy-Poisson: {hump and hump[0]['buoyscope']}")
 
 # A rerun reuses the finished cases: their completion markers are not rewritten.
 markers = [os.path.join(d, "done.json") for d, _, files in os.walk(os.path.join(out, "sweeps"))
