@@ -591,7 +591,8 @@ def hulme_table(mode):
 
 
 # The radiation discretizations: "tiny" the grid of tests/cli/bim_commands_test.cpp (8 x 4 body
-# panels, 8 nodes per wavelength; the smoke tier), "coarse" the unit-tier grid of tests/bim/test_radiation.cpp
+# panels, 8 nodes per wavelength; the smoke tier), "coarse" the unit-tier grid of
+# tests/bim/test_radiation.cpp
 # (12 x 6 body panels, 10 nodes per wavelength, inner region 0.5 and beach 1.0 wavelengths),
 # "default" the dissertation's (Sec. 4.6: 16 x 9, 30 nodes per wavelength, T/100).
 S3_GRIDS = {"tiny": ["hull.radial_sections=8", "hull.vertical_sections=4",
@@ -603,7 +604,7 @@ S3_GRIDS = {"tiny": ["hull.radial_sections=8", "hull.vertical_sections=4",
             "default": []}
 # The convergence sets about each grid (App. C.1): steps per period, body panels (radial x
 # vertical), free-surface nodes per wavelength; the middle value is the grid's own.
-S3_CONVERGENCE = {"coarse": dict(steps=[80, 100, 160], body=[(8, 4), (12, 6), (16, 9)],
+S3_CONVERGENCE = {"coarse": dict(steps=[80, 100, 130], body=[(8, 4), (12, 6), (16, 9)],
                                  surface=[8, 10, 15]),
                   "default": dict(steps=[80, 100, 200], body=[(8, 4), (16, 9), (24, 13)],
                                   surface=[15, 30, 45])}
@@ -658,17 +659,20 @@ def section3(rep):
                   for ka in kas}
     conv_jobs = {}
     if c["s3_convergence_modes"]:
+        # The middle value of each set is the grid's own: that run is the Hulme run at ka = 1
+        # (the default 100 steps per period, above the stability limit there).
         cs = S3_CONVERGENCE[grid]
-        mid = dict(steps=cs["steps"][1], body=cs["body"][1], surface=cs["surface"][1])
         for mode in c["s3_convergence_modes"]:
             for kind in ("steps", "body", "surface"):
-                for v in cs[kind]:
-                    p = dict(mid, **{kind: v})
-                    extra = [f"hull.radial_sections={p['body'][0]}",
-                             f"hull.vertical_sections={p['body'][1]}",
-                             f"hydro.bim.nodes_per_wavelength={p['surface']}"]
-                    conv_jobs[(mode, kind, v)] = radiation_job(rep, mode, 1.0, grid, extra,
-                                                               p["steps"])
+                for i, v in enumerate(cs[kind]):
+                    extra, steps = [], None
+                    if i != 1 and kind == "steps":
+                        steps = v
+                    elif i != 1 and kind == "body":
+                        extra = [f"hull.radial_sections={v[0]}", f"hull.vertical_sections={v[1]}"]
+                    elif i != 1:
+                        extra = [f"hydro.bim.nodes_per_wavelength={v}"]
+                    conv_jobs[(mode, kind, v)] = radiation_job(rep, mode, 1.0, grid, extra, steps)
     A0, s0 = 0.01, 0.4  # the hump's height and width (m)
     hump_csv = os.path.join(rep.out, "sweeps", "s3-hump.csv")
     beach_csv = os.path.join(rep.out, "sweeps", "s3-beach.csv")
@@ -773,17 +777,17 @@ def section3(rep):
 
     figures = []
     fig, ax = plt.subplots(1, 2, figsize=(12, 4))
-    for mode, mk in (("heave", "o"), ("surge", "s")):
+    for mode, mk, col in (("heave", "o", "tab:blue"), ("surge", "s", "tab:green")):
         path, tab = tables[mode]
-        ax[0].plot(tab["ka"], tab["added_mass"], "-", lw=0.8,
+        ax[0].plot(tab["ka"], tab["added_mass"], "-", color=col, lw=0.8,
                    label=f"Hulme (1982) {mode} (the reference of Figs. 4.4-4.5)")
-        ax[1].plot(tab["ka"], tab["damping"], "-", lw=0.8,
+        ax[1].plot(tab["ka"], tab["damping"], "-", color=col, lw=0.8,
                    label=f"Hulme (1982) {mode} (the reference of Figs. 4.4-4.5)")
         pts = [(ka, r) for (m, ka), r in runs.items() if m == mode]
         if pts:
-            ax[0].plot([p[0] for p in pts], [p[1]["added_mass"] for p in pts], mk,
+            ax[0].plot([p[0] for p in pts], [p[1]["added_mass"] for p in pts], mk, color=col,
                        label=f"buoyscope {mode} ({grid} grid)")
-            ax[1].plot([p[0] for p in pts], [p[1]["damping"] for p in pts], mk,
+            ax[1].plot([p[0] for p in pts], [p[1]["damping"] for p in pts], mk, color=col,
                        label=f"buoyscope {mode} ({grid} grid)")
     ax[0].set_ylabel("added mass / (rho 2/3 pi a^3) (-)")
     ax[1].set_ylabel("damping / (rho 2/3 pi a^3 omega) (-)")
@@ -811,24 +815,25 @@ def section3(rep):
                 pts = conv[mode][kind]
                 x = [v[0] * v[1] if kind == "body" else v for v, _ in pts]
                 a = ax[i, j]
-                a.plot(x, [r["added_mass"] for _, r in pts], "o-", label="added mass, buoyscope")
-                a.plot(x, [r["damping"] for _, r in pts], "s-", label="damping, buoyscope")
-                a.axhline(tab["added_mass"][at1], color="tab:blue", ls="--", lw=0.8,
-                          label="added mass, Hulme (1982)")
-                a.axhline(tab["damping"][at1], color="tab:orange", ls="--", lw=0.8,
-                          label="damping, Hulme (1982)")
+                hA, hB = float(tab["added_mass"][at1]), float(tab["damping"][at1])
+                a.plot(x, [100 * (r["added_mass"] / hA - 1) for _, r in pts], "o-",
+                       label="added mass, buoyscope")
+                a.plot(x, [100 * (r["damping"] / hB - 1) for _, r in pts], "s-",
+                       label="damping, buoyscope")
+                a.axhline(0, color="tab:red", ls="--", lw=0.8,
+                          label=f"Hulme (1982): A {hA:g}, B {hB:g}")
                 if kind == "body":
                     a.set_xticks(x)
                     a.set_xticklabels([f"{v[0]}x{v[1]}" for v, _ in pts])
                 a.set_xlabel(xlabel)
-                a.set_ylabel("normalized coefficient (-)")
+                a.set_ylabel("difference from Hulme (%)")
                 a.set_title(f"App. C.1: {mode}, ka = 1, {kind}")
                 a.grid(alpha=0.3)
                 a.legend(fontsize=6)
         figures.append(dict(src=rep.savefig(fig, "s3_convergence"), caption="Convergence at "
                             "ka = 1 (like the dissertation's App. C.1, Figs. C.1-C.4): each "
-                            "setting varied about the grid's own with the others held; the "
-                            "dashed lines are Hulme's values."))
+                            "setting varied about the grid's own with the others held, as the "
+                            "difference from Hulme's value."))
 
     if hump or beach:
         panels = [p for p in ("hump", "beach") if (hump if p == "hump" else beach)]
@@ -838,7 +843,7 @@ def section3(rep):
             for p in hump["probes"]:
                 ln, = ax["hump"].plot(p["t"], p["eta"] * 1000, lw=1.5,
                                  label=f"BIM, r = {p['r']:.2f} m")
-                ax["hump"].plot(p["t"], p["ref"] * 1000, "--", color=ln.get_color(), lw=0.8)
+                ax["hump"].plot(p["t"], p["ref"] * 1000, "k--", lw=0.8, zorder=3)
             ax["hump"].plot([], [], "k--", lw=0.8, label="Cauchy-Poisson (linear theory)")
             ax["hump"].set_xlabel("time (s)")
             ax["hump"].set_ylabel("free-surface elevation (mm)")
@@ -849,7 +854,8 @@ def section3(rep):
             ax["beach"].plot(r, z.real * 1000, "o", label="BIM ring mean, Re")
             ax["beach"].plot(r, z.imag * 1000, "s", label="BIM ring mean, Im")
             out_only = (beach["H"][order, 0] * beach["C"][0]) * 1000
-            ax["beach"].plot(r, out_only.real, "k-", lw=0.8, label="outgoing part C_out H0(1)(kr), Re")
+            ax["beach"].plot(r, out_only.real, "k-", lw=0.8,
+                             label="outgoing part C_out H0(1)(kr), Re")
             ax["beach"].plot(r, out_only.imag, "k--", lw=0.8, label="outgoing part, Im")
             ax["beach"].set_xlabel("distance from the axis r (m; a = 1 m)")
             ax["beach"].set_ylabel("complex wave amplitude (mm)")
