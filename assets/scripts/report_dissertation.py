@@ -15,6 +15,7 @@ assets/sweeps/, the weak-scatterer model for the free-motion studies). The secti
 are listed as "not yet" in its table of contents.
 """
 import argparse
+import hashlib
 import html
 import json
 import os
@@ -525,9 +526,21 @@ def section2(rep):
     every = max(1, int(round(1 / (sc["output.rate_hz"] * h))))
     q0 = np.zeros(7)
     q0[6] = sc["pendulum.initial_angle"]
-    t0 = time.time()
-    to, qo = oracle.run(q0, c["s2_duration"], h, every)
-    oracle_s = time.time() - t0
+    # The independent run is stamped with the scenario, its step and this script's text, so a
+    # rerun reuses it.
+    cache = os.path.join(rep.out, "sweeps", "s2-lagrange.npz")
+    stamp = json.dumps(dict(scenario=sc.to_toml(), step=h, every=every,
+                            code=hashlib.sha1(open(__file__, "rb").read()).hexdigest()),
+                       sort_keys=True)
+    old = np.load(cache) if os.path.exists(cache) else None
+    if old is not None and str(old["stamp"]) == stamp:
+        to, qo, oracle_s = old["t"], old["q"], float(old["seconds"])
+    else:
+        t0 = time.time()
+        to, qo = oracle.run(q0, c["s2_duration"], h, every)
+        oracle_s = time.time() - t0
+        np.savez(cache + ".tmp.npz", t=to, q=qo, seconds=oracle_s, stamp=stamp)
+        os.replace(cache + ".tmp.npz", cache)
     t = ts["t"]
     ref = {name: np.interp(t, to, qo[:, k]) for k, name in
            ((3, "roll"), (4, "pitch"), (5, "yaw"), (6, "eta7"))}
