@@ -9,9 +9,12 @@ of the HTML), DIR/plots/*.png (matplotlib), DIR/frames/*.png (rendered frames), 
 (H.264, sections 5-7) and DIR/sweeps/ (the sweep files of the tier and their case folders).
 The studies run through the sweep engine (`buoyscope sweep`, -j N workers): a rerun skips the
 cases that are done and reruns only the changed ones; frames and videos are reused while their
-case and times are unchanged. Tiers: smoke (seconds; one short case per section, for the
-test), quick (minutes on 2 cores; the froude-krylov model), full (hours; the sweep grids of
-assets/sweeps/, the weak-scatterer model for the free-motion studies). The sections the report does not have yet
+case and times are unchanged. Sections 1-3 run `ch2-map`, `radiation`, `hump` and `beach`
+(-j N at a time, each stamped with its arguments in DIR/sweeps/ and reused) and the 7-DOF
+check's independent formulation in this script. Tiers: smoke (seconds; one short case per
+section, for the test), quick (minutes on 2 cores; the froude-krylov model, section 3's BIM on
+a coarse grid), full (hours; the sweep grids of assets/sweeps/, the weak-scatterer model for
+the free-motion studies, the default discretization for section 3). The sections the report does not have yet
 are listed as "not yet" in its table of contents.
 """
 import argparse
