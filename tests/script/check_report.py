@@ -172,11 +172,14 @@ if chromium:
                              ".setAttribute('data-videos',vs.map(v=>v.error?'error'+v.error.code"
                              ":v.videoWidth+'x'+v.videoHeight).join(' ')));});"
                              "</script></body>"))
+    # Chromium is a system program: it must not inherit the sanitizer runtime that the python3
+    # wrapper of scripts/sanitize preloads (under it Chromium does not finish in 120 s).
+    system_env = {k: v for k, v in os.environ.items() if k != "LD_PRELOAD"}
     flags = [chromium, "--headless", "--no-sandbox", "--disable-gpu", "--allow-file-access-from-files",
              f"--user-data-dir={work}/chromium-profile"]
     dom = subprocess.run(flags + ["--virtual-time-budget=10000", "--dump-dom",
                                   "file://" + probe], capture_output=True, text=True,
-                         timeout=120).stdout
+                         timeout=120, env=system_env).stdout
     m = re.search(r'data-sizes="([^"]*)"', dom)
     sizes = m.group(1).split() if m else []
     check(len(sizes) == len(srcs) and all(not s.startswith("0x") for s in sizes),
@@ -188,7 +191,7 @@ if chromium:
     shot = os.path.join(work, "screenshot.png")
     subprocess.run(flags + ["--window-size=1200,3000", f"--screenshot={shot}",
                             "file://" + os.path.join(out, "index.html")], capture_output=True,
-                   timeout=120)
+                   timeout=120, env=system_env)
     check(os.path.exists(shot) and not_blank(shot), "Chromium screenshot is not blank")
 else:
     check(False, "chromium is not installed (Debian: chromium)")
