@@ -10,6 +10,7 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/params.hpp"
+#include "study_args.hpp"
 
 namespace bs::app {
 namespace {
@@ -23,21 +24,6 @@ const char* kDescription =
     "Cauchy-Poisson integral eta = A s^2 / 2 int k exp(-k^2 s^2 / 4) J0(k r) cos(sqrt(g k) t) "
     "dk.\n";
 
-std::vector<double> number_list(const std::string& opt, const std::string& s) {
-  std::vector<double> out;
-  std::istringstream in(s);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    char* end = nullptr;
-    const double x = std::strtod(item.c_str(), &end);
-    if (item.empty() || *end || !(x >= 0) || x > 1.5)
-      throw InputError(opt + " " + s + ": expected a comma-separated list of radii in [0, 1.5] m");
-    out.push_back(x);
-  }
-  if (out.empty()) throw InputError(opt + ": empty list");
-  return out;
-}
-
 int run(Args& args) {
   auto sets = args.values("--set");
   auto out = args.value("--out");
@@ -46,7 +32,8 @@ int run(Args& args) {
   const double amp = args.number("--amplitude", 1e-6, 1.0).value_or(0.01);
   const double width = args.number("--width", 0.05, 1.0).value_or(0.4);
   const double spacing = args.number("--spacing", 0.02, 0.5).value_or(0.1);
-  const auto probes = number_list("--probes", args.value("--probes").value_or("0,0.3,0.6"));
+  const auto probes = number_list("--probes", args.value("--probes").value_or("0,0.3,0.6"), 0, 1.5,
+                                  false, "a comma-separated list of radii in [0, 1.5] m");
   args.finish();
   if (!out) throw InputError("hump: --out F.csv is required");
   Scenario p;

@@ -7,24 +7,21 @@
 
 namespace bs::app {
 
-namespace {
-
-std::vector<double> ka_list(const std::string& opt, const std::string& s) {
+std::vector<double> number_list(const std::string& opt, const std::string& s, double lo, double hi,
+                                bool lo_open, const std::string& what) {
   std::vector<double> out;
   std::istringstream in(s);
   std::string item;
   while (std::getline(in, item, ',')) {
     char* end = nullptr;
     const double x = std::strtod(item.c_str(), &end);
-    if (item.empty() || *end || !(x > 0) || x > 100)
-      throw InputError(opt + " " + s + ": expected a comma-separated list of numbers in (0, 100]");
+    if (item.empty() || *end || !(lo_open ? x > lo : x >= lo) || x > hi)
+      throw InputError(opt + " " + s + ": expected " + what);
     out.push_back(x);
   }
   if (out.empty()) throw InputError(opt + ": empty list");
   return out;
 }
-
-}  // namespace
 
 std::vector<Option> study_options() {
   return {{"--radius", "R", "hemisphere radius in m, 0.001 to 1000 (required)"},
@@ -55,7 +52,7 @@ StudyArgs parse_study_args(const std::string& command, Args& args) {
   if (fit + 2 > periods) throw InputError(command + ": --fit-periods must be <= --periods - 2");
   StudyArgs s;
   s.radius = *radius;
-  s.kas = ka_list("--ka", *ka_s);
+  s.kas = number_list("--ka", *ka_s, 0, 100, true, "a comma-separated list of numbers in (0, 100]");
   s.out = *out;
   Scenario p = scenario ? load_scenario(*scenario, sets) : Scenario();
   if (!scenario)

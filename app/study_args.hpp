@@ -21,6 +21,11 @@ struct StudyArgs {
 // --steps-per-period, --set (the positional SCENARIO.toml is optional).
 std::vector<Option> study_options();
 
+// A comma-separated list of numbers in [lo, hi] ((lo, hi] when lo_open); InputError naming the
+// option, its text and `what` was expected otherwise.
+std::vector<double> number_list(const std::string& opt, const std::string& s, double lo, double hi,
+                                bool lo_open, const std::string& what);
+
 // Reads those options and the optional SCENARIO from `args` (the command's own options must be
 // read before) and checks them.
 StudyArgs parse_study_args(const std::string& command, Args& args);
