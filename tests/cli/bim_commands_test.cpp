@@ -15,7 +15,9 @@ std::string exe() {
 }
 
 int run(const std::string& args, std::string* err = nullptr) {
-  const std::string log = std::string(BUOYSCOPE_BINARY_DIR) + "/bim_cli_err.txt";
+  // One log per test: ctest runs these tests in parallel.
+  const std::string log = std::string(BUOYSCOPE_BINARY_DIR) + "/bim_cli_err_" +
+                          ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".txt";
   const int rc = std::system((exe() + " " + args + " 2> " + log + " > /dev/null").c_str());
   if (err) {
     std::ifstream in(log);
