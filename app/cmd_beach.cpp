@@ -48,18 +48,13 @@ int run(Args& args) {
   return 0;
 }
 
-Command command() {
-  Command c{"beach",
-            "BIM numerical beach: the radiated wave of forced heave on the rings (CSV)",
-            "[SCENARIO.toml]",
-            kDescription,
-            {{"--amplitude", "A", "heave amplitude, m (default 0.02 R)"}},
-            run};
-  for (auto& o : study_options()) c.options.push_back(std::move(o));
-  return c;
-}
-
-Register reg(command());
+Register reg(with_study_options(Command{
+    "beach",
+    "BIM numerical beach: the radiated wave of forced heave on the rings (CSV)",
+    "[SCENARIO.toml]",
+    kDescription,
+    {{"--amplitude", "A", "heave amplitude, m (default 0.02 R)"}},
+    run}));
 
 }  // namespace
 }  // namespace bs::app

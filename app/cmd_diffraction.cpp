@@ -56,18 +56,13 @@ int run(Args& args) {
   return 0;
 }
 
-Command command() {
-  Command c{"diffraction",
-            "BIM fixed-body diffraction: heave/surge exciting force vs ka (CSV)",
-            "[SCENARIO.toml]",
-            kDescription,
-            {{"--wave-amplitude", "H", "incident wave amplitude, m (default 0.01 R)"}},
-            run};
-  for (auto& o : study_options()) c.options.push_back(std::move(o));
-  return c;
-}
-
-Register reg(command());
+Register reg(with_study_options(Command{
+    "diffraction",
+    "BIM fixed-body diffraction: heave/surge exciting force vs ka (CSV)",
+    "[SCENARIO.toml]",
+    kDescription,
+    {{"--wave-amplitude", "H", "incident wave amplitude, m (default 0.01 R)"}},
+    run}));
 
 }  // namespace
 }  // namespace bs::app

@@ -40,11 +40,10 @@ int run(Args& args) {
   char line[512];
   for (double ka : st.kas) {
     bim::RadiationResult r = bim::run_radiation(c, *mode, ka, a);
-    std::snprintf(line, sizeof line,
-                  "%.6g,%.6g,%.6g,%.6g,%.6g,%.8g,%.8g,%d,%.3f,%.6g,%.6g,%.6g,%.6g\n", r.ka,
-                  r.added_mass, r.damping, r.added_mass_inf, r.omega, r.A, r.B, r.unknowns,
-                  r.wall_s, r.mean_force, r.mean_waterline, r.mean_velocity_squared,
-                  r.mean_far_field);
+    std::snprintf(
+        line, sizeof line, "%.6g,%.6g,%.6g,%.6g,%.6g,%.8g,%.8g,%d,%.3f,%.6g,%.6g,%.6g,%.6g\n", r.ka,
+        r.added_mass, r.damping, r.added_mass_inf, r.omega, r.A, r.B, r.unknowns, r.wall_s,
+        r.mean_force, r.mean_waterline, r.mean_velocity_squared, r.mean_far_field);
     csv << line;
     std::cerr << "radiation " << *mode << " ka " << ka << ": added_mass " << r.added_mass
               << " damping " << r.damping << " (" << r.unknowns << " unknowns, " << r.wall_s
@@ -55,19 +54,14 @@ int run(Args& args) {
   return 0;
 }
 
-Command command() {
-  Command c{"radiation",
-            "BIM forced-motion radiation: added mass and damping vs ka (CSV)",
-            "[SCENARIO.toml]",
-            kDescription,
-            {{"--mode", "heave|surge|pitch", "degree of freedom forced (required)"},
-             {"--amplitude", "A", "motion amplitude, m (rad in pitch); default 0.02 R (0.02 rad)"}},
-            run};
-  for (auto& o : study_options()) c.options.push_back(std::move(o));
-  return c;
-}
-
-Register reg(command());
+Register reg(with_study_options(Command{
+    "radiation",
+    "BIM forced-motion radiation: added mass and damping vs ka (CSV)",
+    "[SCENARIO.toml]",
+    kDescription,
+    {{"--mode", "heave|surge|pitch", "degree of freedom forced (required)"},
+     {"--amplitude", "A", "motion amplitude, m (rad in pitch); default 0.02 R (0.02 rad)"}},
+    run}));
 
 }  // namespace
 }  // namespace bs::app

@@ -35,6 +35,11 @@ std::vector<Option> study_options() {
           set_option()};
 }
 
+Command with_study_options(Command c) {
+  for (auto& o : study_options()) c.options.push_back(std::move(o));
+  return c;
+}
+
 StudyArgs parse_study_args(const std::string& command, Args& args) {
   auto sets = args.values("--set");
   auto radius = args.number("--radius", 1e-3, 1e3);

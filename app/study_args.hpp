@@ -21,6 +21,9 @@ struct StudyArgs {
 // --steps-per-period, --set (the positional SCENARIO.toml is optional).
 std::vector<Option> study_options();
 
+// The command with study_options() after its own options (for its Register).
+Command with_study_options(Command c);
+
 // A comma-separated list of numbers in [lo, hi] ((lo, hi] when lo_open); InputError naming the
 // option, its text and `what` was expected otherwise.
 std::vector<double> number_list(const std::string& opt, const std::string& s, double lo, double hi,
