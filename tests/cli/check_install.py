@@ -85,7 +85,11 @@ check(r.returncode == 0, "a moved prefix still works")
 
 # The Debian package.
 pkg = out + "/pkg"
-r = run(["cpack", "-G", "DEB", "--config", build + "/CPackConfig.cmake", "-B", pkg])
+# cpack is a system program: it must not inherit a sanitizer runtime that the python3 wrapper of
+# scripts/sanitize preloads (under it cpack's compression threads hung).
+system_env = {k: v for k, v in os.environ.items() if k != "LD_PRELOAD"}
+r = run(["cpack", "-G", "DEB", "--config", build + "/CPackConfig.cmake", "-B", pkg],
+        env=system_env)
 debs = [f for f in os.listdir(pkg) if f.endswith(".deb")] if os.path.isdir(pkg) else []
 check(r.returncode == 0 and len(debs) == 1, f"cpack -G DEB: {debs}")
 if debs:
