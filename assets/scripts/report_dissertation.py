@@ -1069,6 +1069,20 @@ def s5_timeseries(rep, sw, case, freq):
     return dict(src=rep.savefig(fig, name), caption=caption)
 
 
+def case3_columns(t):
+    """The quantities sections 5 and 6 take from finished Case III cases t (in t's order): wave
+    frequency, drift, Stokes drift, encounter frequency, pitch amplitude, drift / Stokes."""
+    u, us = t["drift_speed_m_s"], t["stokes_drift_m_s"]
+    return (t["waves.frequency_hz"], u, us, t["encounter_frequency_hz"],
+            t["pitch_amplitude_rad"], u / us)
+
+
+def value_at(f, freq, values, tol=1e-6):
+    """values at the wave frequency freq of f (within tol), or None when no case has it."""
+    near = np.nonzero(np.abs(f - freq) < tol)[0]
+    return float(values[near[0]]) if len(near) else None
+
+
 def section5(rep):
     c = rep.cfg
     sw, t = case3_sweep(rep)
@@ -1079,15 +1093,12 @@ def section5(rep):
         sys.exit("report_dissertation: s5: none of the s5 frequencies is a done case of the "
                  "s6 sweep")
     t = t[keep]
-    f, u, us = t["waves.frequency_hz"], t["drift_speed_m_s"], t["stokes_drift_m_s"]
-    fe, pitch = t["encounter_frequency_hz"], t["pitch_amplitude_rad"]
+    f, u, us, fe, pitch, ratio = case3_columns(t)
     rao = t["pitch_rao_rad_per_rad"]
-    ratio = u / us
     k = int(np.argmax(ratio))
 
     def at(freq, values):
-        near = np.nonzero(np.abs(f - freq) < 1e-6)[0]
-        return float(values[near[0]]) if len(near) else None
+        return value_at(f, freq, values)
 
     rows = [dict(wave_frequency_hz=float(t["waves.frequency_hz"][i]),
                  wave_amplitude_m=float(sw.scenario(str(t["case"][i]))["waves.amplitude"]),
@@ -1175,12 +1186,9 @@ def section6(rep):
     sw, t = case3_sweep(rep)
     order = np.argsort(t["waves.frequency_hz"])
     t = t[order]
-    f, u, us = t["waves.frequency_hz"], t["drift_speed_m_s"], t["stokes_drift_m_s"]
-    fe, pitch = t["encounter_frequency_hz"], t["pitch_amplitude_rad"]
-    ratio = u / us
+    f, u, us, fe, pitch, ratio = case3_columns(t)
     k = int(np.argmax(ratio))
-    near = np.nonzero(np.abs(f - 0.65) < 0.005)[0]
-    at065 = float(ratio[near[0]]) if len(near) else None
+    at065 = value_at(f, 0.65, ratio, tol=0.005)
     rows = [dict(wave_frequency_hz=float(a), drift_speed_m_s=float(b), stokes_drift_m_s=float(s),
                  drift_over_stokes=float(r), encounter_frequency_hz=float(e),
                  pitch_amplitude_rad=float(p))
