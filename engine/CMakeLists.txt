@@ -56,6 +56,9 @@ buoyscope_layer(buoyscope_bim bim)
 add_library(buoyscope::bim ALIAS buoyscope_bim)
 target_link_libraries(buoyscope_bim PUBLIC buoyscope_hydro
                       PRIVATE ${BUOYSCOPE_LAPACKE_LIB} ${BUOYSCOPE_OPENBLAS_LIB})
+# sqrt without errno (the BIM never reads errno), so that the influence loops' square roots run on
+# SIMD lanes; IEEE sqrt and division are exact either way, so the results do not change.
+target_compile_options(buoyscope_bim PRIVATE -fno-math-errno)
 buoyscope_registrations(buoyscope_bim DEPENDS buoyscope_hydro SOURCES bim/register.cpp)
 
 add_library(buoyscope_models INTERFACE)

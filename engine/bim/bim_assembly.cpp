@@ -24,6 +24,15 @@ void WeakScatterer::assemble() {
   Gz_.resize(nf_, N);
   Pb_.resize(nb_, N);
   for (auto& G : Gb_) G.resize(nb_, N);
+  node_x_.resize(nf_);
+  node_y_.resize(nf_);
+  node_z_.resize(nf_);
+  for (int i = 0; i < nf_; ++i) {
+    const Vec3& x = node_[fs_index_[i]];
+    node_x_[i] = x.x();
+    node_y_[i] = x.y();
+    node_z_[i] = x.z();
+  }
   parallel_columns(N, assembly_threads(), [this](int col) {
     if (col < nf_)
       assemble_source_column(col);
@@ -34,11 +43,13 @@ void WeakScatterer::assemble() {
 
 void WeakScatterer::assemble_source_column(int j) {
   const Vec3 xi = source_[fs_index_[j]];
+  const double *nx = node_x_.data(), *ny = node_y_.data(), *nz = node_z_.data();
+  double *a = &A_(0, j), *gz = &Gz_(0, j);  // column-major: the column is contiguous
   for (int i = 0; i < nf_; ++i) {
-    const Vec3 d = node_[fs_index_[i]] - xi;
-    const double r2 = d.squaredNorm(), r = std::sqrt(r2);
-    A_(i, j) = 1.0 / r;
-    Gz_(i, j) = -d.z() / (r2 * r);
+    const double dx = nx[i] - xi.x(), dy = ny[i] - xi.y(), dz = nz[i] - xi.z();
+    const double r2 = dx * dx + dy * dy + dz * dz, r = std::sqrt(r2);
+    a[i] = 1.0 / r;
+    gz[i] = -dz / (r2 * r);
   }
   for (int p = 0; p < nb_; ++p) {
     const hydro::Influence f = hydro::point_source(xi, curved_wet_.collocation[p]);

@@ -10,12 +10,14 @@
 #include <string>
 
 #include "bim/bim_timer.hpp"
+#include "bim/blas_threads.hpp"
 #include "core/error.hpp"
 
 namespace bs::bim {
 
 WeakScatterer::WeakScatterer(const BimOptions& opt, const Waves& waves, const geom::PanelMesh* hull)
     : opt_(opt), waves_(waves), grid_(opt.grid), solver_(opt.reuse, opt.tol, opt.max_iterations, opt.mixed) {
+  quiet_blas_threads();
   hist_ = fresh_memo();
   if (hull) {
     hull_ = std::make_unique<geom::PanelMesh>(*hull);

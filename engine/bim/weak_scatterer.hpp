@@ -233,6 +233,9 @@ class WeakScatterer {
   // Matrices: A (N x N), Gz (nf x N) vertical velocity at nodes, Pb (nb x N) potential at
   // centroids, Gb[3] (nb x N) gradient at centroids.
   MatX A_, Gz_, Pb_, Gb_[3];
+  // The active nodes' coordinates in three contiguous arrays (built by assemble()), so that a
+  // source column's loop over the nodes runs on SIMD lanes.
+  VecX node_x_, node_y_, node_z_;
   ReusedSolver solver_;
   MatX X_, Xt_;  // solutions of the last evaluation (the reuse solver's warm starts)
   int last_n_ = -1;
