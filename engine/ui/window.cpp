@@ -516,9 +516,13 @@ void draw(Explorer& e, int fw, int fh) {
   e.ro.height = fh;
   e.ro.camera = e.cam;
   if (e.panel_visible) e.ro.hud = false;  // the panel shows the HUD's numbers
-  // Interactive frame rate first: no multisampling while the camera is dragged (the frames of a
-  // recording keep full quality; a still window is the headless frame again).
-  if ((e.dragging || e.panning) && !e.video) e.ro.msaa = 1;
+  // Interactive frame rate first: no anti-aliasing (multisampling or the post-process filter)
+  // while the camera is dragged (the frames of a recording keep full quality; a still window is
+  // the headless frame again).
+  if ((e.dragging || e.panning) && !e.video) {
+    e.ro.msaa = 1;
+    e.ro.fxaa = false;
+  }
   // The frame at exactly its time k / render.fps, as `buoyscope render` draws it.
   const FrameSnapshot snap = s.snapshot();
   const render::View view = render::make_view(e.cam, snap.position, fw, fh, e.radius());
