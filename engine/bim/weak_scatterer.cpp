@@ -16,7 +16,10 @@
 namespace bs::bim {
 
 WeakScatterer::WeakScatterer(const BimOptions& opt, const Waves& waves, const geom::PanelMesh* hull)
-    : opt_(opt), waves_(waves), grid_(opt.grid), solver_(opt.reuse, opt.tol, opt.max_iterations, opt.mixed) {
+    : opt_(opt),
+      waves_(waves),
+      grid_(opt.grid),
+      solver_(opt.reuse, opt.tol, opt.max_iterations, opt.mixed) {
   quiet_blas_threads();
   hist_ = fresh_memo();
   if (hull) {
