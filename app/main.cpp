@@ -7,6 +7,7 @@
 #include <exception>
 #include <iostream>
 
+#include "bim/blas_threads.hpp"
 #include "commands.hpp"
 #include "core/error.hpp"
 #include "core/params.hpp"
@@ -88,6 +89,9 @@ int main(int argc, char** argv) {
   // the process.
   mallopt(M_MMAP_THRESHOLD, 64 << 20);
   mallopt(M_TRIM_THRESHOLD, 256 << 20);
+  // OpenBLAS's workers sleep between calls instead of spinning (bim/blas_threads.hpp): done here,
+  // before any thread of ours exists, so that setting the environment races with no reader.
+  bs::bim::quiet_blas_threads();
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h" ||
       (args[0] == "help" && args.size() == 1)) {

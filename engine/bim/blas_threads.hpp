@@ -14,7 +14,9 @@ namespace bs::bim {
 // cycles (OpenBLAS clamps the exponent to [4, 30]; its default is 28).
 inline constexpr int kBlasSpinExponent = 4;
 
-// Once per process, before the first BLAS call of a weak-scatterer model: when
+// Once per process (the program's main() calls it before it starts any thread; the
+// weak-scatterer model calls it again, a no-op then, for other hosts such as the Python module),
+// before the first BLAS call of a weak-scatterer model: when
 // OPENBLAS_THREAD_TIMEOUT is unset, sets it to kBlasSpinExponent (it stays set, so child
 // processes inherit it) and restarts OpenBLAS's worker threads with it; when it is set, leaves
 // OpenBLAS as it is (the user's choice wins). Must not run while another thread is inside BLAS.
