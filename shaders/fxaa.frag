@@ -30,16 +30,12 @@ void main() {
   float se = luma(at(ip + ivec2(1, -1)).rgb);
   float lo = min(lm, min(min(nw, ne), min(sw, se)));
   float hi = max(lm, max(max(nw, ne), max(sw, se)));
-  vec3 c = m.rgb;
-  // Only edge pixels fetch the pair along the edge: llvmpipe skips the branch for a block of
-  // pixels where no pixel is on an edge (most of the frame).
-  if (hi - lo >= max(0.05, 0.12 * hi)) {
-    vec2 dir = vec2(-((nw + ne) - (sw + se)), (nw + sw) - (ne + se));
-    // The neighbour pair along the edge (one of the four directions through the pixel).
-    vec2 ad = abs(dir);
-    ivec2 along = ivec2(ad.x > 0.4142 * ad.y ? sign(dir.x) : 0.0,
-                       ad.y > 0.4142 * ad.x ? sign(dir.y) : 0.0);
-    c = 0.5 * m.rgb + 0.25 * (at(ip + along).rgb + at(ip - along).rgb);
-  }
-  frag = vec4(c, m.a);
+  vec2 dir = vec2(-((nw + ne) - (sw + se)), (nw + sw) - (ne + se));
+  // The neighbour pair along the edge (one of the four directions through the pixel).
+  vec2 ad = abs(dir);
+  ivec2 along = ivec2(ad.x > 0.4142 * ad.y ? sign(dir.x) : 0.0,
+                     ad.y > 0.4142 * ad.x ? sign(dir.y) : 0.0);
+  vec3 a = 0.5 * m.rgb + 0.25 * (at(ip + along).rgb + at(ip - along).rgb);
+  float edge = step(max(0.05, 0.12 * hi), hi - lo);
+  frag = vec4(mix(m.rgb, a, edge), m.a);
 }
