@@ -7,6 +7,7 @@
 #include <lapacke.h>
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -36,9 +37,15 @@ template <class Scalar>
 void PivotedLU<Scalar>::factor(const MatX& A) {
   const std::string who = lu_name<Scalar>();
   if (A.rows() != A.cols()) throw std::runtime_error(who + ": matrix not square");
-  if (!A.allFinite()) throw std::runtime_error(who + ": matrix not finite");
   n_ = static_cast<int>(A.rows());
   lu_ = A.template cast<Scalar>();
+  // One vectorized pass over the copy instead of a scan of A before it: x * 0 is 0 for a finite
+  // x and NaN for an infinite or NaN one (also a double too large for float), and the sum keeps
+  // a NaN.
+  if (!std::isfinite((lu_.array() * Scalar(0)).sum())) {
+    n_ = 0;
+    throw NonFiniteMatrix(who + ": matrix not finite");
+  }
   ipiv_.assign(n_, 0);
   if (n_ == 0) return;
   const int info = getrf(n_, lu_.data(), ipiv_.data());

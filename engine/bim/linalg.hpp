@@ -16,11 +16,17 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <stdexcept>
 #include <vector>
 
 #include "core/types.hpp"
 
 namespace bs::bim {
+
+// Thrown by PivotedLU::factor when the matrix has an infinite or NaN entry.
+struct NonFiniteMatrix : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 // LU with partial pivoting (LAPACKE getrf / getrs) of a copy of a double matrix stored in
 // Scalar: DenseLU (double) and SingleLU (float, for mixed precision; right-hand sides are

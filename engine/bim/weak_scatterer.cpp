@@ -152,13 +152,15 @@ void WeakScatterer::solve(const BodyState& b, const MatX& B, MatX& X, bool uncha
            " wet panels, body at (" + std::to_string(b.x.x()) + ", " + std::to_string(b.x.y()) +
            ", " + std::to_string(b.x.z()) + ") m";
   };
-  if (!unchanged && !A_.allFinite())
+  // The factorization checks the matrix finite in its copy of it (every solver path that meets
+  // a changed matrix ends in one: a NaN residual never passes the reuse solver's tolerance).
+  try {
+    solver_.solve(A_, B, X, unchanged);
+  } catch (const NonFiniteMatrix&) {
     throw ModelError(b.t, "the weak-scatterer influence matrix is not finite (" + where() + ")",
                      "the body or the free surface left the method's range (a diverging run: "
                      "raise solver.steps_per_period; a hull far out of the water: check "
                      "initial.position)");
-  try {
-    solver_.solve(A_, B, X, unchanged);
   } catch (const std::runtime_error& err) {
     throw ModelError(b.t,
                      std::string("the weak-scatterer influence matrix is singular (") + err.what() +

@@ -111,12 +111,31 @@ TEST(Linalg, MixedPrecisionFallsBackToDoubleOnAnIllConditionedMatrix) {
 }
 
 TEST(Linalg, NonFiniteMatrixIsReported) {
+  // A NaN, an infinity of either sign, anywhere (first, inner, last entry): the check is one
+  // reduction over the copy, so every position must reach it.
+  for (const double bad : {std::nan(""), HUGE_VAL, -HUGE_VAL})
+    for (const auto& [i, j] : {std::pair{0, 0}, std::pair{2, 3}, std::pair{4, 4}}) {
+      MatX A = MatX::Identity(5, 5);
+      A(i, j) = bad;
+      DenseLU lu;
+      EXPECT_THROW(lu.factor(A), NonFiniteMatrix) << bad << " at " << i << "," << j;
+      EXPECT_TRUE(lu.empty());
+      SingleLU slu;
+      EXPECT_THROW(slu.factor(A), NonFiniteMatrix) << bad << " at " << i << "," << j;
+    }
+  // Finite in double but not in single precision: the single LU refuses it, the double takes it.
   MatX A = MatX::Identity(5, 5);
-  A(2, 3) = std::nan("");
-  DenseLU lu;
-  EXPECT_THROW(lu.factor(A), std::runtime_error);
+  A(1, 1) = 1e300;
   SingleLU slu;
-  EXPECT_THROW(slu.factor(A), std::runtime_error);
+  EXPECT_THROW(slu.factor(A), NonFiniteMatrix);
+  DenseLU lu;
+  EXPECT_NO_THROW(lu.factor(A));
+  // The mixed solver then solves it in double precision.
+  ReusedSolver mixed(false, 1e-12, 4, true);
+  MatX B = MatX::Ones(5, 2), X;
+  mixed.solve(A, B, X, false);
+  EXPECT_NEAR(X(1, 0), 1e-300, 1e-310);
+  EXPECT_EQ(mixed.stats().fallbacks, 1);
 }
 
 TEST(Linalg, GemmMatchesEigen) {
