@@ -531,10 +531,11 @@ std::string Scenario::format_value(const ParamSpec& spec, const ParamValue& v) {
   return o.str();
 }
 
-std::string Scenario::to_toml() const {
+std::string Scenario::to_toml(bool with_help) const {
   std::ostringstream o;
-  o << "# buoyscope resolved scenario: every parameter, defaults included.\n"
-       "# Loading this file reproduces the run exactly.\n";
+  if (with_help)
+    o << "# buoyscope resolved scenario: every parameter, defaults included.\n"
+         "# Loading this file reproduces the run exactly.\n";
   // Group by section in declaration order of first appearance.
   std::vector<std::string> sections;
   for (const auto& s : table_->all())
@@ -545,7 +546,8 @@ std::string Scenario::to_toml() const {
     for (const auto& s : table_->all()) {
       if (s.section() != sec) continue;
       o << s.name() << " = " << format_value(s, values_.at(s.key));
-      o << "  # " << (s.unit.empty() ? "" : "[" + s.unit + "] ") << s.help << "\n";
+      if (with_help) o << "  # " << (s.unit.empty() ? "" : "[" + s.unit + "] ") << s.help;
+      o << "\n";
     }
   }
   return o.str();

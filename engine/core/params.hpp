@@ -120,7 +120,9 @@ class Scenario {
   const ParamTable& table() const { return *table_; }
 
   // Every value, defaults included, as a TOML document that load_string() reads back exactly.
-  std::string to_toml() const;
+  // with_help = false leaves out the header and every parameter's help comment: the values
+  // alone, what a finished sweep case is identified by (a reworded help text is no change).
+  std::string to_toml(bool with_help = true) const;
   void write_file(const std::string& path) const;
 
   // The value formatted in TOML syntax.

@@ -82,7 +82,7 @@ CaseRecord read_case(const Sweep& sweep, const Case& c) {
   if (read_text(dir + "/done.json", text)) {
     std::string want;
     try {
-      want = digest(sweep.scenario(c).to_toml());
+      want = digest(sweep.scenario(c).to_toml(false));
     } catch (const InputError&) {
       // Invalid now: not done, whatever ran before.
     }
@@ -137,7 +137,7 @@ CaseRecord run_case(const Sweep& sweep, const Case& c, run::Format format) {
     opt.format = format;
     const run::RunResult res = run::run_scenario(s, sweep.spec().base, opt);
     write_file_atomic(dir + "/done.json", "{\"case\": " + quote_string(c.id) +
-                                              ", \"scenario_digest\": \"" + digest(s.to_toml()) +
+                                              ", \"scenario_digest\": \"" + digest(s.to_toml(false)) +
                                               "\"}\n");
     r.status = Status::done;
     r.summary = res.summary_json;

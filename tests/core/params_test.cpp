@@ -91,3 +91,20 @@ TEST(Params, ResolvedFileRoundTripsExactly) {
         << s.key;
   EXPECT_EQ(p.real("waves.frequency_hz"), q.real("waves.frequency_hz"));
 }
+
+// The values-only form (what a sweep case's scenario digest is taken of): no comment, the same
+// values read back, and a value change shows in it where a help text never can.
+TEST(Params, ValuesOnlyFormHasNoCommentsAndRoundTrips) {
+  Scenario p;
+  p.apply_override("waves.frequency_hz=0.85");
+  const std::string v = p.to_toml(false);
+  EXPECT_EQ(v.find('#'), std::string::npos);
+  EXPECT_NE(p.to_toml().find('#'), std::string::npos);
+  Scenario q = Scenario::load_string(v, "values");
+  for (const auto& s : p.table().all())
+    EXPECT_EQ(Scenario::format_value(s, p.value(s.key)), Scenario::format_value(s, q.value(s.key)))
+        << s.key;
+  EXPECT_EQ(q.to_toml(false), v);
+  q.apply_override("waves.frequency_hz=0.8500001");
+  EXPECT_NE(q.to_toml(false), v);
+}
