@@ -6,8 +6,9 @@ below are the ones the text gives: encounter frequency locked at about 0.76 Hz n
 resonance, pitch about 0.6 rad, drift an order of magnitude above the Stokes drift, about twice
 the Stokes drift at 0.65 Hz, no lock-in at 0.95-1.0 Hz).
 
-usage: /usr/bin/python3 assets/scripts/drift_figure.py SWEEP_DIR OUT.png [TITLE]
-Also writes OUT.csv (frequency, drift, Stokes drift, ratio, encounter frequency, pitch).
+usage: /usr/bin/python3 assets/scripts/drift_figure.py SWEEP_DIR [SWEEP_DIR ...] OUT.png [TITLE]
+The finished cases of every SWEEP_DIR are drawn as one curve (a study made in parts); two cases
+at the same wave frequency are an error. Also writes OUT.csv (frequency, drift, Stokes drift, ratio, encounter frequency, pitch).
 """
 import csv
 import os
@@ -19,11 +20,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
-def main():
-    if len(sys.argv) < 3:
-        sys.exit(__doc__)
-    sweep, out = sys.argv[1], sys.argv[2]
-    title = sys.argv[3] if len(sys.argv) > 3 else "Case III drift"
+def read_sweep(sweep):
     path = os.path.join(sweep, "sweep.csv")
     try:
         with open(path) as f:
@@ -36,6 +33,25 @@ def main():
                 "encounter_frequency_hz", "pitch_amplitude_rad"):
         if key not in rows[0]:
             sys.exit(f"drift_figure: {path}: no column {key}")
+    return path, rows
+
+
+def main():
+    pngs = [i for i, a in enumerate(sys.argv) if i > 1 and a.endswith(".png")]
+    if len(sys.argv) < 3 or not pngs:
+        sys.exit(__doc__)
+    sweeps, out = sys.argv[1:pngs[0]], sys.argv[pngs[0]]
+    title = sys.argv[pngs[0] + 1] if len(sys.argv) > pngs[0] + 1 else "Case III drift"
+    rows, seen = [], {}
+    for sweep in sweeps:
+        path, part = read_sweep(sweep)
+        for r in part:
+            key = round(float(r["waves.frequency_hz"]), 9)
+            if key in seen:
+                sys.exit(f"drift_figure: {path}: {r['waves.frequency_hz']} Hz is also in "
+                         f"{seen[key]}: one case per wave frequency")
+            seen[key] = path
+        rows += part
     rows.sort(key=lambda r: float(r["waves.frequency_hz"]))
     f = [float(r["waves.frequency_hz"]) for r in rows]
     u = [float(r["drift_speed_m_s"]) for r in rows]

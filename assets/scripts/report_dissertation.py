@@ -293,7 +293,7 @@ def render_once(rep, name, scenario, t, camera):
     relative path."""
     rel = os.path.join("frames", name + ".png")
     stamp_path = os.path.join(rep.out, rel + ".json")
-    stamp = dict(scenario=scenario.to_toml(), t=t, camera=camera, size=list(FRAME_SIZE),
+    stamp = dict(scenario=scenario.to_toml(False), t=t, camera=camera, size=list(FRAME_SIZE),
                  version=bs.__version__)
     if not (os.path.exists(stamp_path) and os.path.exists(os.path.join(rep.out, rel))
             and json.load(open(stamp_path)) == stamp):
@@ -532,7 +532,7 @@ def section2(rep):
     # The independent run is stamped with the scenario, its step and this script's text, so a
     # rerun reuses it.
     cache = os.path.join(rep.out, "sweeps", "s2-lagrange.npz")
-    stamp = json.dumps(dict(scenario=sc.to_toml(), step=h, every=every,
+    stamp = json.dumps(dict(scenario=sc.to_toml(False), step=h, every=every,
                             code=hashlib.sha1(open(__file__, "rb").read()).hexdigest()),
                        sort_keys=True)
     old = np.load(cache) if os.path.exists(cache) else None

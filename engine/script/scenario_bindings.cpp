@@ -96,9 +96,11 @@ void bind_scenario(py::module_& m) {
           py::arg("key"),
           "origin(key) -> str\n\nWhere the value came from: 'default', the file and line, the "
           "--set text or 'script'.")
-      .def("to_toml", &Scenario::to_toml,
-           "to_toml() -> str\n\nEvery value as a TOML document (with units and help as "
-           "comments) that loads back exactly: the scenario.resolved.toml of a run.")
+      .def("to_toml", &Scenario::to_toml, py::arg("with_help") = true,
+           "to_toml(with_help=True) -> str\n\nEvery value as a TOML document (with units and "
+           "help as comments) that loads back exactly: the scenario.resolved.toml of a run. "
+           "with_help=False: the values alone (what identifies a finished sweep case; a stamp "
+           "that should not change when only a help text does).")
       .def("write", &Scenario::write_file, py::arg("path"),
            "write(path)\n\nWrite to_toml() to path (atomically).")
       .def(
