@@ -137,8 +137,8 @@ CaseRecord run_case(const Sweep& sweep, const Case& c, run::Format format) {
     opt.format = format;
     const run::RunResult res = run::run_scenario(s, sweep.spec().base, opt);
     write_file_atomic(dir + "/done.json", "{\"case\": " + quote_string(c.id) +
-                                              ", \"scenario_digest\": \"" + digest(s.to_toml(false)) +
-                                              "\"}\n");
+                                              ", \"scenario_digest\": \"" +
+                                              digest(s.to_toml(false)) + "\"}\n");
     r.status = Status::done;
     r.summary = res.summary_json;
     return r;

@@ -51,8 +51,7 @@ TEST(SweepCaseRun, MarkerFailureAndStaleness) {
     EXPECT_TRUE(fs::exists(dir + "/" + f)) << f;
   EXPECT_EQ(r.summary, slurp(dir + "/summary.json"));
   EXPECT_EQ(slurp(dir + "/done.json"), "{\"case\": \"c0000\", \"scenario_digest\": \"" +
-                                           digest(sw.scenario(good).to_toml(false)) +
-                                           "\"}\n");
+                                           digest(sw.scenario(good).to_toml(false)) + "\"}\n");
   const CaseRecord back = read_case(sw, good);
   EXPECT_EQ(back.status, Status::done);
   EXPECT_EQ(back.summary, r.summary);
