@@ -33,6 +33,17 @@ void WeakScatterer::assemble() {
     node_y_[i] = x.y();
     node_z_[i] = x.z();
   }
+  inner_rows_.clear();
+  inner_of_row_.assign(nf_, -1);
+  if (grid_.kind() == GridKind::Polar)
+    for (int i = 0; i < nf_; ++i) {
+      const int k = fs_index_[i], ring = grid_.ix(k);
+      if (ring > 0 && active_[grid_.index(ring - 1, grid_.iy(k))]) continue;
+      inner_of_row_[i] = static_cast<int>(inner_rows_.size());
+      inner_rows_.push_back(i);
+    }
+  Gx1_.resize(inner_rows_.size(), N);
+  Gy1_.resize(inner_rows_.size(), N);
   parallel_columns(N, assembly_threads(), [this](int col) {
     if (col < nf_)
       assemble_source_column(col);
@@ -50,6 +61,13 @@ void WeakScatterer::assemble_source_column(int j) {
     const double r2 = dx * dx + dy * dy + dz * dz, r = std::sqrt(r2);
     a[i] = 1.0 / r;
     gz[i] = -dz / (r2 * r);
+  }
+  for (int m = 0; m < static_cast<int>(inner_rows_.size()); ++m) {
+    const int i = inner_rows_[m];
+    const double dx = nx[i] - xi.x(), dy = ny[i] - xi.y(), dz = nz[i] - xi.z();
+    const double r2 = dx * dx + dy * dy + dz * dz, r3 = r2 * std::sqrt(r2);
+    Gx1_(m, j) = -dx / r3;
+    Gy1_(m, j) = -dy / r3;
   }
   for (int p = 0; p < nb_; ++p) {
     const hydro::Influence f = hydro::point_source(xi, curved_wet_.collocation[p]);
@@ -70,6 +88,10 @@ void WeakScatterer::assemble_panel_column(int q) {
     const hydro::Influence c = curved_wet_.bulge(q, wet_, x, opt_.far_factor);
     A_(i, col) = f.phi + c.phi;
     Gz_(i, col) = f.grad.z() + c.grad.z();
+    if (const int m = inner_of_row_[i]; m >= 0) {
+      Gx1_(m, col) = f.grad.x() + c.grad.x();
+      Gy1_(m, col) = f.grad.y() + c.grad.y();
+    }
   }
   for (int p = 0; p < nb_; ++p) {
     const geom::PanelGeom& gp = wet_.geom[p];

@@ -75,7 +75,8 @@ class FreeSurfaceGrid {
   // U . grad f at every active node, per grid direction: third-order upwind-biased differences
   // (nodes i-1, i, i+1, i+2 with i+1, i+2 on the side along +U, where f_t = U . grad f takes its
   // values from); second-order one-sided, or central, where the mask or the grid edge cuts that
-  // stencil; zero where no active node lies on the upwind side (inflow from the hull). The
+  // stencil; zero where no active node lies on the upwind side (inflow from the hull: for Phi
+  // the weak-scatterer model adds the radial part there from the source field). The
   // moving-grid term of the free-surface conditions (docs/physics.md "Moving-grid term").
   void advection(const double* f, const std::vector<char>& active, const Vec2& U,
                  std::vector<double>& out) const;

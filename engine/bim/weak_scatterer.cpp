@@ -182,6 +182,7 @@ void WeakScatterer::free_surface_rates(const BodyState& b, const double* eta, co
   const Vec2 U = b.V.head<2>();
   grid_.advection(eta, active_, U, adv_eta_);
   grid_.advection(Phi, active_, U, adv_phi_);
+  lee_inflow(b, sigM, phiMz);
   e.rhs_t = VecX::Zero(nf_ + nb_);
   for (int k = 0; k < Nn; ++k) {
     ydot[k] = 0;
@@ -217,6 +218,29 @@ void WeakScatterer::free_surface_rates(const BodyState& b, const double* eta, co
     // d phi_M / dt at the (fixed) node position: phi_t + U . psi_h + zdot psi_z (the same as the
     // node rate minus U . grad_h phi_M and zdot phi_M,z, without the grid's differences).
     e.rhs_t(i) = phi_t + U.dot(psih) + zdot * psiz(i) - nu * Phi[k];
+  }
+}
+
+// The radial part of U . grad Phi at the innermost nodes on the lee side (U . e_r < 0: the
+// relative flow comes out of the hull, and the grid's upwind difference has no node there and
+// gives 0), from the source field: grad_h Phi = grad_h phi_M + grad eta0 phi_M,z (Phi(x, y) =
+// phi_M(x, y, eta0)). Without it the lee half of the first ring is held at eta1 = 0, phi_z = 0
+// in a steady drift, where the bow ring has its elevation U . grad Phi / g: a spurious
+// resistance ~ U^2 (docs/validation.md "Hull pushed through the waves and through calm water").
+void WeakScatterer::lee_inflow(const BodyState& b, const VecX& sigM, const VecX& phiMz) {
+  if (inner_rows_.empty() || !opt_.lee_inflow) return;
+  const Vec2 U = b.V.head<2>();
+  const VecX gx = Gx1_ * sigM, gy = Gy1_ * sigM;
+  for (int m = 0; m < static_cast<int>(inner_rows_.size()); ++m) {
+    const int i = inner_rows_[m], k = fs_index_[i];
+    const Vec2 off = grid_.offset(k);
+    if (!(off.norm() > 0)) continue;
+    const Vec2 er = off.normalized();
+    const double ur = U.dot(er);
+    if (!(ur < 0)) continue;  // outward relative flow: the grid has the upwind nodes
+    const Vec3& x = node_[k];
+    const Vec2 ge = waves_.surface(x.x(), x.y(), b.t).grad;
+    adv_phi_[k] += ur * er.dot(Vec2(gx(m), gy(m)) + ge * phiMz(i));
   }
 }
 

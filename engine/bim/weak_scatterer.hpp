@@ -67,6 +67,10 @@ struct BimOptions {
   Vec2 far_field_centre = Vec2::Zero();  // inertial; where the control circle starts
   double far_field_lag = 2;              // wave periods of the circle's velocity low-pass
   double k_ref = 1;
+  // The radial moving-grid term of Phi at the lee-side innermost nodes from the source field
+  // (true, the model) or zero as before 2026-12-21 (false: kept for the test that shows the
+  // difference; not a scenario parameter).
+  bool lee_inflow = true;
 };
 
 // Body pose and velocities, inertial axes.
@@ -202,6 +206,7 @@ class WeakScatterer {
   void assemble();
   void assemble_source_column(int j);  // free-surface source j (column j)
   void assemble_panel_column(int q);   // body panel q (column nf_ + q)
+  void lee_inflow(const BodyState& b, const VecX& sigM, const VecX& phiMz);
   void right_hand_sides(const BodyState& b, const double* Phi, Eval& e) const;
   void solve(const BodyState& b, const MatX& B, MatX& X, bool unchanged);
   void free_surface_rates(const BodyState& b, const double* eta, const double* Phi, double* ydot,
@@ -249,6 +254,13 @@ class WeakScatterer {
   BimMemo hist_;  // added-mass history and far-field circle (the solver fields: memo())
   double hull_reach_ = 0;  // largest horizontal distance of a hull vertex from the body axis
   std::vector<double> adv_eta_, adv_phi_;  // upwind U . grad of eta1 and Phi
+  // The innermost active node of each radial line of the polar grid (no active node inside it):
+  // on the lee side, where the relative flow leaves the hull, the grid has nothing upwind for
+  // the radial part of U . grad Phi, which is taken from the source field there instead
+  // (docs/physics.md "Moving-grid term"). Gx1_, Gy1_: horizontal gradient of each source's
+  // potential at those nodes, one row per entry of inner_rows_ (free-surface rows).
+  std::vector<int> inner_rows_, inner_of_row_;  // inner_of_row_: row -> entry, or -1
+  MatX Gx1_, Gy1_;
   BimTimings timings_;
 };
 

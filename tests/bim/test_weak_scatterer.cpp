@@ -3,6 +3,8 @@
 // singular influence matrix), while a small disturbance is accepted.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "bim/studies.hpp"
@@ -101,6 +103,71 @@ TEST(WeakScatterer, FastDriftKeepsTheInnermostNodesStable) {
       if (bim.active(k)) worst = std::max(worst, std::abs(run.state()[k]));
   }
   EXPECT_LT(worst, 0.1) << "U = " << U << " m/s, h_min = " << bim.grid().min_spacing() << " m";
+}
+
+// A hull carried at a steady speed through calm water makes almost no waves at these Froude
+// numbers (U / sqrt(g a) = 0.13) and its double-body flow has no resistance (d'Alembert): the
+// mean surge force of its own steady flow must be small. Holding the lee half of the innermost
+// ring (where the relative flow leaves the hull) without its radial moving-grid term pinned it
+// at eta1 = 0 while the bow ring rose by U . grad Phi / g: a resistance ~ U^2 (11.7 U^2 N on the
+// default Case III grid, docs/validation.md). Coarse grid of the test above, 0.2 m/s.
+double calm_resistance(bool lee_inflow) {
+  StudyConfig c;
+  c.radius = 0.25;
+  c.radial = 8;
+  c.vertical = 4;
+  c.nodes_per_wavelength = 10;
+  c.near_spacing = 0.0625;
+  c.inner_radius = 0.5;
+  c.beach_width = 0.5;
+  const double omega = 2 * kPi * 0.9;
+  BimOptions o = make_options(c, omega);
+  o.lee_inflow = lee_inflow;
+  WaveSpec ws;
+  ws.frequency_hz = 0.9;
+  ws.amplitude = 0.0;
+  Waves waves(ws);
+  geom::PanelMesh hull = geom::hemisphere_panels(0.25, 0.1, c.radial, c.vertical, true);
+  WeakScatterer bim(o, waves, &hull);
+  const double U = 0.2, T_ramp = 1.0;
+  auto motion = [&](double t) {
+    ForcedState m;
+    m.body.t = t;
+    // Smooth start: velocity U r(t), position U times the ramp's integral
+    // (T (2.5 s^4 - 3 s^5 + s^6) for s = t / T < 1, t - T / 2 after).
+    double rd = 0;
+    const double r = start_ramp(t, T_ramp, &rd);
+    const double s = std::clamp(t / T_ramp, 0.0, 1.0);
+    const double travelled =
+        t < T_ramp ? T_ramp * (2.5 * std::pow(s, 4) - 3 * std::pow(s, 5) + std::pow(s, 6))
+                   : t - T_ramp / 2;
+    m.body.V = Vec3(U * r, 0, 0);
+    m.body.x = Vec3(U * travelled, 0, 0);
+    m.accel << U * rd, 0, 0, 0, 0, 0;
+    return m;
+  };
+  const double dt = 2 * kPi / omega / 100;
+  ForcedRun run(bim, motion, dt);
+  double sum = 0;
+  int n = 0;
+  for (int i = 0; i < 400; ++i) {
+    run.step();
+    if (run.loads_time() > 3.0) {
+      sum += run.loads().memory(0);
+      ++n;
+    }
+  }
+  return -sum / n;  // resistance: the force against +x
+}
+
+TEST(WeakScatterer, SteadyDriftInCalmWaterHasLittleResistance) {
+  const double with = calm_resistance(true), without = calm_resistance(false);
+  const double q = 0.5 * 1000 * 0.2 * 0.2 * (kPi * 0.25 * 0.25 / 2);  // 1/2 rho U^2 A_p
+  // Measured: 0.19 N with the field's radial term, 0.36 N without (0.098 / 0.184 q); the rest
+  // is not explained yet (docs/validation.md).
+  EXPECT_GT(without, 0.15 * q) << without << " N";
+  EXPECT_LT(with, 0.65 * without) << "with " << with << " N, without " << without << " N";
+  EXPECT_LT(std::abs(with), 0.12 * q) << with << " N, 1/2 rho U^2 A_p = " << q << " N";
 }
 
 }  // namespace
