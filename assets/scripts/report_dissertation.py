@@ -2,7 +2,7 @@
 self-contained HTML report (README "Report").
 
     buoyscope script assets/scripts/report_dissertation.py --out DIR [--tier smoke|quick|full]
-                     [-j N]
+                     [-j N] [--sections s1,s2,...]
 
 Writes DIR/index.html (plain HTML, relative links, no network), DIR/report.json (every number
 of the HTML), DIR/plots/*.png (matplotlib), DIR/frames/*.png (rendered frames), DIR/videos/*.mp4
@@ -15,7 +15,9 @@ check's independent formulation in this script. Tiers: smoke (seconds; one short
 section, for the test), quick (minutes on 2 cores; the froude-krylov model, section 3's BIM on
 a coarse grid), full (hours; the sweep grids of assets/sweeps/, the weak-scatterer model for
 the free-motion studies, the default discretization for section 3). The sections the report does not have yet
-are listed as "not yet" in its table of contents.
+are listed as "not yet" in its table of contents. --sections builds only the sections named (a
+long tier by parts: each part's runs are kept and reused by the next); the others are listed as
+"not in this run".
 """
 import argparse
 import hashlib
@@ -1440,6 +1442,9 @@ def write_html(out, report):
         if sid in report["sections"]:
             toc.append(f'<li><a href="#{sid}">{html.escape(title)}</a> ({html.escape(ref)})</li>')
             body.append(section_html(report, sid, title, ref))
+        elif sid in report.get("left_out", []):
+            toc.append(f'<li class="notyet">{html.escape(title)} ({html.escape(ref)}): '
+                       "not in this run</li>")
         else:
             toc.append(f'<li class="notyet">{html.escape(title)} ({html.escape(ref)}): '
                        "not yet</li>")
@@ -1462,21 +1467,31 @@ def main():
     ap.add_argument("--out", required=True, help="the report's folder")
     ap.add_argument("--tier", choices=sorted(TIERS), default="quick")
     ap.add_argument("-j", "--jobs", type=int, default=2, help="sweep workers (default 2)")
+    ap.add_argument("--sections", default="all",
+                    help="comma-separated section ids to build (s1 ... s8; default all); the "
+                         "others are listed as not in this run")
     a = ap.parse_args(sys.argv[1:])
     if not bs.embedded:
         sys.exit("report_dissertation.py runs under `buoyscope script` (it starts `buoyscope "
                  "sweep` and `buoyscope decay`)")
     if a.jobs < 1:
         raise bs.InputError(f"-j {a.jobs}: allowed: 1 or more")
+    ids = [sid for sid, _, _ in SECTIONS]
+    chosen = ids if a.sections == "all" else [x.strip() for x in a.sections.split(",")]
+    bad = [x for x in chosen if x not in ids]
+    if bad or not chosen:
+        raise bs.InputError(f"--sections {a.sections}: {', '.join(bad) or 'empty'} not a section; "
+                            f"allowed: all or a comma-separated list of {', '.join(ids)}")
     if not bs.can_render:
         raise bs.InputError("this buoyscope build does not render (no OSMesa): the report needs "
                             "its frames")
     rep = Report(os.path.abspath(a.out), a.tier, a.jobs)
     report = dict(tier=a.tier, version=bs.__version__, date=time.strftime("%Y-%m-%d %H:%M UTC",
                   time.gmtime()), tier_settings=rep.cfg, stated=STATED, sections={},
-                  not_yet=[sid for sid, _, _ in SECTIONS if sid not in BUILDERS])
+                  not_yet=[sid for sid, _, _ in SECTIONS if sid not in BUILDERS],
+                  left_out=[sid for sid in ids if sid in BUILDERS and sid not in chosen])
     for sid, title, ref in SECTIONS:
-        if sid not in BUILDERS:
+        if sid not in BUILDERS or sid not in chosen:
             continue
         t0 = time.time()
         s = BUILDERS[sid](rep)

@@ -156,6 +156,26 @@ if build():
     check({m: os.stat(m).st_mtime_ns for m in markers} == before,
           "rerun reuses the cases and the videos")
 
+# By parts: --sections builds the sections named and lists the others; a wrong id is refused.
+part = os.path.join(work, "part")
+r = subprocess.run([exe, "script", os.path.join(root, "assets/scripts/report_dissertation.py"),
+                    "--out", part, "--tier", "smoke", "--sections", "s4,s8"], capture_output=True,
+                   text=True)
+check(r.returncode == 0, f"--sections s4,s8 builds (exit {r.returncode}): {r.stderr[-1000:]}")
+if r.returncode == 0:
+    prep = json.load(open(os.path.join(part, "report.json")))
+    ppage = open(os.path.join(part, "index.html")).read()
+    check(sorted(prep["sections"]) == ["s4", "s8"] and len(prep["left_out"]) == 6,
+          f"--sections: built {sorted(prep['sections'])}, left out {prep['left_out']}")
+    check(ppage.count("not in this run</li>") == 6 and ppage.count("<h2 id=") == 2,
+          "--sections: the other six listed as not in this run, two sections on the page")
+r = subprocess.run([exe, "script", os.path.join(root, "assets/scripts/report_dissertation.py"),
+                    "--out", os.path.join(work, "bad"), "--sections", "s4,s9"],
+                   capture_output=True, text=True)
+check(r.returncode != 0 and "s9 not a section" in r.stderr and "allowed" in r.stderr
+      and not os.path.exists(os.path.join(work, "bad", "report.json")),
+      f"--sections s9 refused (exit {r.returncode}): {r.stderr[-300:]}")
+
 # Headless Chromium: a copy of the page with a probe that writes each image's natural size into
 # the DOM (the report itself has no script).
 chromium = shutil.which("chromium")
