@@ -1,14 +1,15 @@
 // WeakScatterer bookkeeping: a disturbance far beyond a weak scatterer stops the model with a
 // ModelError naming the time, the size, the place and the body tilt (instead of running on into a
-// singular influence matrix), while a small disturbance is accepted.
+// singular influence matrix), while a small disturbance is accepted; the moving grid stays stable
+// under a fast drift and a steady drift through calm water takes little resistance.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
-#include "bim/studies.hpp"
 #include "bim/forced.hpp"
+#include "bim/studies.hpp"
 #include "bim/weak_scatterer.hpp"
 #include "core/error.hpp"
 #include "geometry/hull.hpp"
@@ -58,15 +59,22 @@ TEST(WeakScatterer, BreakdownOfTheFreeSurfaceIsReported) {
 // second-order stencil inside, outside AB4's stability region together with the gravity-wave
 // modes (limit ~0.045 at omega_max dt = 0.25; the upwind-biased stencil's is ~0.10). The
 // disturbance must stay at the size of the incident wave (docs/physics.md "Moving-grid term").
-TEST(WeakScatterer, FastDriftKeepsTheInnermostNodesStable) {
+// The coarse grid of the drift tests: 8 x 4 panels on the 0.25 m hull, 10 nodes per wavelength
+// at 0.9 Hz, the default spacing next to the hull (a quarter of its radius).
+StudyConfig coarse_drift_grid() {
   StudyConfig c;
   c.radius = 0.25;
   c.radial = 8;
   c.vertical = 4;
   c.nodes_per_wavelength = 10;
-  c.near_spacing = 0.0625;  // the default next to the hull (a quarter of its radius)
+  c.near_spacing = 0.0625;
   c.inner_radius = 0.5;
   c.beach_width = 0.5;
+  return c;
+}
+
+TEST(WeakScatterer, FastDriftKeepsTheInnermostNodesStable) {
+  const StudyConfig c = coarse_drift_grid();
   const double omega = 2 * kPi * 0.9;
   BimOptions o = make_options(c, omega);
   WaveSpec ws;
@@ -112,14 +120,7 @@ TEST(WeakScatterer, FastDriftKeepsTheInnermostNodesStable) {
 // at eta1 = 0 while the bow ring rose by U . grad Phi / g: a resistance ~ U^2 (11.7 U^2 N on the
 // default Case III grid, docs/validation.md). Coarse grid of the test above, 0.2 m/s.
 double calm_resistance(bool lee_inflow) {
-  StudyConfig c;
-  c.radius = 0.25;
-  c.radial = 8;
-  c.vertical = 4;
-  c.nodes_per_wavelength = 10;
-  c.near_spacing = 0.0625;
-  c.inner_radius = 0.5;
-  c.beach_width = 0.5;
+  const StudyConfig c = coarse_drift_grid();
   const double omega = 2 * kPi * 0.9;
   BimOptions o = make_options(c, omega);
   o.lee_inflow = lee_inflow;
