@@ -25,6 +25,7 @@ import html
 import json
 import os
 import subprocess
+import re
 import sys
 import time
 
@@ -71,6 +72,17 @@ STATED = {
     "power_r2": dict(value=0.54, unit="-", ref="Fig. 5.19",
                      text="the experiment's power against the pitch/roll response: a linear "
                           "regression with R^2 = 0.54"),
+    "capture_width": dict(value=0.30, unit="-", ref="Ch. 6",
+                          text="the power conversion reaches about 30 % of the power of the waves "
+                               "passing through a width equal to the buoy diameter, at the higher "
+                               "frequencies only"),
+    "one_way_090": dict(value=0.5, unit="-", ref="Sec. 5.9, Figs. 5.15-5.18",
+                        text="of four 1.0 kg runs at 0.9 Hz two ultimately rotate in a single "
+                             "direction (opposite for the two) and two revolve and then reverse "
+                             "direction several times"),
+    "case2_parallel": dict(value=1.0, unit="-", ref="Sec. 5.9, App. C (Table B.2)",
+                           text="the hull motions with the 0.25 kg pendulum closely parallel "
+                                "those without a pendulum (Case III)"),
     "pitch_exp": dict(value=0.79, unit="Hz", ref="Sec. 5.4 (0.79 +- 0.01 Hz)",
                       text="measured pitch/roll natural frequency, Case III"),
     "heave_exp": dict(value=0.99, unit="Hz", ref="Sec. 5.4 (0.99 +- 0.02 Hz)",
@@ -102,7 +114,7 @@ TIERS = {
                   s3_heave_ka=[1.0], s3_surge_ka=[], s3_grid="tiny", s3_periods=4,
                   s3_convergence_modes=[], s3_hump=True, s3_beach=False,
                   s6_freqs=[0.8], s6_duration=12.0, decay_duration=8.0,
-                  s7_freqs=[0.9], s7_angles=[1.5], s7_duration=12.0),
+                  s7_freqs=[0.9], s7_angles=[1.5, 1.0], s7_duration=12.0),
     "quick": dict(model="froude-krylov", s4_freqs=list(np.linspace(0.65, 1.0, 8)),
                   s1_lags="0:180:30", s1_freqs="0.5:1.5:0.1", s1_bif_freqs="0.5:1.5:0.05",
                   s1_bif_angles="0.5,2.5", s1_bif_periods=60, s1_bif_transient=30,
@@ -139,9 +151,10 @@ def toml_value(v):
 
 
 class Report:
-    def __init__(self, out, tier, jobs):
-        self.out, self.tier, self.jobs = out, tier, jobs
+    def __init__(self, out, tier, jobs, part=None):
+        self.out, self.tier, self.jobs, self.part = out, tier, jobs, part
         self.cfg = TIERS[tier]
+        self.used = {}  # the sweeps of the section being built: name -> done and all cases
         self.exe = os.readlink("/proc/self/exe")
         for d in ("plots", "frames", "videos", "sweeps"):
             os.makedirs(os.path.join(out, d), exist_ok=True)
@@ -163,15 +176,30 @@ class Report:
                 f.write(text)
             os.replace(path + ".tmp", path)
         out = os.path.join(self.out, "sweeps", name)
-        r = subprocess.run([self.exe, "sweep", path, "--out", out, "-j", str(self.jobs),
-                            "--format", "csv"], stdout=subprocess.PIPE,
-                           stderr=subprocess.STDOUT, text=True)
-        if r.returncode != 0:
+        share = []
+        if self.part is not None:
+            # Share K of M: the cases with index % M == K (the sweep engine's --task, which
+            # needs at least M cases; a smaller sweep's share is its case K, or none).
+            k, m = self.part
+            tab = bs.Sweep(path, out=out).table()
+            ids = list(tab["case"])
+            share = (["--task", str(k), "--array-size", str(m)] if len(ids) >= m else
+                     ["--case", str(ids[k])] if k < len(ids) and tab["status"][k] != "done"
+                     else None)
+        r = None if share is None else subprocess.run(
+            [self.exe, "sweep", path, "--out", out, "-j", str(self.jobs), "--format", "csv"]
+            + share, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        if r is not None and r.returncode != 0:
             sys.exit(f"report_dissertation: sweep {path} failed (exit {r.returncode}):\n"
                      + r.stdout[-3000:])
         sw = bs.Sweep(path, out=out)
         table = sw.table()
-        return sw, table[table["status"] == "done"]
+        done = table[table["status"] == "done"]
+        self.used[name] = dict(done=int(len(done)), cases=int(len(table)))
+        if len(done) == 0:
+            sys.exit(f"report_dissertation: sweep {path}: no case done yet (--part "
+                     f"{self.part[0]}/{self.part[1]} ran none of its cases); run another part")
+        return sw, done
 
     def frame(self, sw, case, name, column="pitch"):
         """Renders case's state at the peak of |column| in its analysis window (the buoy, the
@@ -1259,6 +1287,121 @@ def section6(rep):
                              "waves.")])
 
 
+S7_REVOLUTION = 0.5  # revolutions in one wave period that count as rotating (not swinging)
+
+
+def s7_behaviour(ts, period):
+    """What the pendulum does in a run (Figs. 5.15-5.18): the net revolutions of eta7 in each
+    whole wave period; a period with at least S7_REVOLUTION of them rotates (sign = direction).
+    Returns (label, reversals, settled direction or 0, rotating fraction)."""
+    t, eta = ts["t"], ts["eta7"]
+    edges = np.arange(t[0], t[-1] + 1e-9, period)
+    turns = np.diff(np.interp(edges, t, eta)) / (2 * np.pi)
+    signs = [int(np.sign(n)) for n in turns if abs(n) >= S7_REVOLUTION]
+    reversals = int(sum(a != b for a, b in zip(signs, signs[1:])))
+    last = turns[len(turns) * 2 // 3:]
+    settled = 0
+    if len(last) and all(abs(n) >= S7_REVOLUTION for n in last) and \
+            len(set(np.sign(last))) == 1:
+        settled = int(np.sign(last[0]))
+    way = {1: "+", -1: "-"}.get(settled, "")
+    if not signs:
+        label = "swings, no full rotation"
+    elif settled and reversals == 0:
+        label = f"rotates one way ({way})"
+    elif settled:
+        label = f"reverses {reversals} times, then rotates one way ({way})"
+    else:
+        label = f"reverses {reversals} times" if reversals else "rotates at times, one way"
+    return label, reversals, settled, len(signs) / max(len(turns), 1)
+
+
+def s7_timeseries(rep, sw, t, freq):
+    """Figs. 5.15-5.18: pendulum rate and clutch torque of up to four runs at freq (one of each
+    behaviour first), every run at freq classified; returns (figure, rows, one-way fraction)."""
+    at = [i for i in np.argsort(t["pendulum.initial_angle"])
+          if abs(t["waves.frequency_hz"][i] - freq) < 1e-6]
+    runs, rows = [], []
+    for i in at:
+        case = str(t["case"][i])
+        ts = np.genfromtxt(os.path.join(sw.case_dir(case), "timeseries.csv"), delimiter=",",
+                           names=True)
+        label, rev, settled, frac = s7_behaviour(ts, 1.0 / freq)
+        runs.append((i, case, ts, label, settled))
+        rows.append(dict(case=case, initial_angle_rad=float(t["pendulum.initial_angle"][i]),
+                         behaviour=label, reversals=rev, settled_direction=settled,
+                         rotating_fraction=frac, mean_power_w=float(t["mean_power_w"][i])))
+    shown, kinds = [], set()
+    for r in runs:  # one of each behaviour (and direction) first, then by angle
+        kind = (r[3].split(" ")[0], r[4])
+        if kind not in kinds:
+            kinds.add(kind)
+            shown.append(r)
+    shown += [r for r in runs if r not in shown]
+    shown = sorted(shown[:4], key=lambda r: float(t["pendulum.initial_angle"][r[0]]))
+    fig, ax = plt.subplots(2, len(shown), figsize=(max(3.6 * len(shown) + 1, 7), 5.4),
+                           sharex=True, squeeze=False)
+    for k, (i, case, ts, label, _) in enumerate(shown):
+        ax[0, k].plot(ts["t"], ts["eta7_dot"], lw=0.7, label="pendulum rate")
+        ax[0, k].set_title(f"initial angle {float(t['pendulum.initial_angle'][i]):.1f} rad\n"
+                           f"{label}", fontsize=9)
+        ax[1, k].plot(ts["t"], ts["pto_torque"], lw=0.7, color="tab:red", label="clutch torque")
+        ax[1, k].set_xlabel("time (s)")
+        for a in ax[:, k]:
+            a.grid(alpha=0.3)
+            a.legend(fontsize=7, loc="upper right")
+    ax[0, 0].set_ylabel("relative rate d(eta7)/dt (rad/s)")
+    ax[1, 0].set_ylabel("clutch torque (N m)")
+    fig.suptitle(f"Figs. 5.15-5.18: Case I at {freq:.3g} Hz\n(dissertation: of four runs two "
+                 "settle to rotation, opposite ways; two reverse repeatedly)", fontsize=10)
+    one_way = sum(1 for r in rows if r["settled_direction"] != 0) / len(rows) if rows else None
+    return rep.savefig(fig, "s7_timeseries"), rows, one_way
+
+
+def s7_case2(rep, case3):
+    """Case II (0.25 kg, 0.06 N m) in the waves of the Case III sweep (its frequencies in its
+    order, so that a --part share holds the same frequencies of both) beside Case III (that
+    sweep's table case3): pitch, heave and drift of both; returns (figure, rows, the mean
+    pitch amplitude ratio)."""
+    c = rep.cfg
+    sw, t = rep.sweep("s7-case2-frequency", "case2-pendulum-0.25kg.toml",
+                      dict({"waves.amplitude": 0.032, "solver.duration": c["s6_duration"],
+                            "hydro.model": c["model"], "pendulum.initial_rate": 0.0},
+                           **c.get("s6_set", {})),
+                      [("waves.frequency_hz", c["s6_freqs"])],
+                      "Case II beside Case III (Sec. 5.9, App. C)")
+    rows = []
+    for i in np.argsort(t["waves.frequency_hz"]):
+        fr = float(t["waves.frequency_hz"][i])
+        j = np.nonzero(np.abs(case3["waves.frequency_hz"] - fr) < 1e-6)[0]
+        if not len(j):
+            continue
+        j = j[0]
+        rows.append(dict(wave_frequency_hz=fr,
+                         pitch_case2_rad=float(t["pitch_amplitude_rad"][i]),
+                         pitch_case3_rad=float(case3["pitch_amplitude_rad"][j]),
+                         heave_case2_m=float(t["heave_amplitude_m"][i]),
+                         heave_case3_m=float(case3["heave_amplitude_m"][j]),
+                         drift_case2_m_s=float(t["drift_speed_m_s"][i]),
+                         drift_case3_m_s=float(case3["drift_speed_m_s"][j]),
+                         power_case2_w=float(t["mean_power_w"][i])))
+    fig, ax = plt.subplots(1, 3, figsize=(13, 3.6))
+    f = [r["wave_frequency_hz"] for r in rows]
+    for a, key, lab in ((ax[0], "pitch", "pitch amplitude (rad)"),
+                        (ax[1], "heave", "heave amplitude (m)"),
+                        (ax[2], "drift", "drift speed (m/s)")):
+        unit = {"pitch": "rad", "heave": "m", "drift": "m_s"}[key]
+        a.plot(f, [r[f"{key}_case3_{unit}"] for r in rows], "s-", label="Case III, no pendulum")
+        a.plot(f, [r[f"{key}_case2_{unit}"] for r in rows], "o--", label="Case II, 0.25 kg")
+        a.set_xlabel("wave frequency (Hz)")
+        a.set_ylabel(lab)
+        a.grid(alpha=0.3)
+        a.legend(fontsize=7)
+    ax[0].set_title("Sec. 5.9: Case II parallels Case III")
+    ratio = [r["pitch_case2_rad"] / r["pitch_case3_rad"] for r in rows if r["pitch_case3_rad"]]
+    return rep.savefig(fig, "s7_case2"), rows, float(np.mean(ratio)) if ratio else None
+
+
 def section7(rep):
     c = rep.cfg
     sw, t = rep.sweep("s7-case1-power", "case1-pendulum-1kg.toml",
@@ -1300,13 +1443,24 @@ def section7(rep):
         a.grid(alpha=0.3)
         a.legend(fontsize=7)
     plot = rep.savefig(fig, "s7_power")
+    fs = sorted(set(float(x) for x in f))
+    f09 = min(fs, key=lambda x: abs(x - 0.9))
+    ts_plot, behaviour, one_way = s7_timeseries(rep, sw, t, f09)
+    case2_plot, case2_rows, pitch_ratio = s7_case2(rep, case3_sweep(rep)[1])
     k = int(np.argmax(power))
     case = str(t["case"][k])
     frame, tf = rep.frame(sw, case, "s7_peak_power")
     video = rep.video(sw, case, "s7_peak_power", column="pto_power")
     return dict(model=c["model"],
                 compare=[row("R^2 of mean power on the pitch amplitude", "power_r2", r2,
-                             "-")],
+                             "-"),
+                         row("highest capture-width ratio (mean power / wave power through "
+                             "the hull diameter)", "capture_width",
+                             float(np.max(t["capture_width_ratio"])), "-"),
+                         row(f"fraction of the {f09:.3g} Hz runs that settle to rotation in "
+                             "one direction", "one_way_090", one_way, "-"),
+                         row("Case II / Case III pitch amplitude, mean over the frequencies",
+                             "case2_parallel", pitch_ratio, "-")],
                 columns=[("wave_frequency_hz", "wave frequency", "Hz"), ("runs", "runs", ""),
                          ("min_power_w", "lowest mean power", "W"),
                          ("mean_power_w", "mean over the angles", "W"),
@@ -1316,7 +1470,34 @@ def section7(rep):
                               "finds power consistently low at low frequency and extremely "
                               "variable with the initial angle at the same frequency elsewhere "
                               "(Sec. 5.9). Right: power against the pitch amplitude with "
-                              "its least-squares line.")],
+                              "its least-squares line."),
+                         dict(src=ts_plot, caption=f"Pendulum rate and clutch torque of up to "
+                              f"four {f09:.3g} Hz runs (one of each behaviour first; every "
+                              f"{f09:.3g} Hz run is classified in the table below): a run "
+                              "rotates in a wave period when eta7 turns at least half a "
+                              "revolution in it, settles when every period of its last third "
+                              "rotates the same way. The clutch torque is +-0.17 N m while it "
+                              "slips and smaller while it sticks."),
+                         dict(src=case2_plot, caption="Case II (0.25 kg pendulum, 0.06 N m "
+                              "clutch) and Case III (no pendulum) in the same waves: the "
+                              "dissertation finds the Case II hull motions close to Case III's "
+                              "(App. C).")],
+                tables=[dict(title=f"Case I runs at {f09:.3g} Hz: what the pendulum does",
+                             rows=behaviour,
+                             columns=[("initial_angle_rad", "initial angle", "rad"),
+                                      ("behaviour", "behaviour", ""),
+                                      ("reversals", "direction reversals", ""),
+                                      ("rotating_fraction", "wave periods rotating", "-"),
+                                      ("mean_power_w", "mean power", "W"), ("case", "case", "")]),
+                        dict(title="Case II beside Case III", rows=case2_rows,
+                             columns=[("wave_frequency_hz", "wave frequency", "Hz"),
+                                      ("pitch_case2_rad", "pitch, Case II", "rad"),
+                                      ("pitch_case3_rad", "pitch, Case III", "rad"),
+                                      ("heave_case2_m", "heave, Case II", "m"),
+                                      ("heave_case3_m", "heave, Case III", "m"),
+                                      ("drift_case2_m_s", "drift, Case II", "m/s"),
+                                      ("drift_case3_m_s", "drift, Case III", "m/s"),
+                                      ("power_case2_w", "mean power, Case II", "W")])],
                 frames=[dict(src=frame, t=tf, caption=f"The run with the most power "
                              f"({float(f[k]):.3g} Hz, initial angle {float(ang[k]):.3g} rad, "
                              f"{case}) at its peak pitch, t = {tf:.2f} s.")],
@@ -1401,7 +1582,14 @@ def section_html(report, sid, title, ref):
     p = f"sections.{sid}"
     out = [f'<h2 id="{sid}">{html.escape(title)} ({html.escape(ref)})</h2>',
            f"<p>Model: {html.escape(s['model'])}. Run time of this section: "
-           f'<span data-json="{p}.seconds">{fmt(s["seconds"])}</span> s.</p>',
+           f'<span data-json="{p}.seconds">{fmt(s["seconds"])}</span> s.</p>']
+    for name, u in s.get("sweeps", {}).items():
+        if u["done"] < u["cases"]:
+            out.append(f'<p class="notyet">Built from <span data-json="{p}.sweeps.{name}.done">'
+                       f'{u["done"]}</span> of <span data-json="{p}.sweeps.{name}.cases">'
+                       f'{u["cases"]}</span> cases of sweep {html.escape(name)} (a --part run: '
+                       "the other parts are not done yet).</p>")
+    out += [
            "<table><tr><th>quantity</th><th>the dissertation states</th><th>where</th>"
            "<th>buoyscope</th><th>difference</th><th>relative</th><th>unit</th></tr>"]
     for i, r in enumerate(s["compare"]):
@@ -1420,6 +1608,14 @@ def section_html(report, sid, title, ref):
                    f'height="{FRAME_SIZE[1]}" src="{html.escape(vid["src"])}" '
                    f'poster="{html.escape(vid["poster"])}"></video>'
                    f"<figcaption>{html.escape(vid['caption'])}</figcaption></figure>")
+    for n, tab in enumerate(s.get("tables", [])):
+        out.append(f"<h3>{html.escape(tab['title'])}</h3><table><tr>"
+                   + "".join(f"<th>{html.escape(lab)}{' (' + u + ')' if u else ''}</th>"
+                             for _, lab, u in tab["columns"]) + "</tr>")
+        for i in range(len(tab["rows"])):
+            out.append("<tr>" + "".join(cell(report, f"{p}.tables.{n}.rows.{i}.{k}")
+                                        for k, _, _ in tab["columns"]) + "</tr>")
+        out.append("</table>")
     out.append("<details><summary>every run of this section</summary><table><tr>"
                + "".join(f"<th>{html.escape(lab)}{' (' + u + ')' if u else ''}</th>"
                          for _, lab, u in s["columns"]) + "</tr>")
@@ -1470,6 +1666,10 @@ def main():
     ap.add_argument("--sections", default="all",
                     help="comma-separated section ids to build (s1 ... s8; default all); the "
                          "others are listed as not in this run")
+    ap.add_argument("--part", default=None, metavar="K/M",
+                    help="run share K of M (0 <= K < M) of every sweep's cases, those with index "
+                         "%% M == K, and build the sections from every case done so far (this "
+                         "part's and earlier parts'): a long tier over several sittings")
     a = ap.parse_args(sys.argv[1:])
     if not bs.embedded:
         sys.exit("report_dissertation.py runs under `buoyscope script` (it starts `buoyscope "
@@ -1485,17 +1685,26 @@ def main():
     if not bs.can_render:
         raise bs.InputError("this buoyscope build does not render (no OSMesa): the report needs "
                             "its frames")
-    rep = Report(os.path.abspath(a.out), a.tier, a.jobs)
-    report = dict(tier=a.tier, version=bs.__version__, date=time.strftime("%Y-%m-%d %H:%M UTC",
-                  time.gmtime()), tier_settings=rep.cfg, stated=STATED, sections={},
+    part = None
+    if a.part is not None:
+        m = re.fullmatch(r"\s*(\d+)\s*/\s*(\d+)\s*", a.part)
+        if not m or int(m.group(2)) < 1 or int(m.group(1)) >= int(m.group(2)):
+            raise bs.InputError(f"--part {a.part}: allowed: K/M with whole numbers 0 <= K < M "
+                                "(e.g. 0/3, 1/3, 2/3)")
+        part = (int(m.group(1)), int(m.group(2)))
+    rep = Report(os.path.abspath(a.out), a.tier, a.jobs, part)
+    report = dict(tier=a.tier, part=a.part, version=bs.__version__,
+                  date=time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()), tier_settings=rep.cfg,
+                  stated=STATED, sections={},
                   not_yet=[sid for sid, _, _ in SECTIONS if sid not in BUILDERS],
                   left_out=[sid for sid in ids if sid in BUILDERS and sid not in chosen])
     for sid, title, ref in SECTIONS:
         if sid not in BUILDERS or sid not in chosen:
             continue
         t0 = time.time()
+        rep.used = {}
         s = BUILDERS[sid](rep)
-        s.update(title=title, ref=ref, seconds=round(time.time() - t0, 1))
+        s.update(title=title, ref=ref, seconds=round(time.time() - t0, 1), sweeps=rep.used)
         report["sections"][sid] = s
         print(f"report: {sid} {title}: {s['seconds']} s", flush=True)
     tmp = os.path.join(rep.out, "report.json.tmp")

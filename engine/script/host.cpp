@@ -21,7 +21,8 @@ namespace bs::script {
 
 namespace {
 
-// Prints the traceback of the active Python error; returns the exit code it stands for.
+// Prints the active Python error; returns the exit code it stands for. Bad input (an InputError)
+// is the message and where it was raised; any other error its whole traceback.
 int report(py::error_already_set& e) {
   if (e.matches(PyExc_SystemExit)) {
     py::object code = e.value().attr("code");
@@ -30,6 +31,21 @@ int report(py::error_already_set& e) {
     std::cerr << std::string(py::str(code)) << "\n";
     return 1;
   }
+  py::object mod = py::module_::import("buoyscope");
+  if (PyErr_GivenExceptionMatches(e.type().ptr(), mod.attr("InputError").ptr())) {
+    std::string where;
+    try {
+      py::list frames = py::module_::import("traceback").attr("extract_tb")(e.trace());
+      if (!frames.empty()) {
+        py::object last = frames[frames.size() - 1];
+        where = py::str(last.attr("filename")).cast<std::string>() + ":" +
+                py::str(last.attr("lineno")).cast<std::string>() + ": ";
+      }
+    } catch (...) {
+    }
+    std::cerr << where << "error: " << std::string(py::str(e.value())) << "\n";
+    return 2;
+  }
   try {
     py::object tb = py::module_::import("traceback");
     py::object lines = tb.attr("format_exception")(e.type(), e.value(), e.trace());
@@ -37,8 +53,7 @@ int report(py::error_already_set& e) {
   } catch (...) {
     std::cerr << e.what() << "\n";
   }
-  py::object mod = py::module_::import("buoyscope");
-  return PyErr_GivenExceptionMatches(e.type().ptr(), mod.attr("InputError").ptr()) ? 2 : 1;
+  return 1;
 }
 
 }  // namespace

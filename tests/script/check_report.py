@@ -146,6 +146,18 @@ hump = [r for q, r in s3.items() if q.startswith("Gaussian hump")]
 check(len(hump) == 1 and hump[0]["buoyscope"] < 0.05,
       f"s3: hump within 5 % of Cauchy-Poisson: {hump and hump[0]['buoyscope']}")
 
+# Section 7: the 0.9 Hz runs classified (Figs. 5.15-5.18) in a table, Case II beside Case III.
+s7 = report["sections"]["s7"]
+tabs = {t["title"].split(":")[0]: t for t in s7.get("tables", [])}
+beh = tabs.get("Case I runs at 0.9 Hz", {}).get("rows", [])
+check(len(beh) == 2 and all(r["behaviour"] and 0 <= r["rotating_fraction"] <= 1 for r in beh),
+      f"s7: both 0.9 Hz runs classified: {[r['behaviour'] for r in beh]}")
+c2 = tabs.get("Case II beside Case III", {}).get("rows", [])
+check(len(c2) == 1 and all(0 < r["pitch_case2_rad"] < 1 and 0 < r["pitch_case3_rad"] < 1
+                           for r in c2), f"s7: Case II beside Case III {c2}")
+check(len(s7["figures"]) == 3 and page.count("<h3>") >= 2,
+      "s7: power, time-series and Case II figures; two tables")
+
 # A rerun reuses the finished cases: their completion markers are not rewritten.
 markers = [os.path.join(d, "done.json") for d, _, files in os.walk(os.path.join(out, "sweeps"))
            if "done.json" in files]
@@ -175,6 +187,28 @@ r = subprocess.run([exe, "script", os.path.join(root, "assets/scripts/report_dis
 check(r.returncode != 0 and "s9 not a section" in r.stderr and "allowed" in r.stderr
       and not os.path.exists(os.path.join(work, "bad", "report.json")),
       f"--sections s9 refused (exit {r.returncode}): {r.stderr[-300:]}")
+
+# --part K/M runs share K of every sweep (cases with index % M == K) and builds from the done
+# ones, saying so; a wrong K/M is refused.
+part = os.path.join(work, "part2")
+r = subprocess.run([exe, "script", os.path.join(root, "assets/scripts/report_dissertation.py"),
+                    "--out", part, "--tier", "smoke", "--sections", "s7", "--part", "0/2"],
+                   capture_output=True, text=True)
+check(r.returncode == 0, f"--part 0/2 builds (exit {r.returncode}): {r.stderr[-1000:]}")
+if r.returncode == 0:
+    prep = json.load(open(os.path.join(part, "report.json")))
+    ppage = open(os.path.join(part, "index.html")).read()
+    used = prep["sections"]["s7"]["sweeps"]
+    check(used["s7-case1-power"] == dict(done=1, cases=2) and prep["part"] == "0/2"
+          and "Built from" in ppage and len(prep["sections"]["s7"]["tables"][0]["rows"]) == 1,
+          f"--part 0/2: one of the two s7 cases, said on the page: {used}")
+for bad_part in ("2/2", "1/0", "x"):
+    r = subprocess.run([exe, "script", os.path.join(root, "assets/scripts/report_dissertation.py"),
+                        "--out", os.path.join(work, "badpart"), "--part", bad_part],
+                       capture_output=True, text=True)
+    check(r.returncode != 0 and "--part" in r.stderr and "allowed" in r.stderr
+          and not os.path.exists(os.path.join(work, "badpart", "report.json")),
+          f"--part {bad_part} refused (exit {r.returncode}): {r.stderr[-200:]}")
 
 # Headless Chromium: a copy of the page with a probe that writes each image's natural size into
 # the DOM (the report itself has no script).
