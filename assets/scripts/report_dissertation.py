@@ -1288,31 +1288,35 @@ def section6(rep):
 
 
 S7_REVOLUTION = 0.5  # revolutions in one wave period that count as rotating (not swinging)
+S7_SETTLED = 0.75  # share of the last third's periods that rotate, all one way, for "settled"
 
 
 def s7_behaviour(ts, period):
     """What the pendulum does in a run (Figs. 5.15-5.18): the net revolutions of eta7 in each
-    whole wave period; a period with at least S7_REVOLUTION of them rotates (sign = direction).
-    Returns (label, reversals, settled direction or 0, rotating fraction)."""
+    whole wave period; a period with at least S7_REVOLUTION of them rotates (sign = direction);
+    the run settles when at least S7_SETTLED of its last third's periods rotate, all the same
+    way. Returns (label, reversals between rotating periods, settled direction or 0, the share
+    of periods that rotate)."""
     t, eta = ts["t"], ts["eta7"]
     edges = np.arange(t[0], t[-1] + 1e-9, period)
     turns = np.diff(np.interp(edges, t, eta)) / (2 * np.pi)
     signs = [int(np.sign(n)) for n in turns if abs(n) >= S7_REVOLUTION]
     reversals = int(sum(a != b for a, b in zip(signs, signs[1:])))
-    last = turns[len(turns) * 2 // 3:]
+    last = [int(np.sign(n)) for n in turns[len(turns) * 2 // 3:] if abs(n) >= S7_REVOLUTION]
+    n_last = len(turns) - len(turns) * 2 // 3
     settled = 0
-    if len(last) and all(abs(n) >= S7_REVOLUTION for n in last) and \
-            len(set(np.sign(last))) == 1:
-        settled = int(np.sign(last[0]))
+    if n_last and len(last) >= S7_SETTLED * n_last and len(set(last)) == 1:
+        settled = last[0]
     way = {1: "+", -1: "-"}.get(settled, "")
+    times = "once" if reversals == 1 else f"{reversals} times"
     if not signs:
         label = "swings, no full rotation"
     elif settled and reversals == 0:
         label = f"rotates one way ({way})"
     elif settled:
-        label = f"reverses {reversals} times, then rotates one way ({way})"
+        label = f"reverses {times}, then rotates one way ({way})"
     else:
-        label = f"reverses {reversals} times" if reversals else "rotates at times, one way"
+        label = f"reverses {times}" if reversals else "rotates at times, one way"
     return label, reversals, settled, len(signs) / max(len(turns), 1)
 
 
@@ -1475,9 +1479,9 @@ def section7(rep):
                               f"four {f09:.3g} Hz runs (one of each behaviour first; every "
                               f"{f09:.3g} Hz run is classified in the table below): a run "
                               "rotates in a wave period when eta7 turns at least half a "
-                              "revolution in it, settles when every period of its last third "
-                              "rotates the same way. The clutch torque is +-0.17 N m while it "
-                              "slips and smaller while it sticks."),
+                              "revolution in it, settles when three quarters of the periods of "
+                              "its last third rotate, all the same way. The clutch torque is "
+                              "+-0.17 N m while it slips and smaller while it sticks."),
                          dict(src=case2_plot, caption="Case II (0.25 kg pendulum, 0.06 N m "
                               "clutch) and Case III (no pendulum) in the same waves: the "
                               "dissertation finds the Case II hull motions close to Case III's "
