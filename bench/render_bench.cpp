@@ -2,7 +2,8 @@
 // (render + readback), PNG write time, and video export throughput of `render` (render + encode,
 // streamed) versus the plain ffmpeg program encoding the same raw frames with the same x264
 // preset and CRF, measured in one run. The scene is the default scenario (simulated snapshots).
-// usage: bench_render [frames (default 40)] [preset (default veryfast)] [msaa (default 4)]
+// usage: bench_render [frames (default 40)] [preset (default veryfast)] [msaa (default: the
+// scenario's render.msaa, 1 with the post-process filter)]
 #include <sys/resource.h>
 
 #include <algorithm>
