@@ -1,6 +1,7 @@
 """`buoyscope script` error handling: a Python exception prints the traceback with the file
-and line and exits 1, files written before it are kept; an out-of-range parameter exits 2 with
-the parameter's message; sys.exit(N) exits N; arguments reach sys.argv."""
+and line and exits 1, files written before it are kept; an out-of-range parameter (bad input,
+an InputError) exits 2 with the parameter's message after the script's file and line
+(FILE:LINE: error: ...) and no traceback; sys.exit(N) exits N; arguments reach sys.argv."""
 import os
 import subprocess
 import sys
@@ -31,8 +32,8 @@ with tempfile.TemporaryDirectory() as tmp:
     with open(p, "w") as f:
         f.write("sim = bs.Simulation()\n\nsim.set('pto.torque', -2.0)\n")
     r = run(p)
-    check(r.returncode == 2 and "range.py\", line 3" in r.stderr and "[0, 1000000]" in r.stderr,
-          "InputError exit 2", r)
+    check(r.returncode == 2 and "range.py:3: error: " in r.stderr and "[0, 1000000]" in r.stderr
+          and "Traceback" not in r.stderr, "InputError exit 2", r)
 
     p = os.path.join(tmp, "exit.py")
     with open(p, "w") as f:
