@@ -1335,14 +1335,14 @@ def s7_timeseries(rep, sw, t, freq):
         rows.append(dict(case=case, initial_angle_rad=float(t["pendulum.initial_angle"][i]),
                          behaviour=label, reversals=rev, settled_direction=settled,
                          rotating_fraction=frac, mean_power_w=float(t["mean_power_w"][i])))
-    shown, kinds = [], set()
-    for r in runs:  # one of each behaviour (and direction) first, then by angle
+    first, kinds = [], set()
+    for n, r in enumerate(runs):  # one of each behaviour (and direction) first, then by angle
         kind = (r[3].split(" ")[0], r[4])
         if kind not in kinds:
             kinds.add(kind)
-            shown.append(r)
-    shown += [r for r in runs if r not in shown]
-    shown = sorted(shown[:4], key=lambda r: float(t["pendulum.initial_angle"][r[0]]))
+            first.append(n)
+    order = first + [n for n in range(len(runs)) if n not in first]
+    shown = [runs[n] for n in sorted(order[:4])]  # runs are in angle order
     fig, ax = plt.subplots(2, len(shown), figsize=(max(3.6 * len(shown) + 1, 7), 5.4),
                            sharex=True, squeeze=False)
     for k, (i, case, ts, label, _) in enumerate(shown):
