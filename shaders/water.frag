@@ -1,10 +1,11 @@
 // Water shading: colour by elevation (near field), Fresnel reflection of the sky, sun glint,
 // partial transparency so the submerged hull and pendulum show through.
-// Variants (defines): FAR_FIELD - the far field, which never meets the hull (no clipping, so the
-// depth test can run before shading); FLAT_SEA - the far field beyond the wave fade, where the
-// surface is flat and level (v_amp = 0: the same colour without evaluating any wave).
-uniform int u_analytic;
-uniform int u_color_by_elevation;
+// Variants (defines; llvmpipe runs both sides of a branch, so each pass compiles only its own
+// code): HULL_CLIP - near-field triangles that may meet the hull (fragments inside it are
+// discarded; the others skip the test and get the depth test before shading); ANALYTIC - the
+// far field (incident wave evaluated here, normal per fragment); FLAT_SEA - the far field beyond
+// the wave fade, where the surface is flat and level (v_amp = 0: the same colour without
+// evaluating any wave).
 uniform float u_elev_scale;  // elevation mapped to the ends of the colour ramp
 uniform float u_alpha;
 in vec3 v_world;
@@ -23,25 +24,23 @@ vec3 ramp(float s) {  // s in [-1, 1]: trough deep blue -> mid teal -> crest pal
 }
 
 void main() {
-#if !defined(FAR_FIELD)
+#if defined(HULL_CLIP)
   if (inside_hull_body(v_body)) discard;
 #endif
   vec3 n;
 #if defined(FLAT_SEA)
   n = vec3(0.0, 0.0, 1.0);
-#else
-  if (u_analytic == 1) {
-    // Per-fragment normal of the incident wave, faded where a pixel spans a large phase range.
-    float aa = clamp(1.0 - fwidth(v_phase) / 2.0, 0.0, 1.0);
-    vec3 nv = vec3(u_wave_amp * u_wave_k * sin(v_phase) * u_wave_dir * v_amp * aa, 1.0);
-    if (u_wave_n > 0) {
-      vec2 dx = dFdx(v_world.xy), dy = dFdy(v_world.xy);
-      nv.xy -= wave_grad_more(v_world.xy, dx, dy) * v_amp;
-    }
-    n = normalize(nv);
-  } else {
-    n = normalize(v_normal);
+#elif defined(ANALYTIC)
+  // Per-fragment normal of the incident wave, faded where a pixel spans a large phase range.
+  float aa = clamp(1.0 - fwidth(v_phase) / 2.0, 0.0, 1.0);
+  vec3 nv = vec3(u_wave_amp * u_wave_k * sin(v_phase) * u_wave_dir * v_amp * aa, 1.0);
+  if (u_wave_n > 0) {
+    vec2 dx = dFdx(v_world.xy), dy = dFdy(v_world.xy);
+    nv.xy -= wave_grad_more(v_world.xy, dx, dy) * v_amp;
   }
+  n = normalize(nv);
+#else
+  n = normalize(v_normal);
 #endif
   vec3 v = normalize(u_eye - v_world);
   if (dot(n, v) < 0.0) n = -n;
@@ -49,9 +48,12 @@ void main() {
   float m = 1.0 - cosv;
   float fres = 0.02 + 0.98 * (m * m) * (m * m) * m;
   // Far field: the colour ramp fades with the wave itself (v_amp) into the mid colour.
-  float e = u_analytic == 1 ? 0.5 * v_elev : v_elev;
-  vec3 base = u_color_by_elevation == 1 ? ramp(clamp(e / u_elev_scale, -1.0, 1.0))
-                                        : vec3(0.010, 0.090, 0.20);
+#if defined(ANALYTIC)
+  float e = 0.5 * v_elev;
+#else
+  float e = v_elev;
+#endif
+  vec3 base = ramp(clamp(e / u_elev_scale, -1.0, 1.0));
   float diff = max(dot(n, u_sun_dir), 0.0);
   vec3 body = base * (0.55 * ambient(n) + 0.45 * kSun * diff);
   vec3 refl = sky_color(reflect(-v, n));

@@ -1,11 +1,10 @@
 // Water surface. Near field: positions, normals and elevations from the snapshot (CPU).
-// Far field (u_analytic = 1): incident elevation evaluated here, faded out where the mesh can
-// no longer resolve the wavelength.
+// Far field (ANALYTIC, see water.frag for the variants): incident elevation evaluated here, faded
+// out where the mesh can no longer resolve the wavelength.
 layout(location = 0) in vec3 a_pos;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in float a_elev;
 uniform mat4 u_view_proj;
-uniform int u_analytic;
 uniform vec2 u_grid_center;
 uniform float u_fade_start;
 uniform float u_fade_end;
@@ -25,16 +24,14 @@ void main() {
   e = 0.0;
   p.z = 0.0;
   n = vec3(0.0, 0.0, 1.0);
-#else
-  if (u_analytic == 1) {
-    v_amp = 1.0 - smoothstep(u_fade_start, u_fade_end, length(p.xy - u_grid_center));
-    e = wave_eta(p.xy) * v_amp;
-    p.z = e;
-    n = vec3(0.0, 0.0, 1.0);
-  }
+#elif defined(ANALYTIC)
+  v_amp = 1.0 - smoothstep(u_fade_start, u_fade_end, length(p.xy - u_grid_center));
+  e = wave_eta(p.xy) * v_amp;
+  p.z = e;
+  n = vec3(0.0, 0.0, 1.0);
 #endif
   v_world = p;
-#if !defined(FAR_FIELD)
+#if defined(HULL_CLIP)
   v_body = hull_body(p);
 #endif
   v_phase = wave_phase(p.xy);

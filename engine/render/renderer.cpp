@@ -139,6 +139,7 @@ std::vector<float> hull_vertices(const SurfaceMesh& mesh) {
 // used by the shaders to keep water out of the hull.
 struct HullProfile {
   double zmin = 0, zmax = 0;
+  double bound = 0;  // largest distance of a hull vertex from the body origin
   std::array<float, kProfile> r{};
 };
 
@@ -149,6 +150,7 @@ HullProfile hull_profile(const SurfaceMesh& mesh) {
   for (const auto& v : mesh.vertices) {
     p.zmin = std::min(p.zmin, v.z());
     p.zmax = std::max(p.zmax, v.z());
+    p.bound = std::max(p.bound, v.norm());
   }
   if (!(p.zmax > p.zmin)) return p;
   for (int i = 0; i < kProfile; ++i) {
@@ -213,10 +215,16 @@ Mat4f translate_rotate(const Vec3& t, const Mat3& R) {
 struct Renderer::Impl {
   Program sky{"sky.vert", "sky.frag"};
   Program lit{"lit.vert", "lit.frag"};
-  Program water{"water.vert", "water.frag"};
-  Program water_far{"water.vert", "water.frag", "#define FAR_FIELD\n"};
-  Program water_flat{"water.vert", "water.frag", "#define FAR_FIELD\n#define FLAT_SEA\n"};
-  Program line{"line.vert", "line.frag"};
+  // Each variant compiles only its own code (see water.frag and line.frag): the near field's
+  // triangles and the wireframe's segments that may meet the hull are drawn with the clipping
+  // variant, the rest without it.
+  Program water{"water.vert", "water.frag", "#define HULL_CLIP\n"};
+  Program water_open{"water.vert", "water.frag"};
+  Program water_far{"water.vert", "water.frag", "#define ANALYTIC\n"};
+  Program water_flat{"water.vert", "water.frag", "#define ANALYTIC\n#define FLAT_SEA\n"};
+  Program line{"line.vert", "line.frag", "#define HULL_CLIP\n"};
+  Program line_open{"line.vert", "line.frag"};
+  Program points{"line.vert", "line.frag", "#define POINTS\n#define HULL_CLIP\n"};
   Program fxaa{"sky.vert", "fxaa.frag"};
   // The scene's own single-sample target for the post-process anti-aliasing.
   GLuint scene_fbo = 0, scene_color = 0, scene_depth = 0, scene_depth_attached = 0;
@@ -232,6 +240,8 @@ struct Renderer::Impl {
   // Far-field cache key; the far field's indices from far_flat_first on lie beyond the wave fade.
   std::vector<float> far_key;
   int far_flat_first = 0;
+  int near_clip = 0, wire_clip = 0;  // leading near-field indices / wire vertices to clip
+  double line_lift = 0;  // wireframe lifted toward the eye by this bound (NearField::line_lift)
   PassTimes* profile_times = nullptr;
 
   Impl() {
@@ -444,7 +454,50 @@ struct Renderer::Impl {
     std::vector<unsigned> idx;
     std::vector<Vec2> loop;
     Vec2 centre = Vec2::Zero();
+    int idx_clip = 0, line_clip = 0;  // leading indices / line vertices that may meet the hull
+    int loop_points = 0;  // points of the finest far-field ring (at most; the loop may be coarser)
+    double wavelength = 1;  // shortest wavelength the far field must resolve
+    double line_lift = 0;   // bound of the surface below the wireframe (a coarser surface), m
   };
+
+  // Puts the triangles and segments that may meet the hull (some vertex within the hull's
+  // bounding sphere, widened by the element's longest edge) first: only they need the
+  // per-fragment clipping. No hull: nothing is clipped.
+  static void split_at_hull(NearField& nf, const Vec3& centre, double bound, bool hull) {
+    if (!hull) return;
+    auto at = [](const std::vector<float>& v, size_t i, size_t stride) {
+      return Vec3(v[i * stride], v[i * stride + 1], v[i * stride + 2]);
+    };
+    auto meets = [&](const Vec3* p, int n) {
+      double edge = 0, d = 1e300;
+      for (int k = 0; k < n; ++k) {
+        edge = std::max(edge, (p[k] - p[(k + 1) % n]).norm());
+        d = std::min(d, (p[k] - centre).norm());
+      }
+      return d <= bound + edge;
+    };
+    std::vector<unsigned> clip, open;
+    for (size_t t = 0; t + 2 < nf.idx.size(); t += 3) {
+      const Vec3 p[3] = {at(nf.v, nf.idx[t], 7), at(nf.v, nf.idx[t + 1], 7),
+                         at(nf.v, nf.idx[t + 2], 7)};
+      auto& dst = meets(p, 3) ? clip : open;
+      dst.insert(dst.end(), nf.idx.begin() + static_cast<long>(t),
+                 nf.idx.begin() + static_cast<long>(t) + 3);
+    }
+    nf.idx_clip = static_cast<int>(clip.size());
+    clip.insert(clip.end(), open.begin(), open.end());
+    nf.idx = std::move(clip);
+    std::vector<float> lclip, lopen;
+    for (size_t i = 0; i + 1 < nf.lines.size() / 3; i += 2) {
+      const Vec3 p[2] = {at(nf.lines, i, 3), at(nf.lines, i + 1, 3)};
+      auto& dst = meets(p, 2) ? lclip : lopen;
+      dst.insert(dst.end(), nf.lines.begin() + static_cast<long>(3 * i),
+                 nf.lines.begin() + static_cast<long>(3 * i + 6));
+    }
+    nf.line_clip = static_cast<int>(lclip.size() / 3);
+    lclip.insert(lclip.end(), lopen.begin(), lopen.end());
+    nf.lines = std::move(lclip);
+  }
 
   // The snapshot's free surface (source mesh of a BIM run): nodes lifted by the disturbance.
   static void near_from_free_surface(const FrameSnapshot& s, double R, NearField& nf) {
@@ -501,7 +554,10 @@ struct Renderer::Impl {
   }
 
   // No free-surface solution: a fixed Eulerian grid of the incident wave, centre snapped to the
-  // cell size under the hull.
+  // cell size under the hull; the wireframe and nodes on it. The surface itself is drawn on
+  // every k-th node (k = 4 or 2 where the cells stay within a tenth of the shortest wavelength):
+  // llvmpipe shades whole 4x4 pixel blocks, so small triangles cost several times their pixels.
+  // Its chords lie within line_lift of the waves; the wireframe is lifted toward the eye by that.
   static void near_from_incident(const FrameSnapshot& s, const RenderOptions& o, double R,
                                  NearField& nf) {
     const double lambda = s.waves.k > 0 ? 2 * kPi / s.waves.k : 4 * R;
@@ -509,25 +565,36 @@ struct Renderer::Impl {
         o.surface_half_width > 0 ? o.surface_half_width : std::max(4 * R, 0.5 * lambda);
     const int nc = std::max(2, o.surface_cells);
     const double h = 2 * L / nc;
+    double kmax = s.waves.k > 0 ? s.waves.k : 0, lift = 0;
+    for (const auto& c : s.waves.components) kmax = std::max(kmax, c.k);
+    nf.wavelength = kmax > 0 ? 2 * kPi / kmax : lambda;
+    int k = 1;
+    for (int f : {4, 2})
+      if (k == 1 && nc % f == 0 && f * h <= 0.1 * nf.wavelength) k = f;
+    if (k > 1)  // chord of the cell diagonal: a (kappa d)^2 / 8 per component
+      for (const auto& c : s.waves.components)
+        lift += std::abs(c.amplitude) * std::pow(c.k * k * h * std::sqrt(2.0), 2) / 8;
+    nf.line_lift = lift;
     nf.centre = Vec2(std::round(s.position.x() / h) * h, std::round(s.position.y() / h) * h);
-    const int n = nc + 1;
+    const int n = nc + 1, nk = nc / k + 1;
     std::vector<Vec3> p(static_cast<size_t>(n) * n);
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i) {
         const double x = nf.centre.x() - L + i * h, y = nf.centre.y() - L + j * h;
         const double eta = s.waves.elevation(x, y);
-        const Vec2 g = s.waves.gradient(x, y);
         const Vec3 q(x, y, eta);
         p[static_cast<size_t>(j * n + i)] = q;
+        push(nf.pts, q + Vec3(0, 0, 1e-3 * R));
+        if (i % k != 0 || j % k != 0) continue;
+        const Vec2 g = s.waves.gradient(x, y);
         push(nf.v, q);
         push(nf.v, Vec3(-g.x(), -g.y(), 1).normalized());
         nf.v.push_back(static_cast<float>(eta));
-        push(nf.pts, q + Vec3(0, 0, 1e-3 * R));
       }
-    for (int j = 0; j < nc; ++j)
-      for (int i = 0; i < nc; ++i) {
-        const unsigned a = static_cast<unsigned>(j * n + i);
-        nf.idx.insert(nf.idx.end(), {a, a + 1, a + n + 1, a, a + n + 1, a + n});
+    for (int j = 0; j + 1 < nk; ++j)
+      for (int i = 0; i + 1 < nk; ++i) {
+        const unsigned a = static_cast<unsigned>(j * nk + i), m = static_cast<unsigned>(nk);
+        nf.idx.insert(nf.idx.end(), {a, a + 1, a + m + 1, a, a + m + 1, a + m});
       }
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i) {
@@ -542,36 +609,43 @@ struct Renderer::Impl {
         }
       }
     auto at = [&](int i, int j) { return p[static_cast<size_t>(j * n + i)].head<2>(); };
-    for (int i = 0; i < nc; ++i) nf.loop.push_back(at(i, 0));
-    for (int j = 0; j < nc; ++j) nf.loop.push_back(at(nc, j));
-    for (int i = nc; i > 0; --i) nf.loop.push_back(at(i, nc));
-    for (int j = nc; j > 0; --j) nf.loop.push_back(at(0, j));
+    for (int i = 0; i < nc; i += k) nf.loop.push_back(at(i, 0));
+    for (int j = 0; j < nc; j += k) nf.loop.push_back(at(nc, j));
+    for (int i = nc; i > 0; i -= k) nf.loop.push_back(at(i, nc));
+    for (int j = nc; j > 0; j -= k) nf.loop.push_back(at(0, j));
+    nf.loop_points = 4 * nc;
   }
 
   // Far field: rings scaled from the boundary loop out to ~3 km; fine rings while the waves still
   // displace the surface (spaced geometrically, cells about as long as wide, but never closer
-  // than a tenth of the wavelength: the rings near the loop need not be finer than the waves),
-  // then rings with a quarter of the points (the surface is flat there, so the T-junctions of the
-  // transition leave no gaps) growing fast: far fewer tiny triangles to rasterize. Everything
-  // from the transition on lies beyond the fade (far_flat_first). Rebuilt only when the loop
-  // moved.
-  void build_far_field(const std::vector<Vec2>& loop, const Vec2& centre, double fade_end) {
+  // than a tenth of the wavelength: the rings near the loop need not be finer than the waves;
+  // a loop coarser than max_points is refined, each ring's points doubled, once its points lie
+  // more than a tenth of the wavelength apart), then rings with a quarter of the points (beyond
+  // the fade) growing fast: far fewer tiny triangles to rasterize. Every transition is a fan
+  // (no T-junctions). Everything from the coarse transition on lies beyond the fade
+  // (far_flat_first). Rebuilt only when the loop moved.
+  void build_far_field(const std::vector<Vec2>& loop0, const Vec2& centre, double fade_end,
+                       size_t max_points, double wavelength) {
     std::vector<float> key;
-    for (const auto& q : loop) {
+    for (const auto& q : loop0) {
       key.push_back(static_cast<float>(q.x()));
       key.push_back(static_cast<float>(q.y()));
     }
-    key.push_back(static_cast<float>(fade_end));
+    key.insert(key.end(), {static_cast<float>(fade_end), static_cast<float>(max_points),
+                           static_cast<float>(wavelength)});
     if (key == far_key) return;
     far_key = key;
-    const size_t m = loop.size();
-    double r0 = 1e300;
-    for (const auto& q : loop) r0 = std::min(r0, (q - centre).norm());
+    std::vector<Vec2> loop = loop0;
+    double r0 = 1e300, perimeter = 0;
+    for (size_t j = 0; j < loop.size(); ++j) {
+      r0 = std::min(r0, (loop[j] - centre).norm());
+      perimeter += (loop[(j + 1) % loop.size()] - loop[j]).norm();
+    }
     r0 = std::max(r0, 1e-3);
     std::vector<float> fv;
     std::vector<unsigned> fi;
     auto ring = [&](double scale, size_t step) {
-      for (size_t j = 0; j < m; j += step) {
+      for (size_t j = 0; j < loop.size(); j += step) {
         const Vec2 q = centre + (loop[j] - centre) * scale;
         push(fv, Vec3(q.x(), q.y(), 0));
         push(fv, Vec3::UnitZ());
@@ -584,33 +658,54 @@ struct Renderer::Impl {
         fi.insert(fi.end(), {a, b, d, a, d, c});
       }
     };
-    const double g_fine = 1.0 + 2 * kPi / static_cast<double>(m);
+    // Ring a (n points) to ring b (n / step points): each outer edge fans over step inner ones;
+    // step = -2: ring b has twice the points of ring a.
+    auto fan = [&](unsigned a0, unsigned b0, unsigned n, int step) {
+      if (step == -2) {
+        for (unsigned j = 0; j < n; ++j) {
+          const unsigned a = a0 + j, an = a0 + (j + 1) % n, b = b0 + 2 * j;
+          const unsigned b1 = b0 + 2 * j + 1, b2 = b0 + (2 * j + 2) % (2 * n);
+          fi.insert(fi.end(), {a, b, b1, a, b1, an, an, b1, b2});
+        }
+        return;
+      }
+      const unsigned st = static_cast<unsigned>(step), nc = n / st;
+      for (unsigned j = 0; j < nc; ++j) {
+        const unsigned c = b0 + j, cn = b0 + (j + 1) % nc;
+        for (unsigned i = 0; i < st; ++i)
+          fi.insert(fi.end(), {a0 + (j * st + i) % n, a0 + (j * st + i + 1) % n, c});
+        fi.insert(fi.end(), {a0 + ((j + 1) * st) % n, cn, c});
+      }
+    };
     double scale = 1;
     unsigned prev = 0;
     ring(scale, 1);
-    const double min_step = 0.1 * fade_end / 4;  // a tenth of the wavelength (fade_end = 4 lambda)
+    const double min_step = 0.1 * wavelength;
     while (r0 * scale < 1.05 * fade_end) {
-      scale = std::max(scale * g_fine, scale + min_step / r0);
+      const size_t m = loop.size();
+      scale = std::max(scale * (1.0 + 2 * kPi / static_cast<double>(m)), scale + min_step / r0);
+      const bool refine = 2 * m <= max_points && perimeter * scale / m > min_step;
+      if (refine) {
+        std::vector<Vec2> fine;
+        for (size_t j = 0; j < m; ++j)
+          fine.insert(fine.end(), {loop[j], 0.5 * (loop[j] + loop[(j + 1) % m])});
+        loop = std::move(fine);
+      }
       ring(scale, 1);
-      strip(prev, prev + static_cast<unsigned>(m), static_cast<unsigned>(m));
-      prev += static_cast<unsigned>(m);
+      const unsigned next = prev + static_cast<unsigned>(m);
+      if (refine)
+        fan(prev, next, static_cast<unsigned>(m), -2);
+      else
+        strip(prev, next, static_cast<unsigned>(m));
+      prev = next;
     }
     far_flat_first = static_cast<int>(fi.size());
-    const size_t step = m % 4 == 0 ? 4 : 1;
+    const size_t m = loop.size(), step = m % 4 == 0 ? 4 : 1;
     const unsigned mc = static_cast<unsigned>(m / step);
     scale *= 1.25;
     ring(scale, step);
-    const unsigned coarse0 = prev + static_cast<unsigned>(m);
-    for (unsigned j = 0; j < mc; ++j) {  // fine ring -> coarse ring
-      const unsigned c = coarse0 + j, cn = coarse0 + (j + 1) % mc;
-      for (unsigned i = 0; i < step; ++i) {
-        const unsigned f = prev + static_cast<unsigned>((j * step + i) % m);
-        const unsigned fn = prev + static_cast<unsigned>((j * step + i + 1) % m);
-        fi.insert(fi.end(), {f, fn, c});
-      }
-      fi.insert(fi.end(), {prev + static_cast<unsigned>(((j + 1) * step) % m), cn, c});
-    }
-    unsigned cur = coarse0;
+    unsigned cur = prev + static_cast<unsigned>(m);
+    fan(prev, cur, static_cast<unsigned>(m), static_cast<int>(step));
     while (r0 * scale < 3000.0) {
       scale *= 1.25;
       ring(scale, step);
@@ -629,11 +724,16 @@ struct Renderer::Impl {
       near_from_free_surface(s, R, nf);
     else
       near_from_incident(s, o, R, nf);
+    split_at_hull(nf, s.position, profile.bound, s.hull != nullptr);
+    near_clip = nf.idx_clip;
+    wire_clip = nf.line_clip;
     near.upload(nf.v, nf.idx);
     wire.upload(nf.lines);
     nodes.upload(nf.pts);
     sources.upload(nf.src);
-    build_far_field(nf.loop, nf.centre, fade_end);
+    build_far_field(nf.loop, nf.centre, fade_end,
+                    std::max(nf.loop.size(), static_cast<size_t>(nf.loop_points)), fade_end / 4);
+    line_lift = nf.line_lift;
     return nf.centre;
   }
 
@@ -653,8 +753,7 @@ struct Renderer::Impl {
   }
 
   // Pendulum (shaft, hub, arm, bob) and tracer markers.
-  void draw_pendulum_and_markers(const FrameSnapshot& s, const View& view, const Mat4f& vp,
-                                 double R, const Vec3& bob_color = Vec3(0.80, 0.10, 0.06)) {
+  void begin_lit(const FrameSnapshot& s, const View& view, const Mat4f& vp) {
     set_common(lit, s, view, false);
     lit.set("u_view_proj", vp);
     lit.set("u_cut", 0);
@@ -662,6 +761,11 @@ struct Renderer::Impl {
     lit.set("u_wet_tint", 0);
     lit.set("u_wet_pass", 0);
     lit.set("u_color_inside", Vec3(0.3, 0.3, 0.3));
+  }
+
+  void draw_pendulum_and_markers(const FrameSnapshot& s, const View& view, const Mat4f& vp,
+                                 double R, const Vec3& bob_color = Vec3(0.80, 0.10, 0.06)) {
+    begin_lit(s, view, vp);
     if (s.pendulum) {
       const Vec3 ax = s.pendulum_axis.normalized();
       draw_cylinder(s.pendulum_pivot - 0.25 * R * ax, s.pendulum_pivot + 0.65 * R * ax, 0.035 * R,
@@ -731,22 +835,23 @@ struct Renderer::Impl {
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(1.0f, 1.0f);
-    set_common(water, s, view, true);
-    water.set("u_view_proj", vp);
-    water.set("u_analytic", 0);
-    water.set("u_color_by_elevation", 1);
-    water.set("u_elev_scale", scale);
-    water.set("u_alpha", 0.55f);
-    near.draw(GL_TRIANGLES);
+    for (Program* p : {&water, &water_open}) {
+      set_common(*p, s, view, p == &water);
+      p->set("u_view_proj", vp);
+      p->set("u_elev_scale", scale);
+      p->set("u_alpha", 0.55f);
+      if (p == &water)
+        near.draw(GL_TRIANGLES, 0, near_clip);
+      else
+        near.draw(GL_TRIANGLES, near_clip, near.index_count() - near_clip);
+    }
     lap(&PassTimes::water_near);
     // The far field never reaches the hull: no clipping (so no discard, and the depth test runs
     // before shading); beyond the fade the flat variant skips the waves.
     for (Program* p : {&water_far, &water_flat}) {
       set_common(*p, s, view, false);
       p->set("u_view_proj", vp);
-      p->set("u_color_by_elevation", 1);
       p->set("u_elev_scale", scale);
-      p->set("u_analytic", 1);
       p->set("u_grid_center", centre);
       p->set("u_fade_start", 2 * lambda);
       p->set("u_fade_end", 4 * lambda);
@@ -768,19 +873,26 @@ struct Renderer::Impl {
     glEnable(GL_BLEND);
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     glDepthMask(GL_FALSE);
-    set_common(line, s, view, true);
-    line.set("u_view_proj", vp);
-    line.set("u_round", 0);
-    line.set("u_smooth", smooth ? 1 : 0);
-    line.set("u_color", 0.85f, 0.93f, 1.0f, 0.20f);
-    wire.draw(GL_LINES);
+    for (Program* p : {&line, &line_open}) {
+      set_common(*p, s, view, p == &line);
+      p->set("u_view_proj", vp);
+      p->set("u_color", 0.85f, 0.93f, 1.0f, 0.20f);
+      p->set("u_lift", static_cast<float>(line_lift));
+      if (p == &line)
+        wire.draw(GL_LINES, 0, wire_clip);
+      else
+        wire.draw(GL_LINES, wire_clip, wire.vertex_count() - wire_clip);
+    }
     glEnable(GL_PROGRAM_POINT_SIZE);
-    line.set("u_round", 1);
-    line.set("u_point_size", static_cast<float>(std::max(2.0, h / 300.0)));
-    line.set("u_color", 0.95f, 0.98f, 1.0f, 0.55f);
+    set_common(points, s, view, true);
+    points.set("u_view_proj", vp);
+    points.set("u_smooth", smooth ? 1 : 0);
+    points.set("u_lift", static_cast<float>(line_lift));
+    points.set("u_point_size", static_cast<float>(std::max(2.0, h / 300.0)));
+    points.set("u_color", 0.95f, 0.98f, 1.0f, 0.55f);
     nodes.draw(GL_POINTS);
-    line.set("u_point_size", static_cast<float>(std::max(3.0, h / 200.0)));
-    line.set("u_color", 1.0f, 0.45f, 0.15f, 0.9f);
+    points.set("u_point_size", static_cast<float>(std::max(3.0, h / 200.0)));
+    points.set("u_color", 1.0f, 0.45f, 0.15f, 0.9f);
     sources.draw(GL_POINTS);
     glDisable(GL_PROGRAM_POINT_SIZE);
     glDepthMask(GL_TRUE);
@@ -808,9 +920,15 @@ struct Renderer::Impl {
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);
     topside = o.tint.value_or(kTopside);
-    draw_pendulum_and_markers(s, view, vp, R,
-                              o.tint ? Vec3(0.75 * *o.tint) : Vec3(0.80, 0.10, 0.06));
-    draw_hull(s, view, o);
+    const Vec3 bob = o.tint ? Vec3(0.75 * *o.tint) : Vec3(0.80, 0.10, 0.06);
+    if (o.hull_style == "transparent") {  // its wetted part is blended over the pendulum
+      draw_pendulum_and_markers(s, view, vp, R, bob);
+      draw_hull(s, view, o);
+    } else {  // opaque first: the pendulum's hidden pixels then fail the depth test unshaded
+      begin_lit(s, view, vp);
+      draw_hull(s, view, o);
+      draw_pendulum_and_markers(s, view, vp, R, bob);
+    }
     draw_bodies(view, o, vp, R, 0);
     update_hull(s);
     topside = o.tint.value_or(kTopside);

@@ -366,3 +366,59 @@ TEST(Render, OverlayDrawsEachBodyInItsTint) {
   EXPECT_GT(std::abs(pb[0] - pw[0]) + std::abs(pb[1] - pw[1]) + std::abs(pb[2] - pw[2]), 60)
       << "no second hull without the overlay";
 }
+
+// The near field's triangles that may meet the hull are drawn with the clipping shader, the
+// others without: seen from above through the cut-away, the bob under the waterline looks the
+// same in calm water and with a wave whose surface crosses the hull above it (water drawn inside
+// the hull would put 55 % of the water colour over it).
+TEST(Render, NoWaterInsideTheCutawayHull) {
+  FrameSnapshot s = empty_scene();
+  s.hull = std::make_shared<SurfaceMesh>(geom::make_hemisphere_hull(0.25, 0.1, 32, 12).triangles());
+  const Vec3 bob(0.2 * std::cos(0.7), 0.2 * std::sin(0.7), -0.12);
+  add_pendulum(s, Vec3(0, 0, -0.1), bob);
+  auto o = orbit(-90, 90, 2.0, Vec3::Zero());
+  o.hull_style = "cutaway";
+  const Image calm = renderer().render(s, o);
+  s.waves.amplitude = 0.04;
+  s.waves.k = 3.26;
+  s.waves.components = {{0.04, 3.26, 5.65, Vec2(1, 0), 0.0}};
+  s.waves.t = 0.0;
+  const Image wavy = renderer().render(s, o);
+  dump("cutaway-wavy", wavy);
+  const Vec2 c = project(o, bob);
+  const auto* a = at(calm, c);
+  const auto* b = at(wavy, c);
+  EXPECT_TRUE(reddish_near(wavy, c));
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(a[k], b[k], 12) << "channel " << k;
+}
+
+// The incident-wave near field is drawn on every 4th node where its cells stay within a tenth of
+// the wavelength, the wireframe on every node and lifted toward the eye by the chords' bound: the
+// lines stay visible in the troughs, where the coarser surface lies above them (seen from above,
+// where the water's polygon offset has no depth slope to work with; without the lift a tenth of
+// the lines' pixels go here, a quarter at 960x540). Against a grid
+// of 47 cells (no coarser surface: 47 has no factor 2 or 4) the wireframe lights about as many
+// pixels.
+TEST(Render, WireframeStaysVisibleOverACoarserSurface) {
+  FrameSnapshot s = empty_scene();
+  s.waves.amplitude = 0.03;
+  s.waves.k = 3.26;
+  s.waves.components = {{0.03, 3.26, 5.65, Vec2(1, 0), 0.0}};
+  s.waves.t = 0.4;
+  auto o = orbit(-110, 85, 2.2, Vec3::Zero(), 480, 270);  // near-vertical: no depth slope
+  auto lit_by_wire = [&](int cells) {
+    o.surface_cells = cells;
+    o.wireframe = false;
+    const Image off = renderer().render(s, o);
+    o.wireframe = true;
+    const Image on = renderer().render(s, o);
+    dump("wire-cells-" + std::to_string(cells), on);
+    long n = 0;
+    for (size_t i = 0; i < on.rgba.size(); i += 4) n += on.rgba[i] > off.rgba[i] + 6;
+    return n;
+  };
+  const long coarse = lit_by_wire(48), fine = lit_by_wire(47);
+  EXPECT_GT(fine, 2000);
+  EXPECT_GT(coarse, fine * 9 / 10);
+  EXPECT_LT(coarse, fine * 12 / 10);
+}
