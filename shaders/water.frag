@@ -5,9 +5,12 @@
 // discarded; the others skip the test and get the depth test before shading); ANALYTIC - the
 // far field (incident wave evaluated here, normal per fragment); FLAT_SEA - the far field beyond
 // the wave fade, where the surface is flat and level (v_amp = 0: the same colour without
-// evaluating any wave).
+// evaluating any wave); GRID - the near field's wireframe (a regular grid) drawn here, over the
+// water.
 uniform float u_elev_scale;  // elevation mapped to the ends of the colour ramp
 uniform float u_alpha;
+uniform vec3 u_grid;        // GRID: origin x, y and cell size of the wireframe grid
+uniform vec4 u_grid_color;  // GRID: its lines' colour (linear) and opacity
 in vec3 v_world;
 in vec3 v_normal;
 in float v_elev;
@@ -63,4 +66,14 @@ void main() {
   vec3 c = mix(body, refl, fres * 0.85) + glint;
   float alpha = mix(u_alpha, 1.0, fres);
   frag = finish(fog(c, v_world), alpha);
+#if defined(GRID)
+  // Lines one pixel wide along x, y = origin + i h, each pixel covered by the distance (in
+  // pixels) to the nearest one; laid over the water as if drawn after it.
+  vec2 g = (v_world.xy - u_grid.xy) / u_grid.z;
+  vec2 d = abs(fract(g + 0.5) - 0.5) / max(fwidth(g), vec2(1e-6));
+  float b = u_grid_color.a * clamp(1.0 - min(d.x, d.y), 0.0, 1.0);
+  vec4 line = finish(fog(u_grid_color.rgb, v_world), 1.0);
+  float a = b + frag.a * (1.0 - b);
+  frag = vec4((line.rgb * b + frag.rgb * frag.a * (1.0 - b)) / a, a);
+#endif
 }

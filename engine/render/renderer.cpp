@@ -36,6 +36,8 @@ namespace {
 constexpr int kProfile = 48;    // must match shaders/common.glsl
 constexpr int kWaveMore = 127;  // further wave components drawn; must match shaders/common.glsl
 const Vec3 kTopside(0.80, 0.80, 0.76);
+// Source-mesh wireframe lines: colour (linear) and opacity.
+const Eigen::Vector4f kWireColor(0.85f, 0.93f, 1.0f, 0.20f);
 const Vec3 kSunDir =
     Vec3(std::cos(45 * kDegToRad) * std::cos(-150 * kDegToRad),
          std::cos(45 * kDegToRad) * std::sin(-150 * kDegToRad), std::sin(45 * kDegToRad));
@@ -218,8 +220,11 @@ struct Renderer::Impl {
   // Each variant compiles only its own code (see water.frag and line.frag): the near field's
   // triangles and the wireframe's segments that may meet the hull are drawn with the clipping
   // variant, the rest without it.
-  Program water{"water.vert", "water.frag", "#define HULL_CLIP\n"};
-  Program water_open{"water.vert", "water.frag"};
+  // The near field: [hull clipping][wireframe grid drawn in the shader (incident near field)].
+  Program water_near[2][2] = {
+      {Program{"water.vert", "water.frag"}, Program{"water.vert", "water.frag", "#define GRID\n"}},
+      {Program{"water.vert", "water.frag", "#define HULL_CLIP\n"},
+       Program{"water.vert", "water.frag", "#define HULL_CLIP\n#define GRID\n"}}};
   Program water_far{"water.vert", "water.frag", "#define ANALYTIC\n"};
   Program water_flat{"water.vert", "water.frag", "#define ANALYTIC\n#define FLAT_SEA\n"};
   Program line{"line.vert", "line.frag", "#define HULL_CLIP\n"};
@@ -241,7 +246,8 @@ struct Renderer::Impl {
   std::vector<float> far_key;
   int far_flat_first = 0;
   int near_clip = 0, wire_clip = 0;  // leading near-field indices / wire vertices to clip
-  double line_lift = 0;  // wireframe lifted toward the eye by this bound (NearField::line_lift)
+  double line_lift = 0;      // wireframe lifted toward the eye by this bound (NearField::line_lift)
+  Vec3 grid = Vec3::Zero();  // NearField::grid of this frame
   PassTimes* profile_times = nullptr;
 
   Impl() {
@@ -456,8 +462,9 @@ struct Renderer::Impl {
     Vec2 centre = Vec2::Zero();
     int idx_clip = 0, line_clip = 0;  // leading indices / line vertices that may meet the hull
     int loop_points = 0;  // points of the finest far-field ring (at most; the loop may be coarser)
-    double wavelength = 1;  // shortest wavelength the far field must resolve
-    double line_lift = 0;   // bound of the surface below the wireframe (a coarser surface), m
+    double wavelength = 1;     // shortest wavelength the far field must resolve
+    double line_lift = 0;      // bound of the surface below the wireframe (a coarser surface), m
+    Vec3 grid = Vec3::Zero();  // a regular wireframe grid: origin x, y and cell size (0: none)
   };
 
   // Puts the triangles and segments that may meet the hull (some vertex within the hull's
@@ -576,6 +583,7 @@ struct Renderer::Impl {
         lift += std::abs(c.amplitude) * std::pow(c.k * k * h * std::sqrt(2.0), 2) / 8;
     nf.line_lift = lift;
     nf.centre = Vec2(std::round(s.position.x() / h) * h, std::round(s.position.y() / h) * h);
+    nf.grid = Vec3(nf.centre.x() - L, nf.centre.y() - L, h);  // its lines drawn by the shader
     const int n = nc + 1, nk = nc / k + 1;
     std::vector<Vec3> p(static_cast<size_t>(n) * n);
     for (int j = 0; j < n; ++j)
@@ -595,18 +603,6 @@ struct Renderer::Impl {
       for (int i = 0; i + 1 < nk; ++i) {
         const unsigned a = static_cast<unsigned>(j * nk + i), m = static_cast<unsigned>(nk);
         nf.idx.insert(nf.idx.end(), {a, a + 1, a + m + 1, a, a + m + 1, a + m});
-      }
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i) {
-        const auto& a = p[static_cast<size_t>(j * n + i)];
-        if (i + 1 < n) {
-          push(nf.lines, a);
-          push(nf.lines, p[static_cast<size_t>(j * n + i + 1)]);
-        }
-        if (j + 1 < n) {
-          push(nf.lines, a);
-          push(nf.lines, p[static_cast<size_t>((j + 1) * n + i)]);
-        }
       }
     auto at = [&](int i, int j) { return p[static_cast<size_t>(j * n + i)].head<2>(); };
     for (int i = 0; i < nc; i += k) nf.loop.push_back(at(i, 0));
@@ -727,6 +723,7 @@ struct Renderer::Impl {
     split_at_hull(nf, s.position, profile.bound, s.hull != nullptr);
     near_clip = nf.idx_clip;
     wire_clip = nf.line_clip;
+    grid = nf.grid;
     near.upload(nf.v, nf.idx);
     wire.upload(nf.lines);
     nodes.upload(nf.pts);
@@ -835,12 +832,16 @@ struct Renderer::Impl {
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(1.0f, 1.0f);
-    for (Program* p : {&water, &water_open}) {
-      set_common(*p, s, view, p == &water);
-      p->set("u_view_proj", vp);
-      p->set("u_elev_scale", scale);
-      p->set("u_alpha", 0.55f);
-      if (p == &water)
+    const int g = o.wireframe && grid.z() > 0 ? 1 : 0;
+    for (int clip : {1, 0}) {
+      Program& p = water_near[clip][g];
+      set_common(p, s, view, clip == 1);
+      p.set("u_view_proj", vp);
+      p.set("u_elev_scale", scale);
+      p.set("u_alpha", 0.55f);
+      p.set("u_grid", grid);
+      p.set("u_grid_color", kWireColor.x(), kWireColor.y(), kWireColor.z(), kWireColor.w());
+      if (clip == 1)
         near.draw(GL_TRIANGLES, 0, near_clip);
       else
         near.draw(GL_TRIANGLES, near_clip, near.index_count() - near_clip);
@@ -876,7 +877,7 @@ struct Renderer::Impl {
     for (Program* p : {&line, &line_open}) {
       set_common(*p, s, view, p == &line);
       p->set("u_view_proj", vp);
-      p->set("u_color", 0.85f, 0.93f, 1.0f, 0.20f);
+      p->set("u_color", kWireColor.x(), kWireColor.y(), kWireColor.z(), kWireColor.w());
       p->set("u_lift", static_cast<float>(line_lift));
       if (p == &line)
         wire.draw(GL_LINES, 0, wire_clip);

@@ -393,12 +393,13 @@ TEST(Render, NoWaterInsideTheCutawayHull) {
 }
 
 // The incident-wave near field is drawn on every 4th node where its cells stay within a tenth of
-// the wavelength, the wireframe on every node and lifted toward the eye by the chords' bound: the
-// lines stay visible in the troughs, where the coarser surface lies above them (seen from above,
-// where the water's polygon offset has no depth slope to work with; without the lift a tenth of
-// the lines' pixels go here, a quarter at 960x540). Against a grid
-// of 47 cells (no coarser surface: 47 has no factor 2 or 4) the wireframe lights about as many
-// pixels.
+// the wavelength; the wireframe's lines are drawn by the water shader on that surface, its nodes
+// as points lifted toward the eye by the chords' bound, so that they stay visible in the
+// troughs, where the coarser surface lies above them (seen from above, where the water's polygon
+// offset has no depth slope to work with: all 1917 nodes in the picture show; without the lift
+// 49 are hidden). Against a
+// grid of 47 cells (no coarser surface: 47 has no factor 2 or 4) the wireframe lights about as
+// many pixels.
 TEST(Render, WireframeStaysVisibleOverACoarserSurface) {
   FrameSnapshot s = empty_scene();
   s.waves.amplitude = 0.03;
@@ -406,19 +407,39 @@ TEST(Render, WireframeStaysVisibleOverACoarserSurface) {
   s.waves.components = {{0.03, 3.26, 5.65, Vec2(1, 0), 0.0}};
   s.waves.t = 0.4;
   auto o = orbit(-110, 85, 2.2, Vec3::Zero(), 480, 270);  // near-vertical: no depth slope
+  Image off, on;
   auto lit_by_wire = [&](int cells) {
     o.surface_cells = cells;
     o.wireframe = false;
-    const Image off = renderer().render(s, o);
+    off = renderer().render(s, o);
     o.wireframe = true;
-    const Image on = renderer().render(s, o);
+    on = renderer().render(s, o);
     dump("wire-cells-" + std::to_string(cells), on);
     long n = 0;
     for (size_t i = 0; i < on.rgba.size(); i += 4) n += on.rgba[i] > off.rgba[i] + 6;
     return n;
   };
-  const long coarse = lit_by_wire(48), fine = lit_by_wire(47);
+  const long fine = lit_by_wire(47), coarse = lit_by_wire(48);
   EXPECT_GT(fine, 2000);
   EXPECT_GT(coarse, fine * 9 / 10);
   EXPECT_LT(coarse, fine * 12 / 10);
+  // Every node of the 48-cell grid (half width 1 m = 4 R, cell 1/24 m, centred at the origin)
+  // inside the picture shows as a point brighter than the water without the wireframe.
+  int nodes = 0, shown = 0;
+  for (int j = 0; j <= 48; ++j)
+    for (int i = 0; i <= 48; ++i) {
+      const double x = -1 + i / 24.0, y = -1 + j / 24.0;
+      const Vec2 px = project(o, Vec3(x, y, s.waves.elevation(x, y)));
+      if (px.x() < 2 || px.y() < 2 || px.x() > o.width - 3 || px.y() > o.height - 3) continue;
+      ++nodes;
+      bool lit = false;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int xx = static_cast<int>(px.x()) + dx, yy = static_cast<int>(px.y()) + dy;
+          lit = lit || on.pixel(xx, yy)[0] > off.pixel(xx, yy)[0] + 70;
+        }
+      shown += lit;
+    }
+  EXPECT_GT(nodes, 400);
+  EXPECT_GE(shown, nodes * 995 / 1000) << shown << " of " << nodes << " nodes shown";
 }
