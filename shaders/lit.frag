@@ -1,6 +1,7 @@
 // Blinn-Phong with sky-dome ambient. Hull extras: wetted part in its own colour (below the
 // incident surface), inner faces in a neutral colour, a wedge facing the camera cut away, and a
-// wet/dry split for the two transparent passes around the water.
+// wet/dry split for the two transparent passes around the water. Variant DISCARDS: the cut and
+// the wet/dry split (their fragments discarded); without it the depth test runs before shading.
 uniform vec4 u_color;
 uniform vec3 u_color_wet;
 uniform vec3 u_color_inside;
@@ -16,13 +17,17 @@ in vec3 v_world;
 in vec3 v_normal;
 out vec4 frag;
 void main() {
+#if defined(DISCARDS)
   if (u_cut == 1) {
     if (dot(normalize(v_world - u_cut_center), u_cut_dir) > u_cut_cos) discard;
     if (u_cut_deck == 1 && (u_hull_rot_t * (v_world - u_hull_pos)).z > 0.0) discard;
   }
+#endif
   bool wet = v_world.z < wave_eta(v_world.xy);
+#if defined(DISCARDS)
   if (u_wet_pass == 1 && !wet) discard;
   if (u_wet_pass == 2 && wet) discard;
+#endif
   vec3 n = normalize(v_normal);
   vec3 base = (u_wet_tint == 1 && wet) ? u_color_wet : u_color.rgb;
   if (!gl_FrontFacing) {

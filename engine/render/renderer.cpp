@@ -216,7 +216,13 @@ Mat4f translate_rotate(const Vec3& t, const Mat3& R) {
 
 struct Renderer::Impl {
   Program sky{"sky.vert", "sky.frag"};
+  // Lit meshes: without discards (the depth test then runs before shading: the pendulum's pixels
+  // hidden by the hull cost nothing) and with them (cut-away hull, the transparent hull's wet and
+  // dry passes). lp: the one draw_lit uses.
   Program lit{"lit.vert", "lit.frag"};
+  Program lit_cut{"lit.vert", "lit.frag", "#define DISCARDS\n"};
+  Program* lp = &lit;
+  bool hull_cut = false;  // draw_hull set up the cut-away wedge
   // Each variant compiles only its own code (see water.frag and line.frag): the near field's
   // triangles and the wireframe's segments that may meet the hull are drawn with the clipping
   // variant, the rest without it.
@@ -396,12 +402,12 @@ struct Renderer::Impl {
 
   void draw_lit(const Mesh& m, const Mat4f& model, const Vec3& color, float alpha,
                 float shininess) {
-    lit.set("u_model", model);
+    lp->set("u_model", model);
     Eigen::Matrix3f nm = model.block<3, 3>(0, 0).inverse().transpose();
-    lit.set("u_normal_matrix", nm);
-    lit.set("u_color", static_cast<float>(color.x()), static_cast<float>(color.y()),
+    lp->set("u_normal_matrix", nm);
+    lp->set("u_color", static_cast<float>(color.x()), static_cast<float>(color.y()),
             static_cast<float>(color.z()), alpha);
-    lit.set("u_shininess", shininess);
+    lp->set("u_shininess", shininess);
     m.draw(GL_TRIANGLES);
   }
 
@@ -434,7 +440,7 @@ struct Renderer::Impl {
       update_hull(*b.snap);
       topside = b.tint;
       if (wet_pass == 2) {
-        set_common(lit, *b.snap, view, false);
+        begin_lit(*b.snap, view, vp);
         hull_pass(*b.snap, 2, 0.38f);
         continue;
       }
@@ -751,13 +757,17 @@ struct Renderer::Impl {
 
   // Pendulum (shaft, hub, arm, bob) and tracer markers.
   void begin_lit(const FrameSnapshot& s, const View& view, const Mat4f& vp) {
-    set_common(lit, s, view, false);
-    lit.set("u_view_proj", vp);
-    lit.set("u_cut", 0);
-    lit.set("u_cut_deck", 0);
-    lit.set("u_wet_tint", 0);
-    lit.set("u_wet_pass", 0);
-    lit.set("u_color_inside", Vec3(0.3, 0.3, 0.3));
+    for (Program* p : {&lit_cut, &lit}) {
+      set_common(*p, s, view, false);
+      p->set("u_view_proj", vp);
+      p->set("u_cut", 0);
+      p->set("u_cut_deck", 0);
+      p->set("u_wet_tint", 0);
+      p->set("u_wet_pass", 0);
+      p->set("u_color_inside", Vec3(0.3, 0.3, 0.3));
+    }
+    lp = &lit;  // used last: bound
+    hull_cut = false;
   }
 
   void draw_pendulum_and_markers(const FrameSnapshot& s, const View& view, const Mat4f& vp,
@@ -779,10 +789,12 @@ struct Renderer::Impl {
   // blends both faces (back first).
   void hull_pass(const FrameSnapshot& s, int wet_pass, float alpha) {
     if (!s.hull) return;
-    lit.set("u_wet_tint", 1);
-    lit.set("u_wet_pass", wet_pass);
-    lit.set("u_color_wet", Vec3(0.62, 0.12, 0.07));
-    lit.set("u_color_inside", Vec3(0.50, 0.50, 0.48));
+    lp = wet_pass != 0 || hull_cut ? &lit_cut : &lit;
+    lp->use();
+    lp->set("u_wet_tint", 1);
+    lp->set("u_wet_pass", wet_pass);
+    lp->set("u_color_wet", Vec3(0.62, 0.12, 0.07));
+    lp->set("u_color_inside", Vec3(0.50, 0.50, 0.48));
     const Mat4f model = translate_rotate(s.position, s.orientation.toRotationMatrix());
     if (alpha < 1) {
       glEnable(GL_BLEND);
@@ -799,9 +811,13 @@ struct Renderer::Impl {
     } else {
       draw_lit(hull, model, topside, 1.0f, 32.0f);
     }
-    lit.set("u_wet_tint", 0);
-    lit.set("u_wet_pass", 0);
-    lit.set("u_cut", 0);
+    lp->set("u_wet_tint", 0);
+    lp->set("u_wet_pass", 0);
+    lp->set("u_cut", 0);
+    lp->set("u_color_inside", Vec3(0.3, 0.3, 0.3));
+    lp = &lit;
+    lit.use();
+    hull_cut = false;
   }
 
   // The hull, opaque or with the wedge facing the camera cut away (transparent: its wetted part;
@@ -813,11 +829,13 @@ struct Renderer::Impl {
     }
     if (o.hull_style == "cutaway") {
       const Vec3 to_eye = (view.eye - s.position).normalized();
-      lit.set("u_cut", 1);
-      lit.set("u_cut_center", s.position);
-      lit.set("u_cut_dir", to_eye);
-      lit.set("u_cut_cos", std::cos(50 * kDegToRad));
-      lit.set("u_cut_deck", to_eye.dot(s.orientation * Vec3::UnitZ()) > 0.6 ? 1 : 0);
+      lit_cut.use();
+      lit_cut.set("u_cut", 1);
+      lit_cut.set("u_cut_center", s.position);
+      lit_cut.set("u_cut_dir", to_eye);
+      lit_cut.set("u_cut_cos", std::cos(50 * kDegToRad));
+      lit_cut.set("u_cut_deck", to_eye.dot(s.orientation * Vec3::UnitZ()) > 0.6 ? 1 : 0);
+      hull_cut = true;
     }
     hull_pass(s, 0, 1.0f);
   }
@@ -940,7 +958,7 @@ struct Renderer::Impl {
     lap(&PassTimes::wireframe);
     glDisable(GL_BLEND);
     if (o.hull_style == "transparent") {
-      set_common(lit, s, view, false);
+      begin_lit(s, view, vp);
       hull_pass(s, 2, 0.38f);
       draw_bodies(view, o, vp, R, 2);
       update_hull(s);
