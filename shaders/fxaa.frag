@@ -1,8 +1,10 @@
 // Post-process anti-aliasing of the finished scene (before the HUD), in the spirit of FXAA's
-// low-cost variant: the edge direction comes from the luma of the four diagonal neighbours, and
-// an edge pixel (local luma contrast above a threshold) is averaged with its two neighbours along
-// the edge (horizontal, vertical or diagonal), which softens the stair steps; flat regions pass
-// unchanged. Texel fetches only: on llvmpipe a bilinear tap costs as much as the rest of the
+// low-cost variant: an edge pixel (luma contrast to its four axis neighbours above a threshold)
+// is averaged with its two neighbours along the edge - east and west for a mostly horizontal
+// edge, north and south for a mostly vertical one - which softens the stair steps; flat regions
+// pass unchanged. Five texel fetches: it came closer to a 16-sample reference than the earlier
+// seven-fetch filter that also blended along diagonals (docs/validation.md, "Renderer and
+// capture"). Texel fetches only: on llvmpipe a bilinear tap costs as much as the rest of the
 // filter. The scene texture has the sky missing (alpha = coverage, see renderer.hpp): it is put
 // under every tap, so the sky needs no pass of its own.
 uniform sampler2D u_scene;
@@ -23,19 +25,14 @@ void main() {
   ivec2 ip = ivec2(gl_FragCoord.xy);
   g_sky = finish(sky_color(normalize(v_ray)), 1.0).rgb;
   vec4 m = at(ip);
-  float lm = luma(m.rgb);
-  float nw = luma(at(ip + ivec2(-1, 1)).rgb);
-  float ne = luma(at(ip + ivec2(1, 1)).rgb);
-  float sw = luma(at(ip + ivec2(-1, -1)).rgb);
-  float se = luma(at(ip + ivec2(1, -1)).rgb);
-  float lo = min(lm, min(min(nw, ne), min(sw, se)));
-  float hi = max(lm, max(max(nw, ne), max(sw, se)));
-  vec2 dir = vec2(-((nw + ne) - (sw + se)), (nw + sw) - (ne + se));
-  // The neighbour pair along the edge (one of the four directions through the pixel).
-  vec2 ad = abs(dir);
-  ivec2 along = ivec2(ad.x > 0.4142 * ad.y ? sign(dir.x) : 0.0,
-                     ad.y > 0.4142 * ad.x ? sign(dir.y) : 0.0);
-  vec3 a = 0.5 * m.rgb + 0.25 * (at(ip + along).rgb + at(ip - along).rgb);
+  vec3 cn = at(ip + ivec2(0, 1)).rgb, cs = at(ip + ivec2(0, -1)).rgb;
+  vec3 ce = at(ip + ivec2(1, 0)).rgb, cw = at(ip + ivec2(-1, 0)).rgb;
+  float lm = luma(m.rgb), ln = luma(cn), ls = luma(cs), le = luma(ce), lw = luma(cw);
+  float lo = min(lm, min(min(ln, ls), min(le, lw)));
+  float hi = max(lm, max(max(ln, ls), max(le, lw)));
+  // Contrast running north-south: a horizontal edge, smoothed along it (east-west).
+  vec3 along = abs(ln - ls) >= abs(le - lw) ? ce + cw : cn + cs;
+  vec3 a = 0.5 * m.rgb + 0.25 * along;
   float edge = step(max(0.05, 0.12 * hi), hi - lo);
   frag = vec4(mix(m.rgb, a, edge), m.a);
 }
