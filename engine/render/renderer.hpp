@@ -2,14 +2,16 @@
 // currently bound framebuffer. Context creation is elsewhere (gl_context.hpp), so the explorer's
 // GLFW window and the headless OSMesa path share this code.
 //
-// Draw order (chosen for correct blending without sorting): pendulum and markers (opaque) -> hull
-// (opaque/cut-away, or its wetted part when transparent) -> water near field and far field
-// (translucent) -> source-mesh wireframe and points -> dry hull part (transparent style) -> sky
-// put under all of it (the alpha channel holds the coverage; with fxaa in the same full-screen
-// pass as the post-process anti-aliasing: the scene was drawn into the renderer's own texture,
-// now filtered into the bound framebuffer; the wireframe and points come after the filter, which
-// would blur them, depth-tested against the scene's depth) -> HUD. Single-sampled, lines and
-// point edges are drawn with their coverage (smooth).
+// Draw order (chosen for correct blending without sorting): hull (opaque/cut-away) and then the
+// pendulum and markers (opaque: their pixels hidden by the hull fail the depth test unshaded), or
+// for a transparent hull the pendulum first and the hull's wetted part over it -> water near field
+// (an incident-wave grid with its wireframe drawn on it) and far field (translucent) ->
+// source-mesh wireframe and points -> dry hull part (transparent style) -> sky put under all of it
+// (the alpha channel holds the coverage; with fxaa in the same full-screen pass as the
+// post-process anti-aliasing: the scene was drawn into the renderer's own texture, now filtered
+// into the bound framebuffer; the wireframe and points come after the filter, which would blur
+// them, depth-tested against the scene's depth) -> HUD. Single-sampled, lines and point edges are
+// drawn with their coverage (smooth).
 #pragma once
 
 #include <memory>
