@@ -101,6 +101,22 @@ void add_pendulum(FrameSnapshot& s, const Vec3& pivot, const Vec3& bob) {
   s.pendulum_mass = 1.0;
 }
 
+// A 0.25 m hemispherical hull with its pendulum's bob at depth bob_z under the pivot (0, 0, -0.1),
+// seen from straight above through the cut-away.
+struct HullAndBob {
+  FrameSnapshot s;
+  Vec3 bob;
+  render::RenderOptions o;
+};
+HullAndBob cutaway_hull_with_bob(double bob_z) {
+  HullAndBob h{empty_scene(), Vec3(0.2 * std::cos(0.7), 0.2 * std::sin(0.7), bob_z),
+               orbit(-90, 90, 2.0, Vec3::Zero())};
+  h.s.hull =
+      std::make_shared<SurfaceMesh>(geom::make_hemisphere_hull(0.25, 0.1, 32, 12).triangles());
+  add_pendulum(h.s, Vec3(0, 0, -0.1), h.bob);
+  h.o.hull_style = "cutaway";
+  return h;
+}
 }  // namespace
 
 TEST(Render, ProjectionMatchesPinholeModel) {
@@ -152,12 +168,7 @@ TEST(Render, TopViewAxes) {
 }
 
 TEST(Render, CutawayHullShowsPendulumOpaqueHides) {
-  FrameSnapshot s = empty_scene();
-  s.hull = std::make_shared<SurfaceMesh>(geom::make_hemisphere_hull(0.25, 0.1, 32, 12).triangles());
-  const Vec3 bob(0.2 * std::cos(0.7), 0.2 * std::sin(0.7), -0.1);
-  add_pendulum(s, Vec3(0, 0, -0.1), bob);
-  auto o = orbit(-90, 90, 2.0, Vec3::Zero());
-  o.hull_style = "cutaway";
+  auto [s, bob, o] = cutaway_hull_with_bob(-0.1);
   const Image cut = renderer().render(s, o);
   o.hull_style = "opaque";
   const Image solid = renderer().render(s, o);
@@ -372,12 +383,7 @@ TEST(Render, OverlayDrawsEachBodyInItsTint) {
 // same in calm water and with a wave whose surface crosses the hull above it (water drawn inside
 // the hull would put 55 % of the water colour over it).
 TEST(Render, NoWaterInsideTheCutawayHull) {
-  FrameSnapshot s = empty_scene();
-  s.hull = std::make_shared<SurfaceMesh>(geom::make_hemisphere_hull(0.25, 0.1, 32, 12).triangles());
-  const Vec3 bob(0.2 * std::cos(0.7), 0.2 * std::sin(0.7), -0.12);
-  add_pendulum(s, Vec3(0, 0, -0.1), bob);
-  auto o = orbit(-90, 90, 2.0, Vec3::Zero());
-  o.hull_style = "cutaway";
+  auto [s, bob, o] = cutaway_hull_with_bob(-0.12);
   const Image calm = renderer().render(s, o);
   s.waves.amplitude = 0.04;
   s.waves.k = 3.26;
