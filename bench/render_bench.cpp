@@ -203,6 +203,8 @@ int main(int argc, char** argv) {
       "  throughput ratio (buoyscope / ffmpeg): %.2f wall; CPU per frame %.1f ms vs "
       "%.1f ms (ratio %.2f)\n",
       t_ffmpeg / t_ours, 1000 * c_ours / n, 1000 * c_ffmpeg / n, c_ffmpeg / c_ours);
+  std::printf("  post-process on the writer thread: %.1f ms per frame\n",
+              1000 * res.compose_seconds / n);
   std::filesystem::remove(raw);
   return 0;
 }

@@ -66,7 +66,9 @@ bool inside_hull_body(vec3 b) {
 }
 bool inside_hull(vec3 p) { return inside_hull_body(hull_body(p)); }
 
-// Kept cheap for llvmpipe: sqrt and products instead of pow where the exponent allows.
+// Kept cheap for llvmpipe: sqrt and products instead of pow where the exponent allows. The
+// off-screen post-process evaluates the same sky and finish() on the CPU
+// (engine/render/post_process.cpp): a change here goes there too (a test compares the two).
 vec3 sky_color(vec3 dir) {
   float r = sqrt(abs(dir.z));
   vec3 c = dir.z >= 0.0 ? mix(kHorizon, kZenith, r) : mix(kHorizon, kDeep, sqrt(r));

@@ -6,7 +6,8 @@
 // seven-fetch filter that also blended along diagonals (docs/validation.md, "Renderer and
 // capture"). Texel fetches only: on llvmpipe a bilinear tap costs as much as the rest of the
 // filter. The scene texture has the sky missing (alpha = coverage, see renderer.hpp): it is put
-// under every tap, so the sky needs no pass of its own.
+// under every tap, so the sky needs no pass of its own. Off-screen the same filter runs on the CPU
+// (engine/render/post_process.cpp).
 uniform sampler2D u_scene;
 uniform vec2 u_texel;  // 1 / size
 in vec3 v_ray;

@@ -58,8 +58,9 @@ std::string frame_png_name(long k) {
 
 namespace {
 
-// Writes frames (PNG, video) on a second thread so that rendering the next frame overlaps with
-// encoding this one. At most two frames wait; images are recycled, so memory stays flat.
+// Finishes frames (the CPU post-process, compose_frame) and writes them (PNG, video) on a second
+// thread, so that rendering the next frame overlaps with finishing and encoding this one. At most
+// two frames wait; their buffers are recycled, so memory stays flat.
 class FrameWriter {
  public:
   FrameWriter(const RenderJob& job, VideoEncoder* video) : job_(job), video_(video) {
@@ -71,14 +72,14 @@ class FrameWriter {
     } catch (...) {
     }
   }
-  render::Image take_buffer() {
+  render::RawFrame take_buffer() {
     std::lock_guard<std::mutex> lock(m_);
     if (free_.empty()) return {};
-    render::Image img = std::move(free_.back());
+    render::RawFrame img = std::move(free_.back());
     free_.pop_back();
     return img;
   }
-  void push(long k, render::Image&& img) {
+  void push(long k, render::RawFrame&& img) {
     std::unique_lock<std::mutex> lock(m_);
     cv_.wait(lock, [&] { return queue_.size() < 2 || error_; });
     if (error_) std::rethrow_exception(error_);
@@ -96,12 +97,12 @@ class FrameWriter {
     if (error_) std::rethrow_exception(error_);
   }
   long pngs = 0;
-  double png_seconds = 0, video_seconds = 0;
+  double png_seconds = 0, video_seconds = 0, compose_seconds = 0;
 
  private:
   void loop() {
     for (;;) {
-      std::pair<long, render::Image> item;
+      std::pair<long, render::RawFrame> item;
       {
         std::unique_lock<std::mutex> lock(m_);
         cv_.wait(lock, [&] { return !queue_.empty() || done_; });
@@ -113,8 +114,11 @@ class FrameWriter {
       try {
         const long k = item.first;
         double a = now();
+        render::compose_frame(item.second, image_);
+        compose_seconds += now() - a;
+        a = now();
         if (job_.png_every > 0 && k % job_.png_every == 0) {
-          write_png(job_.out_dir + "/" + frame_png_name(k), item.second);
+          write_png(job_.out_dir + "/" + frame_png_name(k), image_);
           ++pngs;
           if (job_.written) {
             std::lock_guard<std::mutex> lock(m_);
@@ -123,7 +127,7 @@ class FrameWriter {
         }
         const double b = now();
         png_seconds += b - a;
-        if (video_) video_->add(item.second);
+        if (video_) video_->add(image_);
         video_seconds += now() - b;
       } catch (...) {
         std::lock_guard<std::mutex> lock(m_);
@@ -142,8 +146,9 @@ class FrameWriter {
   std::thread thread_;
   std::mutex m_;
   std::condition_variable cv_;
-  std::deque<std::pair<long, render::Image>> queue_;
-  std::vector<render::Image> free_;
+  std::deque<std::pair<long, render::RawFrame>> queue_;
+  std::vector<render::RawFrame> free_;
+  render::Image image_;  // the frame being written (the writer's own)
   bool done_ = false;
   std::exception_ptr error_;
 };
@@ -177,9 +182,9 @@ RenderResult run_render_job(const RenderJob& job, const FrameSource& source,
       const long k = job.first_frame + i;
       const double t = static_cast<double>(k) / job.fps;
       const FrameSnapshot snap = source(k, t);
-      render::Image img = writer.take_buffer();
+      render::RawFrame img = writer.take_buffer();
       const double a = now();
-      renderer.render(snap, job.view, img);
+      renderer.render_raw(snap, job.view, img);
       res.render_seconds += now() - a;
       writer.push(k, std::move(img));
       ++res.frames;
@@ -203,6 +208,7 @@ RenderResult run_render_job(const RenderJob& job, const FrameSource& source,
   if (video) video->finish();
   res.pngs = writer.pngs;
   res.png_seconds = writer.png_seconds;
+  res.compose_seconds = writer.compose_seconds;
   res.video_seconds = writer.video_seconds + (now() - a);
   res.seconds = now() - t0;
   return res;

@@ -1,11 +1,11 @@
 // The frame loop shared by `buoyscope render` (simulated or recorded runs) and the benches:
 // frame k shows the snapshot at exactly t = k / fps (the source decides how to get it), frames
 // stream to the video encoder and every N-th frame to a PNG; nothing is buffered, so memory stays
-// flat; PNG writing and encoding run on a second thread, overlapping the next frame's rendering
-// (at most two frames wait). SIGINT/SIGTERM stop the loop after the current frame and the video is
-// finalized; an exception from the source (a diverging simulation) or from writing (a full disk:
-// InputError naming the file and the cause) finalizes the video as far as it can, then
-// propagates, the first error first.
+// flat; the CPU post-process (render::compose_frame), PNG writing and encoding run on a second
+// thread, overlapping the next frame's rendering (at most two frames wait). SIGINT/SIGTERM stop
+// the loop after the current frame and the video is finalized; an exception from the source (a
+// diverging simulation) or from writing (a full disk: InputError naming the file and the cause)
+// finalizes the video as far as it can, then propagates, the first error first.
 #pragma once
 
 #include <atomic>
@@ -36,7 +36,9 @@ struct RenderResult {
   long frames = 0, pngs = 0;
   bool interrupted = false;
   double seconds = 0;
-  double render_seconds = 0, png_seconds = 0, video_seconds = 0;  // busy time of each stage
+  // Busy time of each stage: render (the GL, on the calling thread), then on the writer thread
+  // compose (the CPU post-process), PNG and video.
+  double render_seconds = 0, compose_seconds = 0, png_seconds = 0, video_seconds = 0;
 };
 
 // Frame k at time t.

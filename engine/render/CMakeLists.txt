@@ -56,3 +56,6 @@ target_include_directories(buoyscope_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/.
 target_link_libraries(buoyscope_render
   PUBLIC buoyscope_scene buoyscope_core buoyscope_glad
   PRIVATE buoyscope_imgui_gl3 PkgConfig::OSMESA buoyscope_warnings)
+# The CPU post-process's loops select with comparisons; without trapping math the compiler may
+# turn those into SIMD blends (no floating-point exceptions are used anywhere).
+set_source_files_properties(post_process.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)

@@ -255,6 +255,9 @@ struct Renderer::Impl {
   double line_lift = 0;      // wireframe lifted toward the eye by this bound (NearField::line_lift)
   Vec3 grid = Vec3::Zero();  // NearField::grid of this frame
   PassTimes* profile_times = nullptr;
+  // Off-screen post-process on the CPU (Renderer::set_post_on_cpu).
+  bool post_on_cpu = false, post_pending = false;
+  Mat4f pending_rays = Mat4f::Identity();
 
   Impl() {
     make_sphere(sphere, 32, 16);
@@ -964,8 +967,19 @@ struct Renderer::Impl {
       update_hull(s);
     }
     lap(&PassTimes::bodies);
+    post_pending = false;
     if (post_aa) {
-      draw_fxaa(s, view, vp, static_cast<GLuint>(target_fb), w, h);
+      if (post_on_cpu) {  // the filter is the caller's (compose_frame): overlay over nothing
+        glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target_fb));
+        glViewport(0, 0, w, h);
+        glDisable(GL_DEPTH_TEST);
+        glClearColor(0, 0, 0, 0);
+        glClear(GL_COLOR_BUFFER_BIT);
+        post_pending = true;
+        pending_rays = sky_rays(view.view, view.proj);
+      } else {
+        draw_fxaa(s, view, vp, static_cast<GLuint>(target_fb), w, h);
+      }
       lap(&PassTimes::aa);
       if (o.wireframe) {  // over the filtered picture (it would blur the lines), scene depth
         if (scene_depth_attached == scene_depth) {  // the target's depth is not shared
@@ -1008,6 +1022,31 @@ void Renderer::draw(const FrameSnapshot& s, const View& v, const RenderOptions& 
 
 void Renderer::set_profile(PassTimes* p) {
   impl_->profile_times = p;
+}
+
+void Renderer::set_post_on_cpu(bool on) {
+  impl_->post_on_cpu = on;
+}
+
+bool Renderer::post_pending() const {
+  return impl_->post_pending;
+}
+
+Mat4f Renderer::pending_sky_rays() const {
+  return impl_->pending_rays;
+}
+
+void Renderer::read_scene(std::vector<std::uint8_t>& rgba) const {
+  const int w = impl_->scene_w, h = impl_->scene_h;
+  rgba.resize(static_cast<size_t>(w) * h * 4);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, impl_->scene_fbo);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+Vec3 Renderer::sun_dir() {
+  return kSunDir;
 }
 
 OffscreenTarget::OffscreenTarget(int width, int height, int samples)
@@ -1069,6 +1108,15 @@ void OffscreenTarget::read(Image& out) {
   read_resolved(out);
 }
 
+void OffscreenTarget::read_unflipped(std::vector<std::uint8_t>& rgba) {
+  if (samples_ > 1) resolve_to(fbo_);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, samples_ > 1 ? fbo_ : fbo_ms_);
+  rgba.resize(static_cast<size_t>(w_) * h_ * 4);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, w_, h_, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
 void OffscreenTarget::read_resolved(Image& out) {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
   if (out.width != w_ || out.height != h_) out = Image(w_, h_);
@@ -1092,7 +1140,14 @@ struct FrameRenderer::Impl {
   Renderer renderer;
   std::unique_ptr<OffscreenTarget> target;
   PassTimes* profile = nullptr;
+  bool cpu_post = true;
+  std::shared_ptr<const SkyImage> sky;  // of the last view (kept while its orientation holds)
+  RawFrame raw;                         // render()'s own
 };
+
+void FrameRenderer::set_cpu_post(bool on) {
+  impl_->cpu_post = on;
+}
 
 void FrameRenderer::set_profile(PassTimes* p) {
   impl_->profile = p;
@@ -1106,18 +1161,54 @@ std::string FrameRenderer::context_description() const {
   return impl_->ctx.description();
 }
 
-void FrameRenderer::render(const FrameSnapshot& s, const RenderOptions& o, Image& out) {
+void FrameRenderer::make_current() {
   impl_->ctx.make_current();
-  auto& t = impl_->target;
+}
+
+void FrameRenderer::render_raw(const FrameSnapshot& s, const RenderOptions& o, RawFrame& out,
+                               const Overlay& overlay) {
+  Impl& d = *impl_;
+  d.ctx.make_current();
+  auto& t = d.target;
   if (!t || t->width() != o.width || t->height() != o.height || t->requested_samples() != o.msaa)
     t = std::make_unique<OffscreenTarget>(o.width, o.height, o.msaa);
   t->bind();
-  impl_->renderer.draw(s, o, o.width, o.height);
-  Lap lap(impl_->profile);
-  t->resolve();
-  lap(&PassTimes::resolve);
-  t->read_resolved(out);
+  d.renderer.set_post_on_cpu(d.cpu_post);
+  d.renderer.draw(s, o, o.width, o.height);
+  if (overlay) overlay();
+  out.width = o.width;
+  out.height = o.height;
+  Lap lap(d.profile);
+  if (!d.renderer.post_pending()) {  // the GL made the whole picture
+    out.sky.reset();
+    out.scene.clear();
+    out.overlay.clear();
+    t->resolve();
+    lap(&PassTimes::resolve);
+    t->read_resolved(out.done);
+    lap(&PassTimes::readback);
+    return;
+  }
+  const Mat4f rays = d.renderer.pending_sky_rays();
+  const Vec3 sun = Renderer::sun_dir();
+  if (!d.sky || !sky_fits(*d.sky, rays, o.width, o.height, sun))
+    d.sky = make_sky_image(rays, o.width, o.height, sun);
+  out.sky = d.sky;
+  out.filter = true;
+  d.renderer.read_scene(out.scene);
+  if (o.hud || o.wireframe || overlay)
+    t->read_unflipped(out.overlay);
+  else
+    out.overlay.clear();
   lap(&PassTimes::readback);
+}
+
+void FrameRenderer::render(const FrameSnapshot& s, const RenderOptions& o, Image& out,
+                           const Overlay& overlay) {
+  render_raw(s, o, impl_->raw, overlay);
+  Lap lap(impl_->profile);
+  compose_frame(impl_->raw, out);
+  lap(&PassTimes::aa);
 }
 
 Image FrameRenderer::render(const FrameSnapshot& s, const RenderOptions& o) {

@@ -14,6 +14,7 @@
 // drawn with their coverage (smooth).
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -22,6 +23,7 @@
 #include "core/params.hpp"
 #include "render/camera.hpp"
 #include "render/image.hpp"
+#include "render/post_process.hpp"
 #include "scene/snapshot.hpp"
 
 namespace bs::render {
@@ -77,6 +79,16 @@ class Renderer {
   void draw(const FrameSnapshot& s, const View& v, const RenderOptions& o, int w, int h);
   // nullptr = no profiling (default).
   void set_profile(PassTimes* p);
+  // Off-screen use (FrameRenderer): when the post-process anti-aliasing applies (fxaa, single
+  // sample), leave it to the caller's CPU (post_process.hpp). draw() then puts the scene into the
+  // renderer's own texture (read_scene) and only the overlay - source-mesh lines, HUD - into the
+  // bound framebuffer, over transparent black; post_pending() says so until the next draw, and
+  // pending_sky_rays() gives the sky's view (sky_rays).
+  void set_post_on_cpu(bool on);
+  bool post_pending() const;
+  Mat4f pending_sky_rays() const;
+  void read_scene(std::vector<std::uint8_t>& rgba) const;  // RGBA8, GL rows (bottom-up)
+  static Vec3 sun_dir();                                   // unit vector toward the sun
 
  private:
   struct Impl;
@@ -96,6 +108,8 @@ class OffscreenTarget {
   void read(Image& out);           // resolve, read back, flip rows to top-down
   void resolve();                  // into the single-sample target
   void read_resolved(Image& out);  // read back (after resolve), flip rows to top-down
+  // Resolved (when multisampled) and read back in GL row order (bottom-up).
+  void read_unflipped(std::vector<std::uint8_t>& rgba);
   // Resolve into another framebuffer (0: the window's), its lower-left corner at (x, y) there.
   void resolve_to(unsigned framebuffer, int x = 0, int y = 0);
   int width() const { return w_; }
@@ -113,9 +127,20 @@ class FrameRenderer {
  public:
   FrameRenderer();
   ~FrameRenderer();
-  // Render one frame at o.width x o.height.
-  void render(const FrameSnapshot& s, const RenderOptions& o, Image& out);
+  // Render one frame at o.width x o.height. `overlay` (optional) draws more GL over the frame
+  // after the HUD (the scripted capture's panel), the target bound, ImGui-style "over" blending.
+  using Overlay = std::function<void()>;
+  void render(const FrameSnapshot& s, const RenderOptions& o, Image& out,
+              const Overlay& overlay = {});
   Image render(const FrameSnapshot& s, const RenderOptions& o);
+  // The GL part of render(): compose_frame(out, image) finishes it, on any thread (render() does
+  // both). The frame owns its pixels; its sky is shared between frames of one camera orientation.
+  void render_raw(const FrameSnapshot& s, const RenderOptions& o, RawFrame& out,
+                  const Overlay& overlay = {});
+  void make_current();  // its OSMesa context (for GL objects made by the overlay's owner)
+  // The post-process anti-aliasing on the CPU (default) or in a GL pass (the explorer window's
+  // way; for the tests and the benchmark that compare the two).
+  void set_cpu_post(bool on);
   std::string context_description() const;
   // Per-pass wall times accumulate into *p (nullptr: off); see PassTimes.
   void set_profile(PassTimes* p);

@@ -5,18 +5,14 @@
 #include <imgui.h>
 #include <imgui_impl_opengl3.h>
 
-#include "render/gl_context.hpp"
-
 namespace bs::ui {
 
 struct OffscreenFrames::Impl {
-  render::OsMesaContext ctx;
-  render::Renderer renderer;
-  std::unique_ptr<render::OffscreenTarget> target;
+  render::FrameRenderer frames;  // the pixels of `buoyscope render`, the panel as its overlay
   ImGuiContext* imgui = nullptr;
   ~Impl() {
     if (imgui) {
-      ctx.make_current();
+      frames.make_current();
       ImGuiContext* prev = ImGui::GetCurrentContext();
       ImGui::SetCurrentContext(imgui);
       ImGui_ImplOpenGL3_Shutdown();
@@ -30,19 +26,13 @@ OffscreenFrames::OffscreenFrames() : impl_(std::make_unique<Impl>()) {}
 OffscreenFrames::~OffscreenFrames() = default;
 
 std::string OffscreenFrames::description() const {
-  return impl_->ctx.description();
+  return impl_->frames.context_description();
 }
 
 render::Image OffscreenFrames::render(const FrameSnapshot& snap, const render::RenderOptions& o,
                                       Session* session, const Panel* panel, UiState* state) {
   Impl& m = *impl_;
-  m.ctx.make_current();
-  auto& t = m.target;
-  if (!t || t->width() != o.width || t->height() != o.height || t->requested_samples() != o.msaa)
-    t = std::make_unique<render::OffscreenTarget>(o.width, o.height, o.msaa);
-  t->bind();
-  m.renderer.draw(snap, o, o.width, o.height);
-  if (session && panel) {
+  auto draw = [&] {
     ImGuiContext* prev = ImGui::GetCurrentContext();
     if (!m.imgui) {
       m.imgui = ImGui::CreateContext();
@@ -67,9 +57,12 @@ render::Image OffscreenFrames::render(const FrameSnapshot& snap, const render::R
     }
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     ImGui::SetCurrentContext(prev);
-  }
+  };
   render::Image out;
-  t->read(out);
+  if (session && panel)
+    m.frames.render(snap, o, out, draw);
+  else
+    m.frames.render(snap, o, out);
   return out;
 }
 

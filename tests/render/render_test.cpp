@@ -449,3 +449,62 @@ TEST(Render, WireframeStaysVisibleOverACoarserSurface) {
   EXPECT_GT(nodes, 400);
   EXPECT_GE(shown, nodes * 995 / 1000) << shown << " of " << nodes << " nodes shown";
 }
+
+// The off-screen post-process runs on the CPU (render/post_process.hpp); the explorer's window
+// runs the same filter as a GL pass. The two agree within rounding on a full scene (hull cut
+// away, pendulum, waves to the horizon, the source mesh's wireframe and points, the HUD) and on
+// a view into the sun (the sky's gradient and disc). The filter's edge test is a threshold: where
+// rounding puts a pixel on the other side of it, that pixel alone differs by up to ~10 levels
+// (0.003 % of this scene's pixels off by more than 1, 0.17 % in the golden default-t0).
+TEST(Render, CpuPostProcessMatchesTheGlPass) {
+  HullAndBob h = cutaway_hull_with_bob(-0.15);
+  h.s.waves.amplitude = 0.02;
+  h.s.waves.k = 4.0;
+  h.s.waves.omega = 6.2;
+  h.s.waves.t = 0.3;
+  h.s.wave_amplitude = 0.02;
+  auto& fs = h.s.free_surface;
+  fs.nx = fs.ny = 21;
+  for (int j = 0; j < fs.ny; ++j)
+    for (int i = 0; i < fs.nx; ++i) {
+      fs.nodes.emplace_back(-1 + 0.1 * i, -1 + 0.1 * j, 0.0);
+      fs.sources.emplace_back(-1 + 0.1 * i, -1 + 0.1 * j, 0.1);
+      fs.disturbance_eta.push_back(0.0);
+      fs.disturbance_phi.push_back(0.0);
+    }
+  render::RenderOptions scene = orbit(-125, 16, 1.75, Vec3::Zero(), 480, 270);
+  scene.hud = true;
+  scene.wireframe = true;
+  // Into the sun (azimuth -150 deg, 45 deg up): the eye below the target, looking up at it.
+  render::RenderOptions sun = orbit(30, -45, 1.0, Vec3(0, 0, 5), 480, 270);
+  for (const auto& [name, o] : {std::pair{"scene", scene}, std::pair{"sun", sun}}) {
+    SCOPED_TRACE(name);
+    renderer().set_cpu_post(false);
+    const Image gl = renderer().render(h.s, o);
+    renderer().set_cpu_post(true);
+    const Image cpu = renderer().render(h.s, o);
+    dump(std::string("post_process_gl_") + name, gl);
+    dump(std::string("post_process_cpu_") + name, cpu);
+    ASSERT_EQ(gl.rgba.size(), cpu.rgba.size());
+    double sum = 0;
+    int worst = 0;
+    long off = 0;
+    for (size_t i = 0; i < gl.rgba.size(); i += 4) {
+      int d = 0;
+      for (size_t c = 0; c < 3; ++c) {
+        const int e = std::abs(int(gl.rgba[i + c]) - int(cpu.rgba[i + c]));
+        sum += e;
+        d = std::max(d, e);
+      }
+      worst = std::max(worst, d);
+      off += d > 1;
+      EXPECT_EQ(cpu.rgba[i + 3], 255);
+    }
+    const double px = static_cast<double>(gl.rgba.size() / 4);
+    std::printf("%s: mean %.3f levels, worst %d, %.3f %% of pixels off by more than 1\n", name,
+                sum / (3 * px), worst, 100.0 * static_cast<double>(off) / px);
+    EXPECT_LT(sum / (3 * px), 0.1);
+    EXPECT_LE(worst, 12);
+    EXPECT_LT(static_cast<double>(off) / px, 0.005);
+  }
+}
