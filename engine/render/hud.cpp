@@ -68,7 +68,7 @@ void Hud::layout(const FrameSnapshot& s, int width, int height) {
   ImGui::End();
 }
 
-void Hud::draw(const FrameSnapshot& s, int width, int height) {
+std::pair<int, int> Hud::draw(const FrameSnapshot& s, int width, int height) {
   ImGuiContext* prev = ImGui::GetCurrentContext();
   ImGui::SetCurrentContext(ctx_);
   // Font size follows the image height (13 px at 540 lines); rebuilt when it changes.
@@ -91,8 +91,20 @@ void Hud::draw(const FrameSnapshot& s, int width, int height) {
   ImGui::EndFrame();
   layout(s, width, height);
   ImGui::Render();
+  const ImDrawData* dd = ImGui::GetDrawData();
+  float top = static_cast<float>(height), bottom = 0;  // image rows, top-down
+  for (int i = 0; i < dd->CmdListsCount; ++i)
+    for (const ImDrawVert& v : dd->CmdLists[i]->VtxBuffer) {
+      top = std::min(top, v.pos.y);
+      bottom = std::max(bottom, v.pos.y);
+    }
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   ImGui::SetCurrentContext(prev);
+  if (bottom < top) return {0, 0};
+  // One row of margin each side for the rasterizer's pixel-centre rules.
+  const int first = std::max(0, height - static_cast<int>(std::ceil(bottom)) - 1);
+  const int end = std::min(height, height - static_cast<int>(std::floor(top)) + 1);
+  return {first, end};
 }
 
 }  // namespace bs::render

@@ -4,6 +4,8 @@
 // (deterministic frames; ImGui sizes auto-fit windows from the previous frame).
 #pragma once
 
+#include <utility>
+
 #include "scene/snapshot.hpp"
 
 struct ImGuiContext;
@@ -16,7 +18,8 @@ class Hud {
   ~Hud();
   Hud(const Hud&) = delete;
   Hud& operator=(const Hud&) = delete;
-  void draw(const FrameSnapshot& s, int width, int height);
+  // Returns the rows it drew on, counted from the bottom (GL order): [first, end).
+  std::pair<int, int> draw(const FrameSnapshot& s, int width, int height);
 
  private:
   void layout(const FrameSnapshot& s, int width, int height);

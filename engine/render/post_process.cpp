@@ -237,7 +237,8 @@ void compose_frame(const RawFrame& raw, Image& out) {
   if (out.width != w || out.height != h) out = Image(w, h);
   const size_t stride = static_cast<size_t>(w) * 4;
   const std::uint8_t* scene = raw.scene.data();
-  const std::uint8_t* over = raw.overlay.empty() ? nullptr : raw.overlay.data();
+  const int over_first = raw.overlay_first_row;
+  const int over_end = over_first + static_cast<int>(raw.overlay.size() / stride);
   PlanarRow rows[3], overlay;
   for (auto& r : rows) r.resize(w);
   overlay.resize(w);
@@ -257,8 +258,8 @@ void compose_frame(const RawFrame& raw, Image& out) {
       filter_row(s, c, n, sky, w, scratch.data(), scratch.data() + w, res.data());
     else
       sky_under_row(c, sky, w, res.data());
-    if (over) {
-      overlay.load(over + stride * static_cast<size_t>(y), w);
+    if (y >= over_first && y < over_end) {
+      overlay.load(raw.overlay.data() + stride * static_cast<size_t>(y - over_first), w);
       over_row(overlay, w, res.data());
     }
     pack_row(res.data(), w, out.rgba.data() + stride * static_cast<size_t>(h - 1 - y));

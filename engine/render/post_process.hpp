@@ -35,9 +35,11 @@ bool sky_fits(const SkyImage& sky, const Mat4f& rays, int width, int height, con
 struct RawFrame {
   int width = 0, height = 0;
   // Post-process pending (sky != null): the scene (premultiplied colour, alpha = coverage, sky
-  // missing) and the overlay drawn after the filter (premultiplied; empty = none), both RGBA8 in
-  // GL row order (bottom-up).
+  // missing) and the overlay drawn after the filter (premultiplied; its rows from
+  // overlay_first_row on, as many as it holds; empty = none), both RGBA8 in GL row order
+  // (bottom-up).
   std::vector<std::uint8_t> scene, overlay;
+  int overlay_first_row = 0;
   std::shared_ptr<const SkyImage> sky;
   bool filter = true;  // the edge filter (fxaa); off: the sky put under only
   // No post-process pending (sky == null): the finished frame, top-down.

@@ -258,6 +258,7 @@ struct Renderer::Impl {
   // Off-screen post-process on the CPU (Renderer::set_post_on_cpu).
   bool post_on_cpu = false, post_pending = false;
   Mat4f pending_rays = Mat4f::Identity();
+  std::pair<int, int> overlay_rows{0, 0};  // rows of the pending overlay drawn on (GL order)
 
   Impl() {
     make_sphere(sphere, 32, 16);
@@ -977,6 +978,7 @@ struct Renderer::Impl {
         glClear(GL_COLOR_BUFFER_BIT);
         post_pending = true;
         pending_rays = sky_rays(view.view, view.proj);
+        overlay_rows = {0, 0};
       } else {
         draw_fxaa(s, view, vp, static_cast<GLuint>(target_fb), w, h);
       }
@@ -991,6 +993,8 @@ struct Renderer::Impl {
         glEnable(GL_DEPTH_TEST);
         glDepthFunc(GL_LEQUAL);
         draw_source_mesh(s, view, vp, h, true);
+        if (wire.vertex_count() + nodes.vertex_count() + sources.vertex_count() > 0)
+          overlay_rows = {0, h};
         glDisable(GL_BLEND);
         glDisable(GL_DEPTH_TEST);
         lap(&PassTimes::wireframe);
@@ -1002,7 +1006,12 @@ struct Renderer::Impl {
     topside = kTopside;
     if (o.hud) {
       if (!hud) hud = std::make_unique<Hud>();
-      hud->draw(s, w, h);
+      const auto rows = hud->draw(s, w, h);
+      if (rows.second > rows.first)
+        overlay_rows = overlay_rows.second > overlay_rows.first
+                           ? std::pair{std::min(rows.first, overlay_rows.first),
+                                       std::max(rows.second, overlay_rows.second)}
+                           : rows;
     }
     lap(&PassTimes::hud);
     if (profile_times) ++profile_times->frames;
@@ -1034,6 +1043,10 @@ bool Renderer::post_pending() const {
 
 Mat4f Renderer::pending_sky_rays() const {
   return impl_->pending_rays;
+}
+
+std::pair<int, int> Renderer::pending_overlay_rows() const {
+  return impl_->overlay_rows;
 }
 
 void Renderer::read_scene(std::vector<std::uint8_t>& rgba) const {
@@ -1108,12 +1121,14 @@ void OffscreenTarget::read(Image& out) {
   read_resolved(out);
 }
 
-void OffscreenTarget::read_unflipped(std::vector<std::uint8_t>& rgba) {
+void OffscreenTarget::read_unflipped(std::vector<std::uint8_t>& rgba, int first_row, int end_row) {
   if (samples_ > 1) resolve_to(fbo_);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, samples_ > 1 ? fbo_ : fbo_ms_);
-  rgba.resize(static_cast<size_t>(w_) * h_ * 4);
+  first_row = std::clamp(first_row, 0, h_);
+  end_row = end_row < 0 ? h_ : std::clamp(end_row, first_row, h_);
+  rgba.resize(static_cast<size_t>(w_) * static_cast<size_t>(end_row - first_row) * 4);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, w_, h_, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  glReadPixels(0, first_row, w_, end_row - first_row, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
@@ -1196,8 +1211,12 @@ void FrameRenderer::render_raw(const FrameSnapshot& s, const RenderOptions& o, R
   out.sky = d.sky;
   out.filter = true;
   d.renderer.read_scene(out.scene);
-  if (o.hud || o.wireframe || overlay)
-    t->read_unflipped(out.overlay);
+  // The overlay's rows only (the HUD's panel, or every row with the source mesh's lines).
+  auto [first, end] = d.renderer.pending_overlay_rows();
+  if (overlay) first = 0, end = o.height;  // drawn by the caller: anywhere
+  out.overlay_first_row = first;
+  if (end > first)
+    t->read_unflipped(out.overlay, first, end);
   else
     out.overlay.clear();
   lap(&PassTimes::readback);

@@ -87,6 +87,7 @@ class Renderer {
   void set_post_on_cpu(bool on);
   bool post_pending() const;
   Mat4f pending_sky_rays() const;
+  std::pair<int, int> pending_overlay_rows() const;        // rows drawn on, [first, end), GL order
   void read_scene(std::vector<std::uint8_t>& rgba) const;  // RGBA8, GL rows (bottom-up)
   static Vec3 sun_dir();                                   // unit vector toward the sun
 
@@ -108,8 +109,9 @@ class OffscreenTarget {
   void read(Image& out);           // resolve, read back, flip rows to top-down
   void resolve();                  // into the single-sample target
   void read_resolved(Image& out);  // read back (after resolve), flip rows to top-down
-  // Resolved (when multisampled) and read back in GL row order (bottom-up).
-  void read_unflipped(std::vector<std::uint8_t>& rgba);
+  // Resolved (when multisampled) and read back in GL row order (bottom-up), rows [first, end)
+  // (end < 0: to the top).
+  void read_unflipped(std::vector<std::uint8_t>& rgba, int first_row = 0, int end_row = -1);
   // Resolve into another framebuffer (0: the window's), its lower-left corner at (x, y) there.
   void resolve_to(unsigned framebuffer, int x = 0, int y = 0);
   int width() const { return w_; }

@@ -97,6 +97,13 @@ TEST(PostProcess, OverlayOverTheFilteredPicture) {
   compose_frame(f, out);
   EXPECT_NEAR(out.pixel(2, 2)[0], 200 * (1 - 128 / 255.0), 0.51);
   EXPECT_EQ(out.pixel(1, 2)[0], 200);
+  // An overlay of GL row 1 alone (overlay_first_row): the same picture.
+  f.overlay.erase(f.overlay.begin(), f.overlay.begin() + 4 * 4);
+  f.overlay.resize(4 * 4);
+  f.overlay_first_row = 1;
+  Image part;
+  compose_frame(f, part);
+  EXPECT_EQ(part.rgba, out.rgba);
 }
 
 TEST(PostProcess, SkyKeptWhileOnlyTheEyeMoves) {
