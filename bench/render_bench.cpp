@@ -170,15 +170,17 @@ int main(int argc, char** argv) {
     return ru.ru_utime.tv_sec + ru.ru_stime.tv_sec +
            1e-6 * (ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
   };
-  const double cc0 = child_cpu();
-  double t0 = now();
-  if (std::system(cmd.c_str()) != 0) {
-    std::printf("ffmpeg failed: %s\n", cmd.c_str());
-    return 1;
-  }
-  const double t_ffmpeg = now() - t0;
-  const double c_ffmpeg = child_cpu() - cc0;
-
+  struct Run {
+    double wall = 0, cpu = 0;
+    capture::RenderResult res;
+  };
+  auto run_ffmpeg = [&](Run& r) {
+    const double cc0 = child_cpu(), t0 = now();
+    if (std::system(cmd.c_str()) != 0) return false;
+    r.wall = now() - t0;
+    r.cpu = child_cpu() - cc0;
+    return true;
+  };
   capture::RenderJob job;
   job.out_dir = dir;
   job.video = "buoyscope.mp4";
@@ -187,24 +189,44 @@ int main(int argc, char** argv) {
   job.view = o;
   job.video_settings.preset = preset;
   job.video_settings.crf = 20;
-  t0 = now();
-  const double c1 = cpu();
-  const auto res = capture::run_render_job(
-      job, [&](long k, double) { return snaps[static_cast<size_t>(k)]; }, fr);
-  const double t_ours = now() - t0;
-  const double c_ours = cpu() - c1;
+  auto run_ours = [&](Run& r) {
+    const double t0 = now(), c1 = cpu();
+    r.res = capture::run_render_job(
+        job, [&](long k, double) { return snaps[static_cast<size_t>(k)]; }, fr);
+    r.wall = now() - t0;
+    r.cpu = cpu() - c1;
+  };
+  Run ff, ours;
+  if (!run_ffmpeg(ff)) {
+    std::printf("ffmpeg failed: %s\n", cmd.c_str());
+    return 1;
+  }
+  run_ours(ours);
   std::printf("video export 1280x720, %d frames, x264 %s crf 20:\n", n, preset.c_str());
-  std::printf("  ffmpeg program on raw frames: %.1f frames/s\n", n / t_ffmpeg);
+  std::printf("  ffmpeg program on raw frames: %.1f frames/s\n", n / ff.wall);
   std::printf(
       "  buoyscope render+encode:      %.1f frames/s (render %.1f ms, encode %.1f ms "
       "per frame)\n",
-      n / t_ours, 1000 * res.render_seconds / n, 1000 * res.video_seconds / n);
+      n / ours.wall, 1000 * ours.res.render_seconds / n, 1000 * ours.res.video_seconds / n);
   std::printf(
       "  throughput ratio (buoyscope / ffmpeg): %.2f wall; CPU per frame %.1f ms vs "
       "%.1f ms (ratio %.2f)\n",
-      t_ffmpeg / t_ours, 1000 * c_ours / n, 1000 * c_ffmpeg / n, c_ffmpeg / c_ours);
+      ff.wall / ours.wall, 1000 * ours.cpu / n, 1000 * ff.cpu / n, ff.cpu / ours.cpu);
   std::printf("  post-process on the writer thread: %.1f ms per frame\n",
-              1000 * res.compose_seconds / n);
+              1000 * ours.res.compose_seconds / n);
+  // The host's speed drifts between the two measurements; two more pairs, alternated, and the
+  // median of the three ratios.
+  std::vector<double> ratios{ff.wall / ours.wall};
+  for (int k = 0; k < 2; ++k) {
+    Run f2, o2;
+    run_ours(o2);
+    if (!run_ffmpeg(f2)) return 1;
+    ratios.push_back(f2.wall / o2.wall);
+  }
+  std::vector<double> sorted = ratios;
+  std::sort(sorted.begin(), sorted.end());
+  std::printf("  throughput ratio, 3 pairs alternated: %.2f, %.2f, %.2f; median %.2f\n", ratios[0],
+              ratios[1], ratios[2], sorted[1]);
   std::filesystem::remove(raw);
   return 0;
 }
