@@ -256,7 +256,7 @@ struct Renderer::Impl {
   Vec3 grid = Vec3::Zero();  // NearField::grid of this frame
   PassTimes* profile_times = nullptr;
   // Off-screen post-process on the CPU (Renderer::set_post_on_cpu).
-  bool post_on_cpu = false, post_pending = false;
+  bool post_on_cpu = false, post_pending = false, pending_filter = true;
   Mat4f pending_rays = Mat4f::Identity();
   std::pair<int, int> overlay_rows{0, 0};  // rows of the pending overlay drawn on (GL order)
 
@@ -926,7 +926,10 @@ struct Renderer::Impl {
     GLint target_fb = 0, target_samples = 0;
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target_fb);
     glGetIntegerv(GL_SAMPLES, &target_samples);
-    const bool post_aa = o.fxaa && o.msaa <= 1 && target_samples <= 1;
+    // The scene goes into the renderer's own texture for the post-process: the GL pass (fxaa) or
+    // the caller's CPU (post_on_cpu: with or without the filter), single-sampled only.
+    const bool single = o.msaa <= 1 && target_samples <= 1;
+    const bool post_aa = single && (o.fxaa || post_on_cpu);
     if (post_aa) bind_scene_target(w, h, static_cast<GLuint>(target_fb));
     glViewport(0, 0, w, h);
     glDisable(GL_CULL_FACE);
@@ -970,13 +973,14 @@ struct Renderer::Impl {
     lap(&PassTimes::bodies);
     post_pending = false;
     if (post_aa) {
-      if (post_on_cpu) {  // the filter is the caller's (compose_frame): overlay over nothing
+      if (post_on_cpu) {  // the post-process is the caller's (compose_frame): overlay over nothing
         glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target_fb));
         glViewport(0, 0, w, h);
         glDisable(GL_DEPTH_TEST);
         glClearColor(0, 0, 0, 0);
         glClear(GL_COLOR_BUFFER_BIT);
         post_pending = true;
+        pending_filter = o.fxaa;
         pending_rays = sky_rays(view.view, view.proj);
         overlay_rows = {0, 0};
       } else {
@@ -1043,6 +1047,10 @@ bool Renderer::post_pending() const {
 
 Mat4f Renderer::pending_sky_rays() const {
   return impl_->pending_rays;
+}
+
+bool Renderer::pending_filter() const {
+  return impl_->pending_filter;
 }
 
 std::pair<int, int> Renderer::pending_overlay_rows() const {
@@ -1209,7 +1217,7 @@ void FrameRenderer::render_raw(const FrameSnapshot& s, const RenderOptions& o, R
   if (!d.sky || !sky_fits(*d.sky, rays, o.width, o.height, sun))
     d.sky = make_sky_image(rays, o.width, o.height, sun);
   out.sky = d.sky;
-  out.filter = true;
+  out.filter = d.renderer.pending_filter();
   d.renderer.read_scene(out.scene);
   // The overlay's rows only (the HUD's panel, or every row with the source mesh's lines).
   auto [first, end] = d.renderer.pending_overlay_rows();

@@ -79,15 +79,17 @@ class Renderer {
   void draw(const FrameSnapshot& s, const View& v, const RenderOptions& o, int w, int h);
   // nullptr = no profiling (default).
   void set_profile(PassTimes* p);
-  // Off-screen use (FrameRenderer): when the post-process anti-aliasing applies (fxaa, single
-  // sample), leave it to the caller's CPU (post_process.hpp). draw() then puts the scene into the
-  // renderer's own texture (read_scene) and only the overlay - source-mesh lines, HUD - into the
-  // bound framebuffer, over transparent black; post_pending() says so until the next draw, and
-  // pending_sky_rays() gives the sky's view (sky_rays).
+  // Off-screen use (FrameRenderer): single-sampled frames leave the post-process (the sky put
+  // under the scene, and with fxaa the edge filter) to the caller's CPU (post_process.hpp). draw()
+  // then puts the scene into the renderer's own texture (read_scene) and only the overlay -
+  // source-mesh lines, HUD - into the bound framebuffer, over transparent black; post_pending()
+  // says so until the next draw, and pending_sky_rays() gives the sky's view (sky_rays).
   void set_post_on_cpu(bool on);
   bool post_pending() const;
   Mat4f pending_sky_rays() const;
-  std::pair<int, int> pending_overlay_rows() const;        // rows drawn on, [first, end), GL order
+  std::pair<int, int> pending_overlay_rows() const;
+  bool pending_filter() const;  // the edge filter asked for (RenderOptions::fxaa)        // rows
+                                // drawn on, [first, end), GL order
   void read_scene(std::vector<std::uint8_t>& rgba) const;  // RGBA8, GL rows (bottom-up)
   static Vec3 sun_dir();                                   // unit vector toward the sun
 

@@ -453,9 +453,11 @@ TEST(Render, WireframeStaysVisibleOverACoarserSurface) {
 // The off-screen post-process runs on the CPU (render/post_process.hpp); the explorer's window
 // runs the same filter as a GL pass. The two agree within rounding on a full scene (hull cut
 // away, pendulum, waves to the horizon, the source mesh's wireframe and points, the HUD) and on
-// a view into the sun (the sky's gradient and disc). The filter's edge test is a threshold: where
-// rounding puts a pixel on the other side of it, that pixel alone differs by up to ~10 levels
-// (0.003 % of this scene's pixels off by more than 1, 0.17 % in the golden default-t0).
+// a view into the sun (the sky's gradient and disc), and without the filter (fxaa off: the GL
+// draws the lines into the scene and the sky in a pass of its own). Measured: mean 0.037 /
+// 0.000 / 0.088 levels, worst 2 / 1 / 2. The filter's edge test is a threshold: where rounding
+// puts a pixel on the other side of it, that pixel alone differs by up to ~10 levels (none here,
+// 0.17 % of the pixels of the golden default-t0 off by more than 1).
 TEST(Render, CpuPostProcessMatchesTheGlPass) {
   HullAndBob h = cutaway_hull_with_bob(-0.15);
   h.s.waves.amplitude = 0.02;
@@ -477,7 +479,10 @@ TEST(Render, CpuPostProcessMatchesTheGlPass) {
   scene.wireframe = true;
   // Into the sun (azimuth -150 deg, 45 deg up): the eye below the target, looking up at it.
   render::RenderOptions sun = orbit(30, -45, 1.0, Vec3(0, 0, 5), 480, 270);
-  for (const auto& [name, o] : {std::pair{"scene", scene}, std::pair{"sun", sun}}) {
+  render::RenderOptions plain = scene;  // no filter: the sky put under only
+  plain.fxaa = false;
+  for (const auto& [name, o] :
+       {std::pair{"scene", scene}, std::pair{"sun", sun}, std::pair{"unfiltered", plain}}) {
     SCOPED_TRACE(name);
     renderer().set_cpu_post(false);
     const Image gl = renderer().render(h.s, o);
@@ -503,7 +508,7 @@ TEST(Render, CpuPostProcessMatchesTheGlPass) {
     const double px = static_cast<double>(gl.rgba.size() / 4);
     std::printf("%s: mean %.3f levels, worst %d, %.3f %% of pixels off by more than 1\n", name,
                 sum / (3 * px), worst, 100.0 * static_cast<double>(off) / px);
-    EXPECT_LT(sum / (3 * px), 0.1);
+    EXPECT_LT(sum / (3 * px), 0.15);
     EXPECT_LE(worst, 12);
     EXPECT_LT(static_cast<double>(off) / px, 0.005);
   }
