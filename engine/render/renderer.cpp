@@ -627,9 +627,9 @@ struct Renderer::Impl {
   // than a tenth of the wavelength: the rings near the loop need not be finer than the waves;
   // a loop coarser than max_points is refined, each ring's points doubled, once its points lie
   // more than a tenth of the wavelength apart), then rings with a quarter of the points (beyond
-  // the fade) growing fast: far fewer tiny triangles to rasterize. Every transition is a fan
-  // (no T-junctions). Everything from the coarse transition on lies beyond the fade
-  // (far_flat_first). Rebuilt only when the loop moved.
+  // the fade) growing fast (by 4 from ring to ring): far fewer tiny triangles to rasterize. Every
+  // transition is a fan (no T-junctions). Everything from the coarse transition on lies beyond the
+  // fade (far_flat_first). Rebuilt only when the loop moved.
   void build_far_field(const std::vector<Vec2>& loop0, const Vec2& centre, double fade_end,
                        size_t max_points, double wavelength) {
     std::vector<float> key;
@@ -712,8 +712,14 @@ struct Renderer::Impl {
     ring(scale, step);
     unsigned cur = prev + static_cast<unsigned>(m);
     fan(prev, cur, static_cast<unsigned>(m), static_cast<int>(step));
-    while (r0 * scale < 3000.0) {
-      scale *= 1.25;
+    // Out to the first radius of the 1.25 progression at or past 3000 m, in steps of 4: the sea
+    // is flat here and shaded per fragment from affine varyings, so larger triangles give the
+    // same pixels (checked: identical frames from three cameras) with far fewer thin slivers
+    // near the horizon for the rasterizer to set up.
+    double end = scale;
+    while (r0 * end < 3000.0) end *= 1.25;
+    while (scale < end) {
+      scale = std::min(scale * 4, end);
       ring(scale, step);
       strip(cur, cur + mc, mc);
       cur += mc;
