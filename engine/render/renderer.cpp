@@ -256,9 +256,8 @@ struct Renderer::Impl {
   Vec3 grid = Vec3::Zero();  // NearField::grid of this frame
   PassTimes* profile_times = nullptr;
   // Off-screen post-process on the CPU (Renderer::set_post_on_cpu).
-  bool post_on_cpu = false, post_pending = false, pending_filter = true;
-  Mat4f pending_rays = Mat4f::Identity();
-  std::pair<int, int> overlay_rows{0, 0};  // rows of the pending overlay drawn on (GL order)
+  bool post_on_cpu = false;
+  Renderer::PendingPost post;
 
   Impl() {
     make_sphere(sphere, 32, 16);
@@ -977,7 +976,7 @@ struct Renderer::Impl {
       update_hull(s);
     }
     lap(&PassTimes::bodies);
-    post_pending = false;
+    post = {};
     if (post_aa) {
       if (post_on_cpu) {  // the post-process is the caller's (compose_frame): overlay over nothing
         glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target_fb));
@@ -985,10 +984,9 @@ struct Renderer::Impl {
         glDisable(GL_DEPTH_TEST);
         glClearColor(0, 0, 0, 0);
         glClear(GL_COLOR_BUFFER_BIT);
-        post_pending = true;
-        pending_filter = o.fxaa;
-        pending_rays = sky_rays(view.view, view.proj);
-        overlay_rows = {0, 0};
+        post.pending = true;
+        post.filter = o.fxaa;
+        post.sky_rays = sky_rays(view.view, view.proj);
       } else {
         draw_fxaa(s, view, vp, static_cast<GLuint>(target_fb), w, h);
       }
@@ -1004,7 +1002,7 @@ struct Renderer::Impl {
         glDepthFunc(GL_LEQUAL);
         draw_source_mesh(s, view, vp, h, true);
         if (wire.vertex_count() + nodes.vertex_count() + sources.vertex_count() > 0)
-          overlay_rows = {0, h};
+          post.overlay_rows = {0, h};
         glDisable(GL_BLEND);
         glDisable(GL_DEPTH_TEST);
         lap(&PassTimes::wireframe);
@@ -1017,11 +1015,11 @@ struct Renderer::Impl {
     if (o.hud) {
       if (!hud) hud = std::make_unique<Hud>();
       const auto rows = hud->draw(s, w, h);
+      auto& r = post.overlay_rows;
       if (rows.second > rows.first)
-        overlay_rows = overlay_rows.second > overlay_rows.first
-                           ? std::pair{std::min(rows.first, overlay_rows.first),
-                                       std::max(rows.second, overlay_rows.second)}
-                           : rows;
+        r = r.second > r.first
+                ? std::pair{std::min(rows.first, r.first), std::max(rows.second, r.second)}
+                : rows;
     }
     lap(&PassTimes::hud);
     if (profile_times) ++profile_times->frames;
@@ -1047,20 +1045,8 @@ void Renderer::set_post_on_cpu(bool on) {
   impl_->post_on_cpu = on;
 }
 
-bool Renderer::post_pending() const {
-  return impl_->post_pending;
-}
-
-Mat4f Renderer::pending_sky_rays() const {
-  return impl_->pending_rays;
-}
-
-bool Renderer::pending_filter() const {
-  return impl_->pending_filter;
-}
-
-std::pair<int, int> Renderer::pending_overlay_rows() const {
-  return impl_->overlay_rows;
+const Renderer::PendingPost& Renderer::pending_post() const {
+  return impl_->post;
 }
 
 void Renderer::read_scene(std::vector<std::uint8_t>& rgba) const {
@@ -1208,7 +1194,8 @@ void FrameRenderer::render_raw(const FrameSnapshot& s, const RenderOptions& o, R
   out.width = o.width;
   out.height = o.height;
   Lap lap(d.profile);
-  if (!d.renderer.post_pending()) {  // the GL made the whole picture
+  const Renderer::PendingPost& post = d.renderer.pending_post();
+  if (!post.pending) {  // the GL made the whole picture
     out.sky.reset();
     out.scene.clear();
     out.overlay.clear();
@@ -1218,15 +1205,14 @@ void FrameRenderer::render_raw(const FrameSnapshot& s, const RenderOptions& o, R
     lap(&PassTimes::readback);
     return;
   }
-  const Mat4f rays = d.renderer.pending_sky_rays();
   const Vec3 sun = Renderer::sun_dir();
-  if (!d.sky || !sky_fits(*d.sky, rays, o.width, o.height, sun))
-    d.sky = make_sky_image(rays, o.width, o.height, sun);
+  if (!d.sky || !sky_fits(*d.sky, post.sky_rays, o.width, o.height, sun))
+    d.sky = make_sky_image(post.sky_rays, o.width, o.height, sun);
   out.sky = d.sky;
-  out.filter = d.renderer.pending_filter();
+  out.filter = post.filter;
   d.renderer.read_scene(out.scene);
   // The overlay's rows only (the HUD's panel, or every row with the source mesh's lines).
-  auto [first, end] = d.renderer.pending_overlay_rows();
+  auto [first, end] = post.overlay_rows;
   if (overlay) first = 0, end = o.height;  // drawn by the caller: anywhere
   out.overlay_first_row = first;
   if (end > first)
@@ -1238,9 +1224,14 @@ void FrameRenderer::render_raw(const FrameSnapshot& s, const RenderOptions& o, R
 
 void FrameRenderer::render(const FrameSnapshot& s, const RenderOptions& o, Image& out,
                            const Overlay& overlay) {
-  render_raw(s, o, impl_->raw, overlay);
+  RawFrame& raw = impl_->raw;
+  render_raw(s, o, raw, overlay);
+  if (!raw.sky) {  // finished by the GL: hand it over (and keep the caller's buffer for the next)
+    std::swap(out, raw.done);
+    return;
+  }
   Lap lap(impl_->profile);
-  compose_frame(impl_->raw, out);
+  compose_frame(raw, out);
   lap(&PassTimes::aa);
 }
 

@@ -82,14 +82,16 @@ class Renderer {
   // Off-screen use (FrameRenderer): single-sampled frames leave the post-process (the sky put
   // under the scene, and with fxaa the edge filter) to the caller's CPU (post_process.hpp). draw()
   // then puts the scene into the renderer's own texture (read_scene) and only the overlay -
-  // source-mesh lines, HUD - into the bound framebuffer, over transparent black; post_pending()
-  // says so until the next draw, and pending_sky_rays() gives the sky's view (sky_rays).
+  // source-mesh lines, HUD - into the bound framebuffer, over transparent black; pending_post()
+  // says so, until the next draw, with what the post-process needs.
   void set_post_on_cpu(bool on);
-  bool post_pending() const;
-  Mat4f pending_sky_rays() const;
-  std::pair<int, int> pending_overlay_rows() const;
-  bool pending_filter() const;  // the edge filter asked for (RenderOptions::fxaa)        // rows
-                                // drawn on, [first, end), GL order
+  struct PendingPost {
+    bool pending = false;                    // the last draw left its post-process to the caller
+    bool filter = true;                      // the edge filter asked for (RenderOptions::fxaa)
+    Mat4f sky_rays = Mat4f::Identity();      // the view's sky (render::sky_rays)
+    std::pair<int, int> overlay_rows{0, 0};  // rows the overlay drew on, [first, end), GL order
+  };
+  const PendingPost& pending_post() const;
   void read_scene(std::vector<std::uint8_t>& rgba) const;  // RGBA8, GL rows (bottom-up)
   static Vec3 sun_dir();                                   // unit vector toward the sun
 
