@@ -212,6 +212,14 @@ Mat4f translate_rotate(const Vec3& t, const Mat3& R) {
   return m;
 }
 
+// Rows [first, first + rows) of framebuffer fb's colour, RGBA8 in GL row order, into rgba.
+void read_rows(GLuint fb, int width, int first, int rows, std::uint8_t* rgba) {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fb);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, first, width, rows, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
 }  // namespace
 
 struct Renderer::Impl {
@@ -1052,10 +1060,7 @@ const Renderer::PendingPost& Renderer::pending_post() const {
 void Renderer::read_scene(std::vector<std::uint8_t>& rgba) const {
   const int w = impl_->scene_w, h = impl_->scene_h;
   rgba.resize(static_cast<size_t>(w) * h * 4);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, impl_->scene_fbo);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  read_rows(impl_->scene_fbo, w, 0, h, rgba.data());
 }
 
 Vec3 Renderer::sun_dir() {
@@ -1123,21 +1128,15 @@ void OffscreenTarget::read(Image& out) {
 
 void OffscreenTarget::read_unflipped(std::vector<std::uint8_t>& rgba, int first_row, int end_row) {
   if (samples_ > 1) resolve_to(fbo_);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, samples_ > 1 ? fbo_ : fbo_ms_);
   first_row = std::clamp(first_row, 0, h_);
   end_row = end_row < 0 ? h_ : std::clamp(end_row, first_row, h_);
   rgba.resize(static_cast<size_t>(w_) * static_cast<size_t>(end_row - first_row) * 4);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, first_row, w_, end_row - first_row, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  read_rows(samples_ > 1 ? fbo_ : fbo_ms_, w_, first_row, end_row - first_row, rgba.data());
 }
 
 void OffscreenTarget::read_resolved(Image& out) {
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
   if (out.width != w_ || out.height != h_) out = Image(w_, h_);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, w_, h_, GL_RGBA, GL_UNSIGNED_BYTE, out.rgba.data());
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  read_rows(fbo_, w_, 0, h_, out.rgba.data());
   // GL rows are bottom-up.
   const size_t row = static_cast<size_t>(w_) * 4;
   std::vector<std::uint8_t> tmp(row);
