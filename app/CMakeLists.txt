@@ -5,7 +5,8 @@ file(GLOB BUOYSCOPE_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.
 list(REMOVE_ITEM BUOYSCOPE_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(buoyscope_cli OBJECT ${BUOYSCOPE_CLI_SOURCES})
 target_include_directories(buoyscope_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(buoyscope_cli PUBLIC buoyscope_run buoyscope_sweep PRIVATE buoyscope_warnings)
+target_link_libraries(buoyscope_cli PUBLIC buoyscope_run buoyscope_sweep buoyscope_studies
+                      PRIVATE buoyscope_warnings)
 # Optional layers link in when they are built.
 foreach(lib buoyscope_render buoyscope_capture buoyscope_ui buoyscope_script)
   if(TARGET ${lib})

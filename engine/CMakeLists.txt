@@ -7,6 +7,8 @@
 #                       interface and registry, the none and prescribed models
 #   buoyscope_hydro     panel hydrodynamics and the froude-krylov model
 #   buoyscope_bim       the weak-scatterer BIM (LAPACKE, OpenBLAS)
+#   buoyscope_hydrodb   the frequency-domain database of a body and its files (HDF5)
+#   buoyscope_studies   studies above the models: the hull's database from forced BIM runs
 #   buoyscope_models    every hydro model of this build (what programs link)
 #   buoyscope_run       one run of a scenario into a run directory and its output sinks (HDF5)
 #   buoyscope_sweep     parameter sweeps: spec, cases, local/MPI/Slurm runners, tables
@@ -60,6 +62,18 @@ target_link_libraries(buoyscope_bim PUBLIC buoyscope_hydro
 # SIMD lanes; IEEE sqrt and division are exact either way, so the results do not change.
 target_compile_options(buoyscope_bim PRIVATE -fno-math-errno)
 buoyscope_registrations(buoyscope_bim DEPENDS buoyscope_hydro SOURCES bim/register.cpp)
+
+# hydrodb/: the frequency-domain hydrodynamic database of a body (A, B, X, C, K(t), RAO) and its
+# file formats (BEMIO HDF5 through Debian's HDF5 C library).
+find_package(HDF5 REQUIRED COMPONENTS C)
+buoyscope_layer(buoyscope_hydrodb hydrodb)
+add_library(buoyscope::hydrodb ALIAS buoyscope_hydrodb)
+target_link_libraries(buoyscope_hydrodb PUBLIC buoyscope_core PRIVATE HDF5::HDF5)
+
+# studies/: studies above the models - the hull's database from forced BIM runs (`bem`).
+buoyscope_layer(buoyscope_studies studies)
+add_library(buoyscope::studies ALIAS buoyscope_studies)
+target_link_libraries(buoyscope_studies PUBLIC buoyscope_bim buoyscope_hydrodb)
 
 add_library(buoyscope_models INTERFACE)
 add_library(buoyscope::models ALIAS buoyscope_models)

@@ -36,6 +36,8 @@ buoyscope_add_test_dir(test_hydro hydro buoyscope::hydro)
 add_subdirectory(bim)
 find_package(HDF5 REQUIRED COMPONENTS C)
 buoyscope_add_test_dir(test_run run buoyscope::run HDF5::HDF5)
+buoyscope_add_test_dir(test_hydrodb hydrodb buoyscope::hydrodb)
+buoyscope_add_test_dir(test_studies studies buoyscope::studies)
 buoyscope_add_test_dir(test_sweep sweep buoyscope::sweep)
 add_subdirectory(cli)
 

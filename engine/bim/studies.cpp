@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <complex>
+#include <cstdio>
 #include <stdexcept>
 
 #include "bim/forced.hpp"
@@ -63,6 +64,24 @@ BimOptions make_options(const StudyConfig& c, double omega) {
   gs.hole_radius = c.hole_radius >= 0 ? c.hole_radius : c.radius + c.first_ring * h0;
   gs.near_stretch = c.near_stretch;
   gs.inner_half = std::max(c.inner_radius * lambda, c.radius + 4 * gs.spacing);
+  if (c.far_field_radius > 0) {
+    // The control circle must lie in the undamped inner region, a node spacing inside its edge
+    // (the beach's damping starts there and absorbs the momentum flux the probe measures).
+    const double r_max = gs.inner_half - gs.spacing;
+    if (c.far_field_radius > r_max) {
+      const double R = c.radius > 0 ? c.radius : 1.0;
+      char msg[512];
+      std::snprintf(msg, sizeof msg,
+                    "hydro.bim.far_field_radius = %.4g hull radii (%.4g m) puts the far-field "
+                    "control circle outside the inner region of the free-surface grid at "
+                    "omega %.4g rad/s (undamped out to %.4g m, then the numerical beach): the "
+                    "largest valid radius is %.4g hull radii (%.4g m); lower it or raise "
+                    "hydro.bim.inner_radius",
+                    c.far_field_radius / R, c.far_field_radius, omega, gs.inner_half,
+                    r_max / R, r_max);
+      throw InputError(msg);
+    }
+  }
   gs.beach_width = c.beach_width * lambda;
   gs.stretch = c.beach_stretch;
   gs.damping_peak = c.beach_damping * omega;
@@ -83,9 +102,8 @@ BimOptions make_options(const StudyConfig& c, double omega) {
 
 namespace {
 using Clock = std::chrono::steady_clock;
+}  // namespace
 
-// Steps per period for period T: the configured value, raised to the stability limit when
-// auto_steps is set; a step still above the limit is refused.
 int time_steps(const WeakScatterer& bim, const StudyConfig& c, double T) {
   const double dmax = bim.max_time_step();
   int spp = c.steps_per_period;
@@ -100,6 +118,7 @@ int time_steps(const WeakScatterer& bim, const StudyConfig& c, double T) {
   return spp;
 }
 
+namespace {
 geom::PanelMesh hull_of(const StudyConfig& c) {
   return geom::hemisphere_panels(c.radius, c.freeboard, c.radial, c.vertical, true);
 }

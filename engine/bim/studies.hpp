@@ -51,8 +51,12 @@ void declare_bim_params(ParamTable& t);
 // Reads the [hydro.bim] parameters and hull panelling from a Scenario (radius etc. are left to
 // the caller).
 void apply_params(const Scenario& p, StudyConfig& c);
-// BIM options for forcing frequency omega.
+// BIM options for forcing frequency omega (InputError when the far-field probe's circle would
+// reach the numerical beach).
 BimOptions make_options(const StudyConfig& c, double omega);
+// Steps per period T: c.steps_per_period, raised to the grid's stability limit with
+// c.auto_steps; a step still above the limit is refused (InputError).
+int time_steps(const WeakScatterer& bim, const StudyConfig& c, double T);
 
 struct RadiationResult {
   double ka = 0, omega = 0;

@@ -23,6 +23,8 @@ FkOptions FkOptions::from(const Model& m) {
   o.tangent_plane = p.text("hydro.added_mass_plane") == "local-tangent";
   o.added_mass_rate = p.flag("hydro.added_mass_rate");
   o.far_factor = p.real("hydro.far_field_factor");
+  const double f = m.wave_spec.frequency_hz;
+  o.damping_mean_time = f > 0 ? p.real("hydro.damping_mean_periods") / f : 0.0;
   return o;
 }
 
@@ -37,13 +39,16 @@ FroudeKrylovModel::FroudeKrylovModel(const Model& m, geom::PanelMesh hull, const
   init_.position = m.init_position;
   init_.orientation = quat_from_euler(m.init_euler.x(), m.init_euler.y(), m.init_euler.z());
   init_.R = init_.orientation.toRotationMatrix();
+  init_.v = m.init_velocity;
+  init_.w = m.init_angular_velocity;
 }
 
 std::vector<LoadPart> FroudeKrylovModel::load_parts() const {
   return {{"hydrostatic", true, "-rho g z on the wetted surface (body exact)"},
           {"froude_krylov", true, "incident-wave pressure on the wetted surface"},
           {"drag", true, "viscous drag (hydro.drag_*)"},
-          {"linear_damping", true, "-B nu (hydro.damping)"},
+          {"linear_damping", true,
+           "-B (nu - mean nu), inertial axes (hydro.damping, hydro.damping_mean_periods)"},
           {"added_mass_coupling", true, "Kirchhoff force -C_A(nu) nu of the added mass"},
           {"added_mass_rate", true, "-(dA/dt) nu: momentum change of the changing added mass"}};
 }
@@ -54,6 +59,15 @@ void FroudeKrylovModel::initial_state(double* y) const {
   A = compute_added_mass(init_).matrix;
   y[kTimes] = init_.t;
   y[kSamples] = 1;
+  Vec6 nu;
+  nu << init_.R * init_.v, init_.R * init_.w;
+  Eigen::Map<Vec6>(y + kMean1) = nu;
+  Eigen::Map<Vec6>(y + kMean2) = nu;
+}
+
+Vec6 FroudeKrylovModel::damping_wrench(const Vec6& nu, const Vec6& mean) const {
+  if (opt_.damping_mean_time > 0) return -opt_.damping * (nu - mean);
+  return -opt_.damping * nu;
 }
 
 Mat6 FroudeKrylovModel::added_mass_rate(const double* y, double t) const {
@@ -125,7 +139,19 @@ void FroudeKrylovModel::evaluate(const BodyKinematics& b, const double* y, Hydro
   DragResult d = viscous_drag(wet_, b.position, b.R * b.v, b.R * b.w, &waves_, b.t, opt_.drag);
   Vec6 nu;
   nu << b.v, b.w;
-  out.wrench_damping = to_body(d.wrench) - opt_.damping * nu;
+  // Linear radiation damping in inertial axes on the oscillation about the slow mean velocity
+  // (docs/physics.md "Froude-Krylov model": a heave damping in body axes tilts with the pitch
+  // into a mean surge force; a wave-frequency damping does not resist a steady drift).
+  Vec6 nu_i, mean = Vec6::Zero();
+  nu_i << b.R * b.v, b.R * b.w;
+  if (y) mean = Eigen::Map<const Vec6>(y + kMean2);  // without a state: a body at rest on average
+  if (y && ydot && opt_.damping_mean_time > 0) {
+    const Vec6 m1 = Eigen::Map<const Vec6>(y + kMean1);
+    Eigen::Map<Vec6>(ydot + kMean1) = (nu_i - m1) / opt_.damping_mean_time;
+    Eigen::Map<Vec6>(ydot + kMean2) = (m1 - mean) / opt_.damping_mean_time;
+  }
+  const Vec6 damping = to_body(damping_wrench(nu_i, mean));
+  out.wrench_damping = to_body(d.wrench) + damping;
   // Kirchhoff force of the added mass: -C_A(nu) nu with the momenta (P, H) = A nu.
   const Vec6 ph = A_ * nu;
   Vec6 kirch;
@@ -137,7 +163,7 @@ void FroudeKrylovModel::evaluate(const BodyKinematics& b, const double* y, Hydro
   out.parts = {out.wrench_hydrostatic,
                out.wrench_froude_krylov,
                to_body(d.wrench),
-               -opt_.damping * nu,
+               damping,
                kirch,
                rate};
   out.added_mass = A_;

@@ -4,7 +4,8 @@
 // added mass of the wetted hull from source panels with phi = 0 on the local free-surface plane
 // (eq. 4.17, on the left-hand side, refreshed every hydro.added_mass_interval steps) with its
 // Kirchhoff (rotational coupling) force -C_A(nu) nu and the momentum change of a changing added
-// mass -(dA/dt) nu (hydro.added_mass_rate); linear radiation damping -B nu; viscous
+// mass -(dA/dt) nu (hydro.added_mass_rate); linear radiation damping -B (nu - mean nu) in
+// inertial axes (nu: inertial velocity; its slow mean from a low-pass in the state); viscous
 // drag (drag.hpp). Diffraction and wave memory are the BIM's. docs/physics.md "Froude-Krylov
 // model"; registered by hydro/register.cpp. Checked against: hydrostatics, added mass and FK tests
 // (tests/hydro), Case III free decay and regular-wave response (tests/hydro/test_fk_model.cpp).
@@ -26,7 +27,10 @@ struct FkOptions {
   double rho = 1000, g = 9.81;
   IncidentPressureOptions pressure;
   DragOptions drag;
-  Mat6 damping = Mat6::Zero();  // body frame, about the origin
+  Mat6 damping = Mat6::Zero();  // inertial axes, about the origin
+  // Time constant (s) of the second-order low-pass whose output, the slow mean of the inertial
+  // velocity, the damping does not act on (0: the damping acts on the whole velocity).
+  double damping_mean_time = 0;
   int added_mass_interval = 1;  // steps; 0 = once
   bool tangent_plane = true;    // phi = 0 plane: local tangent of eta0 (else z = 0)
   bool added_mass_rate = true;  // -(dA/dt) nu from the last three added-mass samples
@@ -43,8 +47,14 @@ class FroudeKrylovModel final : public HydroModel {
   // Own state (zero time derivative; a saved State reproduces the run bit for bit): the current
   // added mass (36, column-major), the accepted-step counter, the two earlier added-mass samples
   // and the times of all three, and how many samples there are (for dA/dt).
-  static constexpr int kPrev = 37, kPrev2 = 73, kTimes = 109, kSamples = 112;
-  int state_size() const override { return 113; }
+  // The last 12 entries: the two stages of the low-pass of the inertial velocity (V, W) whose
+  // output the damping leaves alone (non-zero derivatives; FkOptions::damping_mean_time).
+  static constexpr int kPrev = 37, kPrev2 = 73, kTimes = 109, kSamples = 112, kMean1 = 113,
+                       kMean2 = 119;
+  int state_size() const override { return 125; }
+  // The damping wrench (inertial axes, about the origin) for inertial velocity nu and its slow
+  // mean (ignored when the damping acts on the whole velocity).
+  Vec6 damping_wrench(const Vec6& nu, const Vec6& mean) const;
   void initial_state(double* y) const override;
   void evaluate(const BodyKinematics& body, const double* y, HydroOutput& out,
                 double* ydot) override;

@@ -19,8 +19,12 @@ void declare_hydro_params(ParamTable& t) {
   std::vector<double> B(36, 0.0);
   B[2 * 6 + 2] = 50.9;  // Hulme: B33 / (rho 2/3 pi a^3 w) = 0.2484 at ka = 1, a = 0.25 m
   vec(t, "hydro.damping", "SI", B, -1e12, 1e12,
-      "linear radiation damping matrix B (6x6 row-major, body frame, about the body origin): "
-      "F = -B nu");
+      "linear radiation damping matrix B (6x6 row-major, inertial axes, about the body origin): "
+      "F = -B (nu - mean nu), nu the inertial velocity of the origin and angular velocity");
+  real(t, "hydro.damping_mean_periods", "wave periods", 3.0, 0.0, 1000.0,
+       "froude-krylov: the damping acts on the inertial velocity minus its slow mean (a "
+       "second-order low-pass with this time constant in wave periods), so a steady drift "
+       "takes no wave-frequency radiation damping; 0: on the whole velocity");
   integer(t, "hydro.added_mass_interval", 10, 0, 1000000,
           "recompute the added mass every N steps (0 = once, at the start)");
   flag(t, "hydro.added_mass_rate", true,

@@ -6,6 +6,7 @@
 // full-resolution versions in validate/ check; docs/validation.md lists both measurements.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -13,6 +14,7 @@
 
 #include "bim/hulme.hpp"
 #include "bim/studies.hpp"
+#include "core/error.hpp"
 
 namespace bs::bim {
 namespace {
@@ -83,6 +85,35 @@ TEST(Diffraction, CoarseMeanDriftNearFieldMatchesFarField) {
       near, quad, near + quad, far, 100 * ((near + quad) / far - 1), d.wall_s);
   ASSERT_GT(far, 0.1);  // down-wave (0.49 on the finer grid of docs/validation.md)
   EXPECT_NEAR(near + quad, far, 0.10 * far);
+}
+
+}  // namespace
+}  // namespace bs::bim
+
+
+namespace bs::bim {
+namespace {
+
+// The far-field probe's control circle must stay in the undamped inner region: a circle that
+// reaches the numerical beach measured -12 / -44 / -96 % of the drift force at ka 1 / 1.5 / 2
+// (radius 4 R); such a radius is refused with the largest valid one named.
+TEST(Diffraction, FarFieldCircleOnTheBeachIsRefused) {
+  StudyConfig c;  // the commands' defaults: 30 nodes per wavelength, inner region 0.6 wavelengths
+  c.far_field_radius = 4.0;
+  for (double ka : {1.0, 1.5, 2.0}) {
+    const double omega = std::sqrt(ka * c.g / c.radius);
+    try {
+      make_options(c, omega);
+      ADD_FAILURE() << "ka " << ka << ": a 4 R circle was accepted";
+    } catch (const InputError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("hydro.bim.far_field_radius"), std::string::npos) << m;
+      EXPECT_NE(m.find("largest valid radius"), std::string::npos) << m;
+    }
+  }
+  // Inside the inner region (ka 1: undamped out to 0.6 x 2 pi = 3.77 m) it is kept.
+  c.far_field_radius = 3.0;
+  EXPECT_EQ(make_options(c, std::sqrt(c.g / c.radius)).far_field_radius, 3.0);
 }
 
 }  // namespace

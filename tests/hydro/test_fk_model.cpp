@@ -295,3 +295,101 @@ TEST(FkModel, ShippedFloatingScenariosDriftDownWave) {
     EXPECT_GT(a.drift_speed(), stokes) << name;
   }
 }
+
+namespace {
+// The Case III model with a full damping matrix (surge, heave, pitch and their coupling).
+struct DampedCase3 {
+  std::shared_ptr<const Model> model;
+  std::unique_ptr<FroudeKrylovModel> fk;
+  explicit DampedCase3(double mean_periods) {
+    Scenario p = Scenario::load_file(kCase3);
+    p.set("waves.type", std::string("none"));
+    std::vector<double> B(36, 0.0);
+    B[0 * 6 + 0] = 40;                     // B11, N s/m
+    B[0 * 6 + 4] = B[4 * 6 + 0] = 3;       // B15 = B51
+    B[2 * 6 + 2] = 50.9;                   // B33
+    B[4 * 6 + 4] = 1.5;                    // B55, N m s
+    p.set("hydro.damping", B);
+    p.set("hydro.damping_mean_periods", mean_periods);
+    model = std::make_shared<const Model>(Model::build(p, kCase3));
+    fk = std::make_unique<FroudeKrylovModel>(*model);
+  }
+  // Kinematics of heave z0 sin(w t) and pitch th0 cos(w t) (pitch in phase with the heave
+  // velocity) on top of a steady surge drift U.
+  BodyKinematics at(double t, double w, double U) const {
+    const double z0 = 0.02, th0 = 0.3;
+    BodyKinematics b;
+    b.t = t;
+    b.position = model->init_position + Vec3(U * t, 0, z0 * std::sin(w * t));
+    const double th = th0 * std::cos(w * t), thd = -th0 * w * std::sin(w * t);
+    b.orientation = Quat(Eigen::AngleAxisd(th, Vec3::UnitY()));
+    b.R = b.orientation.toRotationMatrix();
+    b.v = b.R.transpose() * Vec3(U, 0, z0 * w * std::cos(w * t));
+    b.w = Vec3(0, thd, 0);  // about the body y axis, which is the inertial y axis
+    return b;
+  }
+  // The damping part of the load budget in inertial axes.
+  Vec6 damping(const BodyKinematics& b, const double* y, double* ydot) {
+    HydroOutput out;
+    fk->evaluate(b, y, out, ydot);
+    Vec6 f;
+    f << b.R * out.parts[3].head<3>(), b.R * out.parts[3].tail<3>();
+    return f;
+  }
+};
+}  // namespace
+
+// A hull heaving and pitching with zero mean velocity takes no mean force from its linear
+// radiation damping: the damping acts in inertial axes, where the oscillation's velocities have
+// zero mean. (In body axes, the heave damping tilted with the pitch into a mean surge force of
+// about -B33 z0 w th0 / 2 = -0.77 N for this motion from the heave damping alone.)
+TEST(FkModel, DampingOfAZeroMeanOscillationHasNoMeanForce) {
+  DampedCase3 c(0.0);
+  const double w = 2 * kPi * 0.8;
+  const int n = 400;
+  Vec6 mean = Vec6::Zero(), amp = Vec6::Zero();
+  for (int i = 0; i < n; ++i) {
+    const Vec6 f = c.damping(c.at(i * (2 * kPi / w) / n, w, 0.0), nullptr, nullptr);
+    mean += f / n;
+    amp = amp.cwiseMax(f.cwiseAbs());
+  }
+  std::printf("damping of a zero-mean oscillation: mean Fx %.3g N, Fz %.3g N, My %.3g N m "
+              "(peaks %.3g, %.3g, %.3g)\n",
+              mean(0), mean(2), mean(4), amp(0), amp(2), amp(4));
+  EXPECT_GT(amp(2), 1.0);  // the oscillation is damped
+  EXPECT_LT(std::abs(mean(0)), 1e-9 * amp(2));
+  EXPECT_LT(std::abs(mean(2)), 1e-9 * amp(2));
+  EXPECT_LT(std::abs(mean(4)), 1e-9 * amp(2));
+}
+
+// The same oscillation on a steady drift U: with the slow mean of the velocity taken out (the
+// model's low-pass, in its state), the wave-frequency damping resists the oscillation but not
+// the drift; with hydro.damping_mean_periods = 0 it brakes the drift by B11 U.
+TEST(FkModel, DampingLeavesASteadyDriftAlone) {
+  const double w = 2 * kPi * 0.8, T = 2 * kPi / w, U = 0.1;
+  for (double periods : {3.0, 0.0}) {
+    DampedCase3 c(periods);
+    std::vector<double> y(c.fk->state_size()), yd(c.fk->state_size());
+    c.fk->initial_state(y.data());
+    const int spp = 200, settle = 40, measure = 5;
+    const double dt = T / spp;
+    double mean_x = 0;
+    for (int i = 0; i < (settle + measure) * spp; ++i) {
+      const double t = i * dt;
+      // Midpoint rule on the filter's twelve entries (the rest have zero rates).
+      const Vec6 f = c.damping(c.at(t, w, U), y.data(), yd.data());
+      std::vector<double> mid(y);
+      for (int k = FroudeKrylovModel::kMean1; k < c.fk->state_size(); ++k)
+        mid[k] += 0.5 * dt * yd[k];
+      c.damping(c.at(t + 0.5 * dt, w, U), mid.data(), yd.data());
+      for (int k = FroudeKrylovModel::kMean1; k < c.fk->state_size(); ++k) y[k] += dt * yd[k];
+      if (i >= settle * spp) mean_x += f(0) / (measure * spp);
+    }
+    std::printf("drift %.2f m/s under damping, mean periods %.0f: mean Fx %.4f N (B11 U = %.1f N)\n",
+                U, periods, mean_x, 40 * U);
+    if (periods > 0)
+      EXPECT_LT(std::abs(mean_x), 0.01 * 40 * U);
+    else
+      EXPECT_NEAR(mean_x, -40 * U, 0.01 * 40 * U);
+  }
+}

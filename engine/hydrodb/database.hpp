@@ -1,0 +1,80 @@
+// The frequency-domain hydrodynamic database of one rigid body (the `bem` command writes it, the
+// time-domain models read it): everything dimensional (SI), about the body origin, inertial
+// axes at the mean (calm-water equilibrium) pose, modes surge, sway, heave, roll, pitch, yaw.
+// Time convention e^{+i w t} (as WAMIT and WEC-Sim's BEMIO): a complex amplitude z stands for
+// Re{z e^{i w t}}; the exciting force per unit wave amplitude X(w, beta) is referred to a wave
+// crest at the body origin at t = 0 (eta = A cos(w t) there). docs/physics.md "Hydrodynamic
+// database and Cummins model" has the definitions and the checks.
+#pragma once
+
+#include <cmath>
+#include <complex>
+#include <string>
+#include <vector>
+
+#include "core/types.hpp"
+
+namespace bs::hydrodb {
+
+using Cplx = std::complex<double>;
+using Vec6c = Eigen::Matrix<Cplx, 6, 1>;
+using Mat6c = Eigen::Matrix<Cplx, 6, 6>;
+
+inline const char* const kModeNames[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+
+struct HydroDatabase {
+  std::string body = "body1";
+  std::string source;  // what made it ("buoyscope bem ...", or the imported file)
+  double rho = 1000, g = 9.81, depth = INFINITY;
+  std::vector<double> omega;  // rad/s, ascending, > 0
+  std::vector<double> beta;   // wave directions, rad (0: waves travelling along +x)
+  std::vector<Mat6> added_mass, damping;  // [omega]: A(w) (kg, kg m, kg m^2), B(w)
+  Mat6 added_mass_inf = Mat6::Zero();
+  std::vector<std::vector<Vec6c>> excitation;  // [beta][omega], N/m and N m/m
+  Mat6 stiffness = Mat6::Zero();               // hydrostatic C about the origin
+  Mat6 mass = Mat6::Zero();                    // rigid-body mass matrix about the origin
+  Vec3 cg = Vec3::Zero(), cb = Vec3::Zero();   // body frame, m
+  double volume = 0;                           // displaced, m^3
+  // Mean drift force per squared wave amplitude (N/m^2, N m/m^2), [beta][omega]; empty when not
+  // computed. Fixed body: near field (pressure integral with the quadratic terms) and far field
+  // (momentum flux), surge and sway parts in entries 0 and 1 (yaw moment in 5 for the near field).
+  std::vector<std::vector<Vec6>> drift_fixed_near, drift_fixed_far;
+  // Radiation impulse response K(t) (N s^-1 ... per unit velocity) on t = 0, dt, ...
+  std::vector<double> irf_t;
+  std::vector<Mat6> irf;
+
+  int nw() const { return static_cast<int>(omega.size()); }
+  int nb() const { return static_cast<int>(beta.size()); }
+  // Checks sizes and values; throws InputError naming `what` (a file) and the field.
+  void validate(const std::string& what) const;
+  // Free-body response amplitude operator xi(w, beta) per unit wave amplitude:
+  // [-w^2 (M + A(w)) + i w B(w) + C] xi = X(w, beta), extra damping `b_extra` (e.g. mooring).
+  Vec6c rao(int iw, int ib, const Mat6& b_extra = Mat6::Zero(),
+            const Mat6& c_extra = Mat6::Zero()) const;
+  // B(w) and A(w) at any frequency: linear interpolation in the table, B -> 0 and A -> A(inf)
+  // linearly to the ends outside it (0 and 2 w_max).
+  Mat6 damping_at(double w) const;
+  Mat6 added_mass_at(double w) const;
+  Vec6c excitation_at(double w, int ib) const;
+};
+
+// K(t) = (2 / pi) int_0^inf B(w) cos(w t) dw of the piecewise-linear B(w) through the table
+// (B(0) = 0; beyond the last frequency B falls linearly to 0 over one more table step), in closed
+// form per segment, on t = 0, dt, ..., t_end.
+void impulse_response(HydroDatabase& db, double dt, double t_end);
+// The back transform of the stored K: B_K(w) = int_0^t_end K(t) cos(w t) dt (trapezoid on a
+// grid refined 8 times by the closed form's own interpolation) at each table frequency, and its
+// largest error relative to max |B_jj| of each mode, over the modes with radiation damping.
+struct IrfCheck {
+  std::vector<Mat6> damping;  // B_K(w_i)
+  double max_relative_error = 0;
+  int worst_mode = -1;
+  double worst_omega = 0;
+};
+IrfCheck check_impulse_response(const HydroDatabase& db);
+
+// The natural frequency (rad/s) of mode j from C_jj and M_jj + A_jj(w) solved for w by fixed
+// point on the table (0 when C_jj <= 0).
+double natural_frequency(const HydroDatabase& db, int j);
+
+}  // namespace bs::hydrodb
