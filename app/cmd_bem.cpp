@@ -77,6 +77,7 @@ int run(Args& args) {
   auto periods = args.integer("--periods", 3, 1000);
   auto fit = args.integer("--fit-periods", 1, 1000);
   auto spp = args.integer("--steps-per-period", 8, 100000);
+  const bool axi = args.flag("--axisymmetric");
   auto sets = args.values("--set");
   const std::string scenario = args.positional("SCENARIO.toml");
   args.finish();
@@ -89,6 +90,7 @@ int run(Args& args) {
     for (double& b : req.beta) b *= kDegToRad;
   }
   if (modes_s) req.modes = mode_list(*modes_s);
+  req.axisymmetric = axi;
   if (amp) req.amplitude = *amp;
   if (rot) req.rotation = *rot;
   if (wave) req.wave_amplitude = *wave;
@@ -124,6 +126,9 @@ Register reg(Command{
      {"--omega", "LIST|FROM:TO:N", "wave frequencies, rad/s (required)"},
      {"--beta", "LIST", "wave directions, degrees (default 0: waves along +x)"},
      {"--modes", "LIST", "radiation modes to force (default all six: surge,sway,heave,roll,pitch,yaw)"},
+     {"--axisymmetric", "",
+      "the hull is a body of revolution about z: force surge, heave and pitch only, sway and roll "
+      "by symmetry, yaw zero (half the runs)"},
      {"--amplitude", "A", "forced translation amplitude / hull radius (default 0.02)"},
      {"--rotation", "RAD", "forced rotation amplitude, rad (default 0.02)"},
      {"--wave-amplitude", "H", "diffraction wave amplitude / hull radius (default 0.01)"},

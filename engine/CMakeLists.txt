@@ -47,7 +47,7 @@ buoyscope_registrations(buoyscope_physics DEPENDS buoyscope_geometry SOURCES phy
 
 buoyscope_layer(buoyscope_hydro hydro)
 add_library(buoyscope::hydro ALIAS buoyscope_hydro)
-target_link_libraries(buoyscope_hydro PUBLIC buoyscope_physics)
+target_link_libraries(buoyscope_hydro PUBLIC buoyscope_physics buoyscope_hydrodb)
 buoyscope_registrations(buoyscope_hydro DEPENDS buoyscope_physics SOURCES hydro/register.cpp)
 
 # bim/: dense LU and BLAS-3 kernels from Debian's LAPACKE and OpenBLAS (liblapacke-dev,

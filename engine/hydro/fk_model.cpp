@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hydro/cummins_model.hpp"
 #include "hydro/options.hpp"
+#include "hydrodb/bemio_h5.hpp"
 #include "scene/snapshot.hpp"
 
 namespace bs::hydro {
@@ -19,6 +21,11 @@ FkOptions FkOptions::from(const Model& m) {
   const auto& B = p.vec("hydro.damping");
   for (int i = 0; i < 6; ++i)
     for (int j = 0; j < 6; ++j) o.damping(i, j) = B[6 * i + j];
+  if (!p.text("hydro.database").empty()) {
+    // The hull's own radiation damping at the wave frequency, every mode (surge and pitch too).
+    const hydrodb::HydroDatabase db = hydrodb::read_bemio(CumminsModel::database_path(m));
+    o.damping = db.damping_at(2 * kPi * m.wave_spec.frequency_hz);
+  }
   o.added_mass_interval = static_cast<int>(p.integer("hydro.added_mass_interval"));
   o.tangent_plane = p.text("hydro.added_mass_plane") == "local-tangent";
   o.added_mass_rate = p.flag("hydro.added_mass_rate");

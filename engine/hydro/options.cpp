@@ -20,7 +20,12 @@ void declare_hydro_params(ParamTable& t) {
   B[2 * 6 + 2] = 50.9;  // Hulme: B33 / (rho 2/3 pi a^3 w) = 0.2484 at ka = 1, a = 0.25 m
   vec(t, "hydro.damping", "SI", B, -1e12, 1e12,
       "linear radiation damping matrix B (6x6 row-major, inertial axes, about the body origin): "
-      "F = -B (nu - mean nu), nu the inertial velocity of the origin and angular velocity");
+      "F = -B (nu - mean nu), nu the inertial velocity of the origin and angular velocity; "
+      "replaced by the database's B(w) at the wave frequency when hydro.database is given");
+  text(t, "hydro.database", "",
+       "frequency-domain database of the hull (a BEMIO .h5 file, e.g. from `buoyscope bem`; "
+       "relative to the scenario file): the cummins model's coefficients, and the froude-krylov "
+       "model's radiation damping B(w) at the wave frequency when given");
   real(t, "hydro.damping_mean_periods", "wave periods", 3.0, 0.0, 1000.0,
        "froude-krylov: the damping acts on the inertial velocity minus its slow mean (a "
        "second-order low-pass with this time constant in wave periods), so a steady drift "

@@ -60,6 +60,24 @@ void write_excitation(H5Writer& f, const HydroDatabase& db, double rg) {
           "N", "Magnitude" + n);
   f.array(kCoeffs + "excitation/phase", dims, per_heading(db, X, [](Cplx z) { return std::arg(z); }),
           "rad", "Phase angle of excitation force (a crest at the body origin at t = 0)");
+  if (!db.excitation_fk.empty()) {
+    std::vector<std::vector<Vec6c>> sc = db.excitation;
+    for (size_t b = 0; b < sc.size(); ++b)
+      for (size_t k = 0; k < sc[b].size(); ++k) sc[b][k] -= db.excitation_fk[b][k];
+    for (const auto& [part, x] : {std::pair<std::string, const std::vector<std::vector<Vec6c>>*>{
+                                      "froude-krylov", &db.excitation_fk},
+                                  {"scattering", &sc}}) {
+      const std::string d = " of the " + part + " part of the excitation force (normalized by rho*g)";
+      f.array(kCoeffs + "excitation/" + part + "/re", dims,
+              per_heading(db, *x, [&](Cplx z) { return z.real() / rg; }), "N", "Real component" + d);
+      f.array(kCoeffs + "excitation/" + part + "/im", dims,
+              per_heading(db, *x, [&](Cplx z) { return z.imag() / rg; }), "N", "Imaginary component" + d);
+      f.array(kCoeffs + "excitation/" + part + "/mag", dims,
+              per_heading(db, *x, [&](Cplx z) { return std::abs(z) / rg; }), "N", "Magnitude" + d);
+      f.array(kCoeffs + "excitation/" + part + "/phase", dims,
+              per_heading(db, *x, [](Cplx z) { return std::arg(z); }), "rad", "Phase angle" + d);
+    }
+  }
   if (db.drift_fixed_near.empty()) return;
   f.array(kCoeffs + "mean_drift/pressure_integration/val", dims,
           per_heading(db, as_complex(db.drift_fixed_near), [&](Cplx z) { return z.real() / rg; }),
@@ -217,6 +235,17 @@ HydroDatabase read_bemio(const std::string& path) {
         const size_t q = (i * nb + b) * nw + k;
         db.excitation[b][k](i) = Cplx(re.values[q], im.values[q]) * rg;
       }
+  const std::string fk = kCoeffs + "excitation/froude-krylov/";
+  if (f.has(fk + "re") && f.has(fk + "im")) {
+    const H5Array fr = cube(f, fk + "re", nb, nw), fi = cube(f, fk + "im", nb, nw);
+    db.excitation_fk.assign(nb, std::vector<Vec6c>(nw, Vec6c::Zero()));
+    for (int i = 0; i < 6; ++i)
+      for (size_t b = 0; b < nb; ++b)
+        for (size_t k = 0; k < nw; ++k) {
+          const size_t q = (i * nb + b) * nw + k;
+          db.excitation_fk[b][k](i) = Cplx(fr.values[q], fi.values[q]) * rg;
+        }
+  }
   auto drift = [&](const std::string& name, std::vector<std::vector<Vec6>>& out) {
     if (!f.has(name)) return;
     const H5Array a = cube(f, name, nb, nw);

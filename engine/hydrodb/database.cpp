@@ -1,6 +1,7 @@
 // The hydrodynamic database: checks, interpolation, RAO, impulse response; see database.hpp.
 #include "hydrodb/database.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <algorithm>
 
@@ -23,6 +24,10 @@ void HydroDatabase::validate(const std::string& what) const {
   if (excitation.size() != beta.size()) fail("excitation needs one row per wave direction");
   for (const auto& row : excitation)
     if (row.size() != omega.size()) fail("excitation needs one vector per frequency");
+  if (!excitation_fk.empty() && excitation_fk.size() != beta.size())
+    fail("the Froude-Krylov excitation needs one row per wave direction");
+  for (const auto& row : excitation_fk)
+    if (row.size() != omega.size()) fail("the Froude-Krylov excitation needs one vector per frequency");
   for (size_t i = 0; i < omega.size(); ++i)
     if (!added_mass[i].allFinite() || !damping[i].allFinite())
       fail("non-finite added mass or damping at w = " + std::to_string(omega[i]) + " rad/s");
@@ -61,6 +66,12 @@ Mat6 HydroDatabase::added_mass_at(double w) const {
 
 Vec6c HydroDatabase::excitation_at(double w, int ib) const {
   const auto& row = excitation.at(ib);
+  return interpolate<Vec6c>(omega, w, row[0], Vec6c::Zero(),
+                            [&](int i) -> Vec6c { return row[i]; });
+}
+
+Vec6c HydroDatabase::excitation_fk_at(double w, int ib) const {
+  const auto& row = excitation_fk.at(ib);
   return interpolate<Vec6c>(omega, w, row[0], Vec6c::Zero(),
                             [&](int i) -> Vec6c { return row[i]; });
 }
@@ -136,12 +147,36 @@ IrfCheck check_impulse_response(const HydroDatabase& db) {
   return c;
 }
 
+namespace {
+// The positive eigenvalue w^2 of C v = w^2 (M + A) v whose eigenvector is mostly mode j (by
+// kinetic energy), or 0 when no such eigenpair has stiffness.
+double coupled_omega2(const Mat6& C, const Mat6& MA, int j) {
+  const Mat6 Cs = 0.5 * (C + C.transpose()), Ms = 0.5 * (MA + MA.transpose());
+  Eigen::GeneralizedSelfAdjointEigenSolver<Mat6> es(Cs, Ms);
+  if (es.info() != Eigen::Success) return 0;
+  for (int e = 0; e < 6; ++e) {
+    const double lam = es.eigenvalues()(e);
+    if (!(lam > 1e-9 * Cs.cwiseAbs().maxCoeff() / Ms.cwiseAbs().maxCoeff())) continue;
+    const Vec6 v = es.eigenvectors().col(e);
+    int dominant = 0;
+    double best = -1;
+    for (int k = 0; k < 6; ++k) {
+      const double energy = v(k) * v(k) * Ms(k, k);
+      if (energy > best) best = energy, dominant = k;
+    }
+    if (dominant == j) return lam;
+  }
+  return 0;
+}
+}  // namespace
+
 double natural_frequency(const HydroDatabase& db, int j) {
-  const double C = db.stiffness(j, j);
-  if (!(C > 0)) return 0;
-  double w = std::sqrt(C / (db.mass(j, j) + db.added_mass_inf(j, j)));
-  for (int it = 0; it < 100; ++it) {
-    const double next = std::sqrt(C / (db.mass(j, j) + db.added_mass_at(w)(j, j)));
+  if (!(db.stiffness(j, j) > 0)) return 0;
+  double w = std::sqrt(coupled_omega2(db.stiffness, db.mass + db.added_mass_inf, j));
+  if (!(w > 0)) return 0;
+  for (int it = 0; it < 200; ++it) {
+    const double next = std::sqrt(coupled_omega2(db.stiffness, db.mass + db.added_mass_at(w), j));
+    if (!(next > 0)) return 0;
     if (std::abs(next - w) < 1e-12 * w) return next;
     w = 0.5 * (w + next);
   }

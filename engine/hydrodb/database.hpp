@@ -31,6 +31,9 @@ struct HydroDatabase {
   std::vector<Mat6> added_mass, damping;  // [omega]: A(w) (kg, kg m, kg m^2), B(w)
   Mat6 added_mass_inf = Mat6::Zero();
   std::vector<std::vector<Vec6c>> excitation;  // [beta][omega], N/m and N m/m
+  // Its Froude-Krylov part (incident pressure with the body-exact hydrostatic change) alone;
+  // the rest is the scattering part. Empty when not known (an imported file without it).
+  std::vector<std::vector<Vec6c>> excitation_fk;
   Mat6 stiffness = Mat6::Zero();               // hydrostatic C about the origin
   Mat6 mass = Mat6::Zero();                    // rigid-body mass matrix about the origin
   Vec3 cg = Vec3::Zero(), cb = Vec3::Zero();   // body frame, m
@@ -56,6 +59,7 @@ struct HydroDatabase {
   Mat6 damping_at(double w) const;
   Mat6 added_mass_at(double w) const;
   Vec6c excitation_at(double w, int ib) const;
+  Vec6c excitation_fk_at(double w, int ib) const;  // its Froude-Krylov part
 };
 
 // K(t) = (2 / pi) int_0^inf B(w) cos(w t) dw of the piecewise-linear B(w) through the table
@@ -73,8 +77,10 @@ struct IrfCheck {
 };
 IrfCheck check_impulse_response(const HydroDatabase& db);
 
-// The natural frequency (rad/s) of mode j from C_jj and M_jj + A_jj(w) solved for w by fixed
-// point on the table (0 when C_jj <= 0).
+// The undamped natural frequency (rad/s) of the free body's mode j: the eigenvalue w^2 of
+// C v = w^2 (M + A(w)) v (both symmetrized; the coupled modes, e.g. pitch with surge when the CG
+// is off the origin) whose eigenvector is mostly mode j by kinetic energy, solved for w by fixed
+// point with A(w) interpolated in the table; 0 when mode j has no stiffness.
 double natural_frequency(const HydroDatabase& db, int j);
 
 }  // namespace bs::hydrodb

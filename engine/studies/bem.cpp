@@ -93,6 +93,20 @@ Window forced_window(bim::WeakScatterer& bim, const bim::StudyConfig& c, double 
   return win;
 }
 
+// Sway and roll columns from surge and pitch for a hull of revolution (see BemRequest).
+void fill_by_axisymmetry(Mat6& A) {
+  // Heave-surge and heave-pitch couplings vanish by the symmetry x -> -x, yaw by the rotation.
+  const double a11 = A(0, 0), a15 = A(0, 4), a51 = A(4, 0), a55 = A(4, 4), a33 = A(2, 2);
+  A.setZero();
+  A(0, 0) = A(1, 1) = a11;
+  A(2, 2) = a33;
+  A(3, 3) = A(4, 4) = a55;
+  A(0, 4) = a15;
+  A(4, 0) = a51;
+  A(1, 3) = -a15;
+  A(3, 1) = -a51;
+}
+
 bim::Motion mode_motion(const Vec3& x0, int j, double w, double amp, double ramp_T) {
   return [=](double t) {
     bim::ForcedState s;
@@ -171,10 +185,13 @@ hydrodb::HydroDatabase compute_database(const Model& m, const BemRequest& req,
   db.added_mass.assign(nw, Mat6::Zero());
   db.damping.assign(nw, Mat6::Zero());
   db.excitation.assign(nb, std::vector<hydrodb::Vec6c>(nw, hydrodb::Vec6c::Zero()));
+  db.excitation_fk = db.excitation;
   db.drift_fixed_near.assign(nb, std::vector<Vec6>(nw, Vec6::Zero()));
   db.drift_fixed_far.assign(nb, std::vector<Vec6>(nw, Vec6::Zero()));
   BemProgress pr;
-  pr.total = nw * (static_cast<int>(std::count(req.modes.begin(), req.modes.end(), true)) + nb);
+  std::array<bool, 6> modes = req.modes;
+  if (req.axisymmetric) modes = {modes[0] || modes[1], false, modes[2], false, modes[3] || modes[4], false};
+  pr.total = nw * (static_cast<int>(std::count(modes.begin(), modes.end(), true)) + nb);
   const geom::PanelMesh& hull = m.hull.geometry->mesh;
   Mat6 ainf_sum = Mat6::Zero();
   int ainf_n = 0;
@@ -183,7 +200,7 @@ hydrodb::HydroDatabase compute_database(const Model& m, const BemRequest& req,
     const bim::StudyConfig c = study_config(m, req, x0);
     const bim::BimOptions o = bim::make_options(c, w);
     for (int j = 0; j < 6; ++j) {
-      if (!req.modes[j]) continue;
+      if (!modes[j]) continue;
       const auto t0 = Clock::now();
       const double a = j < 3 ? req.amplitude * c.radius : req.rotation;
       bim::WeakScatterer bim(o, Waves(), &hull);
@@ -221,14 +238,20 @@ hydrodb::HydroDatabase compute_database(const Model& m, const BemRequest& req,
         s.body.x = x0;
         return s;
       };
+      std::array<std::vector<double>, 6> fk;
       Window win = forced_window(bim, c, w, fixed,
-                                 [](const bim::BimLoads& L, const bim::ForcedState&) {
-                                   return Vec6(L.hydrostatic + L.froude_krylov + L.memory +
-                                               L.impulsive_incident + L.coupling);
+                                 [&fk](const bim::BimLoads& L, const bim::ForcedState&) {
+                                   const Vec6 f = L.hydrostatic + L.froude_krylov;
+                                   for (int i = 0; i < 6; ++i) fk[i].push_back(f(i));
+                                   return Vec6(f + L.memory + L.impulsive_incident + L.coupling);
                                  });
+      const size_t skip = fk[0].size() - win.t.size();  // samples before the fit window
       for (int i = 0; i < 6; ++i) {
         const Vec2 ab = bim::fourier_fit(win.t, win.f[i], w);
         db.excitation[ib][iw](i) = Cplx(ab(0), -ab(1)) / H;  // F = Re{X H e^{i w t}}
+        const std::vector<double> fki(fk[i].begin() + skip, fk[i].end());
+        const Vec2 kb = bim::fourier_fit(win.t, fki, w);
+        db.excitation_fk[ib][iw](i) = Cplx(kb(0), -kb(1)) / H;
       }
       Vec6& near = db.drift_fixed_near[ib][iw];
       Vec6& far = db.drift_fixed_far[ib][iw];
@@ -248,6 +271,11 @@ hydrodb::HydroDatabase compute_database(const Model& m, const BemRequest& req,
     }
   }
   if (ainf_n) db.added_mass_inf = ainf_sum / ainf_n;
+  if (req.axisymmetric) {
+    for (Mat6& A : db.added_mass) fill_by_axisymmetry(A);
+    for (Mat6& B : db.damping) fill_by_axisymmetry(B);
+    fill_by_axisymmetry(db.added_mass_inf);
+  }
   const double dt = req.irf_dt > 0 ? req.irf_dt : kPi / (8 * db.omega.back());
   const double t_end = req.irf_t_end > 0 ? req.irf_t_end : 20 * 2 * kPi / db.omega.front();
   hydrodb::impulse_response(db, dt, t_end);

@@ -1,0 +1,316 @@
+// The "cummins" hydro model; see cummins_model.hpp.
+#include "hydro/cummins_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "core/error.hpp"
+#include "core/param_decl.hpp"
+#include "hydro/added_mass.hpp"
+#include "hydro/hydrostatics.hpp"
+#include "hydro/options.hpp"
+#include "hydrodb/bemio_h5.hpp"
+
+namespace bs::hydro {
+namespace {
+using hydrodb::Cplx;
+
+Vec6 to_body(const Vec6& f, const Mat3& R) {
+  Vec6 r;
+  r << R.transpose() * f.head<3>(), R.transpose() * f.tail<3>();
+  return r;
+}
+
+std::string fmt(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4g", x);
+  return b;
+}
+
+// Index of the database direction nearest to `dir` (rad); InputError when more than 2 degrees off.
+int direction_index(const hydrodb::HydroDatabase& db, double dir, const std::string& what) {
+  int best = -1;
+  double dmin = 1e9;
+  for (int b = 0; b < db.nb(); ++b) {
+    const double d = std::abs(std::remainder(db.beta[b] - dir, 2 * kPi));
+    if (d < dmin) dmin = d, best = b;
+  }
+  if (best < 0 || dmin > 2 * kDegToRad)
+    throw InputError(what + ": the waves' direction " + fmt(dir / kDegToRad) +
+                     " deg is not in the database (nearest " +
+                     (best < 0 ? std::string("none") : fmt(db.beta[best] / kDegToRad)) +
+                     " deg); run `buoyscope bem --beta` with it");
+  return best;
+}
+
+Vec6 drift_at(const hydrodb::HydroDatabase& db, int ib, double w) {
+  const auto& row = db.drift_fixed_near.at(ib);
+  const auto& om = db.omega;
+  if (w <= om.front()) return row.front();
+  if (w >= om.back()) return row.back();
+  const int i = static_cast<int>(std::upper_bound(om.begin(), om.end(), w) - om.begin()) - 1;
+  const double s = (w - om[i]) / (om[i + 1] - om[i]);
+  return (1 - s) * row[i] + s * row[i + 1];
+}
+}  // namespace
+
+std::string CumminsModel::database_path(const Model& m) {
+  namespace fs = std::filesystem;
+  const std::string file = m.params.text("hydro.database");
+  if (file.empty())
+    throw InputError(m.source + ": hydro.model = \"cummins\" needs hydro.database (a BEMIO .h5 "
+                                "file; `buoyscope bem SCENARIO --out FILE.h5 --omega ...` makes one)");
+  fs::path f(file);
+  if (f.is_relative() && !m.source.empty()) {
+    const fs::path beside = fs::path(m.source).parent_path() / f;
+    if (fs::exists(beside)) f = beside;
+  }
+  return f.string();
+}
+
+CumminsModel::CumminsModel(const Model& m) : CumminsModel(m, hydrodb::read_bemio(database_path(m))) {}
+
+CumminsModel::CumminsModel(const Model& m, hydrodb::HydroDatabase db)
+    : db_(std::move(db)), waves_(m.waves), hull_(m.hull.geometry->mesh) {
+  const Scenario& p = m.params;
+  const std::string what = m.source + ": hydro.database " + (db_.source.empty() ? "" : db_.source);
+  db_.validate(what);
+  rho_ = m.rho;
+  g_ = m.gravity;
+  const std::string r = p.text("hydro.cummins.restoring");
+  restoring_ = r == "linear" ? Restoring::Linear : r == "calm" ? Restoring::Calm : Restoring::Wave;
+  drift_ = p.text("hydro.cummins.drift") == "database";
+  drag_on_ = p.flag("hydro.cummins.drag");
+  drag_ = drag_options(m);
+  pressure_ = pressure_options(m);
+  const double f = m.wave_spec.frequency_hz;
+  mean_time_ = f > 0 ? p.real("hydro.damping_mean_periods") / f : 0.0;
+  init_position_ = m.init_position;
+  const Mat3 R0 =
+      quat_from_euler(m.init_euler.x(), m.init_euler.y(), m.init_euler.z()).toRotationMatrix();
+  init_nu_ << R0 * m.init_velocity, R0 * m.init_angular_velocity;
+  // The database was made at the calm-water equilibrium of a displacement: the same mass here.
+  const double displaced = db_.rho * db_.volume, mass = m.total_mass();
+  if (db_.volume > 0 && std::abs(displaced - mass) > 0.01 * mass)
+    throw InputError(what + " was made for a displacement of " + fmt(displaced) +
+                     " kg; this scenario floats " + fmt(mass) +
+                     " kg: make the database again with `buoyscope bem` for this hull");
+  if (std::abs(db_.rho - rho_) > 1e-6 * rho_)
+    throw InputError(what + ": its water density " + fmt(db_.rho) + " kg/m^3 is not the "
+                     "scenario's " + fmt(rho_));
+  // Radiation impulse response, truncated where it has died out.
+  if (db_.irf.empty()) hydrodb::impulse_response(db_, kPi / (8 * db_.omega.back()),
+                                                 20 * 2 * kPi / db_.omega.front());
+  const double tol = p.real("hydro.cummins.irf_tolerance");
+  double peak = 0;
+  for (const Mat6& K : db_.irf) peak = std::max(peak, K.cwiseAbs().maxCoeff());
+  size_t last = 1;
+  for (size_t k = 0; k < db_.irf.size(); ++k)
+    if (db_.irf[k].cwiseAbs().maxCoeff() > tol * peak) last = k + 1;
+  last = std::min(db_.irf.size(), last + 1);
+  k_t_.assign(db_.irf_t.begin(), db_.irf_t.begin() + last);
+  k_.assign(db_.irf.begin(), db_.irf.begin() + last);
+  for (size_t k = 1; k < k_t_.size(); ++k)
+    if (std::abs((k_t_[k] - k_t_[k - 1]) - (k_t_[1] - k_t_[0])) > 1e-6 * (k_t_[1] - k_t_[0]))
+      throw InputError(what + ": the impulse response's times are not evenly spaced");
+  capacity_ = static_cast<int>(std::ceil(2 * k_t_.back() / m.dt)) + 4;
+  if (capacity_ > 40000)
+    throw InputError(what + ": the impulse response lasts " + fmt(k_t_.back()) + " s, " +
+                     std::to_string(capacity_) + " steps of history at solver.dt; raise "
+                     "hydro.cummins.irf_tolerance");
+  // Wave components: their excitation (scattering part only when the Froude-Krylov pressure is
+  // integrated on the wetted hull) and drift coefficients.
+  if (restoring_ == Restoring::Wave && db_.excitation_fk.empty())
+    throw InputError(what + " has no Froude-Krylov part of the excitation: use "
+                            "hydro.cummins.restoring = \"calm\" or \"linear\"");
+  if (drift_ && db_.drift_fixed_near.empty())
+    throw InputError(what + " has no mean drift coefficients: use hydro.cummins.drift = \"none\"");
+  const auto& comps = waves_.components();
+  for (const WaveComponent& c : comps) {
+    const int ib = direction_index(db_, std::atan2(c.dir.y(), c.dir.x()), what);
+    if (comps.size() == 1 && (c.omega < db_.omega.front() * (1 - 1e-4) ||
+                              c.omega > db_.omega.back() * (1 + 1e-4)))
+      throw InputError(what + ": the wave frequency " + fmt(c.omega) + " rad/s is outside its " +
+                       fmt(db_.omega.front()) + " - " + fmt(db_.omega.back()) + " rad/s");
+    hydrodb::Vec6c X = db_.excitation_at(c.omega, ib);
+    if (restoring_ == Restoring::Wave) X -= db_.excitation_fk_at(c.omega, ib);
+    x_c_.push_back(X);
+    drift_c_.push_back(drift_ ? drift_at(db_, ib, c.omega) : Vec6::Zero());
+  }
+  // Linear restoring at the database's rest pose: buoyancy-only stiffness (mass 0).
+  const Equilibrium eq = equilibrium_heave(hull_, Mat3::Identity(), Vec3::Zero(), rho_, mass);
+  rest_ = Vec3(0, 0, eq.heave);
+  std::vector<Vec3> pts;
+  transform_points(hull_.vertices, Mat3::Identity(), rest_, pts);
+  WetSurface wet;
+  clip_mesh(pts, hull_.faces, PlaneLevel(), wet);
+  const Hydrostatics h = calm_water_hydrostatics(wet, rest_, rho_, g_, 0.0, rest_);
+  c_buoyancy_ = h.stiffness;
+  const Vec3 F0(0, 0, rho_ * g_ * h.volume);
+  static_buoyancy_ << F0, (h.buoyancy_centre - rest_).cross(F0);
+}
+
+std::vector<LoadPart> CumminsModel::load_parts() const {
+  return {{"hydrostatic", true, "restoring: linear -C xi or body-exact -rho g z (hydro.cummins.restoring)"},
+          {"froude_krylov", true, "incident-wave pressure on the wetted hull (restoring = \"wave\")"},
+          {"excitation", true, "database excitation X (its scattering part with restoring = \"wave\")"},
+          {"radiation_memory", true, "-int K(t - s) x'(s) ds (database impulse response)"},
+          {"drift", true, "mean drift from the database's coefficients (hydro.cummins.drift)"},
+          {"drag", true, "viscous drag (hydro.drag_*; hydro.cummins.drag)"}};
+}
+
+void CumminsModel::initial_state(double* y) const {
+  std::fill(y, y + state_size(), 0.0);
+  y[kSlow1] = y[kSlow2] = init_position_.x();
+  y[kSlow1 + 1] = y[kSlow2 + 1] = init_position_.y();
+  y[kHead] = 0;
+  y[kCount] = 1;
+  y[kHistory] = 0;  // t = 0
+  Eigen::Map<Vec6>(y + kHistory + 1) = init_nu_;
+}
+
+void CumminsModel::declare_params(ParamTable& t) {
+  using namespace decl;
+  choice(t, "hydro.cummins.restoring", "wave", {"wave", "calm", "linear"},
+         "cummins: restoring and incident pressure - wave: body-exact hydrostatics and "
+         "Froude-Krylov pressure on the hull clipped at the incident surface (the database's "
+         "scattering part of the excitation); calm: body-exact hydrostatics below z = 0 and the "
+         "database's whole excitation; linear: static buoyancy - C xi and the whole excitation");
+  choice(t, "hydro.cummins.drift", "none", {"none", "database"},
+         "cummins: mean wave drift force from the database's fixed-body coefficients (regular: "
+         "A^2 c(w); irregular: Newman's approximation) or none");
+  flag(t, "hydro.cummins.drag", true, "cummins: viscous drag as the panel models (hydro.drag_*)");
+  real(t, "hydro.cummins.irf_tolerance", "", 1e-3, 0.0, 0.5,
+       "cummins: the impulse response K(t) is cut where |K| stays below this fraction of its peak");
+}
+
+Mat6 CumminsModel::kernel(double s) const {
+  if (s < 0 || s > k_t_.back()) return Mat6::Zero();
+  const double dt = k_t_[1] - k_t_[0];
+  const size_t i = std::min(k_t_.size() - 2, static_cast<size_t>(s / dt));
+  const double u = (s - k_t_[i]) / dt;
+  return (1 - u) * k_[i] + u * k_[i + 1];
+}
+
+Vec6 CumminsModel::memory_force(double t, const Vec6& nu, const double* y) const {
+  if (!y) return Vec6::Zero();
+  const int count = static_cast<int>(y[kCount]), head = static_cast<int>(y[kHead]);
+  // Trapezoid over (t, nu), then the accepted steps from the newest back.
+  Vec6 I = Vec6::Zero();
+  double t_prev = t;
+  Vec6 f_prev = kernel(0) * nu;
+  for (int n = 0; n < count; ++n) {
+    const double* slot = y + kHistory + 7 * ((head - n + capacity_) % capacity_);
+    const double tk = slot[0];
+    if (tk > t_prev) continue;  // a step ahead of an intermediate stage time
+    const double s = t - tk;
+    const Vec6 f = kernel(s) * Eigen::Map<const Vec6>(slot + 1);
+    I += 0.5 * (t_prev - tk) * (f + f_prev);
+    t_prev = tk;
+    f_prev = f;
+    if (s > k_t_.back()) break;
+  }
+  return -I;
+}
+
+Vec6 CumminsModel::excitation(double t, const Vec2& slow) const {
+  Vec6 F = Vec6::Zero();
+  const auto& comps = waves_.components();
+  const double r = waves_.ramp(t);
+  for (size_t c = 0; c < comps.size(); ++c) {
+    const WaveComponent& w = comps[c];
+    const double th = w.omega * t - w.k * w.dir.dot(slow) - w.phase;
+    const Cplx e = w.amplitude * r * Cplx(std::cos(th), std::sin(th));
+    for (int i = 0; i < 6; ++i) F(i) += (x_c_[c](i) * e).real();
+  }
+  return F;
+}
+
+Vec6 CumminsModel::drift(double t, const Vec2& slow) const {
+  const auto& comps = waves_.components();
+  if (!drift_ || comps.empty()) return Vec6::Zero();
+  const double r = waves_.ramp(t);
+  if (comps.size() == 1) return comps[0].amplitude * comps[0].amplitude * r * r * drift_c_[0];
+  // Newman: F_i = 2 sgn(c_i) (sum_c a_c sqrt|c_i(w_c)| cos th_c)^2, sgn from the mean coefficient.
+  Vec6 F = Vec6::Zero();
+  for (int i : {0, 1, 5}) {
+    double s = 0, mean = 0;
+    for (size_t c = 0; c < comps.size(); ++c) {
+      const WaveComponent& w = comps[c];
+      const double th = w.omega * t - w.k * w.dir.dot(slow) - w.phase;
+      s += w.amplitude * r * std::sqrt(std::abs(drift_c_[c](i))) * std::cos(th);
+      mean += w.amplitude * w.amplitude * drift_c_[c](i);
+    }
+    F(i) = 2 * (mean < 0 ? -1.0 : 1.0) * s * s;
+  }
+  return F;
+}
+
+Vec6 CumminsModel::linear_restoring(const BodyKinematics& b) const {
+  const Eigen::AngleAxisd aa(b.R);
+  Vec6 xi;
+  xi << 0, 0, b.position.z() - rest_.z(), aa.angle() * aa.axis();
+  return static_buoyancy_ - c_buoyancy_ * xi;
+}
+
+void CumminsModel::evaluate(const BodyKinematics& b, const double* y, HydroOutput& out,
+                            double* ydot) {
+  out = HydroOutput{};
+  if (ydot) std::fill(ydot, ydot + state_size(), 0.0);
+  Vec6 nu;
+  nu << b.R * b.v, b.R * b.w;
+  Vec2 slow = init_position_.head<2>();
+  if (y && mean_time_ > 0) {
+    slow = Eigen::Map<const Vec2>(y + kSlow2);
+    if (ydot) {
+      const Vec2 s1 = Eigen::Map<const Vec2>(y + kSlow1);
+      Eigen::Map<Vec2>(ydot + kSlow1) = (b.position.head<2>() - s1) / mean_time_;
+      Eigen::Map<Vec2>(ydot + kSlow2) = (s1 - slow) / mean_time_;
+    }
+  }
+  Vec6 hs = Vec6::Zero(), fk = Vec6::Zero(), drag = Vec6::Zero();
+  const bool clip = restoring_ != Restoring::Linear || drag_on_;
+  if (clip) {
+    transform_points(hull_.vertices, b.R, b.position, pts_);
+    if (restoring_ == Restoring::Calm)
+      clip_mesh(pts_, hull_.faces, PlaneLevel(), wet_);
+    else
+      clip_mesh(pts_, hull_.faces, WaveLevel(waves_, b.t), wet_);
+  }
+  if (restoring_ == Restoring::Linear) {
+    hs = linear_restoring(b);
+  } else {
+    const Waves calm;
+    const PressureLoads L = incident_pressure_loads(
+        wet_, restoring_ == Restoring::Wave ? waves_ : calm, b.t, b.position, pressure_);
+    hs = L.hydrostatic;
+    fk = L.froude_krylov;
+  }
+  if (drag_on_) drag = viscous_drag(wet_, b.position, nu.head<3>(), nu.tail<3>(), &waves_, b.t, drag_).wrench;
+  const Vec6 exc = excitation(b.t, slow), mem = memory_force(b.t, nu, y), dr = drift(b.t, slow);
+  out.parts = {to_body(hs, b.R),  to_body(fk, b.R),  to_body(exc, b.R),
+               to_body(mem, b.R), to_body(dr, b.R), to_body(drag, b.R)};
+  out.wrench = to_body(hs + fk + exc + mem + dr + drag, b.R);
+  out.wrench_hydrostatic = out.parts[0];
+  out.wrench_froude_krylov = to_body(fk + exc + dr, b.R);
+  out.wrench_damping = to_body(mem + drag, b.R);
+  out.added_mass = to_body_axes(db_.added_mass_inf, b.R);
+  out.wetted_area = clip ? wet_.area() : 0.0;
+  out.displaced_volume = restoring_ == Restoring::Linear ? db_.volume : hs(2) / (rho_ * g_);
+}
+
+void CumminsModel::on_step_accepted(const BodyKinematics& b, double* y) {
+  if (!y) return;
+  const int count = static_cast<int>(y[kCount]);
+  const int head = count == 0 ? 0 : (static_cast<int>(y[kHead]) + 1) % capacity_;
+  double* slot = y + kHistory + 7 * head;
+  slot[0] = b.t;
+  Eigen::Map<Vec3>(slot + 1) = b.R * b.v;
+  Eigen::Map<Vec3>(slot + 4) = b.R * b.w;
+  y[kHead] = head;
+  y[kCount] = std::min(count + 1, capacity_);
+}
+
+}  // namespace bs::hydro
