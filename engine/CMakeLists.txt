@@ -65,10 +65,10 @@ buoyscope_registrations(buoyscope_bim DEPENDS buoyscope_hydro SOURCES bim/regist
 
 # hydrodb/: the frequency-domain hydrodynamic database of a body (A, B, X, C, K(t), RAO) and its
 # file formats (BEMIO HDF5 through Debian's HDF5 C library).
-find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(HDF5 REQUIRED COMPONENTS C HL)
 buoyscope_layer(buoyscope_hydrodb hydrodb)
 add_library(buoyscope::hydrodb ALIAS buoyscope_hydrodb)
-target_link_libraries(buoyscope_hydrodb PUBLIC buoyscope_core PRIVATE HDF5::HDF5)
+target_link_libraries(buoyscope_hydrodb PUBLIC buoyscope_core PRIVATE HDF5::HDF5 ${HDF5_HL_LIBRARIES})
 
 # studies/: studies above the models - the hull's database from forced BIM runs (`bem`).
 buoyscope_layer(buoyscope_studies studies)
@@ -80,8 +80,7 @@ add_library(buoyscope::models ALIAS buoyscope_models)
 target_link_libraries(buoyscope_models INTERFACE buoyscope_bim)
 
 # run/: one run of a scenario into a run directory (simulate, sweep cases) and its output sinks;
-# run.h5 through Debian's HDF5 C library (libhdf5-dev).
-find_package(HDF5 REQUIRED COMPONENTS C)
+# run.h5 through Debian's HDF5 C library (libhdf5-dev; found above).
 buoyscope_layer(buoyscope_run run)
 add_library(buoyscope::run ALIAS buoyscope_run)
 target_link_libraries(buoyscope_run PUBLIC buoyscope_models PRIVATE HDF5::HDF5)

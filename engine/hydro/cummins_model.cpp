@@ -11,7 +11,7 @@
 #include "hydro/added_mass.hpp"
 #include "hydro/hydrostatics.hpp"
 #include "hydro/options.hpp"
-#include "hydrodb/bemio_h5.hpp"
+#include "hydrodb/capytaine_nc.hpp"
 
 namespace bs::hydro {
 namespace {
@@ -70,7 +70,7 @@ std::string CumminsModel::database_path(const Model& m) {
   return f.string();
 }
 
-CumminsModel::CumminsModel(const Model& m) : CumminsModel(m, hydrodb::read_bemio(database_path(m))) {}
+CumminsModel::CumminsModel(const Model& m) : CumminsModel(m, hydrodb::read_database(database_path(m))) {}
 
 CumminsModel::CumminsModel(const Model& m, hydrodb::HydroDatabase db)
     : db_(std::move(db)), waves_(m.waves), hull_(m.hull.geometry->mesh) {

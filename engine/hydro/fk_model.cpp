@@ -6,7 +6,7 @@
 
 #include "hydro/cummins_model.hpp"
 #include "hydro/options.hpp"
-#include "hydrodb/bemio_h5.hpp"
+#include "hydrodb/capytaine_nc.hpp"
 #include "scene/snapshot.hpp"
 
 namespace bs::hydro {
@@ -23,7 +23,7 @@ FkOptions FkOptions::from(const Model& m) {
     for (int j = 0; j < 6; ++j) o.damping(i, j) = B[6 * i + j];
   if (!p.text("hydro.database").empty()) {
     // The hull's own radiation damping at the wave frequency, every mode (surge and pitch too).
-    const hydrodb::HydroDatabase db = hydrodb::read_bemio(CumminsModel::database_path(m));
+    const hydrodb::HydroDatabase db = hydrodb::read_database(CumminsModel::database_path(m));
     o.damping = db.damping_at(2 * kPi * m.wave_spec.frequency_hz);
   }
   o.added_mass_interval = static_cast<int>(p.integer("hydro.added_mass_interval"));

@@ -2,6 +2,7 @@
 #include "hydrodb/h5_arrays.hpp"
 
 #include <hdf5.h>
+#include <hdf5_hl.h>
 
 #include <algorithm>
 #include <stdexcept>
@@ -199,6 +200,72 @@ std::string H5Reader::text(const std::string& name) const {
     throw InputError(impl_->path + ": cannot read " + name);
   while (!s.empty() && s.back() == '\0') s.pop_back();
   return s;
+}
+
+std::vector<std::string> H5Reader::strings(const std::string& name) const {
+  if (!is_string(name)) throw InputError(impl_->path + ": " + name + " is not a string dataset");
+  Hid ds(H5Dopen2(impl_->file, name.c_str(), H5P_DEFAULT), H5Dclose);
+  Hid type(H5Dget_type(ds.id), H5Tclose);
+  Hid space(H5Dget_space(ds.id), H5Sclose);
+  const hssize_t n = H5Sget_simple_extent_npoints(space.id);
+  std::vector<std::string> out;
+  if (n <= 0) return out;
+  if (H5Tis_variable_str(type.id) > 0) {
+    std::vector<char*> p(static_cast<size_t>(n), nullptr);
+    Hid mem(H5Tcopy(H5T_C_S1), H5Tclose);
+    H5Tset_size(mem.id, H5T_VARIABLE);
+    H5Tset_cset(mem.id, H5Tget_cset(type.id));
+    if (H5Dread(ds.id, mem.id, H5S_ALL, H5S_ALL, H5P_DEFAULT, p.data()) < 0)
+      throw InputError(impl_->path + ": cannot read " + name);
+    for (char* c : p) out.emplace_back(c ? c : "");
+    H5Dvlen_reclaim(mem.id, space.id, H5P_DEFAULT, p.data());
+    return out;
+  }
+  const size_t len = H5Tget_size(type.id);
+  std::string buf(len * static_cast<size_t>(n), '\0');
+  Hid mem(H5Tcopy(H5T_C_S1), H5Tclose);
+  H5Tset_size(mem.id, len);
+  H5Tset_cset(mem.id, H5Tget_cset(type.id));
+  if (H5Dread(ds.id, mem.id, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()) < 0)
+    throw InputError(impl_->path + ": cannot read " + name);
+  for (hssize_t i = 0; i < n; ++i) {
+    std::string s = buf.substr(static_cast<size_t>(i) * len, len);
+    while (!s.empty() && (s.back() == '\0' || s.back() == ' ')) s.pop_back();
+    out.push_back(s);
+  }
+  return out;
+}
+
+namespace {
+herr_t scale_name(hid_t, unsigned, hid_t scale, void* data) {
+  char buf[256] = {0};
+  if (H5DSget_scale_name(scale, buf, sizeof buf) > 0) {
+    *static_cast<std::string*>(data) = buf;
+  } else {
+    const ssize_t n = H5Iget_name(scale, buf, sizeof buf);
+    std::string s = n > 0 ? std::string(buf) : "";
+    if (!s.empty() && s[0] == '/') s.erase(0, 1);
+    *static_cast<std::string*>(data) = s;
+  }
+  return 1;  // the first scale
+}
+}  // namespace
+
+std::vector<std::string> H5Reader::dimension_names(const std::string& name) const {
+  if (!has(name)) throw InputError(impl_->path + ": dataset " + name + " is missing");
+  Hid ds(H5Dopen2(impl_->file, name.c_str(), H5P_DEFAULT), H5Dclose);
+  Hid space(H5Dget_space(ds.id), H5Sclose);
+  const int rank = H5Sget_simple_extent_ndims(space.id);
+  std::vector<std::string> out(std::max(rank, 0));
+  for (int d = 0; d < rank; ++d) {
+    std::string n;
+    if (H5DSget_num_scales(ds.id, static_cast<unsigned>(d)) > 0)
+      H5DSiterate_scales(ds.id, static_cast<unsigned>(d), nullptr, &scale_name, &n);
+    // netCDF-4 names a dimension scale "This is a netCDF dimension but not a netCDF variable."
+    // when it has no coordinate variable; fall back to the scale dataset's own name then.
+    out[d] = n;
+  }
+  return out;
 }
 
 }  // namespace bs::hydrodb

@@ -43,6 +43,11 @@ class H5Reader {
   bool is_string(const std::string& name) const;
   H5Array array(const std::string& name) const;  // any numeric type, read as float64
   std::string text(const std::string& name) const;
+  // A 1-D string dataset (fixed or variable length), e.g. a netCDF string coordinate.
+  std::vector<std::string> strings(const std::string& name) const;
+  // The names of the dimension scales attached to each dimension of a dataset (netCDF-4
+  // dimensions; "" where none is attached).
+  std::vector<std::string> dimension_names(const std::string& name) const;
   const std::string& path() const;
 
  private:

@@ -35,6 +35,14 @@ add_test(NAME cli.h5py_reads_run_and_sweep_files
           ${BUOYSCOPE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-output/check_h5)
 set_tests_properties(cli.h5py_reads_run_and_sweep_files PROPERTIES LABELS "unit")
 
+# The hydrodynamic database: `bem`'s BEMIO file read by h5py with WEC-Sim's names; a BEMIO file
+# and a Capytaine NetCDF dataset written by the test (Debian's python3-xarray, python3-netcdf4)
+# import with the same coefficients.
+add_test(NAME cli.database_files_import
+  COMMAND ${cli_python} ${CMAKE_CURRENT_SOURCE_DIR}/check_database_import.py $<TARGET_FILE:buoyscope>
+          ${BUOYSCOPE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-output/check_database)
+set_tests_properties(cli.database_files_import PROPERTIES LABELS "unit")
+
 # Validate tier: a real single-node Slurm (slurm-wlm, munge) runs the generated job array and the
 # gather step; the table equals the local run's.
 add_test(NAME cli.slurm_job_array_equals_local
