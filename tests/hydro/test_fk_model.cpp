@@ -342,8 +342,9 @@ struct DampedCase3 {
 
 // A hull heaving and pitching with zero mean velocity takes no mean force from its linear
 // radiation damping: the damping acts in inertial axes, where the oscillation's velocities have
-// zero mean. (In body axes, the heave damping tilted with the pitch into a mean surge force of
-// about -B33 z0 w th0 / 2 = -0.77 N for this motion from the heave damping alone.)
+// zero mean. (Applied in body axes, as before 2026-12-25, the same motion took a mean surge
+// force of -0.157 N and a mean pitch moment of +0.045 N m: the heave damping tilted with the pitch,
+// -B33 z0 w th0 / 2 = -0.77 N alone, partly offset by the surge terms.)
 TEST(FkModel, DampingOfAZeroMeanOscillationHasNoMeanForce) {
   DampedCase3 c(0.0);
   const double w = 2 * kPi * 0.8;
