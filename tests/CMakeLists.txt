@@ -58,3 +58,10 @@ if(TARGET buoyscope_capture AND TARGET buoyscope_session)
   add_subdirectory(fuzz)
 endif()
 add_subdirectory(soak)  # the 2-minute soak (label validate)
+
+# The include rule of docs/architecture.md (a layer includes only the layers below it; the
+# explorer's session no GL), with a self-test that an added upward include is reported.
+add_test(NAME architecture.include_rule
+  COMMAND /usr/bin/python3 ${BUOYSCOPE_TESTS_DIR}/architecture/check_layers.py ${BUOYSCOPE_SOURCE_DIR}
+          --self-test)
+set_tests_properties(architecture.include_rule PROPERTIES LABELS "unit")
