@@ -21,7 +21,8 @@ const char* kDescription =
     "calm-water equilibrium: at each frequency one forced-motion run per mode in calm water\n"
     "(x_j = A r(t) sin(w t)) gives column j of A(w) and B(w) (6x6, with A(inf)), one run with the\n"
     "hull held in regular waves per direction gives the exciting force X(w, beta) (amplitude\n"
-    "and phase, crest at the origin at t = 0, e^{+i w t}) and the fixed-body mean drift force\n"
+    "and phase, crest at the origin at t = 0, e^{+i w t}) and the fixed-body mean drift force,\n"
+    "and a run with the hull moving with its free-body RAO in those waves the free body's\n"
     "(near field; far field with --set hydro.bim.far_field_radius=N). Also written: the\n"
     "hydrostatic stiffness, mass matrix, free-body RAO, natural frequencies and the radiation\n"
     "impulse response K(t) from B(w) with its back-transform check. The file follows WEC-Sim's\n"
@@ -78,6 +79,7 @@ int run(Args& args) {
   auto fit = args.integer("--fit-periods", 1, 1000);
   auto spp = args.integer("--steps-per-period", 8, 100000);
   const bool axi = args.flag("--axisymmetric");
+  const bool no_free = args.flag("--no-free-drift");
   auto sets = args.values("--set");
   const std::string scenario = args.positional("SCENARIO.toml");
   args.finish();
@@ -91,6 +93,7 @@ int run(Args& args) {
   }
   if (modes_s) req.modes = mode_list(*modes_s);
   req.axisymmetric = axi;
+  req.free_drift = !no_free;
   if (amp) req.amplitude = *amp;
   if (rot) req.rotation = *rot;
   if (wave) req.wave_amplitude = *wave;
@@ -129,6 +132,8 @@ Register reg(Command{
      {"--axisymmetric", "",
       "the hull is a body of revolution about z: force surge, heave and pitch only, sway and roll "
       "by symmetry, yaw zero (half the runs)"},
+     {"--no-free-drift", "",
+      "skip the free-body drift run (the hull moving with its RAO in the waves) per frequency"},
      {"--amplitude", "A", "forced translation amplitude / hull radius (default 0.02)"},
      {"--rotation", "RAD", "forced rotation amplitude, rad (default 0.02)"},
      {"--wave-amplitude", "H", "diffraction wave amplitude / hull radius (default 0.01)"},

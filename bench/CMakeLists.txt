@@ -46,3 +46,5 @@ if(TARGET buoyscope_ui_offscreen)
   target_compile_definitions(bench_explore PRIVATE BUOYSCOPE_SOURCE_DIR="${BUOYSCOPE_SOURCE_DIR}")
   set_target_properties(bench_explore PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 endif()
+# bench_cummins times the cummins model and the bem study.
+target_link_libraries(bench_cummins PRIVATE buoyscope_studies)

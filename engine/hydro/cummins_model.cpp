@@ -46,7 +46,8 @@ int direction_index(const hydrodb::HydroDatabase& db, double dir, const std::str
 }
 
 Vec6 drift_at(const hydrodb::HydroDatabase& db, int ib, double w) {
-  const auto& row = db.drift_fixed_near.at(ib);
+  // The free body's coefficient (the body moves), the fixed body's when that is all there is.
+  const auto& row = (db.drift_free_near.empty() ? db.drift_fixed_near : db.drift_free_near).at(ib);
   const auto& om = db.omega;
   if (w <= om.front()) return row.front();
   if (w >= om.back()) return row.back();
@@ -125,7 +126,7 @@ CumminsModel::CumminsModel(const Model& m, hydrodb::HydroDatabase db)
   if (restoring_ == Restoring::Wave && db_.excitation_fk.empty())
     throw InputError(what + " has no Froude-Krylov part of the excitation: use "
                             "hydro.cummins.restoring = \"calm\" or \"linear\"");
-  if (drift_ && db_.drift_fixed_near.empty())
+  if (drift_ && db_.drift_fixed_near.empty() && db_.drift_free_near.empty())
     throw InputError(what + " has no mean drift coefficients: use hydro.cummins.drift = \"none\"");
   const auto& comps = waves_.components();
   for (const WaveComponent& c : comps) {

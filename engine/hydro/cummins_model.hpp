@@ -17,7 +17,7 @@
 //     pressure on the hull clipped at the incident surface (WEC-Sim's nonlinear hydro);
 //   - mean drift (hydro.cummins.drift = "database"): A^2 c(w) along the waves for a regular sea,
 //     Newman's approximation 2 sgn(c) (sum_c a_c sqrt|c(w_c)| cos th_c)^2 for an irregular one,
-//     c the database's fixed-body near-field coefficient;
+//     c the database's free-body near-field coefficient (the fixed body's when it has no other);
 //   - viscous drag as the panel models (hydro.drag_*; hydro.cummins.drag).
 // docs/physics.md "Cummins model"; checked against the froude-krylov and weak-scatterer models
 // at small amplitude and against its own database (tests/hydro/cummins_model_test.cpp).

@@ -78,23 +78,30 @@ void write_excitation(H5Writer& f, const HydroDatabase& db, double rg) {
               per_heading(db, *x, [](Cplx z) { return std::arg(z); }), "rad", "Phase angle" + d);
     }
   }
-  if (db.drift_fixed_near.empty()) return;
-  f.array(kCoeffs + "mean_drift/pressure_integration/val", dims,
-          per_heading(db, as_complex(db.drift_fixed_near), [&](Cplx z) { return z.real() / rg; }),
-          "N/m^2",
-          "Mean drift force per squared wave amplitude, fixed body, near field (pressure "
-          "integration with the quadratic terms; normalized by rho*g)");
-  f.array(kCoeffs + "mean_drift/control_surface/val", dims,
-          per_heading(db, as_complex(db.drift_fixed_far), [&](Cplx z) { return z.real() / rg; }),
-          "N/m^2",
-          "Mean drift force per squared wave amplitude, fixed body, far field (momentum flux "
-          "through a control circle; 0 when not computed; normalized by rho*g)");
+  auto drift = [&](const std::string& name, const std::vector<std::vector<Vec6>>& d,
+                   const std::string& what) {
+    if (d.empty()) return;
+    f.array(name, dims, per_heading(db, as_complex(d), [&](Cplx z) { return z.real() / rg; }),
+            "N/m^2", "Mean drift force per squared wave amplitude, " + what + " (normalized by rho*g)");
+  };
+  drift(kCoeffs + "mean_drift/pressure_integration/val", db.drift_free_near,
+        "free body, near field (pressure integration with the quadratic terms)");
+  drift(kCoeffs + "mean_drift/control_surface/val", db.drift_free_far,
+        "free body, far field (momentum flux through a control circle; 0 when not computed)");
+  drift("buoyscope/mean_drift_fixed/near", db.drift_fixed_near,
+        "fixed body, near field (pressure integration with the quadratic terms)");
+  drift("buoyscope/mean_drift_fixed/far", db.drift_fixed_far,
+        "fixed body, far field (momentum flux; 0 when not computed)");
 }
 
 void write_extras(H5Writer& f, const HydroDatabase& db) {
   const size_t nb = db.beta.size(), nw = db.omega.size();
   f.array("buoyscope/mass_matrix", {6, 6}, flat(db.mass, 1.0), "kg, kg m, kg m^2",
           "Rigid-body mass matrix about the body origin (SI, not normalized)");
+  f.array("buoyscope/external_stiffness", {6, 6}, flat(db.external_stiffness, 1.0), "N/m, N m",
+          "Linear external stiffness of the scenario (soft mooring), in the RAO");
+  f.array("buoyscope/external_damping", {6, 6}, flat(db.external_damping, 1.0), "N s/m",
+          "Linear external damping of the scenario (soft mooring), in the RAO");
   std::vector<std::vector<Vec6c>> rao(nb);
   for (size_t b = 0; b < nb; ++b)
     for (size_t k = 0; k < nw; ++k) rao[b].push_back(db.rao(static_cast<int>(k), static_cast<int>(b)));
@@ -254,8 +261,10 @@ HydroDatabase read_bemio(const std::string& path) {
       for (size_t b = 0; b < nb; ++b)
         for (size_t k = 0; k < nw; ++k) out[b][k](i) = a.values[(i * nb + b) * nw + k] * rg;
   };
-  drift(kCoeffs + "mean_drift/pressure_integration/val", db.drift_fixed_near);
-  drift(kCoeffs + "mean_drift/control_surface/val", db.drift_fixed_far);
+  drift(kCoeffs + "mean_drift/pressure_integration/val", db.drift_free_near);
+  drift(kCoeffs + "mean_drift/control_surface/val", db.drift_free_far);
+  drift("buoyscope/mean_drift_fixed/near", db.drift_fixed_near);
+  drift("buoyscope/mean_drift_fixed/far", db.drift_fixed_far);
   const std::string irf = kCoeffs + "radiation_damping/impulse_response_fun/";
   if (f.has(irf + "K") && f.has(irf + "t")) {
     db.irf_t = vector_of(f, irf + "t", 0);
@@ -267,6 +276,10 @@ HydroDatabase read_bemio(const std::string& path) {
   if (f.has(kBody + "properties/disp_vol"))
     db.volume = vector_of(f, kBody + "properties/disp_vol", 1)[0];
   if (f.has("buoyscope/mass_matrix")) db.mass = matrix6(f, "buoyscope/mass_matrix", 1.0);
+  if (f.has("buoyscope/external_stiffness"))
+    db.external_stiffness = matrix6(f, "buoyscope/external_stiffness", 1.0);
+  if (f.has("buoyscope/external_damping"))
+    db.external_damping = matrix6(f, "buoyscope/external_damping", 1.0);
   db.validate(path);
   return db;
 }

@@ -79,8 +79,9 @@ Vec6c HydroDatabase::excitation_fk_at(double w, int ib) const {
 Vec6c HydroDatabase::rao(int iw, int ib, const Mat6& b_extra, const Mat6& c_extra) const {
   const double w = omega.at(iw);
   const Cplx I(0, 1);
-  const Mat6c Z = (-w * w * (mass + added_mass[iw]) + c_extra + stiffness).cast<Cplx>() +
-                  I * w * (damping[iw] + b_extra).cast<Cplx>();
+  const Mat6c Z =
+      (-w * w * (mass + added_mass[iw]) + c_extra + external_stiffness + stiffness).cast<Cplx>() +
+      I * w * (damping[iw] + b_extra + external_damping).cast<Cplx>();
   return Z.fullPivLu().solve(excitation.at(ib).at(iw));
 }
 

@@ -36,12 +36,16 @@ struct HydroDatabase {
   std::vector<std::vector<Vec6c>> excitation_fk;
   Mat6 stiffness = Mat6::Zero();               // hydrostatic C about the origin
   Mat6 mass = Mat6::Zero();                    // rigid-body mass matrix about the origin
+  // Linear external loads of the scenario (its soft mooring), in the free-body RAO.
+  Mat6 external_stiffness = Mat6::Zero(), external_damping = Mat6::Zero();
   Vec3 cg = Vec3::Zero(), cb = Vec3::Zero();   // body frame, m
   double volume = 0;                           // displaced, m^3
   // Mean drift force per squared wave amplitude (N/m^2, N m/m^2), [beta][omega]; empty when not
   // computed. Fixed body: near field (pressure integral with the quadratic terms) and far field
   // (momentum flux), surge and sway parts in entries 0 and 1 (yaw moment in 5 for the near field).
   std::vector<std::vector<Vec6>> drift_fixed_near, drift_fixed_far;
+  // The same for the free body moving with its RAO (what BEMIO's mean_drift holds, as WAMIT's).
+  std::vector<std::vector<Vec6>> drift_free_near, drift_free_far;
   // Radiation impulse response K(t) (N s^-1 ... per unit velocity) on t = 0, dt, ...
   std::vector<double> irf_t;
   std::vector<Mat6> irf;
@@ -51,7 +55,8 @@ struct HydroDatabase {
   // Checks sizes and values; throws InputError naming `what` (a file) and the field.
   void validate(const std::string& what) const;
   // Free-body response amplitude operator xi(w, beta) per unit wave amplitude:
-  // [-w^2 (M + A(w)) + i w B(w) + C] xi = X(w, beta), extra damping `b_extra` (e.g. mooring).
+  // [-w^2 (M + A(w)) + i w (B(w) + B_ext) + C + C_ext] xi = X(w, beta), B_ext and C_ext the
+  // external loads above plus `b_extra`, `c_extra`.
   Vec6c rao(int iw, int ib, const Mat6& b_extra = Mat6::Zero(),
             const Mat6& c_extra = Mat6::Zero()) const;
   // B(w) and A(w) at any frequency: linear interpolation in the table, B -> 0 and A -> A(inf)

@@ -156,6 +156,10 @@ void fill_body_properties(const Model& m, hydrodb::HydroDatabase& db) {
   cg /= m.total_mass();
   db.mass = M;
   db.cg = cg;
+  for (int i = 0; i < 2; ++i) {
+    db.external_stiffness(i, i) = m.external.mooring_stiffness;
+    db.external_damping(i, i) = m.external.mooring_damping;
+  }
   std::vector<Vec3> pts;
   hydro::transform_points(m.hull.geometry->mesh.vertices, Mat3::Identity(), x0, pts);
   hydro::WetSurface wet;
@@ -166,6 +170,148 @@ void fill_body_properties(const Model& m, hydrodb::HydroDatabase& db) {
   db.volume = h.volume;
   db.cb = h.buoyancy_centre - x0;
 }
+
+namespace {
+// The mean drift parts of a window per H^2: near field (x, y, yaw: the applied force `f` plus
+// the quadratic terms) and far field (x, y; when the probe is on).
+void mean_drift(const Window& win, double H, bool far_on, Vec6& near, Vec6& far) {
+  const int dof[3] = {0, 1, 5};
+  for (int q = 0; q < 3; ++q)
+    near(dof[q]) = (window_mean(win.t, win.f[dof[q]]) + window_mean(win.t, win.quad[q])) / (H * H);
+  if (far_on)
+    for (int q = 0; q < 2; ++q) far(q) = window_mean(win.t, win.far[q]) / (H * H);
+}
+
+Waves regular_waves(const Model& m, double w, double H, double beta, int ramp_periods) {
+  WaveSpec ws;
+  ws.frequency_hz = w / (2 * kPi);
+  ws.amplitude = H;
+  ws.direction_rad = beta;
+  ws.ramp_periods = ramp_periods;
+  ws.gravity = m.gravity;
+  return Waves(ws);
+}
+
+// Everything one frequency needs: the model, the request, the grid and the rest pose.
+struct FrequencyJob {
+  const Model& m;
+  const BemRequest& req;
+  bim::StudyConfig c;
+  bim::BimOptions o;
+  Vec3 x0;
+  double w;
+};
+
+// Column j of A(w) and B(w) from forced motion in calm water; returns the run's mean impulsive
+// added mass.
+Mat6 radiation_column(const FrequencyJob& job, int j, hydrodb::HydroDatabase& db, int iw) {
+  const double w = job.w, a = j < 3 ? job.req.amplitude * job.c.radius : job.req.rotation;
+  bim::WeakScatterer bim(job.o, Waves(), &job.m.hull.geometry->mesh);
+  Window win = forced_window(bim, job.c, w, mode_motion(job.x0, j, w, a, job.c.ramp_periods * 2 * kPi / w),
+                             [](const bim::BimLoads& L, const bim::ForcedState& s) {
+                               return Vec6(L.total() - L.hydrostatic - L.added_mass * s.accel);
+                             });
+  for (int i = 0; i < 6; ++i) {
+    const Vec2 ab = bim::fourier_fit(win.t, win.f[i], w);
+    db.added_mass[iw](i, j) = ab(1) / (a * w * w);
+    db.damping[iw](i, j) = -ab(0) / (a * w);
+  }
+  return win.ainf;
+}
+
+// X(w, beta), its Froude-Krylov part and the fixed-body drift from the hull held in waves.
+void diffraction(const FrequencyJob& job, int ib, hydrodb::HydroDatabase& db, int iw) {
+  const double w = job.w, H = job.req.wave_amplitude * job.c.radius;
+  bim::WeakScatterer bim(job.o, regular_waves(job.m, w, H, db.beta[ib], job.c.ramp_periods),
+                         &job.m.hull.geometry->mesh);
+  const Vec3 x0 = job.x0;
+  auto fixed = [x0](double t) {
+    bim::ForcedState s;
+    s.body.t = t;
+    s.body.x = x0;
+    return s;
+  };
+  std::array<std::vector<double>, 6> fk;
+  Window win = forced_window(bim, job.c, w, fixed,
+                             [&fk](const bim::BimLoads& L, const bim::ForcedState&) {
+                               const Vec6 f = L.hydrostatic + L.froude_krylov;
+                               for (int i = 0; i < 6; ++i) fk[i].push_back(f(i));
+                               return Vec6(f + L.memory + L.impulsive_incident + L.coupling);
+                             });
+  const size_t skip = fk[0].size() - win.t.size();  // samples before the fit window
+  for (int i = 0; i < 6; ++i) {
+    const Vec2 ab = bim::fourier_fit(win.t, win.f[i], w);
+    db.excitation[ib][iw](i) = Cplx(ab(0), -ab(1)) / H;  // F = Re{X H e^{i w t}}
+    const std::vector<double> fki(fk[i].begin() + skip, fk[i].end());
+    const Vec2 kb = bim::fourier_fit(win.t, fki, w);
+    db.excitation_fk[ib][iw](i) = Cplx(kb(0), -kb(1)) / H;
+  }
+  mean_drift(win, H, job.o.far_field_radius > 0, db.drift_fixed_near[ib][iw], db.drift_fixed_far[ib][iw]);
+}
+
+// SO(3)'s left Jacobian: the angular velocity of R = exp([th]x) is J(th) th'.
+Mat3 left_jacobian(const Vec3& th) {
+  const double a = th.norm();
+  const Mat3 S = skew(th);
+  if (a < 1e-8) return Mat3::Identity() + 0.5 * S;
+  return Mat3::Identity() + (1 - std::cos(a)) / (a * a) * S + (a - std::sin(a)) / (a * a * a) * S * S;
+}
+
+// The free body's drift: the hull moving with its RAO (the wave's ramp on the motion too) in
+// the waves of direction beta; the mean of the whole pressure force (with the impulsive term
+// -A(t) x'') and the quadratic terms, and the far-field flux.
+void free_body_drift(const FrequencyJob& job, int ib, hydrodb::HydroDatabase& db, int iw) {
+  const double w = job.w, H = job.req.wave_amplitude * job.c.radius;
+  const Waves waves = regular_waves(job.m, w, H, db.beta[ib], job.c.ramp_periods);
+  const hydrodb::Vec6c xi = db.rao(iw, ib) * H;
+  bim::WeakScatterer bim(job.o, waves, &job.m.hull.geometry->mesh);
+  const Vec3 x0 = job.x0;
+  auto amplitude = [xi, w, waves](double t, int order) {  // d^order/dt^order of Re{xi r e^{iwt}}
+    const Cplx e(std::cos(w * t), std::sin(w * t)), iw(0, w);
+    const double r = waves.ramp(t), rd = waves.ramp_dot(t), rdd = waves.ramp_ddot(t);
+    const hydrodb::Vec6c z = order == 0   ? hydrodb::Vec6c(xi * r)
+                             : order == 1 ? hydrodb::Vec6c(xi * (rd + iw * r))
+                                          : hydrodb::Vec6c(xi * (rdd + 2.0 * iw * rd + iw * iw * r));
+    return Vec6((z * e).real());
+  };
+  auto motion = [=](double t) {
+    bim::ForcedState s;
+    s.body.t = t;
+    const Vec6 q = amplitude(t, 0), qd = amplitude(t, 1), qdd = amplitude(t, 2);
+    const Vec3 th = q.tail<3>();
+    s.body.x = x0 + q.head<3>();
+    s.body.V = qd.head<3>();
+    const double a = th.norm();
+    s.body.R = a > 0 ? Mat3(Eigen::AngleAxisd(a, th / a).toRotationMatrix()) : Mat3::Identity();
+    const Mat3 J = left_jacobian(th);
+    s.body.W = J * qd.tail<3>();
+    const double h = 1e-5 / w;
+    const Mat3 Jd = (left_jacobian(amplitude(t + h, 0).tail<3>()) -
+                     left_jacobian(amplitude(t - h, 0).tail<3>())) / (2 * h);
+    s.accel << qdd.head<3>(), J * qdd.tail<3>() + Jd * qd.tail<3>();
+    return s;
+  };
+  Window win = forced_window(bim, job.c, w, motion,
+                             [](const bim::BimLoads& L, const bim::ForcedState& s) {
+                               return Vec6(L.total() - L.added_mass * s.accel);
+                             });
+  mean_drift(win, H, job.o.far_field_radius > 0, db.drift_free_near[ib][iw], db.drift_free_far[ib][iw]);
+}
+
+void report(const std::function<void(const BemProgress&)>& progress, BemProgress& pr,
+            Clock::time_point t0, const std::string& what) {
+  pr.done++;
+  pr.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  pr.what = what;
+  if (progress) progress(pr);
+}
+
+std::string label(double w, const std::string& rest) {
+  char b[64];
+  std::snprintf(b, sizeof b, "w %.4g rad/s ", w);
+  return b + rest;
+}
+}  // namespace
 
 hydrodb::HydroDatabase compute_database(const Model& m, const BemRequest& req,
                                         const std::function<void(const BemProgress&)>& progress) {
@@ -186,96 +332,42 @@ hydrodb::HydroDatabase compute_database(const Model& m, const BemRequest& req,
   db.damping.assign(nw, Mat6::Zero());
   db.excitation.assign(nb, std::vector<hydrodb::Vec6c>(nw, hydrodb::Vec6c::Zero()));
   db.excitation_fk = db.excitation;
-  db.drift_fixed_near.assign(nb, std::vector<Vec6>(nw, Vec6::Zero()));
-  db.drift_fixed_far.assign(nb, std::vector<Vec6>(nw, Vec6::Zero()));
-  BemProgress pr;
+  for (auto* d : {&db.drift_fixed_near, &db.drift_fixed_far, &db.drift_free_near, &db.drift_free_far})
+    d->assign(nb, std::vector<Vec6>(nw, Vec6::Zero()));
   std::array<bool, 6> modes = req.modes;
   if (req.axisymmetric) modes = {modes[0] || modes[1], false, modes[2], false, modes[3] || modes[4], false};
-  pr.total = nw * (static_cast<int>(std::count(modes.begin(), modes.end(), true)) + nb);
-  const geom::PanelMesh& hull = m.hull.geometry->mesh;
+  const int nmodes = static_cast<int>(std::count(modes.begin(), modes.end(), true));
+  BemProgress pr;
+  pr.total = nw * (nmodes + nb * (req.free_drift ? 2 : 1));
   Mat6 ainf_sum = Mat6::Zero();
-  int ainf_n = 0;
   for (int iw = 0; iw < nw; ++iw) {
-    const double w = db.omega[iw], T = 2 * kPi / w;
+    const double w = db.omega[iw];
     const bim::StudyConfig c = study_config(m, req, x0);
-    const bim::BimOptions o = bim::make_options(c, w);
+    const FrequencyJob job{m, req, c, bim::make_options(c, w), x0, w};
     for (int j = 0; j < 6; ++j) {
       if (!modes[j]) continue;
       const auto t0 = Clock::now();
-      const double a = j < 3 ? req.amplitude * c.radius : req.rotation;
-      bim::WeakScatterer bim(o, Waves(), &hull);
-      Window win = forced_window(bim, c, w, mode_motion(x0, j, w, a, c.ramp_periods * T),
-                                 [](const bim::BimLoads& L, const bim::ForcedState& s) {
-                                   return Vec6(L.total() - L.hydrostatic - L.added_mass * s.accel);
-                                 });
-      for (int i = 0; i < 6; ++i) {
-        const Vec2 ab = bim::fourier_fit(win.t, win.f[i], w);
-        db.added_mass[iw](i, j) = ab(1) / (a * w * w);
-        db.damping[iw](i, j) = -ab(0) / (a * w);
-      }
-      ainf_sum += win.ainf;
-      ++ainf_n;
-      pr.done++;
-      pr.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
-      char what[96];
-      std::snprintf(what, sizeof what, "w %.4g rad/s %s", w, hydrodb::kModeNames[j]);
-      pr.what = what;
-      if (progress) progress(pr);
+      ainf_sum += radiation_column(job, j, db, iw);
+      report(progress, pr, t0, label(w, hydrodb::kModeNames[j]));
+    }
+    if (req.axisymmetric) {
+      fill_by_axisymmetry(db.added_mass[iw]);
+      fill_by_axisymmetry(db.damping[iw]);
     }
     for (int ib = 0; ib < nb; ++ib) {
-      const auto t0 = Clock::now();
-      const double H = req.wave_amplitude * c.radius;
-      WaveSpec ws;
-      ws.frequency_hz = w / (2 * kPi);
-      ws.amplitude = H;
-      ws.direction_rad = db.beta[ib];
-      ws.ramp_periods = c.ramp_periods;
-      ws.gravity = m.gravity;
-      bim::WeakScatterer bim(o, Waves(ws), &hull);
-      auto fixed = [x0](double t) {
-        bim::ForcedState s;
-        s.body.t = t;
-        s.body.x = x0;
-        return s;
-      };
-      std::array<std::vector<double>, 6> fk;
-      Window win = forced_window(bim, c, w, fixed,
-                                 [&fk](const bim::BimLoads& L, const bim::ForcedState&) {
-                                   const Vec6 f = L.hydrostatic + L.froude_krylov;
-                                   for (int i = 0; i < 6; ++i) fk[i].push_back(f(i));
-                                   return Vec6(f + L.memory + L.impulsive_incident + L.coupling);
-                                 });
-      const size_t skip = fk[0].size() - win.t.size();  // samples before the fit window
-      for (int i = 0; i < 6; ++i) {
-        const Vec2 ab = bim::fourier_fit(win.t, win.f[i], w);
-        db.excitation[ib][iw](i) = Cplx(ab(0), -ab(1)) / H;  // F = Re{X H e^{i w t}}
-        const std::vector<double> fki(fk[i].begin() + skip, fk[i].end());
-        const Vec2 kb = bim::fourier_fit(win.t, fki, w);
-        db.excitation_fk[ib][iw](i) = Cplx(kb(0), -kb(1)) / H;
-      }
-      Vec6& near = db.drift_fixed_near[ib][iw];
-      Vec6& far = db.drift_fixed_far[ib][iw];
-      const int dof[3] = {0, 1, 5};
-      for (int q = 0; q < 3; ++q)
-        near(dof[q]) =
-            (window_mean(win.t, win.f[dof[q]]) + window_mean(win.t, win.quad[q])) / (H * H);
-      if (o.far_field_radius > 0)
-        for (int q = 0; q < 2; ++q) far(q) = window_mean(win.t, win.far[q]) / (H * H);
-      pr.done++;
-      pr.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
-      char what[96];
-      std::snprintf(what, sizeof what, "w %.4g rad/s diffraction beta %.4g deg", w,
-                    db.beta[ib] / kDegToRad);
-      pr.what = what;
-      if (progress) progress(pr);
+      const std::string dir = "beta " + std::to_string(static_cast<int>(std::lround(db.beta[ib] / kDegToRad))) + " deg";
+      auto t0 = Clock::now();
+      diffraction(job, ib, db, iw);
+      report(progress, pr, t0, label(w, "diffraction " + dir));
+      if (!req.free_drift) continue;
+      t0 = Clock::now();
+      free_body_drift(job, ib, db, iw);
+      report(progress, pr, t0, label(w, "free body in waves " + dir));
     }
   }
-  if (ainf_n) db.added_mass_inf = ainf_sum / ainf_n;
-  if (req.axisymmetric) {
-    for (Mat6& A : db.added_mass) fill_by_axisymmetry(A);
-    for (Mat6& B : db.damping) fill_by_axisymmetry(B);
-    fill_by_axisymmetry(db.added_mass_inf);
-  }
+  if (nmodes > 0) db.added_mass_inf = ainf_sum / (nw * nmodes);
+  if (req.axisymmetric) fill_by_axisymmetry(db.added_mass_inf);
+  if (!req.free_drift) db.drift_free_near.clear(), db.drift_free_far.clear();
   const double dt = req.irf_dt > 0 ? req.irf_dt : kPi / (8 * db.omega.back());
   const double t_end = req.irf_t_end > 0 ? req.irf_t_end : 20 * 2 * kPi / db.omega.front();
   hydrodb::impulse_response(db, dt, t_end);

@@ -9,7 +9,11 @@
 //     amplitude H (crest at the body origin at t = 0); the exciting force (Froude-Krylov with the
 //     body-exact hydrostatic change + memory + impulsive-incident + coupling) fitted as
 //     Re{X H e^{i w t}}; the mean of the applied pressure force with the quadratic terms (near
-//     field) and the far-field momentum flux (when hydro.bim.far_field_radius > 0) per H^2.
+//     field) and the far-field momentum flux (when hydro.bim.far_field_radius > 0) per H^2;
+//   free-body drift, one more run per direction: the hull moving with its RAO xi = Z^-1 X in
+//     those waves (the waves' ramp on the motion too; rotations exp([theta]x), their angular
+//     velocity through SO(3)'s left Jacobian), the mean of the whole pressure force including
+//     -A_inf(t) x'' and the quadratic terms, and the far-field flux, per H^2.
 // The hull's hydrostatic stiffness and mass matrix (the pendulum locked at its initial angle)
 // come from the model, K(t) from B(w) (hydrodb/database.hpp). docs/physics.md "Hydrodynamic
 // database and Cummins model"; checked against Hulme and Haskind (tests/studies).
@@ -36,6 +40,9 @@ struct BemRequest {
   double amplitude = 0.02;          // translation amplitude / hull radius
   double rotation = 0.02;           // rad
   double wave_amplitude = 0.01;     // diffraction wave amplitude / hull radius
+  // One more run per frequency and direction: the hull moving with its free-body RAO in the
+  // waves, for the free body's mean drift (near and far field).
+  bool free_drift = true;
   int periods = 8, fit_periods = 3, ramp_periods = 2, steps_per_period = 100;
   double irf_dt = 0, irf_t_end = 0;  // 0: pi / (8 w_max) and 20 longest periods
 };
