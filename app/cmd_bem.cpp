@@ -3,6 +3,7 @@
 // (engine/studies/bem.hpp has the definitions, engine/hydrodb/bemio_h5.hpp the layout).
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 
@@ -80,6 +81,7 @@ int run(Args& args) {
   auto spp = args.integer("--steps-per-period", 8, 100000);
   const bool axi = args.flag("--axisymmetric");
   const bool no_free = args.flag("--no-free-drift");
+  const bool resume = args.flag("--resume");
   auto sets = args.values("--set");
   const std::string scenario = args.positional("SCENARIO.toml");
   args.finish();
@@ -104,6 +106,12 @@ int run(Args& args) {
     throw InputError("bem: --fit-periods must leave the 2 ramp periods out of --periods");
   Scenario p = load_scenario(scenario, sets);
   const Model m = Model::build(p, scenario);
+  hydrodb::HydroDatabase previous;
+  if (resume && std::filesystem::exists(*out)) {
+    previous = hydrodb::read_bemio(*out);
+    req.previous = &previous;
+    std::fprintf(stderr, "bem: resuming from %s (%d frequencies there)\n", out->c_str(), previous.nw());
+  }
   const auto t0 = std::chrono::steady_clock::now();
   auto progress = [&](const studies::BemProgress& pr) {
     const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -132,6 +140,9 @@ Register reg(Command{
      {"--axisymmetric", "",
       "the hull is a body of revolution about z: force surge, heave and pitch only, sway and roll "
       "by symmetry, yaw zero (half the runs)"},
+     {"--resume", "",
+      "keep the frequencies the --out file already has (same directions); run only the rest and "
+      "what those lack (the free-body drift)"},
      {"--no-free-drift", "",
       "skip the free-body drift run (the hull moving with its RAO in the waves) per frequency"},
      {"--amplitude", "A", "forced translation amplitude / hull radius (default 0.02)"},

@@ -13,9 +13,9 @@ void declare_core_params(ParamTable& t) {
   depth(t, "environment.depth", 0.01, 1e5, "water depth: \"infinite\" or metres");
 
   choice(t, "waves.type", "regular",
-         {"none", "regular", "jonswap", "pierson-moskowitz", "spectrum-file"},
-         "incident wave field: a regular wave, an irregular sea from a spectrum (hs, tp), or the "
-         "components of waves.file");
+         {"none", "regular", "group", "jonswap", "pierson-moskowitz", "spectrum-file"},
+         "incident wave field: a regular wave, a regular wave group (waves.group_*), an irregular "
+         "sea from a spectrum (hs, tp), or the components of waves.file");
   real(t, "waves.frequency_hz", "Hz", 0.9, 0.01, 20.0, "wave frequency (regular waves)");
   real(t, "waves.amplitude", "m", 0.032, 0.0, 10.0,
        "wave amplitude, half the height (regular waves)");
@@ -23,6 +23,15 @@ void declare_core_params(ParamTable& t) {
        "direction of travel, from +x toward +y (irregular seas: the mean direction)");
   real(t, "waves.ramp_periods", "periods", 3.0, 0.0, 1000.0,
        "length of the smooth start ramp in wave (peak) periods (0 = none)");
+  real(t, "waves.group_overshoot", "", 0.15, 0.0, 2.0,
+       "group: leading and trailing waves this fraction higher than the steady amplitude (Sec. "
+       "5.7: 10-20 %)");
+  real(t, "waves.group_leading_periods", "periods", 2.0, 0.0, 1000.0,
+       "group: periods held at the leading waves' height after the rise (the ramp)");
+  real(t, "waves.group_steady_periods", "periods", 0.0, 0.0, 1e6,
+       "group: periods at the steady amplitude (0: to the end of the run, no trailing waves)");
+  real(t, "waves.group_trailing_periods", "periods", 2.0, 0.0, 1000.0,
+       "group: periods held at the trailing waves' height before the fall (the ramp)");
   real(t, "waves.hs", "m", 0.064, 0.0, 20.0, "significant wave height 4 sqrt(m0) (spectra)");
   real(t, "waves.tp", "s", 1.1, 0.05, 100.0, "peak period (spectra)");
   real(t, "waves.gamma", "", 3.3, 1.0, 20.0, "JONSWAP peak enhancement factor (1 = PM)");

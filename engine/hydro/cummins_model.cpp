@@ -158,6 +158,8 @@ std::vector<LoadPart> CumminsModel::load_parts() const {
           {"froude_krylov", true, "incident-wave pressure on the wetted hull (restoring = \"wave\")"},
           {"excitation", true, "database excitation X (its scattering part with restoring = \"wave\")"},
           {"radiation_memory", true, "-int K(t - s) x'(s) ds (database impulse response)"},
+          {"added_mass_frame", true,
+           "-A_inf (w x v, 0) in body axes: A_inf acts on the inertial acceleration"},
           {"drift", true, "mean drift from the database's coefficients (hydro.cummins.drift)"},
           {"drag", true, "viscous drag (hydro.drag_*; hydro.cummins.drag)"}};
 }
@@ -291,13 +293,18 @@ void CumminsModel::evaluate(const BodyKinematics& b, const double* y, HydroOutpu
   }
   if (drag_on_) drag = viscous_drag(wet_, b.position, nu.head<3>(), nu.tail<3>(), &waves_, b.t, drag_).wrench;
   const Vec6 exc = excitation(b.t, slow), mem = memory_force(b.t, nu, y), dr = drift(b.t, slow);
+  out.added_mass = to_body_axes(db_.added_mass_inf, b.R);
+  // -A_inf d(nu_I)/dt in body axes is -A_b nu_b' (the dynamics' left-hand side) plus
+  // -A_b (w x v, w x w = 0): the rate of the inertial axes seen from the body (docs/physics.md).
+  Vec6 transport;
+  transport << b.w.cross(b.v), Vec3::Zero();
+  const Vec6 frame = -out.added_mass * transport;
   out.parts = {to_body(hs, b.R),  to_body(fk, b.R),  to_body(exc, b.R),
-               to_body(mem, b.R), to_body(dr, b.R), to_body(drag, b.R)};
-  out.wrench = to_body(hs + fk + exc + mem + dr + drag, b.R);
+               to_body(mem, b.R), frame,            to_body(dr, b.R), to_body(drag, b.R)};
+  out.wrench = to_body(hs + fk + exc + mem + dr + drag, b.R) + frame;
   out.wrench_hydrostatic = out.parts[0];
   out.wrench_froude_krylov = to_body(fk + exc + dr, b.R);
   out.wrench_damping = to_body(mem + drag, b.R);
-  out.added_mass = to_body_axes(db_.added_mass_inf, b.R);
   out.wetted_area = clip ? wet_.area() : 0.0;
   out.displaced_volume = restoring_ == Restoring::Linear ? db_.volume : hs(2) / (rho_ * g_);
 }

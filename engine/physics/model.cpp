@@ -77,7 +77,16 @@ Model Model::build(const Scenario& p, const std::string& source, const Model* pr
   if (m.wave_spec.enabled && m.gravity <= 0)
     throw InputError(source + ": waves need environment.gravity > 0");
   m.sea.type = wave_type;
-  if (wave_type != "none" && wave_type != "regular") m.sea = build_sea_state(p, source, m.wave_spec);
+  if (wave_type == "group") {
+    WaveGroup& g = m.wave_spec.group;
+    g.on = true;
+    g.overshoot = p.real("waves.group_overshoot");
+    g.leading = p.real("waves.group_leading_periods");
+    g.steady = p.real("waves.group_steady_periods");
+    g.trailing = p.real("waves.group_trailing_periods");
+  } else if (wave_type != "none" && wave_type != "regular") {
+    m.sea = build_sea_state(p, source, m.wave_spec);
+  }
   m.waves = Waves(m.wave_spec);
 
   m.hull.shape = p.text("hull.shape");

@@ -1,6 +1,7 @@
 // Linear Airy waves, one or many components; see waves.hpp and docs/physics.md "Waves".
 #include "physics/waves.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace bs {
@@ -14,6 +15,23 @@ Waves::Waves(const WaveSpec& s) {
   k_ = solve_dispersion(omega_, g, depth_);
   ramp_time_ = s.ramp_periods * period();
   irregular_ = !s.components.empty();
+  if (s.group.on && !irregular_) {
+    const double T = period(), Tr = std::max(ramp_time_, T), top = 1 + s.group.overshoot;
+    double t = 0;
+    auto change = [&](double len, double from, double to) {
+      envelope_.push_back({t, t + len, from, to});
+      t += len;
+    };
+    change(Tr, 0, top);
+    t += s.group.leading * T;
+    change(T, top, 1);
+    if (s.group.steady > 0) {
+      t += s.group.steady * T;
+      change(T, 1, top);
+      t += s.group.trailing * T;
+      change(Tr, top, 0);
+    }
+  }
   if (!irregular_) {
     amplitude_ = s.enabled ? s.amplitude : 0.0;
     if (amplitude_ > 0) {
@@ -97,18 +115,37 @@ double Waves::moment(int n) const {
   return m;
 }
 
+double Waves::envelope(double t, int derivative) const {
+  double level = 0;
+  for (const Change& c : envelope_) {
+    if (t >= c.t1) {
+      level = c.to;
+      continue;
+    }
+    if (t <= c.t0) break;
+    const double len = c.t1 - c.t0, u = (t - c.t0) / len, d = c.to - c.from;
+    if (derivative == 0) return c.from + d * u * u * u * (10 - 15 * u + 6 * u * u);
+    if (derivative == 1) return d / len * 30 * u * u * (1 - 2 * u + u * u);
+    return d / (len * len) * (60 * u - 180 * u * u + 120 * u * u * u);
+  }
+  return derivative == 0 ? level : 0.0;
+}
+
 double Waves::ramp(double t) const {
+  if (!envelope_.empty()) return envelope(t, 0);
   if (ramp_time_ <= 0 || t >= ramp_time_) return 1.0;
   if (t <= 0) return 0.0;
   return 0.5 * (1 - std::cos(kPi * t / ramp_time_));
 }
 
 double Waves::ramp_dot(double t) const {
+  if (!envelope_.empty()) return envelope(t, 1);
   if (ramp_time_ <= 0 || t >= ramp_time_ || t <= 0) return 0.0;
   return 0.5 * kPi / ramp_time_ * std::sin(kPi * t / ramp_time_);
 }
 
 double Waves::ramp_ddot(double t) const {
+  if (!envelope_.empty()) return envelope(t, 2);
   if (ramp_time_ <= 0 || t >= ramp_time_ || t <= 0) return 0.0;
   double w = kPi / ramp_time_;
   return 0.5 * w * w * std::cos(w * t);

@@ -21,8 +21,21 @@ struct WaveComponentSpec {
   double bandwidth_hz = 0;   // frequency interval the component stands for (0: a line)
 };
 
+// A wave group at a fixed place (waves.type = "group", Sec. 5.7's tank runs): the regular wave's
+// envelope rises over the ramp to 1 + overshoot, holds it for `leading` periods, settles to 1
+// over one period, holds the steady amplitude for `steady` periods (0: to the end of the run),
+// then rises again to 1 + overshoot over one period, holds it for `trailing` periods and falls
+// to 0 over the ramp. Every change is a quintic smoothstep (two continuous derivatives). The
+// envelope is a function of time only, as the start ramp is: the group as it passes the buoy's
+// mean position, not a travelling packet.
+struct WaveGroup {
+  bool on = false;
+  double overshoot = 0.15, leading = 2, steady = 0, trailing = 2;
+};
+
 struct WaveSpec {
   bool enabled = true;
+  WaveGroup group;  // a regular wave with a group envelope instead of the start ramp
   // Regular wave (used when `components` is empty).
   double frequency_hz = 0.9;
   double amplitude = 0.032;
@@ -93,9 +106,11 @@ class Waves {
   // Spectral moments m_n = sum a_i^2 / 2 f_i^n of the components (f in Hz).
   double moment(int n) const;
 
+  // The start ramp (or a wave group's envelope) and its time derivatives.
   double ramp(double t) const;
   double ramp_dot(double t) const;
   double ramp_ddot(double t) const;
+  bool group() const { return !envelope_.empty(); }
   // Phase of the reference wave (the regular wave's phase; basic models of one wave).
   double phase(double x, double y, double t) const {
     return k_ * (dir_.x() * x + dir_.y() * y) - omega_ * t;
@@ -120,6 +135,12 @@ class Waves {
 
   double amplitude_ = 0, omega_ = 1, k_ = 1, depth_ = INFINITY, g_ = 9.81;
   double ramp_time_ = 0;
+  // The envelope's changes (start, end, level before, level after), for a wave group.
+  struct Change {
+    double t0, t1, from, to;
+  };
+  std::vector<Change> envelope_;
+  double envelope(double t, int derivative) const;
   Vec2 dir_ = Vec2(1, 0);
   std::vector<WaveComponent> comps_;
   bool irregular_ = false;

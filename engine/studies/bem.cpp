@@ -296,6 +296,37 @@ void free_body_drift(const FrequencyJob& job, int ib, hydrodb::HydroDatabase& db
                                return Vec6(L.total() - L.added_mass * s.accel);
                              });
   mean_drift(win, H, job.o.far_field_radius > 0, db.drift_free_near[ib][iw], db.drift_free_far[ib][iw]);
+  // Maruo: the mean force along the waves on a body that dissipates (or does nothing) is >= 0.
+  const double along = std::cos(db.beta[ib]) * db.drift_free_near[ib][iw](0) +
+                       std::sin(db.beta[ib]) * db.drift_free_near[ib][iw](1);
+  if (along < 0)
+    std::fprintf(stderr,
+                 "bem: warning: the free body's near-field mean drift at w = %.4g rad/s is %.4g "
+                 "N/m^2 against the waves, which Maruo's far-field relation forbids: the "
+                 "pressure integral is not converged there (a lightly damped resonance?); check "
+                 "it with --set hydro.bim.far_field_radius=N\n",
+                 w, along);
+}
+
+// Copies frequency iw's results from an earlier database of the same directions when it has
+// that frequency: -1 when it has not, 0 when it lacks the free-body drift, 1 with everything.
+int copy_previous(const hydrodb::HydroDatabase& p, hydrodb::HydroDatabase& db, int iw) {
+  const double w = db.omega[iw];
+  int k = -1;
+  for (int q = 0; q < p.nw(); ++q)
+    if (std::abs(p.omega[q] - w) <= 1e-9 * w) k = q;
+  if (k < 0 || p.beta != db.beta || p.excitation_fk.empty()) return -1;
+  db.added_mass[iw] = p.added_mass[k];
+  db.damping[iw] = p.damping[k];
+  for (int ib = 0; ib < db.nb(); ++ib) {
+    db.excitation[ib][iw] = p.excitation[ib][k];
+    db.excitation_fk[ib][iw] = p.excitation_fk[ib][k];
+    if (!p.drift_fixed_near.empty()) db.drift_fixed_near[ib][iw] = p.drift_fixed_near[ib][k];
+    if (!p.drift_fixed_far.empty()) db.drift_fixed_far[ib][iw] = p.drift_fixed_far[ib][k];
+    if (!p.drift_free_near.empty()) db.drift_free_near[ib][iw] = p.drift_free_near[ib][k];
+    if (!p.drift_free_far.empty()) db.drift_free_far[ib][iw] = p.drift_free_far[ib][k];
+  }
+  return p.drift_free_near.empty() ? 0 : 1;
 }
 
 void report(const std::function<void(const BemProgress&)>& progress, BemProgress& pr,
@@ -340,32 +371,43 @@ hydrodb::HydroDatabase compute_database(const Model& m, const BemRequest& req,
   BemProgress pr;
   pr.total = nw * (nmodes + nb * (req.free_drift ? 2 : 1));
   Mat6 ainf_sum = Mat6::Zero();
+  int ainf_n = 0;
   for (int iw = 0; iw < nw; ++iw) {
     const double w = db.omega[iw];
     const bim::StudyConfig c = study_config(m, req, x0);
     const FrequencyJob job{m, req, c, bim::make_options(c, w), x0, w};
-    for (int j = 0; j < 6; ++j) {
+    const int kept = req.previous ? copy_previous(*req.previous, db, iw) : -1;
+    for (int j = 0; j < 6 && kept < 0; ++j) {
       if (!modes[j]) continue;
       const auto t0 = Clock::now();
       ainf_sum += radiation_column(job, j, db, iw);
+      ++ainf_n;
       report(progress, pr, t0, label(w, hydrodb::kModeNames[j]));
     }
-    if (req.axisymmetric) {
+    if (req.axisymmetric && kept < 0) {
       fill_by_axisymmetry(db.added_mass[iw]);
       fill_by_axisymmetry(db.damping[iw]);
     }
+    if (kept >= 0) pr.done += nmodes + nb;
     for (int ib = 0; ib < nb; ++ib) {
       const std::string dir = "beta " + std::to_string(static_cast<int>(std::lround(db.beta[ib] / kDegToRad))) + " deg";
       auto t0 = Clock::now();
-      diffraction(job, ib, db, iw);
-      report(progress, pr, t0, label(w, "diffraction " + dir));
+      if (kept < 0) {
+        diffraction(job, ib, db, iw);
+        report(progress, pr, t0, label(w, "diffraction " + dir));
+      }
       if (!req.free_drift) continue;
+      if (kept > 0) {
+        pr.done++;
+        continue;
+      }
       t0 = Clock::now();
       free_body_drift(job, ib, db, iw);
       report(progress, pr, t0, label(w, "free body in waves " + dir));
     }
   }
-  if (nmodes > 0) db.added_mass_inf = ainf_sum / (nw * nmodes);
+  if (ainf_n > 0) db.added_mass_inf = ainf_sum / ainf_n;
+  if (req.previous && ainf_n == 0) db.added_mass_inf = req.previous->added_mass_inf;
   if (req.axisymmetric) fill_by_axisymmetry(db.added_mass_inf);
   if (!req.free_drift) db.drift_free_near.clear(), db.drift_free_far.clear();
   const double dt = req.irf_dt > 0 ? req.irf_dt : kPi / (8 * db.omega.back());

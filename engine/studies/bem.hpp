@@ -45,6 +45,9 @@ struct BemRequest {
   bool free_drift = true;
   int periods = 8, fit_periods = 3, ramp_periods = 2, steps_per_period = 100;
   double irf_dt = 0, irf_t_end = 0;  // 0: pi / (8 w_max) and 20 longest periods
+  // An earlier database of the same hull (--resume): its frequencies are not run again, only
+  // what it lacks (the free-body drift); null: run everything.
+  const hydrodb::HydroDatabase* previous = nullptr;
 };
 
 // One finished forced run, for progress reports.

@@ -111,3 +111,33 @@ TEST(Waves, TracerMarkersDriftAtStokesDrift) {
   EXPECT_NEAR(m->waves.stokes_drift(0.0), stokes, 1e-15);
   EXPECT_NE(an.json().find("tracer_drift_m_s"), std::string::npos);
 }
+
+// A wave group (Sec. 5.7's tank runs): leading waves 15 % above the steady amplitude, the steady
+// part, trailing waves, then calm; the envelope's derivatives are those of its values.
+TEST(Waves, GroupEnvelopeHasLeadingSteadyAndTrailingWaves) {
+  WaveSpec s = spec(INFINITY, 2.0);
+  s.group.on = true;
+  s.group.overshoot = 0.15;
+  s.group.leading = 2;
+  s.group.steady = 10;
+  s.group.trailing = 2;
+  const Waves w(s);
+  ASSERT_TRUE(w.group());
+  const double T = w.period();
+  EXPECT_EQ(w.ramp(0.0), 0.0);
+  EXPECT_NEAR(w.ramp(2 * T + 1 * T), 1.15, 1e-12);      // leading waves
+  EXPECT_NEAR(w.ramp(2 * T + 2 * T + 1 * T + 5 * T), 1.0, 1e-12);  // steady part
+  EXPECT_NEAR(w.ramp(2 * T + 2 * T + T + 10 * T + T + T), 1.15, 1e-12);  // trailing waves
+  EXPECT_EQ(w.ramp(2 * T + 2 * T + T + 10 * T + T + 2 * T + 2 * T + 1.0), 0.0);  // calm after
+  double worst = 0;
+  for (double t = 0.01; t < 22 * T; t += 0.037) {
+    const double h = 1e-5;
+    const double d1 = (w.ramp(t + h) - w.ramp(t - h)) / (2 * h);
+    const double d2 = (w.ramp_dot(t + h) - w.ramp_dot(t - h)) / (2 * h);
+    worst = std::max({worst, std::abs(d1 - w.ramp_dot(t)), std::abs(d2 - w.ramp_ddot(t)) * T});
+  }
+  EXPECT_LT(worst, 1e-6);
+  // Without a steady length the steady amplitude lasts to the end.
+  s.group.steady = 0;
+  EXPECT_NEAR(Waves(s).ramp(1000 * T), 1.0, 1e-15);
+}
