@@ -100,20 +100,28 @@ void H5Writer::text(const std::string& name, const std::string& value) {
               impl_->ok;
 }
 
-void H5Writer::commit() {
-  bool ok = impl_->ok && H5Fflush(impl_->file, H5F_SCOPE_GLOBAL) >= 0;
+static_assert(sizeof(hid_t) <= sizeof(long long), "hid_t fits the header's long long");
+
+bool commit_memory_file(long long id, const std::string& path) {
+  const hid_t file = static_cast<hid_t>(id);
+  bool ok = H5Fflush(file, H5F_SCOPE_GLOBAL) >= 0;
   std::string image;
-  const ssize_t n = ok ? H5Fget_file_image(impl_->file, nullptr, 0) : -1;
+  const ssize_t n = ok ? H5Fget_file_image(file, nullptr, 0) : -1;
   if (n > 0) {
     image.resize(static_cast<size_t>(n));
-    ok = H5Fget_file_image(impl_->file, image.data(), image.size()) == n;
+    ok = H5Fget_file_image(file, image.data(), image.size()) == n;
   } else {
     ok = false;
   }
-  ok = H5Fclose(impl_->file) >= 0 && ok;
+  ok = H5Fclose(file) >= 0 && ok;
+  if (ok) write_file_atomic(path, image);
+  return ok;
+}
+
+void H5Writer::commit() {
+  const bool ok = impl_->ok && commit_memory_file(impl_->file, impl_->path);
   impl_->file = -1;
   if (!ok) throw InputError(impl_->path + ": HDF5 write failed");
-  write_file_atomic(impl_->path, image);
 }
 
 struct H5Reader::Impl {

@@ -27,6 +27,11 @@ class H5Writer {
   std::unique_ptr<Impl> impl_;
 };
 
+// Closes `file` (an HDF5 file built in memory by the core driver, flushed) and writes its image to
+// `path` atomically (core/atomic_file.hpp); false when HDF5 could not produce the image (the
+// file is closed either way). `file` is an hid_t.
+bool commit_memory_file(long long file, const std::string& path);
+
 struct H5Array {
   std::vector<size_t> dims;
   std::vector<double> values;

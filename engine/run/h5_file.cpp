@@ -9,6 +9,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "hydrodb/h5_arrays.hpp"
 
 namespace bs::run {
 
@@ -267,19 +268,13 @@ void H5File::commit() {
   bool ok = true;
   for (hid_t d : impl_->growing) ok = H5Dclose(d) >= 0 && ok;
   impl_->growing.clear();
-  ok = H5Fflush(impl_->file, H5F_SCOPE_GLOBAL) >= 0 && ok;
-  std::string image;
-  const ssize_t n = ok ? H5Fget_file_image(impl_->file, nullptr, 0) : -1;
-  if (n > 0) {
-    image.resize(static_cast<size_t>(n));
-    ok = H5Fget_file_image(impl_->file, image.data(), image.size()) == n;
+  if (ok) {
+    ok = hydrodb::commit_memory_file(impl_->file, path_);
   } else {
-    ok = false;
+    H5Fclose(impl_->file);
   }
-  ok = H5Fclose(impl_->file) >= 0 && ok;
   impl_->file = -1;
   if (!ok) throw InputError(path_ + ": HDF5 write failed (" + h5_message() + ")");
-  write_file_atomic(path_, image);
 }
 
 }  // namespace bs::run

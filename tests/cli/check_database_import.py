@@ -14,24 +14,18 @@ import h5py
 import numpy as np
 import xarray as xr
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+import checklib  # noqa: E402
+
 exe, src, work = sys.argv[1:4]
 shutil.rmtree(work, ignore_errors=True)
 os.makedirs(work)
-failures = []
-
-
-def check(cond, what):
-    if not cond:
-        failures.append(what)
-        print("FAIL:", what)
+checks = checklib.Checks()
+check = checks.check
 
 
 def run(*args):
-    r = subprocess.run([exe, *args], capture_output=True, text=True)
-    if r.returncode != 0:
-        print(r.stdout, r.stderr)
-        raise SystemExit(f"buoyscope {' '.join(args)} exited {r.returncode}")
-    return r.stdout
+    return checklib.run(exe, *args).stdout
 
 
 scenario = os.path.join(src, "tests/data/bem-hemisphere-coarse.toml")
@@ -71,6 +65,8 @@ norm = rho * 2 / 3 * np.pi
 check(0.3 < A[2, 2, 0] / norm < 1.0, f"A33 normalized {A[2, 2, 0] / norm:.3f}")
 check(abs(C[2, 2] / (rho * g * np.pi) - 1) < 0.02, f"C33 / (rho g pi R^2) = {C[2, 2] / (rho * g * np.pi):.4f}")
 ref = json.loads(run("database", db_path))
+check(ref["irf_back_transform_error"] < 0.02,
+      f"K(t) back to B(w) within 2 %: {100 * ref['irf_back_transform_error']:.2f} %")
 
 # 2. A Python-BEMIO style copy: 1-D vectors, scalars 0-d, the same normalisation.
 bemio = os.path.join(work, "python-bemio.h5")
@@ -119,7 +115,4 @@ with h5py.File(bad, "w") as o:
 r = subprocess.run([exe, "database", bad], capture_output=True, text=True)
 check(r.returncode == 2 and "neither a BEMIO" in r.stderr, f"bad file: exit {r.returncode}, {r.stderr.strip()}")
 
-if failures:
-    print(f"0 passed, {len(failures)} failed")
-    sys.exit(1)
-print("1 passed, 0 failed")
+checks.finish()
