@@ -29,20 +29,35 @@ std::string fmt(double x) {
   return b;
 }
 
-// Index of the database direction nearest to `dir` (rad); InputError when more than 2 degrees off.
-int direction_index(const hydrodb::HydroDatabase& db, double dir, const std::string& what) {
+// Index of the database direction nearest to `dir` (rad) and the angle from it to `dir`;
+// InputError when more than 2 degrees off, unless the hull is a body of revolution.
+std::pair<int, double> direction_index(const hydrodb::HydroDatabase& db, double dir,
+                                       const std::string& what) {
   int best = -1;
   double dmin = 1e9;
   for (int b = 0; b < db.nb(); ++b) {
     const double d = std::abs(std::remainder(db.beta[b] - dir, 2 * kPi));
     if (d < dmin) dmin = d, best = b;
   }
-  if (best < 0 || dmin > 2 * kDegToRad)
-    throw InputError(what + ": the waves' direction " + fmt(dir / kDegToRad) +
-                     " deg is not in the database (nearest " +
-                     (best < 0 ? std::string("none") : fmt(db.beta[best] / kDegToRad)) +
-                     " deg); run `buoyscope bem --beta` with it");
-  return best;
+  if (best >= 0 && (dmin <= 2 * kDegToRad || db.axisymmetric))
+    return {best, std::remainder(dir - db.beta[best], 2 * kPi)};
+  throw InputError(what + ": the waves' direction " + fmt(dir / kDegToRad) +
+                   " deg is not in the database (nearest " +
+                   (best < 0 ? std::string("none") : fmt(db.beta[best] / kDegToRad)) +
+                   " deg) and the hull is not marked a body of revolution; run `buoyscope bem "
+                   "--beta` with it");
+}
+
+// Forces and moments of a body of revolution turned by `angle` about z.
+template <class V>
+V turned(const V& x, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  V r = x;
+  for (int o : {0, 3}) {
+    r(o) = c * x(o) - s * x(o + 1);
+    r(o + 1) = s * x(o) + c * x(o + 1);
+  }
+  return r;
 }
 
 Vec6 drift_at(const hydrodb::HydroDatabase& db, int ib, double w) {
@@ -86,8 +101,7 @@ CumminsModel::CumminsModel(const Model& m, hydrodb::HydroDatabase db)
   drag_on_ = p.flag("hydro.cummins.drag");
   drag_ = drag_options(m);
   pressure_ = pressure_options(m);
-  const double f = m.wave_spec.frequency_hz;
-  mean_time_ = f > 0 ? p.real("hydro.damping_mean_periods") / f : 0.0;
+  mean_time_ = p.real("hydro.damping_mean_time");
   init_position_ = m.init_position;
   const Mat3 R0 =
       quat_from_euler(m.init_euler.x(), m.init_euler.y(), m.init_euler.z()).toRotationMatrix();
@@ -130,15 +144,15 @@ CumminsModel::CumminsModel(const Model& m, hydrodb::HydroDatabase db)
     throw InputError(what + " has no mean drift coefficients: use hydro.cummins.drift = \"none\"");
   const auto& comps = waves_.components();
   for (const WaveComponent& c : comps) {
-    const int ib = direction_index(db_, std::atan2(c.dir.y(), c.dir.x()), what);
+    const auto [ib, turn] = direction_index(db_, std::atan2(c.dir.y(), c.dir.x()), what);
     if (comps.size() == 1 && (c.omega < db_.omega.front() * (1 - 1e-4) ||
                               c.omega > db_.omega.back() * (1 + 1e-4)))
       throw InputError(what + ": the wave frequency " + fmt(c.omega) + " rad/s is outside its " +
                        fmt(db_.omega.front()) + " - " + fmt(db_.omega.back()) + " rad/s");
     hydrodb::Vec6c X = db_.excitation_at(c.omega, ib);
     if (restoring_ == Restoring::Wave) X -= db_.excitation_fk_at(c.omega, ib);
-    x_c_.push_back(X);
-    drift_c_.push_back(drift_ ? drift_at(db_, ib, c.omega) : Vec6::Zero());
+    x_c_.push_back(turned(X, turn));
+    drift_c_.push_back(drift_ ? turned(drift_at(db_, ib, c.omega), turn) : Vec6::Zero());
   }
   // Linear restoring at the database's rest pose: buoyancy-only stiffness (mass 0).
   const Equilibrium eq = equilibrium_heave(hull_, Mat3::Identity(), Vec3::Zero(), rho_, mass);

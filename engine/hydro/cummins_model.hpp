@@ -9,7 +9,7 @@
 //   - excitation Re{sum_c X(w_c, beta) a_c r(t) e^{i (w_c t - k_c d . x_slow - phase_c)}}: the
 //     database's total X (restoring "linear", "calm") or its scattering part X - X_FK with the
 //     Froude-Krylov pressure body exact ("wave"); x_slow: the horizontal position low-passed
-//     (hydro.damping_mean_periods), so a drifting body meets the waves at its encounter
+//     (hydro.damping_mean_time), so a drifting body meets the waves at its encounter
 //     frequency without a wave-frequency phase modulation;
 //   - restoring (hydro.cummins.restoring): "linear" static buoyancy - C_b xi (C without the
 //     weight's terms, which the dynamics has exactly), "calm" body-exact hydrostatics on the

@@ -30,8 +30,7 @@ FkOptions FkOptions::from(const Model& m) {
   o.tangent_plane = p.text("hydro.added_mass_plane") == "local-tangent";
   o.added_mass_rate = p.flag("hydro.added_mass_rate");
   o.far_factor = p.real("hydro.far_field_factor");
-  const double f = m.wave_spec.frequency_hz;
-  o.damping_mean_time = f > 0 ? p.real("hydro.damping_mean_periods") / f : 0.0;
+  o.damping_mean_time = p.real("hydro.damping_mean_time");
   return o;
 }
 
@@ -55,7 +54,7 @@ std::vector<LoadPart> FroudeKrylovModel::load_parts() const {
           {"froude_krylov", true, "incident-wave pressure on the wetted surface"},
           {"drag", true, "viscous drag (hydro.drag_*)"},
           {"linear_damping", true,
-           "-B (nu - mean nu), inertial axes (hydro.damping, hydro.damping_mean_periods)"},
+           "-B (nu - mean nu), inertial axes (hydro.damping, hydro.damping_mean_time)"},
           {"added_mass_coupling", true, "Kirchhoff force -C_A(nu) nu of the added mass"},
           {"added_mass_rate", true, "-(dA/dt) nu: momentum change of the changing added mass"}};
 }

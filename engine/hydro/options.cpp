@@ -26,10 +26,10 @@ void declare_hydro_params(ParamTable& t) {
        "frequency-domain database of the hull (a BEMIO .h5 file, e.g. from `buoyscope bem`; "
        "relative to the scenario file): the cummins model's coefficients, and the froude-krylov "
        "model's radiation damping B(w) at the wave frequency when given");
-  real(t, "hydro.damping_mean_periods", "wave periods", 3.0, 0.0, 1000.0,
-       "froude-krylov: the damping acts on the inertial velocity minus its slow mean (a "
-       "second-order low-pass with this time constant in wave periods), so a steady drift "
-       "takes no wave-frequency radiation damping; 0: on the whole velocity");
+  real(t, "hydro.damping_mean_time", "s", 4.0, 0.0, 1e4,
+       "the slow mean of the motion: froude-krylov's damping acts on the inertial velocity minus "
+       "it, so a steady drift takes no wave-frequency radiation damping; cummins meets the waves "
+       "at the low-passed position (a second-order low-pass of this time constant; 0: none)");
   integer(t, "hydro.added_mass_interval", 10, 0, 1000000,
           "recompute the added mass every N steps (0 = once, at the start)");
   flag(t, "hydro.added_mass_rate", true,

@@ -120,6 +120,8 @@ void write_extras(H5Writer& f, const HydroDatabase& db) {
             "to the largest B of the modes");
   }
   if (!db.source.empty()) f.text("buoyscope/source", db.source);
+  f.array("buoyscope/axisymmetric", {1, 1}, {db.axisymmetric ? 1.0 : 0.0}, "",
+          "1: a body of revolution about z (other wave directions by turning the table's)");
 }
 }  // namespace
 
@@ -276,6 +278,8 @@ HydroDatabase read_bemio(const std::string& path) {
   if (f.has(kBody + "properties/disp_vol"))
     db.volume = vector_of(f, kBody + "properties/disp_vol", 1)[0];
   if (f.has("buoyscope/mass_matrix")) db.mass = matrix6(f, "buoyscope/mass_matrix", 1.0);
+  if (f.has("buoyscope/axisymmetric"))
+    db.axisymmetric = vector_of(f, "buoyscope/axisymmetric", 1)[0] != 0;
   if (f.has("buoyscope/external_stiffness"))
     db.external_stiffness = matrix6(f, "buoyscope/external_stiffness", 1.0);
   if (f.has("buoyscope/external_damping"))

@@ -40,6 +40,9 @@ struct HydroDatabase {
   Mat6 external_stiffness = Mat6::Zero(), external_damping = Mat6::Zero();
   Vec3 cg = Vec3::Zero(), cb = Vec3::Zero();   // body frame, m
   double volume = 0;                           // displaced, m^3
+  // A body of revolution about its z axis (`bem --axisymmetric`): its excitation and drift in a
+  // direction the table lacks are those of a table direction turned about z.
+  bool axisymmetric = false;
   // Mean drift force per squared wave amplitude (N/m^2, N m/m^2), [beta][omega]; empty when not
   // computed. Fixed body: near field (pressure integral with the quadratic terms) and far field
   // (momentum flux), surge and sway parts in entries 0 and 1 (yaw moment in 5 for the near field).

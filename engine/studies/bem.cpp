@@ -356,6 +356,7 @@ hydrodb::HydroDatabase compute_database(const Model& m, const BemRequest& req,
   db.omega = req.omega;
   std::sort(db.omega.begin(), db.omega.end());
   db.beta = req.beta;
+  db.axisymmetric = req.axisymmetric;
   fill_body_properties(m, db);
   const Vec3 x0 = rest_position(m);
   const int nw = db.nw(), nb = db.nb();

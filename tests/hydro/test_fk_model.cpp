@@ -311,7 +311,7 @@ struct DampedCase3 {
     B[2 * 6 + 2] = 50.9;                   // B33
     B[4 * 6 + 4] = 1.5;                    // B55, N m s
     p.set("hydro.damping", B);
-    p.set("hydro.damping_mean_periods", mean_periods);
+    p.set("hydro.damping_mean_time", mean_periods / 0.8);
     model = std::make_shared<const Model>(Model::build(p, kCase3));
     fk = std::make_unique<FroudeKrylovModel>(*model);
   }
@@ -366,7 +366,7 @@ TEST(FkModel, DampingOfAZeroMeanOscillationHasNoMeanForce) {
 
 // The same oscillation on a steady drift U: with the slow mean of the velocity taken out (the
 // model's low-pass, in its state), the wave-frequency damping resists the oscillation but not
-// the drift; with hydro.damping_mean_periods = 0 it brakes the drift by B11 U.
+// the drift; with hydro.damping_mean_time = 0 it brakes the drift by B11 U.
 TEST(FkModel, DampingLeavesASteadyDriftAlone) {
   const double w = 2 * kPi * 0.8, T = 2 * kPi / w, U = 0.1;
   for (double periods : {3.0, 0.0}) {
