@@ -10,8 +10,8 @@
 #include "commands.hpp"
 #include "core/error.hpp"
 #include "hydrodb/bemio_h5.hpp"
-#include "study_args.hpp"
 #include "studies/bem.hpp"
+#include "study_args.hpp"
 
 namespace bs::app {
 namespace {
@@ -110,7 +110,8 @@ int run(Args& args) {
   if (resume && std::filesystem::exists(*out)) {
     previous = hydrodb::read_bemio(*out);
     req.previous = &previous;
-    std::fprintf(stderr, "bem: resuming from %s (%d frequencies there)\n", out->c_str(), previous.nw());
+    std::fprintf(stderr, "bem: resuming from %s (%d frequencies there)\n", out->c_str(),
+                 previous.nw());
   }
   const auto t0 = std::chrono::steady_clock::now();
   auto progress = [&](const studies::BemProgress& pr) {
@@ -122,7 +123,8 @@ int run(Args& args) {
   db.source = "buoyscope bem " + scenario;
   hydrodb::write_bemio(db, *out);
   const hydrodb::IrfCheck chk = hydrodb::check_impulse_response(db);
-  std::fprintf(stderr, "bem: K(t) on %zu steps reproduces B(w) within %.2f %% of its largest value\n",
+  std::fprintf(stderr,
+               "bem: K(t) on %zu steps reproduces B(w) within %.2f %% of its largest value\n",
                db.irf_t.size(), 100 * chk.max_relative_error);
   std::cerr << "wrote " << *out << "\n";
   return 0;
@@ -136,7 +138,8 @@ Register reg(Command{
     {{"--out", "FILE.h5", "the database file (required; written when complete)"},
      {"--omega", "LIST|FROM:TO:N", "wave frequencies, rad/s (required)"},
      {"--beta", "LIST", "wave directions, degrees (default 0: waves along +x)"},
-     {"--modes", "LIST", "radiation modes to force (default all six: surge,sway,heave,roll,pitch,yaw)"},
+     {"--modes", "LIST",
+      "radiation modes to force (default all six: surge,sway,heave,roll,pitch,yaw)"},
      {"--axisymmetric", "",
       "the hull is a body of revolution about z: force surge, heave and pitch only, sway and roll "
       "by symmetry, yaw zero (half the runs)"},
@@ -150,7 +153,8 @@ Register reg(Command{
      {"--wave-amplitude", "H", "diffraction wave amplitude / hull radius (default 0.01)"},
      {"--periods", "N", "periods per run (default 8: 2 ramp, the last fit-periods fitted)"},
      {"--fit-periods", "N", "periods fitted (default 3)"},
-     {"--steps-per-period", "N", "time steps per period (default 100; raised to the grid's stability limit)"},
+     {"--steps-per-period", "N",
+      "time steps per period (default 100; raised to the grid's stability limit)"},
      set_option()},
     run});
 

@@ -26,7 +26,8 @@ int run(Args& args) {
   const std::string path = args.positional("FILE");
   args.finish();
   hydrodb::HydroDatabase db = hydrodb::read_database(path);
-  if (db.irf.empty()) hydrodb::impulse_response(db, kPi / (8 * db.omega.back()), 20 * 2 * kPi / db.omega.front());
+  if (db.irf.empty())
+    hydrodb::impulse_response(db, kPi / (8 * db.omega.back()), 20 * 2 * kPi / db.omega.front());
   nlohmann::json j;
   j["file"] = path;
   j["rho"] = db.rho;
@@ -47,7 +48,8 @@ int run(Args& args) {
     nlohmann::json re = nlohmann::json::array(), im = nlohmann::json::array();
     for (int k = 0; k < db.nw(); ++k) {
       std::vector<double> r(6), i(6);
-      for (int d = 0; d < 6; ++d) r[d] = db.excitation[b][k](d).real(), i[d] = db.excitation[b][k](d).imag();
+      for (int d = 0; d < 6; ++d)
+        r[d] = db.excitation[b][k](d).real(), i[d] = db.excitation[b][k](d).imag();
       re.push_back(r);
       im.push_back(i);
     }
@@ -62,16 +64,17 @@ int run(Args& args) {
   return 0;
 }
 
-Register reg(Command{"database",
-                     "what a hydrodynamic database file holds (BEMIO .h5 or Capytaine NetCDF), as JSON",
-                     "FILE",
-                     "Reads FILE as the cummins model does (a BEMIO .h5 file, e.g. from `buoyscope "
-                     "bem`, or a Capytaine NetCDF dataset) and prints its coefficients, SI, e^{+i w "
-                     "t}, as JSON: omega_rad_s, wave_direction_deg, added_mass and damping [w][i][j], "
-                     "added_mass_inf, excitation_re/_im [beta][w][i], stiffness, mass_matrix, "
-                     "natural_frequency_rad_s, irf_back_transform_error.\n",
-                     {},
-                     run});
+Register reg(Command{
+    "database",
+    "what a hydrodynamic database file holds (BEMIO .h5 or Capytaine NetCDF), as JSON",
+    "FILE",
+    "Reads FILE as the cummins model does (a BEMIO .h5 file, e.g. from `buoyscope "
+    "bem`, or a Capytaine NetCDF dataset) and prints its coefficients, SI, e^{+i w "
+    "t}, as JSON: omega_rad_s, wave_direction_deg, added_mass and damping [w][i][j], "
+    "added_mass_inf, excitation_re/_im [beta][w][i], stiffness, mass_matrix, "
+    "natural_frequency_rad_s, irf_back_transform_error.\n",
+    {},
+    run});
 
 }  // namespace
 }  // namespace bs::app

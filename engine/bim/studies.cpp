@@ -77,8 +77,8 @@ BimOptions make_options(const StudyConfig& c, double omega) {
                     "omega %.4g rad/s (undamped out to %.4g m, then the numerical beach): the "
                     "largest valid radius is %.4g hull radii (%.4g m); lower it or raise "
                     "hydro.bim.inner_radius",
-                    c.far_field_radius / R, c.far_field_radius, omega, gs.inner_half,
-                    r_max / R, r_max);
+                    c.far_field_radius / R, c.far_field_radius, omega, gs.inner_half, r_max / R,
+                    r_max);
       throw InputError(msg);
     }
   }

@@ -76,8 +76,9 @@ std::string CumminsModel::database_path(const Model& m) {
   namespace fs = std::filesystem;
   const std::string file = m.params.text("hydro.database");
   if (file.empty())
-    throw InputError(m.source + ": hydro.model = \"cummins\" needs hydro.database (a BEMIO .h5 "
-                                "file; `buoyscope bem SCENARIO --out FILE.h5 --omega ...` makes one)");
+    throw InputError(m.source +
+                     ": hydro.model = \"cummins\" needs hydro.database (a BEMIO .h5 "
+                     "file; `buoyscope bem SCENARIO --out FILE.h5 --omega ...` makes one)");
   fs::path f(file);
   if (f.is_relative() && !m.source.empty()) {
     const fs::path beside = fs::path(m.source).parent_path() / f;
@@ -86,7 +87,8 @@ std::string CumminsModel::database_path(const Model& m) {
   return f.string();
 }
 
-CumminsModel::CumminsModel(const Model& m) : CumminsModel(m, hydrodb::read_database(database_path(m))) {}
+CumminsModel::CumminsModel(const Model& m)
+    : CumminsModel(m, hydrodb::read_database(database_path(m))) {}
 
 CumminsModel::CumminsModel(const Model& m, hydrodb::HydroDatabase db)
     : db_(std::move(db)), waves_(m.waves), hull_(m.hull.geometry->mesh) {
@@ -113,11 +115,13 @@ CumminsModel::CumminsModel(const Model& m, hydrodb::HydroDatabase db)
                      " kg; this scenario floats " + fmt(mass) +
                      " kg: make the database again with `buoyscope bem` for this hull");
   if (std::abs(db_.rho - rho_) > 1e-6 * rho_)
-    throw InputError(what + ": its water density " + fmt(db_.rho) + " kg/m^3 is not the "
-                     "scenario's " + fmt(rho_));
+    throw InputError(what + ": its water density " + fmt(db_.rho) +
+                     " kg/m^3 is not the "
+                     "scenario's " +
+                     fmt(rho_));
   // Radiation impulse response, truncated where it has died out.
-  if (db_.irf.empty()) hydrodb::impulse_response(db_, kPi / (8 * db_.omega.back()),
-                                                 20 * 2 * kPi / db_.omega.front());
+  if (db_.irf.empty())
+    hydrodb::impulse_response(db_, kPi / (8 * db_.omega.back()), 20 * 2 * kPi / db_.omega.front());
   const double tol = p.real("hydro.cummins.irf_tolerance");
   double peak = 0;
   for (const Mat6& K : db_.irf) peak = std::max(peak, K.cwiseAbs().maxCoeff());
@@ -133,20 +137,22 @@ CumminsModel::CumminsModel(const Model& m, hydrodb::HydroDatabase db)
   capacity_ = static_cast<int>(std::ceil(2 * k_t_.back() / m.dt)) + 4;
   if (capacity_ > 40000)
     throw InputError(what + ": the impulse response lasts " + fmt(k_t_.back()) + " s, " +
-                     std::to_string(capacity_) + " steps of history at solver.dt; raise "
+                     std::to_string(capacity_) +
+                     " steps of history at solver.dt; raise "
                      "hydro.cummins.irf_tolerance");
   // Wave components: their excitation (scattering part only when the Froude-Krylov pressure is
   // integrated on the wetted hull) and drift coefficients.
   if (restoring_ == Restoring::Wave && db_.excitation_fk.empty())
-    throw InputError(what + " has no Froude-Krylov part of the excitation: use "
-                            "hydro.cummins.restoring = \"calm\" or \"linear\"");
+    throw InputError(what +
+                     " has no Froude-Krylov part of the excitation: use "
+                     "hydro.cummins.restoring = \"calm\" or \"linear\"");
   if (drift_ && db_.drift_fixed_near.empty() && db_.drift_free_near.empty())
     throw InputError(what + " has no mean drift coefficients: use hydro.cummins.drift = \"none\"");
   const auto& comps = waves_.components();
   for (const WaveComponent& c : comps) {
     const auto [ib, turn] = direction_index(db_, std::atan2(c.dir.y(), c.dir.x()), what);
-    if (comps.size() == 1 && (c.omega < db_.omega.front() * (1 - 1e-4) ||
-                              c.omega > db_.omega.back() * (1 + 1e-4)))
+    if (comps.size() == 1 &&
+        (c.omega < db_.omega.front() * (1 - 1e-4) || c.omega > db_.omega.back() * (1 + 1e-4)))
       throw InputError(what + ": the wave frequency " + fmt(c.omega) + " rad/s is outside its " +
                        fmt(db_.omega.front()) + " - " + fmt(db_.omega.back()) + " rad/s");
     hydrodb::Vec6c X = db_.excitation_at(c.omega, ib);
@@ -168,14 +174,16 @@ CumminsModel::CumminsModel(const Model& m, hydrodb::HydroDatabase db)
 }
 
 std::vector<LoadPart> CumminsModel::load_parts() const {
-  return {{"hydrostatic", true, "restoring: linear -C xi or body-exact -rho g z (hydro.cummins.restoring)"},
-          {"froude_krylov", true, "incident-wave pressure on the wetted hull (restoring = \"wave\")"},
-          {"excitation", true, "database excitation X (its scattering part with restoring = \"wave\")"},
-          {"radiation_memory", true, "-int K(t - s) x'(s) ds (database impulse response)"},
-          {"added_mass_frame", true,
-           "-A_inf (w x v, 0) in body axes: A_inf acts on the inertial acceleration"},
-          {"drift", true, "mean drift from the database's coefficients (hydro.cummins.drift)"},
-          {"drag", true, "viscous drag (hydro.drag_*; hydro.cummins.drag)"}};
+  return {
+      {"hydrostatic", true,
+       "restoring: linear -C xi or body-exact -rho g z (hydro.cummins.restoring)"},
+      {"froude_krylov", true, "incident-wave pressure on the wetted hull (restoring = \"wave\")"},
+      {"excitation", true, "database excitation X (its scattering part with restoring = \"wave\")"},
+      {"radiation_memory", true, "-int K(t - s) x'(s) ds (database impulse response)"},
+      {"added_mass_frame", true,
+       "-A_inf (w x v, 0) in body axes: A_inf acts on the inertial acceleration"},
+      {"drift", true, "mean drift from the database's coefficients (hydro.cummins.drift)"},
+      {"drag", true, "viscous drag (hydro.drag_*; hydro.cummins.drag)"}};
 }
 
 void CumminsModel::initial_state(double* y) const {
@@ -305,7 +313,8 @@ void CumminsModel::evaluate(const BodyKinematics& b, const double* y, HydroOutpu
     hs = L.hydrostatic;
     fk = L.froude_krylov;
   }
-  if (drag_on_) drag = viscous_drag(wet_, b.position, nu.head<3>(), nu.tail<3>(), &waves_, b.t, drag_).wrench;
+  if (drag_on_)
+    drag = viscous_drag(wet_, b.position, nu.head<3>(), nu.tail<3>(), &waves_, b.t, drag_).wrench;
   const Vec6 exc = excitation(b.t, slow), mem = memory_force(b.t, nu, y), dr = drift(b.t, slow);
   out.added_mass = to_body_axes(db_.added_mass_inf, b.R);
   // -A_inf d(nu_I)/dt in body axes is -A_b nu_b' (the dynamics' left-hand side) plus
@@ -313,8 +322,8 @@ void CumminsModel::evaluate(const BodyKinematics& b, const double* y, HydroOutpu
   Vec6 transport;
   transport << b.w.cross(b.v), Vec3::Zero();
   const Vec6 frame = -out.added_mass * transport;
-  out.parts = {to_body(hs, b.R),  to_body(fk, b.R),  to_body(exc, b.R),
-               to_body(mem, b.R), frame,            to_body(dr, b.R), to_body(drag, b.R)};
+  out.parts = {to_body(hs, b.R), to_body(fk, b.R),  to_body(exc, b.R), to_body(mem, b.R), frame,
+               to_body(dr, b.R), to_body(drag, b.R)};
   out.wrench = to_body(hs + fk + exc + mem + dr + drag, b.R) + frame;
   out.wrench_hydrostatic = out.parts[0];
   out.wrench_froude_krylov = to_body(fk + exc + dr, b.R);

@@ -166,12 +166,8 @@ void FroudeKrylovModel::evaluate(const BodyKinematics& b, const double* y, Hydro
   const Vec6 rate = y ? Vec6(-added_mass_rate(y, b.t) * nu) : Vec6::Zero();
   out.wrench =
       out.wrench_hydrostatic + out.wrench_froude_krylov + out.wrench_damping + kirch + rate;
-  out.parts = {out.wrench_hydrostatic,
-               out.wrench_froude_krylov,
-               to_body(d.wrench),
-               damping,
-               kirch,
-               rate};
+  out.parts = {
+      out.wrench_hydrostatic, out.wrench_froude_krylov, to_body(d.wrench), damping, kirch, rate};
   out.added_mass = A_;
   out.wetted_area = wet_.area();
   // Displaced volume: buoyancy-equivalent volume of the hydrostatic force.

@@ -9,7 +9,9 @@ namespace {
 const std::string kBody = "body1/";
 const std::string kCoeffs = "body1/hydro_coeffs/";
 
-std::vector<double> column(const std::vector<double>& v) { return v; }
+std::vector<double> column(const std::vector<double>& v) {
+  return v;
+}
 
 // (6, 6, n) from one 6x6 matrix per entry, each scaled by scale(k).
 template <class F>
@@ -31,8 +33,8 @@ std::vector<double> flat(const Mat6& m, double scale) {
 
 // (6, nb, nw) of one part of complex vectors [beta][omega].
 template <class F>
-std::vector<double> per_heading(const HydroDatabase& db,
-                                const std::vector<std::vector<Vec6c>>& x, F part) {
+std::vector<double> per_heading(const HydroDatabase& db, const std::vector<std::vector<Vec6c>>& x,
+                                F part) {
   const size_t nb = db.beta.size(), nw = db.omega.size();
   std::vector<double> v(6 * nb * nw);
   for (int i = 0; i < 6; ++i)
@@ -52,14 +54,16 @@ void write_excitation(H5Writer& f, const HydroDatabase& db, double rg) {
   const std::vector<size_t> dims{6, db.beta.size(), db.omega.size()};
   const auto& X = db.excitation;
   const std::string n = " of excitation force (normalized by rho*g), per unit wave amplitude";
-  f.array(kCoeffs + "excitation/re", dims, per_heading(db, X, [&](Cplx z) { return z.real() / rg; }),
-          "N", "Real component" + n);
-  f.array(kCoeffs + "excitation/im", dims, per_heading(db, X, [&](Cplx z) { return z.imag() / rg; }),
-          "N", "Imaginary component" + n + "; time convention e^{+i w t}");
-  f.array(kCoeffs + "excitation/mag", dims, per_heading(db, X, [&](Cplx z) { return std::abs(z) / rg; }),
-          "N", "Magnitude" + n);
-  f.array(kCoeffs + "excitation/phase", dims, per_heading(db, X, [](Cplx z) { return std::arg(z); }),
-          "rad", "Phase angle of excitation force (a crest at the body origin at t = 0)");
+  f.array(kCoeffs + "excitation/re", dims,
+          per_heading(db, X, [&](Cplx z) { return z.real() / rg; }), "N", "Real component" + n);
+  f.array(kCoeffs + "excitation/im", dims,
+          per_heading(db, X, [&](Cplx z) { return z.imag() / rg; }), "N",
+          "Imaginary component" + n + "; time convention e^{+i w t}");
+  f.array(kCoeffs + "excitation/mag", dims,
+          per_heading(db, X, [&](Cplx z) { return std::abs(z) / rg; }), "N", "Magnitude" + n);
+  f.array(kCoeffs + "excitation/phase", dims,
+          per_heading(db, X, [](Cplx z) { return std::arg(z); }), "rad",
+          "Phase angle of excitation force (a crest at the body origin at t = 0)");
   if (!db.excitation_fk.empty()) {
     std::vector<std::vector<Vec6c>> sc = db.excitation;
     for (size_t b = 0; b < sc.size(); ++b)
@@ -67,11 +71,14 @@ void write_excitation(H5Writer& f, const HydroDatabase& db, double rg) {
     for (const auto& [part, x] : {std::pair<std::string, const std::vector<std::vector<Vec6c>>*>{
                                       "froude-krylov", &db.excitation_fk},
                                   {"scattering", &sc}}) {
-      const std::string d = " of the " + part + " part of the excitation force (normalized by rho*g)";
+      const std::string d =
+          " of the " + part + " part of the excitation force (normalized by rho*g)";
       f.array(kCoeffs + "excitation/" + part + "/re", dims,
-              per_heading(db, *x, [&](Cplx z) { return z.real() / rg; }), "N", "Real component" + d);
+              per_heading(db, *x, [&](Cplx z) { return z.real() / rg; }), "N",
+              "Real component" + d);
       f.array(kCoeffs + "excitation/" + part + "/im", dims,
-              per_heading(db, *x, [&](Cplx z) { return z.imag() / rg; }), "N", "Imaginary component" + d);
+              per_heading(db, *x, [&](Cplx z) { return z.imag() / rg; }), "N",
+              "Imaginary component" + d);
       f.array(kCoeffs + "excitation/" + part + "/mag", dims,
               per_heading(db, *x, [&](Cplx z) { return std::abs(z) / rg; }), "N", "Magnitude" + d);
       f.array(kCoeffs + "excitation/" + part + "/phase", dims,
@@ -82,7 +89,8 @@ void write_excitation(H5Writer& f, const HydroDatabase& db, double rg) {
                    const std::string& what) {
     if (d.empty()) return;
     f.array(name, dims, per_heading(db, as_complex(d), [&](Cplx z) { return z.real() / rg; }),
-            "N/m^2", "Mean drift force per squared wave amplitude, " + what + " (normalized by rho*g)");
+            "N/m^2",
+            "Mean drift force per squared wave amplitude, " + what + " (normalized by rho*g)");
   };
   drift(kCoeffs + "mean_drift/pressure_integration/val", db.drift_free_near,
         "free body, near field (pressure integration with the quadratic terms)");
@@ -104,7 +112,8 @@ void write_extras(H5Writer& f, const HydroDatabase& db) {
           "Linear external damping of the scenario (soft mooring), in the RAO");
   std::vector<std::vector<Vec6c>> rao(nb);
   for (size_t b = 0; b < nb; ++b)
-    for (size_t k = 0; k < nw; ++k) rao[b].push_back(db.rao(static_cast<int>(k), static_cast<int>(b)));
+    for (size_t k = 0; k < nw; ++k)
+      rao[b].push_back(db.rao(static_cast<int>(k), static_cast<int>(b)));
   f.array("buoyscope/rao/re", {6, nb, nw}, per_heading(db, rao, [](Cplx z) { return z.real(); }),
           "m/m, rad/m", "Free-body response per unit wave amplitude, real part (e^{+i w t})");
   f.array("buoyscope/rao/im", {6, nb, nw}, per_heading(db, rao, [](Cplx z) { return z.imag(); }),
@@ -145,17 +154,21 @@ void write_bemio(const HydroDatabase& db, const std::string& path) {
     f.text("simulation_parameters/water_depth", "infinite");
   f.array("simulation_parameters/wave_dir", {nb, 1}, dir, "deg", "Wave direction");
   f.text(kBody + "properties/name", db.body);
-  f.array(kBody + "properties/body_number", {1, 1}, {1.0}, "", "Number of rigid body from the BEM simulation");
-  f.array(kBody + "properties/cg", {3, 1}, {db.cg.x(), db.cg.y(), db.cg.z()}, "m", "Center of gravity");
-  f.array(kBody + "properties/cb", {3, 1}, {db.cb.x(), db.cb.y(), db.cb.z()}, "m", "Center of buoyancy");
+  f.array(kBody + "properties/body_number", {1, 1}, {1.0}, "",
+          "Number of rigid body from the BEM simulation");
+  f.array(kBody + "properties/cg", {3, 1}, {db.cg.x(), db.cg.y(), db.cg.z()}, "m",
+          "Center of gravity");
+  f.array(kBody + "properties/cb", {3, 1}, {db.cb.x(), db.cb.y(), db.cb.z()}, "m",
+          "Center of buoyancy");
   f.array(kBody + "properties/disp_vol", {1, 1}, {db.volume}, "m^3", "Displaced volume");
   f.array(kBody + "properties/dof", {1, 1}, {6.0}, "", "Degrees of freedom");
   f.array(kBody + "properties/dof_start", {1, 1}, {1.0}, "", "Index of the body's first DOF");
   f.array(kBody + "properties/dof_end", {1, 1}, {6.0}, "", "Index of the body's last DOF");
   f.array(kCoeffs + "linear_restoring_stiffness", {6, 6}, flat(db.stiffness, 1 / rg), "N/m",
           "Hydrostatic stiffness matrix (normalized by rho*g), about the body origin");
-  f.array(kCoeffs + "added_mass/all", {6, 6, nw}, stack(db.added_mass, [&](size_t) { return 1 / rho; }),
-          "kg", "Added mass (normalized by rho); frequency is the third dimension");
+  f.array(kCoeffs + "added_mass/all", {6, 6, nw},
+          stack(db.added_mass, [&](size_t) { return 1 / rho; }), "kg",
+          "Added mass (normalized by rho); frequency is the third dimension");
   f.array(kCoeffs + "added_mass/inf_freq", {6, 6}, flat(db.added_mass_inf, 1 / rho), "kg",
           "Infinite frequency added mass (normalized by rho)");
   f.array(kCoeffs + "radiation_damping/all", {6, 6, nw},
@@ -221,16 +234,19 @@ HydroDatabase read_bemio(const std::string& path) {
   db.source = path;
   if (f.has("simulation_parameters/rho")) db.rho = vector_of(f, "simulation_parameters/rho", 1)[0];
   if (f.has("simulation_parameters/g")) db.g = vector_of(f, "simulation_parameters/g", 1)[0];
-  if (f.has("simulation_parameters/water_depth") && !f.is_string("simulation_parameters/water_depth"))
+  if (f.has("simulation_parameters/water_depth") &&
+      !f.is_string("simulation_parameters/water_depth"))
     db.depth = vector_of(f, "simulation_parameters/water_depth", 1)[0];
   if (f.has(kBody + "properties/name") && f.is_string(kBody + "properties/name"))
     db.body = f.text(kBody + "properties/name");
   db.omega = vector_of(f, "simulation_parameters/w", 0);
-  for (double d : vector_of(f, "simulation_parameters/wave_dir", 0)) db.beta.push_back(d * kDegToRad);
+  for (double d : vector_of(f, "simulation_parameters/wave_dir", 0))
+    db.beta.push_back(d * kDegToRad);
   const size_t nw = db.omega.size(), nb = db.beta.size();
   const double rho = db.rho, rg = db.rho * db.g;
   db.stiffness = matrix6(f, kCoeffs + "linear_restoring_stiffness", rg);
-  db.added_mass = matrices(cube(f, kCoeffs + "added_mass/all", 6, nw), std::vector<double>(nw, rho));
+  db.added_mass =
+      matrices(cube(f, kCoeffs + "added_mass/all", 6, nw), std::vector<double>(nw, rho));
   db.added_mass_inf = matrix6(f, kCoeffs + "added_mass/inf_freq", rho);
   std::vector<double> bscale(nw);
   for (size_t k = 0; k < nw; ++k) bscale[k] = rho * db.omega[k];
@@ -270,8 +286,8 @@ HydroDatabase read_bemio(const std::string& path) {
   const std::string irf = kCoeffs + "radiation_damping/impulse_response_fun/";
   if (f.has(irf + "K") && f.has(irf + "t")) {
     db.irf_t = vector_of(f, irf + "t", 0);
-    db.irf = matrices(cube(f, irf + "K", 6, db.irf_t.size()),
-                      std::vector<double>(db.irf_t.size(), rho));
+    db.irf =
+        matrices(cube(f, irf + "K", 6, db.irf_t.size()), std::vector<double>(db.irf_t.size(), rho));
   }
   if (f.has(kBody + "properties/cg")) db.cg = vec3(f, kBody + "properties/cg");
   if (f.has(kBody + "properties/cb")) db.cb = vec3(f, kBody + "properties/cb");

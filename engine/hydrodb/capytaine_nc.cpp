@@ -50,8 +50,8 @@ Var var(const H5Reader& f, const std::string& name) {
 }
 
 // (omega, i, j) matrices from a radiation variable.
-std::vector<Mat6> radiation(const H5Reader& f, const std::string& name,
-                            const std::vector<int>& inf, const std::vector<int>& rad) {
+std::vector<Mat6> radiation(const H5Reader& f, const std::string& name, const std::vector<int>& inf,
+                            const std::vector<int>& rad) {
   const Var v = var(f, name);
   const int aw = v.axis("omega", f, name), ai = v.axis("influenced_dof", f, name),
             aj = v.axis("radiating_dof", f, name);
@@ -121,7 +121,8 @@ Mat6 estimate_added_mass_inf(const HydroDatabase& db) {
     Mat6 s = Mat6::Zero();
     for (size_t n = 0; n + 1 < db.irf_t.size(); ++n) {
       const double h = db.irf_t[n + 1] - db.irf_t[n];
-      s += 0.5 * h * (db.irf[n] * std::sin(w * db.irf_t[n]) + db.irf[n + 1] * std::sin(w * db.irf_t[n + 1]));
+      s += 0.5 * h *
+           (db.irf[n] * std::sin(w * db.irf_t[n]) + db.irf[n + 1] * std::sin(w * db.irf_t[n + 1]));
     }
     sum += db.added_mass[k] + s / w;
   }
@@ -146,7 +147,8 @@ HydroDatabase read_capytaine(const std::string& path) {
     db.excitation = force(f, "diffraction_force", inf);
     db.excitation_fk = force(f, "Froude_Krylov_force", inf);
     for (size_t b = 0; b < db.excitation.size(); ++b)
-      for (size_t k = 0; k < db.excitation[b].size(); ++k) db.excitation[b][k] += db.excitation_fk[b][k];
+      for (size_t k = 0; k < db.excitation[b].size(); ++k)
+        db.excitation[b][k] += db.excitation_fk[b][k];
   }
   if (f.has("Froude_Krylov_force") && db.excitation_fk.empty())
     db.excitation_fk = force(f, "Froude_Krylov_force", inf);
@@ -155,7 +157,8 @@ HydroDatabase read_capytaine(const std::string& path) {
   // Capytaine's frequencies need not be sorted.
   std::vector<size_t> order(db.omega.size());
   for (size_t k = 0; k < order.size(); ++k) order[k] = k;
-  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return db.omega[a] < db.omega[b]; });
+  std::sort(order.begin(), order.end(),
+            [&](size_t a, size_t b) { return db.omega[a] < db.omega[b]; });
   auto permute = [&](auto& v) {
     auto c = v;
     for (size_t k = 0; k < order.size(); ++k) v[k] = c[order[k]];
@@ -176,8 +179,9 @@ HydroDatabase read_database(const std::string& path) {
     H5Reader f(path);
     if (f.has("body1/hydro_coeffs")) return read_bemio(path);
     if (!(f.has("added_mass") && f.has("omega")))
-      throw InputError(path + ": neither a BEMIO .h5 file (body1/hydro_coeffs) nor a Capytaine "
-                              "NetCDF dataset (added_mass, omega)");
+      throw InputError(path +
+                       ": neither a BEMIO .h5 file (body1/hydro_coeffs) nor a Capytaine "
+                       "NetCDF dataset (added_mass, omega)");
   }
   return read_capytaine(path);
 }

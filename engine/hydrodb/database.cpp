@@ -19,15 +19,16 @@ void HydroDatabase::validate(const std::string& what) const {
     if (i > 0 && !(omega[i] > omega[i - 1])) fail("frequencies must be strictly ascending");
   }
   if (added_mass.size() != omega.size() || damping.size() != omega.size())
-    fail("added mass / damping need one 6x6 matrix per frequency (" +
-         std::to_string(omega.size()) + ")");
+    fail("added mass / damping need one 6x6 matrix per frequency (" + std::to_string(omega.size()) +
+         ")");
   if (excitation.size() != beta.size()) fail("excitation needs one row per wave direction");
   for (const auto& row : excitation)
     if (row.size() != omega.size()) fail("excitation needs one vector per frequency");
   if (!excitation_fk.empty() && excitation_fk.size() != beta.size())
     fail("the Froude-Krylov excitation needs one row per wave direction");
   for (const auto& row : excitation_fk)
-    if (row.size() != omega.size()) fail("the Froude-Krylov excitation needs one vector per frequency");
+    if (row.size() != omega.size())
+      fail("the Froude-Krylov excitation needs one vector per frequency");
   for (size_t i = 0; i < omega.size(); ++i)
     if (!added_mass[i].allFinite() || !damping[i].allFinite())
       fail("non-finite added mass or damping at w = " + std::to_string(omega[i]) + " rad/s");

@@ -26,20 +26,20 @@ struct HydroDatabase {
   std::string body = "body1";
   std::string source;  // what made it ("buoyscope bem ...", or the imported file)
   double rho = 1000, g = 9.81, depth = INFINITY;
-  std::vector<double> omega;  // rad/s, ascending, > 0
-  std::vector<double> beta;   // wave directions, rad (0: waves travelling along +x)
+  std::vector<double> omega;              // rad/s, ascending, > 0
+  std::vector<double> beta;               // wave directions, rad (0: waves travelling along +x)
   std::vector<Mat6> added_mass, damping;  // [omega]: A(w) (kg, kg m, kg m^2), B(w)
   Mat6 added_mass_inf = Mat6::Zero();
   std::vector<std::vector<Vec6c>> excitation;  // [beta][omega], N/m and N m/m
   // Its Froude-Krylov part (incident pressure with the body-exact hydrostatic change) alone;
   // the rest is the scattering part. Empty when not known (an imported file without it).
   std::vector<std::vector<Vec6c>> excitation_fk;
-  Mat6 stiffness = Mat6::Zero();               // hydrostatic C about the origin
-  Mat6 mass = Mat6::Zero();                    // rigid-body mass matrix about the origin
+  Mat6 stiffness = Mat6::Zero();  // hydrostatic C about the origin
+  Mat6 mass = Mat6::Zero();       // rigid-body mass matrix about the origin
   // Linear external loads of the scenario (its soft mooring), in the free-body RAO.
   Mat6 external_stiffness = Mat6::Zero(), external_damping = Mat6::Zero();
-  Vec3 cg = Vec3::Zero(), cb = Vec3::Zero();   // body frame, m
-  double volume = 0;                           // displaced, m^3
+  Vec3 cg = Vec3::Zero(), cb = Vec3::Zero();  // body frame, m
+  double volume = 0;                          // displaced, m^3
   // A body of revolution about its z axis (`bem --axisymmetric`): its excitation and drift in a
   // direction the table lacks are those of a table direction turned about z.
   bool axisymmetric = false;

@@ -12,7 +12,9 @@
 
 namespace bs::hydrodb {
 namespace {
-void quiet() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+void quiet() {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+}
 
 struct Hid {
   hid_t id = -1;
@@ -80,8 +82,10 @@ void H5Writer::array(const std::string& name, const std::vector<size_t>& dims,
                     H5P_DEFAULT),
          H5Dclose);
   if (ds.id < 0) throw InputError(impl_->path + ": cannot create dataset " + name);
-  if (n > 0) impl_->ok = H5Dwrite(ds.id, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT,
-                                  values.data()) >= 0 && impl_->ok;
+  if (n > 0)
+    impl_->ok =
+        H5Dwrite(ds.id, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) >= 0 &&
+        impl_->ok;
   string_attribute(ds.id, "units", units);
   string_attribute(ds.id, "description", description);
 }
@@ -96,8 +100,8 @@ void H5Writer::text(const std::string& name, const std::string& value) {
                     H5P_DEFAULT),
          H5Dclose);
   if (ds.id < 0) throw InputError(impl_->path + ": cannot create dataset " + name);
-  impl_->ok = H5Dwrite(ds.id, type.id, H5S_ALL, H5S_ALL, H5P_DEFAULT, value.c_str()) >= 0 &&
-              impl_->ok;
+  impl_->ok =
+      H5Dwrite(ds.id, type.id, H5S_ALL, H5S_ALL, H5P_DEFAULT, value.c_str()) >= 0 && impl_->ok;
 }
 
 static_assert(sizeof(hid_t) <= sizeof(long long), "hid_t fits the header's long long");
@@ -142,7 +146,9 @@ H5Reader::~H5Reader() {
   if (impl_->file >= 0) H5Fclose(impl_->file);
 }
 
-const std::string& H5Reader::path() const { return impl_->path; }
+const std::string& H5Reader::path() const {
+  return impl_->path;
+}
 
 bool H5Reader::has(const std::string& name) const {
   for (size_t p = name.find('/', 1);; p = name.find('/', p + 1)) {

@@ -181,9 +181,10 @@ Model Model::build(const Scenario& p, const std::string& source, const Model* pr
       m.init_position.z() = info->equilibrium_heave(m);
       m.init_at_equilibrium = true;
     } else if (position_word == "equilibrium") {
-      throw InputError(source + ": initial.position = \"equilibrium\" needs a hydro model with a "
-                       "restoring force; hydro.model = \"" + m.hydro_model +
-                       "\" has none (give initial.position = [x, y, z])");
+      throw InputError(source +
+                       ": initial.position = \"equilibrium\" needs a hydro model with a "
+                       "restoring force; hydro.model = \"" +
+                       m.hydro_model + "\" has none (give initial.position = [x, y, z])");
     }
   }
 

@@ -160,7 +160,8 @@ void profile(double k, double depth, double z, double& Z, double& Zp) {
     return;
   }
   // cosh k(z+h)/cosh kh and k sinh k(z+h)/cosh kh written with decaying exponentials.
-  double e1 = std::exp(k * z), e2 = std::exp(-k * (z + 2 * depth)), den = 1 + std::exp(-2 * k * depth);
+  double e1 = std::exp(k * z), e2 = std::exp(-k * (z + 2 * depth)),
+         den = 1 + std::exp(-2 * k * depth);
   Z = (e1 + e2) / den;
   Zp = k * (e1 - e2) / den;
 }

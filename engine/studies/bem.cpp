@@ -144,7 +144,8 @@ void fill_body_properties(const Model& m, hydrodb::HydroDatabase& db) {
     M.topLeftCorner<3, 3>() += mass * Mat3::Identity();
     M.topRightCorner<3, 3>() += -mass * skew(r);
     M.bottomLeftCorner<3, 3>() += mass * skew(r);
-    M.bottomRightCorner<3, 3>() += I_cg + mass * (r.squaredNorm() * Mat3::Identity() - r * r.transpose());
+    M.bottomRightCorner<3, 3>() +=
+        I_cg + mass * (r.squaredNorm() * Mat3::Identity() - r * r.transpose());
   };
   add_body(m.hull.mass, m.hull.cg, m.hull.inertia_cg);
   Vec3 cg = m.hull.mass * m.hull.cg;
@@ -207,10 +208,11 @@ struct FrequencyJob {
 Mat6 radiation_column(const FrequencyJob& job, int j, hydrodb::HydroDatabase& db, int iw) {
   const double w = job.w, a = j < 3 ? job.req.amplitude * job.c.radius : job.req.rotation;
   bim::WeakScatterer bim(job.o, Waves(), &job.m.hull.geometry->mesh);
-  Window win = forced_window(bim, job.c, w, mode_motion(job.x0, j, w, a, job.c.ramp_periods * 2 * kPi / w),
-                             [](const bim::BimLoads& L, const bim::ForcedState& s) {
-                               return Vec6(L.total() - L.hydrostatic - L.added_mass * s.accel);
-                             });
+  Window win =
+      forced_window(bim, job.c, w, mode_motion(job.x0, j, w, a, job.c.ramp_periods * 2 * kPi / w),
+                    [](const bim::BimLoads& L, const bim::ForcedState& s) {
+                      return Vec6(L.total() - L.hydrostatic - L.added_mass * s.accel);
+                    });
   for (int i = 0; i < 6; ++i) {
     const Vec2 ab = bim::fourier_fit(win.t, win.f[i], w);
     db.added_mass[iw](i, j) = ab(1) / (a * w * w);
@@ -232,12 +234,12 @@ void diffraction(const FrequencyJob& job, int ib, hydrodb::HydroDatabase& db, in
     return s;
   };
   std::array<std::vector<double>, 6> fk;
-  Window win = forced_window(bim, job.c, w, fixed,
-                             [&fk](const bim::BimLoads& L, const bim::ForcedState&) {
-                               const Vec6 f = L.hydrostatic + L.froude_krylov;
-                               for (int i = 0; i < 6; ++i) fk[i].push_back(f(i));
-                               return Vec6(f + L.memory + L.impulsive_incident + L.coupling);
-                             });
+  Window win =
+      forced_window(bim, job.c, w, fixed, [&fk](const bim::BimLoads& L, const bim::ForcedState&) {
+        const Vec6 f = L.hydrostatic + L.froude_krylov;
+        for (int i = 0; i < 6; ++i) fk[i].push_back(f(i));
+        return Vec6(f + L.memory + L.impulsive_incident + L.coupling);
+      });
   const size_t skip = fk[0].size() - win.t.size();  // samples before the fit window
   for (int i = 0; i < 6; ++i) {
     const Vec2 ab = bim::fourier_fit(win.t, win.f[i], w);
@@ -246,7 +248,8 @@ void diffraction(const FrequencyJob& job, int ib, hydrodb::HydroDatabase& db, in
     const Vec2 kb = bim::fourier_fit(win.t, fki, w);
     db.excitation_fk[ib][iw](i) = Cplx(kb(0), -kb(1)) / H;
   }
-  mean_drift(win, H, job.o.far_field_radius > 0, db.drift_fixed_near[ib][iw], db.drift_fixed_far[ib][iw]);
+  mean_drift(win, H, job.o.far_field_radius > 0, db.drift_fixed_near[ib][iw],
+             db.drift_fixed_far[ib][iw]);
 }
 
 // SO(3)'s left Jacobian: the angular velocity of R = exp([th]x) is J(th) th'.
@@ -254,7 +257,8 @@ Mat3 left_jacobian(const Vec3& th) {
   const double a = th.norm();
   const Mat3 S = skew(th);
   if (a < 1e-8) return Mat3::Identity() + 0.5 * S;
-  return Mat3::Identity() + (1 - std::cos(a)) / (a * a) * S + (a - std::sin(a)) / (a * a * a) * S * S;
+  return Mat3::Identity() + (1 - std::cos(a)) / (a * a) * S +
+         (a - std::sin(a)) / (a * a * a) * S * S;
 }
 
 // The free body's drift: the hull moving with its RAO (the wave's ramp on the motion too) in
@@ -269,9 +273,10 @@ void free_body_drift(const FrequencyJob& job, int ib, hydrodb::HydroDatabase& db
   auto amplitude = [xi, w, waves](double t, int order) {  // d^order/dt^order of Re{xi r e^{iwt}}
     const Cplx e(std::cos(w * t), std::sin(w * t)), iw(0, w);
     const double r = waves.ramp(t), rd = waves.ramp_dot(t), rdd = waves.ramp_ddot(t);
-    const hydrodb::Vec6c z = order == 0   ? hydrodb::Vec6c(xi * r)
-                             : order == 1 ? hydrodb::Vec6c(xi * (rd + iw * r))
-                                          : hydrodb::Vec6c(xi * (rdd + 2.0 * iw * rd + iw * iw * r));
+    const hydrodb::Vec6c z = order == 0 ? hydrodb::Vec6c(xi * r)
+                             : order == 1
+                                 ? hydrodb::Vec6c(xi * (rd + iw * r))
+                                 : hydrodb::Vec6c(xi * (rdd + 2.0 * iw * rd + iw * iw * r));
     return Vec6((z * e).real());
   };
   auto motion = [=](double t) {
@@ -287,15 +292,17 @@ void free_body_drift(const FrequencyJob& job, int ib, hydrodb::HydroDatabase& db
     s.body.W = J * qd.tail<3>();
     const double h = 1e-5 / w;
     const Mat3 Jd = (left_jacobian(amplitude(t + h, 0).tail<3>()) -
-                     left_jacobian(amplitude(t - h, 0).tail<3>())) / (2 * h);
+                     left_jacobian(amplitude(t - h, 0).tail<3>())) /
+                    (2 * h);
     s.accel << qdd.head<3>(), J * qdd.tail<3>() + Jd * qd.tail<3>();
     return s;
   };
-  Window win = forced_window(bim, job.c, w, motion,
-                             [](const bim::BimLoads& L, const bim::ForcedState& s) {
-                               return Vec6(L.total() - L.added_mass * s.accel);
-                             });
-  mean_drift(win, H, job.o.far_field_radius > 0, db.drift_free_near[ib][iw], db.drift_free_far[ib][iw]);
+  Window win =
+      forced_window(bim, job.c, w, motion, [](const bim::BimLoads& L, const bim::ForcedState& s) {
+        return Vec6(L.total() - L.added_mass * s.accel);
+      });
+  mean_drift(win, H, job.o.far_field_radius > 0, db.drift_free_near[ib][iw],
+             db.drift_free_far[ib][iw]);
   // Maruo: the mean force along the waves on a body that dissipates (or does nothing) is >= 0.
   const double along = std::cos(db.beta[ib]) * db.drift_free_near[ib][iw](0) +
                        std::sin(db.beta[ib]) * db.drift_free_near[ib][iw](1);
@@ -348,8 +355,9 @@ hydrodb::HydroDatabase compute_database(const Model& m, const BemRequest& req,
                                         const std::function<void(const BemProgress&)>& progress) {
   if (req.omega.empty()) throw InputError("bem: no frequencies");
   if (std::isfinite(m.depth))
-    throw InputError(m.source + ": bem needs deep water (waves.depth = inf); the BIM has no "
-                                "bottom boundary");
+    throw InputError(m.source +
+                     ": bem needs deep water (waves.depth = inf); the BIM has no "
+                     "bottom boundary");
   hydrodb::HydroDatabase db;
   db.rho = m.rho;
   db.g = m.gravity;
@@ -364,10 +372,12 @@ hydrodb::HydroDatabase compute_database(const Model& m, const BemRequest& req,
   db.damping.assign(nw, Mat6::Zero());
   db.excitation.assign(nb, std::vector<hydrodb::Vec6c>(nw, hydrodb::Vec6c::Zero()));
   db.excitation_fk = db.excitation;
-  for (auto* d : {&db.drift_fixed_near, &db.drift_fixed_far, &db.drift_free_near, &db.drift_free_far})
+  for (auto* d :
+       {&db.drift_fixed_near, &db.drift_fixed_far, &db.drift_free_near, &db.drift_free_far})
     d->assign(nb, std::vector<Vec6>(nw, Vec6::Zero()));
   std::array<bool, 6> modes = req.modes;
-  if (req.axisymmetric) modes = {modes[0] || modes[1], false, modes[2], false, modes[3] || modes[4], false};
+  if (req.axisymmetric)
+    modes = {modes[0] || modes[1], false, modes[2], false, modes[3] || modes[4], false};
   const int nmodes = static_cast<int>(std::count(modes.begin(), modes.end(), true));
   BemProgress pr;
   pr.total = nw * (nmodes + nb * (req.free_drift ? 2 : 1));
@@ -391,7 +401,8 @@ hydrodb::HydroDatabase compute_database(const Model& m, const BemRequest& req,
     }
     if (kept >= 0) pr.done += nmodes + nb;
     for (int ib = 0; ib < nb; ++ib) {
-      const std::string dir = "beta " + std::to_string(static_cast<int>(std::lround(db.beta[ib] / kDegToRad))) + " deg";
+      const std::string dir =
+          "beta " + std::to_string(static_cast<int>(std::lround(db.beta[ib] / kDegToRad))) + " deg";
       auto t0 = Clock::now();
       if (kept < 0) {
         diffraction(job, ib, db, iw);

@@ -30,16 +30,16 @@
 namespace bs::studies {
 
 struct BemRequest {
-  std::vector<double> omega;        // rad/s
-  std::vector<double> beta{0.0};    // rad
+  std::vector<double> omega;                                      // rad/s
+  std::vector<double> beta{0.0};                                  // rad
   std::array<bool, 6> modes{true, true, true, true, true, true};  // radiation modes to force
   // A hull of revolution about the body z axis: only surge, heave and pitch are forced; sway and
   // roll follow by the quarter turn about z (A22 = A11, A44 = A55, A24 = A42 = -A15, likewise B),
   // yaw radiates nothing (a pressure force on a body of revolution has no z moment).
   bool axisymmetric = false;
-  double amplitude = 0.02;          // translation amplitude / hull radius
-  double rotation = 0.02;           // rad
-  double wave_amplitude = 0.01;     // diffraction wave amplitude / hull radius
+  double amplitude = 0.02;       // translation amplitude / hull radius
+  double rotation = 0.02;        // rad
+  double wave_amplitude = 0.01;  // diffraction wave amplitude / hull radius
   // One more run per frequency and direction: the hull moving with its free-body RAO in the
   // waves, for the free body's mean drift (near and far field).
   bool free_drift = true;

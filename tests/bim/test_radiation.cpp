@@ -90,7 +90,6 @@ TEST(Diffraction, CoarseMeanDriftNearFieldMatchesFarField) {
 }  // namespace
 }  // namespace bs::bim
 
-
 namespace bs::bim {
 namespace {
 

@@ -48,7 +48,8 @@ struct Rig {
     p.set("hydro.cummins.drag", false);
     p.set("hydro.cummins.irf_tolerance", 1e-4);
     model = std::make_shared<const Model>(Model::build(p, kCase3));
-    cm = std::make_unique<CumminsModel>(*model, triangle_database(model->total_mass() / model->rho));
+    cm =
+        std::make_unique<CumminsModel>(*model, triangle_database(model->total_mass() / model->rho));
   }
   // Runs the motion (inertial velocity of the origin) and returns the memory force's samples.
   std::vector<Vec6> run(const std::function<Vec3(double)>& vel, double dt, int steps) {

@@ -306,10 +306,10 @@ struct DampedCase3 {
     Scenario p = Scenario::load_file(kCase3);
     p.set("waves.type", std::string("none"));
     std::vector<double> B(36, 0.0);
-    B[0 * 6 + 0] = 40;                     // B11, N s/m
-    B[0 * 6 + 4] = B[4 * 6 + 0] = 3;       // B15 = B51
-    B[2 * 6 + 2] = 50.9;                   // B33
-    B[4 * 6 + 4] = 1.5;                    // B55, N m s
+    B[0 * 6 + 0] = 40;                // B11, N s/m
+    B[0 * 6 + 4] = B[4 * 6 + 0] = 3;  // B15 = B51
+    B[2 * 6 + 2] = 50.9;              // B33
+    B[4 * 6 + 4] = 1.5;               // B55, N m s
     p.set("hydro.damping", B);
     p.set("hydro.damping_mean_time", mean_periods / 0.8);
     model = std::make_shared<const Model>(Model::build(p, kCase3));
@@ -355,9 +355,10 @@ TEST(FkModel, DampingOfAZeroMeanOscillationHasNoMeanForce) {
     mean += f / n;
     amp = amp.cwiseMax(f.cwiseAbs());
   }
-  std::printf("damping of a zero-mean oscillation: mean Fx %.3g N, Fz %.3g N, My %.3g N m "
-              "(peaks %.3g, %.3g, %.3g)\n",
-              mean(0), mean(2), mean(4), amp(0), amp(2), amp(4));
+  std::printf(
+      "damping of a zero-mean oscillation: mean Fx %.3g N, Fz %.3g N, My %.3g N m "
+      "(peaks %.3g, %.3g, %.3g)\n",
+      mean(0), mean(2), mean(4), amp(0), amp(2), amp(4));
   EXPECT_GT(amp(2), 1.0);  // the oscillation is damped
   EXPECT_LT(std::abs(mean(0)), 1e-9 * amp(2));
   EXPECT_LT(std::abs(mean(2)), 1e-9 * amp(2));
@@ -387,8 +388,9 @@ TEST(FkModel, DampingLeavesASteadyDriftAlone) {
       for (int k = FroudeKrylovModel::kMean1; k < c.fk->state_size(); ++k) y[k] += dt * yd[k];
       if (i >= settle * spp) mean_x += f(0) / (measure * spp);
     }
-    std::printf("drift %.2f m/s under damping, mean periods %.0f: mean Fx %.4f N (B11 U = %.1f N)\n",
-                U, periods, mean_x, 40 * U);
+    std::printf(
+        "drift %.2f m/s under damping, mean periods %.0f: mean Fx %.4f N (B11 U = %.1f N)\n", U,
+        periods, mean_x, 40 * U);
     if (periods > 0)
       EXPECT_LT(std::abs(mean_x), 0.01 * 40 * U);
     else

@@ -99,7 +99,8 @@ TEST(Bemio, DatasetsHaveWecSimNamesShapesAndNormalisation) {
   EXPECT_NEAR(B.values[(0 * 6 + 0) * 3 + 2], db.damping[2](0, 0) / (db.rho * db.omega[2]), 1e-12);
   const H5Array re = f.array("body1/hydro_coeffs/excitation/re");
   EXPECT_EQ(re.dims, (std::vector<size_t>{6, 1, 3}));
-  EXPECT_NEAR(re.values[(2 * 1 + 0) * 3 + 0], db.excitation[0][0](2).real() / (db.rho * db.g), 1e-12);
+  EXPECT_NEAR(re.values[(2 * 1 + 0) * 3 + 0], db.excitation[0][0](2).real() / (db.rho * db.g),
+              1e-12);
   const H5Array C = f.array("body1/hydro_coeffs/linear_restoring_stiffness");
   EXPECT_NEAR(C.values[2 * 6 + 2], db.stiffness(2, 2) / (db.rho * db.g), 1e-12);
   EXPECT_EQ(f.array("simulation_parameters/w").dims, (std::vector<size_t>{3, 1}));
@@ -122,7 +123,8 @@ TEST(Bemio, MissingDatasetIsAnInputErrorNamingIt) {
     read_bemio(path);
     FAIL() << "read a file without coefficients";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("linear_restoring_stiffness is missing"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("linear_restoring_stiffness is missing"),
+              std::string::npos)
         << e.what();
   }
   std::filesystem::remove(path);

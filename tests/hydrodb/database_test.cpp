@@ -39,13 +39,16 @@ TEST(Database, ImpulseResponseOfATriangleMatchesTheClosedForm) {
   for (double t : {0.0, 0.37, 1.0, 2.5, 7.0}) {
     const int k = static_cast<int>(std::lround(t / 0.01));
     const double tt = db.irf_t[k];
-    const double exact = tt == 0 ? 2 / kPi * b * w1
-                                 : 2 / kPi * b / w1 * (2 * std::cos(w1 * tt) - 1 - std::cos(2 * w1 * tt)) / (tt * tt);
+    const double exact =
+        tt == 0
+            ? 2 / kPi * b * w1
+            : 2 / kPi * b / w1 * (2 * std::cos(w1 * tt) - 1 - std::cos(2 * w1 * tt)) / (tt * tt);
     EXPECT_NEAR(db.irf[k](2, 2), exact, 1e-9 * b * w1) << "t " << tt;
     EXPECT_EQ(db.irf[k](0, 0), 0.0);
   }
   const IrfCheck c = check_impulse_response(db);
-  std::printf("triangle: K back-transformed to B within %.3f %% of max B\n", 100 * c.max_relative_error);
+  std::printf("triangle: K back-transformed to B within %.3f %% of max B\n",
+              100 * c.max_relative_error);
   EXPECT_LT(c.max_relative_error, 0.01);
   EXPECT_EQ(c.worst_mode, 2 * 6 + 2);
 }

@@ -125,9 +125,9 @@ TEST(Waves, GroupEnvelopeHasLeadingSteadyAndTrailingWaves) {
   ASSERT_TRUE(w.group());
   const double T = w.period();
   EXPECT_EQ(w.ramp(0.0), 0.0);
-  EXPECT_NEAR(w.ramp(2 * T + 1 * T), 1.15, 1e-12);      // leading waves
-  EXPECT_NEAR(w.ramp(2 * T + 2 * T + 1 * T + 5 * T), 1.0, 1e-12);  // steady part
-  EXPECT_NEAR(w.ramp(2 * T + 2 * T + T + 10 * T + T + T), 1.15, 1e-12);  // trailing waves
+  EXPECT_NEAR(w.ramp(2 * T + 1 * T), 1.15, 1e-12);                               // leading waves
+  EXPECT_NEAR(w.ramp(2 * T + 2 * T + 1 * T + 5 * T), 1.0, 1e-12);                // steady part
+  EXPECT_NEAR(w.ramp(2 * T + 2 * T + T + 10 * T + T + T), 1.15, 1e-12);          // trailing waves
   EXPECT_EQ(w.ramp(2 * T + 2 * T + T + 10 * T + T + 2 * T + 2 * T + 1.0), 0.0);  // calm after
   double worst = 0;
   for (double t = 0.01; t < 22 * T; t += 0.037) {

@@ -49,9 +49,10 @@ TEST(Bem, CoarseHemisphereAgainstHulmeAndHaskind) {
   const double A33 = db.added_mass[0](2, 2) / norm, B33 = db.damping[0](2, 2) / (norm * w);
   const double A11 = db.added_mass[0](0, 0) / norm, B11 = db.damping[0](0, 0) / (norm * w);
   const double A55 = db.added_mass[0](4, 4) / norm, B55 = db.damping[0](4, 4) / (norm * w);
-  std::printf("bem coarse ka 1: A33 %.4f (Hulme %.4f) B33 %.4f (%.4f); A11 %.4f (%.4f) B11 %.4f "
-              "(%.4f); pitch A55 %.4f B55 %.4f\n",
-              A33, heave.first, B33, heave.second, A11, surge.first, B11, surge.second, A55, B55);
+  std::printf(
+      "bem coarse ka 1: A33 %.4f (Hulme %.4f) B33 %.4f (%.4f); A11 %.4f (%.4f) B11 %.4f "
+      "(%.4f); pitch A55 %.4f B55 %.4f\n",
+      A33, heave.first, B33, heave.second, A11, surge.first, B11, surge.second, A55, B55);
   EXPECT_NEAR(A33, heave.first, 0.03 * heave.first);
   EXPECT_NEAR(B33, heave.second, 0.03 * heave.second);
   EXPECT_NEAR(A11, surge.first, 0.03 * surge.first);
@@ -59,7 +60,8 @@ TEST(Bem, CoarseHemisphereAgainstHulmeAndHaskind) {
   EXPECT_LT(std::abs(A55), 0.05 * A11);
   EXPECT_LT(std::abs(B55), 0.05 * B11);
   // Haskind (deep water): B33 = w^3 |X3|^2 / (2 rho g^3), B11 = w^3 |X1|^2 / (4 rho g^3).
-  const double g = m.gravity, X3 = std::abs(db.excitation[0][0](2)), X1 = std::abs(db.excitation[0][0](0));
+  const double g = m.gravity, X3 = std::abs(db.excitation[0][0](2)),
+               X1 = std::abs(db.excitation[0][0](0));
   const double B33h = w * w * w * X3 * X3 / (2 * m.rho * g * g * g) / (norm * w);
   const double B11h = w * w * w * X1 * X1 / (4 * m.rho * g * g * g) / (norm * w);
   std::printf("Haskind: B33 %.4f (radiation %.4f), B11 %.4f (%.4f); X3 phase %.1f deg\n", B33h, B33,

@@ -48,13 +48,14 @@ TEST(ShippedDatabase, RegeneratedCoarseAgrees) {
   req.steps_per_period = 60;
   const hydrodb::HydroDatabase c = compute_database(m, req, nullptr);
   auto rel = [](double a, double b) { return std::abs(a / b - 1); };
-  std::printf("coarse vs shipped at %.2f rad/s: A11 %.3f / %.3f, A33 %.3f / %.3f, B11 %.3f / %.3f, "
-              "B33 %.3f / %.3f, |X1| %.2f / %.2f, |X3| %.2f / %.2f, |X5| %.3f / %.3f\n",
-              db.omega[k], c.added_mass[0](0, 0), db.added_mass[k](0, 0), c.added_mass[0](2, 2),
-              db.added_mass[k](2, 2), c.damping[0](0, 0), db.damping[k](0, 0), c.damping[0](2, 2),
-              db.damping[k](2, 2), std::abs(c.excitation[0][0](0)), std::abs(db.excitation[0][k](0)),
-              std::abs(c.excitation[0][0](2)), std::abs(db.excitation[0][k](2)),
-              std::abs(c.excitation[0][0](4)), std::abs(db.excitation[0][k](4)));
+  std::printf(
+      "coarse vs shipped at %.2f rad/s: A11 %.3f / %.3f, A33 %.3f / %.3f, B11 %.3f / %.3f, "
+      "B33 %.3f / %.3f, |X1| %.2f / %.2f, |X3| %.2f / %.2f, |X5| %.3f / %.3f\n",
+      db.omega[k], c.added_mass[0](0, 0), db.added_mass[k](0, 0), c.added_mass[0](2, 2),
+      db.added_mass[k](2, 2), c.damping[0](0, 0), db.damping[k](0, 0), c.damping[0](2, 2),
+      db.damping[k](2, 2), std::abs(c.excitation[0][0](0)), std::abs(db.excitation[0][k](0)),
+      std::abs(c.excitation[0][0](2)), std::abs(db.excitation[0][k](2)),
+      std::abs(c.excitation[0][0](4)), std::abs(db.excitation[0][k](4)));
   EXPECT_LT(rel(c.added_mass[0](0, 0), db.added_mass[k](0, 0)), 0.05);
   EXPECT_LT(rel(c.added_mass[0](2, 2), db.added_mass[k](2, 2)), 0.05);
   EXPECT_LT(rel(c.damping[0](0, 0), db.damping[k](0, 0)), 0.05);
