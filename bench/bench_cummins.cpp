@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <exception>
 #include <memory>
 
 #include "physics/simulation.hpp"
@@ -24,6 +25,8 @@ double realtime_factor(const std::string& file, const std::string& model, double
   Scenario p = Scenario::load_file(kDir + file);
   p.set("hydro.model", model);
   p.set("solver.duration", duration);
+  if (model == "cummins")
+    p.set("hydro.database", std::string(BUOYSCOPE_SOURCE_DIR) + "/assets/databases/case3-hull.h5");
   auto m = std::make_shared<const Model>(Model::build(p, kDir + file));
   Simulation sim(m);
   const auto t0 = Clock::now();
@@ -32,7 +35,7 @@ double realtime_factor(const std::string& file, const std::string& model, double
 }
 }  // namespace
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv) try {
   const bool bem = !(argc > 1 && std::strcmp(argv[1], "--no-bem") == 0);
   std::printf("cummins_realtime_factor case1-pendulum-1kg 60: %.1f\n",
               realtime_factor("case1-pendulum-1kg.toml", "cummins", 60));
@@ -51,4 +54,7 @@ int main(int argc, char** argv) {
   std::printf("bem_wall_s_per_frequency case3 5: %.1f (%d runs)\n",
               std::chrono::duration<double>(Clock::now() - t0).count(), runs);
   return 0;
+} catch (const std::exception& e) {
+  std::fprintf(stderr, "bench_cummins: %s\n", e.what());
+  return 2;
 }
