@@ -307,9 +307,8 @@ void CumminsModel::evaluate(const BodyKinematics& b, const double* y, HydroOutpu
   if (restoring_ == Restoring::Linear) {
     hs = linear_restoring(b);
   } else {
-    const Waves calm;
     const PressureLoads L = incident_pressure_loads(
-        wet_, restoring_ == Restoring::Wave ? waves_ : calm, b.t, b.position, pressure_);
+        wet_, restoring_ == Restoring::Wave ? waves_ : calm_, b.t, b.position, pressure_);
     hs = L.hydrostatic;
     fk = L.froude_krylov;
   }

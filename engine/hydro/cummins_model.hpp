@@ -69,6 +69,7 @@ class CumminsModel final : public HydroModel {
 
   hydrodb::HydroDatabase db_;
   Waves waves_;
+  Waves calm_;  // no waves: the hydrostatic pressure alone (restoring "calm")
   geom::PanelMesh hull_;
   Restoring restoring_ = Restoring::Wave;
   bool drift_ = false, drag_on_ = true;

@@ -383,9 +383,9 @@ hydrodb::HydroDatabase compute_database(const Model& m, const BemRequest& req,
   pr.total = nw * (nmodes + nb * (req.free_drift ? 2 : 1));
   Mat6 ainf_sum = Mat6::Zero();
   int ainf_n = 0;
+  const bim::StudyConfig c = study_config(m, req, x0);  // the same at every frequency
   for (int iw = 0; iw < nw; ++iw) {
     const double w = db.omega[iw];
-    const bim::StudyConfig c = study_config(m, req, x0);
     const FrequencyJob job{m, req, c, bim::make_options(c, w), x0, w};
     const int kept = req.previous ? copy_previous(*req.previous, db, iw) : -1;
     for (int j = 0; j < 6 && kept < 0; ++j) {
