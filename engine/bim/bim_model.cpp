@@ -22,12 +22,6 @@ BodyState body_state(const BodyKinematics& k) {
   return b;
 }
 
-Vec6 to_body(const Vec6& f, const Mat3& R) {
-  Vec6 o;
-  o << R.transpose() * f.head<3>(), R.transpose() * f.tail<3>();
-  return o;
-}
-
 class WeakScattererModel final : public HydroModel {
  public:
   explicit WeakScattererModel(const Model& m) {
@@ -112,24 +106,24 @@ class WeakScattererModel final : public HydroModel {
     BimLoads L;
     bim_->evaluate(b, y, ydot, &L);
     out = HydroOutput{};
-    out.wrench = to_body(L.total(), k.R);
+    out.wrench = hydro::wrench_to_body(L.total(), k.R);
     out.added_mass = hydro::to_body_axes(L.added_mass, k.R);
-    out.wrench_hydrostatic = to_body(L.hydrostatic, k.R);
-    out.wrench_froude_krylov = to_body(L.froude_krylov, k.R);
-    out.wrench_damping = to_body(L.drag, k.R);
+    out.wrench_hydrostatic = hydro::wrench_to_body(L.hydrostatic, k.R);
+    out.wrench_froude_krylov = hydro::wrench_to_body(L.froude_krylov, k.R);
+    out.wrench_damping = hydro::wrench_to_body(L.drag, k.R);
     auto force = [&](const Vec3& f) {
       Vec6 w;
       w << f, Vec3::Zero();
-      return to_body(w, k.R);
+      return hydro::wrench_to_body(w, k.R);
     };
     out.parts = {out.wrench_hydrostatic,
                  out.wrench_froude_krylov,
-                 to_body(L.memory, k.R),
-                 to_body(L.coupling + L.impulsive_incident, k.R),
-                 to_body(L.added_mass_rate, k.R),
+                 hydro::wrench_to_body(L.memory, k.R),
+                 hydro::wrench_to_body(L.coupling + L.impulsive_incident, k.R),
+                 hydro::wrench_to_body(L.added_mass_rate, k.R),
                  out.wrench_damping,
-                 to_body(L.waterline_disturbance, k.R),
-                 to_body(L.velocity_squared, k.R),
+                 hydro::wrench_to_body(L.waterline_disturbance, k.R),
+                 hydro::wrench_to_body(L.velocity_squared, k.R),
                  force(L.far_field)};
     out.wetted_area = L.wetted_area;
     out.displaced_volume = L.volume;

@@ -89,5 +89,11 @@ AddedMassResult added_mass(const WetSurface& wet, const Vec3& origin, double rho
 
 // Express a 6x6 matrix given in inertial axes (about the body origin) in body axes.
 Mat6 to_body_axes(const Mat6& inertial, const Mat3& R);
+// A wrench (force, moment) from inertial into body axes: (R^T F, R^T M).
+inline Vec6 wrench_to_body(const Vec6& f, const Mat3& R) {
+  Vec6 r;
+  r << R.transpose() * f.head<3>(), R.transpose() * f.tail<3>();
+  return r;
+}
 
 }  // namespace bs::hydro

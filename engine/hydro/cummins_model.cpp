@@ -17,12 +17,6 @@ namespace bs::hydro {
 namespace {
 using hydrodb::Cplx;
 
-Vec6 to_body(const Vec6& f, const Mat3& R) {
-  Vec6 r;
-  r << R.transpose() * f.head<3>(), R.transpose() * f.tail<3>();
-  return r;
-}
-
 std::string fmt(double x) {
   char b[32];
   std::snprintf(b, sizeof b, "%.4g", x);
@@ -321,12 +315,17 @@ void CumminsModel::evaluate(const BodyKinematics& b, const double* y, HydroOutpu
   Vec6 transport;
   transport << b.w.cross(b.v), Vec3::Zero();
   const Vec6 frame = -out.added_mass * transport;
-  out.parts = {to_body(hs, b.R), to_body(fk, b.R),  to_body(exc, b.R), to_body(mem, b.R), frame,
-               to_body(dr, b.R), to_body(drag, b.R)};
-  out.wrench = to_body(hs + fk + exc + mem + dr + drag, b.R) + frame;
+  out.parts = {wrench_to_body(hs, b.R),
+               wrench_to_body(fk, b.R),
+               wrench_to_body(exc, b.R),
+               wrench_to_body(mem, b.R),
+               frame,
+               wrench_to_body(dr, b.R),
+               wrench_to_body(drag, b.R)};
+  out.wrench = wrench_to_body(hs + fk + exc + mem + dr + drag, b.R) + frame;
   out.wrench_hydrostatic = out.parts[0];
-  out.wrench_froude_krylov = to_body(fk + exc + dr, b.R);
-  out.wrench_damping = to_body(mem + drag, b.R);
+  out.wrench_froude_krylov = wrench_to_body(fk + exc + dr, b.R);
+  out.wrench_damping = wrench_to_body(mem + drag, b.R);
   out.wetted_area = clip ? wet_.area() : 0.0;
   out.displaced_volume = restoring_ == Restoring::Linear ? db_.volume : hs(2) / (rho_ * g_);
 }
