@@ -22,11 +22,11 @@ target_link_libraries(buoyscope PRIVATE buoyscope_cli buoyscope_warnings)
 set_target_properties(buoyscope PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # The shipped files beside the program, as an installed program finds them
-# (core/resources.hpp): BUILD/share/buoyscope/{scenarios,scripts,sweeps,shaders,data} link to the
+# (core/resources.hpp): BUILD/share/buoyscope/{scenarios,scripts,sweeps,databases,shaders,data} link to the
 # source tree.
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/buoyscope)
 foreach(pair "scenarios;assets/scenarios" "scripts;assets/scripts" "sweeps;assets/sweeps"
-             "shaders;shaders" "data;tests/data")
+             "databases;assets/databases" "shaders;shaders" "data;tests/data")
   list(GET pair 0 name)
   list(GET pair 1 src)
   if(EXISTS ${BUOYSCOPE_SOURCE_DIR}/${src})

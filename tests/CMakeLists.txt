@@ -20,7 +20,11 @@ function(buoyscope_test_target name label)
     BUOYSCOPE_SOURCE_DIR="${BUOYSCOPE_SOURCE_DIR}"
     BUOYSCOPE_BINARY_DIR="${CMAKE_BINARY_DIR}"
     BUOYSCOPE_TEST_DATA_DIR="${BUOYSCOPE_TESTS_DIR}/data")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${label}" ${T_PROPERTIES})
+  # The shipped files (databases named by the shipped scenarios) as the build tree's program
+  # finds them (core/resources.hpp); a test executable is not beside share/buoyscope.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${label}"
+                       ENVIRONMENT "BUOYSCOPE_DATA_DIR=${CMAKE_BINARY_DIR}/share/buoyscope"
+                       ${T_PROPERTIES})
 endfunction()
 
 # buoyscope_add_test_dir(NAME DIR LIBS...): every *.cpp in tests/DIR becomes one executable NAME.

@@ -1,6 +1,7 @@
 // Shipped files relative to the program; see resources.hpp.
 #include "core/resources.hpp"
 
+#include <dlfcn.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -18,6 +19,14 @@ std::string executable_path() {
   return ec ? std::string() : p.string();
 }
 
+std::string module_path() {
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<void*>(&module_path), &info) == 0 || !info.dli_fname) return "";
+  std::error_code ec;
+  const fs::path p = fs::canonical(info.dli_fname, ec);
+  return ec ? std::string() : p.string();
+}
+
 std::vector<std::string> resource_dirs() {
   std::vector<std::string> out;
   if (const char* env = std::getenv("BUOYSCOPE_DATA_DIR"); env && *env) out.emplace_back(env);
@@ -26,6 +35,12 @@ std::vector<std::string> resource_dirs() {
     const fs::path bin = fs::path(exe).parent_path();
     out.push_back((bin.parent_path() / "share" / "buoyscope").string());  // PREFIX/bin/..
     out.push_back((bin / "share" / "buoyscope").string());                // build tree
+  }
+  const std::string mod = module_path();
+  if (!mod.empty() && mod != exe) {  // the Python module: BUILD/python/ or PREFIX/lib/python3/..
+    const fs::path dir = fs::path(mod).parent_path();
+    out.push_back((dir.parent_path() / "share" / "buoyscope").string());
+    out.push_back((dir.parent_path().parent_path().parent_path() / "share" / "buoyscope").string());
   }
   return out;
 }

@@ -12,7 +12,9 @@ namespace bs {
 
 // The running program's file (/proc/self/exe), "" when unknown.
 std::string executable_path();
-// The folders searched, in order.
+// The file of the code itself (the program, or the Python module that holds it), "" when unknown.
+std::string module_path();
+// The folders searched, in order (for the Python module also beside and above its .so).
 std::vector<std::string> resource_dirs();
 // The first of resource_dirs() that exists; throws InputError naming the places searched.
 std::string resource_dir();

@@ -8,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "core/param_decl.hpp"
+#include "core/resources.hpp"
 #include "hydro/added_mass.hpp"
 #include "hydro/hydrostatics.hpp"
 #include "hydro/options.hpp"
@@ -74,11 +75,23 @@ std::string CumminsModel::database_path(const Model& m) {
                      ": hydro.model = \"cummins\" needs hydro.database (a BEMIO .h5 "
                      "file; `buoyscope bem SCENARIO --out FILE.h5 --omega ...` makes one)");
   fs::path f(file);
-  if (f.is_relative() && !m.source.empty()) {
+  if (!f.is_relative()) return f.string();
+  if (!m.source.empty()) {
     const fs::path beside = fs::path(m.source).parent_path() / f;
-    if (fs::exists(beside)) f = beside;
+    if (fs::exists(beside)) return beside.string();
   }
-  return f.string();
+  if (fs::exists(f)) return f.string();
+  // A shipped database by its file name (a shipped scenario's text copied or read elsewhere).
+  std::string looked =
+      (m.source.empty() ? std::string() : (fs::path(m.source).parent_path() / f).string() + ", ") +
+      f.string();
+  for (const auto& dir : resource_dirs()) {
+    const fs::path shipped = fs::path(dir) / "databases" / f.filename();
+    if (fs::exists(shipped)) return shipped.string();
+    looked += ", " + shipped.string();
+  }
+  throw InputError((m.source.empty() ? std::string("scenario") : m.source) + ": hydro.database \"" +
+                   file + "\" not found (looked at " + looked + ")");
 }
 
 CumminsModel::CumminsModel(const Model& m)
@@ -192,14 +205,14 @@ void CumminsModel::initial_state(double* y) const {
 
 void CumminsModel::declare_params(ParamTable& t) {
   using namespace decl;
-  choice(t, "hydro.cummins.restoring", "wave", {"wave", "calm", "linear"},
+  choice(t, "hydro.cummins.restoring", "calm", {"wave", "calm", "linear"},
          "cummins: restoring and incident pressure - wave: body-exact hydrostatics and "
          "Froude-Krylov pressure on the hull clipped at the incident surface (the database's "
          "scattering part of the excitation); calm: body-exact hydrostatics below z = 0 and the "
          "database's whole excitation; linear: static buoyancy - C xi and the whole excitation");
   choice(t, "hydro.cummins.drift", "none", {"none", "database"},
-         "cummins: mean wave drift force from the database's fixed-body coefficients (regular: "
-         "A^2 c(w); irregular: Newman's approximation) or none");
+         "cummins: mean wave drift force from the database's free-body coefficients (fixed-body "
+         "where it has none; regular: A^2 c(w); irregular: Newman's approximation) or none");
   flag(t, "hydro.cummins.drag", true, "cummins: viscous drag as the panel models (hydro.drag_*)");
   real(t, "hydro.cummins.irf_tolerance", "", 1e-3, 0.0, 0.5,
        "cummins: the impulse response K(t) is cut where |K| stays below this fraction of its peak");
@@ -328,6 +341,26 @@ void CumminsModel::evaluate(const BodyKinematics& b, const double* y, HydroOutpu
   out.wrench_damping = wrench_to_body(mem + drag, b.R);
   out.wetted_area = clip ? wet_.area() : 0.0;
   out.displaced_volume = restoring_ == Restoring::Linear ? db_.volume : hs(2) / (rho_ * g_);
+}
+
+void CumminsModel::fill_snapshot(const BodyKinematics& b, const double*,
+                                 FrameSnapshot& snap) const {
+  std::vector<Vec3> pts;
+  WetSurface wet;
+  transform_points(hull_.vertices, b.R, b.position, pts);
+  const bool wave = restoring_ == Restoring::Wave;
+  if (wave)
+    clip_mesh(pts, hull_.faces, WaveLevel(waves_, b.t), wet);
+  else
+    clip_mesh(pts, hull_.faces, PlaneLevel(), wet);
+  const IncidentPressure pressure(wave ? waves_ : calm_, b.t, pressure_);
+  snap.wetted.clear();
+  for (int k = 0; k < wet.count(); ++k) {
+    WettedPanel p;
+    p.polygon = wet.polygon(k);
+    p.pressure = pressure.total(wet.geom[k].centroid);
+    snap.wetted.push_back(std::move(p));
+  }
 }
 
 void CumminsModel::on_step_accepted(const BodyKinematics& b, double* y) {

@@ -32,6 +32,7 @@
 #include "hydrodb/database.hpp"
 #include "physics/hydro_model.hpp"
 #include "physics/model.hpp"
+#include "scene/snapshot.hpp"
 
 namespace bs::hydro {
 
@@ -47,6 +48,10 @@ class CumminsModel final : public HydroModel {
   std::vector<LoadPart> load_parts() const override;
   int state_size() const override { return kHistory + 7 * capacity_; }
   void initial_state(double* y) const override;
+  // The wetted panels the model integrates (clipped at the incident surface for "wave", at
+  // z = 0 otherwise) with the pressure it puts on them (hydrostatic, and incident for "wave").
+  void fill_snapshot(const BodyKinematics& body, const double* y,
+                     FrameSnapshot& snap) const override;
   void evaluate(const BodyKinematics& body, const double* y, HydroOutput& out,
                 double* ydot) override;
   void on_step_accepted(const BodyKinematics& body, double* y) override;

@@ -42,12 +42,42 @@ DragResult panel_drag(const WetSurface& wet, const Vec3& origin, const Vec3& v_o
   return r;
 }
 
+// The normal form; see drag.hpp. relative_velocity reports the area-weighted mean relative
+// velocity and projected_area the area of the panels moving into the water (sum of |n.e| A over
+// those with n.u_r > 0).
+DragResult normal_drag(const WetSurface& wet, const Vec3& origin, const Vec3& v_origin,
+                       const Vec3& w, const Waves* waves, double t, const DragOptions& opt) {
+  DragResult r;
+  const bool wave = waves && waves->enabled();
+  double area = 0, front = 0;
+  Vec3 c_area = Vec3::Zero();
+  for (const auto& g : wet.geom) {
+    area += g.area;
+    c_area += g.area * g.centroid;
+    const Vec3 u0 = wave ? waves->at(g.centroid, t).vel : Vec3::Zero();
+    const Vec3 ur = v_origin + w.cross(g.centroid - origin) - u0;
+    r.relative_velocity += g.area * ur;
+    const double un = g.normal.dot(ur);
+    const Vec3 dF = -0.5 * opt.rho * opt.cd * g.area * std::abs(un) * un * g.normal;
+    r.wrench.head<3>() += dF;
+    r.wrench.tail<3>() += (g.centroid - origin).cross(dF);
+    if (un > 0) front += g.area * un / ur.norm();
+  }
+  if (area <= 0) return r;
+  r.centroid = c_area / area;
+  r.relative_velocity /= area;
+  r.projected_area = front;
+  return r;
+}
+
 }  // namespace
 
 DragResult viscous_drag(const WetSurface& wet, const Vec3& origin, const Vec3& v_origin,
                         const Vec3& w, const Waves* waves, double t, const DragOptions& opt) {
-  if (opt.model == DragModel::Panel) {
-    DragResult r = panel_drag(wet, origin, v_origin, w, waves, t, opt);
+  if (opt.model == DragModel::Panel || opt.model == DragModel::Normal) {
+    DragResult r = opt.model == DragModel::Panel
+                       ? panel_drag(wet, origin, v_origin, w, waves, t, opt)
+                       : normal_drag(wet, origin, v_origin, w, waves, t, opt);
     double area = 0;
     for (const auto& g : wet.geom) area += g.area;
     const double Rw = std::sqrt(area / (2 * kPi));

@@ -1,4 +1,11 @@
-// Viscous drag on the instantaneous wetted surface (Sec. 5.9, App. C.2), in one of two forms:
+// Viscous drag on the instantaneous wetted surface (Sec. 5.9, App. C.2), in one of three forms:
+//   normal (hydro.drag_model = "normal"): every wet panel takes the cross-flow drag of its own
+//     normal relative velocity, dF = -1/2 rho Cd A |u_n| u_n n, u_n = n . u_r, whichever side it
+//     faces. Odd in u_r panel by panel, so an oscillation of zero mean on a fixed wetted surface
+//     gives no mean force; a full sphere translating takes the panel form's drag (sum |n.e|^3 A
+//     = pi R^2 = its front area), a hemisphere bowl in heave half of the panel form's downward
+//     drag both ways (the same mean dissipation over a cycle), a sphere turning about its centre
+//     none;
 //   panel (hydro.drag_model = "panel"): every wet panel facing into its own relative flow takes
 //     dF = -1/2 rho Cd A (n . u_r)+ u_r, u_r = V_body(c) - u0(c) at its centroid c, moment
 //     (c - origin) x dF. For a translating body this is exactly the centroid form below (the
@@ -25,7 +32,7 @@
 
 namespace bs::hydro {
 
-enum class DragModel { Panel, Centroid };
+enum class DragModel { Panel, Centroid, Normal };
 
 struct DragOptions {
   double rho = 1000;

@@ -13,9 +13,10 @@ void declare_hydro_params(ParamTable& t) {
        "translational drag coefficient on the projected wetted area (Sec. 5.9: 0.5)");
   real(t, "hydro.drag_rotation", "", 0.016, 0.0, 100.0,
        "rotational drag coefficient C in M = -1/2 rho C R_w^5 |w| w (Sec. 5.9: 0.016)");
-  choice(t, "hydro.drag_model", "panel", {"panel", "centroid"},
+  choice(t, "hydro.drag_model", "normal", {"panel", "centroid", "normal"},
          "translational drag: panel (each wet panel facing its relative flow, -1/2 rho Cd A "
-         "(n.u_r)+ u_r) or centroid (projected area at the wetted-area centroid)");
+         "(n.u_r)+ u_r), centroid (projected area at the wetted-area centroid) or normal (every "
+         "wet panel, -1/2 rho Cd A |u_n| u_n n: no mean force from a zero-mean oscillation)");
   std::vector<double> B(36, 0.0);
   B[2 * 6 + 2] = 50.9;  // Hulme: B33 / (rho 2/3 pi a^3 w) = 0.2484 at ka = 1, a = 0.25 m
   vec(t, "hydro.damping", "SI", B, -1e12, 1e12,
@@ -24,7 +25,9 @@ void declare_hydro_params(ParamTable& t) {
       "replaced by the database's B(w) at the wave frequency when hydro.database is given");
   text(t, "hydro.database", "",
        "frequency-domain database of the hull (a BEMIO .h5 file, e.g. from `buoyscope bem`; "
-       "relative to the scenario file): the cummins model's coefficients, and the froude-krylov "
+       "a relative path is looked for beside the scenario file, then in the working folder, then "
+       "by its file name among the shipped databases): the cummins model's coefficients, and the "
+       "froude-krylov "
        "model's radiation damping B(w) at the wave frequency when given");
   real(t, "hydro.damping_mean_time", "s", 4.0, 0.0, 1e4,
        "the slow mean of the motion: froude-krylov's damping acts on the inertial velocity minus "
@@ -61,7 +64,10 @@ DragOptions drag_options(const Model& m) {
   o.rho = m.rho;
   o.cd = m.params.real("hydro.drag_cd");
   o.c_rot = m.params.real("hydro.drag_rotation");
-  o.model = m.params.text("hydro.drag_model") == "panel" ? DragModel::Panel : DragModel::Centroid;
+  const std::string form = m.params.text("hydro.drag_model");
+  o.model = form == "panel"    ? DragModel::Panel
+            : form == "normal" ? DragModel::Normal
+                               : DragModel::Centroid;
   return o;
 }
 

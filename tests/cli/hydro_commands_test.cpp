@@ -68,7 +68,9 @@ TEST(Commands, DecayArgumentsAndOutput) {
   Result r = run("decay " + kCase3 + " --mode heave --duration 6");
   ASSERT_EQ(r.code, 0) << r.out;
   const double f = number(r.out, "damped_frequency_hz");
-  EXPECT_NEAR(f, 0.99, 0.02);  // measured 0.99 +- 0.02 Hz (test_fk_model.cpp has the why)
+  // The shipped model (cummins with the hull's database): measured 1.031 Hz; the
+  // weak-scatterer's decay 1.024 Hz, froude-krylov's 0.99 (test_fk_model.cpp).
+  EXPECT_NEAR(f, 1.03, 0.02);
   r = run("decay " + kCase3 + " --mode surge");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.out.find("heave, pitch, roll"), std::string::npos) << r.out;

@@ -113,7 +113,7 @@ TEST(Sweep, SixCasesWithTwoWorkersEqualSimulateRuns) {
     EXPECT_TRUE(fs::exists(c + "/done.json"));
     EXPECT_FALSE(fs::exists(c + "/worker.log"));
     // The table row: id, status, the two axis values, then the summary's numbers as written.
-    const std::string row = id + ",done," + f[k / 3] + "," + T[k % 3] + ",froude-krylov,";
+    const std::string row = id + ",done," + f[k / 3] + "," + T[k % 3] + ",cummins,";
     EXPECT_NE(table.find(row), std::string::npos) << row << "\n" << table;
     const std::string s = slurp(ref + "/summary.json");
     const size_t p = s.find("\"mean_power_w\": ") + 16;

@@ -147,9 +147,11 @@ TEST(Usability, ShortWindowIsFlagged) {
 TEST(Usability, MeshHullStartsAtEquilibrium) {
   const std::string d = tmpdir("mesh_eq");
   const std::string mesh = std::string(BUOYSCOPE_SOURCE_DIR) + "/tests/golden/meshes/spar.obj";
-  const std::string base = "simulate " + kScen + " --duration 3 --progress none --set " +
-                           "hull.shape=mesh --set hull.file='\"" + mesh +
-                           "\"' --set pendulum.enabled=false --set waves.type=none";
+  const std::string base =
+      "simulate " + kScen + " --duration 3 --progress none --set " +
+      "hull.shape=mesh --set hull.file='\"" + mesh +
+      "\"' --set pendulum.enabled=false --set waves.type=none" +
+      " --set hydro.model=froude-krylov";  // the shipped database is not the spar's
   const Result r = run(base + " --out " + d + "/a");
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_TRUE(has(r.out, "initial.position: calm-water equilibrium, z = ")) << r.out;

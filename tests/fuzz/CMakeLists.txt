@@ -38,7 +38,8 @@ function(buoyscope_fuzz_target name source runs corpus)
                      ${fuzz_dir}/regressions/${name}
              WORKING_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz-out)
     set_tests_properties(fuzz.${name} PROPERTIES LABELS "unit;fuzz" FIXTURES_REQUIRED fuzz_seeds
-                         TIMEOUT 300)
+                         TIMEOUT 300
+                         ENVIRONMENT "BUOYSCOPE_DATA_DIR=${CMAKE_BINARY_DIR}/share/buoyscope")
   endif()
 endfunction()
 
@@ -62,5 +63,6 @@ target_link_libraries(fuzz_seeds PRIVATE buoyscope::capture buoyscope_session bu
 target_compile_definitions(fuzz_seeds PRIVATE BUOYSCOPE_SOURCE_DIR="${BUOYSCOPE_SOURCE_DIR}")
 if(NOT BUOYSCOPE_FUZZ)
   add_test(NAME fuzz.seeds COMMAND fuzz_seeds ${BUOYSCOPE_FUZZ_SEEDS})
-  set_tests_properties(fuzz.seeds PROPERTIES LABELS "unit;fuzz" FIXTURES_SETUP fuzz_seeds)
+  set_tests_properties(fuzz.seeds PROPERTIES LABELS "unit;fuzz" FIXTURES_SETUP fuzz_seeds
+                       ENVIRONMENT "BUOYSCOPE_DATA_DIR=${CMAKE_BINARY_DIR}/share/buoyscope")
 endif()

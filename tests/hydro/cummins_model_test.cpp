@@ -10,6 +10,8 @@
 
 #include "core/error.hpp"
 #include "core/params.hpp"
+#include "physics/analysis.hpp"
+#include "physics/simulation.hpp"
 
 using namespace bs;
 using namespace bs::hydro;
@@ -108,11 +110,37 @@ TEST(CumminsModel, SteadyDriftTakesNoMemoryForce) {
 TEST(CumminsModel, NeedsADatabaseAndSaysSo) {
   Scenario p = Scenario::load_file(kCase3);
   p.set("hydro.model", std::string("cummins"));
+  p.set("hydro.database", std::string());
   try {
     Model m = Model::build(p, kCase3);
     CumminsModel c(m);
     FAIL() << "built without a database";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("hydro.database"), std::string::npos) << e.what();
+  }
+}
+
+// Every shipped floating scenario, as shipped (cummins, the shipped database, calm-water
+// restoring, normal drag), drifts down-wave or within 1 x Stokes of zero: no mean force from the
+// damping or drag of an oscillation of zero mean (docs/physics.md "The shipped default model").
+// Before: froude-krylov, 10-16 x Stokes down-wave from its body-exact Froude-Krylov pressure alone.
+TEST(CumminsModel, ShippedFloatingScenariosDriftDownWaveOrNearZero) {
+  for (const char* name : {"default.toml", "case1-pendulum-1kg.toml", "case2-pendulum-0.25kg.toml",
+                           "case3-no-pendulum.toml"}) {
+    const std::string path = std::string(BUOYSCOPE_SOURCE_DIR) + "/assets/scenarios/" + name;
+    Scenario p = Scenario::load_file(path);
+    EXPECT_EQ(p.text("hydro.model"), "cummins") << name;
+    auto model = std::make_shared<const Model>(Model::build(p, path));
+    Simulation sim(model);
+    RunAnalysis a(*model, model->duration);
+    auto on = [&](const Sample& s) { a.add(s); };
+    sim.advance_to(a.window().t0, model->output_rate, on, true);
+    const Sample s0 = sim.sample_at(a.window().t0);
+    sim.advance_to(model->duration, model->output_rate, on);
+    a.set_window_ends(s0, sim.sample_at(model->duration));
+    const double stokes = model->waves.stokes_drift(0.0);
+    std::printf("%s: drift %.4f m/s = %.2f x Stokes, encounter %.3f Hz\n", name, a.drift_speed(),
+                a.drift_speed() / stokes, a.encounter_frequency_hz());
+    EXPECT_GT(a.drift_speed(), -stokes) << name;
   }
 }

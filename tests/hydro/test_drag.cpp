@@ -46,3 +46,48 @@ TEST(Drag, ForceAndMoment) {
   EXPECT_NEAR(r.wrench(4), My, 1e-9);
   EXPECT_LT(r.wrench(4), 0);
 }
+
+// The normal form on the wet hemisphere bowl: a zero-mean oscillation of surge and heave in phase
+// (the relative motion of a hull near its pitch resonance) takes no mean force, where the panel
+// form's front-panel rule rectifies it into a mean surge force (of the order of
+// 1/4 rho Cd pi a^2 a_x a_z); the bowl translating in surge takes the panel form's drag; a sphere
+// turning about its centre takes none.
+TEST(Drag, NormalFormHasNoMeanForceFromAZeroMeanOscillation) {
+  const double a = 0.25;
+  WetSurface w = test::wet_surface(geom::hemisphere_panels(a, 0.1, 32, 18, true), Mat3::Identity(),
+                                   Vec3::Zero(), PlaneLevel());
+  DragOptions normal, panel;
+  normal.model = DragModel::Normal;
+  panel.model = DragModel::Panel;
+  normal.c_rot = panel.c_rot = 0;
+  const Vec3 amp(0.2, 0, 0.15);  // m/s, in phase
+  Vec3 mean_normal = Vec3::Zero(), mean_panel = Vec3::Zero();
+  const int n = 400;
+  double peak = 0;
+  for (int i = 0; i < n; ++i) {
+    const Vec3 v = amp * std::sin(2 * kPi * (i + 0.5) / n);
+    const Vec6 fn = viscous_drag(w, Vec3::Zero(), v, Vec3::Zero(), nullptr, 0, normal).wrench;
+    mean_normal += fn.head<3>() / n;
+    mean_panel +=
+        viscous_drag(w, Vec3::Zero(), v, Vec3::Zero(), nullptr, 0, panel).wrench.head<3>() / n;
+    peak = std::max(peak, fn.head<3>().norm());
+  }
+  std::printf("mean force of the oscillation: normal %.2e N, panel (%.4f, %.4f) N, peak %.3f N\n",
+              mean_normal.norm(), mean_panel.x(), mean_panel.z(), peak);
+  EXPECT_LT(mean_normal.norm(), 1e-9 * peak);
+  EXPECT_GT(std::abs(mean_panel.x()), 0.05 * peak);  // the artefact the normal form removes
+  // The bowl in surge: sum |n.e|^3 A = pi a^2 / 2, the panel form's front area (on flat faces
+  // the normal form counts the back face too: twice the panel form on a box).
+  const WetSurface& s = w;
+  const Vec3 U(0.3, 0, 0);
+  const double f_normal =
+      viscous_drag(s, Vec3::Zero(), U, Vec3::Zero(), nullptr, 0, normal).wrench(0);
+  const double f_panel =
+      viscous_drag(s, Vec3::Zero(), U, Vec3::Zero(), nullptr, 0, panel).wrench(0);
+  EXPECT_NEAR(f_normal, f_panel, 0.03 * std::abs(f_panel));
+  EXPECT_LT(f_normal, 0);
+  // Turning about its centre: the panels move tangentially.
+  const Vec6 turn =
+      viscous_drag(w, Vec3::Zero(), Vec3::Zero(), Vec3(0, 2, 0), nullptr, 0, normal).wrench;
+  EXPECT_LT(turn.norm(), 0.02 * std::abs(f_panel));
+}
