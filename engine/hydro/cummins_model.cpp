@@ -67,6 +67,38 @@ Vec6 drift_at(const hydrodb::HydroDatabase& db, int ib, double w) {
 }
 }  // namespace
 
+std::vector<hydrodb::Vec6c> component_excitation(const hydrodb::HydroDatabase& db,
+                                                 const Waves& waves, bool scattering_only,
+                                                 const std::string& what) {
+  std::vector<hydrodb::Vec6c> out;
+  const auto& comps = waves.components();
+  for (const WaveComponent& c : comps) {
+    const auto [ib, turn] = direction_index(db, std::atan2(c.dir.y(), c.dir.x()), what);
+    if (comps.size() == 1 &&
+        (c.omega < db.omega.front() * (1 - 1e-4) || c.omega > db.omega.back() * (1 + 1e-4)))
+      throw InputError(what + ": the wave frequency " + fmt(c.omega) + " rad/s is outside its " +
+                       fmt(db.omega.front()) + " - " + fmt(db.omega.back()) + " rad/s");
+    hydrodb::Vec6c X = db.excitation_at(c.omega, ib);
+    if (scattering_only) X -= db.excitation_fk_at(c.omega, ib);
+    out.push_back(turned(X, turn));
+  }
+  return out;
+}
+
+Vec6 linear_excitation(const std::vector<hydrodb::Vec6c>& x_c, const Waves& waves, double t,
+                       const Vec2& slow) {
+  Vec6 F = Vec6::Zero();
+  const auto& comps = waves.components();
+  const double r = waves.ramp(t);
+  for (size_t c = 0; c < comps.size() && c < x_c.size(); ++c) {
+    const WaveComponent& w = comps[c];
+    const double th = w.omega * t - w.k * w.dir.dot(slow) - w.phase;
+    const Cplx e = w.amplitude * r * Cplx(std::cos(th), std::sin(th));
+    for (int i = 0; i < 6; ++i) F(i) += (x_c[c](i) * e).real();
+  }
+  return F;
+}
+
 std::string CumminsModel::database_path(const Model& m) {
   namespace fs = std::filesystem;
   const std::string file = m.params.text("hydro.database");
@@ -155,16 +187,9 @@ CumminsModel::CumminsModel(const Model& m, hydrodb::HydroDatabase db)
                      "hydro.cummins.restoring = \"calm\" or \"linear\"");
   if (drift_ && db_.drift_fixed_near.empty() && db_.drift_free_near.empty())
     throw InputError(what + " has no mean drift coefficients: use hydro.cummins.drift = \"none\"");
-  const auto& comps = waves_.components();
-  for (const WaveComponent& c : comps) {
+  x_c_ = component_excitation(db_, waves_, restoring_ == Restoring::Wave, what);
+  for (const WaveComponent& c : waves_.components()) {
     const auto [ib, turn] = direction_index(db_, std::atan2(c.dir.y(), c.dir.x()), what);
-    if (comps.size() == 1 &&
-        (c.omega < db_.omega.front() * (1 - 1e-4) || c.omega > db_.omega.back() * (1 + 1e-4)))
-      throw InputError(what + ": the wave frequency " + fmt(c.omega) + " rad/s is outside its " +
-                       fmt(db_.omega.front()) + " - " + fmt(db_.omega.back()) + " rad/s");
-    hydrodb::Vec6c X = db_.excitation_at(c.omega, ib);
-    if (restoring_ == Restoring::Wave) X -= db_.excitation_fk_at(c.omega, ib);
-    x_c_.push_back(turned(X, turn));
     drift_c_.push_back(drift_ ? turned(drift_at(db_, ib, c.omega), turn) : Vec6::Zero());
   }
   // Linear restoring at the database's rest pose: buoyancy-only stiffness (mass 0).
@@ -248,16 +273,7 @@ Vec6 CumminsModel::memory_force(double t, const Vec6& nu, const double* y) const
 }
 
 Vec6 CumminsModel::excitation(double t, const Vec2& slow) const {
-  Vec6 F = Vec6::Zero();
-  const auto& comps = waves_.components();
-  const double r = waves_.ramp(t);
-  for (size_t c = 0; c < comps.size(); ++c) {
-    const WaveComponent& w = comps[c];
-    const double th = w.omega * t - w.k * w.dir.dot(slow) - w.phase;
-    const Cplx e = w.amplitude * r * Cplx(std::cos(th), std::sin(th));
-    for (int i = 0; i < 6; ++i) F(i) += (x_c_[c](i) * e).real();
-  }
-  return F;
+  return linear_excitation(x_c_, waves_, t, slow);
 }
 
 Vec6 CumminsModel::drift(double t, const Vec2& slow) const {

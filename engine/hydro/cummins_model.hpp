@@ -13,7 +13,7 @@
 //     frequency without a wave-frequency phase modulation;
 //   - restoring (hydro.cummins.restoring): "linear" static buoyancy - C_b xi (C without the
 //     weight's terms, which the dynamics has exactly), "calm" body-exact hydrostatics on the
-//     wetted hull below z = 0, "wave" (default) body-exact hydrostatics and Froude-Krylov
+//     wetted hull below z = 0 (default), "wave" body-exact hydrostatics and Froude-Krylov
 //     pressure on the hull clipped at the incident surface (WEC-Sim's nonlinear hydro);
 //   - mean drift (hydro.cummins.drift = "database"): A^2 c(w) along the waves for a regular sea,
 //     Newman's approximation 2 sgn(c) (sum_c a_c sqrt|c(w_c)| cos th_c)^2 for an irregular one,
@@ -35,6 +35,17 @@
 #include "scene/snapshot.hpp"
 
 namespace bs::hydro {
+
+// Per wave component of `waves`: the database's excitation X(w_c, beta_c) (its scattering part
+// X - X_FK when `scattering_only`), turned to the component's direction for a body of
+// revolution; InputError (prefixed `what`) for a direction or regular frequency it lacks.
+std::vector<hydrodb::Vec6c> component_excitation(const hydrodb::HydroDatabase& db,
+                                                 const Waves& waves, bool scattering_only,
+                                                 const std::string& what);
+// Re{sum_c X_c a_c r(t) e^{i (w_c t - k_c d_c . slow - phase_c)}}: inertial axes, about the
+// body origin; `slow` the low-passed horizontal position.
+Vec6 linear_excitation(const std::vector<hydrodb::Vec6c>& x_c, const Waves& waves, double t,
+                       const Vec2& slow);
 
 enum class Restoring { Linear, Calm, Wave };
 

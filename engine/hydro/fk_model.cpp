@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/error.hpp"
 #include "hydro/cummins_model.hpp"
 #include "hydro/options.hpp"
 #include "hydrodb/capytaine_nc.hpp"
@@ -23,8 +24,21 @@ FkOptions FkOptions::from(const Model& m) {
     for (int j = 0; j < 6; ++j) o.damping(i, j) = B[6 * i + j];
   if (!p.text("hydro.database").empty()) {
     // The hull's own radiation damping at the wave frequency, every mode (surge and pitch too).
-    const hydrodb::HydroDatabase db = hydrodb::read_database(CumminsModel::database_path(m));
-    o.damping = db.damping_at(2 * kPi * m.wave_spec.frequency_hz);
+    hydrodb::HydroDatabase db = hydrodb::read_database(CumminsModel::database_path(m));
+    const std::string what = m.source + ": hydro.database " + db.source;
+    db.validate(what);
+    const double w = 2 * kPi * m.wave_spec.frequency_hz;
+    o.damping = db.damping_at(w);
+    // ... and the added mass at that frequency over its infinite-frequency value, and the
+    // scattering force: the linear parts the Froude-Krylov pressure lacks.
+    o.added_mass_increment = db.added_mass_at(w) - db.added_mass_inf;
+    if (m.waves.enabled()) {
+      if (db.excitation_fk.empty())
+        throw InputError(what +
+                         " has no Froude-Krylov part of the excitation (needed for its "
+                         "scattering part)");
+      o.scattering = component_excitation(db, m.waves, true, what);
+    }
   }
   o.added_mass_interval = static_cast<int>(p.integer("hydro.added_mass_interval"));
   o.tangent_plane = p.text("hydro.added_mass_plane") == "local-tangent";
@@ -56,7 +70,10 @@ std::vector<LoadPart> FroudeKrylovModel::load_parts() const {
           {"linear_damping", true,
            "-B (nu - mean nu), inertial axes (hydro.damping, hydro.damping_mean_time)"},
           {"added_mass_coupling", true, "Kirchhoff force -C_A(nu) nu of the added mass"},
-          {"added_mass_rate", true, "-(dA/dt) nu: momentum change of the changing added mass"}};
+          {"added_mass_rate", true, "-(dA/dt) nu: momentum change of the changing added mass"},
+          {"scattering", true, "database scattering excitation X - X_FK (hydro.database)"},
+          {"added_mass_frame", true,
+           "-dA_b (w x v, 0): the database's A(w) - A(inf) in inertial axes (hydro.database)"}};
 }
 
 void FroudeKrylovModel::initial_state(double* y) const {
@@ -69,6 +86,8 @@ void FroudeKrylovModel::initial_state(double* y) const {
   nu << init_.R * init_.v, init_.R * init_.w;
   Eigen::Map<Vec6>(y + kMean1) = nu;
   Eigen::Map<Vec6>(y + kMean2) = nu;
+  Eigen::Map<Vec2>(y + kSlow1) = init_.position.head<2>();
+  Eigen::Map<Vec2>(y + kSlow2) = init_.position.head<2>();
 }
 
 Vec6 FroudeKrylovModel::damping_wrench(const Vec6& nu, const Vec6& mean) const {
@@ -156,6 +175,20 @@ void FroudeKrylovModel::evaluate(const BodyKinematics& b, const double* y, Hydro
     Eigen::Map<Vec6>(ydot + kMean1) = (nu_i - m1) / opt_.damping_mean_time;
     Eigen::Map<Vec6>(ydot + kMean2) = (m1 - mean) / opt_.damping_mean_time;
   }
+  Vec2 slow = y ? Vec2(Eigen::Map<const Vec2>(y + kSlow2)) : Vec2(init_.position.head<2>());
+  if (opt_.damping_mean_time <= 0) slow = b.position.head<2>();
+  if (y && ydot && opt_.damping_mean_time > 0) {
+    const Vec2 s1 = Eigen::Map<const Vec2>(y + kSlow1);
+    Eigen::Map<Vec2>(ydot + kSlow1) = (b.position.head<2>() - s1) / opt_.damping_mean_time;
+    Eigen::Map<Vec2>(ydot + kSlow2) = (s1 - slow) / opt_.damping_mean_time;
+  }
+  const Vec6 scattering = to_body(linear_excitation(opt_.scattering, waves_, b.t, slow));
+  // The database's A(w) - A(inf), constant in inertial axes: -dA_b nu_b' on the left-hand side
+  // and -dA_b (w x v, 0), the rate of the inertial axes seen from the body (as cummins' A_inf).
+  const Mat6 dA = to_body_axes(opt_.added_mass_increment, b.R);
+  Vec6 transport;
+  transport << b.w.cross(b.v), Vec3::Zero();
+  const Vec6 frame = -dA * transport;
   const Vec6 damping = to_body(damping_wrench(nu_i, mean));
   out.wrench_damping = to_body(d.wrench) + damping;
   // Kirchhoff force of the added mass: -C_A(nu) nu with the momenta (P, H) = A nu.
@@ -164,11 +197,18 @@ void FroudeKrylovModel::evaluate(const BodyKinematics& b, const double* y, Hydro
   kirch << -b.w.cross(ph.head<3>()), -b.v.cross(ph.head<3>()) - b.w.cross(ph.tail<3>());
   // d(A nu)/dt = A nu_dot + (dA/dt) nu: the second part, -(dA/dt) nu, on the right-hand side.
   const Vec6 rate = y ? Vec6(-added_mass_rate(y, b.t) * nu) : Vec6::Zero();
-  out.wrench =
-      out.wrench_hydrostatic + out.wrench_froude_krylov + out.wrench_damping + kirch + rate;
-  out.parts = {
-      out.wrench_hydrostatic, out.wrench_froude_krylov, to_body(d.wrench), damping, kirch, rate};
-  out.added_mass = A_;
+  out.wrench = out.wrench_hydrostatic + out.wrench_froude_krylov + out.wrench_damping + kirch +
+               rate + scattering + frame;
+  out.parts = {out.wrench_hydrostatic,
+               out.wrench_froude_krylov,
+               to_body(d.wrench),
+               damping,
+               kirch,
+               rate,
+               scattering,
+               frame};
+  out.wrench_froude_krylov += scattering;
+  out.added_mass = A_ + dA;
   out.wetted_area = wet_.area();
   // Displaced volume: buoyancy-equivalent volume of the hydrostatic force.
   out.displaced_volume = L.hydrostatic(2) / (opt_.rho * opt_.g);

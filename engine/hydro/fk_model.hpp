@@ -6,9 +6,11 @@
 // Kirchhoff (rotational coupling) force -C_A(nu) nu and the momentum change of a changing added
 // mass -(dA/dt) nu (hydro.added_mass_rate); linear radiation damping -B (nu - mean nu) in
 // inertial axes (nu: inertial velocity; its slow mean from a low-pass in the state); viscous
-// drag (drag.hpp). Diffraction and wave memory are the BIM's. docs/physics.md "Froude-Krylov
-// model"; registered by hydro/register.cpp. Checked against: hydrostatics, added mass and FK tests
-// (tests/hydro), Case III free decay and regular-wave response (tests/hydro/test_fk_model.cpp).
+// drag (drag.hpp). With a database (hydro.database): B(w), A(w) - A(inf) and the scattering
+// excitation at the wave frequency (FkOptions). Wave memory is the cummins and BIM models'.
+// docs/physics.md "Froude-Krylov model"; registered by hydro/register.cpp. Checked against:
+// hydrostatics, added mass and FK tests (tests/hydro), Case III free decay and regular-wave
+// response (tests/hydro/test_fk_model.cpp).
 #pragma once
 
 #include <memory>
@@ -17,6 +19,7 @@
 #include "hydro/clip.hpp"
 #include "hydro/drag.hpp"
 #include "hydro/froude_krylov.hpp"
+#include "hydrodb/database.hpp"
 #include "physics/hydro_model.hpp"
 #include "physics/model.hpp"
 #include "scene/snapshot.hpp"
@@ -35,6 +38,11 @@ struct FkOptions {
   bool tangent_plane = true;    // phi = 0 plane: local tangent of eta0 (else z = 0)
   bool added_mass_rate = true;  // -(dA/dt) nu from the last three added-mass samples
   double far_factor = 3.0;
+  // From a database (hydro.database), the linear parts a Froude-Krylov model lacks, at the wave
+  // frequency: the added mass A(w) - A(inf) (inertial axes, about the origin; the model's own
+  // wetted-hull A(inf) stays) and the scattering excitation X - X_FK per wave component.
+  Mat6 added_mass_increment = Mat6::Zero();
+  std::vector<hydrodb::Vec6c> scattering;
   static FkOptions from(const Model& m);
 };
 
@@ -48,10 +56,12 @@ class FroudeKrylovModel final : public HydroModel {
   // added mass (36, column-major), the accepted-step counter, the two earlier added-mass samples
   // and the times of all three, and how many samples there are (for dA/dt).
   // The last 12 entries: the two stages of the low-pass of the inertial velocity (V, W) whose
-  // output the damping leaves alone (non-zero derivatives; FkOptions::damping_mean_time).
+  // output the damping leaves alone (non-zero derivatives; FkOptions::damping_mean_time), then
+  // the two stages of the low-pass of the horizontal position, where the scattering excitation's
+  // phase is taken (as the cummins model's).
   static constexpr int kPrev = 37, kPrev2 = 73, kTimes = 109, kSamples = 112, kMean1 = 113,
-                       kMean2 = 119;
-  int state_size() const override { return 125; }
+                       kMean2 = 119, kSlow1 = 125, kSlow2 = 127;
+  int state_size() const override { return 129; }
   // The damping wrench (inertial axes, about the origin) for inertial velocity nu and its slow
   // mean (ignored when the damping acts on the whole velocity).
   Vec6 damping_wrench(const Vec6& nu, const Vec6& mean) const;

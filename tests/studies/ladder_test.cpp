@@ -69,5 +69,48 @@ TEST(Ladder, CumminsTimeDomainMatchesItsDatabaseRao) {
   }
 }
 
+// The two fast rungs against each other, as shipped (the froude-krylov model given the hull's
+// database: its B(w), A(w) - A(inf) and scattering excitation; cummins with calm restoring and
+// the normal drag), A = 5 mm, soft-moored as above, away from the pitch (0.79 Hz) and heave
+// (1.02 Hz) resonances: surge, heave and pitch within 5 % (measured 2026-12-25, 40 s runs,
+// the ladder script: within 2.7 % at 0.6 and 0.9 Hz; the weak-scatterer within 1.4 % of
+// froude-krylov there, docs/validation.md "The small-amplitude ladder").
+TEST(Ladder, FroudeKrylovWithTheDatabaseMatchesCummins) {
+  const std::string path = kRoot + "/assets/scenarios/case3-no-pendulum.toml";
+  for (double f : {0.6, 0.9}) {
+    double amp[2][3] = {};
+    for (int r = 0; r < 2; ++r) {
+      Scenario p = Scenario::load_file(path);
+      p.set("hydro.model", std::string(r == 0 ? "cummins" : "froude-krylov"));
+      p.set("external.mooring_stiffness", 2.0);
+      p.set("external.mooring_damping", 5.0);
+      p.set("waves.frequency_hz", f);
+      p.set("waves.amplitude", 0.005);
+      p.set("solver.steps_per_period", std::int64_t{100});
+      auto model = std::make_shared<const Model>(Model::build(p, path));
+      Simulation sim(model);
+      std::vector<double> t, x, z, th;
+      sim.advance_to(40.0, 20.0, [&](const Sample& s) {
+        if (s.t < 20) return;
+        t.push_back(s.t);
+        x.push_back(s.position.x());
+        z.push_back(s.position.z());
+        th.push_back(s.euler.y());
+      });
+      const double w = 2 * kPi * f;
+      amp[r][0] = amplitude(t, x, w);
+      amp[r][1] = amplitude(t, z, w);
+      amp[r][2] = amplitude(t, th, w);
+    }
+    std::printf(
+        "%.2f Hz: surge %.3f / %.3f mm, heave %.3f / %.3f mm, pitch %.3f / %.3f deg "
+        "(cummins / froude-krylov)\n",
+        f, 1e3 * amp[0][0], 1e3 * amp[1][0], 1e3 * amp[0][1], 1e3 * amp[1][1],
+        amp[0][2] / kDegToRad, amp[1][2] / kDegToRad);
+    for (int i = 0; i < 3; ++i)
+      EXPECT_NEAR(amp[1][i], amp[0][i], 0.05 * amp[0][i]) << f << " " << i;
+  }
+}
+
 }  // namespace
 }  // namespace bs
