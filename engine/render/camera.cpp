@@ -40,11 +40,15 @@ CameraSpec camera_preset(const std::string& name, double R) {
 
 CameraSpec camera_from_params(const Scenario& p, double R) {
   CameraSpec c = camera_preset(p.text("render.camera.preset"), R);
-  // A key overrides the preset when its value differs from the declared default (so that a
-  // resolved scenario file, which lists every key, keeps the preset's camera).
+  // A key overrides the preset when it was given on the command line (--set) or through the API,
+  // whatever its value, or when a file gives it a value other than the declared default (a
+  // resolved scenario file lists every key and must keep the preset's camera).
   auto set = [&](const char* key) {
     const ParamSpec* spec = p.table().find(key);
-    return spec && p.value(key) != spec->def;
+    if (!spec) return false;
+    const std::string o = p.origin(key);
+    if (o.rfind("--set", 0) == 0 || o == "api") return true;
+    return p.value(key) != spec->def;
   };
   if (set("render.camera.target")) {
     const auto& v = p.vec("render.camera.target");

@@ -25,8 +25,10 @@ Registry& registry() {
 }
 
 const std::vector<std::string>& reserved_keys() {
-  static const std::vector<std::string> k = {"space", "r", "n", "h", "1",
-                                             "2",     "3", "4", "f", "escape"};
+  // The explorer's own keys (engine/ui/window.cpp handle_key and its live-mode keys): a script
+  // cannot take them, in either mode.
+  static const std::vector<std::string> k = {"space", "r", "n", "h", "1", "2",     "3",
+                                             "4",     "f", "i", "o", "m", "escape"};
   return k;
 }
 

@@ -120,6 +120,8 @@ with open(os.path.join(ROOT, "assets", "scripts", "panel_default.py")) as f:
 check(shipped.panel.controls() == bs.default_panel().controls() and
       shipped.panel.sections() == bs.default_panel().sections(), "default panel = shipped script")
 raises(lambda: bs.on_key("space", lambda s: None), "used by the explorer")
+for k in ("i", "o", "m"):  # the recorded-run range and export keys
+    raises(lambda: bs.on_key(k, lambda s: None), "used by the explorer")
 raises(lambda: bs.on_key("ctrl+x", lambda s: None), "letter")
 bs.on_key("p", lambda s: None, help="print")
 check(bs.explorer() is None, "no explorer headless")
