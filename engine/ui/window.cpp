@@ -1,6 +1,8 @@
 // GLFW explorer window; see window.hpp.
 #include "ui/window.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <glad/gl.h>
 // glad first; GLFW must not include a GL header of its own.
 #define GLFW_INCLUDE_NONE
@@ -561,8 +563,10 @@ std::string changes_json(const Session& s) {
     if (ch[i].apply != Apply::Live) continue;
     char t[32];
     std::snprintf(t, sizeof t, "%.17g", ch[i].t);
-    j += std::string(any ? ", " : "") + "{\"t\": " + t + ", \"key\": \"" + ch[i].key +
-         "\", \"value\": \"" + ch[i].value + "\"}";
+    // key and value as JSON strings, escaped (a string value arrives in TOML quotes: "linear").
+    j += std::string(any ? ", " : "") + "{\"t\": " + t +
+         ", \"key\": " + nlohmann::json(ch[i].key).dump() +
+         ", \"value\": " + nlohmann::json(ch[i].value).dump() + "}";
     any = true;
   }
   return j + "]";
