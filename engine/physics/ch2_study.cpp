@@ -1,9 +1,7 @@
 // Chapter 2 power map and bifurcation data; see ch2_study.hpp.
 #include "physics/ch2_study.hpp"
 
-#include <atomic>
-#include <thread>
-
+#include "core/parallel.hpp"
 #include "physics/simulation.hpp"
 
 namespace bs {
@@ -19,18 +17,6 @@ Scenario point_params(const Scenario& base, double lag_deg, double f_hz, int per
   p.set("solver.steps_per_period", static_cast<std::int64_t>(spp), "ch2-map");
   p.set("solver.duration", periods / f_hz, "ch2-map");
   return p;
-}
-
-template <class F>
-void parallel_for(int n, int threads, F&& f) {
-  std::atomic<int> next{0};
-  auto worker = [&] {
-    for (int i = next++; i < n; i = next++) f(i);
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < std::max(1, threads); ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& th : pool) th.join();
 }
 
 }  // namespace

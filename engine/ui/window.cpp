@@ -1,9 +1,9 @@
 // GLFW explorer window; see window.hpp.
 #include "ui/window.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <glad/gl.h>
+
+#include <nlohmann/json.hpp>
 // glad first; GLFW must not include a GL header of its own.
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
