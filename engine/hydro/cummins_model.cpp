@@ -369,14 +369,7 @@ void CumminsModel::fill_snapshot(const BodyKinematics& b, const double*,
     clip_mesh(pts, hull_.faces, WaveLevel(waves_, b.t), wet);
   else
     clip_mesh(pts, hull_.faces, PlaneLevel(), wet);
-  const IncidentPressure pressure(wave ? waves_ : calm_, b.t, pressure_);
-  snap.wetted.clear();
-  for (int k = 0; k < wet.count(); ++k) {
-    WettedPanel p;
-    p.polygon = wet.polygon(k);
-    p.pressure = pressure.total(wet.geom[k].centroid);
-    snap.wetted.push_back(std::move(p));
-  }
+  wetted_panels(wet, wave ? waves_ : calm_, b.t, pressure_, snap);
 }
 
 void CumminsModel::on_step_accepted(const BodyKinematics& b, double* y) {

@@ -14,12 +14,13 @@ double projected_area(const WetSurface& wet, const Vec3& e) {
 
 namespace {
 
-// The panel form; see drag.hpp. relative_velocity / projected_area report the area-weighted
-// mean relative velocity and the front area of the panels that take drag.
+// The panel and normal forms; see drag.hpp. relative_velocity reports the area-weighted mean
+// relative velocity and projected_area the front area of the panels moving into the water.
 DragResult panel_drag(const WetSurface& wet, const Vec3& origin, const Vec3& v_origin,
                       const Vec3& w, const Waves* waves, double t, const DragOptions& opt) {
   DragResult r;
   const bool wave = waves && waves->enabled();
+  const bool normal = opt.model == DragModel::Normal;
   double area = 0, front = 0;
   Vec3 c_area = Vec3::Zero();
   for (const auto& g : wet.geom) {
@@ -29,39 +30,13 @@ DragResult panel_drag(const WetSurface& wet, const Vec3& origin, const Vec3& v_o
     const Vec3 ur = v_origin + w.cross(g.centroid - origin) - u0;
     r.relative_velocity += g.area * ur;
     const double un = g.normal.dot(ur);
-    if (!(un > 0)) continue;
-    const Vec3 dF = -0.5 * opt.rho * opt.cd * g.area * un * ur;
-    r.wrench.head<3>() += dF;
-    r.wrench.tail<3>() += (g.centroid - origin).cross(dF);
-    front += g.area * un / ur.norm();
-  }
-  if (area <= 0) return r;
-  r.centroid = c_area / area;
-  r.relative_velocity /= area;
-  r.projected_area = front;
-  return r;
-}
-
-// The normal form; see drag.hpp. relative_velocity reports the area-weighted mean relative
-// velocity and projected_area the area of the panels moving into the water (sum of |n.e| A over
-// those with n.u_r > 0).
-DragResult normal_drag(const WetSurface& wet, const Vec3& origin, const Vec3& v_origin,
-                       const Vec3& w, const Waves* waves, double t, const DragOptions& opt) {
-  DragResult r;
-  const bool wave = waves && waves->enabled();
-  double area = 0, front = 0;
-  Vec3 c_area = Vec3::Zero();
-  for (const auto& g : wet.geom) {
-    area += g.area;
-    c_area += g.area * g.centroid;
-    const Vec3 u0 = wave ? waves->at(g.centroid, t).vel : Vec3::Zero();
-    const Vec3 ur = v_origin + w.cross(g.centroid - origin) - u0;
-    r.relative_velocity += g.area * ur;
-    const double un = g.normal.dot(ur);
-    const Vec3 dF = -0.5 * opt.rho * opt.cd * g.area * std::abs(un) * un * g.normal;
-    r.wrench.head<3>() += dF;
-    r.wrench.tail<3>() += (g.centroid - origin).cross(dF);
     if (un > 0) front += g.area * un / ur.norm();
+    if (!normal && !(un > 0)) continue;
+    // normal: -1/2 rho Cd A |u_n| u_n n on every panel; panel: -1/2 rho Cd A (u_n)+ u_r.
+    const Vec3 dF = normal ? Vec3(-0.5 * opt.rho * opt.cd * g.area * std::abs(un) * un * g.normal)
+                           : Vec3(-0.5 * opt.rho * opt.cd * g.area * un * ur);
+    r.wrench.head<3>() += dF;
+    r.wrench.tail<3>() += (g.centroid - origin).cross(dF);
   }
   if (area <= 0) return r;
   r.centroid = c_area / area;
@@ -75,9 +50,7 @@ DragResult normal_drag(const WetSurface& wet, const Vec3& origin, const Vec3& v_
 DragResult viscous_drag(const WetSurface& wet, const Vec3& origin, const Vec3& v_origin,
                         const Vec3& w, const Waves* waves, double t, const DragOptions& opt) {
   if (opt.model == DragModel::Panel || opt.model == DragModel::Normal) {
-    DragResult r = opt.model == DragModel::Panel
-                       ? panel_drag(wet, origin, v_origin, w, waves, t, opt)
-                       : normal_drag(wet, origin, v_origin, w, waves, t, opt);
+    DragResult r = panel_drag(wet, origin, v_origin, w, waves, t, opt);
     double area = 0;
     for (const auto& g : wet.geom) area += g.area;
     const double Rw = std::sqrt(area / (2 * kPi));

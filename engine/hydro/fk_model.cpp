@@ -236,14 +236,7 @@ void FroudeKrylovModel::fill_snapshot(const BodyKinematics& b, const double*,
                                       FrameSnapshot& snap) const {
   WetSurface wet;
   wet_surface(b, wet);
-  const IncidentPressure pressure(waves_, b.t, opt_.pressure);
-  snap.wetted.clear();
-  for (int k = 0; k < wet.count(); ++k) {
-    WettedPanel p;
-    p.polygon = wet.polygon(k);
-    p.pressure = pressure.total(wet.geom[k].centroid);
-    snap.wetted.push_back(std::move(p));
-  }
+  wetted_panels(wet, waves_, b.t, opt_.pressure, snap);
 }
 
 }  // namespace bs::hydro

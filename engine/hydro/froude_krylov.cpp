@@ -84,6 +84,18 @@ double IncidentPressure::froude_krylov_sum(const Vec3& x) const {
   return p;
 }
 
+void wetted_panels(const WetSurface& wet, const Waves& waves, double t,
+                   const IncidentPressureOptions& opt, FrameSnapshot& snap) {
+  const IncidentPressure pressure(waves, t, opt);
+  snap.wetted.clear();
+  for (int k = 0; k < wet.count(); ++k) {
+    WettedPanel p;
+    p.polygon = wet.polygon(k);
+    p.pressure = pressure.total(wet.geom[k].centroid);
+    snap.wetted.push_back(std::move(p));
+  }
+}
+
 PressureLoads incident_pressure_loads(const WetSurface& wet, const Waves& waves, double t,
                                       const Vec3& origin, const IncidentPressureOptions& opt) {
   PressureLoads L;

@@ -12,6 +12,7 @@
 #include "core/types.hpp"
 #include "hydro/clip.hpp"
 #include "physics/waves.hpp"
+#include "scene/snapshot.hpp"
 
 namespace bs::hydro {
 
@@ -55,6 +56,10 @@ class IncidentPressure {
 };
 
 // Loads on `wet` (inertial frame) about `origin`, inertial axes.
+// snap.wetted: the panels of `wet` with the incident pressure (hydrostatic included) at t.
+void wetted_panels(const WetSurface& wet, const Waves& waves, double t,
+                   const IncidentPressureOptions& opt, FrameSnapshot& snap);
+
 PressureLoads incident_pressure_loads(const WetSurface& wet, const Waves& waves, double t,
                                       const Vec3& origin, const IncidentPressureOptions& opt);
 

@@ -8,10 +8,9 @@
 
 #include <cmath>
 
+#include "common/run_analysis.hpp"
 #include "core/error.hpp"
 #include "core/params.hpp"
-#include "physics/analysis.hpp"
-#include "physics/simulation.hpp"
 
 using namespace bs;
 using namespace bs::hydro;
@@ -131,13 +130,7 @@ TEST(CumminsModel, ShippedFloatingScenariosDriftDownWaveOrNearZero) {
     Scenario p = Scenario::load_file(path);
     EXPECT_EQ(p.text("hydro.model"), "cummins") << name;
     auto model = std::make_shared<const Model>(Model::build(p, path));
-    Simulation sim(model);
-    RunAnalysis a(*model, model->duration);
-    auto on = [&](const Sample& s) { a.add(s); };
-    sim.advance_to(a.window().t0, model->output_rate, on, true);
-    const Sample s0 = sim.sample_at(a.window().t0);
-    sim.advance_to(model->duration, model->output_rate, on);
-    a.set_window_ends(s0, sim.sample_at(model->duration));
+    const RunAnalysis a = bs::test::run_and_analyse(model);
     const double stokes = model->waves.stokes_drift(0.0);
     std::printf("%s: drift %.4f m/s = %.2f x Stokes, encounter %.3f Hz\n", name, a.drift_speed(),
                 a.drift_speed() / stokes, a.encounter_frequency_hz());

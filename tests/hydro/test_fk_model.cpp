@@ -9,6 +9,7 @@
 #include <cmath>
 #include <memory>
 
+#include "common/run_analysis.hpp"
 #include "hydro/decay.hpp"
 #include "hydro/fk_model.hpp"
 #include "physics/analysis.hpp"
@@ -30,17 +31,7 @@ Scenario fk_scenario(const std::string& path) {
   return p;
 }
 
-// Runs a model to its duration, feeding the analysis as `simulate` does (window ends exact).
-RunAnalysis run_and_analyse(const std::shared_ptr<const Model>& model) {
-  Simulation sim(model);
-  RunAnalysis a(*model, model->duration);
-  auto on = [&](const Sample& s) { a.add(s); };
-  sim.advance_to(a.window().t0, model->output_rate, on, true);
-  const Sample s0 = sim.sample_at(a.window().t0);
-  sim.advance_to(model->duration, model->output_rate, on);
-  a.set_window_ends(s0, sim.sample_at(model->duration));
-  return a;
-}
+using test::run_and_analyse;
 }  // namespace
 
 TEST(FkModel, CaseThreeDecayFrequenciesInBands) {
