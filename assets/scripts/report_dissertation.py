@@ -108,20 +108,24 @@ SECTIONS = [
 
 # What each tier runs: the grid of every sweep, the simulated time and the hydro model.
 TIERS = {
-    "smoke": dict(model="froude-krylov", s4_freqs=[0.8], s4_duration=12.0,
+    "smoke": dict(model="cummins", s4_freqs=[0.8], s4_duration=12.0,
                   s1_lags="0,90", s1_freqs="0.8,1.0", s1_bif_freqs="0.8,1.0", s1_bif_angles="1.5",
                   s1_bif_periods=20, s1_bif_transient=10, s2_duration=4.0, s2_step=0.005,
                   s3_heave_ka=[1.0], s3_surge_ka=[], s3_grid="tiny", s3_periods=4,
                   s3_convergence_modes=[], s3_hump=True, s3_beach=False,
                   s6_freqs=[0.8], s6_duration=12.0, decay_duration=8.0,
+                  s6_group_freqs=[0.8], s6_amp_freqs=[0.8], s6_amps=[0.01, 0.032],
+                  s6_amp_duration=12.0,
                   s7_freqs=[0.9], s7_angles=[1.5, 1.0], s7_duration=12.0),
-    "quick": dict(model="froude-krylov", s4_freqs=list(np.linspace(0.65, 1.0, 8)),
+    "quick": dict(model="cummins", s4_freqs=list(np.linspace(0.65, 1.0, 8)),
                   s1_lags="0:180:30", s1_freqs="0.5:1.5:0.1", s1_bif_freqs="0.5:1.5:0.05",
                   s1_bif_angles="0.5,2.5", s1_bif_periods=60, s1_bif_transient=30,
                   s2_duration=20.0, s2_step=0.005, s3_heave_ka=[0.5, 1.0, 2.0],
                   s3_surge_ka=[0.5, 1.0], s3_grid="coarse", s3_periods=6,
                   s3_convergence_modes=["heave"], s3_hump=True, s3_beach=True,
                   s4_duration=40.0, s6_freqs=list(np.linspace(0.65, 1.0, 8)), s6_duration=60.0,
+                  s6_group_freqs=[0.8, 0.85, 0.9], s6_amp_freqs=[0.76, 0.8, 0.85],
+                  s6_amps=[0.005, 0.01, 0.02, 0.032, 0.045], s6_amp_duration=40.0,
                   decay_duration=15.0, s7_freqs=list(np.linspace(0.7, 1.1, 9)),
                   s7_angles=list(np.linspace(1.0, 2.0, 11)), s7_duration=60.0),
     # Weak-scatterer s6: 110 steps per period keeps the 0.65 Hz step (T / 110 = 0.0140 s) under
@@ -135,6 +139,8 @@ TIERS = {
                  s3_convergence_modes=["heave", "surge"], s3_hump=True, s3_beach=True,
                  s4_duration=60.0, s6_freqs=list(np.linspace(0.65, 1.0, 8)),
                  s6_duration=60.0, s6_set={"solver.steps_per_period": 110}, decay_duration=15.0,
+                 s6_group_freqs=[0.8, 0.85, 0.9], s6_amp_freqs=[0.76, 0.8, 0.85],
+                 s6_amps=[0.005, 0.01, 0.02, 0.032, 0.045], s6_amp_duration=40.0,
                  s7_freqs=list(np.linspace(0.7, 1.1, 9)), s7_angles=list(np.linspace(1.0, 2.0, 11)),
                  s7_duration=60.0),
 }
@@ -1211,6 +1217,82 @@ def section5(rep):
                              f"{video['t1']:.2f} s around its peak pitch, follow camera.")])
 
 
+def s6_groups(rep, regular):
+    """The tank's wave groups (Sec. 5.7: leading and trailing waves 10-20 % higher than the steady
+    part) against the regular waves with a ramp: does the transient start a drift that the steady
+    waves keep? One row per frequency of both sweeps."""
+    c = rep.cfg
+    _, g = rep.sweep("s6-case3-group", "case3-no-pendulum.toml",
+                     dict({"waves.amplitude": 0.032, "solver.duration": c["s6_duration"],
+                           "hydro.model": c["model"], "waves.type": "group"}, **c.get("s6_set", {})),
+                     [("waves.frequency_hz", c["s6_group_freqs"])],
+                     "Case III in wave groups (Sec. 5.7)")
+    rows = []
+    for f in sorted(g["waves.frequency_hz"]):
+        i = np.nonzero(np.abs(regular["waves.frequency_hz"] - f) < 1e-6)[0]
+        j = np.nonzero(np.abs(g["waves.frequency_hz"] - f) < 1e-6)[0]
+        if len(i) == 0 or len(j) == 0:
+            continue
+        r, q = regular[i[0]], g[j[0]]
+        rows.append(dict(wave_frequency_hz=float(f),
+                         regular_over_stokes=float(r["drift_speed_m_s"] / r["stokes_drift_m_s"]),
+                         group_over_stokes=float(q["drift_speed_m_s"] / q["stokes_drift_m_s"]),
+                         regular_fe_hz=float(r["encounter_frequency_hz"]),
+                         group_fe_hz=float(q["encounter_frequency_hz"])))
+    return dict(title="Wave groups (leading waves 15 % high for 2 periods) against regular "
+                "waves with a ramp", rows=rows,
+                columns=[("wave_frequency_hz", "wave frequency", "Hz"),
+                         ("regular_over_stokes", "drift / Stokes, regular", "-"),
+                         ("group_over_stokes", "drift / Stokes, group", "-"),
+                         ("regular_fe_hz", "encounter, regular", "Hz"),
+                         ("group_fe_hz", "encounter, group", "Hz")])
+
+
+def s6_amplitude(rep):
+    """The drift question's amplitude study: Case III soft-moored (20 N/m, 20 N s/m, so the mean
+    force is measured rather than a drift) at several wave amplitudes; the mean wave force along
+    the waves over A^2 and its largest parts. Linear theory makes force / A^2 independent of A."""
+    c = rep.cfg
+    _, t = rep.sweep("s6-case3-amplitude", "case3-no-pendulum.toml",
+                     dict({"solver.duration": c["s6_amp_duration"], "hydro.model": c["model"],
+                           "external.mooring_stiffness": 20.0,
+                           "external.mooring_damping": 20.0}, **c.get("s6_set", {})),
+                     [("waves.frequency_hz", c["s6_amp_freqs"]), ("waves.amplitude", c["s6_amps"])],
+                     "Case III mean wave force against wave amplitude (the drift question)")
+    names = [n for n in t.dtype.names if n.startswith("load_means.parts.")
+             and n.endswith(".along_waves_n") and ".external." not in n and ".gravity." not in n]
+    rows = []
+    for r in sorted(t, key=lambda r: (r["waves.frequency_hz"], r["waves.amplitude"])):
+        A2 = float(r["waves.amplitude"]) ** 2
+        parts = {n.split(".")[2]: float(r[n]) for n in names if np.isfinite(r[n])}
+        total = sum(parts.values())
+        big = sorted(parts.items(), key=lambda kv: -abs(kv[1]))[:3]
+        rows.append(dict(wave_frequency_hz=float(r["waves.frequency_hz"]),
+                         amplitude_m=float(r["waves.amplitude"]),
+                         pitch_amplitude_rad=float(r["pitch_amplitude_rad"]),
+                         mean_wave_force_n=total, force_over_a2=total / A2,
+                         largest_parts=", ".join(f"{k} {v / A2:.0f}" for k, v in big)))
+    return dict(title="Mean wave force along the waves against amplitude, soft-moored "
+                "(N / m^2 = force / A^2; largest parts / A^2)", rows=rows,
+                columns=[("wave_frequency_hz", "wave frequency", "Hz"),
+                         ("amplitude_m", "wave amplitude", "m"),
+                         ("pitch_amplitude_rad", "pitch amplitude", "rad"),
+                         ("mean_wave_force_n", "mean wave force", "N"),
+                         ("force_over_a2", "force / A^2", "N/m^2"),
+                         ("largest_parts", "largest parts / A^2", "")])
+
+
+S6_NOTE = ("The drift question (docs/validation.md \"The drift question with the new rungs\" and "
+           "\"The amplitude study\"): linear theory gives this hull a mean wave force of only "
+           "0.02-0.35 N at 0.70-0.90 Hz in 3.2 cm waves; a rung whose second-order force is complete "
+           "(the weak-scatterer) drifts a few times the Stokes drift, a linear rung (cummins, the "
+           "shipped default) within about 1 x, and a rung with only the body-exact Froude-Krylov "
+           "pressure (froude-krylov) 10-16 x, which is its artefact, not evidence. The wave-group and "
+           "amplitude tables below are this report's own runs with its model. The tank's fast "
+           "drift and its lock-in near 0.76 Hz are reached by no rung; nothing was tuned to "
+           "reach them.")
+
+
 def section6(rep):
     c = rep.cfg
     sw, t = case3_sweep(rep)
@@ -1284,7 +1366,9 @@ def section6(rep):
                 videos=[dict(video, caption=f"The case with the largest drift ({float(f[k]):.3g} "
                              f"Hz, {case}), t = {video['t0']:.2f}-{video['t1']:.2f} s around its "
                              "peak pitch, follow camera: the hull moving down-wave with the "
-                             "waves.")])
+                             "waves.")],
+                tables=[s6_groups(rep, t), s6_amplitude(rep)],
+                notes=[S6_NOTE])
 
 
 S7_REVOLUTION = 0.5  # revolutions in one wave period that count as rotating (not swinging)
@@ -1612,6 +1696,8 @@ def section_html(report, sid, title, ref):
                    f'height="{FRAME_SIZE[1]}" src="{html.escape(vid["src"])}" '
                    f'poster="{html.escape(vid["poster"])}"></video>'
                    f"<figcaption>{html.escape(vid['caption'])}</figcaption></figure>")
+    for note in s.get("notes", []):
+        out.append(f"<p>{html.escape(note)}</p>")
     for n, tab in enumerate(s.get("tables", [])):
         out.append(f"<h3>{html.escape(tab['title'])}</h3><table><tr>"
                    + "".join(f"<th>{html.escape(lab)}{' (' + u + ')' if u else ''}</th>"
