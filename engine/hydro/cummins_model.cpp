@@ -173,6 +173,14 @@ CumminsModel::CumminsModel(const Model& m, hydrodb::HydroDatabase db)
   for (size_t k = 1; k < k_t_.size(); ++k)
     if (std::abs((k_t_[k] - k_t_[k - 1]) - (k_t_[1] - k_t_[0])) > 1e-6 * (k_t_[1] - k_t_[0]))
       throw InputError(what + ": the impulse response's times are not evenly spaced");
+  for (int r = 0; r < 6; ++r)
+    for (int c = 0; c < 6; ++c) {
+      bool any = false;
+      for (const Mat6& K : k_) any = any || K(r, c) != 0;
+      if (any) k_entries_.emplace_back(r, c);
+    }
+  grid_dt_ = m.dt;
+  for (int j = 0; j * m.dt <= k_t_.back() + m.dt; ++j) k_grid_.push_back(kernel(j * m.dt));
   capacity_ = static_cast<int>(std::ceil(2 * k_t_.back() / m.dt)) + 4;
   if (capacity_ > 40000)
     throw InputError(what + ": the impulse response lasts " + fmt(k_t_.back()) + " s, " +
@@ -255,15 +263,30 @@ Vec6 CumminsModel::memory_force(double t, const Vec6& nu, const double* y) const
   if (!y) return Vec6::Zero();
   const int count = static_cast<int>(y[kCount]), head = static_cast<int>(y[kHead]);
   // Trapezoid over (t, nu), then the accepted steps from the newest back.
+  // K(s) v over the entries of K that are not all zero; K(s) from the step grid when s is a
+  // whole number of steps (to 1e-9 of a step), else interpolated.
+  auto apply = [this](double s, const double* v) {
+    const double js = s / grid_dt_;
+    const long j = std::lround(js);
+    Mat6 Ki;
+    const Mat6* K = &Ki;
+    if (std::abs(js - j) <= 1e-9 && j >= 0 && j < static_cast<long>(k_grid_.size()))
+      K = &k_grid_[j];
+    else
+      Ki = kernel(s);
+    Vec6 f = Vec6::Zero();
+    for (const auto& [r, c] : k_entries_) f(r) += (*K)(r, c) * v[c];
+    return f;
+  };
   Vec6 I = Vec6::Zero();
   double t_prev = t;
-  Vec6 f_prev = kernel(0) * nu;
+  Vec6 f_prev = apply(0.0, nu.data());
   for (int n = 0; n < count; ++n) {
     const double* slot = y + kHistory + 7 * ((head - n + capacity_) % capacity_);
     const double tk = slot[0];
     if (tk > t_prev) continue;  // a step ahead of an intermediate stage time
     const double s = t - tk;
-    const Vec6 f = kernel(s) * Eigen::Map<const Vec6>(slot + 1);
+    const Vec6 f = apply(s, slot + 1);
     I += 0.5 * (t_prev - tk) * (f + f_prev);
     t_prev = tk;
     f_prev = f;

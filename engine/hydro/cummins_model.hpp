@@ -94,6 +94,12 @@ class CumminsModel final : public HydroModel {
   double rho_ = 1000, g_ = 9.81, mean_time_ = 0;
   std::vector<double> k_t_;
   std::vector<Mat6> k_;
+  // K at the lags j dt of the solver's steps (the convolution at a step time reads these, not
+  // the interpolation), and the entries of K that are not zero at any lag (a body of revolution
+  // has 10 of 36).
+  double grid_dt_ = 0;
+  std::vector<Mat6> k_grid_;
+  std::vector<std::pair<int, int>> k_entries_;
   int capacity_ = 0;
   // Per wave component: the database's excitation (total or scattering) and drift coefficient.
   std::vector<hydrodb::Vec6c> x_c_;

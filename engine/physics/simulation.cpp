@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "core/allocator.hpp"
 #include "core/error.hpp"
 #include "physics/hydro_registry.hpp"
 #include "physics/integrator.hpp"
@@ -30,6 +31,7 @@ Simulation::Simulation(std::shared_ptr<const Model> model, std::unique_ptr<Hydro
       dyn_(*model_),
       clutch_(model_->pto, dyn_.has_pendulum()),
       dt_(model_->dt) {
+  keep_large_allocations();  // the state is copied every step (core/allocator.hpp)
   init();
 }
 
