@@ -330,7 +330,7 @@ TEST(Sweep, SlurmScriptRunByHandThenGatherEqualsLocal) {
 
 TEST(Sweep, ShippedSweepsAreValid) {
   const std::string d = tmpdir("sweep-shipped");
-  const std::pair<const char*, int> shipped[] = {{"case3-frequency", 8},
+  const std::pair<const char*, int> shipped[] = {{"case3-frequency", 9},
                                                  {"case1-power-frequency", 99},
                                                  {"case1-angle-perturbations", 45},
                                                  {"clutch-torque-frequency", 30},
