@@ -25,8 +25,10 @@ double realtime_factor(const std::string& file, const std::string& model, double
   Scenario p = Scenario::load_file(kDir + file);
   p.set("hydro.model", model);
   p.set("solver.duration", duration);
-  if (model == "cummins")
-    p.set("hydro.database", std::string(BUOYSCOPE_SOURCE_DIR) + "/assets/databases/case3-hull.h5");
+  // cummins with the shipped database; froude-krylov without one (as when this line was written).
+  p.set("hydro.database",
+        model == "cummins" ? std::string(BUOYSCOPE_SOURCE_DIR) + "/assets/databases/case3-hull.h5"
+                           : std::string());
   auto m = std::make_shared<const Model>(Model::build(p, kDir + file));
   Simulation sim(m);
   const auto t0 = Clock::now();

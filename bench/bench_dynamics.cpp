@@ -27,6 +27,12 @@ int main() {
   vac.set("solver.integrator", std::string("rk4"));
   bench("vacuum 7-DOF, RK4, dt 2 ms", vac, 200.0);
   Scenario def = Scenario::load_file(dir + "default.toml");
-  bench(("default scenario (" + def.text("hydro.model") + ")").c_str(), def, 60.0);
+  // The line of the froude-krylov default (as written then, no database), then the shipped one.
+  Scenario fk = def;
+  fk.set("hydro.model", std::string("froude-krylov"));
+  fk.set("hydro.database", std::string());
+  bench("default scenario (froude-krylov)", fk, 60.0);
+  if (def.text("hydro.model") != "froude-krylov")
+    bench(("default scenario (" + def.text("hydro.model") + ")").c_str(), def, 60.0);
   return 0;
 }

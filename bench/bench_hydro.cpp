@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   const std::string scenario = std::string(BUOYSCOPE_SOURCE_DIR) + "/assets/scenarios/default.toml";
   Scenario base = Scenario::load_file(scenario);
   base.set("hydro.model", std::string("froude-krylov"), "bench");
+  base.set("hydro.database", std::string(), "bench");  // the model as these lines were written
   std::printf("panels      eval_us   added_mass_ms  wet_panels\n");
   for (auto [nr, nv] : {std::pair{16, 9}, std::pair{24, 14}, std::pair{32, 18}}) {
     Scenario p = base;

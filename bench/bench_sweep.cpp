@@ -1,8 +1,9 @@
 // Sweep throughput (scripts/bench): the same 8-case froude-krylov sweep (Case I, 20 s runs, four
 // clutch torques x two frequencies) with -j 1 and -j 2 worker processes, in cases per minute, and
 // the parallel efficiency (throughput with -j 2 / (2 x throughput with -j 1)); then the shipped
-// Case III frequency sweep (assets/sweeps/case3-frequency.toml, 8 cases of 60 s) with -j 2.
-// Runs the buoyscope binary; wall time and the CPU time of the workers (children) are printed.
+// Case III frequency sweep (8 cases of 60 s, froude-krylov, as assets/sweeps/case3-frequency.toml
+// was shipped then) and the shipped one (9 cases, cummins), with -j 2. Runs the buoyscope binary;
+// wall time and the CPU time of the workers (children) are printed.
 #include <sys/resource.h>
 #include <sys/wait.h>
 
@@ -49,7 +50,7 @@ int main() {
   const std::string spec = (dir / "eight.toml").string();
   std::ofstream(spec) << "base = \"" << BUOYSCOPE_SOURCE_DIR
                       << "/assets/scenarios/default.toml\"\n"
-                         "[set]\n\"solver.duration\" = 20.0\n"
+                         "[set]\n\"solver.duration\" = 20.0\n\"hydro.model\" = \"froude-krylov\"\n"
                          "[[axis]]\nkey = \"pto.torque\"\nvalues = [0.05, 0.1, 0.17, 0.25]\n"
                          "[[axis]]\nkey = \"waves.frequency_hz\"\nvalues = [0.8, 0.9]\n";
   const int cases = 8;
@@ -63,10 +64,22 @@ int main() {
               s2, cpu2, r2);
   std::printf("sweep parallel efficiency -j 2       %8.2f  (speed-up %.2f)\n", r2 / (2 * r1),
               r2 / r1);
+  // The Case III sweep as it was shipped when this line was written (8 x 60 s, froude-krylov,
+  // 0.65-1.0 Hz, 3.2 cm), then the shipped one (9 x 60 s, cummins, 0.60-1.00 Hz).
   double cpu3 = 0;
-  const std::string c3 = std::string(BUOYSCOPE_SOURCE_DIR) + "/assets/sweeps/case3-frequency.toml";
+  const std::string c3 = (dir / "case3-fk.toml").string();
+  std::ofstream(c3) << "base = \"" << BUOYSCOPE_SOURCE_DIR
+                    << "/assets/scenarios/case3-no-pendulum.toml\"\n"
+                       "[set]\n\"waves.amplitude\" = 0.032\n\"solver.duration\" = 60.0\n"
+                       "\"hydro.model\" = \"froude-krylov\"\n"
+                       "[[axis]]\nkey = \"waves.frequency_hz\"\nlinspace = [0.65, 1.0, 8]\n";
   const double s3 = sweep_s(c3, (dir / "case3").string(), 2, cpu3);
   std::printf("sweep case3-frequency (8 x 60 s FK) -j 2 %6.2f s wall  %8.2f s CPU\n", s3, cpu3);
+  double cpu4 = 0;
+  const std::string c4 = std::string(BUOYSCOPE_SOURCE_DIR) + "/assets/sweeps/case3-frequency.toml";
+  const double s4 = sweep_s(c4, (dir / "case3-shipped").string(), 2, cpu4);
+  std::printf("sweep case3-frequency shipped (9 x 60 s cummins) -j 2 %6.2f s wall  %8.2f s CPU\n",
+              s4, cpu4);
   fs::remove_all(dir);
   return 0;
 }
