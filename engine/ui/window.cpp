@@ -3,7 +3,6 @@
 
 #include <glad/gl.h>
 
-#include <nlohmann/json.hpp>
 // glad first; GLFW must not include a GL header of its own.
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -23,6 +22,7 @@
 #include "capture/run_record.hpp"
 #include "capture/video_encoder.hpp"
 #include "core/error.hpp"
+#include "core/quote.hpp"
 #include "render/camera.hpp"
 #include "render/gl_context.hpp"
 #include "render/renderer.hpp"
@@ -564,9 +564,8 @@ std::string changes_json(const Session& s) {
     char t[32];
     std::snprintf(t, sizeof t, "%.17g", ch[i].t);
     // key and value as JSON strings, escaped (a string value arrives in TOML quotes: "linear").
-    j += std::string(any ? ", " : "") + "{\"t\": " + t +
-         ", \"key\": " + nlohmann::json(ch[i].key).dump() +
-         ", \"value\": " + nlohmann::json(ch[i].value).dump() + "}";
+    j += std::string(any ? ", " : "") + "{\"t\": " + t + ", \"key\": " + quote_string(ch[i].key) +
+         ", \"value\": " + quote_string(ch[i].value) + "}";
     any = true;
   }
   return j + "]";
