@@ -83,6 +83,7 @@ if a.figure:
     import matplotlib.pyplot as plt
     freqs = sorted({r["f"] for r in rows})
     fig, axes = plt.subplots(1, len(freqs), figsize=(4.5 * len(freqs), 3.6), squeeze=False)
+    colour = {k: f"C{i % 10}" for i, k in enumerate(names)}  # one colour per part in every panel
     for ax, fz in zip(axes[0], freqs):
         rr = [r for r in rows if r["f"] == fz]
         A = [r["A"] * 100 for r in rr]
@@ -90,13 +91,14 @@ if a.figure:
         for k in names:
             v = [r["parts"].get(k, 0) / r["A"] ** 2 for r in rr]
             if max(abs(x) for x in v) > 0.1 * max(abs(r["wave"]) / r["A"] ** 2 for r in rr):
-                ax.plot(A, v, ".-", label=k, lw=0.8)
+                ax.plot(A, v, ".-", label=k, lw=0.8, color=colour[k])
         ax.axhline(rr[0]["free"], color="r", ls="--", lw=0.8, label="database free body")
         ax.axhline(rr[0]["fixed"], color="b", ls=":", lw=0.8, label="database fixed body")
         ax.set_title(f"{fz:.2f} Hz")
         ax.set_xlabel("wave amplitude A (cm)")
         ax.set_ylabel("mean surge force / A^2 (N/m^2)")
         ax.grid(alpha=0.3)
-    axes[0][-1].legend(fontsize=6)
+    for ax in axes[0]:
+        ax.legend(fontsize=6)
     fig.tight_layout()
     fig.savefig(a.figure, dpi=110)
