@@ -116,7 +116,8 @@ TIERS = {
                   s6_freqs=[0.8], s6_duration=12.0, decay_duration=8.0,
                   s6_group_freqs=[0.8], s6_amp_freqs=[0.8], s6_amps=[0.01, 0.032],
                   s6_amp_duration=12.0,
-                  s7_freqs=[0.9], s7_angles=[1.5, 1.0], s7_duration=12.0),
+                  s7_freqs=[0.9], s7_angles=[1.5, 1.0], s7_duration=12.0,
+                  s7_question=[("cummins", 12.0), ("cummins", 24.0)]),
     "quick": dict(model="cummins", s4_freqs=list(np.linspace(0.65, 1.0, 8)),
                   s1_lags="0:180:30", s1_freqs="0.5:1.5:0.1", s1_bif_freqs="0.5:1.5:0.05",
                   s1_bif_angles="0.5,2.5", s1_bif_periods=60, s1_bif_transient=30,
@@ -127,7 +128,8 @@ TIERS = {
                   s6_group_freqs=[0.8, 0.85, 0.9], s6_amp_freqs=[0.76, 0.8, 0.85],
                   s6_amps=[0.005, 0.01, 0.02, 0.032, 0.045], s6_amp_duration=40.0,
                   decay_duration=15.0, s7_freqs=list(np.linspace(0.7, 1.1, 9)),
-                  s7_angles=list(np.linspace(1.0, 2.0, 11)), s7_duration=60.0),
+                  s7_angles=list(np.linspace(1.0, 2.0, 11)), s7_duration=60.0,
+                  s7_question=[("cummins", 60.0), ("cummins", 300.0)]),
     # Weak-scatterer s6: 110 steps per period keeps the 0.65 Hz step (T / 110 = 0.0140 s) under
     # the free-surface grid's stability limit at the default discretization (0.0144 s; the
     # model refuses T / 100 = 0.0154 s), the same steps per period at every frequency.
@@ -142,7 +144,8 @@ TIERS = {
                  s6_group_freqs=[0.8, 0.85, 0.9], s6_amp_freqs=[0.76, 0.8, 0.85],
                  s6_amps=[0.005, 0.01, 0.02, 0.032, 0.045], s6_amp_duration=40.0,
                  s7_freqs=list(np.linspace(0.7, 1.1, 9)), s7_angles=list(np.linspace(1.0, 2.0, 11)),
-                 s7_duration=60.0),
+                 s7_duration=60.0,
+                 s7_question=[("weak-scatterer", 60.0), ("cummins", 60.0), ("cummins", 300.0)]),
 }
 
 
@@ -1490,6 +1493,40 @@ def s7_case2(rep, case3):
     return rep.savefig(fig, "s7_case2"), rows, float(np.mean(ratio)) if ratio else None
 
 
+def s7_question(rep, freq):
+    """The section 7 question (the tank's ~0.30 capture-width ratio and 2 of 4 runs settling to
+    one-way rotation at 0.9 Hz): the Fig. 5.24 grid per model and run length of the tier, its
+    highest capture-width ratio, where, and how many of the runs at freq settle one way."""
+    c = rep.cfg
+    rows = []
+    for model, duration in c["s7_question"]:
+        main = model == c["model"] and duration == c["s7_duration"]
+        name = "s7-case1-power" if main else f"s7-question-{model}-{duration:g}s"
+        sw, t = rep.sweep(name, "case1-pendulum-1kg.toml",
+                          {"solver.duration": duration, "pendulum.initial_rate": 0.0,
+                           "hydro.model": model},
+                          [("waves.frequency_hz", c["s7_freqs"]),
+                           ("pendulum.initial_angle", c["s7_angles"])],
+                          "Case I power vs frequency and initial angle (Fig. 5.24)")
+        k = int(np.argmax(t["capture_width_ratio"]))
+        at = [i for i in range(len(t)) if abs(t["waves.frequency_hz"][i] - freq) < 1e-6]
+        settled = 0
+        for i in at:
+            ts = np.genfromtxt(os.path.join(sw.case_dir(str(t["case"][i])), "timeseries.csv"),
+                               delimiter=",", names=True)
+            settled += s7_behaviour(ts, 1.0 / freq)[2] != 0
+        rows.append(dict(model=model, duration_s=float(duration),
+                         max_capture_width_ratio=float(t["capture_width_ratio"][k]),
+                         at_hz=float(t["waves.frequency_hz"][k]),
+                         one_way=f"{settled} of {len(at)}"))
+    return dict(title=f"The section 7 question: model, run length, highest capture-width ratio, "
+                f"runs at {freq:.3g} Hz settling to one-way rotation (the tank: ~0.30; 2 of 4)",
+                rows=rows,
+                columns=[("model", "model", ""), ("duration_s", "run length", "s"),
+                         ("max_capture_width_ratio", "highest capture-width ratio", "-"),
+                         ("at_hz", "at", "Hz"), ("one_way", "one-way", "")])
+
+
 def section7(rep):
     c = rep.cfg
     sw, t = rep.sweep("s7-case1-power", "case1-pendulum-1kg.toml",
@@ -1585,7 +1622,8 @@ def section7(rep):
                                       ("heave_case3_m", "heave, Case III", "m"),
                                       ("drift_case2_m_s", "drift, Case II", "m/s"),
                                       ("drift_case3_m_s", "drift, Case III", "m/s"),
-                                      ("power_case2_w", "mean power, Case II", "W")])],
+                                      ("power_case2_w", "mean power, Case II", "W")]),
+                        s7_question(rep, f09)],
                 frames=[dict(src=frame, t=tf, caption=f"The run with the most power "
                              f"({float(f[k]):.3g} Hz, initial angle {float(ang[k]):.3g} rad, "
                              f"{case}) at its peak pitch, t = {tf:.2f} s.")],

@@ -153,6 +153,10 @@ tabs = {t["title"].split(":")[0]: t for t in s7.get("tables", [])}
 beh = tabs.get("Case I runs at 0.9 Hz", {}).get("rows", [])
 check(len(beh) == 2 and all(r["behaviour"] and 0 <= r["rotating_fraction"] <= 1 for r in beh),
       f"s7: both 0.9 Hz runs classified: {[r['behaviour'] for r in beh]}")
+q7 = [t for name, t in tabs.items() if name.startswith("The section 7 question")]
+check(len(q7) == 1 and len(q7[0]["rows"]) == 2 and
+      all(0 <= r["max_capture_width_ratio"] < 1 and " of " in r["one_way"] for r in q7[0]["rows"]),
+      f"s7: the section 7 question's table (model, run length) {q7}")
 c2 = tabs.get("Case II beside Case III", {}).get("rows", [])
 # Short of capsizing (pi/2): the shipped cummins model pitches Case III 1.01 rad at 0.8 Hz, on
 # its 0.79 Hz pitch resonance, where only the viscous drag limits it.
