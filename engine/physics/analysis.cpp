@@ -220,6 +220,8 @@ std::string RunAnalysis::json() const {
   if (m.waves.irregular()) o << ", \"repeat_periods\": " << win_.repeat_periods;
   o << "},\n";
   if (!win_.warning.empty()) o << "  \"window_warning\": \"" << win_.warning << "\",\n";
+  if (const std::string w = energy_warning(); !w.empty())
+    o << "  \"energy_warning\": " << quote_string(w) << ",\n";
   o << "  \"mean_power_w\": " << num(P) << ",\n";
   o << "  \"energy_absorbed_j\": " << num(have_ends_ ? s1_.energy_absorbed : energy_end_) << ",\n";
   o << "  \"drift_speed_m_s\": " << num(drift_speed()) << ",\n";
@@ -263,6 +265,21 @@ std::string RunAnalysis::json() const {
   o << load_means_json(num);
   o << "\n}\n";
   return o.str();
+}
+
+std::string RunAnalysis::energy_warning() const {
+  const EnergyBalance e = energy_balance(first_, last_);
+  const double flow =
+      std::max({std::abs(e.pressure_work), std::abs(e.damping_dissipated), std::abs(e.pto_absorbed),
+                std::abs(e.external_work), std::abs(e.mechanical_energy_change)});
+  if (!(std::abs(e.error) > std::max(0.01 * flow, 1e-3))) return "";
+  char buf[320];
+  std::snprintf(buf, sizeof buf,
+                "the energy balance is off by %.4g J (%.3g %% of the largest energy flow, "
+                "%.4g J): the time step (solver.dt, solver.steps_per_period) is too coarse for "
+                "this motion or the model is wrong here; do not trust the means",
+                e.error, flow > 0 ? 100 * std::abs(e.error) / flow : 0.0, flow);
+  return buf;
 }
 
 // Force budget over the analysis window: the mean inertial force of every load part (applied

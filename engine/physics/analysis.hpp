@@ -40,6 +40,10 @@ class RunAnalysis {
  public:
   RunAnalysis(const Model& m, double duration);
   const AnalysisWindow& window() const { return win_; }
+  // Why the run's energy balance says its numbers are not to be trusted (a time step too coarse
+  // for the motion, a model error), "" when it closes: |error| above 1 % of the largest energy
+  // flow (pressure work, damping, PTO, external work, mechanical energy change) and above 1 mJ.
+  std::string energy_warning() const;
   // Feed every output sample (any order of calls within the run).
   void add(const Sample& s);
   // Exact states at the window ends (Simulation::sample_at(t0), sample_at(t1)).

@@ -153,6 +153,7 @@ RunResult run_scenario(const Scenario& params, const std::string& source,
   if (options.on_complete) options.on_complete();
   result.summary_json = analysis.json();
   if (!win.warning.empty()) result.warnings.push_back(win.warning);
+  if (const std::string w = analysis.energy_warning(); !w.empty()) result.warnings.push_back(w);
   commit(result.summary_json, "complete", "");
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   return result;
@@ -217,6 +218,7 @@ RunResult write_computed_run(const Scenario& params, const Model& model,
                          (extra_json.empty() ? std::string() : ",\n  " + extra_json));
   result.summary_json = j;
   if (!analysis.window().warning.empty()) result.warnings.push_back(analysis.window().warning);
+  if (const std::string w = analysis.energy_warning(); !w.empty()) result.warnings.push_back(w);
   for (auto& k : sinks) {
     k->finish(model, analysis);
     for (const auto& f : k->files()) files.add(f);

@@ -255,6 +255,7 @@ std::string summary_description(const std::string& raw) {
        "1 when the initial position is the computed calm-water equilibrium"},
       {"window.repeat_periods", "whole repeat periods of the irregular sea in the analysis window"},
       {"window_warning", "why the analysis window is too short to trust its means"},
+      {"energy_warning", "why the energy balance says the run's numbers are not to be trusted"},
       {"status", "partial: the run stopped early (error, stopped_at_s)"},
       {"stopped_at_s", "simulated time at which the run stopped"},
       {"error", "why the run stopped"},

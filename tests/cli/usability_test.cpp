@@ -144,6 +144,18 @@ TEST(Usability, ShortWindowIsFlagged) {
   EXPECT_FALSE(has(slurp(d + "/l/summary.json"), "window_warning"));
 }
 
+// A time step too coarse for the motion: the energy balance is off by half of its largest flow
+// (measured 39.95 of 81.37 J at 4 steps a period), so the run says so on stderr and in its
+// summary; the default step (balance within 0.001 %) says nothing (the test above).
+TEST(Usability, CoarseStepIsWarnedThroughTheEnergyBalance) {
+  const std::string d = tmpdir("coarse_step");
+  const Result r = run("simulate " + kScen + " --duration 20 --progress none --set " +
+                       "solver.steps_per_period=4 --out " + d);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_TRUE(has(r.out, "warning: the energy balance is off by")) << r.out;
+  EXPECT_TRUE(has(slurp(d + "/summary.json"), "\"energy_warning\": \"the energy balance is off"));
+}
+
 TEST(Usability, MeshHullStartsAtEquilibrium) {
   const std::string d = tmpdir("mesh_eq");
   const std::string mesh = std::string(BUOYSCOPE_SOURCE_DIR) + "/tests/golden/meshes/spar.obj";
