@@ -400,6 +400,13 @@ void CumminsModel::on_step_accepted(const BodyKinematics& b, double* y) {
   const int count = static_cast<int>(y[kCount]);
   const int head = count == 0 ? 0 : (static_cast<int>(y[kHead]) + 1) % capacity_;
   double* slot = y + kHistory + 7 * head;
+  // A full ring whose oldest step is still inside K's length would cut the convolution short
+  // (more accepted steps than 2 per solver step, e.g. many clutch events): refuse, never silent.
+  if (count == capacity_ && b.t - slot[0] <= k_t_.back())
+    throw ModelError("cummins: the radiation history holds " + std::to_string(capacity_) +
+                     " steps, fewer than the " + fmt(k_t_.back()) +
+                     " s of the impulse response need at this rate of accepted steps (t = " +
+                     fmt(b.t) + " s); raise hydro.cummins.irf_tolerance or solver.dt");
   slot[0] = b.t;
   Eigen::Map<Vec3>(slot + 1) = b.R * b.v;
   Eigen::Map<Vec3>(slot + 4) = b.R * b.w;

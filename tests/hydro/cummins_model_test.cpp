@@ -48,6 +48,7 @@ struct Rig {
     p.set("hydro.cummins.restoring", std::string("linear"));
     p.set("hydro.cummins.drag", false);
     p.set("hydro.cummins.irf_tolerance", 1e-4);
+    p.set("solver.dt", 0.0025);  // the history is sized for this step; run() takes T/200 >= it
     model = std::make_shared<const Model>(Model::build(p, kCase3));
     cm =
         std::make_unique<CumminsModel>(*model, triangle_database(model->total_mass() / model->rho));
