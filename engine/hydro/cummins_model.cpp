@@ -11,6 +11,7 @@
 #include "core/resources.hpp"
 #include "hydro/added_mass.hpp"
 #include "hydro/hydrostatics.hpp"
+#include "hydro/low_pass.hpp"
 #include "hydro/options.hpp"
 #include "hydrodb/capytaine_nc.hpp"
 
@@ -333,14 +334,8 @@ void CumminsModel::evaluate(const BodyKinematics& b, const double* y, HydroOutpu
   Vec6 nu;
   nu << b.R * b.v, b.R * b.w;
   Vec2 slow = init_position_.head<2>();
-  if (y && mean_time_ > 0) {
-    slow = Eigen::Map<const Vec2>(y + kSlow2);
-    if (ydot) {
-      const Vec2 s1 = Eigen::Map<const Vec2>(y + kSlow1);
-      Eigen::Map<Vec2>(ydot + kSlow1) = (b.position.head<2>() - s1) / mean_time_;
-      Eigen::Map<Vec2>(ydot + kSlow2) = (s1 - slow) / mean_time_;
-    }
-  }
+  if (y && mean_time_ > 0)
+    slow = low_pass2<2>(y, ydot, kSlow1, kSlow2, b.position.head<2>(), mean_time_);
   Vec6 hs = Vec6::Zero(), fk = Vec6::Zero(), drag = Vec6::Zero();
   const bool clip = restoring_ != Restoring::Linear || drag_on_;
   if (clip) {

@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "hydro/cummins_model.hpp"
+#include "hydro/low_pass.hpp"
 #include "hydro/options.hpp"
 #include "hydrodb/capytaine_nc.hpp"
 #include "scene/snapshot.hpp"
@@ -169,18 +170,13 @@ void FroudeKrylovModel::evaluate(const BodyKinematics& b, const double* y, Hydro
   // into a mean surge force; a wave-frequency damping does not resist a steady drift).
   Vec6 nu_i, mean = Vec6::Zero();
   nu_i << b.R * b.v, b.R * b.w;
-  if (y) mean = Eigen::Map<const Vec6>(y + kMean2);  // without a state: a body at rest on average
-  if (y && ydot && opt_.damping_mean_time > 0) {
-    const Vec6 m1 = Eigen::Map<const Vec6>(y + kMean1);
-    Eigen::Map<Vec6>(ydot + kMean1) = (nu_i - m1) / opt_.damping_mean_time;
-    Eigen::Map<Vec6>(ydot + kMean2) = (m1 - mean) / opt_.damping_mean_time;
-  }
-  Vec2 slow = y ? Vec2(Eigen::Map<const Vec2>(y + kSlow2)) : Vec2(init_.position.head<2>());
-  if (opt_.damping_mean_time <= 0) slow = b.position.head<2>();
-  if (y && ydot && opt_.damping_mean_time > 0) {
-    const Vec2 s1 = Eigen::Map<const Vec2>(y + kSlow1);
-    Eigen::Map<Vec2>(ydot + kSlow1) = (b.position.head<2>() - s1) / opt_.damping_mean_time;
-    Eigen::Map<Vec2>(ydot + kSlow2) = (s1 - slow) / opt_.damping_mean_time;
+  // Without a state: a body at rest on average, at its initial position. Without the filter
+  // (damping_mean_time = 0) the damping takes the whole velocity and the phase the position.
+  const double tau = opt_.damping_mean_time;
+  Vec2 slow = tau > 0 ? Vec2(init_.position.head<2>()) : Vec2(b.position.head<2>());
+  if (y && tau > 0) {
+    mean = low_pass2<6>(y, ydot, kMean1, kMean2, nu_i, tau);
+    slow = low_pass2<2>(y, ydot, kSlow1, kSlow2, b.position.head<2>(), tau);
   }
   const Vec6 scattering = to_body(linear_excitation(opt_.scattering, waves_, b.t, slow));
   // The database's A(w) - A(inf), constant in inertial axes: -dA_b nu_b' on the left-hand side
