@@ -96,17 +96,30 @@ Vec6 FroudeKrylovModel::damping_wrench(const Vec6& nu, const Vec6& mean) const {
   return -opt_.damping * nu;
 }
 
-Mat6 FroudeKrylovModel::added_mass_rate(const double* y, double t) const {
+FroudeKrylovModel::AddedMassAt FroudeKrylovModel::added_mass_at(const double* y, double t) const {
   const int n = static_cast<int>(std::lround(y[kSamples]));
-  if (!opt_.added_mass_rate || n < 2) return Mat6::Zero();
   const Eigen::Map<const Mat6> A0(y), A1(y + kPrev), A2(y + kPrev2);
+  if (!opt_.added_mass_rate || n < 2) return {A0, Mat6::Zero()};
   const double t0 = y[kTimes], t1 = y[kTimes + 1], t2 = y[kTimes + 2];
-  if (n == 2) return (A0 - A1) / (t0 - t1);
-  // Lagrange basis derivatives at t for the nodes t0 (newest), t1, t2.
-  const double l0 = ((t - t1) + (t - t2)) / ((t0 - t1) * (t0 - t2));
-  const double l1 = ((t - t0) + (t - t2)) / ((t1 - t0) * (t1 - t2));
-  const double l2 = ((t - t0) + (t - t1)) / ((t2 - t0) * (t2 - t1));
-  return l0 * A0 + l1 * A1 + l2 * A2;
+  // A and dA/dt from one interpolant through the samples, read one sample interval late
+  // (s = t - (t0 - t1) lies between the two newest samples), so that the momentum A nu whose
+  // rate the force is stays one continuous function of time across the sample updates. The
+  // newest sample held with the interpolant's slope at t (before 2026-12-25) is not the
+  // derivative of anything: over an oscillation it left a mean force (docs/physics.md
+  // "Froude-Krylov model"); an extrapolated A on the left-hand side is not safe.
+  const double s = t - (t0 - t1);
+  if (n == 2) {
+    const Mat6 slope = (A0 - A1) / (t0 - t1);
+    return {A1 + slope * (s - t1), slope};
+  }
+  // Lagrange basis values and derivatives at s for the nodes t0 (newest), t1, t2.
+  const double v0 = (s - t1) * (s - t2) / ((t0 - t1) * (t0 - t2));
+  const double v1 = (s - t0) * (s - t2) / ((t1 - t0) * (t1 - t2));
+  const double v2 = (s - t0) * (s - t1) / ((t2 - t0) * (t2 - t1));
+  const double l0 = ((s - t1) + (s - t2)) / ((t0 - t1) * (t0 - t2));
+  const double l1 = ((s - t0) + (s - t2)) / ((t1 - t0) * (t1 - t2));
+  const double l2 = ((s - t0) + (s - t1)) / ((t2 - t0) * (t2 - t1));
+  return {v0 * A0 + v1 * A1 + v2 * A2, l0 * A0 + l1 * A1 + l2 * A2};
 }
 
 void FroudeKrylovModel::wet_surface(const BodyKinematics& b, WetSurface& wet) const {
@@ -145,8 +158,11 @@ void FroudeKrylovModel::evaluate(const BodyKinematics& b, const double* y, Hydro
                                  double* ydot) {
   out = HydroOutput{};
   if (ydot) std::fill(ydot, ydot + state_size(), 0.0);
+  Mat6 Adot = Mat6::Zero();
   if (y) {
-    A_ = Eigen::Map<const Mat6>(y);
+    const AddedMassAt a = added_mass_at(y, b.t);
+    A_ = a.value;
+    Adot = a.rate;
   } else if (!have_A_) {
     A_ = compute_added_mass(b).matrix;
     have_A_ = true;
@@ -192,7 +208,7 @@ void FroudeKrylovModel::evaluate(const BodyKinematics& b, const double* y, Hydro
   Vec6 kirch;
   kirch << -b.w.cross(ph.head<3>()), -b.v.cross(ph.head<3>()) - b.w.cross(ph.tail<3>());
   // d(A nu)/dt = A nu_dot + (dA/dt) nu: the second part, -(dA/dt) nu, on the right-hand side.
-  const Vec6 rate = y ? Vec6(-added_mass_rate(y, b.t) * nu) : Vec6::Zero();
+  const Vec6 rate = -Adot * nu;
   out.wrench = out.wrench_hydrostatic + out.wrench_froude_krylov + out.wrench_damping + kirch +
                rate + scattering + frame;
   out.parts = {out.wrench_hydrostatic,

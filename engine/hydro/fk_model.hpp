@@ -82,7 +82,11 @@ class FroudeKrylovModel final : public HydroModel {
   void wet_surface(const BodyKinematics& body, WetSurface& wet) const;
   // dA/dt at time t: the derivative of the parabola through the last three samples (a line
   // through two; zero with one).
-  Mat6 added_mass_rate(const double* y, double t) const;
+  struct AddedMassAt {
+    Mat6 value, rate;
+  };
+  // The added mass and its rate at t from the last samples in the state y.
+  AddedMassAt added_mass_at(const double* y, double t) const;
 
   Waves waves_;
   BodyKinematics init_;
