@@ -11,6 +11,7 @@ namespace bs::test {
 inline RunAnalysis run_and_analyse(const std::shared_ptr<const Model>& model) {
   Simulation sim(model);
   RunAnalysis a(*model, model->duration);
+  a.set_load_parts(sim.load_parts());
   auto on = [&](const Sample& s) { a.add(s); };
   sim.advance_to(a.window().t0, model->output_rate, on, true);
   const Sample s0 = sim.sample_at(a.window().t0);

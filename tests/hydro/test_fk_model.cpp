@@ -382,3 +382,33 @@ TEST(FkModel, DampingLeavesASteadyDriftAlone) {
       EXPECT_NEAR(mean_x, -40 * U, 0.01 * 40 * U);
   }
 }
+
+// The impulse of the changing added mass, A nu, read from one interpolant of the samples: the
+// rate of a bounded momentum has no mean, so the mean surge force of a soft-moored hull in small
+// waves must not depend on how often A is sampled. Before the fix (the newest sample held on the
+// left-hand side, the parabola's slope at t on the right) Case III at 1.1 Hz, 5 mm, took
+// 0.085 N at interval 10 against 0.066 N at interval 1.
+TEST(FkModel, MeanForceDoesNotDependOnTheAddedMassSampleInterval) {
+  auto mean_surge = [&](int interval) {
+    Scenario p = fk_scenario(kCase3);
+    p.set("hydro.database", std::string(BUOYSCOPE_SOURCE_DIR) + "/assets/databases/case3-hull.h5");
+    p.set("waves.frequency_hz", 1.1);
+    p.set("waves.amplitude", 0.005);
+    p.set("solver.steps_per_period", 120);
+    p.set("solver.duration", 40.0);
+    p.set("external.mooring_stiffness", 10.0);
+    p.set("external.mooring_damping", 25.0);
+    p.set("hydro.added_mass_interval", interval);
+    auto model = std::make_shared<const Model>(Model::build(p, kCase3));
+    RunAnalysis a = run_and_analyse(model);
+    const auto& parts = Simulation(model).load_parts();
+    double f = 0;
+    for (size_t k = 0; k < parts.size(); ++k)
+      if (parts[k].name != "external" && parts[k].name != "gravity") f += a.load_mean(k).x();
+    return f;
+  };
+  const double f10 = mean_surge(10), f2 = mean_surge(2);
+  std::printf("mean surge force: interval 10 %.4f N, interval 2 %.4f N\n", f10, f2);
+  EXPECT_GT(f2, 0.03);  // down-wave: the body-exact Froude-Krylov mean force near heave resonance
+  EXPECT_NEAR(f10, f2, 0.003);
+}
