@@ -25,18 +25,22 @@ const char* kDescription =
     "    power and its window mean, absorbed energy), waves (elevation at the hull; for an\n"
     "    irregular sea its Welch spectrum against the target), energy (the energy balance);\n"
     "  a sweep folder (DIR/sweep.csv with columns case, status, the axis keys and the summary\n"
-    "    scalars): each scalar against the first axis, one line per value of a second.\n"
+    "    scalars; done, failed or pending): each summary scalar that varies over the finished\n"
+    "    cases against the first axis, one line per value of a second axis (or per replica of\n"
+    "    a perturbation sweep), the failed cases named in the title.\n"
     "Axes are labelled with their units. The script is scripts/plot_run.py of buoyscope's\n"
     "shipped files (matplotlib, numpy); it runs in the embedded interpreter.\n";
 
 int run(Args& args) {
   const auto out = args.value("--out");
+  const auto columns = args.value("--columns");
   const std::string dir = args.positional("DIR");
   args.finish();
   if (!std::filesystem::is_directory(dir)) throw InputError(dir + ": no such folder");
   const std::string script = resource_path("scripts/plot_run.py");
   std::vector<std::string> argv = {dir};
   if (out) argv.insert(argv.end(), {"--out", *out});
+  if (columns) argv.insert(argv.end(), {"--columns", *columns});
 #ifdef HAVE_BUOYSCOPE_SCRIPT
   script::Host host;
   return host.run_file(script, argv);
@@ -63,7 +67,10 @@ Register reg({"plot",
               "standard figures of a run or a sweep (PNG and PDF, matplotlib)",
               "DIR",
               kDescription,
-              {{"--out", "FOLDER", "folder of the figures (default DIR/plots)"}},
+              {{"--out", "FOLDER", "folder of the figures (default DIR/plots)"},
+               {"--columns", "LIST",
+                "sweep: the summary columns to draw, comma-separated (default: every summary "
+                "scalar that varies)"}},
               run});
 
 }  // namespace

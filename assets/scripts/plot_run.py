@@ -81,7 +81,7 @@ class Figures:
 
     def save(self, fig, name):
         png, pdf = os.path.join(self.out, name + ".png"), os.path.join(self.out, name + ".pdf")
-        fig.tight_layout()
+        fig.tight_layout(rect=(0, 0, 1, 0.97) if fig._suptitle is not None else None)
         fig.savefig(png, dpi=110)
         fig.savefig(pdf)
         labels = []
@@ -219,59 +219,157 @@ def plot_run(run_dir, out):
     return figs.written
 
 
-def plot_sweep(sweep_dir, out):
-    path = os.path.join(sweep_dir, "sweep.csv")
-    with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
-    if not rows:
-        raise SystemExit(f"buoyscope plot: {path}: no cases")
-    names = list(rows[0].keys())
+def fail(msg):
+    """A bad input: the message on stderr and exit 2 (buoyscope's input-error code)."""
+    print(f"buoyscope plot: {msg}", file=sys.stderr)
+    sys.exit(2)
+
+
+# Summary columns that describe the run rather than its result (not drawn by default).
+SWEEP_SKIP_PREFIXES = ("window.", "energy_balance.t", "load_means.window", "initial_position")
+SWEEP_SKIP = {"duration_s", "hull_diameter_m", "initial_position_is_equilibrium"}
+
+
+def is_parameter(key):
+    """Whether a column name is a scenario parameter key (an axis of the sweep)."""
+    try:
+        import buoyscope
+        buoyscope.Scenario().spec(key)
+        return True
+    except ImportError:
+        return "." in key and not key.startswith(("window.", "energy_balance.", "load_means."))
+    except Exception:
+        return False
+
+
+def sweep_h5(sweep_dir):
+    """(column -> unit, axis keys, perturbed keys) from sweep.h5 (beside sweep.csv: its columns'
+    units and the sweep file's text); ({}, None, None) without it or h5py."""
+    path = os.path.join(sweep_dir, "sweep.h5")
+    try:
+        import h5py
+        import tomllib
+        with h5py.File(path, "r") as f:
+            text = lambda v: v.decode() if isinstance(v, bytes) else str(v)
+            units = {k: text(v.attrs.get("units", "")) for k, v in f["table"].items()}
+            spec = tomllib.loads(text(f.attrs["sweep"]))
+        return (units, [a["key"] for a in spec.get("axis", [])],
+                [p["key"] for p in spec.get("perturb", [])])
+    except Exception:
+        return {}, None, None
+
+
+def number(text):
+    try:
+        return float(text)
+    except ValueError:
+        return None
+
+
+def sweep_layout(path, rows, names, axis_keys, perturb_keys):
+    """The axis columns (the sweep's [[axis]] keys; without sweep.h5 the parameter keys right
+    after status), the perturbed keys and the drawn scalars: numeric summary columns that vary
+    over the finished cases."""
     for need in ("case", "status"):
         if need not in names:
-            raise SystemExit(f"buoyscope plot: {path}: no '{need}' column (expected case, status, "
-                             f"the axis keys and the summary scalars)")
-    axes = [n for n in names if "." in n]
+            fail(f"{path}: no '{need}' column (a sweep table has case, status, the axis keys "
+                 f"and the summary scalars)")
+    params = []
+    for n in names[names.index("status") + 1:]:
+        if n == "replica" or is_parameter(n):
+            params.append(n)
+        else:
+            break
+    if axis_keys is not None:
+        axes = [n for n in params if n in axis_keys]
+        perturbed = [n for n in params if n in (perturb_keys or [])]
+    else:  # sweep.csv alone: a perturbed key stands just before replica
+        perturbed = [params[params.index("replica") - 1]] if "replica" in params[1:] else []
+        axes = [n for n in params if n != "replica" and n not in perturbed]
     if not axes:
-        raise SystemExit(f"buoyscope plot: {path}: no axis column (parameter keys such as "
-                         f"pto.torque)")
+        fail(f"{path}: no axis column (parameter keys such as pto.torque after 'status')")
+    done = [r for r in rows if r["status"] in ("done", "ok")]
     scalars = []
-    for n in names:
-        if n in ("case", "status") or n in axes:
+    for n in names[names.index("status") + 1 + len(params):]:
+        if n in SWEEP_SKIP or n.startswith(SWEEP_SKIP_PREFIXES) or n == "error":
             continue
-        try:
-            [float(r[n]) for r in rows if r["status"] == "ok" and r[n] != ""]
-            scalars.append(n)
-        except ValueError:
-            pass
-    ok = [r for r in rows if r["status"] == "ok"]
-    failed = [r["case"] for r in rows if r["status"] != "ok"]
+        if "." in n and n != "energy_balance.balance_error_j":
+            continue  # the load budget's parts: in sweep.h5, not drawn
+        vals = [number(r[n]) for r in done if r[n] != ""]
+        if not vals or any(v is None for v in vals):
+            continue
+        if max(vals) - min(vals) <= 1e-12 * max(1.0, abs(max(vals))):
+            continue  # the same in every case
+        if any(all(number(r[n]) == number(r[a]) for r in done) for a in axes):
+            continue  # a copy of an axis (wave_frequency_hz of a frequency sweep)
+        scalars.append(n)
+    return axes, perturbed, done, scalars
+
+
+def plot_sweep(sweep_dir, out, columns=None):
+    path = os.path.join(sweep_dir, "sweep.csv")
+    try:
+        with open(path, newline="") as f:
+            rows = list(csv.DictReader(f))
+    except (OSError, csv.Error, UnicodeDecodeError) as e:
+        fail(f"{path}: cannot read the sweep table ({e})")
+    if not rows:
+        fail(f"{path}: no cases")
+    names = list(rows[0].keys())
+    units, axis_keys, perturb_keys = sweep_h5(sweep_dir)
+    axes, perturbed, done, scalars = sweep_layout(path, rows, names, axis_keys, perturb_keys)
+    if columns:
+        unknown = [c for c in columns if c not in names]
+        if unknown:
+            fail(f"{path}: no column {', '.join(unknown)} (columns: {', '.join(names)})")
+        scalars = columns
+    failed = [r["case"] for r in rows if r["status"] == "failed"]
+    pending = [r["case"] for r in rows if r["status"] not in ("done", "ok", "failed")]
+    if not done:
+        fail(f"{path}: no finished case to draw ({len(failed)} failed, {len(pending)} pending)")
+    if not scalars:
+        fail(f"{path}: no summary column varies over the finished cases")
+    unit = lambda n: units.get(n) or (sweep_unit(n) if n in axes else unit_of_scalar(n)) or "-"
     figs = Figures(out)
     x_key = axes[0]
-    group_key = axes[1] if len(axes) > 1 else None
-    groups = sorted({r[group_key] for r in ok}, key=float) if group_key else [None]
-    ncol = 2
+    # Lines: one per value of the second axis, else per replica of a perturbation sweep.
+    group_key = axes[1] if len(axes) > 1 else ("replica" if "replica" in names else None)
+    xnum = all(number(r[x_key]) is not None for r in done)
+    key = (lambda v: (number(v) is None, number(v) or 0, v))
+    groups = sorted({r[group_key] for r in done}, key=key) if group_key else [None]
+    colors = plt.cm.viridis(np.linspace(0, 0.9, len(groups)))
+    ncol = 2 if len(scalars) > 1 else 1
     nrow = max(1, math.ceil(len(scalars) / ncol))
-    fig, axs = plt.subplots(nrow, ncol, figsize=(10, 3.2 * nrow), squeeze=False)
+    fig, axs = plt.subplots(nrow, ncol, figsize=(5 * ncol, 3.0 * nrow + 0.6), squeeze=False)
     for i, s in enumerate(scalars):
         ax = axs[i // ncol][i % ncol]
-        for g in groups:
-            sel = [r for r in ok if g is None or r[group_key] == g]
-            sel.sort(key=lambda r: float(r[x_key]))
-            xs = [float(r[x_key]) for r in sel]
-            ys = [float(r[s]) if r[s] != "" else float("nan") for r in sel]
-            ax.plot(xs, ys, "o-", ms=3, label=None if g is None else f"{group_key} = {g}")
-        ax.set_xlabel(f"{x_key} [{sweep_unit(x_key)}]")
-        ax.set_ylabel(f"{s} [{unit_of_scalar(s)}]")
+        for g, col in zip(groups, colors):
+            sel = sorted((r for r in done if g is None or r[group_key] == g),
+                         key=lambda r: key(r[x_key]))
+            xs = [number(r[x_key]) if xnum else r[x_key] for r in sel]
+            ys = [number(r[s]) if number(r[s]) is not None else float("nan") for r in sel]
+            ax.plot(xs, ys, "o-", ms=3, color=col if group_key else None,
+                    label=None if g is None else f"{group_key} = {g}")
+        ax.set_xlabel(f"{x_key} [{unit(x_key)}]")
+        ax.set_ylabel(f"{s} [{unit(s)}]")
         ax.grid(alpha=0.3)
-        if group_key:
+        if group_key and i == 0:
             ax.legend(fontsize=7)
     for j in range(len(scalars), nrow * ncol):
         axs[j // ncol][j % ncol].axis("off")
-    title = f"sweep {os.path.basename(os.path.abspath(sweep_dir))}: {len(ok)} cases"
+    title = f"sweep {os.path.basename(os.path.abspath(sweep_dir))}: {len(done)} cases"
     if failed:
-        title += f"; failed: {', '.join(failed)}"
+        title += f"; failed: {', '.join(failed[:8])}{' ...' if len(failed) > 8 else ''}"
+    if pending:
+        title += f"; pending: {len(pending)}"
+    if len(axes) > 2:
+        title += f"; also varied: {', '.join(axes[2:])}"
+    if perturbed:
+        title += f"; perturbed: {', '.join(perturbed)}"
     fig.suptitle(title)
     figs.save(fig, "sweep")
+    print(f"sweep: {len(done)} cases drawn, {len(failed)} failed, {len(pending)} pending; "
+          f"axes {', '.join(axes)}; {len(scalars)} columns")
     return figs.written
 
 
@@ -287,13 +385,24 @@ def main(argv):
     ap = argparse.ArgumentParser(prog="buoyscope plot", description=__doc__.split("\n")[0])
     ap.add_argument("dir", help="a run folder (simulate) or a sweep folder (sweep.csv)")
     ap.add_argument("--out", help="folder of the figures (default DIR/plots)")
+    ap.add_argument("--columns", help="sweep: the summary columns to draw, comma-separated "
+                    "(default: every summary scalar that varies over the finished cases)")
     a = ap.parse_args(argv)
     if not os.path.isdir(a.dir):
-        raise SystemExit(f"buoyscope plot: {a.dir}: no such folder")
+        fail(f"{a.dir}: no such folder")
     out = a.out or os.path.join(a.dir, "plots")
+    try:
+        os.makedirs(out, exist_ok=True)
+        probe = os.path.join(out, ".buoyscope-plot-probe")
+        open(probe, "w").close()
+        os.remove(probe)
+    except OSError as e:
+        fail(f"{out}: cannot write the figures there ({e.strerror}); choose another --out")
     if os.path.exists(os.path.join(a.dir, "sweep.csv")):
-        written = plot_sweep(a.dir, out)
+        written = plot_sweep(a.dir, out, a.columns.split(",") if a.columns else None)
     else:
+        if a.columns:
+            fail("--columns is for a sweep folder (one with sweep.csv)")
         written = plot_run(a.dir, out)
     print(f"wrote {len(written)} figures (PNG and PDF) to {out}")
 

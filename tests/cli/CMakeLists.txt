@@ -64,6 +64,11 @@ if(TARGET buoyscope_python)
     message(STATUS "python3-vtk9 missing: the VTK export test is off")
   endif()
 endif()
+# `plot` on every shipped sweep (cut short), a 2-D grid with failed cases and bad inputs.
+add_test(NAME cli.plot_sweeps
+  COMMAND ${BUOYSCOPE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_plot_sweeps.py
+          $<TARGET_FILE:buoyscope> ${BUOYSCOPE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-output/plot_sweeps)
+set_tests_properties(cli.plot_sweeps PROPERTIES LABELS "unit" TIMEOUT 600)
 add_test(NAME cli.install
   COMMAND ${BUOYSCOPE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_install.py ${CMAKE_BINARY_DIR}
           ${CMAKE_BINARY_DIR}/test-output/install)
