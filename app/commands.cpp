@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "core/error.hpp"
+#include "core/text.hpp"
 
 namespace bs::app {
 
@@ -189,10 +190,19 @@ std::vector<std::string> Args::rest() {
 }
 
 void Args::finish() {
-  for (size_t i = 0; i < argv_.size(); ++i)
-    if (!used_[i])
-      throw InputError("unexpected argument '" + argv_[i] + "' (see buoyscope " + command_->name +
-                       " --help)");
+  for (size_t i = 0; i < argv_.size(); ++i) {
+    if (used_[i]) continue;
+    std::string msg = "unexpected argument '" + argv_[i] + "'";
+    const std::string& a = argv_[i];
+    if (a.size() > 1 && a[0] == '-') {
+      std::vector<std::string> names = {"--help"};
+      for (const auto& o : command_->options) names.push_back(o.name);
+      const std::string name = a.substr(0, a.find('='));
+      const std::string best = closest_name(name, names, std::max<size_t>(2, name.size() / 4));
+      if (!best.empty() && best != name) msg += " (did you mean '" + best + "'?)";
+    }
+    throw InputError(msg + " (see buoyscope " + command_->name + " --help)");
+  }
 }
 
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& sets) {

@@ -11,6 +11,7 @@
 #include "commands.hpp"
 #include "core/error.hpp"
 #include "core/params.hpp"
+#include "core/text.hpp"
 #include "physics/hydro_registry.hpp"
 
 using namespace bs::app;
@@ -31,24 +32,9 @@ void usage() {
 
 // The closest command name, for "did you mean".
 std::string closest_command(const std::string& name) {
-  std::string best;
-  size_t best_d = 3;  // at most two edits away
-  for (const auto& c : commands()) {
-    const std::string& b = c.name;
-    std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
-    for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
-    for (size_t i = 1; i <= name.size(); ++i) {
-      cur[0] = i;
-      for (size_t j = 1; j <= b.size(); ++j)
-        cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (name[i - 1] != b[j - 1])});
-      std::swap(prev, cur);
-    }
-    if (prev[b.size()] < best_d || (b.rfind(name, 0) == 0 && !name.empty() && best.empty())) {
-      best_d = std::min(best_d, prev[b.size()]);
-      best = b;
-    }
-  }
-  return best;
+  std::vector<std::string> names;
+  for (const auto& c : commands()) names.push_back(c.name);
+  return bs::closest_name(name, names, 2);
 }
 
 bool wants_help(const Command& c, const std::vector<std::string>& args) {

@@ -13,6 +13,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/text.hpp"
 
 namespace bs {
 
@@ -42,20 +43,6 @@ std::string fmt_limit(double v) {
   if (v <= -1e299) return "-inf";
   if (v >= 1e299) return "inf";
   return fmt_msg(v);
-}
-
-size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    cur[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      size_t sub = prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, sub});
-    }
-    std::swap(prev, cur);
-  }
-  return prev[b.size()];
 }
 
 const char* kind_name(ParamKind k) {
@@ -168,8 +155,12 @@ void validate(const ParamSpec& spec, const ParamValue& v, const std::string& loc
     }
     case ParamKind::Choice: {
       const auto& s = std::get<std::string>(v);
-      if (std::find(spec.choices.begin(), spec.choices.end(), s) == spec.choices.end())
-        throw range_error("\"" + s + "\"");
+      if (std::find(spec.choices.begin(), spec.choices.end(), s) == spec.choices.end()) {
+        const std::string best = closest_name(s, spec.choices, std::max<size_t>(2, s.size() / 3));
+        throw InputError(loc + ": " + spec.key + " = \"" + s + "\" is not one of the choices" +
+                         (best.empty() ? "" : " (did you mean \"" + best + "\"?)") +
+                         "; allowed: " + spec.range_text());
+      }
       break;
     }
     case ParamKind::VecOrWord:
@@ -205,8 +196,10 @@ void walk(const toml::table& tbl, const std::string& prefix, const ParamTable& t
     }
     std::string msg = loc + ": unknown " + std::string(node.is_table() ? "section [" : "key '") +
                       key + (node.is_table() ? "]" : "'");
-    std::string best = table.closest(key);
-    if (!best.empty()) msg += " (did you mean '" + best + "'?)";
+    std::string best = node.is_table() ? table.closest_section(key) : table.closest(key);
+    if (!best.empty())
+      msg +=
+          node.is_table() ? " (did you mean [" + best + "]?)" : " (did you mean '" + best + "'?)";
     throw InputError(msg);
   }
 }
@@ -274,6 +267,15 @@ bool ParamTable::is_section(const std::string& prefix) const {
   std::string p = prefix + ".";
   return std::any_of(specs_.begin(), specs_.end(),
                      [&](const ParamSpec& s) { return s.key.compare(0, p.size(), p) == 0; });
+}
+
+std::string ParamTable::closest_section(const std::string& section) const {
+  std::vector<std::string> sections;
+  for (const auto& s : specs_)
+    for (auto dot = s.key.find('.'); dot != std::string::npos; dot = s.key.find('.', dot + 1))
+      if (std::find(sections.begin(), sections.end(), s.key.substr(0, dot)) == sections.end())
+        sections.push_back(s.key.substr(0, dot));
+  return closest_name(section, sections, std::max<size_t>(2, section.size() / 3));
 }
 
 std::string ParamTable::closest(const std::string& key) const {

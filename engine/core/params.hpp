@@ -53,6 +53,8 @@ class ParamTable {
   bool is_section(const std::string& prefix) const;
   // Closest declared key by edit distance (for "did you mean").
   std::string closest(const std::string& key) const;
+  // The nearest section name ("waves" for "wave", "hydro.bim" for "hydro.bin"), "" if none.
+  std::string closest_section(const std::string& section) const;
 
   // The table with every buoyscope parameter (built once).
   static const ParamTable& global();

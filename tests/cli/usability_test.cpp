@@ -64,6 +64,21 @@ TEST(Usability, VersionHelpAndDidYouMean) {
   EXPECT_TRUE(has(d.out, "unknown command 'simulat' (did you mean 'simulate'?)")) << d.out;
   EXPECT_TRUE(has(run("expor").out, "did you mean 'export'")) << run("expor").out;
   EXPECT_FALSE(has(run("zzzzzzzz").out, "did you mean"));
+  // Options, sections and choices get the same help.
+  const Result o = run("simulate " + kScen + " --durations 3");
+  EXPECT_EQ(o.code, 2);
+  EXPECT_TRUE(has(o.out, "unexpected argument '--durations' (did you mean '--duration'?)"))
+      << o.out;
+  const std::string d2 = tmpdir("didyoumean");
+  write(d2 + "/wave.toml", "[wave]\namplitude = 0.01\n");
+  const Result sec = run("simulate " + d2 + "/wave.toml --duration 1 --out " + d2 + "/o");
+  EXPECT_EQ(sec.code, 2);
+  EXPECT_TRUE(has(sec.out, "wave.toml:1: unknown section [wave] (did you mean [waves]?)"))
+      << sec.out;
+  const Result cam = run("render " + kScen + " --camera sid --duration 1 --out " + d2 + "/r.mp4");
+  EXPECT_EQ(cam.code, 2);
+  EXPECT_TRUE(has(cam.out, "\"sid\" is not one of the choices (did you mean \"side\"?)"))
+      << cam.out;
   for (const char* c : {"export", "plot"}) EXPECT_TRUE(has(run("--help").out, c)) << c;
 }
 
