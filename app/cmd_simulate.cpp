@@ -1,7 +1,9 @@
 // `buoyscope simulate`: run a scenario, write timeseries.csv, summary.json and
 // scenario.resolved.toml into the output folder.
 #include <cmath>
+#include <cstdio>
 #include <iostream>
+#include <map>
 
 #include "commands.hpp"
 #include "core/error.hpp"
@@ -9,6 +11,7 @@
 #include "physics/columns.hpp"
 #include "physics/simulation.hpp"
 #include "run/run.hpp"
+#include "run/summary.hpp"
 #include "run/vtk_export.hpp"
 #ifdef HAVE_BUOYSCOPE_CAPTURE
 #include "capture/run_record.hpp"  // --record
@@ -52,8 +55,37 @@ std::string description() {
   return d;
 }
 
+// A few lines of the summary for the terminal (the whole of it is summary.json, or stdout with
+// --json); its warnings go to stderr with the others.
+void print_brief(const std::string& json, const std::string& dir) {
+  std::map<std::string, run::JsonScalar> v;
+  for (auto& s : run::json_scalars(json, dir + "/summary.json")) v[s.key] = s;
+  auto num = [&](const std::string& k) { return v.count(k) ? v[k].number : NAN; };
+  auto txt = [&](const std::string& k) { return v.count(k) ? v[k].text : std::string("-"); };
+  auto fmt = [](double x) {
+    if (!std::isfinite(x)) return std::string("-");
+    char b[32];
+    std::snprintf(b, sizeof b, "%.4g", x == 0 ? 0.0 : x);
+    return std::string(b);
+  };
+  const double drift = num("drift_speed_m_s"), stokes = num("stokes_drift_m_s");
+  std::cout << "model " << txt("hydro_model") << ", " << fmt(num("duration_s")) << " s; window "
+            << fmt(num("window.t0_s")) << "-" << fmt(num("window.t1_s")) << " s\n";
+  std::cout << "mean power " << fmt(num("mean_power_w")) << " W, capture width ratio "
+            << fmt(num("capture_width_ratio")) << ", energy absorbed "
+            << fmt(num("energy_absorbed_j")) << " J\n";
+  std::cout << "drift " << fmt(drift) << " m/s";
+  if (std::isfinite(drift) && stokes > 0) std::cout << " (" << fmt(drift / stokes) << " x Stokes)";
+  std::cout << ", encounter " << fmt(num("encounter_frequency_hz")) << " Hz, pitch "
+            << fmt(num("pitch_amplitude_rad")) << " rad, heave " << fmt(num("heave_amplitude_m"))
+            << " m\n";
+  std::cout << "energy balance error " << fmt(num("energy_balance.balance_error_j"))
+            << " J (the whole summary: " << dir << "/summary.json, or --json)\n";
+}
+
 int run(Args& args) {
   auto sets = args.values("--set");
+  const bool json = args.flag("--json");
   auto out = args.value("--out");
   auto duration = args.number("--duration", 0.0, 1e6);
   const bool record = args.flag("--record");  // render layer: frames.bsrec
@@ -111,7 +143,10 @@ int run(Args& args) {
 #endif
   const run::RunResult r = run::run_scenario(params, scenario, opt);
   progress->finish();
-  std::cout << r.summary_json;
+  if (json)
+    std::cout << r.summary_json;
+  else
+    print_brief(r.summary_json, r.dir);
   for (const auto& w : r.warnings) std::cerr << "buoyscope simulate: warning: " << w << "\n";
   std::cerr << "wrote " << r.dir << "/"
             << (format == run::Format::csv    ? "timeseries.csv, timeseries.columns.csv"
@@ -129,28 +164,29 @@ int run(Args& args) {
   return 0;
 }
 
-Register reg({"simulate",
-              "run a scenario: time series, summary, resolved scenario",
-              "SCENARIO.toml",
-              description(),
-              {set_option(),
-               {"--out", "DIR", "output folder (overrides output.dir)"},
-               {"--duration", "T", "simulated time in seconds (overrides solver.duration)"},
-               {"--format", "F",
-                "time-series files: csv (timeseries.csv), hdf5 (run.h5) or both (default)"},
-               {"--record", "",
-                "also store frames.bsrec: the frame snapshots at render.fps, so that `buoyscope "
-                "render DIR` re-renders the run without simulating again"},
-               {"--export", "FORMAT",
-                "also write the frames for ParaView: vtk = RUN_DIR/vtk/*.vtp (hull, wetted panels "
-                "with pressure, pendulum, free surface with elevation and source strength) and "
-                "RUN_DIR/vtk/run.pvd (open it in ParaView)",
-                true},
-               {"--export-rate", "HZ",
-                "frames per second of simulated time for --export (default output.rate_hz; a "
-                "divisor of it: every n-th output sample)"},
-               progress_option()},
-              run});
+Register reg(
+    {"simulate",
+     "run a scenario: time series, summary, resolved scenario",
+     "SCENARIO.toml",
+     description(),
+     {set_option(),
+      {"--out", "DIR", "output folder (overrides output.dir)"},
+      {"--duration", "T", "simulated time in seconds (overrides solver.duration)"},
+      {"--format", "F", "time-series files: csv (timeseries.csv), hdf5 (run.h5) or both (default)"},
+      {"--record", "",
+       "also store frames.bsrec: the frame snapshots at render.fps, so that `buoyscope "
+       "render DIR` re-renders the run without simulating again"},
+      {"--export", "FORMAT",
+       "also write the frames for ParaView: vtk = RUN_DIR/vtk/*.vtp (hull, wetted panels "
+       "with pressure, pendulum, free surface with elevation and source strength) and "
+       "RUN_DIR/vtk/run.pvd (open it in ParaView)",
+       true},
+      {"--export-rate", "HZ",
+       "frames per second of simulated time for --export (default output.rate_hz; a "
+       "divisor of it: every n-th output sample)"},
+      {"--json", "", "print the whole summary (summary.json) on stdout instead of a few lines"},
+      progress_option()},
+     run});
 
 }  // namespace
 }  // namespace bs::app

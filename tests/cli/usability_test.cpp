@@ -7,6 +7,8 @@
 // and on a sweep table; `export` in every format.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -337,4 +339,24 @@ TEST(Usability, ExportEveryFormat) {
   EXPECT_TRUE(has(s.out, "simulated to t = 0.51 s"));
   EXPECT_EQ(run("export " + d + " --time 0.5 --format fbx").code, 2);
   EXPECT_EQ(run("export " + d + " --format obj").code, 2);
+}
+
+// `simulate` prints a few lines (model, power, drift, energy balance) on stdout, the whole
+// summary with --json (the same text as summary.json), and its warnings on stderr.
+TEST(Usability, SimulatePrintsABriefSummaryOrTheJson) {
+  const std::string d = tmpdir("brief");
+  auto stdout_of = [](const std::string& args) {  // stderr dropped
+    return bs::test::shell("{ " + std::string(BUOYSCOPE_EXE) + " " + args + " 2>/dev/null; }");
+  };
+  const Result b =
+      stdout_of("simulate " + kScen + " --duration 20 --progress none --out " + d + "/b");
+  ASSERT_EQ(b.code, 0) << b.out;
+  EXPECT_EQ(std::count(b.out.begin(), b.out.end(), '\n'), 4) << b.out;
+  EXPECT_TRUE(has(b.out, "mean power ")) << b.out;
+  EXPECT_TRUE(has(b.out, "x Stokes")) << b.out;
+  EXPECT_FALSE(has(b.out, "{")) << b.out;
+  const Result j =
+      stdout_of("simulate " + kScen + " --duration 20 --progress none --json --out " + d + "/j");
+  ASSERT_EQ(j.code, 0);
+  EXPECT_EQ(j.out, slurp(d + "/j/summary.json"));
 }
