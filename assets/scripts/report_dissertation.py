@@ -1,8 +1,9 @@
 """The dissertation, regenerated: reruns the dissertation's studies with this code and writes a
 self-contained HTML report (README "Report").
 
-    buoyscope script assets/scripts/report_dissertation.py --out DIR [--tier smoke|quick|full]
-                     [-j N] [--sections s1,s2,...]
+    buoyscope report dissertation --out DIR [--tier smoke|quick|full] [-j N]
+                     [--sections s1,s2,...] [--part K/M]
+    (or: buoyscope script assets/scripts/report_dissertation.py with the same options)
 
 Writes DIR/index.html (plain HTML, relative links, no network), DIR/report.json (every number
 of the HTML), DIR/plots/*.png (matplotlib), DIR/frames/*.png (rendered frames), DIR/videos/*.mp4
@@ -1757,7 +1758,26 @@ def section_html(report, sid, title, ref):
 STYLE = ("body{font-family:sans-serif;max-width:1100px;margin:2em auto;line-height:1.4}"
          "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #bbb;padding:3px 6px;"
          "font-size:90%;text-align:left}img{max-width:100%;border:1px solid #ddd}"
-         "figcaption{font-size:90%;color:#444}.notyet{color:#888}")
+         "figcaption{font-size:90%;color:#444}.notyet{color:#888}"
+         ".banner{border:2px solid #c60;background:#fff4e5;padding:0.6em 1em}")
+
+
+# What each tier's numbers can be trusted for (the banner under the title).
+TIER_NOTES = {
+    "smoke": "A smoke-tier report: one short case per section, to check that every part of the "
+             "pipeline runs. Its runs are far too short and too coarse for their numbers to mean "
+             "anything (drift speeds, powers and capture widths are start-up transients); do not "
+             "compare them with the dissertation. Build the quick or full tier for that.",
+    "quick": "A quick-tier report: minutes on two cores, the fast models and coarse grids. Its "
+             "numbers show the trends; the full tier is the one to compare with the "
+             "dissertation's figures.",
+}
+
+
+def tier_banner(tier):
+    note = TIER_NOTES.get(tier)
+    return [f'<p class="banner tier-{html.escape(tier)}"><b>Note.</b> {html.escape(note)}</p>'] \
+        if note else []
 
 
 def write_html(out, report):
@@ -1779,6 +1799,7 @@ def write_html(out, report):
             f'<b>{html.escape(report["tier"])}</b>, {html.escape(report["date"])}; every number '
             'below is in <a href="report.json">report.json</a>, the sweep files and their runs '
             'are in <a href="sweeps/">sweeps/</a>.</p>',
+            ] + tier_banner(report["tier"]) + [
             "<h2>Contents</h2><ol>" + "\n".join(toc) + "</ol>"] + body + ["</body></html>"]
     tmp = os.path.join(out, "index.html.tmp")
     with open(tmp, "w") as f:

@@ -35,8 +35,8 @@ def check(cond, what):
 
 
 def build():
-    r = subprocess.run([exe, "script", os.path.join(root, "assets/scripts/report_dissertation.py"),
-                        "--out", out, "--tier", "smoke", "-j", "2"], capture_output=True, text=True)
+    r = subprocess.run([exe, "report", "dissertation", "--out", out, "--tier", "smoke", "-j", "2"],
+                       capture_output=True, text=True)
     check(r.returncode == 0, f"report builds (exit {r.returncode}): {r.stdout[-2000:]}"
           f"{r.stderr[-2000:]}")
     return r.returncode == 0
@@ -61,6 +61,8 @@ if not build():
 report = json.load(open(os.path.join(out, "report.json")))
 page = open(os.path.join(out, "index.html")).read()
 check(report["tier"] == "smoke", "report.json: tier")
+check('class="banner tier-smoke"' in page and "numbers to mean" in page,
+      "the smoke tier says its numbers mean nothing")
 check("http://" not in page and "https://" not in page and "<script" not in page,
       "no external resource, no script")
 
