@@ -195,12 +195,13 @@ int dry_run(const Sweep& sw) {
   for (const auto& k : sw.keys()) head.push_back(k);
   if (!s.perturb.empty()) head.push_back("replica");
   std::vector<std::vector<std::string>> rows;
-  std::size_t to_run = 0;
+  std::size_t to_run = 0, invalid = 0;
   for (const auto& c : sw.cases()) {
     const CaseRecord r = read_case(sw, c);
     std::string st = c.error.empty() ? status_name(r.status) : "invalid";
     if (r.status == Status::pending && !r.error.empty() && c.error.empty()) st = "stale";
-    to_run += r.status != Status::done;
+    invalid += !c.error.empty();
+    to_run += r.status != Status::done && c.error.empty();
     std::vector<std::string> row = {c.id, st};
     for (const auto& v : c.values) row.push_back(v.text);
     if (!s.perturb.empty()) row.push_back(std::to_string(c.replica));
@@ -221,7 +222,10 @@ int dry_run(const Sweep& sw) {
   };
   print(head);
   for (const auto& r : rows) print(r);
-  std::cout << to_run << " of " << sw.cases().size() << " cases to run\n";
+  std::cout << to_run << " of " << sw.cases().size() << " cases to run";
+  if (invalid)
+    std::cout << "; " << invalid << " invalid (not run: recorded as failed with the reason above)";
+  std::cout << "\n";
   return 0;
 }
 

@@ -228,7 +228,10 @@ TEST(Sweep, InvalidValueFailsItsCaseOnly) {
   write(spec, "base = \"" + kScen +
                   "default.toml\"\n[set]\n\"solver.duration\" = 1.0\n"
                   "[[axis]]\nkey = \"waves.frequency_hz\"\nvalues = [0.8, -0.5, 0.9]\n");
-  Result r = run("sweep " + spec + " --out " + d + "/sw -j 2");
+  // Before the run: the invalid case is not counted as one to run.
+  Result r = run("sweep " + spec + " --out " + d + "/sw --dry-run");
+  EXPECT_NE(r.out.find("2 of 3 cases to run; 1 invalid"), std::string::npos) << r.out;
+  r = run("sweep " + spec + " --out " + d + "/sw -j 2");
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_NE(r.out.find("c0001 FAILED (exit 2): " + spec +
                        ":4 [[axis]] waves.frequency_hz value 2: waves.frequency_hz = -0.5 is out "
@@ -249,7 +252,7 @@ TEST(Sweep, InvalidValueFailsItsCaseOnly) {
   EXPECT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("c0000  done"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("c0001  invalid  -0.5"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("1 of 3 cases to run"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("0 of 3 cases to run; 1 invalid"), std::string::npos) << r.out;
 }
 
 TEST(Sweep, DryRunWritesNothingAndSpecErrorsExit2) {
