@@ -193,7 +193,7 @@ int run(Args& args) {
     });
   } catch (const ModelError& e) {
     // A simulated run that diverged: the frames up to then are kept, marked partial.
-    progress.finish();
+    progress.stop();
     for (const auto& f : written) files.add(f);
     try {
       files.commit("partial", e.what());
@@ -201,7 +201,10 @@ int run(Args& args) {
     }
     throw;
   }
-  progress.finish();
+  if (res.interrupted)
+    progress.stop();
+  else
+    progress.finish();
   for (const auto& f : written) files.add(f);
   files.commit(res.interrupted ? "partial" : "complete",
                res.interrupted ? "interrupted after " + std::to_string(res.frames) + " of " +

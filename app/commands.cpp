@@ -248,6 +248,7 @@ Progress::Progress(std::string label, double total, ProgressMode mode, std::stri
 
 void Progress::update(double done) {
   if (mode_ == ProgressMode::None || total_ <= 0) return;
+  done_ = done;
   const double t = now_s();
   const double f = std::clamp(done / total_, 0.0, 1.0);
   const double el = t - start_;
@@ -276,6 +277,15 @@ void Progress::finish() {
   if (mode_ == ProgressMode::None) return;
   update(total_);
   if (mode_ == ProgressMode::Bar) std::fprintf(stderr, "\n");
+}
+
+void Progress::stop() {
+  if (mode_ == ProgressMode::None) return;
+  if (mode_ == ProgressMode::Bar) std::fprintf(stderr, "\n");
+  std::fprintf(stderr, "%s: stopped at %s of %s %s (%.0f %%), elapsed %.1f s\n", label_.c_str(),
+               short_number(std::max(done_, 0.0)).c_str(), short_number(total_).c_str(),
+               unit_.c_str(), total_ > 0 ? 100 * std::clamp(done_ / total_, 0.0, 1.0) : 0.0,
+               now_s() - start_);
 }
 
 }  // namespace bs::app

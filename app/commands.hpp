@@ -86,7 +86,7 @@ void make_dir(const std::string& dir);
 // line at every 10 % (logs, pipes, batch jobs), "none" is silent; "auto" is "bar" on a terminal
 // and "plain" otherwise.
 enum class ProgressMode { Auto, Bar, Plain, None };
-Option progress_option();                 // --progress auto|bar|plain|none
+Option progress_option();                // --progress auto|bar|plain|none
 ProgressMode progress_mode(Args& args);  // reads --progress (InputError for another word)
 
 class Progress {
@@ -94,14 +94,15 @@ class Progress {
   Progress(std::string label, double total, ProgressMode mode = ProgressMode::Auto,
            std::string unit = "s");
   void update(double done);
-  void finish();
+  void finish();  // complete: the bar at 100 %
+  void stop();    // interrupted or failed: where it stopped, not 100 %
 
  private:
   std::string label_, unit_;
   double total_;
   ProgressMode mode_;
   double start_;
-  double last_ = -1;
+  double last_ = -1, done_ = 0;
   int printed_decile_ = 0;
 };
 

@@ -133,7 +133,11 @@ TEST(RenderCli, InterruptLeavesDecodableVideoAndPngs) {
   waitpid(pid, &st, 0);
   ASSERT_TRUE(WIFEXITED(st));
   EXPECT_EQ(WEXITSTATUS(st), 130) << slurp(d + "/stderr.txt");
-  EXPECT_NE(slurp(d + "/stderr.txt").find("interrupted"), std::string::npos);
+  const std::string err = slurp(d + "/stderr.txt");
+  EXPECT_NE(err.find("interrupted"), std::string::npos);
+  // The progress says where it stopped, not 100 %.
+  EXPECT_NE(err.find("render: stopped at "), std::string::npos) << err;
+  EXPECT_EQ(err.find("100%"), std::string::npos) << err;
   int pngs = 0;
   for (const auto& e : fs::directory_iterator(d))
     if (e.path().extension() == ".png") {
