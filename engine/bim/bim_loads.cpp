@@ -2,6 +2,9 @@
 // pressure, the added mass from the unit impulsive problems, the rotational coupling, the
 // incident-field hydrostatic and Froude-Krylov loads, drag and -(dA/dt) nu; and the pressure of
 // every wet panel for snapshots.
+#include <cmath>
+#include <limits>
+
 #include "bim/weak_scatterer.hpp"
 #include "hydro/added_mass.hpp"
 #include "hydro/drag.hpp"
@@ -27,6 +30,43 @@ Mat6 WeakScatterer::added_mass_rate(double t) const {
   return (h.A_last - h.A_prev) / (h.t_last - h.t_prev);
 }
 
+namespace {
+// Second-order backward derivative at t2 through (t0, f0), (t1, f1), (t2, f2).
+template <class T>
+T bdf2_rate(double t0, const T& f0, double t1, const T& f1, double t2, const T& f2) {
+  const double h1 = t2 - t1, h2 = t1 - t0;
+  return T((2 * h1 + h2) / (h1 * (h1 + h2)) * f2 - (h1 + h2) / (h1 * h2) * f1 +
+           h1 / (h2 * (h1 + h2)) * f0);
+}
+}  // namespace
+
+bool WeakScatterer::memory_rate_following(int p, double t, double phi, const Vec3& x,
+                                          const Vec3& grad, double& rate) const {
+  const BimMemo& h = hist_;
+  const int f = wet_.face[p];
+  // A cut panel's collocation point slides with the waterline and its wet polygon changes
+  // shape: its phi_M is not one smooth function along a path; it keeps the boundary problem's.
+  if (wet_.cut[p]) return false;
+  if (h.accepted < 3 || f >= static_cast<int>(h.phiM_last.size())) return false;
+  const double tol = 1e-9 * (h.t_last - h.t_prev);
+  double dphi;
+  Vec3 dx;
+  if (t > h.t_last + tol) {
+    if (std::isnan(h.phiM_prev[f]) || std::isnan(h.phiM_last[f])) return false;
+    dphi = bdf2_rate(h.t_prev, h.phiM_prev[f], h.t_last, h.phiM_last[f], t, phi);
+    dx = bdf2_rate(h.t_prev, h.xc_prev[f], h.t_last, h.xc_last[f], t, x);
+  } else {
+    // Evaluated at the last accepted step itself: the three accepted steps.
+    if (std::isnan(h.phiM_prev2[f]) || std::isnan(h.phiM_prev[f]) || !(h.t_prev > h.t_prev2))
+      return false;
+    dphi = bdf2_rate(h.t_prev2, h.phiM_prev2[f], h.t_prev, h.phiM_prev[f], h.t_last, phi);
+    dx = bdf2_rate(h.t_prev2, h.xc_prev2[f], h.t_prev, h.xc_prev[f], h.t_last, x);
+  }
+  // d phi/dt following the point = phi_t + x_dot . grad phi.
+  rate = dphi - dx.dot(grad);
+  return true;
+}
+
 BimLoads WeakScatterer::body_loads(const BodyState& b, const double* eta, const Eval& e) {
   const double t = b.t, rho = opt_.rho, g = opt_.g;
   const VecX sigM = X_.col(0), sigP = X_.col(1);
@@ -39,6 +79,16 @@ BimLoads WeakScatterer::body_loads(const BodyState& b, const double* eta, const 
   const MatX psiU = Pb_ * X_.middleCols(2, 6);
   const MatX chi = Pb_ * X_.middleCols(8, 6);
   const VecX psi = Pb_ * sigP;
+  const VecX phiM = Pb_ * sigM;
+  t_now_ = t;
+  if (hull_) {
+    phiM_now_.assign(hull_->faces.size(), std::numeric_limits<double>::quiet_NaN());
+    xc_now_.assign(hull_->faces.size(), Vec3::Zero());
+    for (int p = 0; p < nb_; ++p) {
+      phiM_now_[wet_.face[p]] = phiM(p);
+      xc_now_[wet_.face[p]] = curved_wet_.collocation[p];
+    }
+  }
 
   hydro::IncidentPressureOptions io;
   io.rho = rho;
@@ -55,7 +105,10 @@ BimLoads WeakScatterer::body_loads(const BodyState& b, const double* eta, const 
     const Vec3 c = wet_.geom[p].centroid, n = wet_.geom[p].normal, r = c - b.x;
     const Vec3 v0 = e.wp[p].vel;
     const Vec6& gen = e.gen[p];
-    const double pmem = -rho * (phiMt(p) + v0.dot(gM.row(p).transpose()));
+    double phit = phiMt(p);
+    if (opt_.memory_rate_following)
+      memory_rate_following(p, t, phiM(p), curved_wet_.collocation[p], gM.row(p).transpose(), phit);
+    const double pmem = -rho * (phit + v0.dot(gM.row(p).transpose()));
     const double pii = -rho * v0.dot(gP.row(p).transpose());
     L.memory -= pmem * Ap * gen;
     L.impulsive_incident -= pii * Ap * gen;

@@ -49,6 +49,7 @@ void apply_params(const Scenario& p, StudyConfig& c) {
   c.mixed = p.text("hydro.bim.solver") == "mixed";
   c.tol = p.real("hydro.bim.solver_tolerance");
   c.max_iterations = static_cast<int>(p.integer("hydro.bim.solver_max_iterations"));
+  c.memory_rate_following = p.text("hydro.bim.memory_rate") == "following";
 }
 
 BimOptions make_options(const StudyConfig& c, double omega) {
@@ -97,6 +98,7 @@ BimOptions make_options(const StudyConfig& c, double omega) {
   o.drag = false;
   o.k_ref = omega * omega / c.g;
   o.far_field_radius = c.far_field_radius;
+  o.memory_rate_following = c.memory_rate_following;
   return o;
 }
 

@@ -341,14 +341,27 @@ void WeakScatterer::seed_new_nodes(const std::vector<char>& old, double* y) cons
 }
 
 void WeakScatterer::accept(const BodyState& b, double* y) {
-  hist_.A_prev2 = hist_.A_prev;
-  hist_.t_prev2 = hist_.t_prev;
-  hist_.A_prev = hist_.A_last;
-  hist_.t_prev = hist_.t_last;
-  const double dt = hist_.accepted > 0 ? b.t - hist_.t_last : 0.0;
-  hist_.A_last = Ab_now_;
-  hist_.t_last = b.t;
-  ++hist_.accepted;
+  const double dt = hist_.accepted > 0 ? b.t - hist_.t_accepted : 0.0;
+  hist_.t_accepted = b.t;
+  // The history holds the evaluations' own values at their own times: in Simulation the last
+  // evaluation before an accepted step is at its end (b.t); a forced run's Adams-Bashforth step
+  // evaluates only at the step's start, so its history runs one step behind, correctly dated.
+  const double te = t_now_;
+  if (hist_.accepted == 0 || te > hist_.t_last) {
+    hist_.A_prev2 = hist_.A_prev;
+    hist_.t_prev2 = hist_.t_prev;
+    hist_.A_prev = hist_.A_last;
+    hist_.t_prev = hist_.t_last;
+    hist_.A_last = Ab_now_;
+    hist_.t_last = te;
+    ++hist_.accepted;
+    hist_.phiM_prev2 = std::move(hist_.phiM_prev);
+    hist_.phiM_prev = std::move(hist_.phiM_last);
+    hist_.phiM_last = phiM_now_;
+    hist_.xc_prev2 = std::move(hist_.xc_prev);
+    hist_.xc_prev = std::move(hist_.xc_last);
+    hist_.xc_last = xc_now_;
+  }
   // The control circle drifts with the body's low-passed velocity (first-order filter).
   const double tau = opt_.far_field_lag * 2 * kPi / std::sqrt(opt_.g * opt_.k_ref);
   hist_.circle_centre += dt * hist_.circle_velocity;
@@ -383,6 +396,9 @@ BimMemo WeakScatterer::memo() const {
 void WeakScatterer::restore(const BodyState& b, const BimMemo* m) {
   hist_ = m ? *m : fresh_memo();
   Ab_now_ = hist_.A_last;
+  t_now_ = hist_.t_last;
+  phiM_now_ = hist_.phiM_last;
+  xc_now_ = hist_.xc_last;
   solver_.reset();
   X_.resize(0, 0);
   Xt_.resize(0, 0);

@@ -52,6 +52,11 @@ struct BimOptions {
   // (second-order backward difference at the evaluation time); false: the first-order
   // difference of the last two accepted steps (lagging by half a step to a step and a half).
   bool added_mass_rate_current = true;
+  // phi_M,t in the memory pressure: true - the rate of phi_M following each collocation point
+  // (second-order backward difference over the accepted steps) minus the point's velocity .
+  // grad phi_M, which keeps the moving hull's second-order terms; false - the 15th (memory-rate)
+  // boundary problem, whose hull condition drops (W x n) . grad phi_M + n . H_M V_p.
+  bool memory_rate_following = false;
   // Apply the disturbance's own quadratic pressure terms: -rho/2 |grad phi1|^2 on the wetted
   // surface and the waterline band of the disturbance elevation (docs/physics.md).
   bool disturbance_quadratic = false;
@@ -126,8 +131,14 @@ struct BimTimings {
 struct BimMemo {
   // Added mass in body axes at the last three accepted steps (for -(dA/dt) nu).
   Mat6 A_prev2 = Mat6::Zero(), A_prev = Mat6::Zero(), A_last = Mat6::Zero();
-  double t_prev2 = 0, t_prev = 0, t_last = 0;
+  double t_prev2 = 0, t_prev = 0, t_last = 0;  // times of the evaluations recorded
+  double t_accepted = 0;                       // the last accepted step
   int accepted = 0;
+  // The memory potential phi_M at each hull face's collocation point and that point (inertial)
+  // at the last three accepted steps (for phi_M's rate following the point; NaN: the face was
+  // dry), with the steps' times (docs/physics.md "Weak-scatterer BIM", memory pressure).
+  std::vector<double> phiM_prev2, phiM_prev, phiM_last;
+  std::vector<Vec3> xc_prev2, xc_prev, xc_last;
   // Reuse solver only: its factorization, the warm starts and the pose of the last assembly.
   SolverMemory solver;
   MatX X, Xt;
@@ -215,6 +226,10 @@ class WeakScatterer {
   BimLoads body_loads(const BodyState& b, const double* eta, const Eval& e);
   // dA/dt (body axes) at time t of the evaluation whose added mass is Ab_now_.
   Mat6 added_mass_rate(double t) const;
+  // phi_M,t at wet panel p from phi_M following its collocation point; false when the point has
+  // no history of two earlier wet accepted steps.
+  bool memory_rate_following(int p, double t, double phi, const Vec3& x, const Vec3& grad,
+                             double& rate) const;
   Vec6 waterline_force(const BodyState& b, const double* eta) const;
   double eta1_at(const Vec2& p, const double* eta) const;
   Vec3 far_field_force(const BodyState& b, const double* eta) const;
@@ -251,7 +266,10 @@ class WeakScatterer {
   std::vector<double> pressure_;
   // Added mass (body axes) of the current evaluation, and the history of accepted steps.
   Mat6 Ab_now_ = Mat6::Zero();
-  BimMemo hist_;  // added-mass history and far-field circle (the solver fields: memo())
+  double t_now_ = 0;              // time of the current evaluation (recorded by accept())
+  std::vector<double> phiM_now_;  // phi_M per hull face at the current evaluation (NaN: dry)
+  std::vector<Vec3> xc_now_;
+  BimMemo hist_;           // added-mass history and far-field circle (the solver fields: memo())
   double hull_reach_ = 0;  // largest horizontal distance of a hull vertex from the body axis
   std::vector<double> adv_eta_, adv_phi_;  // upwind U . grad of eta1 and Phi
   // The innermost active node of each radial line of the polar grid (no active node inside it):
