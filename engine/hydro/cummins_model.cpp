@@ -183,6 +183,7 @@ CumminsModel::CumminsModel(const Model& m, hydrodb::HydroDatabase db)
   grid_dt_ = m.dt;
   for (int j = 0; j * m.dt <= k_t_.back() + m.dt; ++j) k_grid_.push_back(kernel(j * m.dt));
   capacity_ = static_cast<int>(std::ceil(2 * k_t_.back() / m.dt)) + 4;
+  fresh_history();
   if (capacity_ > 40000)
     throw InputError(what + ": the impulse response lasts " + fmt(k_t_.back()) + " s, " +
                      std::to_string(capacity_) +
@@ -231,10 +232,40 @@ void CumminsModel::initial_state(double* y) const {
   std::fill(y, y + state_size(), 0.0);
   y[kSlow1] = y[kSlow2] = init_position_.x();
   y[kSlow1 + 1] = y[kSlow2 + 1] = init_position_.y();
-  y[kHead] = 0;
-  y[kCount] = 1;
-  y[kHistory] = 0;  // t = 0
-  Eigen::Map<Vec6>(y + kHistory + 1) = init_nu_;
+}
+
+void CumminsModel::fresh_history() {
+  ring_.assign(7 * static_cast<size_t>(capacity_), 0.0);
+  head_ = 0;
+  count_ = 1;
+  ring_[0] = 0;  // t = 0
+  Eigen::Map<Vec6>(ring_.data() + 1) = init_nu_;
+}
+
+namespace {
+struct CumminsMemo final : HydroMemo {
+  std::vector<double> ring;
+  int head = 0, count = 0;
+};
+}  // namespace
+
+std::shared_ptr<const HydroMemo> CumminsModel::memo() const {
+  auto m = std::make_shared<CumminsMemo>();
+  m->ring = ring_;
+  m->head = head_;
+  m->count = count_;
+  return m;
+}
+
+void CumminsModel::restore(const BodyKinematics&, const double*, const HydroMemo* memo) {
+  const auto* m = dynamic_cast<const CumminsMemo*>(memo);
+  if (!m || m->ring.size() != ring_.size()) {
+    fresh_history();
+    return;
+  }
+  ring_ = m->ring;
+  head_ = m->head;
+  count_ = m->count;
 }
 
 void CumminsModel::declare_params(ParamTable& t) {
@@ -260,9 +291,8 @@ Mat6 CumminsModel::kernel(double s) const {
   return (1 - u) * k_[i] + u * k_[i + 1];
 }
 
-Vec6 CumminsModel::memory_force(double t, const Vec6& nu, const double* y) const {
-  if (!y) return Vec6::Zero();
-  const int count = static_cast<int>(y[kCount]), head = static_cast<int>(y[kHead]);
+Vec6 CumminsModel::memory_force(double t, const Vec6& nu) const {
+  const int count = count_, head = head_;
   // Trapezoid over (t, nu), then the accepted steps from the newest back.
   // K(s) v over the entries of K that are not all zero; K(s) from the step grid when s is a
   // whole number of steps (to 1e-9 of a step), else interpolated.
@@ -283,7 +313,7 @@ Vec6 CumminsModel::memory_force(double t, const Vec6& nu, const double* y) const
   double t_prev = t;
   Vec6 f_prev = apply(0.0, nu.data());
   for (int n = 0; n < count; ++n) {
-    const double* slot = y + kHistory + 7 * ((head - n + capacity_) % capacity_);
+    const double* slot = ring_.data() + 7 * ((head - n + capacity_) % capacity_);
     const double tk = slot[0];
     if (tk > t_prev) continue;  // a step ahead of an intermediate stage time
     const double s = t - tk;
@@ -355,7 +385,8 @@ void CumminsModel::evaluate(const BodyKinematics& b, const double* y, HydroOutpu
   }
   if (drag_on_)
     drag = viscous_drag(wet_, b.position, nu.head<3>(), nu.tail<3>(), &waves_, b.t, drag_).wrench;
-  const Vec6 exc = excitation(b.t, slow), mem = memory_force(b.t, nu, y), dr = drift(b.t, slow);
+  const Vec6 exc = excitation(b.t, slow), mem = (y ? memory_force(b.t, nu) : Vec6::Zero()),
+             dr = drift(b.t, slow);
   out.added_mass = to_body_axes(db_.added_mass_inf, b.R);
   // -A_inf d(nu_I)/dt in body axes is -A_b nu_b' (the dynamics' left-hand side) plus
   // -A_b (w x v, w x w = 0): the rate of the inertial axes seen from the body (docs/physics.md).
@@ -392,9 +423,9 @@ void CumminsModel::fill_snapshot(const BodyKinematics& b, const double*,
 
 void CumminsModel::on_step_accepted(const BodyKinematics& b, double* y) {
   if (!y) return;
-  const int count = static_cast<int>(y[kCount]);
-  const int head = count == 0 ? 0 : (static_cast<int>(y[kHead]) + 1) % capacity_;
-  double* slot = y + kHistory + 7 * head;
+  const int count = count_;
+  const int head = count == 0 ? 0 : (head_ + 1) % capacity_;
+  double* slot = ring_.data() + 7 * head;
   // A full ring whose oldest step is still inside K's length would cut the convolution short
   // (more accepted steps than 2 per solver step, e.g. many clutch events): refuse, never silent.
   if (count == capacity_ && b.t - slot[0] <= k_t_.back())
@@ -405,8 +436,8 @@ void CumminsModel::on_step_accepted(const BodyKinematics& b, double* y) {
   slot[0] = b.t;
   Eigen::Map<Vec3>(slot + 1) = b.R * b.v;
   Eigen::Map<Vec3>(slot + 4) = b.R * b.w;
-  y[kHead] = head;
-  y[kCount] = std::min(count + 1, capacity_);
+  head_ = head;
+  count_ = std::min(count + 1, capacity_);
 }
 
 }  // namespace bs::hydro

@@ -57,7 +57,7 @@ class CumminsModel final : public HydroModel {
   static void declare_params(ParamTable& t);
   std::string name() const override { return "cummins"; }
   std::vector<LoadPart> load_parts() const override;
-  int state_size() const override { return kHistory + 7 * capacity_; }
+  int state_size() const override { return 4; }
   void initial_state(double* y) const override;
   // The wetted panels the model integrates (clipped at the incident surface for "wave", at
   // z = 0 otherwise) with the pressure it puts on them (hydrostatic, and incident for "wave").
@@ -66,18 +66,23 @@ class CumminsModel final : public HydroModel {
   void evaluate(const BodyKinematics& body, const double* y, HydroOutput& out,
                 double* ydot) override;
   void on_step_accepted(const BodyKinematics& body, double* y) override;
+  // The radiation history (the accepted steps' velocities) is the model's own, not integrated:
+  // the memo carries it and is taken only when a State is asked for (lazy_memo).
+  std::shared_ptr<const HydroMemo> memo() const override;
+  void restore(const BodyKinematics& body, const double* y, const HydroMemo* memo) override;
+  bool lazy_memo() const override { return true; }
   const hydrodb::HydroDatabase& database() const { return db_; }
   double irf_duration() const { return k_t_.empty() ? 0.0 : k_t_.back(); }
 
   // The database file named by hydro.database, resolved beside the scenario file.
   static std::string database_path(const Model& m);
 
-  // State layout: the slow horizontal position (two low-pass stages of x, y), the ring buffer's
-  // newest slot and fill, then capacity_ slots of (t, V, W) of the accepted steps.
-  static constexpr int kSlow1 = 0, kSlow2 = 2, kHead = 4, kCount = 5, kHistory = 6;
+  // State layout: the slow horizontal position (two low-pass stages of x, y).
+  static constexpr int kSlow1 = 0, kSlow2 = 2;
 
  private:
-  Vec6 memory_force(double t, const Vec6& nu, const double* y) const;
+  Vec6 memory_force(double t, const Vec6& nu) const;
+  void fresh_history();
   Vec6 excitation(double t, const Vec2& slow) const;
   Vec6 drift(double t, const Vec2& slow) const;
   Vec6 linear_restoring(const BodyKinematics& b) const;
@@ -101,6 +106,9 @@ class CumminsModel final : public HydroModel {
   std::vector<Mat6> k_grid_;
   std::vector<std::pair<int, int>> k_entries_;
   int capacity_ = 0;
+  // The ring of the accepted steps' (t, V, W) (inertial), newest at head_, count_ filled.
+  std::vector<double> ring_;
+  int head_ = 0, count_ = 0;
   // Per wave component: the database's excitation (total or scattering) and drift coefficient.
   std::vector<hydrodb::Vec6c> x_c_;
   std::vector<Vec6> drift_c_;

@@ -90,6 +90,9 @@ class HydroModel {
   // memo (null, or another model's: start afresh) when a State is set, and rebuilds every cache
   // from them, so that a restored State continues bit for bit.
   virtual std::shared_ptr<const HydroMemo> memo() const { return nullptr; }
+  // True when memo() depends only on what on_step_accepted() recorded (not on evaluations
+  // since): the Simulation then takes it only when a State is asked for, not after every step.
+  virtual bool lazy_memo() const { return false; }
   virtual void restore(const BodyKinematics& /*body*/, const double* /*y*/,
                        const HydroMemo* /*memo*/) {}
 

@@ -79,11 +79,23 @@ void Simulation::init() {
   const Eval e0 = derivative(0.0, state_.y, c);
   state_.pto_torque = e0.pto_torque;
   state_.hydro_now = e0.hydro;
-  state_.hydro_memo = hydro_->memo();
+  take_memo();
+}
+
+void Simulation::take_memo() {
+  memo_stale_ = hydro_->lazy_memo();
+  state_.hydro_memo = memo_stale_ ? nullptr : hydro_->memo();
+}
+
+void Simulation::refresh_memo() const {
+  // state() is const for its callers; the memo is a cache of the model's history at this state.
+  const_cast<Simulation*>(this)->state_.hydro_memo = hydro_->memo();
+  memo_stale_ = false;
 }
 
 void Simulation::set_state(const State& s) {
   state_ = s;
+  memo_stale_ = false;
   segments_.clear();
   next_k_ = -1;
   hydro_->restore(kinematics(s.t, s.y), n_hydro_ ? s.y.data() + L::HYDRO : nullptr,
@@ -389,7 +401,7 @@ void Simulation::step() {
   ++counters_.steps;
   hydro_->on_step_accepted(kinematics(state_.t, state_.y),
                            n_hydro_ ? state_.y.data() + L::HYDRO : nullptr);
-  state_.hydro_memo = hydro_->memo();
+  take_memo();
 }
 
 VecX Simulation::interpolate(double t, double* torque) const {

@@ -63,7 +63,11 @@ class Simulation {
   ~Simulation();
 
   const Model& model() const { return *model_; }
-  const State& state() const { return state_; }
+  // The state after the last accepted step (its hydro memo taken now for a lazy_memo model).
+  const State& state() const {
+    if (memo_stale_) refresh_memo();
+    return state_;
+  }
   // Continue from a State of this run (saved earlier): bit for bit the same continuation. The
   // hydro model rebuilds what it keeps besides the State (HydroModel::restore).
   void set_state(const State& s);
@@ -180,6 +184,9 @@ class Simulation {
   Dynamics dyn_;
   ClutchPolicy clutch_;
   State state_;
+  mutable bool memo_stale_ = false;  // state_.hydro_memo not yet taken (HydroModel::lazy_memo)
+  void refresh_memo() const;
+  void take_memo();  // after an accepted step: the memo now, or marked stale
   double dt_;
   int n_hydro_ = 0, marker_offset_ = 0, impulse_offset_ = 0, n_ = 0;
   std::vector<LoadPart> parts_;
