@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 #include "physics/analysis.hpp"
 #include "physics/columns.hpp"
 #include "physics/simulation.hpp"
@@ -48,7 +49,9 @@ std::string description() {
       "A rerun into DIR removes the files of the earlier run it does not write again (and the\n"
       "videos and frames rendered from it). A run that diverges (a non-finite state) stops with\n"
       "exit 3 naming the time, the quantity and the likely parameter; its outputs up to then are\n"
-      "kept and marked partial (summary.json \"status\": \"partial\", run.manifest).\n"
+      "kept and marked partial (summary.json \"status\": \"partial\", run.manifest). Ctrl-C\n"
+      "(SIGINT) or SIGTERM stops at the next sample, writes every output up to it (summary.json\n"
+      "\"status\": \"interrupted\" with the time reached, the manifest last) and exits 130.\n"
       "wave_elevation is the incident sea at the hull's current x, y (it moves with the hull).\n"
       "A mesh hull starts at the calm-water equilibrium unless initial.position is given.\n"
       "An analysis window too short to trust its mean is flagged (window_warning).\n";
@@ -141,7 +144,17 @@ int run(Args& args) {
 #else
   if (record) throw InputError("--record needs a build with the render layer");
 #endif
+  opt.interruptible = true;
+  InterruptGuard guard;  // Ctrl-C: finish the step, keep the outputs up to it, exit 130
   const run::RunResult r = run::run_scenario(params, scenario, opt);
+  if (r.interrupted) {
+    progress->stop();
+    std::cerr << "buoyscope simulate: interrupted at t = " << short_number(r.stopped_at_s)
+              << " s of " << short_number(params.real("solver.duration")) << " s; the outputs up "
+              << "to then are in " << r.dir
+              << " (summary.json \"status\": \"interrupted\", run.manifest partial)\n";
+    return kExitInterrupted;
+  }
   progress->finish();
   if (json)
     std::cout << r.summary_json;

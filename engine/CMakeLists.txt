@@ -25,6 +25,16 @@ endfunction()
 
 buoyscope_layer(buoyscope_core core)
 add_library(buoyscope::core ALIAS buoyscope_core)
+# core/version.cpp reads the provenance header written at every build (cmake/provenance.cmake).
+set(BUOYSCOPE_PROVENANCE_HEADER ${CMAKE_BINARY_DIR}/generated/buoyscope_provenance.hpp)
+add_custom_target(buoyscope_provenance
+  COMMAND ${CMAKE_COMMAND} -DSRC=${BUOYSCOPE_SOURCE_DIR} -DOUT=${BUOYSCOPE_PROVENANCE_HEADER}
+          -DVERSION=${PROJECT_VERSION} -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+          -P ${BUOYSCOPE_SOURCE_DIR}/cmake/provenance.cmake
+  BYPRODUCTS ${BUOYSCOPE_PROVENANCE_HEADER}
+  COMMENT "provenance: version, commit, build type")
+add_dependencies(buoyscope_core buoyscope_provenance)
+target_include_directories(buoyscope_core PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(buoyscope_core PUBLIC Eigen3::Eigen PRIVATE tomlplusplus::tomlplusplus)
 
 add_library(buoyscope_scene INTERFACE)

@@ -1795,7 +1795,8 @@ def write_html(out, report):
     page = ["<!DOCTYPE html>", '<html lang="en"><head><meta charset="utf-8">',
             "<title>The dissertation, regenerated</title>", f"<style>{STYLE}</style></head><body>",
             "<h1>The dissertation, regenerated</h1>",
-            f"<p>J. G. Bretl (2009), rerun with buoyscope {html.escape(report['version'])}, tier "
+            f"<p>J. G. Bretl (2009), rerun with "
+            f"{html.escape(report.get('program', 'buoyscope ' + report['version']))}, tier "
             f'<b>{html.escape(report["tier"])}</b>, {html.escape(report["date"])}; every number '
             'below is in <a href="report.json">report.json</a>, the sweep files and their runs '
             'are in <a href="sweeps/">sweeps/</a>.</p>',
@@ -1843,6 +1844,7 @@ def main():
         part = (int(m.group(1)), int(m.group(2)))
     rep = Report(os.path.abspath(a.out), a.tier, a.jobs, part)
     report = dict(tier=a.tier, part=a.part, version=bs.__version__,
+                  program=getattr(bs, "__provenance__", "buoyscope " + bs.__version__),
                   date=time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()), tier_settings=rep.cfg,
                   stated=STATED, sections={},
                   not_yet=[sid for sid, _, _ in SECTIONS if sid not in BUILDERS],

@@ -19,36 +19,11 @@
 namespace bs::capture {
 
 namespace {
-volatile std::sig_atomic_t g_interrupt = 0;
-using Handler = void (*)(int);
-Handler g_prev_int = SIG_DFL, g_prev_term = SIG_DFL;
-
-extern "C" void on_signal(int sig) {
-  g_interrupt = 1;
-  std::signal(sig, SIG_DFL);  // a second signal ends the process the usual way
-}
-
 double now() {
   using namespace std::chrono;
   return duration<double>(steady_clock::now().time_since_epoch()).count();
 }
 }  // namespace
-
-InterruptGuard::InterruptGuard() {
-  g_interrupt = 0;
-  g_prev_int = std::signal(SIGINT, on_signal);
-  g_prev_term = std::signal(SIGTERM, on_signal);
-}
-InterruptGuard::~InterruptGuard() {
-  std::signal(SIGINT, g_prev_int == SIG_ERR ? SIG_DFL : g_prev_int);
-  std::signal(SIGTERM, g_prev_term == SIG_ERR ? SIG_DFL : g_prev_term);
-}
-bool InterruptGuard::requested() {
-  return g_interrupt != 0;
-}
-void InterruptGuard::reset() {
-  g_interrupt = 0;
-}
 
 std::string frame_png_name(long k) {
   char buf[64];
@@ -180,6 +155,12 @@ RenderResult run_render_job(const RenderJob& job, const FrameSource& source,
         break;
       }
       const long k = job.first_frame + i;
+      // Without a video only the frames written as PNGs are drawn (the others would be thrown
+      // away); the source advances past the skipped ones.
+      if (!video && job.png_every > 0 && k % job.png_every != 0) {
+        if (done) done(i + 1, job.frame_count);
+        continue;
+      }
       const double t = static_cast<double>(k) / job.fps;
       const FrameSnapshot snap = source(k, t);
       render::RawFrame img = writer.take_buffer();
@@ -188,7 +169,7 @@ RenderResult run_render_job(const RenderJob& job, const FrameSource& source,
       res.render_seconds += now() - a;
       writer.push(k, std::move(img));
       ++res.frames;
-      if (done) done(res.frames, job.frame_count);
+      if (done) done(i + 1, job.frame_count);
     }
   } catch (...) {
     // Keep what was rendered: drain the writer, finalize the video, then report the error.

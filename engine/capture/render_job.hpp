@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "capture/video_encoder.hpp"
+#include "core/interrupt.hpp"
 #include "render/renderer.hpp"
 #include "scene/snapshot.hpp"
 
@@ -54,12 +55,7 @@ std::string frame_png_name(long k);
 
 // Installs SIGINT/SIGTERM handlers that set a flag (the second signal kills as usual); restores
 // the previous handlers on destruction.
-class InterruptGuard {
- public:
-  InterruptGuard();
-  ~InterruptGuard();
-  static bool requested();
-  static void reset();
-};
+// SIGINT/SIGTERM while a render runs: core/interrupt.hpp (the one guard of every command).
+using bs::InterruptGuard;
 
 }  // namespace bs::capture

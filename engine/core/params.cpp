@@ -14,6 +14,7 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/text.hpp"
+#include "core/version.hpp"
 
 namespace bs {
 
@@ -537,7 +538,8 @@ std::string Scenario::to_toml(bool with_help) const {
   std::ostringstream o;
   if (with_help)
     o << "# buoyscope resolved scenario: every parameter, defaults included.\n"
-         "# Loading this file reproduces the run exactly.\n";
+         "# Loading this file reproduces the run exactly. Written by "
+      << provenance_line() << ".\n";
   // Group by section in declaration order of first appearance.
   std::vector<std::string> sections;
   for (const auto& s : table_->all())

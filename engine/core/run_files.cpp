@@ -13,6 +13,7 @@
 #include "core/crc32.hpp"
 #include "core/error.hpp"
 #include "core/quote.hpp"
+#include "core/version.hpp"
 
 namespace bs {
 
@@ -52,6 +53,7 @@ std::string Manifest::to_text() const {
   std::ostringstream o;
   o << "# buoyscope manifest: the files of one run, written after all of them\n";
   o << "producer = " << quote_string(producer) << "\n";
+  o << "program = " << quote_string(provenance_line()) << "\n";
   o << "status = " << quote_string(status) << "\n";
   if (!stopped.empty()) o << "stopped = " << quote_string(stopped) << "\n";
   for (const auto& f : files)

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/quote.hpp"
+#include "core/version.hpp"
 
 namespace bs {
 
@@ -263,6 +264,8 @@ std::string RunAnalysis::json() const {
     << ", \"mechanical_energy_change_j\": " << num(e.mechanical_energy_change)
     << ", \"balance_error_j\": " << num(e.error) << "}";
   o << load_means_json(num);
+  // Last, so that the sweep table's leading columns stay as they were.
+  o << ",\n  \"provenance\": " << provenance_json();
   o << "\n}\n";
   return o.str();
 }

@@ -9,8 +9,10 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 #include "core/quote.hpp"
 #include "core/run_files.hpp"
+#include "core/version.hpp"
 #include "physics/columns.hpp"
 #include "run/run_h5.hpp"
 #include "run/timeseries_csv.hpp"
@@ -49,15 +51,19 @@ std::string num(double x) {
   return b;
 }
 
+// Thrown from the sample callback when an interrupt asked the run to stop.
+struct Interrupted {};
+
 // summary.json of a run that stopped early: why and when, and how far the outputs go.
 std::string partial_summary(const Model& m, const std::string& error, double t_stop, long samples,
-                            double last_sample) {
-  return "{\n  \"status\": \"partial\",\n  \"stopped_at_s\": " + num(t_stop) +
+                            double last_sample, const std::string& status = "partial") {
+  return "{\n  \"status\": " + quote_string(status) + ",\n  \"stopped_at_s\": " + num(t_stop) +
          ",\n  \"error\": " + quote_string(error) +
          ",\n  \"hydro_model\": " + quote_string(m.hydro_model) +
-         ",\n  \"duration_s\": " + num(m.duration) +
+ ",\n  \"duration_s\": " + num(m.duration) +
          ",\n  \"samples\": " + std::to_string(samples) +
-         ",\n  \"last_sample_s\": " + num(last_sample) + "\n}\n";
+         ",\n  \"last_sample_s\": " + num(last_sample) +
+         ",\n  \"provenance\": " + provenance_json() + "\n}\n";
 }
 
 }  // namespace
@@ -107,6 +113,7 @@ RunResult run_scenario(const Scenario& params, const std::string& source,
     ++samples;
     last_sample = s.t;
     if (options.progress) options.progress(s.t);
+    if (options.interruptible && interrupt_requested()) throw Interrupted{};
   };
   auto advance = [&](double t_end, bool include_start) {
     if (options.advance)
@@ -136,6 +143,18 @@ RunResult run_scenario(const Scenario& params, const std::string& source,
     s0 = sim.sample_at(win.t0);
     advance(model->duration, false);
     s1 = sim.sample_at(model->duration);
+  } catch (const Interrupted&) {
+    // Keep the outputs up to the stop, marked interrupted; the caller exits 130.
+    if (options.on_partial) options.on_partial();
+    const std::string why =
+        "interrupted at t = " + num(sim.time()) + " s of " + num(model->duration) + " s";
+    commit(partial_summary(*model, why, sim.time(), samples, last_sample, "interrupted"), "partial",
+           why);
+    result.interrupted = true;
+    result.stopped_at_s = sim.time();
+    result.wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+    return result;
   } catch (const ModelError& e) {
     // Keep the outputs up to the stop, marked partial; the error stays the ModelError.
     try {

@@ -62,8 +62,12 @@ struct RunOptions {
   std::function<void(double t)> progress;      // after every sample (may be empty)
   std::function<void(const Model&)> on_model;  // once the model is built (e.g. a recorder)
   std::function<void()> on_complete;           // the run finished, before the summary is written
-  std::function<void()> on_partial;  // the run stopped with a ModelError: keep what was recorded
-  std::vector<std::string> outputs;  // files the hooks above write this time (run.manifest)
+  std::function<void()>
+      on_partial;  // the run stopped (ModelError, interrupt): keep what was recorded
+  // Stop at the next sample once SIGINT/SIGTERM asked to (core/interrupt.hpp, a guard installed
+  // by the caller): the outputs up to then are written, summary.json "status": "interrupted".
+  bool interruptible = false;
+  std::vector<std::string> outputs;        // files the hooks above write this time (run.manifest)
   std::vector<std::string> known_outputs;  // files the hooks may write (stale when not rewritten)
 };
 
@@ -73,6 +77,8 @@ struct RunResult {
   std::vector<std::string> warnings;  // e.g. an analysis window too short to trust its mean
   double wall_s = 0;
   std::vector<std::string> removed;  // files of the earlier run in the folder, removed as stale
+  bool interrupted = false;          // stopped by an interrupt (RunOptions::interruptible)
+  double stopped_at_s = 0;           // the simulated time reached then
 };
 
 // Runs `params` (source: the scenario path, for messages and relative mesh files) into

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <set>
 
+#include "core/version.hpp"
 #include "physics/analysis.hpp"
 #include "physics/columns.hpp"
 #include "run/summary.hpp"
@@ -54,6 +55,10 @@ RunH5::RunH5(const std::string& path, std::string scenario_toml)
       name_(std::filesystem::path(path).filename().string()),
       scenario_(std::move(scenario_toml)) {
   file_.attribute("/", "format", "buoyscope-run 1");
+  file_.attribute("/", "program", provenance().program);
+  file_.attribute("/", "version", provenance().version);
+  file_.attribute("/", "commit", provenance().commit);
+  file_.attribute("/", "build_type", provenance().build_type);
   file_.group("/timeseries");
   for (const auto& c : sample_columns())
     ids_.push_back(

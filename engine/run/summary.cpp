@@ -229,6 +229,11 @@ std::string summary_description(const std::string& raw) {
   const std::string key = array_key(raw);
   static const std::pair<const char*, const char*> kWhat[] = {
       {"hydro_model", "hydro model of the run (hydro.model)"},
+      {"provenance.program", "the program that wrote the run"},
+      {"provenance.version", "its version"},
+      {"provenance.commit",
+       "the git commit it was built from (-dirty: with uncommitted changes; unknown outside git)"},
+      {"provenance.build_type", "its CMake build type"},
       {"duration_s", "simulated time"},
       {"window.t0_s", "start of the analysis window (whole wave periods after the ramp)"},
       {"window.t1_s", "end of the analysis window"},

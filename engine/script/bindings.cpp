@@ -10,6 +10,7 @@
 #include <cctype>
 
 #include "core/error.hpp"
+#include "core/version.hpp"
 #include "registry.hpp"
 #include "script/bindings.hpp"
 
@@ -60,6 +61,7 @@ void bind_buoyscope(py::module_& m) {
       "parameters(), columns(), apply_mode(key)\n\n"
       "Attributes:\n"
       "  __version__  the buoyscope version\n"
+      "  __commit__   the git commit it was built from (-dirty: with uncommitted changes)\n"
       "  embedded     True inside `buoyscope script` / `explore --script` (the interpreter built "
       "into the program), False in the importable module\n"
       "  can_render   True when this build can render frames (OSMesa); False in a build without "
@@ -67,6 +69,8 @@ void bind_buoyscope(py::module_& m) {
       "  InputError   raised for bad input (a ValueError); ModelError for a model that cannot go "
       "on (a RuntimeError)";
   m.attr("__version__") = BUOYSCOPE_VERSION;
+  m.attr("__commit__") = provenance().commit;
+  m.attr("__provenance__") = provenance_line();
   static py::exception<InputError> input_error(m, "InputError", PyExc_ValueError);
   static py::exception<ModelError> model_error(m, "ModelError", PyExc_RuntimeError);
   py::register_exception_translator([](std::exception_ptr p) {

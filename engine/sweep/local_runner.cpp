@@ -17,38 +17,13 @@
 #include <thread>
 
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 
 extern char** environ;
 
 namespace bs::sweep {
 
 namespace {
-
-volatile sig_atomic_t g_stop = 0;
-void on_stop(int) {
-  g_stop = 1;
-}
-
-// SIGINT/SIGTERM handlers for the lifetime of a local run (the earlier ones restored after).
-class StopSignals {
- public:
-  StopSignals() {
-    g_stop = 0;
-    struct sigaction sa {};
-    sa.sa_handler = on_stop;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, &old_int_);
-    sigaction(SIGTERM, &sa, &old_term_);
-  }
-  ~StopSignals() {
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-  }
-
- private:
-  struct sigaction old_int_ {
-  }, old_term_{};
-};
 
 double now_s() {
   using namespace std::chrono;
@@ -187,7 +162,7 @@ LocalResult run_local(const Sweep& sweep, const std::vector<const Case*>& todo,
   result.records.resize(todo.size());
   if (todo.empty()) return result;
   if (opt.worker_argv.empty()) throw std::logic_error("run_local: no worker command");
-  StopSignals signals;
+  InterruptGuard signals;  // Ctrl-C / SIGTERM: stop the workers, keep the finished cases
   std::vector<std::string> env = worker_env();
   std::vector<Running> running;
   std::size_t next = 0;
@@ -211,7 +186,7 @@ LocalResult run_local(const Sweep& sweep, const std::vector<const Case*>& todo,
     }
   } wait_for_workers{running};
   while (next < todo.size() || !running.empty()) {
-    if (g_stop && !stopping) {
+    if (interrupt_requested() && !stopping) {
       stopping = true;
       result.interrupted = true;
       for (const auto& w : running) ::kill(w.pid, SIGTERM);
@@ -245,7 +220,7 @@ LocalResult run_local(const Sweep& sweep, const std::vector<const Case*>& todo,
                        std::string("lost the worker (") + std::strerror(errno) + ")");
         e.record = read_case(sweep, *e.c);
       } else {
-        e.record = reap(sweep, *e.c, st, stopping || g_stop);
+        e.record = reap(sweep, *e.c, st, stopping || interrupt_requested());
       }
       result.records[w.slot] = e.record;
       emit(e);

@@ -7,6 +7,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/params.hpp"
+#include "core/version.hpp"
 #include "run/h5_file.hpp"
 #include "run/summary.hpp"
 
@@ -122,6 +123,10 @@ std::string table_csv(const Table& t) {
 void write_table_h5(const Sweep& sweep, const Table& t, const std::string& path) {
   run::H5File f(path);
   f.attribute("/", "format", "buoyscope-sweep 1");
+  f.attribute("/", "program", provenance().program);
+  f.attribute("/", "version", provenance().version);
+  f.attribute("/", "commit", provenance().commit);
+  f.attribute("/", "build_type", provenance().build_type);
   f.attribute("/", "sweep_file", sweep.spec().path);
   f.attribute("/", "sweep", sweep.spec().text);
   f.attribute("/", "base", sweep.spec().base);

@@ -88,6 +88,20 @@ def check_run(run_dir):
             check(f.attrs["scenario"] == fh.read(), f"{path}: scenario attribute")
         with open(os.path.join(run_dir, "summary.json")) as fh:
             summary = json.load(fh)
+        # Provenance: the same program, version, commit and build type in both files.
+        prov = summary.get("provenance", {})
+        check(prov.get("program") == "buoyscope" and prov.get("version") and prov.get("commit")
+              and prov.get("build_type"), f"{path}: summary.json provenance {prov}")
+        for k in ("program", "version", "commit", "build_type"):
+            a = f.attrs.get(k)
+            a = a.decode() if isinstance(a, bytes) else a
+            check(a == prov.get(k), f"{path}: attribute {k} = {a!r}, summary.json {prov.get(k)!r}")
+        with open(os.path.join(run_dir, "scenario.resolved.toml")) as fh:
+            check(f"Written by buoyscope {prov.get('version')} (commit {prov.get('commit')}" in
+                  fh.read(), f"{path}: the resolved scenario names its program")
+        with open(os.path.join(run_dir, "run.manifest")) as fh:
+            check(f'program = "buoyscope {prov.get("version")} (commit' in fh.read(),
+                  f"{path}: run.manifest names its program")
         for key, v in flatten(summary):
             d = f["summary/" + key][()]
             if isinstance(v, str):
@@ -120,6 +134,8 @@ def check_table(out):
     with h5py.File(path, "r") as f:
         check_attributes(f, path)
         check(list(f.attrs["columns"]) == header, f"{path}: columns attribute")
+        commit = f.attrs.get("commit")
+        check(commit is not None and len(commit) > 0, f"{path}: commit attribute")
         check(sorted(f["table"].keys()) == sorted(header), f"{path}: datasets")
         for j, name in enumerate(header):
             d = f["table/" + name]

@@ -493,3 +493,42 @@ TEST(Faults, RecordedRunRefusesPhysicsKeys) {
   EXPECT_NE(slurp(d + "/render.resolved.toml").find("hud = true"), std::string::npos);
   EXPECT_NE(slurp(d + "/render.resolved.toml").find("torque = 0.17"), std::string::npos);
 }
+
+// Ctrl-C during `simulate --record`: the run stops at the next sample, writes every output up to
+// it (summary.json "status": "interrupted" with the time reached, the manifest last, partial),
+// exits 130 with a message; the recording renders. (Failed before 2026-12-25: exit 130 with no
+// message and only timeseries.csv.tmp.)
+TEST(Faults, InterruptedSimulateKeepsItsOutputs) {
+  const std::string d = tmpdir("sigint-simulate");
+  const std::string log = d + ".log";
+  const pid_t pid = spawn(split(kExe + " simulate " + kDefault + " --out " + d +
+                                " --duration 100000 --record --progress plain"),
+                          log);
+  // Wait until the run has written some samples (its temporary time series grows).
+  const auto t0 = std::chrono::steady_clock::now();
+  while (std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60)) {
+    std::error_code ec;
+    if (fs::file_size(d + "/timeseries.csv.tmp", ec) > 200000 && !ec) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ASSERT_EQ(kill(pid, SIGINT), 0);
+  int st = 0;
+  waitpid(pid, &st, 0);
+  ASSERT_TRUE(WIFEXITED(st)) << slurp(log);
+  EXPECT_EQ(WEXITSTATUS(st), 130) << slurp(log);
+  const std::string err = slurp(log);
+  EXPECT_NE(err.find("interrupted at t = "), std::string::npos) << err;
+  EXPECT_NE(err.find("simulate: stopped at "), std::string::npos) << err;
+  const std::string summary = slurp(d + "/summary.json");
+  EXPECT_NE(summary.find("\"status\": \"interrupted\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"stopped_at_s\": "), std::string::npos) << summary;
+  EXPECT_EQ(manifest_problem(d, bs::kRunManifest), "");
+  const auto m = bs::read_manifest(d, bs::kRunManifest);
+  ASSERT_TRUE(m);
+  EXPECT_TRUE(m->partial());
+  EXPECT_FALSE(has_temporaries(d));
+  for (const char* f : {"timeseries.csv", "run.h5", "frames.bsrec", "scenario.resolved.toml"})
+    EXPECT_TRUE(fs::exists(d + "/" + f)) << f;
+  const auto r = run("render " + d + " --no-video --width 64 --height 36 --png-every 100000");
+  EXPECT_EQ(r.code, 0) << r.out;
+}

@@ -65,6 +65,22 @@ TEST(RenderCli, VideoAndPngsOfAScenario) {
   EXPECT_EQ(sh("ffmpeg -v error -i '" + d + "/video.mp4' -f null -"), "");
 }
 
+// Without a video only the frames written as PNGs are drawn, and they are the frames the video
+// render writes, byte for byte. (Failed before 2026-12-25: every frame was drawn.)
+TEST(RenderCli, PngOnlyRenderDrawsOnlyTheFramesItWrites) {
+  const std::string d = tmpdir("pngonly"), v = tmpdir("pngonly-video");
+  auto r =
+      run("render " + kDefault + " --out " + d + kSmall + "--duration 2 --no-video --png-every 10");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("rendered 3 frames"), std::string::npos) << r.out;
+  r = run("render " + kDefault + " --out " + v + kSmall + "--duration 2 --png-every 10");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("rendered 21 frames"), std::string::npos) << r.out;
+  for (const char* f : {"frame_000000.png", "frame_000010.png", "frame_000020.png"})
+    EXPECT_EQ(slurp(d + "/" + f), slurp(v + "/" + f)) << f;
+  EXPECT_FALSE(fs::exists(d + "/frame_000005.png"));
+}
+
 TEST(RenderCli, DeterministicAndIndependentOfOutputRateAndRecording) {
   const std::string a = tmpdir("det-a"), b = tmpdir("det-b"), rec = tmpdir("det-rec");
   const std::string common = kSmall + "--start 2 --duration 0.5 --png-every 5 --no-video ";
