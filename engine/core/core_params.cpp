@@ -68,8 +68,8 @@ void declare_core_params(ParamTable& t) {
   vec(t, "pendulum.pivot", "m", {0.0, 0.0, -0.10}, -1e3, 1e3, "pivot point (body frame)");
   real(t, "pendulum.plane_angle_deg", "deg", 0.0, -180.0, 180.0,
        "tilt of the pendulum plane about the body x axis");
-  real(t, "pendulum.initial_angle", "rad", 1.5, -1e6, 1e6,
-       "initial pendulum angle eta7 (0 = arm along body +x)");
+  real(t, "pendulum.initial_angle", "rad", 1.5, -6.2832, 6.2832,
+       "initial pendulum angle eta7 in radians (0 = arm along body +x; one turn either way)");
   real(t, "pendulum.initial_rate", "rad/s", 0.0, -1e4, 1e4,
        "initial pendulum rate relative to the hull");
 

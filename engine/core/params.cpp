@@ -14,6 +14,7 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/text.hpp"
+#include "core/types.hpp"
 #include "core/version.hpp"
 
 namespace bs {
@@ -133,8 +134,19 @@ ParamValue convert(const ParamSpec& spec, const toml::node& node, const std::str
 
 void validate(const ParamSpec& spec, const ParamValue& v, const std::string& loc) {
   auto range_error = [&](const std::string& shown) {
+    std::string hint;
+    // A radians key given a number of degrees (initial_angle = 86): say so.
+    if (spec.unit == "rad" && spec.kind == ParamKind::Real) {
+      const double x = std::get<double>(v);
+      if (std::abs(x) > spec.max && std::abs(x) <= 360.0) {
+        char rad[32];
+        std::snprintf(rad, sizeof rad, "%.4g", x * kPi / 180.0);
+        hint = " (a value in radians; if " + fmt_msg(x) + " was meant in degrees, that is " + rad +
+               " rad)";
+      }
+    }
     return InputError(loc + ": " + spec.key + " = " + shown +
-                      " is out of range; allowed: " + spec.range_text());
+                      " is out of range; allowed: " + spec.range_text() + hint);
   };
   auto check = [&](double x) {
     if (std::isnan(x) || x < spec.min || x > spec.max) throw range_error(fmt_msg(x));

@@ -8,7 +8,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -66,6 +65,14 @@ TEST(Usability, VersionHelpAndDidYouMean) {
   EXPECT_TRUE(has(d.out, "unknown command 'simulat' (did you mean 'simulate'?)")) << d.out;
   EXPECT_TRUE(has(run("expor").out, "did you mean 'export'")) << run("expor").out;
   EXPECT_FALSE(has(run("zzzzzzzz").out, "did you mean"));
+  // A radians key given degrees is refused with the conversion (it used to run as 86 rad).
+  const Result deg = run("simulate " + kScen + " --duration 1 --set pendulum.initial_angle=86");
+  EXPECT_EQ(deg.code, 2);
+  EXPECT_TRUE(has(deg.out,
+                  "pendulum.initial_angle = 86 is out of range; allowed: [-6.2832, "
+                  "6.2832] rad (a value in radians; if 86 was meant in degrees, that is "
+                  "1.501 rad)"))
+      << deg.out;
   // Options, sections and choices get the same help.
   const Result o = run("simulate " + kScen + " --durations 3");
   EXPECT_EQ(o.code, 2);

@@ -64,7 +64,7 @@ TEST(Panel, WrongControlKindAndBadStep) {
             std::string::npos);
   EXPECT_NE(error_of([&] { p.slider("pto.torque", range(0, 1, -0.1)); }), "");
   // Too wide a declared range needs explicit bounds.
-  EXPECT_NE(error_of([&] { p.slider("pendulum.initial_angle", {}); }).find("min= and max="),
+  EXPECT_NE(error_of([&] { p.slider("pendulum.mass", {}); }).find("min= and max="),
             std::string::npos);
 }
 
