@@ -93,7 +93,7 @@ target_link_libraries(buoyscope_models INTERFACE buoyscope_bim)
 # run.h5 through Debian's HDF5 C library (libhdf5-dev; found above).
 buoyscope_layer(buoyscope_run run)
 add_library(buoyscope::run ALIAS buoyscope_run)
-target_link_libraries(buoyscope_run PUBLIC buoyscope_models PRIVATE HDF5::HDF5)
+target_link_libraries(buoyscope_run PUBLIC buoyscope_models PRIVATE HDF5::HDF5 ${HDF5_HL_LIBRARIES})
 
 # sweep/: parameter sweeps over cases run as worker processes, locally, over MPI ranks or as Slurm
 # job-array tasks. MPI (Debian's libopenmpi-dev) is optional and lives in sweep/mpi_runner.cpp

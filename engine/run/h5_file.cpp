@@ -2,6 +2,7 @@
 #include "run/h5_file.hpp"
 
 #include <hdf5.h>
+#include <hdf5_hl.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -100,6 +101,7 @@ struct H5File::Impl {
   void describe(hid_t obj, const std::string& units, const std::string& description) const {
     put_string(obj, "units", units);
     put_string(obj, "description", description);
+    put_string(obj, "long_name", description);  // the CF name of the same text
   }
   void put_string(hid_t obj, const std::string& name, const std::string& value) const {
     Hid type = string_type();
@@ -261,6 +263,23 @@ void H5File::append(int growing_id, const double* values, std::size_t n) {
   impl_->ok(H5Dwrite(d, H5T_NATIVE_DOUBLE, mspace.get(), fspace.get(), H5P_DEFAULT, values),
             "write");
   size = total;
+}
+
+void H5File::dimension_scale(const std::string& scale, const std::string& dim_name) {
+  Hid d(impl_->check(H5Dopen2(impl_->file, scale.c_str(), H5P_DEFAULT), scale), H5Dclose);
+  impl_->check(H5DSset_scale(d.get(), dim_name.c_str()), scale + " (dimension scale)");
+}
+
+void H5File::attach_scale(const std::string& dataset, const std::string& scale) {
+  Hid d(impl_->check(H5Dopen2(impl_->file, dataset.c_str(), H5P_DEFAULT), dataset), H5Dclose);
+  Hid s(impl_->check(H5Dopen2(impl_->file, scale.c_str(), H5P_DEFAULT), scale), H5Dclose);
+  impl_->check(H5DSattach_scale(d.get(), s.get(), 0), dataset + " (attach " + scale + ")");
+}
+
+void H5File::hard_link(const std::string& target, const std::string& link) {
+  impl_->check(H5Lcreate_hard(impl_->file, target.c_str(), impl_->file, link.c_str(), H5P_DEFAULT,
+                              H5P_DEFAULT),
+               link);
 }
 
 void H5File::commit() {

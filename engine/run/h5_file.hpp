@@ -4,7 +4,8 @@
 // write_file_atomic; destroyed without commit(), nothing is written and an earlier PATH stays as
 // it was.
 //
-// Every dataset carries the string attributes `units` ("" when dimensionless) and `description`.
+// Every dataset carries the string attributes `units` ("" when dimensionless), `description` and
+// `long_name` (the same text, CF's name for it).
 // Numeric columns are float64, chunked and compressed (shuffle + deflate); strings are
 // variable-length UTF-8. Groups keep their links in creation order (h5py lists them in file
 // order). No object modification times are stored, so the same content gives the same bytes.
@@ -50,6 +51,13 @@ class H5File {
   int growing(const std::string& name, const std::string& units, const std::string& description,
               std::size_t chunk);
   void append(int growing_id, const double* values, std::size_t n);
+
+  // netCDF-4 dimensions (so that xarray and netCDF readers see named dimensions): make the 1-D
+  // dataset `scale` the dimension scale `dim_name`, attach it to dimension 0 of each of
+  // `datasets`, and link `link` to the object at `target` (a second name, no copy).
+  void dimension_scale(const std::string& scale, const std::string& dim_name);
+  void attach_scale(const std::string& dataset, const std::string& scale);
+  void hard_link(const std::string& target, const std::string& link);
 
   // Close the file and rename it into place (InputError on failure).
   void commit();

@@ -60,7 +60,7 @@ std::string partial_summary(const Model& m, const std::string& error, double t_s
   return "{\n  \"status\": " + quote_string(status) + ",\n  \"stopped_at_s\": " + num(t_stop) +
          ",\n  \"error\": " + quote_string(error) +
          ",\n  \"hydro_model\": " + quote_string(m.hydro_model) +
- ",\n  \"duration_s\": " + num(m.duration) +
+         ",\n  \"duration_s\": " + num(m.duration) +
          ",\n  \"samples\": " + std::to_string(samples) +
          ",\n  \"last_sample_s\": " + num(last_sample) +
          ",\n  \"provenance\": " + provenance_json() + "\n}\n";

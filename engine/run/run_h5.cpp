@@ -59,6 +59,10 @@ RunH5::RunH5(const std::string& path, std::string scenario_toml)
   file_.attribute("/", "version", provenance().version);
   file_.attribute("/", "commit", provenance().commit);
   file_.attribute("/", "build_type", provenance().build_type);
+  // The dimension of every time series (netCDF-4: xarray opens the file as time-indexed
+  // variables): the sample times, first so that it reads as the coordinate.
+  time_id_ =
+      file_.growing("/time", "s", "simulated time of each sample: the dimension `time`", kChunk);
   file_.group("/timeseries");
   for (const auto& c : sample_columns())
     ids_.push_back(
@@ -83,6 +87,7 @@ void RunH5::add(const Sample& s) {
 }
 
 void RunH5::flush() {
+  file_.append(time_id_, buf_[0].data(), buf_[0].size());  // column 0 is t
   for (size_t k = 0; k < ids_.size(); ++k) {
     file_.append(ids_[k], buf_[k].data(), buf_[k].size());
     buf_[k].clear();
@@ -91,6 +96,17 @@ void RunH5::flush() {
 
 void RunH5::finish(const Model&, const RunAnalysis& analysis) {
   flush();
+  // netCDF-4 conventions: /time is the dimension scale `time` of every time series and energy
+  // column, and the time series are also linked at the root (one object, two names), so that
+  // xarray.open_dataset(run.h5, engine="h5netcdf") gives them indexed by time with their units.
+  file_.dimension_scale("/time", "time");
+  for (const auto& c : sample_columns()) {
+    const std::string name = std::string("/timeseries/") + c.name;
+    file_.attach_scale(name, "/time");
+    file_.hard_link(name, std::string("/") + c.name);
+  }
+  for (const auto& [name, what] : energy_datasets())
+    file_.attach_scale("/energy_balance/" + name, "/time");
   file_.group("/summary");
   std::set<std::string> groups;
   for (const auto& v : json_scalars(analysis.json(), file_.path() + " summary")) {

@@ -35,6 +35,7 @@ class RunH5 final : public SampleSink {
   std::string name_;  // the file's name inside the run folder
   std::string scenario_;
   std::vector<int> ids_;                  // timeseries columns, then energy datasets
+  int time_id_ = -1;                      // /time, the dimension of them all
   std::vector<std::vector<double>> buf_;  // one chunk per dataset
   Sample first_;
   bool have_first_ = false;

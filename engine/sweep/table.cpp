@@ -140,6 +140,14 @@ void write_table_h5(const Sweep& sweep, const Table& t, const std::string& path)
     else
       f.column("/table/" + c.name, c.text, c.units, c.description);
   }
+  // netCDF-4 conventions: the case ids are the dimension `case` of every column, and the columns
+  // are also linked at the root, so that xarray.open_dataset(sweep.h5, engine="h5netcdf") gives
+  // one variable per column indexed by case.
+  f.dimension_scale("/table/case", "case");
+  for (const auto& c : t.columns) {
+    if (c.name != "case") f.attach_scale("/table/" + c.name, "/table/case");
+    f.hard_link("/table/" + c.name, "/" + c.name);
+  }
   f.commit();
 }
 

@@ -64,6 +64,11 @@ if(TARGET buoyscope_python)
     message(STATUS "python3-vtk9 missing: the VTK export test is off")
   endif()
 endif()
+# run.h5 and sweep.h5 open as xarray datasets (python3-xarray, python3-h5netcdf, python3-netcdf4).
+add_test(NAME cli.xarray_opens_run_and_sweep_files
+  COMMAND ${BUOYSCOPE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_xarray.py
+          $<TARGET_FILE:buoyscope> ${BUOYSCOPE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-output/xarray)
+set_tests_properties(cli.xarray_opens_run_and_sweep_files PROPERTIES LABELS "unit" TIMEOUT 300)
 # `plot` on every shipped sweep (cut short), a 2-D grid with failed cases and bad inputs.
 add_test(NAME cli.plot_sweeps
   COMMAND ${BUOYSCOPE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_plot_sweeps.py
