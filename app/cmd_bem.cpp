@@ -1,17 +1,28 @@
 // `buoyscope bem`: the frequency-domain hydrodynamic database of the scenario's own hull from
 // forced weak-scatterer BIM runs, written as a WEC-Sim BEMIO HDF5 file
 // (engine/studies/bem.hpp has the definitions, engine/hydrodb/bemio_h5.hpp the layout).
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
 
 #include "commands.hpp"
+#include "core/crc32.hpp"
 #include "core/error.hpp"
 #include "hydrodb/bemio_h5.hpp"
 #include "studies/bem.hpp"
 #include "study_args.hpp"
+#include "sweep/mpi_runner.hpp"
+
+extern char** environ;
 
 namespace bs::app {
 namespace {
@@ -28,7 +39,11 @@ const char* kDescription =
     "hydrostatic stiffness, mass matrix, free-body RAO, natural frequencies and the radiation\n"
     "impulse response K(t) from B(w) with its back-transform check. The file follows WEC-Sim's\n"
     "BEMIO layout and normalisation (A / rho, B / (rho w), X and C / (rho g), K / rho).\n"
-    "--omega takes a list (2,3,4.5) or a range FROM:TO:N (N values, ends included).\n";
+    "--omega takes a list (2,3,4.5) or a range FROM:TO:N (N values, ends included).\n"
+    "Each frequency's results are kept in OUT.parts/ as soon as it is done (removed once OUT is\n"
+    "written), so an interrupted run resumes where it stopped. Frequencies run in parallel with\n"
+    "-j N (worker processes), under mpirun (one share per rank, rank 0 writes OUT), or as Slurm\n"
+    "array tasks (--part $SLURM_ARRAY_TASK_ID/M, then one run without --part writes OUT).\n";
 
 std::vector<double> omega_list(const std::string& s) {
   const size_t c1 = s.find(':');
@@ -68,6 +83,119 @@ std::array<bool, 6> mode_list(const std::string& s) {
   return on;
 }
 
+// One frequency's part file (OUT.parts/w-INDEX.h5): what a run has finished, kept until the
+// database is written, so that an interrupted, parallel or distributed run resumes per frequency.
+// Its `source` names the settings digest; a part of other settings is not reused.
+struct Parts {
+  std::string dir, digest;
+  std::string file(size_t i) const { return dir + "/w-" + std::to_string(i) + ".h5"; }
+  std::string source() const { return "buoyscope bem part " + digest; }
+  // The part of frequency i when it exists and was made with these settings.
+  bool load(size_t i, hydrodb::HydroDatabase& db) const {
+    if (!std::filesystem::exists(file(i))) return false;
+    try {
+      db = hydrodb::read_bemio(file(i));
+    } catch (const InputError& e) {
+      std::fprintf(stderr, "bem: ignoring %s (%s)\n", file(i).c_str(), e.what());
+      return false;
+    }
+    return db.made_by == source() && db.nw() == 1;
+  }
+};
+
+// The settings a database depends on: the resolved scenario (without its output folder) and
+// every option of the request.
+std::string settings_digest(const Scenario& p, const studies::BemRequest& r) {
+  std::ostringstream o;
+  o << p.to_toml(false) << "|" << r.axisymmetric << r.free_drift << "|" << r.amplitude << ","
+    << r.rotation << "," << r.wave_amplitude << "|" << r.periods << "," << r.fit_periods << ","
+    << r.steps_per_period << "|";
+  for (double b : r.beta) o << b << ",";
+  for (bool m : r.modes) o << m;
+  const std::string t = o.str();
+  char hex[16];
+  std::snprintf(hex, sizeof hex, "%08x", crc32(t.data(), t.size()));
+  return hex;
+}
+
+// Runs the frequencies i with i % parts == part that have no part file yet, each written as
+// soon as it is done.
+void run_part(const Model& m, const studies::BemRequest& req, const std::vector<double>& omega,
+              int part, int parts, const Parts& P) {
+  const auto t0 = std::chrono::steady_clock::now();
+  for (size_t i = static_cast<size_t>(part); i < omega.size(); i += static_cast<size_t>(parts)) {
+    hydrodb::HydroDatabase have;
+    if (P.load(i, have)) continue;
+    studies::BemRequest one = req;
+    one.omega = {omega[i]};
+    one.previous.clear();
+    auto progress = [&](const studies::BemProgress& pr) {
+      const double el =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::fprintf(stderr, "bem [part %d/%d, w %zu of %zu: %d/%d] %s: %.1f s (elapsed %.0f s)\n",
+                   part, parts, i + 1, omega.size(), pr.done, pr.total, pr.what.c_str(), pr.wall_s,
+                   el);
+    };
+    hydrodb::HydroDatabase db = studies::compute_database(m, one, progress);
+    db.source = P.source();
+    hydrodb::write_bemio(db, P.file(i));
+  }
+}
+
+// -j N: N worker processes of this program, one part each; their stderr in OUT.parts/part-K.log.
+void run_workers(const std::vector<std::string>& base_args, int jobs, const Parts& P) {
+  // One thread per worker (OpenBLAS and the BIM assembly follow OPENBLAS_NUM_THREADS), unless
+  // the user set it: N workers on N cores, as a sweep's.
+  std::vector<std::string> env;
+  bool blas = false;
+  for (char** e = environ; *e; ++e) {
+    env.emplace_back(*e);
+    blas = blas || env.back().rfind("OPENBLAS_NUM_THREADS=", 0) == 0;
+  }
+  if (!blas) env.emplace_back("OPENBLAS_NUM_THREADS=1");
+  std::vector<char*> envp;
+  for (auto& v : env) envp.push_back(v.data());
+  envp.push_back(nullptr);
+  std::vector<pid_t> pids;
+  for (int k = 0; k < jobs; ++k) {
+    std::vector<std::string> a = base_args;
+    a.insert(a.end(), {"--part", std::to_string(k) + "/" + std::to_string(jobs)});
+    std::vector<char*> argv;
+    for (auto& x : a) argv.push_back(x.data());
+    argv.push_back(nullptr);
+    const std::string log = P.dir + "/part-" + std::to_string(k) + ".log";
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_addopen(&fa, 2, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    pid_t pid = -1;
+    const int err = posix_spawn(&pid, "/proc/self/exe", &fa, nullptr, argv.data(), envp.data());
+    posix_spawn_file_actions_destroy(&fa);
+    if (err != 0)
+      throw InputError("bem -j: cannot start a worker (" + std::string(strerror(err)) + ")");
+    pids.push_back(pid);
+  }
+  std::string failed;
+  for (size_t k = 0; k < pids.size(); ++k) {
+    int st = 0;
+    while (waitpid(pids[k], &st, 0) < 0 && errno == EINTR) {
+    }
+    if (!WIFEXITED(st) || WEXITSTATUS(st) != 0)
+      failed +=
+          " part " + std::to_string(k) + " (" + P.dir + "/part-" + std::to_string(k) + ".log)";
+  }
+  if (!failed.empty())
+    throw ModelError("bem -j: a worker failed:" + failed +
+                     "; the finished frequencies are kept in " + P.dir + " (a rerun resumes)");
+}
+
+std::pair<int, int> part_of(const std::string& s) {
+  int k = -1, n = 0;
+  char tail = 0;
+  if (std::sscanf(s.c_str(), "%d/%d%c", &k, &n, &tail) != 2 || n < 1 || k < 0 || k >= n)
+    throw InputError("--part " + s + ": allowed: K/M with whole numbers 0 <= K < M (e.g. 1/4)");
+  return {k, n};
+}
+
 int run(Args& args) {
   auto out = args.value("--out");
   auto omega_s = args.value("--omega");
@@ -79,6 +207,8 @@ int run(Args& args) {
   auto periods = args.integer("--periods", 3, 1000);
   auto fit = args.integer("--fit-periods", 1, 1000);
   auto spp = args.integer("--steps-per-period", 8, 100000);
+  auto jobs = args.integer("-j", 1, 256);
+  auto part_s = args.value("--part");
   const bool axi = args.flag("--axisymmetric");
   const bool no_free = args.flag("--no-free-drift");
   const bool resume = args.flag("--resume");
@@ -87,8 +217,10 @@ int run(Args& args) {
   args.finish();
   if (!out) throw InputError("bem: --out FILE.h5 is required");
   if (!omega_s) throw InputError("bem: --omega LIST (rad/s) is required");
+  if (part_s && jobs) throw InputError("bem: --part and -j exclude each other");
   studies::BemRequest req;
   req.omega = omega_list(*omega_s);
+  std::sort(req.omega.begin(), req.omega.end());
   if (beta_s) {
     req.beta = number_list("--beta", *beta_s, -360, 360, false, "a list of degrees in [-360, 360]");
     for (double& b : req.beta) b *= kDegToRad;
@@ -106,22 +238,77 @@ int run(Args& args) {
     throw InputError("bem: --fit-periods must leave the 2 ramp periods out of --periods");
   Scenario p = load_scenario(scenario, sets);
   const Model m = Model::build(p, scenario);
-  hydrodb::HydroDatabase previous;
-  if (resume && std::filesystem::exists(*out)) {
-    previous = hydrodb::read_bemio(*out);
-    req.previous = &previous;
-    std::fprintf(stderr, "bem: resuming from %s (%d frequencies there)\n", out->c_str(),
-                 previous.nw());
+  Parts P{*out + ".parts", settings_digest(p, req)};
+  make_dir(P.dir);
+  // The frequencies run as parts: this process (one part, --part K/M: a Slurm array task),
+  // -j N worker processes, or the ranks of mpirun; each frequency's results are kept in
+  // OUT.parts as soon as it is done.
+  if (part_s) {
+    const auto [k, n] = part_of(*part_s);
+    run_part(m, req, req.omega, k, n, P);
+    std::fprintf(stderr, "bem: part %d/%d done (%s)\n", k, n, P.dir.c_str());
+    return 0;
   }
-  const auto t0 = std::chrono::steady_clock::now();
-  auto progress = [&](const studies::BemProgress& pr) {
-    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::fprintf(stderr, "bem [%d/%d] %s: %.1f s (elapsed %.0f s, about %.0f s left)\n", pr.done,
-                 pr.total, pr.what.c_str(), pr.wall_s, el, el / pr.done * (pr.total - pr.done));
-  };
-  hydrodb::HydroDatabase db = studies::compute_database(m, req, progress);
+  const int ranks = sweep::mpi_launch_size();
+  if (ranks > 1) {
+    sweep::MpiWorld world;
+    run_part(m, req, req.omega, world.rank(), world.size(), P);
+    world.gather("");  // every rank has finished its frequencies
+    if (world.rank() != 0) return 0;
+  } else if (jobs && *jobs > 1) {
+    std::vector<std::string> base = {"/proc/self/exe", "bem",   scenario, "--out", *out,
+                                     "--omega",        *omega_s};
+    if (beta_s) base.insert(base.end(), {"--beta", *beta_s});
+    if (modes_s) base.insert(base.end(), {"--modes", *modes_s});
+    if (axi) base.push_back("--axisymmetric");
+    if (no_free) base.push_back("--no-free-drift");
+    auto num = [](double x) {
+      char b[32];
+      std::snprintf(b, sizeof b, "%.17g", x);
+      return std::string(b);
+    };
+    if (amp) base.insert(base.end(), {"--amplitude", num(*amp)});
+    if (rot) base.insert(base.end(), {"--rotation", num(*rot)});
+    if (wave) base.insert(base.end(), {"--wave-amplitude", num(*wave)});
+    if (periods) base.insert(base.end(), {"--periods", std::to_string(*periods)});
+    if (fit) base.insert(base.end(), {"--fit-periods", std::to_string(*fit)});
+    if (spp) base.insert(base.end(), {"--steps-per-period", std::to_string(*spp)});
+    for (const auto& s : sets) base.insert(base.end(), {"--set", s});
+    run_workers(base, static_cast<int>(*jobs), P);
+  }
+  // Gather: the parts (and the --out file with --resume); what is still missing runs here.
+  std::vector<hydrodb::HydroDatabase> kept;
+  if (resume && std::filesystem::exists(*out)) {
+    kept.push_back(hydrodb::read_bemio(*out));
+    std::fprintf(stderr, "bem: resuming from %s (%d frequencies there)\n", out->c_str(),
+                 kept.back().nw());
+  }
+  int from_parts = 0;
+  for (size_t i = 0; i < req.omega.size(); ++i) {
+    hydrodb::HydroDatabase one;
+    if (P.load(i, one)) {
+      kept.push_back(std::move(one));
+      ++from_parts;
+    }
+  }
+  if (from_parts > 0 && ranks <= 1 && !(jobs && *jobs > 1))
+    std::fprintf(stderr, "bem: resuming %d of %zu frequencies from %s\n", from_parts,
+                 req.omega.size(), P.dir.c_str());
+  if (from_parts < static_cast<int>(req.omega.size())) {
+    // This process runs the rest, kept per frequency as well (an interrupt loses one frequency).
+    run_part(m, req, req.omega, 0, 1, P);
+    kept.clear();
+    if (resume && std::filesystem::exists(*out)) kept.push_back(hydrodb::read_bemio(*out));
+    for (size_t i = 0; i < req.omega.size(); ++i) {
+      hydrodb::HydroDatabase one;
+      if (P.load(i, one)) kept.push_back(std::move(one));
+    }
+  }
+  for (const auto& k : kept) req.previous.push_back(&k);
+  hydrodb::HydroDatabase db = studies::compute_database(m, req, nullptr);
   db.source = "buoyscope bem " + scenario;
   hydrodb::write_bemio(db, *out);
+  std::filesystem::remove_all(P.dir);
   const hydrodb::IrfCheck chk = hydrodb::check_impulse_response(db);
   std::fprintf(stderr,
                "bem: K(t) on %zu steps reproduces B(w) within %.2f %% of its largest value\n",
@@ -145,7 +332,13 @@ Register reg(Command{
       "by symmetry, yaw zero (half the runs)"},
      {"--resume", "",
       "keep the frequencies the --out file already has (same directions); run only the rest and "
-      "what those lack (the free-body drift)"},
+      "what those lack (the free-body drift). The frequencies an interrupted run finished (in "
+      "OUT.parts/, same settings) are always kept"},
+     {"-j", "N",
+      "run the frequencies in N worker processes (OUT.parts/part-K.log), then write --out"},
+     {"--part", "K/M",
+      "run only the frequencies i with i % M == K into OUT.parts/ (a Slurm array task, by hand); "
+      "a later run without --part writes --out from the parts"},
      {"--no-free-drift", "",
       "skip the free-body drift run (the hull moving with its RAO in the waves) per frequency"},
      {"--amplitude", "A", "forced translation amplitude / hull radius (default 0.02)"},

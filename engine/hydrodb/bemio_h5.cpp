@@ -232,6 +232,8 @@ HydroDatabase read_bemio(const std::string& path) {
   H5Reader f(path);
   HydroDatabase db;
   db.source = path;
+  if (f.has("buoyscope/source") && f.is_string("buoyscope/source"))
+    db.made_by = f.text("buoyscope/source");
   if (f.has("simulation_parameters/rho")) db.rho = vector_of(f, "simulation_parameters/rho", 1)[0];
   if (f.has("simulation_parameters/g")) db.g = vector_of(f, "simulation_parameters/g", 1)[0];
   if (f.has("simulation_parameters/water_depth") &&

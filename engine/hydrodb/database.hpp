@@ -24,7 +24,8 @@ inline const char* const kModeNames[6] = {"surge", "sway", "heave", "roll", "pit
 
 struct HydroDatabase {
   std::string body = "body1";
-  std::string source;  // what made it ("buoyscope bem ...", or the imported file)
+  std::string source;   // what made it ("buoyscope bem ...", or the imported file)
+  std::string made_by;  // read back: the file's /buoyscope/source ("" when it has none)
   double rho = 1000, g = 9.81, depth = INFINITY;
   std::vector<double> omega;              // rad/s, ascending, > 0
   std::vector<double> beta;               // wave directions, rad (0: waves travelling along +x)

@@ -387,7 +387,9 @@ hydrodb::HydroDatabase compute_database(const Model& m, const BemRequest& req,
   for (int iw = 0; iw < nw; ++iw) {
     const double w = db.omega[iw];
     const FrequencyJob job{m, req, c, bim::make_options(c, w), x0, w};
-    const int kept = req.previous ? copy_previous(*req.previous, db, iw) : -1;
+    int kept = -1;
+    for (const auto* prev : req.previous)
+      if (kept < 1) kept = std::max(kept, copy_previous(*prev, db, iw));
     for (int j = 0; j < 6 && kept < 0; ++j) {
       if (!modes[j]) continue;
       const auto t0 = Clock::now();
@@ -419,7 +421,16 @@ hydrodb::HydroDatabase compute_database(const Model& m, const BemRequest& req,
     }
   }
   if (ainf_n > 0) db.added_mass_inf = ainf_sum / ainf_n;
-  if (req.previous && ainf_n == 0) db.added_mass_inf = req.previous->added_mass_inf;
+  if (ainf_n == 0 && !req.previous.empty()) {
+    // Every frequency came from earlier databases: their A(inf), weighted by their frequencies.
+    Mat6 sum = Mat6::Zero();
+    int n = 0;
+    for (const auto* prev : req.previous) {
+      sum += prev->nw() * prev->added_mass_inf;
+      n += prev->nw();
+    }
+    if (n > 0) db.added_mass_inf = sum / n;
+  }
   if (req.axisymmetric) fill_by_axisymmetry(db.added_mass_inf);
   if (!req.free_drift) db.drift_free_near.clear(), db.drift_free_far.clear();
   const double dt = req.irf_dt > 0 ? req.irf_dt : kPi / (8 * db.omega.back());

@@ -45,9 +45,10 @@ struct BemRequest {
   bool free_drift = true;
   int periods = 8, fit_periods = 3, ramp_periods = 2, steps_per_period = 100;
   double irf_dt = 0, irf_t_end = 0;  // 0: pi / (8 w_max) and 20 longest periods
-  // An earlier database of the same hull (--resume): its frequencies are not run again, only
-  // what it lacks (the free-body drift); null: run everything.
-  const hydrodb::HydroDatabase* previous = nullptr;
+  // Earlier databases of the same hull and settings (--resume, the per-frequency parts of an
+  // interrupted or parallel run): the frequencies they hold are not run again, only what they
+  // lack (the free-body drift); empty: run everything.
+  std::vector<const hydrodb::HydroDatabase*> previous;
 };
 
 // One finished forced run, for progress reports.

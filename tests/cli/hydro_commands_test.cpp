@@ -8,6 +8,7 @@
 #include <regex>
 #include <string>
 
+#include "common/files.hpp"
 #include "common/shell.hpp"
 #include "core/types.hpp"
 #include "geometry/hull.hpp"
@@ -80,4 +81,42 @@ TEST(Commands, DecayArgumentsAndOutput) {
   r = run("decay " + kCase3 + " --mode pitch --set hydro.model='\"none\"'");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.out.find("froude-krylov"), std::string::npos) << r.out;
+}
+
+// `bem` runs its frequencies as parts: -j 2 worker processes give the database of one process
+// (OPENBLAS_NUM_THREADS=1 for both, so the same arithmetic); a part run by hand (--part K/M, a
+// Slurm array task) is resumed by the run that writes the file, which computes only the rest;
+// the parts folder goes once the file is written.
+TEST(Commands, BemFrequenciesRunAsPartsAndResume) {
+  const std::string d = bs::test::fresh_tmpdir("bem-parts");
+  const std::string hull =
+      std::string(BUOYSCOPE_SOURCE_DIR) + "/tests/data/bem-hemisphere-coarse.toml";
+  const std::string args = "bem " + hull +
+                           " --omega 2.5,3.5 --axisymmetric --periods 6 --steps-per-period 60 "
+                           "--no-free-drift";
+  const std::string one =
+      "OPENBLAS_NUM_THREADS=1 " + std::string(BUOYSCOPE_BINARY_DIR) + "/buoyscope ";
+  Result r = bs::test::shell(one + args + " --out " + d + "/serial.h5");
+  ASSERT_EQ(r.code, 0) << r.out;
+  r = run(args + " --out " + d + "/par.h5 -j 2");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_FALSE(fs::exists(d + "/par.h5.parts"));
+  const std::string serial = run("database " + d + "/serial.h5").out;
+  auto without_source = [](std::string j) {
+    j = std::regex_replace(j, std::regex("\"file\": \"[^\"]*\""), "");
+    return std::regex_replace(j, std::regex("\"source\": \"[^\"]*\""), "");
+  };
+  EXPECT_EQ(without_source(run("database " + d + "/par.h5").out), without_source(serial));
+  // A part by hand, then the run that writes the file: it computes only the other frequency.
+  r = bs::test::shell(one + args + " --out " + d + "/hand.h5 --part 1/2");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_TRUE(fs::exists(d + "/hand.h5.parts/w-1.h5"));
+  EXPECT_FALSE(fs::exists(d + "/hand.h5"));
+  r = bs::test::shell(one + args + " --out " + d + "/hand.h5");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("resuming 1 of 2 frequencies"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("w 2.5 rad/s"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("w 3.5 rad/s"), std::string::npos) << r.out;
+  EXPECT_EQ(without_source(run("database " + d + "/hand.h5").out), without_source(serial));
+  EXPECT_EQ(run(args + " --out " + d + "/x.h5 --part 2/2").code, 2);
 }
