@@ -36,8 +36,10 @@ void declare_render_params(ParamTable& t) {
 
   choice(t, "render.camera.preset", "three-quarter",
          {"three-quarter", "side", "top", "follow", "orbit"},
-         "camera preset; \"follow\" tracks the hull, \"orbit\" uses the values below");
-  vec(t, "render.camera.target", "m", {0.0, 0.0, 0.0}, -1e6, 1e6, "point the camera looks at");
+         "camera preset; each looks at the hull wherever it drifts (\"follow\" = "
+         "\"three-quarter\"), \"orbit\" uses the values below");
+  vec(t, "render.camera.target", "m", {0.0, 0.0, 0.0}, -1e6, 1e6,
+      "a fixed point for the camera to look at (given: the view stops following the hull)");
   real(t, "render.camera.azimuth_deg", "deg", -125.0, -360.0, 360.0,
        "direction from the target to the eye, from +x toward +y");
   real(t, "render.camera.elevation_deg", "deg", 16.0, -89.0, 90.0,

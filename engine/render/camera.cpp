@@ -13,6 +13,10 @@ const std::vector<std::string>& camera_presets() {
 CameraSpec camera_preset(const std::string& name, double R) {
   CameraSpec c;
   c.preset = name;
+  // Every preset keeps the hull in view wherever it drifts: its target follows the hull's
+  // horizontal position (a given render.camera.target fixes it; docs/physics.md "Rendering
+  // conventions"). "follow" is the three-quarter view under its older name.
+  c.follow = true;
   if (name == "three-quarter" || name == "orbit") {
     c.azimuth_deg = -125;
     c.elevation_deg = 16;

@@ -1,4 +1,5 @@
-// Cameras: presets ("three-quarter", "side", "top", "follow") and an orbit camera (target,
+// Cameras: presets ("three-quarter", "side", "top", "follow"), each looking at the hull's
+// horizontal position unless render.camera.target fixes the point, and an orbit camera (target,
 // azimuth, elevation, distance, field of view). Azimuth is measured in the horizontal plane from
 // +x toward +y to the direction from the target to the eye; elevation above the horizontal.
 // Matrices follow OpenGL conventions (right-handed view, clip z in [-1, 1]).
@@ -21,7 +22,7 @@ struct CameraSpec {
   Vec3 target = Vec3::Zero();
   double azimuth_deg = -125, elevation_deg = 16, distance = 0;  // distance 0 = automatic
   double fov_deg = 40;
-  bool follow = false;  // target follows the hull position
+  bool follow = true;  // target follows the hull's horizontal position (false: the fixed target)
 };
 
 const std::vector<std::string>& camera_presets();  // includes "orbit"

@@ -81,6 +81,34 @@ TEST(RenderCli, PngOnlyRenderDrawsOnlyTheFramesItWrites) {
   EXPECT_FALSE(fs::exists(d + "/frame_000005.png"));
 }
 
+// The camera keeps a drifting hull in view: froude-krylov without a database drifts about 4 m in
+// 20 s; from the top preset the hull (grey-white) is at the frame's centre at t = 20 s, while a
+// fixed target at the start shows only sea there (what every preset did before 2026-12-25).
+TEST(RenderCli, CamerasKeepADriftingHullInView) {
+  const std::string d = tmpdir("cam-track"), f = tmpdir("cam-fixed");
+  const std::string args = "render " + kDefault +
+                           " --set hydro.model=froude-krylov --set hydro.database='\"\"' "
+                           "--set render.hud=false --camera top --duration 20 --no-video "
+                           "--png-every 200 --width 320 --height 180 --fps 10 --out ";
+  ASSERT_EQ(run(args + d).code, 0);
+  ASSERT_EQ(run(args + f + " --set 'render.camera.target=[0,0,0]'").code, 0);
+  auto centre = [](const std::string& png) {
+    const auto img = bs::capture::read_png(png);
+    double r = 0, g = 0, b = 0;
+    int n = 0;
+    for (int y = img.height / 2 - 5; y < img.height / 2 + 5; ++y)
+      for (int x = img.width / 2 - 5; x < img.width / 2 + 5; ++x, ++n) {
+        const auto* p = &img.rgba[4 * (static_cast<size_t>(y) * img.width + x)];
+        r += p[0], g += p[1], b += p[2];
+      }
+    return std::array<double, 3>{r / n, g / n, b / n};
+  };
+  const auto t = centre(d + "/frame_000200.png"), x = centre(f + "/frame_000200.png");
+  EXPECT_GT(t[0], 130) << "hull (grey) at the centre: " << t[0] << " " << t[1] << " " << t[2];
+  EXPECT_LT(t[2] - t[0], 40);
+  EXPECT_LT(x[0], 90) << "sea (blue) at the centre with a fixed target: " << x[0];
+}
+
 TEST(RenderCli, DeterministicAndIndependentOfOutputRateAndRecording) {
   const std::string a = tmpdir("det-a"), b = tmpdir("det-b"), rec = tmpdir("det-rec");
   const std::string common = kSmall + "--start 2 --duration 0.5 --png-every 5 --no-video ";

@@ -45,6 +45,7 @@ render::RenderOptions orbit(double az, double el, double dist, const Vec3& targe
   o.camera.elevation_deg = el;
   o.camera.distance = dist;
   o.camera.target = target;
+  o.camera.follow = false;  // a fixed point (the presets follow the hull)
   o.camera.fov_deg = 40;
   return o;
 }
