@@ -60,6 +60,11 @@ void Hud::layout(const FrameSnapshot& s, int width, int height) {
     ImGui::Text("waves    %8.3f Hz  a = %.1f mm", s.wave_frequency_hz, 1000 * s.wave_amplitude);
   else
     ImGui::Text("waves        none");
+  // The pendulum angle wrapped to (-180, 180] deg (it winds up when the pendulum rotates).
+  double deg = std::remainder(s.eta7 * 180.0 / 3.14159265358979323846, 360.0);
+  if (deg <= -180.0) deg += 360.0;
+  ImGui::Text("pendulum %8.1f deg  %.0f deg/s", shown(deg, 0.1),
+              shown(s.eta7_dot * 180.0 / 3.14159265358979323846, 1.0));
   ImGui::Text("clutch   %8.3f N m", shown(s.clutch_torque, 1e-3));
   ImGui::Text("PTO      %8.3f W", shown(s.pto_power, 1e-3));
   ImGui::Text("mean     %8.3f W", shown(s.mean_power, 1e-3));
@@ -71,8 +76,9 @@ void Hud::layout(const FrameSnapshot& s, int width, int height) {
 std::pair<int, int> Hud::draw(const FrameSnapshot& s, int width, int height) {
   ImGuiContext* prev = ImGui::GetCurrentContext();
   ImGui::SetCurrentContext(ctx_);
-  // Font size follows the image height (13 px at 540 lines); rebuilt when it changes.
-  const float px = std::max(13.0f, std::round(13.0f * static_cast<float>(height) / 540.0f));
+  // Font size follows the image height (13 px at 540 lines, 9 px at 360: the HUD keeps about
+  // the same share of any frame); rebuilt when it changes.
+  const float px = std::max(8.0f, std::round(13.0f * static_cast<float>(height) / 540.0f));
   if (px != font_px_) {
     font_px_ = px;
     ImGuiIO& io = ImGui::GetIO();

@@ -221,6 +221,34 @@ TEST(Render, HudTouchesOnlyItsPanel) {
   EXPECT_EQ(changed_elsewhere, 0);
 }
 
+// The HUD keeps a small share of the frame at every size (its font follows the height), and
+// shows the pendulum: before 2026-12-25 it covered about 40 % of a 640 x 360 frame with no
+// pendulum line.
+TEST(Render, HudIsASmallShareOfAnyFrame) {
+  FrameSnapshot s = empty_scene();
+  s.t = 12.5;
+  s.wave_frequency_hz = 0.9;
+  s.eta7 = 1.0;
+  for (const auto& [w, h] : {std::pair{640, 360}, std::pair{1280, 720}}) {
+    auto o = orbit(-125, 16, 2.0, Vec3::Zero(), w, h);
+    const Image off = renderer().render(s, o);
+    o.hud = true;
+    const Image on = renderer().render(s, o);
+    int x1 = 0, y1 = 0;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x)
+        if (std::memcmp(off.pixel(x, y), on.pixel(x, y), 4) != 0) {
+          x1 = std::max(x1, x);
+          y1 = std::max(y1, y);
+        }
+    const double share = static_cast<double>(x1 + 1) * (y1 + 1) / (static_cast<double>(w) * h);
+    EXPECT_GT(share, 0.03) << w << " x " << h;
+    EXPECT_LT(share, 0.12) << w << " x " << h << ": the HUD box " << x1 << " x " << y1;
+    // Eight lines and the pendulum's: taller than eight lines of its font.
+    EXPECT_GT(y1, 9 * std::max(8, h * 13 / 540)) << "the pendulum line missing?";
+  }
+}
+
 TEST(Render, FreeSurfaceDrawnFromSnapshot) {
   // A structured free-surface grid with a disturbance bump: the top view changes at the bump and
   // not far from it.
