@@ -9,16 +9,14 @@ import subprocess
 import sys
 import tomllib
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+from checklib import Checks  # noqa: E402
+
 exe, src, work = sys.argv[1:4]
 shutil.rmtree(work, ignore_errors=True)
 os.makedirs(work)
-errors = []
-
-
-def check(ok, what):
-    if not ok:
-        errors.append(what)
-        print("FAIL:", what)
+checks = Checks()
+check = checks.check
 
 
 def toml_value(v):
@@ -127,5 +125,4 @@ check(r.returncode == 2 and "no finished case" in r.stderr,
 r = run(["plot", os.path.join(work, "grid"), "--columns", "nonsense_w"])
 check(r.returncode == 2 and "nonsense_w" in r.stderr, f"--columns: exit {r.returncode}")
 
-print("check_plot_sweeps:", "FAILED" if errors else "ok", f"({len(errors)} failures)")
-sys.exit(1 if errors else 0)
+checks.finish()

@@ -13,16 +13,14 @@ import sys
 import numpy as np
 import xarray as xr
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+from checklib import Checks  # noqa: E402
+
 exe, src, work = sys.argv[1:4]
 shutil.rmtree(work, ignore_errors=True)
 os.makedirs(work)
-failures = []
-
-
-def check(cond, what):
-    if not cond:
-        failures.append(what)
-        print("FAIL:", what)
+checks = Checks()
+check = checks.check
 
 
 def run(*args):
@@ -92,5 +90,4 @@ for engine in ("h5netcdf", "netcdf4"):
     check(ds["mean_power_w"].attrs.get("units") == "W", f"{engine}: sweep units")
     ds.close()
 
-print("check_xarray:", "FAILED" if failures else "ok", f"({len(failures)} failures)")
-sys.exit(1 if failures else 0)
+checks.finish()
