@@ -17,6 +17,7 @@
 #include "commands.hpp"
 #include "core/crc32.hpp"
 #include "core/error.hpp"
+#include "core/resources.hpp"
 #include "hydrodb/bemio_h5.hpp"
 #include "studies/bem.hpp"
 #include "study_args.hpp"
@@ -168,7 +169,7 @@ void run_workers(const std::vector<std::string>& base_args, int jobs, const Part
     posix_spawn_file_actions_init(&fa);
     posix_spawn_file_actions_addopen(&fa, 2, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     pid_t pid = -1;
-    const int err = posix_spawn(&pid, "/proc/self/exe", &fa, nullptr, argv.data(), envp.data());
+    const int err = posix_spawn(&pid, a[0].c_str(), &fa, nullptr, argv.data(), envp.data());
     posix_spawn_file_actions_destroy(&fa);
     if (err != 0)
       throw InputError("bem -j: cannot start a worker (" + std::string(strerror(err)) + ")");
@@ -256,8 +257,9 @@ int run(Args& args) {
     world.gather("");  // every rank has finished its frequencies
     if (world.rank() != 0) return 0;
   } else if (jobs && *jobs > 1) {
-    std::vector<std::string> base = {"/proc/self/exe", "bem",   scenario, "--out", *out,
-                                     "--omega",        *omega_s};
+    const std::string exe = executable_path();
+    if (exe.empty()) throw InputError("bem -j: cannot find the buoyscope executable");
+    std::vector<std::string> base = {exe, "bem", scenario, "--out", *out, "--omega", *omega_s};
     if (beta_s) base.insert(base.end(), {"--beta", *beta_s});
     if (modes_s) base.insert(base.end(), {"--modes", *modes_s});
     if (axi) base.push_back("--axisymmetric");

@@ -11,6 +11,7 @@
 
 #include "commands.hpp"
 #include "core/error.hpp"
+#include "core/resources.hpp"
 #include "sweep/case_run.hpp"
 #include "sweep/cases.hpp"
 #include "sweep/distribute.hpp"
@@ -40,10 +41,9 @@ const char* kDescription =
     "case is done, else that of the first failed case (2 bad input, 3 model error, 4 crash).\n";
 
 std::string self_exe() {
-  std::error_code ec;
-  const auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (ec) throw InputError("cannot find the buoyscope executable (/proc/self/exe)");
-  return p.string();
+  const std::string p = executable_path();
+  if (p.empty()) throw InputError("cannot find the buoyscope executable (/proc/self/exe)");
+  return p;
 }
 
 std::string first_line(const std::string& s) {
