@@ -63,14 +63,16 @@ std::string duration_text(double s) {
   return b;
 }
 
-// Progress of a sweep's share on stderr: a bar on a terminal, a line per finished case otherwise.
+// Progress of a sweep's share on stderr (--progress): a bar (auto on a terminal), a line per
+// finished case (plain, auto otherwise), or only the failed cases (none).
 class SweepProgress {
  public:
-  SweepProgress(std::string who, std::size_t total, std::size_t skipped)
+  SweepProgress(std::string who, std::size_t total, std::size_t skipped, ProgressMode mode)
       : who_(std::move(who)),
         total_(total),
         done_(skipped),
-        tty_(isatty(STDERR_FILENO)),
+        tty_(mode == ProgressMode::Bar || (mode == ProgressMode::Auto && isatty(STDERR_FILENO))),
+        quiet_(mode == ProgressMode::None),
         start_(now()) {}
 
   void operator()(const WorkerEvent& e) {
@@ -84,7 +86,7 @@ class SweepProgress {
       if (e.record.status == Status::failed)
         std::fprintf(stderr, "%s%s FAILED (exit %d): %s\n", who_.c_str(), e.c->id.c_str(),
                      e.record.exit_code, first_line(e.record.error).c_str());
-      else if (!tty_ && e.record.status == Status::done)
+      else if (!tty_ && !quiet_ && e.record.status == Status::done)
         std::fprintf(stderr, "%s%s done in %.1f s  [%s]\n", who_.c_str(), e.c->id.c_str(), e.wall_s,
                      counts().c_str());
     }
@@ -121,7 +123,7 @@ class SweepProgress {
   std::string who_;
   std::size_t total_, done_, failed_ = 0, interrupted_ = 0, finished_ = 0;
   int running_ = 0;
-  bool tty_;
+  bool tty_, quiet_;
   double start_;
 };
 
@@ -129,6 +131,7 @@ struct Plan {
   std::string spec_path, out;
   int jobs = 1;
   run::Format format = run::Format::both;
+  ProgressMode progress = ProgressMode::Auto;
 };
 
 // Runs the pending cases of `mine` with worker processes; returns one record per case of `mine`.
@@ -149,7 +152,7 @@ std::vector<CaseRecord> run_share(const Sweep& sw, const std::vector<const Case*
                who.c_str(), plan.spec_path.c_str(), mine.size(), skipped, todo.size(),
                std::min<int>(plan.jobs, static_cast<int>(std::max<std::size_t>(todo.size(), 1))),
                plan.jobs > 1 ? "s" : "");
-  SweepProgress progress(who, mine.size(), skipped);
+  SweepProgress progress(who, mine.size(), skipped, plan.progress);
   LocalOptions opt;
   opt.jobs = plan.jobs;
   opt.worker_argv = {self_exe(),
@@ -303,6 +306,7 @@ int run(Args& args) {
   Plan plan;
   auto out = args.value("--out");
   plan.jobs = static_cast<int>(args.integer("-j", 1, 1024).value_or(1));
+  plan.progress = progress_mode(args);
   plan.format = run::parse_format(args.value("--format").value_or("both"), "--format");
   const bool dry = args.flag("--dry-run"), slurm = args.flag("--slurm"),
              gather = args.flag("--gather");
@@ -388,7 +392,8 @@ Register reg({"sweep",
                {"--gather", "",
                 "write the table from the case folders (after the tasks); run "
                 "nothing"},
-               {"--case", "ID", "run the one case ID in this process (what a worker does)"}},
+               {"--case", "ID", "run the one case ID in this process (what a worker does)"},
+               progress_option()},
               run});
 
 }  // namespace

@@ -401,3 +401,20 @@ TEST(Sweep, CrashedWorkerFailsItsCaseOnly) {
   EXPECT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("3 cases, 2 already done, running 1"), std::string::npos) << r.out;
 }
+
+// --progress on sweep: plain prints a line per finished case, none only the failed ones; an
+// unknown mode is an input error.
+TEST(Sweep, ProgressModes) {
+  const std::string d = tmpdir("sweep-progress");
+  const std::string spec = d + "/p.toml";
+  write(spec, "base = \"" + kScen +
+                  "default.toml\"\n[set]\n\"solver.duration\" = 0.5\n"
+                  "[[axis]]\nkey = \"waves.frequency_hz\"\nvalues = [0.8, 0.9]\n");
+  Result r = run("sweep " + spec + " --out " + d + "/a --progress plain");
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("c0001 done in "), std::string::npos) << r.out;
+  r = run("sweep " + spec + " --out " + d + "/b --progress none");
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(r.out.find(" done in "), std::string::npos) << r.out;
+  EXPECT_EQ(run("sweep " + spec + " --out " + d + "/c --progress loud").code, 2);
+}
