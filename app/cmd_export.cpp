@@ -42,9 +42,16 @@ FrameSnapshot frame_at(const std::string& dir, double t, std::string& source) {
 #endif
   const std::string scenario = dir + "/scenario.resolved.toml";
   if (!std::filesystem::exists(scenario))
-    throw InputError(dir + ": not a run folder (no scenario.resolved.toml; run `buoyscope "
-                     "simulate SCENARIO --out " + dir + "` first)");
+    throw InputError(dir +
+                     ": not a run folder (no scenario.resolved.toml; run `buoyscope "
+                     "simulate SCENARIO --out " +
+                     dir + "` first)");
   auto model = std::make_shared<const Model>(Model::build(Scenario::load_file(scenario), scenario));
+  // A moment after the run's end is not of this run: refused, not simulated on.
+  if (t > model->duration + 1e-9)
+    throw InputError("--time " + short_number(t) + ": after the end of the run in " + dir + " (" +
+                     short_number(model->duration) + " s); allowed: [0, " +
+                     short_number(model->duration) + "] s");
   Simulation sim(model);
   sim.advance_to(t, 0, nullptr);
   source = scenario + " (simulated to t = " + short_number(t) + " s)";

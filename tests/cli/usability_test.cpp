@@ -346,6 +346,11 @@ TEST(Usability, ExportEveryFormat) {
   EXPECT_TRUE(has(s.out, "simulated to t = 0.51 s"));
   EXPECT_EQ(run("export " + d + " --time 0.5 --format fbx").code, 2);
   EXPECT_EQ(run("export " + d + " --format obj").code, 2);
+  // After the run's end: refused (it used to simulate on silently).
+  const Result late = run("export " + d + " --time 99 --format obj --out " + d + "/x/late.obj");
+  EXPECT_EQ(late.code, 2) << late.out;
+  EXPECT_TRUE(has(late.out, "--time 99: after the end of the run")) << late.out;
+  EXPECT_FALSE(fs::exists(d + "/x/late.obj"));
 }
 
 // `simulate` prints a few lines (model, power, drift, energy balance) on stdout, the whole
