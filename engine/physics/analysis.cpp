@@ -223,6 +223,8 @@ std::string RunAnalysis::json() const {
   if (!win_.warning.empty()) o << "  \"window_warning\": \"" << win_.warning << "\",\n";
   if (const std::string w = energy_warning(); !w.empty())
     o << "  \"energy_warning\": " << quote_string(w) << ",\n";
+  if (const std::string w = step_warning(); !w.empty())
+    o << "  \"step_warning\": " << quote_string(w) << ",\n";
   o << "  \"mean_power_w\": " << num(P) << ",\n";
   o << "  \"energy_absorbed_j\": " << num(have_ends_ ? s1_.energy_absorbed : energy_end_) << ",\n";
   o << "  \"drift_speed_m_s\": " << num(drift_speed()) << ",\n";
@@ -268,6 +270,19 @@ std::string RunAnalysis::json() const {
   o << ",\n  \"provenance\": " << provenance_json();
   o << "\n}\n";
   return o.str();
+}
+
+std::string RunAnalysis::step_warning() const {
+  const Model& m = *m_;
+  if (!m.waves.enabled() || !(m.dt > 0)) return "";
+  const double steps = m.waves.period() / m.dt;
+  if (steps >= 20.0) return "";
+  char buf[320];
+  std::snprintf(buf, sizeof buf,
+                "the time step %.4g s is only %.3g steps per wave period (%.4g s); means need 20 "
+                "or more: raise solver.steps_per_period (default 100) or lower solver.dt",
+                m.dt, steps, m.waves.period());
+  return buf;
 }
 
 std::string RunAnalysis::energy_warning() const {

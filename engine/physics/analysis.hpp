@@ -44,6 +44,9 @@ class RunAnalysis {
   // for the motion, a model error), "" when it closes: |error| above 1 % of the largest energy
   // flow (pressure work, damping, PTO, external work, mechanical energy change) and above 1 mJ.
   std::string energy_warning() const;
+  // Why the time step is too coarse for means to trust (fewer than 20 steps per wave period),
+  // "" otherwise (Model::build refuses fewer than 4).
+  std::string step_warning() const;
   // Feed every output sample (any order of calls within the run).
   void add(const Sample& s);
   // Exact states at the window ends (Simulation::sample_at(t0), sample_at(t1)).

@@ -164,6 +164,17 @@ Model Model::build(const Scenario& p, const std::string& source, const Model* pr
   m.duration = p.real("solver.duration");
   double dt = p.real("solver.dt");
   m.dt = dt > 0 ? dt : m.waves.period() / static_cast<double>(p.integer("solver.steps_per_period"));
+  // A step too coarse for the integrator to follow the wave: refused with the largest allowed
+  // (the solver.steps_per_period minimum, 4 steps per wave period); 4-20 steps run with a
+  // warning (RunAnalysis::step_warning).
+  if (dt > 0 && m.waves.enabled() && m.waves.period() / dt < 4.0) {
+    char b[240];
+    std::snprintf(b, sizeof b,
+                  ": solver.dt = %.4g s is %.3g steps per wave period (%.4g s); at least 4 are "
+                  "needed and 20 or more for means to trust: allowed solver.dt <= %.4g s",
+                  dt, m.waves.period() / dt, m.waves.period(), m.waves.period() / 4.0);
+    throw InputError(source + b);
+  }
   if (m.dt > m.duration && m.duration > 0)
     throw InputError(source + ": solver.dt (" + std::to_string(m.dt) +
                      " s) is longer than solver.duration");

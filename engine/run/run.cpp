@@ -173,6 +173,7 @@ RunResult run_scenario(const Scenario& params, const std::string& source,
   result.summary_json = analysis.json();
   if (!win.warning.empty()) result.warnings.push_back(win.warning);
   if (const std::string w = analysis.energy_warning(); !w.empty()) result.warnings.push_back(w);
+  if (const std::string w = analysis.step_warning(); !w.empty()) result.warnings.push_back(w);
   commit(result.summary_json, "complete", "");
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   return result;
@@ -238,6 +239,7 @@ RunResult write_computed_run(const Scenario& params, const Model& model,
   result.summary_json = j;
   if (!analysis.window().warning.empty()) result.warnings.push_back(analysis.window().warning);
   if (const std::string w = analysis.energy_warning(); !w.empty()) result.warnings.push_back(w);
+  if (const std::string w = analysis.step_warning(); !w.empty()) result.warnings.push_back(w);
   for (auto& k : sinks) {
     k->finish(model, analysis);
     for (const auto& f : k->files()) files.add(f);

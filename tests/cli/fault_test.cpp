@@ -448,10 +448,11 @@ TEST(Faults, FlippedBitInARecordedRunIsReported) {
 }
 
 TEST(Faults, NonFiniteStateStopsTheRunAndKeepsPartialOutputs) {
-  // A 1 s step on the default buoy: the explicit integration blows up within a few steps.
+  // A 0.5 s step on the default buoy in 0.5 Hz waves (4 steps per wave period: allowed, with a
+  // warning) against its ~1 s natural periods: the explicit integration blows up.
   const std::string d = tmpdir("nan");
-  auto r =
-      run("simulate " + kDefault + " --out " + d + " --duration 30 --record --set solver.dt=1");
+  auto r = run("simulate " + kDefault + " --out " + d +
+               " --duration 30 --record --set solver.dt=0.5 --set waves.frequency_hz=0.5");
   EXPECT_EQ(r.code, 3) << r.out;
   for (const char* what :
        {"model error: at t = ", "non-finite", "likely parameter: solver.dt", "marked partial"})

@@ -178,6 +178,17 @@ TEST(Usability, CoarseStepIsWarnedThroughTheEnergyBalance) {
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_TRUE(has(r.out, "warning: the energy balance is off by")) << r.out;
   EXPECT_TRUE(has(slurp(d + "/summary.json"), "\"energy_warning\": \"the energy balance is off"));
+  // The step itself is named: 4 steps per period warns, a solver.dt of less than 4 is refused.
+  EXPECT_TRUE(has(r.out, "warning: the time step 0.2778 s is only 4 steps per wave period"))
+      << r.out;
+  EXPECT_TRUE(has(slurp(d + "/summary.json"), "\"step_warning\": "));
+  const Result c = run("simulate " + kScen + " --duration 20 --progress none --set solver.dt=0.5" +
+                       " --out " + d + "/c");
+  EXPECT_EQ(c.code, 2) << c.out;
+  EXPECT_TRUE(has(c.out, "solver.dt = 0.5 s is 2.22 steps per wave period (1.111 s); at least 4"))
+      << c.out;
+  const Result ok = run("simulate " + kScen + " --duration 2 --progress none --out " + d + "/ok");
+  EXPECT_FALSE(has(ok.out, "steps per wave period")) << ok.out;
 }
 
 TEST(Usability, MeshHullStartsAtEquilibrium) {
