@@ -120,13 +120,21 @@ std::string settings_digest(const Scenario& p, const studies::BemRequest& r) {
 }
 
 // Runs the frequencies i with i % parts == part that have no part file yet, each written as
-// soon as it is done.
-void run_part(const Model& m, const studies::BemRequest& req, const std::vector<double>& omega,
-              int part, int parts, const Parts& P) {
+// soon as it is done; with `kept`, every part of the share as read from its file goes there
+// (the ones found and the ones made, so that the database is the same whichever ran them).
+// Returns how many were found.
+int run_part(const Model& m, const studies::BemRequest& req, const std::vector<double>& omega,
+             int part, int parts, const Parts& P,
+             std::vector<hydrodb::HydroDatabase>* kept = nullptr) {
   const auto t0 = std::chrono::steady_clock::now();
+  int found = 0;
   for (size_t i = static_cast<size_t>(part); i < omega.size(); i += static_cast<size_t>(parts)) {
     hydrodb::HydroDatabase have;
-    if (P.load(i, have)) continue;
+    if (P.load(i, have)) {
+      ++found;
+      if (kept) kept->push_back(std::move(have));
+      continue;
+    }
     studies::BemRequest one = req;
     one.omega = {omega[i]};
     one.previous.clear();
@@ -140,7 +148,9 @@ void run_part(const Model& m, const studies::BemRequest& req, const std::vector<
     hydrodb::HydroDatabase db = studies::compute_database(m, one, progress);
     db.source = P.source();
     hydrodb::write_bemio(db, P.file(i));
+    if (kept && P.load(i, have)) kept->push_back(std::move(have));
   }
+  return found;
 }
 
 // -j N: N worker processes of this program, one part each; their stderr in OUT.parts/part-K.log.
@@ -278,34 +288,19 @@ int run(Args& args) {
     for (const auto& s : sets) base.insert(base.end(), {"--set", s});
     run_workers(base, static_cast<int>(*jobs), P);
   }
-  // Gather: the parts (and the --out file with --resume); what is still missing runs here.
+  // Gather: the parts (and the --out file with --resume); what is still missing runs here, kept
+  // per frequency as well (an interrupt loses one frequency).
   std::vector<hydrodb::HydroDatabase> kept;
   if (resume && std::filesystem::exists(*out)) {
     kept.push_back(hydrodb::read_bemio(*out));
     std::fprintf(stderr, "bem: resuming from %s (%d frequencies there)\n", out->c_str(),
                  kept.back().nw());
   }
-  int from_parts = 0;
-  for (size_t i = 0; i < req.omega.size(); ++i) {
-    hydrodb::HydroDatabase one;
-    if (P.load(i, one)) {
-      kept.push_back(std::move(one));
-      ++from_parts;
-    }
-  }
-  if (from_parts > 0 && ranks <= 1 && !(jobs && *jobs > 1))
+  const bool parallel = ranks > 1 || (jobs && *jobs > 1);
+  const int from_parts = run_part(m, req, req.omega, 0, 1, P, &kept);
+  if (from_parts > 0 && !parallel)
     std::fprintf(stderr, "bem: resuming %d of %zu frequencies from %s\n", from_parts,
                  req.omega.size(), P.dir.c_str());
-  if (from_parts < static_cast<int>(req.omega.size())) {
-    // This process runs the rest, kept per frequency as well (an interrupt loses one frequency).
-    run_part(m, req, req.omega, 0, 1, P);
-    kept.clear();
-    if (resume && std::filesystem::exists(*out)) kept.push_back(hydrodb::read_bemio(*out));
-    for (size_t i = 0; i < req.omega.size(); ++i) {
-      hydrodb::HydroDatabase one;
-      if (P.load(i, one)) kept.push_back(std::move(one));
-    }
-  }
   for (const auto& k : kept) req.previous.push_back(&k);
   hydrodb::HydroDatabase db = studies::compute_database(m, req, nullptr);
   db.source = "buoyscope bem " + scenario;

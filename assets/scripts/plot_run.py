@@ -230,16 +230,31 @@ SWEEP_SKIP_PREFIXES = ("window.", "energy_balance.t", "load_means.window", "init
 SWEEP_SKIP = {"duration_s", "hull_diameter_m", "initial_position_is_equilibrium"}
 
 
+_SPEC = []  # the parameter table's spec(key), looked up once (empty list: not yet)
+
+
+def param_spec(key):
+    """The parameter's spec dict, None when the key is not a parameter, False without the module."""
+    if not _SPEC:
+        try:
+            import buoyscope
+            _SPEC.append(buoyscope.Scenario().spec)
+        except ImportError:
+            _SPEC.append(None)
+    if _SPEC[0] is None:
+        return False
+    try:
+        return _SPEC[0](key)
+    except Exception:
+        return None
+
+
 def is_parameter(key):
     """Whether a column name is a scenario parameter key (an axis of the sweep)."""
-    try:
-        import buoyscope
-        buoyscope.Scenario().spec(key)
-        return True
-    except ImportError:
+    spec = param_spec(key)
+    if spec is False:
         return "." in key and not key.startswith(("window.", "energy_balance.", "load_means."))
-    except Exception:
-        return False
+    return spec is not None
 
 
 def sweep_h5(sweep_dir):
@@ -374,11 +389,8 @@ def plot_sweep(sweep_dir, out, columns=None):
 
 
 def sweep_unit(key):
-    try:
-        import buoyscope
-        return buoyscope.Scenario().spec(key)["unit"] or "-"
-    except Exception:
-        return "-"
+    spec = param_spec(key)
+    return (spec["unit"] or "-") if spec else "-"
 
 
 def main(argv):

@@ -12,24 +12,6 @@
 
 namespace bs::bim {
 
-// The derivative at t of the quadratic through three (time, added mass) points, the last one at t:
-// (t, Ab_now_) with the last two accepted steps, or - evaluated at the last accepted step itself
-// (the start of a step) - the last three accepted steps.
-Mat6 WeakScatterer::added_mass_rate(double t) const {
-  const BimMemo& h = hist_;
-  if (!opt_.added_mass_rate_current) return (h.A_last - h.A_prev) / (h.t_last - h.t_prev);
-  auto bdf2 = [](double t0, const Mat6& A0, double t1, const Mat6& A1, double t2, const Mat6& A2) {
-    const double h1 = t2 - t1, h2 = t1 - t0;  // derivative at t2
-    return Mat6((2 * h1 + h2) / (h1 * (h1 + h2)) * A2 - (h1 + h2) / (h1 * h2) * A1 +
-                h1 / (h2 * (h1 + h2)) * A0);
-  };
-  const double tol = 1e-9 * (h.t_last - h.t_prev);
-  if (t > h.t_last + tol) return bdf2(h.t_prev, h.A_prev, h.t_last, h.A_last, t, Ab_now_);
-  if (h.accepted >= 3 && h.t_prev > h.t_prev2)
-    return bdf2(h.t_prev2, h.A_prev2, h.t_prev, h.A_prev, h.t_last, h.A_last);
-  return (h.A_last - h.A_prev) / (h.t_last - h.t_prev);
-}
-
 namespace {
 // Second-order backward derivative at t2 through (t0, f0), (t1, f1), (t2, f2).
 template <class T>
@@ -39,6 +21,19 @@ T bdf2_rate(double t0, const T& f0, double t1, const T& f1, double t2, const T& 
            h1 / (h2 * (h1 + h2)) * f0);
 }
 }  // namespace
+
+// The derivative at t of the quadratic through three (time, added mass) points, the last one at t:
+// (t, Ab_now_) with the last two accepted steps, or - evaluated at the last accepted step itself
+// (the start of a step) - the last three accepted steps.
+Mat6 WeakScatterer::added_mass_rate(double t) const {
+  const BimMemo& h = hist_;
+  if (!opt_.added_mass_rate_current) return (h.A_last - h.A_prev) / (h.t_last - h.t_prev);
+  const double tol = 1e-9 * (h.t_last - h.t_prev);
+  if (t > h.t_last + tol) return bdf2_rate(h.t_prev, h.A_prev, h.t_last, h.A_last, t, Ab_now_);
+  if (h.accepted >= 3 && h.t_prev > h.t_prev2)
+    return bdf2_rate(h.t_prev2, h.A_prev2, h.t_prev, h.A_prev, h.t_last, h.A_last);
+  return (h.A_last - h.A_prev) / (h.t_last - h.t_prev);
+}
 
 bool WeakScatterer::memory_rate_following(int p, double t, double phi, const Vec3& x,
                                           const Vec3& grad, double& rate) const {
@@ -79,9 +74,10 @@ BimLoads WeakScatterer::body_loads(const BodyState& b, const double* eta, const 
   const MatX psiU = Pb_ * X_.middleCols(2, 6);
   const MatX chi = Pb_ * X_.middleCols(8, 6);
   const VecX psi = Pb_ * sigP;
-  const VecX phiM = Pb_ * sigM;
+  const bool following = opt_.memory_rate_following;
+  const VecX phiM = following ? VecX(Pb_ * sigM) : VecX();
   t_now_ = t;
-  if (hull_) {
+  if (hull_ && following) {
     phiM_now_.assign(hull_->faces.size(), std::numeric_limits<double>::quiet_NaN());
     xc_now_.assign(hull_->faces.size(), Vec3::Zero());
     for (int p = 0; p < nb_; ++p) {
@@ -106,7 +102,7 @@ BimLoads WeakScatterer::body_loads(const BodyState& b, const double* eta, const 
     const Vec3 v0 = e.wp[p].vel;
     const Vec6& gen = e.gen[p];
     double phit = phiMt(p);
-    if (opt_.memory_rate_following)
+    if (following)
       memory_rate_following(p, t, phiM(p), curved_wet_.collocation[p], gM.row(p).transpose(), phit);
     const double pmem = -rho * (phit + v0.dot(gM.row(p).transpose()));
     const double pii = -rho * v0.dot(gP.row(p).transpose());
