@@ -12,6 +12,7 @@
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "commands.hpp"
@@ -122,9 +123,10 @@ std::string settings_digest(const Scenario& p, const studies::BemRequest& r) {
 // Runs the frequencies i with i % parts == part that have no part file yet, each written as
 // soon as it is done; with `kept`, every part of the share as read from its file goes there
 // (the ones found and the ones made, so that the database is the same whichever ran them).
-// Returns how many were found.
+// Returns how many were found. `resumed` (--resume: the --out file) gives what it has of a
+// frequency, so only the rest runs.
 int run_part(const Model& m, const studies::BemRequest& req, const std::vector<double>& omega,
-             int part, int parts, const Parts& P,
+             int part, int parts, const Parts& P, const hydrodb::HydroDatabase* resumed,
              std::vector<hydrodb::HydroDatabase>* kept = nullptr) {
   const auto t0 = std::chrono::steady_clock::now();
   int found = 0;
@@ -138,6 +140,7 @@ int run_part(const Model& m, const studies::BemRequest& req, const std::vector<d
     studies::BemRequest one = req;
     one.omega = {omega[i]};
     one.previous.clear();
+    if (resumed) one.previous.push_back(resumed);
     auto progress = [&](const studies::BemProgress& pr) {
       const double el =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -251,19 +254,26 @@ int run(Args& args) {
   const Model m = Model::build(p, scenario);
   Parts P{*out + ".parts", settings_digest(p, req)};
   make_dir(P.dir);
+  std::optional<hydrodb::HydroDatabase> resumed;
+  if (resume && std::filesystem::exists(*out)) {
+    resumed = hydrodb::read_bemio(*out);
+    std::fprintf(stderr, "bem: resuming from %s (%d frequencies there)\n", out->c_str(),
+                 resumed->nw());
+  }
+  const hydrodb::HydroDatabase* from_out = resumed ? &*resumed : nullptr;
   // The frequencies run as parts: this process (one part, --part K/M: a Slurm array task),
   // -j N worker processes, or the ranks of mpirun; each frequency's results are kept in
   // OUT.parts as soon as it is done.
   if (part_s) {
     const auto [k, n] = part_of(*part_s);
-    run_part(m, req, req.omega, k, n, P);
+    run_part(m, req, req.omega, k, n, P, from_out);
     std::fprintf(stderr, "bem: part %d/%d done (%s)\n", k, n, P.dir.c_str());
     return 0;
   }
   const int ranks = sweep::mpi_launch_size();
   if (ranks > 1) {
     sweep::MpiWorld world;
-    run_part(m, req, req.omega, world.rank(), world.size(), P);
+    run_part(m, req, req.omega, world.rank(), world.size(), P, from_out);
     world.gather("");  // every rank has finished its frequencies
     if (world.rank() != 0) return 0;
   } else if (jobs && *jobs > 1) {
@@ -274,6 +284,7 @@ int run(Args& args) {
     if (modes_s) base.insert(base.end(), {"--modes", *modes_s});
     if (axi) base.push_back("--axisymmetric");
     if (no_free) base.push_back("--no-free-drift");
+    if (resume) base.push_back("--resume");
     auto num = [](double x) {
       char b[32];
       std::snprintf(b, sizeof b, "%.17g", x);
@@ -291,13 +302,9 @@ int run(Args& args) {
   // Gather: the parts (and the --out file with --resume); what is still missing runs here, kept
   // per frequency as well (an interrupt loses one frequency).
   std::vector<hydrodb::HydroDatabase> kept;
-  if (resume && std::filesystem::exists(*out)) {
-    kept.push_back(hydrodb::read_bemio(*out));
-    std::fprintf(stderr, "bem: resuming from %s (%d frequencies there)\n", out->c_str(),
-                 kept.back().nw());
-  }
+  if (resumed) kept.push_back(*resumed);
   const bool parallel = ranks > 1 || (jobs && *jobs > 1);
-  const int from_parts = run_part(m, req, req.omega, 0, 1, P, &kept);
+  const int from_parts = run_part(m, req, req.omega, 0, 1, P, from_out, &kept);
   if (from_parts > 0 && !parallel)
     std::fprintf(stderr, "bem: resuming %d of %zu frequencies from %s\n", from_parts,
                  req.omega.size(), P.dir.c_str());

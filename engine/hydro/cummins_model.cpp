@@ -56,15 +56,21 @@ V turned(const V& x, double angle) {
   return r;
 }
 
-Vec6 drift_at(const hydrodb::HydroDatabase& db, int ib, double w) {
-  // The free body's coefficient (the body moves), the fixed body's when that is all there is.
-  const auto& row = (db.drift_free_near.empty() ? db.drift_fixed_near : db.drift_free_near).at(ib);
+// The drift coefficient at w: the free body's (the body moves), the fixed body's when that is
+// all there is; with `disturbance_only` less its Froude-Krylov part (the model integrates the
+// incident pressure on the wetted hull itself and so has that part already).
+Vec6 drift_at(const hydrodb::HydroDatabase& db, int ib, double w, bool disturbance_only) {
+  const bool free = !db.drift_free_near.empty();
+  const auto& near = (free ? db.drift_free_near : db.drift_fixed_near).at(ib);
+  const auto* fk =
+      disturbance_only ? &(free ? db.drift_free_fk : db.drift_fixed_fk).at(ib) : nullptr;
+  auto at = [&](size_t k) { return Vec6(near[k] - (fk ? (*fk)[k] : Vec6::Zero())); };
   const auto& om = db.omega;
-  if (w <= om.front()) return row.front();
-  if (w >= om.back()) return row.back();
+  if (w <= om.front()) return at(0);
+  if (w >= om.back()) return at(om.size() - 1);
   const int i = static_cast<int>(std::upper_bound(om.begin(), om.end(), w) - om.begin()) - 1;
   const double s = (w - om[i]) / (om[i + 1] - om[i]);
-  return (1 - s) * row[i] + s * row[i + 1];
+  return (1 - s) * at(i) + s * at(i + 1);
 }
 }  // namespace
 
@@ -197,10 +203,20 @@ CumminsModel::CumminsModel(const Model& m, hydrodb::HydroDatabase db)
                      "hydro.cummins.restoring = \"calm\" or \"linear\"");
   if (drift_ && db_.drift_fixed_near.empty() && db_.drift_free_near.empty())
     throw InputError(what + " has no mean drift coefficients: use hydro.cummins.drift = \"none\"");
+  const bool disturbance_only = restoring_ == Restoring::Wave;
+  if (drift_ && disturbance_only &&
+      (db_.drift_free_near.empty() ? db_.drift_fixed_fk : db_.drift_free_fk).empty())
+    throw InputError(what +
+                     " has no Froude-Krylov part of its mean drift (a file not made by "
+                     "`buoyscope bem`, or by an older one): with hydro.cummins.restoring = "
+                     "\"wave\" the model integrates that part itself, so the whole coefficient "
+                     "would count it twice; use hydro.cummins.restoring = \"calm\" or make the "
+                     "database again");
   x_c_ = component_excitation(db_, waves_, restoring_ == Restoring::Wave, what);
   for (const WaveComponent& c : waves_.components()) {
     const auto [ib, turn] = direction_index(db_, std::atan2(c.dir.y(), c.dir.x()), what);
-    drift_c_.push_back(drift_ ? turned(drift_at(db_, ib, c.omega), turn) : Vec6::Zero());
+    drift_c_.push_back(drift_ ? turned(drift_at(db_, ib, c.omega, disturbance_only), turn)
+                              : Vec6::Zero());
   }
   // Linear restoring at the database's rest pose: buoyancy-only stiffness (mass 0).
   const Equilibrium eq = equilibrium_heave(hull_, Mat3::Identity(), Vec3::Zero(), rho_, mass);
@@ -277,7 +293,8 @@ void CumminsModel::declare_params(ParamTable& t) {
          "database's whole excitation; linear: static buoyancy - C xi and the whole excitation");
   choice(t, "hydro.cummins.drift", "none", {"none", "database"},
          "cummins: mean wave drift force from the database's free-body coefficients (fixed-body "
-         "where it has none; regular: A^2 c(w); irregular: Newman's approximation) or none");
+         "where it has none; regular: A^2 c(w); irregular: Newman's approximation; with "
+         "restoring = wave less their Froude-Krylov part, which the model integrates) or none");
   flag(t, "hydro.cummins.drag", true, "cummins: viscous drag as the panel models (hydro.drag_*)");
   real(t, "hydro.cummins.irf_tolerance", "", 1e-3, 0.0, 0.5,
        "cummins: the impulse response K(t) is cut where |K| stays below this fraction of its peak");

@@ -100,6 +100,12 @@ void write_excitation(H5Writer& f, const HydroDatabase& db, double rg) {
         "fixed body, near field (pressure integration with the quadratic terms)");
   drift("buoyscope/mean_drift_fixed/far", db.drift_fixed_far,
         "fixed body, far field (momentum flux; 0 when not computed)");
+  drift("buoyscope/mean_drift_fixed/froude_krylov", db.drift_fixed_fk,
+        "fixed body, the Froude-Krylov part of the near field (incident pressure and "
+        "hydrostatics on the wetted surface under the incident wave)");
+  drift("buoyscope/mean_drift_free/froude_krylov", db.drift_free_fk,
+        "free body, the Froude-Krylov part of the near field (incident pressure and "
+        "hydrostatics on the instantaneous wetted surface under the incident wave)");
 }
 
 void write_extras(H5Writer& f, const HydroDatabase& db) {
@@ -285,6 +291,8 @@ HydroDatabase read_bemio(const std::string& path) {
   drift(kCoeffs + "mean_drift/control_surface/val", db.drift_free_far);
   drift("buoyscope/mean_drift_fixed/near", db.drift_fixed_near);
   drift("buoyscope/mean_drift_fixed/far", db.drift_fixed_far);
+  drift("buoyscope/mean_drift_fixed/froude_krylov", db.drift_fixed_fk);
+  drift("buoyscope/mean_drift_free/froude_krylov", db.drift_free_fk);
   const std::string irf = kCoeffs + "radiation_damping/impulse_response_fun/";
   if (f.has(irf + "K") && f.has(irf + "t")) {
     db.irf_t = vector_of(f, irf + "t", 0);

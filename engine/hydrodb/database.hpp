@@ -50,6 +50,11 @@ struct HydroDatabase {
   std::vector<std::vector<Vec6>> drift_fixed_near, drift_fixed_far;
   // The same for the free body moving with its RAO (what BEMIO's mean_drift holds, as WAMIT's).
   std::vector<std::vector<Vec6>> drift_free_near, drift_free_far;
+  // The Froude-Krylov part of each near-field mean (the incident-wave pressure and hydrostatics
+  // on the instantaneous wetted surface under the incident wave, what a body-exact
+  // Froude-Krylov model integrates itself); near - fk is the part of the disturbance
+  // (radiation and scattering). Empty when not known (an imported file).
+  std::vector<std::vector<Vec6>> drift_fixed_fk, drift_free_fk;
   // Radiation impulse response K(t) (N s^-1 ... per unit velocity) on t = 0, dt, ...
   std::vector<double> irf_t;
   std::vector<Mat6> irf;

@@ -58,6 +58,8 @@ struct Window {
   // flux (x, y): parts of the mean drift force.
   std::array<std::vector<double>, 3> quad;
   std::array<std::vector<double>, 2> far;
+  // The body-exact Froude-Krylov part of the pressure force (hydrostatic + incident; x, y, yaw).
+  std::array<std::vector<double>, 3> fk;
   Mat6 ainf = Mat6::Zero();
   int n = 0;
 };
@@ -84,6 +86,10 @@ Window forced_window(bim::WeakScatterer& bim, const bim::StudyConfig& c, double 
     win.quad[0].push_back(quad(0));
     win.quad[1].push_back(quad(1));
     win.quad[2].push_back(quad(5));
+    const Vec6 fk = L.hydrostatic + L.froude_krylov;
+    win.fk[0].push_back(fk(0));
+    win.fk[1].push_back(fk(1));
+    win.fk[2].push_back(fk(5));
     win.far[0].push_back(L.far_field.x());
     win.far[1].push_back(L.far_field.y());
     win.ainf += L.added_mass;
@@ -174,11 +180,13 @@ void fill_body_properties(const Model& m, hydrodb::HydroDatabase& db) {
 
 namespace {
 // The mean drift parts of a window per H^2: near field (x, y, yaw: the applied force `f` plus
-// the quadratic terms) and far field (x, y; when the probe is on).
-void mean_drift(const Window& win, double H, bool far_on, Vec6& near, Vec6& far) {
+// the quadratic terms), its Froude-Krylov part and far field (x, y; when the probe is on).
+void mean_drift(const Window& win, double H, bool far_on, Vec6& near, Vec6& fk, Vec6& far) {
   const int dof[3] = {0, 1, 5};
-  for (int q = 0; q < 3; ++q)
+  for (int q = 0; q < 3; ++q) {
     near(dof[q]) = (window_mean(win.t, win.f[dof[q]]) + window_mean(win.t, win.quad[q])) / (H * H);
+    fk(dof[q]) = window_mean(win.t, win.fk[q]) / (H * H);
+  }
   if (far_on)
     for (int q = 0; q < 2; ++q) far(q) = window_mean(win.t, win.far[q]) / (H * H);
 }
@@ -249,7 +257,7 @@ void diffraction(const FrequencyJob& job, int ib, hydrodb::HydroDatabase& db, in
     db.excitation_fk[ib][iw](i) = Cplx(kb(0), -kb(1)) / H;
   }
   mean_drift(win, H, job.o.far_field_radius > 0, db.drift_fixed_near[ib][iw],
-             db.drift_fixed_far[ib][iw]);
+             db.drift_fixed_fk[ib][iw], db.drift_fixed_far[ib][iw]);
 }
 
 // SO(3)'s left Jacobian: the angular velocity of R = exp([th]x) is J(th) th'.
@@ -297,12 +305,18 @@ void free_body_drift(const FrequencyJob& job, int ib, hydrodb::HydroDatabase& db
     s.accel << qdd.head<3>(), J * qdd.tail<3>() + Jd * qd.tail<3>();
     return s;
   };
+  // The impulsive force as the coupled model has it (Kirchhoff's form in body axes):
+  // -A nu_dot with nu_dot the body-axes rate of the body-axes velocities, turned to inertial
+  // axes: (dV/dt - W x V, dW/dt). The coupling problems give -W x P only; with the inertial
+  // dV/dt the mean force took an extra -A (W x V) (docs/physics.md "Hydrodynamic database").
   Window win =
       forced_window(bim, job.c, w, motion, [](const bim::BimLoads& L, const bim::ForcedState& s) {
-        return Vec6(L.total() - L.added_mass * s.accel);
+        Vec6 nu_dot = s.accel;
+        nu_dot.head<3>() -= s.body.W.cross(s.body.V);
+        return Vec6(L.total() - L.added_mass * nu_dot);
       });
   mean_drift(win, H, job.o.far_field_radius > 0, db.drift_free_near[ib][iw],
-             db.drift_free_far[ib][iw]);
+             db.drift_free_fk[ib][iw], db.drift_free_far[ib][iw]);
   // Maruo: the mean force along the waves on a body that dissipates (or does nothing) is >= 0.
   const double along = std::cos(db.beta[ib]) * db.drift_free_near[ib][iw](0) +
                        std::sin(db.beta[ib]) * db.drift_free_near[ib][iw](1);
@@ -315,25 +329,35 @@ void free_body_drift(const FrequencyJob& job, int ib, hydrodb::HydroDatabase& db
                  w, along);
 }
 
+// What an earlier database gives one frequency: nothing, the radiation columns, those and the
+// hull held in waves (excitation, fixed-body drift), or everything (the free-body drift too).
+enum Kept { kNothing = 0, kRadiation = 1, kDiffraction = 2, kEverything = 3 };
+
 // Copies frequency iw's results from an earlier database of the same directions when it has
-// that frequency: -1 when it has not, 0 when it lacks the free-body drift, 1 with everything.
-int copy_previous(const hydrodb::HydroDatabase& p, hydrodb::HydroDatabase& db, int iw) {
+// that frequency, as far as it has them: a file without the Froude-Krylov parts of the drift
+// (an older `bem`) gives only its radiation, one without the free-body part of the drift (or of
+// an older bem, whose free-body impulsive force was wrong: docs/physics.md) no free-body drift.
+Kept copy_previous(const hydrodb::HydroDatabase& p, hydrodb::HydroDatabase& db, int iw) {
   const double w = db.omega[iw];
   int k = -1;
   for (int q = 0; q < p.nw(); ++q)
     if (std::abs(p.omega[q] - w) <= 1e-9 * w) k = q;
-  if (k < 0 || p.beta != db.beta || p.excitation_fk.empty()) return -1;
+  if (k < 0 || p.beta != db.beta || p.excitation_fk.empty()) return kNothing;
   db.added_mass[iw] = p.added_mass[k];
   db.damping[iw] = p.damping[k];
+  if (p.drift_fixed_fk.empty()) return kRadiation;
   for (int ib = 0; ib < db.nb(); ++ib) {
     db.excitation[ib][iw] = p.excitation[ib][k];
     db.excitation_fk[ib][iw] = p.excitation_fk[ib][k];
-    if (!p.drift_fixed_near.empty()) db.drift_fixed_near[ib][iw] = p.drift_fixed_near[ib][k];
+    db.drift_fixed_near[ib][iw] = p.drift_fixed_near[ib][k];
+    db.drift_fixed_fk[ib][iw] = p.drift_fixed_fk[ib][k];
     if (!p.drift_fixed_far.empty()) db.drift_fixed_far[ib][iw] = p.drift_fixed_far[ib][k];
-    if (!p.drift_free_near.empty()) db.drift_free_near[ib][iw] = p.drift_free_near[ib][k];
+    if (p.drift_free_fk.empty()) continue;
+    db.drift_free_near[ib][iw] = p.drift_free_near[ib][k];
+    db.drift_free_fk[ib][iw] = p.drift_free_fk[ib][k];
     if (!p.drift_free_far.empty()) db.drift_free_far[ib][iw] = p.drift_free_far[ib][k];
   }
-  return p.drift_free_near.empty() ? 0 : 1;
+  return p.drift_free_fk.empty() ? kDiffraction : kEverything;
 }
 
 void report(const std::function<void(const BemProgress&)>& progress, BemProgress& pr,
@@ -372,8 +396,8 @@ hydrodb::HydroDatabase compute_database(const Model& m, const BemRequest& req,
   db.damping.assign(nw, Mat6::Zero());
   db.excitation.assign(nb, std::vector<hydrodb::Vec6c>(nw, hydrodb::Vec6c::Zero()));
   db.excitation_fk = db.excitation;
-  for (auto* d :
-       {&db.drift_fixed_near, &db.drift_fixed_far, &db.drift_free_near, &db.drift_free_far})
+  for (auto* d : {&db.drift_fixed_near, &db.drift_fixed_far, &db.drift_fixed_fk,
+                  &db.drift_free_near, &db.drift_free_far, &db.drift_free_fk})
     d->assign(nb, std::vector<Vec6>(nw, Vec6::Zero()));
   std::array<bool, 6> modes = req.modes;
   if (req.axisymmetric)
@@ -387,31 +411,33 @@ hydrodb::HydroDatabase compute_database(const Model& m, const BemRequest& req,
   for (int iw = 0; iw < nw; ++iw) {
     const double w = db.omega[iw];
     const FrequencyJob job{m, req, c, bim::make_options(c, w), x0, w};
-    int kept = -1;
+    Kept kept = kNothing;
     for (const auto* prev : req.previous)
-      if (kept < 1) kept = std::max(kept, copy_previous(*prev, db, iw));
-    for (int j = 0; j < 6 && kept < 0; ++j) {
+      if (kept < kEverything) kept = std::max(kept, copy_previous(*prev, db, iw));
+    for (int j = 0; j < 6 && kept < kRadiation; ++j) {
       if (!modes[j]) continue;
       const auto t0 = Clock::now();
       ainf_sum += radiation_column(job, j, db, iw);
       ++ainf_n;
       report(progress, pr, t0, label(w, hydrodb::kModeNames[j]));
     }
-    if (req.axisymmetric && kept < 0) {
+    if (req.axisymmetric && kept < kRadiation) {
       fill_by_axisymmetry(db.added_mass[iw]);
       fill_by_axisymmetry(db.damping[iw]);
     }
-    if (kept >= 0) pr.done += nmodes + nb;
+    if (kept >= kRadiation) pr.done += nmodes;
     for (int ib = 0; ib < nb; ++ib) {
       const std::string dir =
           "beta " + std::to_string(static_cast<int>(std::lround(db.beta[ib] / kDegToRad))) + " deg";
       auto t0 = Clock::now();
-      if (kept < 0) {
+      if (kept < kDiffraction) {
         diffraction(job, ib, db, iw);
         report(progress, pr, t0, label(w, "diffraction " + dir));
+      } else {
+        pr.done++;
       }
       if (!req.free_drift) continue;
-      if (kept > 0) {
+      if (kept == kEverything) {
         pr.done++;
         continue;
       }
@@ -432,7 +458,8 @@ hydrodb::HydroDatabase compute_database(const Model& m, const BemRequest& req,
     if (n > 0) db.added_mass_inf = sum / n;
   }
   if (req.axisymmetric) fill_by_axisymmetry(db.added_mass_inf);
-  if (!req.free_drift) db.drift_free_near.clear(), db.drift_free_far.clear();
+  if (!req.free_drift)
+    db.drift_free_near.clear(), db.drift_free_far.clear(), db.drift_free_fk.clear();
   const double dt = req.irf_dt > 0 ? req.irf_dt : kPi / (8 * db.omega.back());
   const double t_end = req.irf_t_end > 0 ? req.irf_t_end : 20 * 2 * kPi / db.omega.front();
   hydrodb::impulse_response(db, dt, t_end);
