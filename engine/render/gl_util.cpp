@@ -1,4 +1,5 @@
-// Shader compilation with readable errors, uniform lookup, interleaved vertex buffers.
+// Shader compilation with readable errors, uniform lookup, interleaved vertex buffers, scoped GL
+// state, readback.
 #include "render/gl_util.hpp"
 
 #include <algorithm>
@@ -149,6 +150,74 @@ void Mesh::draw(GLenum mode, int first, int count) const {
   else
     glDrawArrays(mode, first, count);
   glBindVertexArray(0);
+}
+
+namespace {
+
+void enable(GLenum cap, bool on) {
+  if (on)
+    glEnable(cap);
+  else
+    glDisable(cap);
+}
+
+}  // namespace
+
+GlStateScope::GlStateScope(const GlState& want) : want_(want) {
+  if (want_.blend) {
+    blend_ = glIsEnabled(GL_BLEND);
+    glGetIntegerv(GL_BLEND_SRC_RGB, &blend_func_[0]);
+    glGetIntegerv(GL_BLEND_DST_RGB, &blend_func_[1]);
+    glGetIntegerv(GL_BLEND_SRC_ALPHA, &blend_func_[2]);
+    glGetIntegerv(GL_BLEND_DST_ALPHA, &blend_func_[3]);
+    enable(GL_BLEND, *want_.blend != Blend::Off);
+    if (*want_.blend == Blend::Over)
+      glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    else if (*want_.blend == Blend::Under)
+      glBlendFunc(GL_ONE_MINUS_DST_ALPHA, GL_ONE);
+  }
+  if (want_.depth_test) {
+    depth_test_ = glIsEnabled(GL_DEPTH_TEST);
+    enable(GL_DEPTH_TEST, *want_.depth_test);
+  }
+  if (want_.depth_write) {
+    GLboolean mask = GL_TRUE;
+    glGetBooleanv(GL_DEPTH_WRITEMASK, &mask);
+    depth_write_ = mask == GL_TRUE;
+    glDepthMask(*want_.depth_write ? GL_TRUE : GL_FALSE);
+  }
+  if (want_.cull_face) {
+    cull_face_ = glIsEnabled(GL_CULL_FACE);
+    enable(GL_CULL_FACE, *want_.cull_face);
+  }
+  if (want_.polygon_offset) {
+    polygon_offset_ = glIsEnabled(GL_POLYGON_OFFSET_FILL);
+    enable(GL_POLYGON_OFFSET_FILL, *want_.polygon_offset);
+  }
+  if (want_.program_point_size) {
+    program_point_size_ = glIsEnabled(GL_PROGRAM_POINT_SIZE);
+    enable(GL_PROGRAM_POINT_SIZE, *want_.program_point_size);
+  }
+}
+
+GlStateScope::~GlStateScope() {
+  if (want_.program_point_size) enable(GL_PROGRAM_POINT_SIZE, program_point_size_);
+  if (want_.polygon_offset) enable(GL_POLYGON_OFFSET_FILL, polygon_offset_);
+  if (want_.cull_face) enable(GL_CULL_FACE, cull_face_);
+  if (want_.depth_write) glDepthMask(depth_write_ ? GL_TRUE : GL_FALSE);
+  if (want_.depth_test) enable(GL_DEPTH_TEST, depth_test_);
+  if (want_.blend) {
+    glBlendFuncSeparate(static_cast<GLenum>(blend_func_[0]), static_cast<GLenum>(blend_func_[1]),
+                        static_cast<GLenum>(blend_func_[2]), static_cast<GLenum>(blend_func_[3]));
+    enable(GL_BLEND, blend_);
+  }
+}
+
+void read_rows(GLuint fb, int width, int first, int rows, std::uint8_t* rgba) {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fb);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, first, width, rows, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
 }  // namespace bs::render

@@ -1,14 +1,18 @@
 // Small RAII helpers over GL objects: shader programs built from the embedded shaders/ sources
-// (common.glsl prepended), and vertex buffers with interleaved float attributes.
+// (common.glsl prepended), vertex buffers with interleaved float attributes, the GL state of one
+// pass set for a scope, and framebuffer readback.
 #pragma once
 
 #include <glad/gl.h>
 
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
 
 #include "render/camera.hpp"
+#include "render/mesh_data.hpp"
 
 namespace bs::render {
 
@@ -54,6 +58,7 @@ class Mesh {
   Mesh& operator=(const Mesh&) = delete;
 
   void upload(const std::vector<float>& vertices, const std::vector<unsigned>& indices = {});
+  void upload(const MeshData& m) { upload(m.vertices, m.indices); }
   void draw(GLenum mode) const;
   void draw(GLenum mode, int first, int count) const;  // indices (or vertices) [first, +count)
   int index_count() const { return index_count_; }
@@ -64,5 +69,36 @@ class Mesh {
   std::vector<int> layout_;
   int stride_ = 0, vertex_count_ = 0, index_count_ = 0;
 };
+
+// Blending of one pass: off; "over" (straight alpha; the destination alpha accumulates the
+// coverage); or what is drawn put under the picture, weighted by 1 - destination alpha (the sky).
+enum class Blend { Off, Over, Under };
+
+// The GL state one pass needs: only what is named is set (the rest is left as it is).
+struct GlState {
+  std::optional<Blend> blend{};
+  std::optional<bool> depth_test{}, depth_write{}, cull_face{}, polygon_offset{},
+      program_point_size{};
+};
+
+// Sets a GlState for a scope and puts back, when the scope ends, what it changed (the enables,
+// the depth write mask and the blend function as they were).
+class GlStateScope {
+ public:
+  explicit GlStateScope(const GlState& want);
+  ~GlStateScope();
+  GlStateScope(const GlStateScope&) = delete;
+  GlStateScope& operator=(const GlStateScope&) = delete;
+
+ private:
+  GlState want_;
+  bool blend_ = false, depth_test_ = false, depth_write_ = true, cull_face_ = false;
+  bool polygon_offset_ = false, program_point_size_ = false;
+  GLint blend_func_[4] = {GL_ONE, GL_ZERO, GL_ONE, GL_ZERO};  // src/dst RGB, src/dst alpha
+};
+
+// Rows [first, first + rows) of framebuffer fb's colour, RGBA8 in GL row order, into rgba; the
+// framebuffer binding is 0 afterwards.
+void read_rows(GLuint fb, int width, int first, int rows, std::uint8_t* rgba);
 
 }  // namespace bs::render

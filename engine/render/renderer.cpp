@@ -4,36 +4,22 @@
 #include <glad/gl.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <ctime>
-#include <map>
-#include <stdexcept>
+#include <memory>
+#include <utility>
 
-#include "render/gl_context.hpp"
 #include "render/gl_util.hpp"
 #include "render/hud.hpp"
+#include "render/hull_mesh.hpp"
+#include "render/pass_timer.hpp"
+#include "render/scene_target.hpp"
+#include "render/shape_mesh.hpp"
+#include "render/water_mesh.hpp"
 
 namespace bs::render {
 
-RenderOptions RenderOptions::from_params(const Scenario& p, double hull_radius) {
-  RenderOptions o;
-  o.width = static_cast<int>(p.integer("render.width"));
-  o.height = static_cast<int>(p.integer("render.height"));
-  o.msaa = static_cast<int>(p.integer("render.msaa"));
-  o.fxaa = p.flag("render.fxaa");
-  o.hud = p.flag("render.hud");
-  o.hull_style = p.text("render.hull_style");
-  o.wireframe = p.flag("render.wireframe");
-  o.surface_half_width = p.real("render.surface_half_width");
-  o.surface_cells = static_cast<int>(p.integer("render.surface_cells"));
-  o.camera = camera_from_params(p, hull_radius);
-  return o;
-}
-
 namespace {
 
-constexpr int kProfile = 48;    // must match shaders/common.glsl
 constexpr int kWaveMore = 127;  // further wave components drawn; must match shaders/common.glsl
 const Vec3 kTopside(0.80, 0.80, 0.76);
 // Source-mesh wireframe lines: colour (linear) and opacity.
@@ -42,182 +28,11 @@ const Vec3 kSunDir =
     Vec3(std::cos(45 * kDegToRad) * std::cos(-150 * kDegToRad),
          std::cos(45 * kDegToRad) * std::sin(-150 * kDegToRad), std::sin(45 * kDegToRad));
 
-void push(std::vector<float>& v, const Vec3& a) {
-  v.push_back(static_cast<float>(a.x()));
-  v.push_back(static_cast<float>(a.y()));
-  v.push_back(static_cast<float>(a.z()));
-}
-
-// Unit sphere (lat-long) and unit cylinder (radius 1, z from 0 to 1, with caps): pos + normal.
-void make_sphere(Mesh& m, int slices, int stacks) {
-  std::vector<float> v;
-  std::vector<unsigned> idx;
-  for (int i = 0; i <= stacks; ++i) {
-    const double th = kPi * i / stacks;
-    for (int j = 0; j <= slices; ++j) {
-      const double ph = 2 * kPi * j / slices;
-      const Vec3 n(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th));
-      push(v, n);
-      push(v, n);
-    }
-  }
-  for (int i = 0; i < stacks; ++i)
-    for (int j = 0; j < slices; ++j) {
-      const unsigned a = static_cast<unsigned>(i * (slices + 1) + j), b = a + slices + 1;
-      idx.insert(idx.end(), {a, b, a + 1, a + 1, b, b + 1});
-    }
-  m.upload(v, idx);
-}
-
-void make_cylinder(Mesh& m, int slices) {
-  std::vector<float> v;
-  std::vector<unsigned> idx;
-  for (int j = 0; j <= slices; ++j) {
-    const double ph = 2 * kPi * j / slices;
-    const Vec3 n(std::cos(ph), std::sin(ph), 0);
-    push(v, Vec3(n.x(), n.y(), 0));
-    push(v, n);
-    push(v, Vec3(n.x(), n.y(), 1));
-    push(v, n);
-  }
-  for (int j = 0; j < slices; ++j) {
-    const unsigned a = static_cast<unsigned>(2 * j);
-    idx.insert(idx.end(), {a, a + 2, a + 1, a + 1, a + 2, a + 3});
-  }
-  for (int cap = 0; cap < 2; ++cap) {
-    const double z = cap;
-    const Vec3 n(0, 0, cap ? 1 : -1);
-    const unsigned c = static_cast<unsigned>(v.size() / 6);
-    push(v, Vec3(0, 0, z));
-    push(v, n);
-    for (int j = 0; j <= slices; ++j) {
-      const double ph = 2 * kPi * j / slices;
-      push(v, Vec3(std::cos(ph), std::sin(ph), z));
-      push(v, n);
-    }
-    for (int j = 0; j < slices; ++j) {
-      const unsigned a = c + 1 + static_cast<unsigned>(j);
-      if (cap)
-        idx.insert(idx.end(), {c, a, a + 1});
-      else
-        idx.insert(idx.end(), {c, a + 1, a});
-    }
-  }
-  m.upload(v, idx);
-}
-
-// Hull triangles with normals averaged over faces within 40 degrees of each other (keeps the
-// deck edge sharp, the hemisphere smooth). One vertex per triangle corner.
-std::vector<float> hull_vertices(const SurfaceMesh& mesh) {
-  const size_t nt = mesh.triangles.size();
-  std::vector<Vec3> fn(nt);
-  std::vector<double> area(nt);
-  std::vector<std::vector<int>> around(mesh.vertices.size());
-  for (size_t t = 0; t < nt; ++t) {
-    const auto& tri = mesh.triangles[t];
-    const Vec3 c = (mesh.vertices[tri[1]] - mesh.vertices[tri[0]])
-                       .cross(mesh.vertices[tri[2]] - mesh.vertices[tri[0]]);
-    area[t] = c.norm();
-    fn[t] = area[t] > 0 ? Vec3(c / area[t]) : Vec3(Vec3::UnitZ());
-    for (int k = 0; k < 3; ++k) around[tri[k]].push_back(static_cast<int>(t));
-  }
-  const double crease = std::cos(40 * kDegToRad);
-  std::vector<float> v;
-  v.reserve(nt * 18);
-  for (size_t t = 0; t < nt; ++t)
-    for (int k = 0; k < 3; ++k) {
-      const int vi = mesh.triangles[t][k];
-      Vec3 n = Vec3::Zero();
-      for (int o : around[vi])
-        if (fn[o].dot(fn[t]) >= crease) n += area[o] * fn[o];
-      n = n.norm() > 0 ? Vec3(n.normalized()) : fn[t];
-      push(v, mesh.vertices[vi]);
-      push(v, n);
-    }
-  return v;
-}
-
-// Largest horizontal radius of the hull at kProfile body heights (slices of the triangles),
-// used by the shaders to keep water out of the hull.
-struct HullProfile {
-  double zmin = 0, zmax = 0;
-  double bound = 0;  // largest distance of a hull vertex from the body origin
-  std::array<float, kProfile> r{};
-};
-
-HullProfile hull_profile(const SurfaceMesh& mesh) {
-  HullProfile p;
-  p.zmin = 1e300;
-  p.zmax = -1e300;
-  for (const auto& v : mesh.vertices) {
-    p.zmin = std::min(p.zmin, v.z());
-    p.zmax = std::max(p.zmax, v.z());
-    p.bound = std::max(p.bound, v.norm());
-  }
-  if (!(p.zmax > p.zmin)) return p;
-  for (int i = 0; i < kProfile; ++i) {
-    const double z = p.zmin + (p.zmax - p.zmin) * i / (kProfile - 1);
-    double r = 0;
-    for (const auto& tri : mesh.triangles)
-      for (int k = 0; k < 3; ++k) {
-        const Vec3& a = mesh.vertices[tri[k]];
-        const Vec3& b = mesh.vertices[tri[(k + 1) % 3]];
-        if ((a.z() - z) * (b.z() - z) > 0) continue;
-        const double s = a.z() == b.z() ? 0.0 : (z - a.z()) / (b.z() - a.z());
-        const Vec3 q = a + s * (b - a);
-        r = std::max(r, q.head<2>().norm());
-        if (a.z() == b.z()) r = std::max(r, b.head<2>().norm());
-      }
-    p.r[static_cast<size_t>(i)] = static_cast<float>(r);
-  }
-  return p;
-}
-
-double wall_now() {
-  using namespace std::chrono;
-  return duration<double>(steady_clock::now().time_since_epoch()).count();
-}
-
-double cpu_now() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-// Adds the time since the previous lap to a PassTimes field, after waiting for the GL.
-struct Lap {
-  PassTimes* p;
-  double t = 0, c = 0;
-  explicit Lap(PassTimes* pt) : p(pt) {
-    if (p) {
-      t = wall_now();
-      c = cpu_now();
-    }
-  }
-  void operator()(PassTime PassTimes::*field) {
-    if (!p) return;
-    glFinish();
-    const double n = wall_now(), nc = cpu_now();
-    (p->*field).wall += n - t;
-    (p->*field).cpu += nc - c;
-    t = n;
-    c = nc;
-  }
-};
-
 Mat4f translate_rotate(const Vec3& t, const Mat3& R) {
   Mat4f m = Mat4f::Identity();
   m.block<3, 3>(0, 0) = R.cast<float>();
   m.block<3, 1>(0, 3) = t.cast<float>();
   return m;
-}
-
-// Rows [first, first + rows) of framebuffer fb's colour, RGBA8 in GL row order, into rgba.
-void read_rows(GLuint fb, int width, int first, int rows, std::uint8_t* rgba) {
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, fb);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, first, width, rows, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
 }  // namespace
@@ -245,9 +60,7 @@ struct Renderer::Impl {
   Program line_open{"line.vert", "line.frag"};
   Program points{"line.vert", "line.frag", "#define POINTS\n#define HULL_CLIP\n"};
   Program fxaa{"sky.vert", "fxaa.frag"};
-  // The scene's own single-sample target for the post-process anti-aliasing.
-  GLuint scene_fbo = 0, scene_color = 0, scene_depth = 0, scene_depth_attached = 0;
-  int scene_w = 0, scene_h = 0;
+  SceneTarget scene;  // the scene's own single-sample target for the post-process anti-aliasing
   Mesh sphere, cylinder, hull;
   Mesh near{{3, 3, 1}}, far{{3, 3, 1}};
   Mesh wire{{3}}, nodes{{3}}, sources{{3}};
@@ -268,75 +81,11 @@ struct Renderer::Impl {
   Renderer::PendingPost post;
 
   Impl() {
-    make_sphere(sphere, 32, 16);
-    make_cylinder(cylinder, 24);
+    sphere.upload(sphere_mesh(32, 16));
+    cylinder.upload(cylinder_mesh(24));
     glGenVertexArrays(1, &empty_vao);
   }
-  ~Impl() {
-    glDeleteVertexArrays(1, &empty_vao);
-    free_scene_target();
-  }
-
-  void free_scene_target() {
-    if (scene_fbo) glDeleteFramebuffers(1, &scene_fbo);
-    if (scene_color) glDeleteTextures(1, &scene_color);
-    if (scene_depth) glDeleteRenderbuffers(1, &scene_depth);
-    scene_fbo = scene_color = scene_depth = 0;
-    scene_w = scene_h = 0;
-  }
-
-  // Binds the scene texture target (w x h), creating it on first use or a size change.
-  void bind_scene_target(int w, int h, GLuint target_fb) {
-    if (w != scene_w || h != scene_h) {
-      free_scene_target();
-      glGenTextures(1, &scene_color);
-      glBindTexture(GL_TEXTURE_2D, scene_color);
-      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-      glBindTexture(GL_TEXTURE_2D, 0);
-      glGenRenderbuffers(1, &scene_depth);
-      glBindRenderbuffer(GL_RENDERBUFFER, scene_depth);
-      glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, w, h);
-      glGenFramebuffers(1, &scene_fbo);
-      glBindFramebuffer(GL_FRAMEBUFFER, scene_fbo);
-      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, scene_color, 0);
-      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
-                                scene_depth);
-      if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-        throw std::runtime_error("OpenGL: anti-aliasing framebuffer incomplete");
-      scene_w = w;
-      scene_h = h;
-      scene_depth_attached = scene_depth;
-    }
-    // The target's own depth-stencil buffer, when it has one of this size, is shared: the lines
-    // drawn into the target after the filter then test against the scene without a copy.
-    GLuint depth = scene_depth;
-    if (target_fb != 0) {
-      glBindFramebuffer(GL_FRAMEBUFFER, target_fb);
-      GLint type = GL_NONE, name = 0, rw = 0, rh = 0, rs = 0;
-      glGetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT,
-                                            GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &type);
-      if (type == GL_RENDERBUFFER) {
-        glGetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT,
-                                              GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME, &name);
-        glBindRenderbuffer(GL_RENDERBUFFER, static_cast<GLuint>(name));
-        glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_WIDTH, &rw);
-        glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_HEIGHT, &rh);
-        glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_SAMPLES, &rs);
-        GLint fmt = 0;
-        glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_INTERNAL_FORMAT, &fmt);
-        if (rw == w && rh == h && rs <= 1 && fmt == GL_DEPTH24_STENCIL8)
-          depth = static_cast<GLuint>(name);
-      }
-    }
-    // Attached every frame: a target made anew may reuse a deleted buffer's name.
-    glBindFramebuffer(GL_FRAMEBUFFER, scene_fbo);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth);
-    scene_depth_attached = depth;
-  }
+  ~Impl() { glDeleteVertexArrays(1, &empty_vao); }
 
   // The scene texture filtered into framebuffer fb (viewport w x h), the sky put under it in the
   // same pass (see draw_background).
@@ -344,12 +93,11 @@ struct Renderer::Impl {
                  int h) {
     glBindFramebuffer(GL_FRAMEBUFFER, fb);
     glViewport(0, 0, w, h);
-    glDisable(GL_DEPTH_TEST);
-    glDisable(GL_BLEND);
+    const GlStateScope state({.blend = Blend::Off, .depth_test = false});
     set_common(fxaa, s, view, false);
     fxaa.set("u_inv_view_proj", Mat4f(vp.inverse()));
     glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, scene_color);
+    glBindTexture(GL_TEXTURE_2D, scene.color());
     fxaa.set("u_scene", 0);
     fxaa.set("u_texel", Vec2(1.0 / w, 1.0 / h));
     glBindVertexArray(empty_vao);
@@ -469,178 +217,12 @@ struct Renderer::Impl {
     profile = hull_profile(*s.hull);
   }
 
-  // Geometry of the near field: vertices (position, normal, elevation), triangle indices, the
-  // wireframe segments, node and source points and the boundary loop (counter-clockwise) from
-  // which the far field grows.
-  struct NearField {
-    std::vector<float> v, lines, pts, src;
-    std::vector<unsigned> idx;
-    std::vector<Vec2> loop;
-    Vec2 centre = Vec2::Zero();
-    int idx_clip = 0, line_clip = 0;  // leading indices / line vertices that may meet the hull
-    int loop_points = 0;  // points of the finest far-field ring (at most; the loop may be coarser)
-    double wavelength = 1;     // shortest wavelength the far field must resolve
-    double line_lift = 0;      // bound of the surface below the wireframe (a coarser surface), m
-    Vec3 grid = Vec3::Zero();  // a regular wireframe grid: origin x, y and cell size (0: none)
-  };
-
-  // Puts the triangles and segments that may meet the hull (some vertex within the hull's
-  // bounding sphere, widened by the element's longest edge) first: only they need the
-  // per-fragment clipping. No hull: nothing is clipped.
-  static void split_at_hull(NearField& nf, const Vec3& centre, double bound, bool hull) {
-    if (!hull) return;
-    auto at = [](const std::vector<float>& v, size_t i, size_t stride) {
-      return Vec3(v[i * stride], v[i * stride + 1], v[i * stride + 2]);
-    };
-    auto meets = [&](const Vec3* p, int n) {
-      double edge = 0, d = 1e300;
-      for (int k = 0; k < n; ++k) {
-        edge = std::max(edge, (p[k] - p[(k + 1) % n]).norm());
-        d = std::min(d, (p[k] - centre).norm());
-      }
-      return d <= bound + edge;
-    };
-    std::vector<unsigned> clip, open;
-    for (size_t t = 0; t + 2 < nf.idx.size(); t += 3) {
-      const Vec3 p[3] = {at(nf.v, nf.idx[t], 7), at(nf.v, nf.idx[t + 1], 7),
-                         at(nf.v, nf.idx[t + 2], 7)};
-      auto& dst = meets(p, 3) ? clip : open;
-      dst.insert(dst.end(), nf.idx.begin() + static_cast<long>(t),
-                 nf.idx.begin() + static_cast<long>(t) + 3);
-    }
-    nf.idx_clip = static_cast<int>(clip.size());
-    clip.insert(clip.end(), open.begin(), open.end());
-    nf.idx = std::move(clip);
-    std::vector<float> lclip, lopen;
-    for (size_t i = 0; i + 1 < nf.lines.size() / 3; i += 2) {
-      const Vec3 p[2] = {at(nf.lines, i, 3), at(nf.lines, i + 1, 3)};
-      auto& dst = meets(p, 2) ? lclip : lopen;
-      dst.insert(dst.end(), nf.lines.begin() + static_cast<long>(3 * i),
-                 nf.lines.begin() + static_cast<long>(3 * i + 6));
-    }
-    nf.line_clip = static_cast<int>(lclip.size() / 3);
-    lclip.insert(lclip.end(), lopen.begin(), lopen.end());
-    nf.lines = std::move(lclip);
-  }
-
-  // The snapshot's free surface (source mesh of a BIM run): nodes lifted by the disturbance.
-  static void near_from_free_surface(const FrameSnapshot& s, double R, NearField& nf) {
-    const auto& fs = s.free_surface;
-    const size_t n = fs.nodes.size();
-    std::vector<Vec3> p(n), nrm(n, Vec3::Zero());
-    for (size_t i = 0; i < n; ++i) {
-      const double de = i < fs.disturbance_eta.size() ? fs.disturbance_eta[i] : 0.0;
-      p[i] = fs.nodes[i] + Vec3(0, 0, de);
-    }
-    std::vector<std::array<int, 3>> tris = fs.triangles;
-    if (tris.empty() && fs.nx > 1 && fs.ny > 1)
-      for (int j = 0; j + 1 < fs.ny; ++j)
-        for (int i = 0; i + 1 < fs.nx; ++i) {
-          const int a = j * fs.nx + i;
-          tris.push_back({a, a + 1, a + fs.nx + 1});
-          tris.push_back({a, a + fs.nx + 1, a + fs.nx});
-        }
-    for (const auto& t : tris) {
-      const Vec3 c = (p[t[1]] - p[t[0]]).cross(p[t[2]] - p[t[0]]);
-      const Vec3 up = c.z() < 0 ? Vec3(-c) : c;
-      for (int k = 0; k < 3; ++k) nrm[t[k]] += up;
-    }
-    Vec2 lo(1e300, 1e300), hi(-1e300, -1e300);
-    for (size_t i = 0; i < n; ++i) {
-      push(nf.v, p[i]);
-      push(nf.v, nrm[i].norm() > 0 ? Vec3(nrm[i].normalized()) : Vec3(Vec3::UnitZ()));
-      nf.v.push_back(static_cast<float>(p[i].z()));
-      push(nf.pts, p[i] + Vec3(0, 0, 1e-3 * R));
-      lo = lo.cwiseMin(p[i].head<2>());
-      hi = hi.cwiseMax(p[i].head<2>());
-    }
-    std::map<std::pair<int, int>, bool> edges;
-    for (const auto& t : tris) {
-      for (int k = 0; k < 3; ++k) {
-        nf.idx.push_back(static_cast<unsigned>(t[k]));
-        int a = t[k], b = t[(k + 1) % 3];
-        if (a > b) std::swap(a, b);
-        if (edges.emplace(std::make_pair(a, b), true).second) {
-          push(nf.lines, p[a]);
-          push(nf.lines, p[b]);
-        }
-      }
-    }
-    for (const auto& q : fs.sources) push(nf.src, q);
-    nf.centre = 0.5 * (lo + hi);
-    const int m = 64;
-    for (int side = 0; side < 4; ++side)
-      for (int i = 0; i < m; ++i) {
-        const double f = static_cast<double>(i) / m;
-        const Vec2 c[4] = {{lo.x(), lo.y()}, {hi.x(), lo.y()}, {hi.x(), hi.y()}, {lo.x(), hi.y()}};
-        nf.loop.push_back(c[side] + f * (c[(side + 1) % 4] - c[side]));
-      }
-  }
-
-  // No free-surface solution: a fixed Eulerian grid of the incident wave, centre snapped to the
-  // cell size under the hull; the wireframe and nodes on it. The surface itself is drawn on
-  // every k-th node (k = 4 or 2 where the cells stay within a tenth of the shortest wavelength):
-  // llvmpipe shades whole 4x4 pixel blocks, so small triangles cost several times their pixels.
-  // Its chords lie within line_lift of the waves; the wireframe is lifted toward the eye by that.
-  static void near_from_incident(const FrameSnapshot& s, const RenderOptions& o, double R,
-                                 NearField& nf) {
-    const double lambda = s.waves.k > 0 ? 2 * kPi / s.waves.k : 4 * R;
-    const double L =
-        o.surface_half_width > 0 ? o.surface_half_width : std::max(4 * R, 0.5 * lambda);
-    const int nc = std::max(2, o.surface_cells);
-    const double h = 2 * L / nc;
-    double kmax = s.waves.k > 0 ? s.waves.k : 0, lift = 0;
-    for (const auto& c : s.waves.components) kmax = std::max(kmax, c.k);
-    nf.wavelength = kmax > 0 ? 2 * kPi / kmax : lambda;
-    int k = 1;
-    for (int f : {4, 2})
-      if (k == 1 && nc % f == 0 && f * h <= 0.1 * nf.wavelength) k = f;
-    if (k > 1)  // chord of the cell diagonal: a (kappa d)^2 / 8 per component
-      for (const auto& c : s.waves.components)
-        lift += std::abs(c.amplitude) * std::pow(c.k * k * h * std::sqrt(2.0), 2) / 8;
-    nf.line_lift = lift;
-    nf.centre = Vec2(std::round(s.position.x() / h) * h, std::round(s.position.y() / h) * h);
-    nf.grid = Vec3(nf.centre.x() - L, nf.centre.y() - L, h);  // its lines drawn by the shader
-    const int n = nc + 1, nk = nc / k + 1;
-    std::vector<Vec3> p(static_cast<size_t>(n) * n);
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i) {
-        const double x = nf.centre.x() - L + i * h, y = nf.centre.y() - L + j * h;
-        const double eta = s.waves.elevation(x, y);
-        const Vec3 q(x, y, eta);
-        p[static_cast<size_t>(j * n + i)] = q;
-        push(nf.pts, q + Vec3(0, 0, 1e-3 * R));
-        if (i % k != 0 || j % k != 0) continue;
-        const Vec2 g = s.waves.gradient(x, y);
-        push(nf.v, q);
-        push(nf.v, Vec3(-g.x(), -g.y(), 1).normalized());
-        nf.v.push_back(static_cast<float>(eta));
-      }
-    for (int j = 0; j + 1 < nk; ++j)
-      for (int i = 0; i + 1 < nk; ++i) {
-        const unsigned a = static_cast<unsigned>(j * nk + i), m = static_cast<unsigned>(nk);
-        nf.idx.insert(nf.idx.end(), {a, a + 1, a + m + 1, a, a + m + 1, a + m});
-      }
-    auto at = [&](int i, int j) { return p[static_cast<size_t>(j * n + i)].head<2>(); };
-    for (int i = 0; i < nc; i += k) nf.loop.push_back(at(i, 0));
-    for (int j = 0; j < nc; j += k) nf.loop.push_back(at(nc, j));
-    for (int i = nc; i > 0; i -= k) nf.loop.push_back(at(i, nc));
-    for (int j = nc; j > 0; j -= k) nf.loop.push_back(at(0, j));
-    nf.loop_points = 4 * nc;
-  }
-
-  // Far field: rings scaled from the boundary loop out to ~3 km; fine rings while the waves still
-  // displace the surface (spaced geometrically, cells about as long as wide, but never closer
-  // than a tenth of the wavelength: the rings near the loop need not be finer than the waves;
-  // a loop coarser than max_points is refined, each ring's points doubled, once its points lie
-  // more than a tenth of the wavelength apart), then rings with a quarter of the points (beyond
-  // the fade) growing fast (by 4 from ring to ring): far fewer tiny triangles to rasterize. Every
-  // transition is a fan (no T-junctions). Everything from the coarse transition on lies beyond the
-  // fade (far_flat_first). Rebuilt only when the loop moved.
-  void build_far_field(const std::vector<Vec2>& loop0, const Vec2& centre, double fade_end,
-                       size_t max_points, double wavelength) {
+  // The far field from the near field's boundary loop (see far_field), rebuilt only when its
+  // inputs changed.
+  void update_far_field(const std::vector<Vec2>& loop, const Vec2& centre, double fade_end,
+                        size_t max_points, double wavelength) {
     std::vector<float> key;
-    for (const auto& q : loop0) {
+    for (const auto& q : loop) {
       key.push_back(static_cast<float>(q.x()));
       key.push_back(static_cast<float>(q.y()));
     }
@@ -648,102 +230,20 @@ struct Renderer::Impl {
                            static_cast<float>(wavelength)});
     if (key == far_key) return;
     far_key = key;
-    std::vector<Vec2> loop = loop0;
-    double r0 = 1e300, perimeter = 0;
-    for (size_t j = 0; j < loop.size(); ++j) {
-      r0 = std::min(r0, (loop[j] - centre).norm());
-      perimeter += (loop[(j + 1) % loop.size()] - loop[j]).norm();
-    }
-    r0 = std::max(r0, 1e-3);
-    std::vector<float> fv;
-    std::vector<unsigned> fi;
-    auto ring = [&](double scale, size_t step) {
-      for (size_t j = 0; j < loop.size(); j += step) {
-        const Vec2 q = centre + (loop[j] - centre) * scale;
-        push(fv, Vec3(q.x(), q.y(), 0));
-        push(fv, Vec3::UnitZ());
-        fv.push_back(0);
-      }
-    };
-    auto strip = [&](unsigned a0, unsigned b0, unsigned n) {  // two rings of n vertices
-      for (unsigned j = 0; j < n; ++j) {
-        const unsigned a = a0 + j, b = a0 + (j + 1) % n, c = b0 + j, d = b0 + (j + 1) % n;
-        fi.insert(fi.end(), {a, b, d, a, d, c});
-      }
-    };
-    // Ring a (n points) to ring b (n / step points): each outer edge fans over step inner ones;
-    // step = -2: ring b has twice the points of ring a.
-    auto fan = [&](unsigned a0, unsigned b0, unsigned n, int step) {
-      if (step == -2) {
-        for (unsigned j = 0; j < n; ++j) {
-          const unsigned a = a0 + j, an = a0 + (j + 1) % n, b = b0 + 2 * j;
-          const unsigned b1 = b0 + 2 * j + 1, b2 = b0 + (2 * j + 2) % (2 * n);
-          fi.insert(fi.end(), {a, b, b1, a, b1, an, an, b1, b2});
-        }
-        return;
-      }
-      const unsigned st = static_cast<unsigned>(step), nc = n / st;
-      for (unsigned j = 0; j < nc; ++j) {
-        const unsigned c = b0 + j, cn = b0 + (j + 1) % nc;
-        for (unsigned i = 0; i < st; ++i)
-          fi.insert(fi.end(), {a0 + (j * st + i) % n, a0 + (j * st + i + 1) % n, c});
-        fi.insert(fi.end(), {a0 + ((j + 1) * st) % n, cn, c});
-      }
-    };
-    double scale = 1;
-    unsigned prev = 0;
-    ring(scale, 1);
-    const double min_step = 0.1 * wavelength;
-    while (r0 * scale < 1.05 * fade_end) {
-      const size_t m = loop.size();
-      scale = std::max(scale * (1.0 + 2 * kPi / static_cast<double>(m)), scale + min_step / r0);
-      const bool refine = 2 * m <= max_points && perimeter * scale / m > min_step;
-      if (refine) {
-        std::vector<Vec2> fine;
-        for (size_t j = 0; j < m; ++j)
-          fine.insert(fine.end(), {loop[j], 0.5 * (loop[j] + loop[(j + 1) % m])});
-        loop = std::move(fine);
-      }
-      ring(scale, 1);
-      const unsigned next = prev + static_cast<unsigned>(m);
-      if (refine)
-        fan(prev, next, static_cast<unsigned>(m), -2);
-      else
-        strip(prev, next, static_cast<unsigned>(m));
-      prev = next;
-    }
-    far_flat_first = static_cast<int>(fi.size());
-    const size_t m = loop.size(), step = m % 4 == 0 ? 4 : 1;
-    const unsigned mc = static_cast<unsigned>(m / step);
-    scale *= 1.25;
-    ring(scale, step);
-    unsigned cur = prev + static_cast<unsigned>(m);
-    fan(prev, cur, static_cast<unsigned>(m), static_cast<int>(step));
-    // Out to the first radius of the 1.25 progression at or past 3000 m, in steps of 4: the sea
-    // is flat here and shaded per fragment from affine varyings, so larger triangles give the
-    // same pixels (checked: identical frames from three cameras) with far fewer thin slivers
-    // near the horizon for the rasterizer to set up.
-    double end = scale;
-    while (r0 * end < 3000.0) end *= 1.25;
-    while (scale < end) {
-      scale = std::min(scale * 4, end);
-      ring(scale, step);
-      strip(cur, cur + mc, mc);
-      cur += mc;
-    }
-    far.upload(fv, fi);
+    const FarField ff = far_field(loop, centre, fade_end, max_points, wavelength);
+    far_flat_first = ff.flat_first;
+    far.upload(ff.v, ff.idx);
   }
 
   // Near field (snapshot free surface or incident grid) with its wireframe and points, and the
   // far field from the near field's boundary outward; returns the near field's centre.
   Vec2 build_surface(const FrameSnapshot& s, const RenderOptions& o, double fade_end) {
     const double R = s.hull_radius > 0 ? s.hull_radius : 0.25;
-    NearField nf;
-    if (!s.free_surface.nodes.empty())
-      near_from_free_surface(s, R, nf);
-    else
-      near_from_incident(s, o, R, nf);
-    split_at_hull(nf, s.position, profile.bound, s.hull != nullptr);
+    NearField nf =
+        !s.free_surface.nodes.empty()
+            ? near_from_free_surface(s.free_surface, R)
+            : near_from_incident(s.waves, s.position, o.surface_half_width, o.surface_cells, R);
+    if (s.hull) split_at_hull(nf, s.position, profile.bound);  // no hull: nothing is clipped
     near_clip = nf.idx_clip;
     wire_clip = nf.line_clip;
     grid = nf.grid;
@@ -751,8 +251,8 @@ struct Renderer::Impl {
     wire.upload(nf.lines);
     nodes.upload(nf.pts);
     sources.upload(nf.src);
-    build_far_field(nf.loop, nf.centre, fade_end,
-                    std::max(nf.loop.size(), static_cast<size_t>(nf.loop_points)), fade_end / 4);
+    update_far_field(nf.loop, nf.centre, fade_end,
+                     std::max(nf.loop.size(), static_cast<size_t>(nf.loop_points)), fade_end / 4);
     line_lift = nf.line_lift;
     return nf.centre;
   }
@@ -761,15 +261,12 @@ struct Renderer::Impl {
   // the scene's alpha is its coverage (clear 0, "over" blending accumulates it), so adding the
   // sky weighted by 1 - alpha gives the same picture as drawing the sky first.
   void draw_background(const FrameSnapshot& s, const View& view, const Mat4f& vp) {
-    glDisable(GL_DEPTH_TEST);
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_ONE_MINUS_DST_ALPHA, GL_ONE);
+    const GlStateScope state({.blend = Blend::Under, .depth_test = false});
     set_common(sky, s, view, false);
     sky.set("u_inv_view_proj", Mat4f(vp.inverse()));
     glBindVertexArray(empty_vao);
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glBindVertexArray(0);
-    glDisable(GL_BLEND);
   }
 
   // Pendulum (shaft, hub, arm, bob) and tracer markers.
@@ -814,17 +311,11 @@ struct Renderer::Impl {
     lp->set("u_color_inside", Vec3(0.50, 0.50, 0.48));
     const Mat4f model = translate_rotate(s.position, s.orientation.toRotationMatrix());
     if (alpha < 1) {
-      glEnable(GL_BLEND);
-      glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-      glDepthMask(GL_FALSE);
-      glEnable(GL_CULL_FACE);
+      const GlStateScope state({.blend = Blend::Over, .depth_write = false, .cull_face = true});
       glCullFace(GL_FRONT);
       draw_lit(hull, model, topside, alpha, 32.0f);
       glCullFace(GL_BACK);
       draw_lit(hull, model, topside, alpha, 32.0f);
-      glDisable(GL_CULL_FACE);
-      glDepthMask(GL_TRUE);
-      glDisable(GL_BLEND);
     } else {
       draw_lit(hull, model, topside, 1.0f, 32.0f);
     }
@@ -840,11 +331,11 @@ struct Renderer::Impl {
   // The hull, opaque or with the wedge facing the camera cut away (transparent: its wetted part;
   // the dry part comes after the water).
   void draw_hull(const FrameSnapshot& s, const View& view, const RenderOptions& o) {
-    if (o.hull_style == "transparent") {
+    if (o.hull_style == HullStyle::Transparent) {
       hull_pass(s, 1, 0.38f);
       return;
     }
-    if (o.hull_style == "cutaway") {
+    if (o.hull_style == HullStyle::Cutaway) {
       const Vec3 to_eye = (view.eye - s.position).normalized();
       lit_cut.use();
       lit_cut.set("u_cut", 1);
@@ -863,9 +354,7 @@ struct Renderer::Impl {
     const double lambda = s.waves.k > 0 ? 2 * kPi / s.waves.k : 1.0;
     const Vec2 centre = build_surface(s, o, 4 * lambda);
     const double scale = std::max({s.wave_amplitude, s.waves.amplitude, 0.05 * R});
-    glEnable(GL_BLEND);
-    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-    glEnable(GL_POLYGON_OFFSET_FILL);
+    const GlStateScope state({.blend = Blend::Over, .polygon_offset = true});
     glPolygonOffset(1.0f, 1.0f);
     const int g = o.wireframe && grid.z() > 0 ? 1 : 0;
     for (int clip : {1, 0}) {
@@ -897,7 +386,6 @@ struct Renderer::Impl {
       else
         far.draw(GL_TRIANGLES, far_flat_first, far.index_count() - far_flat_first);
     }
-    glDisable(GL_POLYGON_OFFSET_FILL);
     lap(&PassTimes::water_far);
   }
 
@@ -906,9 +394,8 @@ struct Renderer::Impl {
   // GL_LINE_SMOOTH, cost llvmpipe three times the plain lines: measured, not used.)
   void draw_source_mesh(const FrameSnapshot& s, const View& view, const Mat4f& vp, int h,
                         bool smooth) {
-    glEnable(GL_BLEND);
-    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-    glDepthMask(GL_FALSE);
+    const GlStateScope state(
+        {.blend = Blend::Over, .depth_write = false, .program_point_size = true});
     for (Program* p : {&line, &line_open}) {
       set_common(*p, s, view, p == &line);
       p->set("u_view_proj", vp);
@@ -919,7 +406,6 @@ struct Renderer::Impl {
       else
         wire.draw(GL_LINES, wire_clip, wire.vertex_count() - wire_clip);
     }
-    glEnable(GL_PROGRAM_POINT_SIZE);
     set_common(points, s, view, true);
     points.set("u_view_proj", vp);
     points.set("u_smooth", smooth ? 1 : 0);
@@ -930,20 +416,32 @@ struct Renderer::Impl {
     points.set("u_point_size", static_cast<float>(std::max(3.0, h / 200.0)));
     points.set("u_color", 1.0f, 0.45f, 0.15f, 0.9f);
     sources.draw(GL_POINTS);
-    glDisable(GL_PROGRAM_POINT_SIZE);
-    glDepthMask(GL_TRUE);
   }
+
+  // Where this frame is drawn and how (draw's passes share it).
+  struct Frame {
+    GLuint target_fb = 0;  // the framebuffer bound by the caller: the frame ends there
+    bool single = true;    // single-sampled: the target and the options (o.msaa)
+    bool post_aa = false;  // the scene into the scene target, for the post-process
+    Mat4f vp = Mat4f::Identity();
+    double R = 0.25;  // hull radius
+  };
 
   void draw(const FrameSnapshot& s, const View& view, const RenderOptions& o, int w, int h) {
     update_hull(s);
     GLint target_fb = 0, target_samples = 0;
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target_fb);
     glGetIntegerv(GL_SAMPLES, &target_samples);
+    Frame f;
+    f.target_fb = static_cast<GLuint>(target_fb);
     // The scene goes into the renderer's own texture for the post-process: the GL pass (fxaa) or
     // the caller's CPU (post_on_cpu: with or without the filter), single-sampled only.
-    const bool single = o.msaa <= 1 && target_samples <= 1;
-    const bool post_aa = single && (o.fxaa || post_on_cpu);
-    if (post_aa) bind_scene_target(w, h, static_cast<GLuint>(target_fb));
+    f.single = o.msaa <= 1 && target_samples <= 1;
+    f.post_aa = f.single && (o.fxaa || post_on_cpu);
+    f.vp = view.view_proj();
+    f.R = s.hull_radius > 0 ? s.hull_radius : 0.25;
+    if (f.post_aa) scene.bind(w, h, f.target_fb);
+    // The state every frame starts from (the passes set theirs for their scope).
     glViewport(0, 0, w, h);
     glDisable(GL_CULL_FACE);
     glDisable(GL_BLEND);
@@ -954,83 +452,97 @@ struct Renderer::Impl {
     Lap lap(profile_times);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
     lap(&PassTimes::clear);
-    const Mat4f vp = view.view_proj();
-    const double R = s.hull_radius > 0 ? s.hull_radius : 0.25;
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);
-    topside = o.tint.value_or(kTopside);
-    const Vec3 bob = o.tint ? Vec3(0.75 * *o.tint) : Vec3(0.80, 0.10, 0.06);
-    if (o.hull_style == "transparent") {  // its wetted part is blended over the pendulum
-      draw_pendulum_and_markers(s, view, vp, R, bob);
-      draw_hull(s, view, o);
-    } else {  // opaque first: the pendulum's hidden pixels then fail the depth test unshaded
-      begin_lit(s, view, vp);
-      draw_hull(s, view, o);
-      draw_pendulum_and_markers(s, view, vp, R, bob);
-    }
-    draw_bodies(view, o, vp, R, 0);
-    update_hull(s);
-    topside = o.tint.value_or(kTopside);
-    lap(&PassTimes::bodies);
-    draw_water(s, view, o, vp, R, lap);
-    if (o.wireframe && !post_aa)
-      draw_source_mesh(s, view, vp, h, target_samples <= 1 && o.msaa <= 1);
-    lap(&PassTimes::wireframe);
-    glDisable(GL_BLEND);
-    if (o.hull_style == "transparent") {
-      begin_lit(s, view, vp);
-      hull_pass(s, 2, 0.38f);
-      draw_bodies(view, o, vp, R, 2);
-      update_hull(s);
-    }
-    lap(&PassTimes::bodies);
+    draw_scene(s, view, o, f, h, lap);
+    glDisable(GL_DEPTH_TEST);  // from here on: the picture composed, the overlay over it
     post = {};
-    if (post_aa) {
-      if (post_on_cpu) {  // the post-process is the caller's (compose_frame): overlay over nothing
-        glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target_fb));
-        glViewport(0, 0, w, h);
-        glDisable(GL_DEPTH_TEST);
-        glClearColor(0, 0, 0, 0);
-        glClear(GL_COLOR_BUFFER_BIT);
-        post.pending = true;
-        post.filter = o.fxaa;
-        post.sky_rays = sky_rays(view.view, view.proj);
-      } else {
-        draw_fxaa(s, view, vp, static_cast<GLuint>(target_fb), w, h);
-      }
-      lap(&PassTimes::aa);
-      if (o.wireframe) {  // over the filtered picture (it would blur the lines), scene depth
-        if (scene_depth_attached == scene_depth) {  // the target's depth is not shared
-          glBindFramebuffer(GL_READ_FRAMEBUFFER, scene_fbo);
-          glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(target_fb));
-          glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
-        }
-        glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target_fb));
-        glEnable(GL_DEPTH_TEST);
-        glDepthFunc(GL_LEQUAL);
-        draw_source_mesh(s, view, vp, h, true);
-        if (wire.vertex_count() + nodes.vertex_count() + sources.vertex_count() > 0)
-          post.overlay_rows = {0, h};
-        glDisable(GL_BLEND);
-        glDisable(GL_DEPTH_TEST);
-        lap(&PassTimes::wireframe);
-      }
+    if (f.post_aa) {
+      finish_post(s, view, o, f, w, h, lap);
     } else {
-      draw_background(s, view, vp);
+      draw_background(s, view, f.vp);
       lap(&PassTimes::sky);
     }
     topside = kTopside;
-    if (o.hud) {
-      if (!hud) hud = std::make_unique<Hud>();
-      const auto rows = hud->draw(s, w, h);
-      auto& r = post.overlay_rows;
-      if (rows.second > rows.first)
-        r = r.second > r.first
-                ? std::pair{std::min(rows.first, r.first), std::max(rows.second, r.second)}
-                : rows;
-    }
+    if (o.hud) draw_hud(s, w, h);
     lap(&PassTimes::hud);
     if (profile_times) ++profile_times->frames;
+  }
+
+  // The 3-D scene, depth-tested: the bodies (this frame's and the overlay's), the water, the
+  // source mesh (unless the post-process comes first) and the dry parts of transparent hulls.
+  void draw_scene(const FrameSnapshot& s, const View& view, const RenderOptions& o, const Frame& f,
+                  int h, Lap& lap) {
+    const bool transparent = o.hull_style == HullStyle::Transparent;
+    topside = o.tint.value_or(kTopside);
+    const Vec3 bob = o.tint ? Vec3(0.75 * *o.tint) : Vec3(0.80, 0.10, 0.06);
+    if (transparent) {  // its wetted part is blended over the pendulum
+      draw_pendulum_and_markers(s, view, f.vp, f.R, bob);
+      draw_hull(s, view, o);
+    } else {  // opaque first: the pendulum's hidden pixels then fail the depth test unshaded
+      begin_lit(s, view, f.vp);
+      draw_hull(s, view, o);
+      draw_pendulum_and_markers(s, view, f.vp, f.R, bob);
+    }
+    draw_bodies(view, o, f.vp, f.R, 0);
+    update_hull(s);
+    topside = o.tint.value_or(kTopside);
+    lap(&PassTimes::bodies);
+    draw_water(s, view, o, f.vp, f.R, lap);
+    if (o.wireframe && !f.post_aa) draw_source_mesh(s, view, f.vp, h, f.single);
+    lap(&PassTimes::wireframe);
+    if (transparent) {
+      begin_lit(s, view, f.vp);
+      hull_pass(s, 2, 0.38f);
+      draw_bodies(view, o, f.vp, f.R, 2);
+      update_hull(s);
+    }
+    lap(&PassTimes::bodies);
+  }
+
+  // The scene target into the caller's framebuffer: filtered by the GL pass, or left to the
+  // caller's CPU (pending_post) with the framebuffer cleared for the overlay; then the source
+  // mesh over the filtered picture (it would blur the lines), tested against the scene's depth.
+  void finish_post(const FrameSnapshot& s, const View& view, const RenderOptions& o, const Frame& f,
+                   int w, int h, Lap& lap) {
+    if (post_on_cpu) {  // the post-process is the caller's (compose_frame): overlay over nothing
+      glBindFramebuffer(GL_FRAMEBUFFER, f.target_fb);
+      glViewport(0, 0, w, h);
+      glClearColor(0, 0, 0, 0);
+      glClear(GL_COLOR_BUFFER_BIT);
+      post.pending = true;
+      post.filter = o.fxaa;
+      post.sky_rays = sky_rays(view.view, view.proj);
+    } else {
+      draw_fxaa(s, view, f.vp, f.target_fb, w, h);
+    }
+    lap(&PassTimes::aa);
+    if (!o.wireframe) return;
+    if (scene.own_depth()) {  // the target's depth is not shared: copy the scene's
+      glBindFramebuffer(GL_READ_FRAMEBUFFER, scene.framebuffer());
+      glBindFramebuffer(GL_DRAW_FRAMEBUFFER, f.target_fb);
+      glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, f.target_fb);
+    {
+      const GlStateScope state({.depth_test = true});
+      glDepthFunc(GL_LEQUAL);
+      draw_source_mesh(s, view, f.vp, h, true);
+    }
+    if (wire.vertex_count() + nodes.vertex_count() + sources.vertex_count() > 0)
+      post.overlay_rows = {0, h};
+    lap(&PassTimes::wireframe);
+  }
+
+  // The HUD over the frame; the rows it drew on join the overlay's.
+  void draw_hud(const FrameSnapshot& s, int w, int h) {
+    if (!hud) hud = std::make_unique<Hud>();
+    const auto rows = hud->draw(s, w, h);
+    auto& r = post.overlay_rows;
+    if (rows.second > rows.first)
+      r = r.second > r.first
+              ? std::pair{std::min(rows.first, r.first), std::max(rows.second, r.second)}
+              : rows;
   }
 };
 
@@ -1058,186 +570,13 @@ const Renderer::PendingPost& Renderer::pending_post() const {
 }
 
 void Renderer::read_scene(std::vector<std::uint8_t>& rgba) const {
-  const int w = impl_->scene_w, h = impl_->scene_h;
-  rgba.resize(static_cast<size_t>(w) * h * 4);
-  read_rows(impl_->scene_fbo, w, 0, h, rgba.data());
+  const SceneTarget& t = impl_->scene;
+  rgba.resize(static_cast<size_t>(t.width()) * t.height() * 4);
+  read_rows(t.framebuffer(), t.width(), 0, t.height(), rgba.data());
 }
 
 Vec3 Renderer::sun_dir() {
   return kSunDir;
-}
-
-OffscreenTarget::OffscreenTarget(int width, int height, int samples)
-    : w_(width), h_(height), samples_(samples), requested_(samples) {
-  GLint max_samples = 1;
-  glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
-  samples_ = std::clamp(samples, 1, std::max(1, static_cast<int>(max_samples)));
-  glGenFramebuffers(1, &fbo_ms_);
-  glGenRenderbuffers(1, &color_ms_);
-  glGenRenderbuffers(1, &depth_ms_);
-  glBindRenderbuffer(GL_RENDERBUFFER, color_ms_);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_ > 1 ? samples_ : 0, GL_RGBA8, w_, h_);
-  glBindRenderbuffer(GL_RENDERBUFFER, depth_ms_);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_ > 1 ? samples_ : 0,
-                                   GL_DEPTH24_STENCIL8, w_, h_);
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo_ms_);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_ms_);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
-                            depth_ms_);
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-    throw std::runtime_error("OpenGL: multisampled framebuffer incomplete");
-  glGenFramebuffers(1, &fbo_);
-  glGenRenderbuffers(1, &color_);
-  glBindRenderbuffer(GL_RENDERBUFFER, color_);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w_, h_);
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_);
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-    throw std::runtime_error("OpenGL: resolve framebuffer incomplete");
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-}
-
-OffscreenTarget::~OffscreenTarget() {
-  glDeleteFramebuffers(1, &fbo_ms_);
-  glDeleteFramebuffers(1, &fbo_);
-  glDeleteRenderbuffers(1, &color_ms_);
-  glDeleteRenderbuffers(1, &depth_ms_);
-  glDeleteRenderbuffers(1, &color_);
-}
-
-void OffscreenTarget::bind() {
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo_ms_);
-  glViewport(0, 0, w_, h_);
-}
-
-void OffscreenTarget::resolve() {
-  resolve_to(fbo_);
-}
-
-void OffscreenTarget::resolve_to(unsigned framebuffer, int x, int y) {
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_ms_);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
-  glBlitFramebuffer(0, 0, w_, h_, x, y, x + w_, y + h_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-}
-
-void OffscreenTarget::read(Image& out) {
-  resolve_to(fbo_);
-  read_resolved(out);
-}
-
-void OffscreenTarget::read_unflipped(std::vector<std::uint8_t>& rgba, int first_row, int end_row) {
-  if (samples_ > 1) resolve_to(fbo_);
-  first_row = std::clamp(first_row, 0, h_);
-  end_row = end_row < 0 ? h_ : std::clamp(end_row, first_row, h_);
-  rgba.resize(static_cast<size_t>(w_) * static_cast<size_t>(end_row - first_row) * 4);
-  read_rows(samples_ > 1 ? fbo_ : fbo_ms_, w_, first_row, end_row - first_row, rgba.data());
-}
-
-void OffscreenTarget::read_resolved(Image& out) {
-  if (out.width != w_ || out.height != h_) out = Image(w_, h_);
-  read_rows(fbo_, w_, 0, h_, out.rgba.data());
-  // GL rows are bottom-up.
-  const size_t row = static_cast<size_t>(w_) * 4;
-  std::vector<std::uint8_t> tmp(row);
-  for (int y = 0; y < h_ / 2; ++y) {
-    std::uint8_t* a = &out.rgba[static_cast<size_t>(y) * row];
-    std::uint8_t* b = &out.rgba[static_cast<size_t>(h_ - 1 - y) * row];
-    std::copy(a, a + row, tmp.data());
-    std::copy(b, b + row, a);
-    std::copy(tmp.data(), tmp.data() + row, b);
-  }
-}
-
-struct FrameRenderer::Impl {
-  OsMesaContext ctx;
-  Renderer renderer;
-  std::unique_ptr<OffscreenTarget> target;
-  PassTimes* profile = nullptr;
-  bool cpu_post = true;
-  std::shared_ptr<const SkyImage> sky;  // of the last view (kept while its orientation holds)
-  RawFrame raw;                         // render()'s own
-};
-
-void FrameRenderer::set_cpu_post(bool on) {
-  impl_->cpu_post = on;
-}
-
-void FrameRenderer::set_profile(PassTimes* p) {
-  impl_->profile = p;
-  impl_->renderer.set_profile(p);
-}
-
-FrameRenderer::FrameRenderer() : impl_(std::make_unique<Impl>()) {}
-FrameRenderer::~FrameRenderer() = default;
-
-std::string FrameRenderer::context_description() const {
-  return impl_->ctx.description();
-}
-
-void FrameRenderer::make_current() {
-  impl_->ctx.make_current();
-}
-
-void FrameRenderer::render_raw(const FrameSnapshot& s, const RenderOptions& o, RawFrame& out,
-                               const Overlay& overlay) {
-  Impl& d = *impl_;
-  d.ctx.make_current();
-  auto& t = d.target;
-  if (!t || t->width() != o.width || t->height() != o.height || t->requested_samples() != o.msaa)
-    t = std::make_unique<OffscreenTarget>(o.width, o.height, o.msaa);
-  t->bind();
-  d.renderer.set_post_on_cpu(d.cpu_post);
-  d.renderer.draw(s, o, o.width, o.height);
-  if (overlay) overlay();
-  out.width = o.width;
-  out.height = o.height;
-  Lap lap(d.profile);
-  const Renderer::PendingPost& post = d.renderer.pending_post();
-  if (!post.pending) {  // the GL made the whole picture
-    out.sky.reset();
-    out.scene.clear();
-    out.overlay.clear();
-    t->resolve();
-    lap(&PassTimes::resolve);
-    t->read_resolved(out.done);
-    lap(&PassTimes::readback);
-    return;
-  }
-  const Vec3 sun = Renderer::sun_dir();
-  if (!d.sky || !sky_fits(*d.sky, post.sky_rays, o.width, o.height, sun))
-    d.sky = make_sky_image(post.sky_rays, o.width, o.height, sun);
-  out.sky = d.sky;
-  out.filter = post.filter;
-  d.renderer.read_scene(out.scene);
-  // The overlay's rows only (the HUD's panel, or every row with the source mesh's lines).
-  auto [first, end] = post.overlay_rows;
-  if (overlay) first = 0, end = o.height;  // drawn by the caller: anywhere
-  out.overlay_first_row = first;
-  if (end > first)
-    t->read_unflipped(out.overlay, first, end);
-  else
-    out.overlay.clear();
-  lap(&PassTimes::readback);
-}
-
-void FrameRenderer::render(const FrameSnapshot& s, const RenderOptions& o, Image& out,
-                           const Overlay& overlay) {
-  RawFrame& raw = impl_->raw;
-  render_raw(s, o, raw, overlay);
-  if (!raw.sky) {  // finished by the GL: hand it over (and keep the caller's buffer for the next)
-    std::swap(out, raw.done);
-    return;
-  }
-  Lap lap(impl_->profile);
-  compose_frame(raw, out);
-  lap(&PassTimes::aa);
-}
-
-Image FrameRenderer::render(const FrameSnapshot& s, const RenderOptions& o) {
-  Image img;
-  render(s, o, img);
-  return img;
 }
 
 }  // namespace bs::render

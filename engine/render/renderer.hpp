@@ -28,12 +28,19 @@
 
 namespace bs::render {
 
+// How the hull is drawn: with the wedge facing the camera cut away, translucent (its wetted part
+// under the water, its dry part over it) or opaque. render.hull_style names them.
+enum class HullStyle { Cutaway, Transparent, Opaque };
+// "cutaway" | "transparent" | "opaque"; anything else is an InputError naming the choices.
+HullStyle hull_style_from_name(const std::string& name);
+const char* hull_style_name(HullStyle style);
+
 struct RenderOptions {
   int width = 1280, height = 720;
   int msaa = 1;      // multisample count of the target (OffscreenTarget); > 1 turns fxaa off
   bool fxaa = true;  // post-process anti-aliasing of the scene (not the HUD) when msaa == 1
   bool hud = true;
-  std::string hull_style = "cutaway";  // cutaway | transparent | opaque
+  HullStyle hull_style = HullStyle::Cutaway;
   bool wireframe = true;
   double surface_half_width = 0;  // 0 = max(4 R, wavelength / 2)
   int surface_cells = 48;

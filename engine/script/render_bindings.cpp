@@ -180,7 +180,7 @@ render::RenderOptions frame_options(const ui::Session& s, const FrameRequest& r,
     throw InputError("render: width and height must be within [16, 8192]");
   o.hud = r.hud.value_or(r.panel ? false : o.hud);  // the panel shows the HUD's numbers
   if (r.msaa) o.msaa = *r.msaa;
-  if (r.hull_style) o.hull_style = *r.hull_style;
+  if (r.hull_style) o.hull_style = render::hull_style_from_name(*r.hull_style);
   o.camera = camera_of(camera, o.camera, R);
   return o;
 }

@@ -115,7 +115,7 @@ HullAndBob cutaway_hull_with_bob(double bob_z) {
   h.s.hull =
       std::make_shared<SurfaceMesh>(geom::make_hemisphere_hull(0.25, 0.1, 32, 12).triangles());
   add_pendulum(h.s, Vec3(0, 0, -0.1), h.bob);
-  h.o.hull_style = "cutaway";
+  h.o.hull_style = render::HullStyle::Cutaway;
   return h;
 }
 }  // namespace
@@ -171,14 +171,14 @@ TEST(Render, TopViewAxes) {
 TEST(Render, CutawayHullShowsPendulumOpaqueHides) {
   auto [s, bob, o] = cutaway_hull_with_bob(-0.1);
   const Image cut = renderer().render(s, o);
-  o.hull_style = "opaque";
+  o.hull_style = render::HullStyle::Opaque;
   const Image solid = renderer().render(s, o);
   const Vec2 c = project(o, bob);
   dump("cutaway", cut);
   dump("opaque", solid);
   EXPECT_TRUE(reddish_near(cut, c));
   EXPECT_FALSE(reddish_near(solid, c));
-  o.hull_style = "transparent";
+  o.hull_style = render::HullStyle::Transparent;
   const Image glass = renderer().render(s, o);
   const auto* g = at(glass, c);
   EXPECT_GT(g[0], g[2]) << "bob should tint the transparent hull red";
@@ -190,7 +190,7 @@ TEST(Render, WettedHullPartDistinguishable) {
   FrameSnapshot s = empty_scene();
   s.hull = std::make_shared<SurfaceMesh>(geom::make_hemisphere_hull(0.25, 0.1, 32, 12).triangles());
   auto o = orbit(-90, 25, 1.6, Vec3::Zero());
-  o.hull_style = "opaque";
+  o.hull_style = render::HullStyle::Opaque;
   const Image img = renderer().render(s, o);
   dump("wetted", img);
   const auto* dry = at(img, project(o, Vec3(0, -0.25, 0.05)));
@@ -311,7 +311,7 @@ TEST(Render, NoStateLeaksBetweenFrames) {
   other.free_surface.sources = other.free_surface.nodes;
   other.free_surface.triangles = {{0, 1, 2}, {0, 2, 3}};
   auto o2 = orbit(40, 30, 3.0, Vec3::Zero(), 320, 200);
-  o2.hull_style = "transparent";
+  o2.hull_style = render::HullStyle::Transparent;
   const Image between = renderer().render(other, o2);
   EXPECT_NE(between.rgba.size(), first.rgba.size());
   const Image again = renderer().render(s, o);
@@ -389,7 +389,7 @@ TEST(Render, OverlayDrawsEachBodyInItsTint) {
   FrameSnapshot b = a;
   b.position = Vec3(0.7, 0, 0);
   auto o = orbit(-90, 90, 3.0, Vec3(0.35, 0, 0), 320, 180);
-  o.hull_style = "opaque";
+  o.hull_style = render::HullStyle::Opaque;
   const Image plain = renderer().render(a, o);
   o.tint = Vec3(1.0, 0.55, 0.1);
   o.bodies.push_back({&b, Vec3(0.2, 0.55, 1.0)});
