@@ -62,6 +62,42 @@ bool WeakScatterer::memory_rate_following(int p, double t, double phi, const Vec
   return true;
 }
 
+// F_k = rho int psi_k D dS, D = -(W x n) . grad phi_M - n . H_M V_p (see BimOptions). With
+// V_p = V_n n + V_t, the shape operator S = grad_s n, q0 = n . grad phi0 and the hull condition
+// dphi_M/dn = -q0:
+//   n . H_M V_t = -(S V_t) . (grad phi0 + grad phi_M) - n . H0 V_t
+//   d2phi_M/dn2 = kappa q0 - Lap_s phi_M   (kappa = tr S; Laplace's equation in surface axes)
+//   int psi_k V_n Lap_s phi_M dS = -int grad_s(psi_k V_n) . grad_s phi_M dS   (psi_k = 0 at the
+//   waterline), grad_s V_n = P_t (n x W + S V_p).
+Vec6 WeakScatterer::memory_hull_force(const BodyState& b, const Eval& e, const MatX& gM) const {
+  const MatX sigU = X_.middleCols(2, 6);
+  const MatX psiU = Pb_ * sigU;
+  std::array<MatX, 3> gU;
+  for (int c = 0; c < 3; ++c) gU[c] = Gb_[c] * sigU;
+  Vec6 F = Vec6::Zero();
+  for (int p = 0; p < nb_; ++p) {
+    const Vec3 n = wet_.geom[p].normal, x = curved_wet_.collocation[p];
+    const double Ap = wet_.geom[p].area;
+    const Mat3 S = b.R * face_shape_[wet_.face[p]] * b.R.transpose();
+    const Mat3 Pt = Mat3::Identity() - n * n.transpose();
+    const Vec3 Vp = b.V + b.W.cross(x - b.x);
+    const double Vn = Vp.dot(n);
+    const Vec3 Vt = Pt * Vp;
+    const Vec3 g = gM.row(p).transpose(), v0 = e.wp[p].vel;
+    const double q0 = n.dot(v0);
+    // psi_k times the pointwise part of D, and the integrated-by-parts part.
+    const double point = -b.W.cross(n).dot(g) + (S * Vt).dot(v0 + g) + n.dot(e.wp[p].hess * Vt) -
+                         Vn * S.trace() * q0;
+    const Vec3 gs_phi = Pt * g, gs_Vn = Pt * (n.cross(b.W) + S * Vp);
+    for (int k = 0; k < 6; ++k) {
+      const Vec3 gs_psi = Pt * Vec3(gU[0](p, k), gU[1](p, k), gU[2](p, k));
+      const double psi = psiU(p, k);
+      F(k) += opt_.rho * Ap * (psi * point - (Vn * gs_psi + psi * gs_Vn).dot(gs_phi));
+    }
+  }
+  return F;
+}
+
 BimLoads WeakScatterer::body_loads(const BodyState& b, const double* eta, const Eval& e) {
   const double t = b.t, rho = opt_.rho, g = opt_.g;
   const VecX sigM = X_.col(0), sigP = X_.col(1);
@@ -120,6 +156,10 @@ BimLoads WeakScatterer::body_loads(const BodyState& b, const double* eta, const 
     L.velocity_squared += 0.5 * rho * g1.squaredNorm() * Ap * gen;
   }
   L.added_mass = 0.5 * (L.added_mass_raw + L.added_mass_raw.transpose());
+  if (opt_.memory_rate_reciprocal) {
+    L.memory_hull = memory_hull_force(b, e, gM);
+    L.memory += L.memory_hull;
+  }
   const hydro::PressureLoads pl = hydro::incident_pressure_loads(wet_, waves_, t, b.x, io);
   L.hydrostatic = pl.hydrostatic;
   L.froude_krylov = pl.froude_krylov;

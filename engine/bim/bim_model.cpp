@@ -61,6 +61,7 @@ class WeakScattererModel final : public HydroModel {
     o.disturbance_quadratic = p.flag("hydro.bim.disturbance_quadratic");
     o.added_mass_rate_current = p.text("hydro.bim.added_mass_rate_scheme") == "current";
     o.memory_rate_following = p.text("hydro.bim.memory_rate") == "following";
+    o.memory_rate_reciprocal = p.text("hydro.bim.memory_rate") == "reciprocal";
     bim_ = std::make_unique<WeakScatterer>(o, m.waves, &hull);
     const double dt = m.dt;
     if (dt > bim_->max_time_step())

@@ -64,11 +64,13 @@ void declare_bim_params(ParamTable& t) {
          "dA/dt for -(dA/dt) nu: current (second-order backward difference at the evaluation "
          "time, from its own added mass and the last two accepted steps) or lagged (first-order "
          "difference of the last two accepted steps)");
-  choice(t, "hydro.bim.memory_rate", "boundary-problem", {"boundary-problem", "following"},
+  choice(t, "hydro.bim.memory_rate", "boundary-problem",
+         {"boundary-problem", "reciprocal", "following"},
          "phi_M,t in the memory pressure: boundary-problem (the memory-rate problem, whose hull "
-         "condition drops the moving hull's (W x n) . grad phi_M + n . H_M V_p) or following "
-         "(the rate of phi_M following each collocation point over the accepted steps, minus "
-         "the point's velocity . grad phi_M: keeps those terms; docs/physics.md)");
+         "condition drops the moving hull's (W x n) . grad phi_M + n . H_M V_p), reciprocal (that "
+         "problem and the dropped terms' force from the unit impulsive potentials by Green's "
+         "reciprocity) or following (the rate of phi_M following each collocation point over "
+         "the accepted steps, minus the point's velocity . grad phi_M; docs/physics.md)");
   flag(t, "hydro.bim.disturbance_quadratic", true,
        "apply the disturbance's own quadratic pressure: -rho/2 |grad phi1|^2 on the wetted "
        "surface and the pressure band between the incident and the disturbed waterline "

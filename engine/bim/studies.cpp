@@ -50,6 +50,7 @@ void apply_params(const Scenario& p, StudyConfig& c) {
   c.tol = p.real("hydro.bim.solver_tolerance");
   c.max_iterations = static_cast<int>(p.integer("hydro.bim.solver_max_iterations"));
   c.memory_rate_following = p.text("hydro.bim.memory_rate") == "following";
+  c.memory_rate_reciprocal = p.text("hydro.bim.memory_rate") == "reciprocal";
 }
 
 BimOptions make_options(const StudyConfig& c, double omega) {
@@ -99,6 +100,7 @@ BimOptions make_options(const StudyConfig& c, double omega) {
   o.k_ref = omega * omega / c.g;
   o.far_field_radius = c.far_field_radius;
   o.memory_rate_following = c.memory_rate_following;
+  o.memory_rate_reciprocal = c.memory_rate_reciprocal;
   return o;
 }
 

@@ -43,8 +43,9 @@ struct StudyConfig {
   // periods on a fine grid, e.g. ka 0.2); false: a too-large step is refused with an InputError.
   bool auto_steps = true;
   int periods = 8, fit_periods = 3, ramp_periods = 2;
-  double far_field_radius = 0;         // m; the far-field momentum-flux probe (0 = off)
-  bool memory_rate_following = false;  // hydro.bim.memory_rate = "following"
+  double far_field_radius = 0;          // m; the far-field momentum-flux probe (0 = off)
+  bool memory_rate_following = false;   // hydro.bim.memory_rate = "following"
+  bool memory_rate_reciprocal = false;  // hydro.bim.memory_rate = "reciprocal"
 };
 
 // The [hydro.bim] parameters (bim_params.cpp).

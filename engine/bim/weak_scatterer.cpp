@@ -26,6 +26,7 @@ WeakScatterer::WeakScatterer(const BimOptions& opt, const Waves& waves, const ge
     hull_ = std::make_unique<geom::PanelMesh>(*hull);
     for (const Vec3& v : hull_->vertices) hull_reach_ = std::max(hull_reach_, v.head<2>().norm());
     curved_ = hydro::make_curved_hull(*hull_);
+    face_shape_ = hydro::face_shape_operators(curved_);
   }
   active_.assign(grid_.size(), 1);
   node_.assign(grid_.size(), Vec3::Zero());

@@ -57,6 +57,13 @@ struct BimOptions {
   // grad phi_M, which keeps the moving hull's second-order terms; false - the 15th (memory-rate)
   // boundary problem, whose hull condition drops (W x n) . grad phi_M + n . H_M V_p.
   bool memory_rate_following = false;
+  // phi_M,t's dropped hull terms kept as a force (hydro.bim.memory_rate = "reciprocal"): the
+  // harmonic correction chi of phi_M,t (chi = 0 on the free surface, dchi/dn = D on the hull,
+  // D = -(W x n) . grad phi_M - n . H_M V_p) exerts rho int chi N_k dS = rho int psi_k D dS
+  // (Green's reciprocity with the unit impulsive potentials psi_k), and the Hessian of phi_M in
+  // D is moved onto first derivatives by the hull condition and one integration by parts
+  // (psi_k = 0 on the waterline). docs/physics.md "Weak-scatterer BIM".
+  bool memory_rate_reciprocal = false;
   // Apply the disturbance's own quadratic pressure terms: -rho/2 |grad phi1|^2 on the wetted
   // surface and the waterline band of the disturbance elevation (docs/physics.md).
   bool disturbance_quadratic = false;
@@ -111,6 +118,9 @@ struct BimLoads {
   //                          (hydro.bim.far_field_radius > 0), the independent (Maruo) estimate
   //                          of the mean horizontal force; 0 when off.
   Vec6 waterline_disturbance = Vec6::Zero(), velocity_squared = Vec6::Zero();
+  // The moving hull's terms of the memory rate as a force, in `memory` (computed only with
+  // BimOptions::memory_rate_reciprocal).
+  Vec6 memory_hull = Vec6::Zero();
   Vec3 far_field = Vec3::Zero();
   double wetted_area = 0, volume = 0;
   // Applied with BimOptions::disturbance_quadratic (hydro.bim.disturbance_quadratic): the two
@@ -231,6 +241,8 @@ class WeakScatterer {
   bool memory_rate_following(int p, double t, double phi, const Vec3& x, const Vec3& grad,
                              double& rate) const;
   Vec6 waterline_force(const BodyState& b, const double* eta) const;
+  // The force of the memory rate's moving-hull terms (BimOptions::memory_rate_reciprocal).
+  Vec6 memory_hull_force(const BodyState& b, const Eval& e, const MatX& gM) const;
   double eta1_at(const Vec2& p, const double* eta) const;
   Vec3 far_field_force(const BodyState& b, const double* eta) const;
   // Gradient of the disturbance potential (memory + impulsive velocity parts) at x.
@@ -267,6 +279,7 @@ class WeakScatterer {
   // Added mass (body axes) of the current evaluation, and the history of accepted steps.
   Mat6 Ab_now_ = Mat6::Zero();
   double t_now_ = 0;              // time of the current evaluation (recorded by accept())
+  std::vector<Mat3> face_shape_;  // the smooth hull's shape operator per face (body frame)
   std::vector<double> phiM_now_;  // phi_M per hull face at the current evaluation (NaN: dry)
   std::vector<Vec3> xc_now_;
   BimMemo hist_;           // added-mass history and far-field circle (the solver fields: memo())

@@ -92,6 +92,47 @@ std::vector<hydrodb::Vec6c> component_excitation(const hydrodb::HydroDatabase& d
   return out;
 }
 
+std::vector<Vec6> component_drift(const hydrodb::HydroDatabase& db, const Waves& waves,
+                                  bool disturbance_only, const std::string& what,
+                                  const std::string& option) {
+  if (db.drift_fixed_near.empty() && db.drift_free_near.empty())
+    throw InputError(what + " has no mean drift coefficients: use " + option);
+  if (disturbance_only &&
+      (db.drift_free_near.empty() ? db.drift_fixed_fk : db.drift_free_fk).empty())
+    throw InputError(what +
+                     " has no Froude-Krylov part of its mean drift (a file not made by "
+                     "`buoyscope bem`, or by an older one): a model that integrates the incident "
+                     "pressure on the wetted hull has that part itself, so the whole coefficient "
+                     "would count it twice; use " +
+                     option + " or make the database again with `buoyscope bem`");
+  std::vector<Vec6> out;
+  for (const WaveComponent& c : waves.components()) {
+    const auto [ib, turn] = direction_index(db, std::atan2(c.dir.y(), c.dir.x()), what);
+    out.push_back(turned(drift_at(db, ib, c.omega, disturbance_only), turn));
+  }
+  return out;
+}
+
+Vec6 drift_force(const std::vector<Vec6>& c, const Waves& waves, double t, const Vec2& slow) {
+  const auto& comps = waves.components();
+  if (c.empty() || comps.empty()) return Vec6::Zero();
+  const double r = waves.ramp(t);
+  if (comps.size() == 1) return comps[0].amplitude * comps[0].amplitude * r * r * c[0];
+  // Newman: F_i = 2 sgn(c_i) (sum_c a_c sqrt|c_i(w_c)| cos th_c)^2, sgn from the mean coefficient.
+  Vec6 F = Vec6::Zero();
+  for (int i : {0, 1, 5}) {
+    double s = 0, mean = 0;
+    for (size_t k = 0; k < comps.size(); ++k) {
+      const WaveComponent& w = comps[k];
+      const double th = w.omega * t - w.k * w.dir.dot(slow) - w.phase;
+      s += w.amplitude * r * std::sqrt(std::abs(c[k](i))) * std::cos(th);
+      mean += w.amplitude * w.amplitude * c[k](i);
+    }
+    F(i) = 2 * (mean < 0 ? -1.0 : 1.0) * s * s;
+  }
+  return F;
+}
+
 Vec6 linear_excitation(const std::vector<hydrodb::Vec6c>& x_c, const Waves& waves, double t,
                        const Vec2& slow) {
   Vec6 F = Vec6::Zero();
@@ -201,23 +242,10 @@ CumminsModel::CumminsModel(const Model& m, hydrodb::HydroDatabase db)
     throw InputError(what +
                      " has no Froude-Krylov part of the excitation: use "
                      "hydro.cummins.restoring = \"calm\" or \"linear\"");
-  if (drift_ && db_.drift_fixed_near.empty() && db_.drift_free_near.empty())
-    throw InputError(what + " has no mean drift coefficients: use hydro.cummins.drift = \"none\"");
-  const bool disturbance_only = restoring_ == Restoring::Wave;
-  if (drift_ && disturbance_only &&
-      (db_.drift_free_near.empty() ? db_.drift_fixed_fk : db_.drift_free_fk).empty())
-    throw InputError(what +
-                     " has no Froude-Krylov part of its mean drift (a file not made by "
-                     "`buoyscope bem`, or by an older one): with hydro.cummins.restoring = "
-                     "\"wave\" the model integrates that part itself, so the whole coefficient "
-                     "would count it twice; use hydro.cummins.restoring = \"calm\" or make the "
-                     "database again");
   x_c_ = component_excitation(db_, waves_, restoring_ == Restoring::Wave, what);
-  for (const WaveComponent& c : waves_.components()) {
-    const auto [ib, turn] = direction_index(db_, std::atan2(c.dir.y(), c.dir.x()), what);
-    drift_c_.push_back(drift_ ? turned(drift_at(db_, ib, c.omega, disturbance_only), turn)
-                              : Vec6::Zero());
-  }
+  if (drift_)
+    drift_c_ = component_drift(db_, waves_, restoring_ == Restoring::Wave, what,
+                               "hydro.cummins.drift = \"none\"");
   // Linear restoring at the database's rest pose: buoyancy-only stiffness (mass 0).
   const Equilibrium eq = equilibrium_heave(hull_, Mat3::Identity(), Vec3::Zero(), rho_, mass);
   rest_ = Vec3(0, 0, eq.heave);
@@ -291,7 +319,7 @@ void CumminsModel::declare_params(ParamTable& t) {
          "Froude-Krylov pressure on the hull clipped at the incident surface (the database's "
          "scattering part of the excitation); calm: body-exact hydrostatics below z = 0 and the "
          "database's whole excitation; linear: static buoyancy - C xi and the whole excitation");
-  choice(t, "hydro.cummins.drift", "none", {"none", "database"},
+  choice(t, "hydro.cummins.drift", "database", {"none", "database"},
          "cummins: mean wave drift force from the database's free-body coefficients (fixed-body "
          "where it has none; regular: A^2 c(w); irregular: Newman's approximation; with "
          "restoring = wave less their Froude-Krylov part, which the model integrates) or none");
@@ -348,23 +376,7 @@ Vec6 CumminsModel::excitation(double t, const Vec2& slow) const {
 }
 
 Vec6 CumminsModel::drift(double t, const Vec2& slow) const {
-  const auto& comps = waves_.components();
-  if (!drift_ || comps.empty()) return Vec6::Zero();
-  const double r = waves_.ramp(t);
-  if (comps.size() == 1) return comps[0].amplitude * comps[0].amplitude * r * r * drift_c_[0];
-  // Newman: F_i = 2 sgn(c_i) (sum_c a_c sqrt|c_i(w_c)| cos th_c)^2, sgn from the mean coefficient.
-  Vec6 F = Vec6::Zero();
-  for (int i : {0, 1, 5}) {
-    double s = 0, mean = 0;
-    for (size_t c = 0; c < comps.size(); ++c) {
-      const WaveComponent& w = comps[c];
-      const double th = w.omega * t - w.k * w.dir.dot(slow) - w.phase;
-      s += w.amplitude * r * std::sqrt(std::abs(drift_c_[c](i))) * std::cos(th);
-      mean += w.amplitude * w.amplitude * drift_c_[c](i);
-    }
-    F(i) = 2 * (mean < 0 ? -1.0 : 1.0) * s * s;
-  }
-  return F;
+  return drift_ ? drift_force(drift_c_, waves_, t, slow) : Vec6::Zero();
 }
 
 Vec6 CumminsModel::linear_restoring(const BodyKinematics& b) const {

@@ -47,6 +47,17 @@ std::vector<hydrodb::Vec6c> component_excitation(const hydrodb::HydroDatabase& d
 Vec6 linear_excitation(const std::vector<hydrodb::Vec6c>& x_c, const Waves& waves, double t,
                        const Vec2& slow);
 
+// Per wave component: the database's mean drift coefficient at (w_c, beta_c) (the free body's,
+// the fixed body's when it has none), less its Froude-Krylov part when `disturbance_only` (for a
+// model that integrates the incident pressure on the wetted hull itself); InputError (prefixed
+// `what`, naming `option` to turn it off) when the database lacks what is needed.
+std::vector<Vec6> component_drift(const hydrodb::HydroDatabase& db, const Waves& waves,
+                                  bool disturbance_only, const std::string& what,
+                                  const std::string& option);
+// The mean drift force of those coefficients at t: regular waves A^2 r^2 c, irregular Newman's
+// approximation (surge, sway, yaw), inertial axes.
+Vec6 drift_force(const std::vector<Vec6>& c, const Waves& waves, double t, const Vec2& slow);
+
 enum class Restoring { Linear, Calm, Wave };
 
 class CumminsModel final : public HydroModel {

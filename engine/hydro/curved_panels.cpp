@@ -88,6 +88,33 @@ CurvedHull make_curved_hull(const geom::PanelMesh& m, double crease_deg) {
   return h;
 }
 
+std::vector<Mat3> face_shape_operators(const CurvedHull& h) {
+  std::vector<Mat3> out(h.mesh.faces.size(), Mat3::Zero());
+  for (size_t f = 0; f < h.mesh.faces.size(); ++f) {
+    const auto& fc = h.mesh.faces[f];
+    const Vec3 n = h.face_geom[f].normal, c = h.face_geom[f].centroid;
+    const Vec3 e1 = n.unitOrthogonal(), e2 = n.cross(e1);
+    Vec3 nm = Vec3::Zero();
+    for (const Vec3& nk : h.corner_normal[f]) nm += nk;
+    nm /= static_cast<double>(fc.size());
+    // Unknowns (s11, s12, s22) of S in (e1, e2): dn . e_i = sum_j s_ij dx . e_j per corner.
+    Eigen::MatrixXd M(2 * fc.size(), 3);
+    Eigen::VectorXd r(2 * fc.size());
+    for (size_t k = 0; k < fc.size(); ++k) {
+      const Vec3 dx = h.mesh.vertices[fc[k]] - c, dn = h.corner_normal[f][k] - nm;
+      const double x1 = dx.dot(e1), x2 = dx.dot(e2);
+      M.row(2 * k) << x1, x2, 0;
+      M.row(2 * k + 1) << 0, x1, x2;
+      r(2 * k) = dn.dot(e1);
+      r(2 * k + 1) = dn.dot(e2);
+    }
+    const Eigen::Vector3d s = M.colPivHouseholderQr().solve(r);
+    out[f] = s(0) * e1 * e1.transpose() + s(1) * (e1 * e2.transpose() + e2 * e1.transpose()) +
+             s(2) * e2 * e2.transpose();
+  }
+  return out;
+}
+
 double CurvedHull::offset(int f, const Vec3& p) const {
   const auto& fc = mesh.faces[f];
   const int n = static_cast<int>(fc.size());

@@ -47,6 +47,12 @@ struct CurvedHull {
 // of the face's own normal (so a deck edge stays sharp).
 CurvedHull make_curved_hull(const geom::PanelMesh& m, double crease_deg = 60.0);
 
+// The smooth surface's shape operator per face (body frame): the tangential gradient of its unit
+// normal, S t = dn/dt for t in the face's plane (symmetric, zero along the face normal; I_t / R on
+// a sphere of radius R, outward normals), the least-squares symmetric map of the corners' offsets
+// from the centroid to their normals' changes.
+std::vector<Mat3> face_shape_operators(const CurvedHull& h);
+
 // Per-evaluation data of a posed, clipped wet surface (points in the inertial frame).
 struct CurvedWet {
   std::vector<Vec3> collocation;  // lifted centroids

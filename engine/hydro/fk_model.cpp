@@ -39,6 +39,8 @@ FkOptions FkOptions::from(const Model& m) {
                          " has no Froude-Krylov part of the excitation (needed for its "
                          "scattering part)");
       o.scattering = component_excitation(db, m.waves, true, what);
+      if (p.text("hydro.fk_drift") == "database")
+        o.drift = component_drift(db, m.waves, true, what, "hydro.fk_drift = \"none\"");
     }
   }
   o.added_mass_interval = static_cast<int>(p.integer("hydro.added_mass_interval"));
@@ -74,7 +76,10 @@ std::vector<LoadPart> FroudeKrylovModel::load_parts() const {
           {"added_mass_rate", true, "-(dA/dt) nu: momentum change of the changing added mass"},
           {"scattering", true, "database scattering excitation X - X_FK (hydro.database)"},
           {"added_mass_frame", true,
-           "-dA_b (w x v, 0): the database's A(w) - A(inf) in inertial axes (hydro.database)"}};
+           "-dA_b (w x v, 0): the database's A(w) - A(inf) in inertial axes (hydro.database)"},
+          {"drift", true,
+           "the disturbance's mean drift force from the database (hydro.fk_drift, "
+           "hydro.database)"}};
 }
 
 void FroudeKrylovModel::initial_state(double* y) const {
@@ -201,6 +206,7 @@ void FroudeKrylovModel::evaluate(const BodyKinematics& b, const double* y, Hydro
   Vec6 transport;
   transport << b.w.cross(b.v), Vec3::Zero();
   const Vec6 frame = -dA * transport;
+  const Vec6 drift = to_body(drift_force(opt_.drift, waves_, b.t, slow));
   const Vec6 damping = to_body(damping_wrench(nu_i, mean));
   out.wrench_damping = to_body(d.wrench) + damping;
   // Kirchhoff force of the added mass: -C_A(nu) nu with the momenta (P, H) = A nu.
@@ -210,7 +216,7 @@ void FroudeKrylovModel::evaluate(const BodyKinematics& b, const double* y, Hydro
   // d(A nu)/dt = A nu_dot + (dA/dt) nu: the second part, -(dA/dt) nu, on the right-hand side.
   const Vec6 rate = -Adot * nu;
   out.wrench = out.wrench_hydrostatic + out.wrench_froude_krylov + out.wrench_damping + kirch +
-               rate + scattering + frame;
+               rate + scattering + frame + drift;
   out.parts = {out.wrench_hydrostatic,
                out.wrench_froude_krylov,
                to_body(d.wrench),
@@ -218,7 +224,8 @@ void FroudeKrylovModel::evaluate(const BodyKinematics& b, const double* y, Hydro
                kirch,
                rate,
                scattering,
-               frame};
+               frame,
+               drift};
   out.wrench_froude_krylov += scattering;
   out.added_mass = A_ + dA;
   out.wetted_area = wet_.area();

@@ -43,6 +43,10 @@ struct FkOptions {
   // wetted-hull A(inf) stays) and the scattering excitation X - X_FK per wave component.
   Mat6 added_mass_increment = Mat6::Zero();
   std::vector<hydrodb::Vec6c> scattering;
+  // ... and, with hydro.fk_drift = "database", the disturbance's part of its mean drift
+  // coefficient per wave component (the whole less its Froude-Krylov part, which this model
+  // integrates itself).
+  std::vector<Vec6> drift;
   static FkOptions from(const Model& m);
 };
 

@@ -29,6 +29,10 @@ void declare_hydro_params(ParamTable& t) {
        "by its file name among the shipped databases): the cummins model's coefficients, and the "
        "froude-krylov "
        "model's radiation damping B(w) at the wave frequency when given");
+  choice(t, "hydro.fk_drift", "database", {"none", "database"},
+         "froude-krylov with hydro.database: the mean drift force of the disturbance (radiation "
+         "and scattering) from the database's free-body coefficient less its Froude-Krylov part, "
+         "which the model's body-exact pressure has itself; or none");
   real(t, "hydro.damping_mean_time", "s", 4.0, 0.0, 1e4,
        "the slow mean of the motion: froude-krylov's damping acts on the inertial velocity minus "
        "it, so a steady drift takes no wave-frequency radiation damping; cummins meets the waves "

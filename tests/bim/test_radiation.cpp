@@ -12,9 +12,11 @@
 #include <map>
 #include <sstream>
 
+#include "bim/forced.hpp"
 #include "bim/hulme.hpp"
 #include "bim/studies.hpp"
 #include "core/error.hpp"
+#include "geometry/hull.hpp"
 
 namespace bs::bim {
 namespace {
@@ -113,6 +115,83 @@ TEST(Diffraction, FarFieldCircleOnTheBeachIsRefused) {
   // Inside the inner region (ka 1: undamped out to 0.6 x 2 pi = 3.77 m) it is kept.
   c.far_field_radius = 3.0;
   EXPECT_EQ(make_options(c, std::sqrt(c.g / c.radius)).far_field_radius, 3.0);
+}
+
+}  // namespace
+}  // namespace bs::bim
+
+namespace bs::bim {
+namespace {
+
+// Mean surge force of the hemisphere forced in surge and heave a quarter period apart in calm
+// water (its radiated waves are stronger on one side), near field (pressure integral with the
+// quadratic terms) and far field (momentum flux through the circle).
+struct NearFar {
+  double near = 0, far = 0;
+};
+double window_mean(const std::vector<double>& t, const std::vector<double>& f) {
+  double s = 0;
+  for (size_t i = 0; i + 1 < f.size(); ++i) s += 0.5 * (f[i] + f[i + 1]) * (t[i + 1] - t[i]);
+  return s / (t.back() - t.front());
+}
+NearFar surge_heave_mean_force(StudyConfig c, double ka, const std::string& memory_rate) {
+  c.memory_rate_following = memory_rate == "following";
+  c.memory_rate_reciprocal = memory_rate == "reciprocal";
+  const double w = std::sqrt(ka * c.g / c.radius), T = 2 * kPi / w, a = 0.02 * c.radius;
+  const BimOptions o = make_options(c, w);
+  const geom::PanelMesh hull =
+      geom::hemisphere_panels(c.radius, c.freeboard, c.radial, c.vertical, true);
+  WeakScatterer bim(o, Waves(), &hull);
+  auto motion = [&](double t) {
+    ForcedState m;
+    m.body.t = t;
+    double rd, rdd;
+    const double r = start_ramp(t, 2 * T, &rd, &rdd), s = std::sin(w * t), co = std::cos(w * t);
+    m.body.x << a * r * s, 0, a * r * co;
+    m.body.V << a * (rd * s + r * w * co), 0, a * (rd * co - r * w * s);
+    m.accel.head<3>() << a * (rdd * s + 2 * rd * w * co - r * w * w * s), 0,
+        a * (rdd * co - 2 * rd * w * s - r * w * w * co);
+    return m;
+  };
+  const int spp = time_steps(bim, c, T);
+  ForcedRun run(bim, motion, T / spp);
+  std::vector<double> ts, fn, ff;
+  for (int n = 0; n <= c.periods * spp; ++n) {
+    run.step();
+    if (run.loads_time() < (c.periods - c.fit_periods) * T - 1e-9 * T) continue;
+    const BimLoads& L = run.loads();
+    ts.push_back(run.loads_time());
+    fn.push_back((L.total() - L.added_mass * run.motion_at_loads().accel + L.waterline_disturbance +
+                  L.velocity_squared)(0));
+    ff.push_back(L.far_field.x());
+  }
+  const double scale = c.rho * c.g * a * a * c.radius;
+  return {window_mean(ts, fn) / scale, window_mean(ts, ff) / scale};
+}
+
+// The memory-rate problem's hull condition drops the moving hull's (W x n) . grad phi_M +
+// n . H_M V_p; in calm water they are all that moves phi_M,t on the hull, and dropping them
+// doubles the near-field mean force (ka 1.6, default grid: 0.77 against 0.37 far field and 0.39
+// from the Haskind-Kochin relation of the same code's X and B; docs/validation.md). Kept by
+// reciprocity (hydro.bim.memory_rate = "reciprocal") the near field comes to the far field
+// with the hull's panel convergence (0.51 / 0.46 / 0.42 at 12 / 24 / 36 sections); here, coarse,
+// it must close at least half of the gap, and the following form must agree with it.
+TEST(Radiation, MovingHullMeanForceKeepsTheMemoryRateHullTerms) {
+  StudyConfig c = coarse();
+  c.far_field_radius = 2.0;
+  c.inner_radius = 0.6;
+  const NearFar bp = surge_heave_mean_force(c, 1.6, "boundary-problem");
+  const NearFar rc = surge_heave_mean_force(c, 1.6, "reciprocal");
+  const NearFar fo = surge_heave_mean_force(c, 1.6, "following");
+  std::printf(
+      "surge + heave in calm water, ka 1.6, coarse: near field boundary-problem %.4f, "
+      "reciprocal %.4f, following %.4f; far field %.4f\n",
+      bp.near, rc.near, fo.near, rc.far);
+  ASSERT_GT(rc.far, 0.1);
+  EXPECT_GT(bp.near - rc.far, 0.5 * rc.far);  // the dropped terms are not small
+  EXPECT_LT(std::abs(rc.near - rc.far), 0.5 * std::abs(bp.near - rc.far));
+  EXPECT_NEAR(fo.near, rc.near, 0.05 * rc.near);
+  EXPECT_NEAR(bp.far, rc.far, 1e-3 * rc.far);  // a property of the wave field
 }
 
 }  // namespace

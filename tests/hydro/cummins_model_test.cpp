@@ -138,3 +138,53 @@ TEST(CumminsModel, ShippedFloatingScenariosDriftDownWaveOrNearZero) {
     EXPECT_GT(a.drift_speed(), -stokes) << name;
   }
 }
+
+// The database's mean drift coefficient c and its Froude-Krylov part c_FK: "calm" and "linear"
+// restoring take A^2 c; "wave", which integrates the incident pressure on the wetted hull itself
+// and so has c_FK's share already, takes only the disturbance's A^2 (c - c_FK); a file without
+// c_FK is refused for "wave" (it would count that share twice).
+TEST(CumminsModel, WaveRestoringTakesOnlyTheDisturbancePartOfTheDrift) {
+  const double A = 0.01, c = 1200, c_fk = 2000;
+  auto drift_x = [&](const std::string& restoring, bool with_fk) {
+    Scenario p = Scenario::load_file(kCase3);
+    p.set("waves.frequency_hz", 1.0);
+    p.set("waves.amplitude", A);
+    p.set("waves.ramp_periods", 1.0);
+    p.set("hydro.cummins.restoring", restoring);
+    p.set("hydro.cummins.drift", std::string("database"));
+    p.set("hydro.cummins.drag", false);
+    const Model m = Model::build(p, kCase3);
+    hydrodb::HydroDatabase db = triangle_database(m.total_mass() / m.rho);
+    db.excitation_fk = db.excitation;
+    db.drift_free_near.assign(1, std::vector<Vec6>(db.omega.size(), Vec6::Zero()));
+    db.drift_free_fk = db.drift_free_near;
+    for (size_t k = 0; k < db.omega.size(); ++k) {
+      db.drift_free_near[0][k](0) = c;
+      db.drift_free_fk[0][k](0) = c_fk;
+    }
+    if (!with_fk) db.drift_free_fk.clear();
+    CumminsModel cm(m, db);
+    std::vector<double> y(cm.state_size()), yd(cm.state_size());
+    cm.initial_state(y.data());
+    BodyKinematics b;
+    b.t = 5.0;  // past the ramp
+    b.position = m.init_position;
+    HydroOutput out;
+    cm.evaluate(b, y.data(), out, yd.data());
+    const auto parts = cm.load_parts();
+    for (size_t i = 0; i < parts.size(); ++i)
+      if (parts[i].name == "drift") return out.parts[i](0);
+    ADD_FAILURE() << "no drift part";
+    return 0.0;
+  };
+  EXPECT_NEAR(drift_x("calm", true), A * A * c, 1e-9);
+  EXPECT_NEAR(drift_x("linear", false), A * A * c, 1e-9);
+  EXPECT_NEAR(drift_x("wave", true), A * A * (c - c_fk), 1e-9);
+  try {
+    drift_x("wave", false);
+    ADD_FAILURE() << "restoring = wave took a drift coefficient without its Froude-Krylov part";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("Froude-Krylov part of its mean drift"), std::string::npos)
+        << e.what();
+  }
+}

@@ -120,3 +120,42 @@ TEST(CurvedPanels, ThinCutSliversStayFinite) {
     }
   }
 }
+
+// The shape operator (grad_s n) of the smooth surface per face: I_t / R on a sphere (eigenvalues
+// 1/R in the face's plane, 0 along its normal), e_theta e_theta / R on a cylinder's side, 0 on a
+// box, within the corner normals' discretization (a few per cent at 16 sections).
+TEST(CurvedPanels, ShapeOperatorOfSphereCylinderAndBox) {
+  const double R = 0.5;
+  geom::PanelMesh m = geom::make_uv_sphere(R, 32, 16);
+  const CurvedHull sh = make_curved_hull(m);
+  const std::vector<Mat3> S = face_shape_operators(sh);
+  double worst = 0;
+  for (int f = 0; f < m.face_count(); ++f) {
+    const geom::PanelGeom& g = sh.face_geom[f];
+    if (g.centroid.head<2>().norm() < 0.3 * R) continue;  // the pole caps' fans
+    const Mat3 Pt = Mat3::Identity() - g.normal * g.normal.transpose();
+    worst = std::max(worst, (S[f] - Pt / R).norm() * R);
+    EXPECT_NEAR((S[f] * g.normal).norm(), 0.0, 1e-12);
+    EXPECT_NEAR((S[f] - S[f].transpose()).norm(), 0.0, 1e-12);
+  }
+  std::printf("sphere R %.2f, 32 x 16: largest |S - I_t / R| R = %.4f\n", R, worst);
+  EXPECT_LT(worst, 0.05);
+
+  // Cylinder side of the hemisphere hull's freeboard: curvature 1/R around, 0 along z.
+  geom::PanelMesh h = geom::hemisphere_panels(1.0, 0.4, 24, 12, true);
+  const CurvedHull ch = make_curved_hull(h);
+  const std::vector<Mat3> Sh = face_shape_operators(ch);
+  int side = 0;
+  for (int f = 0; f < h.face_count(); ++f) {
+    const geom::PanelGeom& g = ch.face_geom[f];
+    if (g.centroid.z() < 0.1 || g.centroid.z() > 0.3 || std::abs(g.normal.z()) > 1e-9) continue;
+    const Vec3 et = Vec3::UnitZ().cross(g.normal);
+    EXPECT_NEAR(et.dot(Sh[f] * et), 1.0, 0.05) << "face " << f;
+    EXPECT_NEAR(Vec3::UnitZ().dot(Sh[f] * Vec3::UnitZ()), 0.0, 1e-9) << "face " << f;
+    ++side;
+  }
+  EXPECT_GT(side, 0);
+
+  geom::PanelMesh b = test::box(Vec3(-1, -0.5, -0.3), Vec3(1, 0.5, 0.2));
+  for (const Mat3& s : face_shape_operators(make_curved_hull(b))) EXPECT_LT(s.norm(), 1e-12);
+}
