@@ -5,6 +5,8 @@
 // The handlers that were installed before are restored when the guard ends.
 #pragma once
 
+#include "core/error.hpp"  // kExitInterrupted
+
 namespace bs {
 
 class InterruptGuard {
@@ -22,7 +24,7 @@ inline bool interrupt_requested() {
   return InterruptGuard::requested();
 }
 
-// The exit status of a command stopped by an interrupt (128 + SIGINT, the shells' convention).
-constexpr int kExitInterrupted = 130;
+// A command stopped by an interrupt exits kExitInterrupted (130: 128 + SIGINT, the shells'
+// convention; core/error.hpp has the table).
 
 }  // namespace bs
