@@ -1,30 +1,24 @@
 // `buoyscope bem`: the frequency-domain hydrodynamic database of the scenario's own hull from
 // forced weak-scatterer BIM runs, written as a WEC-Sim BEMIO HDF5 file
 // (engine/studies/bem.hpp has the definitions, engine/hydrodb/bemio_h5.hpp the layout).
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <chrono>
 #include <cstdio>
-#include <cstring>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <optional>
 #include <sstream>
 
 #include "commands.hpp"
+#include "core/atomic_file.hpp"
 #include "core/crc32.hpp"
 #include "core/error.hpp"
-#include "core/resources.hpp"
+#include "core/process.hpp"
 #include "hydrodb/bemio_h5.hpp"
 #include "studies/bem.hpp"
 #include "study_args.hpp"
 #include "sweep/mpi_runner.hpp"
-
-extern char** environ;
 
 namespace bs::app {
 namespace {
@@ -161,39 +155,23 @@ void run_workers(const std::vector<std::string>& base_args, int jobs, const Part
   // One thread per worker (OpenBLAS and the BIM assembly follow OPENBLAS_NUM_THREADS), unless
   // the user set it: N workers on N cores, as a sweep's.
   std::vector<std::string> env;
-  bool blas = false;
-  for (char** e = environ; *e; ++e) {
-    env.emplace_back(*e);
-    blas = blas || env.back().rfind("OPENBLAS_NUM_THREADS=", 0) == 0;
-  }
-  if (!blas) env.emplace_back("OPENBLAS_NUM_THREADS=1");
-  std::vector<char*> envp;
-  for (auto& v : env) envp.push_back(v.data());
-  envp.push_back(nullptr);
-  std::vector<pid_t> pids;
+  if (!std::getenv("OPENBLAS_NUM_THREADS")) env.emplace_back("OPENBLAS_NUM_THREADS=1");
+  std::vector<Child> workers;  // a worker still running when this throws is stopped (SIGTERM)
   for (int k = 0; k < jobs; ++k) {
-    std::vector<std::string> a = base_args;
-    a.insert(a.end(), {"--part", std::to_string(k) + "/" + std::to_string(jobs)});
-    std::vector<char*> argv;
-    for (auto& x : a) argv.push_back(x.data());
-    argv.push_back(nullptr);
-    const std::string log = P.dir + "/part-" + std::to_string(k) + ".log";
-    posix_spawn_file_actions_t fa;
-    posix_spawn_file_actions_init(&fa);
-    posix_spawn_file_actions_addopen(&fa, 2, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    pid_t pid = -1;
-    const int err = posix_spawn(&pid, a[0].c_str(), &fa, nullptr, argv.data(), envp.data());
-    posix_spawn_file_actions_destroy(&fa);
-    if (err != 0)
-      throw InputError("bem -j: cannot start a worker (" + std::string(strerror(err)) + ")");
-    pids.push_back(pid);
+    SpawnOptions o;
+    o.argv = base_args;
+    o.argv.insert(o.argv.end(), {"--part", std::to_string(k) + "/" + std::to_string(jobs)});
+    o.env = env;
+    o.err = Redirect::File(P.dir + "/part-" + std::to_string(k) + ".log");
+    try {
+      workers.push_back(spawn(o));
+    } catch (const SpawnError& e) {
+      throw InputError("bem -j: cannot start a worker (" + e.cause() + ")");
+    }
   }
   std::string failed;
-  for (size_t k = 0; k < pids.size(); ++k) {
-    int st = 0;
-    while (waitpid(pids[k], &st, 0) < 0 && errno == EINTR) {
-    }
-    if (!WIFEXITED(st) || WEXITSTATUS(st) != 0)
+  for (size_t k = 0; k < workers.size(); ++k) {
+    if (!workers[k].wait().ok())
       failed +=
           " part " + std::to_string(k) + " (" + P.dir + "/part-" + std::to_string(k) + ".log)";
   }

@@ -1,15 +1,15 @@
 // `buoyscope plot DIR [--out FOLDER]`: the standard figures of a run folder, or of a sweep folder
 // (sweep.csv), as PNG and PDF, drawn by the shipped script scripts/plot_run.py (matplotlib) in
 // the embedded interpreter, or with /usr/bin/python3 in a build without scripting.
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <filesystem>
 #include <iostream>
 
 #include "commands.hpp"
 #include "core/error.hpp"
 #include "core/resources.hpp"
+#ifndef HAVE_BUOYSCOPE_SCRIPT
+#include "core/process.hpp"
+#endif
 
 #ifdef HAVE_BUOYSCOPE_SCRIPT
 #include "script/host.hpp"
@@ -45,21 +45,16 @@ int run(Args& args) {
   script::Host host;
   return host.run_file(script, argv);
 #else
-  std::vector<std::string> cmd = {"/usr/bin/python3", script};
-  cmd.insert(cmd.end(), argv.begin(), argv.end());
-  std::vector<char*> c;
-  for (auto& a : cmd) c.push_back(a.data());
-  c.push_back(nullptr);
-  const pid_t pid = fork();
-  if (pid == 0) {
-    execv(c[0], c.data());
-    _exit(127);
-  }
-  int status = 0;
-  waitpid(pid, &status, 0);
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
+  SpawnOptions o;
+  o.argv = {"/usr/bin/python3", script};
+  o.argv.insert(o.argv.end(), argv.begin(), argv.end());
+  ExitStatus status;
+  try {
+    status = run_process(o);
+  } catch (const SpawnError&) {
     throw InputError("plot needs /usr/bin/python3 with numpy and matplotlib");
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 1;
+  }
+  return status.exited() ? status.code : kExitFailure;
 #endif
 }
 

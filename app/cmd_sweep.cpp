@@ -10,8 +10,9 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
-#include "core/resources.hpp"
+#include "core/process.hpp"
 #include "sweep/case_run.hpp"
 #include "sweep/cases.hpp"
 #include "sweep/distribute.hpp"

@@ -15,6 +15,14 @@ std::string cause(int err) {
 }
 }  // namespace
 
+void make_dir(const std::string& dir, const std::string& what) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir))
+    throw InputError(dir + ": cannot create " + what + " (" +
+                     (ec ? ec.message() : std::string("a file of that name exists")) + ")");
+}
+
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), tmp_(path_ + ".tmp") {
   f_ = std::fopen(tmp_.c_str(), "wb");
   if (!f_) throw InputError(path_ + ": cannot write (" + cause(errno) + ")");

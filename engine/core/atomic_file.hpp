@@ -15,6 +15,10 @@ namespace bs {
 // Write `text` to `path` atomically.
 void write_file_atomic(const std::string& path, std::string_view text);
 
+// Make the folder `dir` and its parents (nothing when it exists); InputError
+// "DIR: cannot create WHAT (CAUSE)" when that fails or `dir` is a file.
+void make_dir(const std::string& dir, const std::string& what = "output folder");
+
 // A file streamed to PATH.tmp and renamed to PATH by commit(). Destroyed without commit(), the
 // temporary is removed and an earlier file at PATH stays as it was.
 class AtomicFile {

@@ -8,16 +8,11 @@
 #include <filesystem>
 
 #include "core/error.hpp"
+#include "core/process.hpp"
 
 namespace bs {
 
 namespace fs = std::filesystem;
-
-std::string executable_path() {
-  std::error_code ec;
-  const fs::path p = fs::read_symlink("/proc/self/exe", ec);
-  return ec ? std::string() : p.string();
-}
 
 std::string module_path() {
   Dl_info info{};

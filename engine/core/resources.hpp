@@ -1,8 +1,8 @@
 // buoyscope's shipped files (scenarios/, scripts/, sweeps/, shaders/), found relative to the
-// program itself, never through a path compiled in: an installed program PREFIX/bin/buoyscope
-// reads PREFIX/share/buoyscope/, a build tree BUILD/buoyscope reads BUILD/share/buoyscope/ (links
-// to the source's assets/ and shaders/, made at configure time). BUOYSCOPE_DATA_DIR overrides
-// both (a folder with the same layout).
+// program itself (executable_path(), core/process.hpp), never through a path compiled in: an
+// installed program PREFIX/bin/buoyscope reads PREFIX/share/buoyscope/, a build tree
+// BUILD/buoyscope reads BUILD/share/buoyscope/ (links to the source's assets/ and shaders/, made at
+// configure time). BUOYSCOPE_DATA_DIR overrides both (a folder with the same layout).
 #pragma once
 
 #include <string>
@@ -10,8 +10,6 @@
 
 namespace bs {
 
-// The running program's file (/proc/self/exe), "" when unknown.
-std::string executable_path();
 // The file of the code itself (the program, or the Python module that holds it), "" when unknown.
 std::string module_path();
 // The folders searched, in order (for the Python module also beside and above its .so).

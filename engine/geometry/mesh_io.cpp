@@ -3,10 +3,8 @@
 
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
-#include <poll.h>
 #include <signal.h>
 #include <sys/resource.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <assimp/Importer.hpp>
@@ -21,6 +19,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/process.hpp"
 
 namespace bs::geom {
 
@@ -116,17 +115,7 @@ int g_cpu_seconds = 20;
 
 RawMesh read_raw(const std::string& path) {
   const int kCpuSeconds = g_cpu_seconds, kWallSeconds = 2 * g_cpu_seconds;
-  int fds[2];
-  if (pipe(fds) != 0) throw InputError(path + ": cannot start the mesh reader (pipe)");
-  std::fflush(nullptr);
-  const pid_t pid = fork();
-  if (pid < 0) {
-    close(fds[0]);
-    close(fds[1]);
-    throw InputError(path + ": cannot start the mesh reader (fork: " + std::strerror(errno) + ")");
-  }
-  if (pid == 0) {
-    close(fds[0]);
+  auto reader = [&](int out) {
     // The parent's handlers (crash reporters, Ctrl-C flags) are not the child's.
     for (int sig : {SIGSEGV, SIGABRT, SIGBUS, SIGFPE, SIGILL, SIGINT, SIGTERM, SIGALRM, SIGXCPU})
       signal(sig, SIG_DFL);
@@ -139,47 +128,40 @@ RawMesh read_raw(const std::string& path) {
       answer = std::string(1, '\0') + e.what();
     }
     for (size_t done = 0; done < answer.size();) {
-      const ssize_t n = write(fds[1], answer.data() + done, answer.size() - done);
-      if (n <= 0) _exit(3);
+      const ssize_t n = write(out, answer.data() + done, answer.size() - done);
+      if (n <= 0) return kExitFailure;  // the parent stopped reading
       done += static_cast<size_t>(n);
     }
-    _exit(0);  // no atexit handlers or destructors of the parent's objects
+    return kExitOk;
+  };
+  Child child;
+  try {
+    child = fork_call(reader);
+  } catch (const SpawnError& e) {
+    throw InputError(path + ": cannot start the mesh reader (fork: " + e.cause() + ")");
+  } catch (const std::system_error&) {
+    throw InputError(path + ": cannot start the mesh reader (pipe)");
   }
-  close(fds[1]);
-  std::string answer;
-  char buf[1 << 16];
   const auto t0 = std::chrono::steady_clock::now();
   bool timed_out = false;
-  for (;;) {
-    pollfd p{fds[0], POLLIN, 0};
-    const int r = poll(&p, 1, 500);
-    if (r < 0 && errno == EINTR) continue;
-    if (r > 0) {
-      const ssize_t n = read(fds[0], buf, sizeof buf);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) break;
-      answer.append(buf, static_cast<size_t>(n));
-    }
+  while (!child.read_output(500)) {
     if (std::chrono::steady_clock::now() - t0 > std::chrono::seconds(kWallSeconds)) {
       timed_out = true;
-      kill(pid, SIGKILL);
+      child.kill(SIGKILL);
       break;
     }
   }
-  close(fds[0]);
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
+  const ExitStatus status = child.wait();
+  const std::string& answer = child.output();
   const std::string bad = path + ": the mesh reader (assimp) ";
-  if (timed_out || (WIFSIGNALED(status) && WTERMSIG(status) == SIGXCPU))
+  if (timed_out || status.signal == SIGXCPU)
     throw InputError(bad + "did not finish within " +
                      std::to_string(timed_out ? kWallSeconds : kCpuSeconds) +
                      " s: the file is malformed or far too large");
-  if (WIFSIGNALED(status))
-    throw InputError(bad + "crashed on this file (" + strsignal(WTERMSIG(status)) +
+  if (status.signaled())
+    throw InputError(bad + "crashed on this file (" + strsignal(status.signal) +
                      "): it is malformed or not a mesh file");
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || answer.empty())
-    throw InputError(bad + "failed on this file");
+  if (!status.ok() || answer.empty()) throw InputError(bad + "failed on this file");
   if (answer[0] == '\0') throw InputError(answer.substr(1));
   return decode(answer, path);
 }

@@ -3,23 +3,23 @@
 
 #include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/statvfs.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
+#include <system_error>
 #include <thread>
 
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
-
-extern char** environ;
+#include "core/process.hpp"
 
 namespace bs::sweep {
 
@@ -33,23 +33,9 @@ double now_s() {
 // The environment of a worker: ours, plus OPENBLAS_NUM_THREADS=1 (unless set) and the parent's pid.
 std::vector<std::string> worker_env() {
   std::vector<std::string> env;
-  bool blas = false;
-  for (char** e = environ; *e; ++e) {
-    const std::string v(*e);
-    if (v.rfind("BUOYSCOPE_SWEEP_PARENT=", 0) == 0) continue;
-    if (v.rfind("OPENBLAS_NUM_THREADS=", 0) == 0) blas = true;
-    env.push_back(v);
-  }
-  if (!blas) env.push_back("OPENBLAS_NUM_THREADS=1");
+  if (!std::getenv("OPENBLAS_NUM_THREADS")) env.push_back("OPENBLAS_NUM_THREADS=1");
   env.push_back("BUOYSCOPE_SWEEP_PARENT=" + std::to_string(::getpid()));
   return env;
-}
-
-std::vector<char*> c_strings(std::vector<std::string>& v) {
-  std::vector<char*> out;
-  for (auto& s : v) out.push_back(s.data());
-  out.push_back(nullptr);
-  return out;
 }
 
 std::string tail(const std::string& path, std::size_t max = 2000) {
@@ -63,51 +49,42 @@ std::string tail(const std::string& path, std::size_t max = 2000) {
 }
 
 struct Running {
-  pid_t pid;
+  Child child;
   std::size_t slot;  // index in todo
   double start;
 };
 
-pid_t spawn(const Sweep& sweep, const Case& c, const LocalOptions& opt,
-            std::vector<std::string>& env_store) {
+Child spawn_worker(const Sweep& sweep, const Case& c, const LocalOptions& opt,
+                   const std::vector<std::string>& env) {
   const std::string dir = sweep.case_dir(c);
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw InputError(dir + ": cannot create folder (" + ec.message() + ")");
+  make_dir(dir, "folder");
   const std::string log = dir + "/worker.log";
-  std::vector<std::string> argv = opt.worker_argv;
-  argv.push_back("--case");
-  argv.push_back(c.id);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+  SpawnOptions so;
+  so.argv = opt.worker_argv;
+  so.argv.push_back("--case");
+  so.argv.push_back(c.id);
+  so.env = env;
+  so.in = Redirect::Null();
+  so.out = Redirect::Null();
   // The worker's stderr: opened here with a few blocks reserved (size unchanged), so that its
   // error message fits even when the disk fills up during the case.
   const int log_fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (log_fd < 0)
     throw InputError(log + ": cannot write (" + std::string(std::strerror(errno)) + ")");
   (void)::fallocate(log_fd, FALLOC_FL_KEEP_SIZE, 0, 16384);
-  posix_spawn_file_actions_adddup2(&fa, log_fd, 2);
-  posix_spawnattr_t at;
-  posix_spawnattr_init(&at);
-  sigset_t none, deflt;
-  sigemptyset(&none);
-  sigemptyset(&deflt);
-  sigaddset(&deflt, SIGINT);
-  sigaddset(&deflt, SIGTERM);
-  posix_spawnattr_setsigmask(&at, &none);
-  posix_spawnattr_setsigdefault(&at, &deflt);
-  posix_spawnattr_setflags(&at, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
-  auto args = c_strings(argv);
-  auto envp = c_strings(env_store);
-  pid_t pid = -1;
-  const int err = posix_spawn(&pid, argv[0].c_str(), &fa, &at, args.data(), envp.data());
-  posix_spawn_file_actions_destroy(&fa);
-  posix_spawnattr_destroy(&at);
-  ::close(log_fd);
-  if (err != 0) throw InputError(argv[0] + ": cannot start a worker (" + std::strerror(err) + ")");
-  return pid;
+  so.err = Redirect::Fd(log_fd);
+  // An error of the coordinator itself (e.g. a full disk while it records a failure) ends the
+  // sweep, but only after the running workers have ended on their own: killed mid-write (their
+  // parent-death signal) they would leave temporaries in their case folders.
+  so.on_drop = SpawnOptions::OnDrop::wait;
+  try {
+    Child child = spawn(so);
+    ::close(log_fd);
+    return child;
+  } catch (const SpawnError& e) {
+    ::close(log_fd);
+    throw InputError(so.argv[0] + ": cannot start a worker (" + e.cause() + ")");
+  }
 }
 
 // True when the file system of `dir` has no free block left for this user.
@@ -117,28 +94,22 @@ bool no_space_left(const std::string& dir) {
 }
 
 // The record of a worker that ended with wait status `st`.
-CaseRecord reap(const Sweep& sweep, const Case& c, int st, bool stopping) {
+CaseRecord reap(const Sweep& sweep, const Case& c, const ExitStatus& st, bool stopping) {
   const std::string log = sweep.case_dir(c) + "/worker.log";
   CaseRecord r = read_case(sweep, c);
-  if (WIFEXITED(st) && WEXITSTATUS(st) == 0 && r.status == Status::done) {
+  if (st.ok() && r.status == Status::done) {
     std::remove(log.c_str());
     return r;
   }
-  if (WIFSIGNALED(st) && stopping) {
+  if (st.signaled() && stopping) {
     r = CaseRecord{};
     r.id = c.id;
     r.error = "interrupted";
     return r;
   }
-  if (WIFEXITED(st) && r.status == Status::failed) return r;  // the worker recorded it
-  std::string why;
-  if (WIFSIGNALED(st)) {
-    const int sig = WTERMSIG(st);
-    why = "worker killed by signal " + std::to_string(sig) + " (" + strsignal(sig) + ")";
-  } else {
-    why = "worker exited with status " + std::to_string(WEXITSTATUS(st)) +
-          " without recording the case";
-  }
+  if (st.exited() && r.status == Status::failed) return r;  // the worker recorded it
+  std::string why = "worker " + st.describe();
+  if (st.exited()) why += " without recording the case";
   const std::string out = tail(log);
   if (!out.empty()) {
     why += ": " + out;
@@ -147,9 +118,8 @@ CaseRecord reap(const Sweep& sweep, const Case& c, int st, bool stopping) {
     why += " (its error could not be written: " + std::string(std::strerror(ENOSPC)) + ")";
   }
   // A worker that ended with an input/model error's status keeps that kind; else internal.
-  const int code = WIFEXITED(st) && (WEXITSTATUS(st) == kExitInput || WEXITSTATUS(st) == kExitModel)
-                       ? WEXITSTATUS(st)
-                       : kExitInternal;
+  const int code =
+      st.exited() && (st.code == kExitInput || st.code == kExitModel) ? st.code : kExitInternal;
   record_failure(sweep, c, code, why);
   return read_case(sweep, c);
 }
@@ -163,7 +133,8 @@ LocalResult run_local(const Sweep& sweep, const std::vector<const Case*>& todo,
   if (todo.empty()) return result;
   if (opt.worker_argv.empty()) throw std::logic_error("run_local: no worker command");
   InterruptGuard signals;  // Ctrl-C / SIGTERM: stop the workers, keep the finished cases
-  std::vector<std::string> env = worker_env();
+  const std::vector<std::string> env = worker_env();
+  // With an error of the coordinator, each Child waits for its worker to end (OnDrop::wait).
   std::vector<Running> running;
   std::size_t next = 0;
   double last_tick = now_s();
@@ -172,28 +143,14 @@ LocalResult run_local(const Sweep& sweep, const std::vector<const Case*>& todo,
     e.running = static_cast<int>(running.size());
     if (opt.on_event) opt.on_event(e);
   };
-  // An error of the coordinator itself (e.g. a full disk while it records a failure) ends the
-  // sweep, but only after the running workers have ended on their own: killed mid-write (their
-  // parent-death signal) they would leave temporaries in their case folders.
-  struct WaitForWorkers {
-    std::vector<Running>& running;
-    ~WaitForWorkers() {
-      for (const auto& w : running) {
-        int st = 0;
-        while (::waitpid(w.pid, &st, 0) < 0 && errno == EINTR) {
-        }
-      }
-    }
-  } wait_for_workers{running};
   while (next < todo.size() || !running.empty()) {
     if (interrupt_requested() && !stopping) {
       stopping = true;
       result.interrupted = true;
-      for (const auto& w : running) ::kill(w.pid, SIGTERM);
+      for (auto& w : running) w.child.kill(SIGTERM);
     }
     while (!stopping && next < todo.size() && static_cast<int>(running.size()) < opt.jobs) {
-      const pid_t pid = spawn(sweep, *todo[next], opt, env);
-      running.push_back({pid, next, now_s()});
+      running.push_back({spawn_worker(sweep, *todo[next], opt, env), next, now_s()});
       WorkerEvent e;
       e.kind = WorkerEvent::started;
       e.c = todo[next++];
@@ -202,25 +159,29 @@ LocalResult run_local(const Sweep& sweep, const std::vector<const Case*>& todo,
     if (stopping) next = todo.size();
     bool reaped = false;
     for (std::size_t i = 0; i < running.size();) {
-      int st = 0;
-      const pid_t p = ::waitpid(running[i].pid, &st, WNOHANG);
-      if (p == 0 || (p < 0 && errno == EINTR)) {
+      std::optional<ExitStatus> st;
+      std::string lost;
+      try {
+        st = running[i].child.try_wait();
+      } catch (const std::system_error& err) {
+        lost = err.code().message();
+      }
+      if (!st && lost.empty()) {
         ++i;
         continue;
       }
-      const Running w = running[i];
+      const Running w = std::move(running[i]);
       running.erase(running.begin() + static_cast<std::ptrdiff_t>(i));
       reaped = true;
       WorkerEvent e;
       e.kind = WorkerEvent::finished;
       e.c = todo[w.slot];
       e.wall_s = now_s() - w.start;
-      if (p < 0) {
-        record_failure(sweep, *e.c, kExitInternal,
-                       std::string("lost the worker (") + std::strerror(errno) + ")");
+      if (!st) {
+        record_failure(sweep, *e.c, kExitInternal, "lost the worker (" + lost + ")");
         e.record = read_case(sweep, *e.c);
       } else {
-        e.record = reap(sweep, *e.c, st, stopping || interrupt_requested());
+        e.record = reap(sweep, *e.c, *st, stopping || interrupt_requested());
       }
       result.records[w.slot] = e.record;
       emit(e);

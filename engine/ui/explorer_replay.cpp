@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "core/error.hpp"
+#include "core/process.hpp"
 #include "ui/explorer.hpp"
 
 namespace bs::ui {
@@ -48,12 +49,17 @@ void start_export(Explorer& e) {
   std::snprintf(span, sizeof span, "_%.3f-%.3fs", t_in, t_out);
   std::snprintf(num[0], sizeof num[0], "%.17g", t_in);
   std::snprintf(num[1], sizeof num[1], "%.17g", t_out - t_in + 0.5 / m.runs.front()->fps());
+  const std::string exe = executable_path();
+  if (exe.empty()) {
+    m.export_failed = true;
+    e.set_status("Save MP4: cannot find the buoyscope executable (/proc/self/exe)", true);
+    return;
+  }
   m.export_written.clear();
   for (RecordedRun* r : m.runs) {
     const std::string out = e.opt->out_dir + "/" + r->trace().name + span;
-    std::vector<std::string> argv{
-        "/proc/self/exe", "render",     r->dir(), "--out",      out,  "--start",
-        num[0],           "--duration", num[1],   "--progress", "bar"};
+    std::vector<std::string> argv{exe,    "render",     r->dir(), "--out",      out,  "--start",
+                                  num[0], "--duration", num[1],   "--progress", "bar"};
     for (const auto& a : r->render_sets()) argv.insert(argv.end(), {"--set", a});
     for (const char* p : {"three-quarter", "side", "top", "follow"})
       if (e.st.camera == p) argv.insert(argv.end(), {"--camera", p});

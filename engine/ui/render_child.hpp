@@ -5,17 +5,17 @@
 // blocking; the child is stopped (SIGTERM: render finalizes the video) if the window closes.
 #pragma once
 
-#include <sys/types.h>
-
 #include <string>
 #include <vector>
+
+#include "core/process.hpp"
 
 namespace bs::ui {
 
 class RenderChild {
  public:
-  // argv[0] is the program (the running buoyscope: /proc/self/exe). InputError when it cannot
-  // be started.
+  // argv[0] is the program (the running buoyscope: executable_path()). InputError when it
+  // cannot be started.
   explicit RenderChild(const std::vector<std::string>& argv);
   ~RenderChild();
   RenderChild(const RenderChild&) = delete;
@@ -29,9 +29,8 @@ class RenderChild {
   std::string last_message() const;
 
  private:
-  void take(const char* data, size_t n);
-  pid_t pid_ = -1;
-  int fd_ = -1;
+  void take();
+  Child child_;  // stopped (SIGTERM: render finalizes the video) and reaped when destroyed
   bool done_ = false;
   int exit_code_ = -1;
   double progress_ = 0;
