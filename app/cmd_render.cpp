@@ -12,6 +12,7 @@
 #include "capture/run_record.hpp"
 #include "capture/scene_source.hpp"
 #include "commands.hpp"
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/run_files.hpp"
 #include "render/renderer.hpp"

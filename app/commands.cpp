@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <stdexcept>
 
 #include "core/error.hpp"
@@ -209,13 +208,6 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
   Scenario p = Scenario::load_file(path);
   for (const auto& s : sets) p.apply_override(s);
   return p;
-}
-
-void make_dir(const std::string& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec || !std::filesystem::is_directory(dir))
-    throw InputError(dir + ": cannot create output folder (" + ec.message() + ")");
 }
 
 static double now_s() {

@@ -79,9 +79,6 @@ std::string short_number(double x);
 // Load SCENARIO with --set overrides applied (throws InputError).
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& sets);
 
-// Make a folder (and parents); throws InputError naming it.
-void make_dir(const std::string& dir);
-
 // Progress on stderr: "bar" redraws a bar with the ETA in place (a terminal), "plain" prints a
 // line at every 10 % (logs, pipes, batch jobs), "none" is silent; "auto" is "bar" on a terminal
 // and "plain" otherwise.

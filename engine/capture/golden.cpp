@@ -10,6 +10,7 @@
 
 #include "capture/png_io.hpp"
 #include "capture/scene_source.hpp"
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 
 namespace bs::capture {
@@ -175,7 +176,7 @@ std::vector<GoldenOutcome> run_golden(const GoldenList& list, const std::string&
     const render::Image img = render_golden_shot(shot, fr);
     const std::string baseline = list.baselines + "/" + shot.name + ".png";
     if (mode == "update") {
-      fs::create_directories(list.baselines);
+      make_dir(list.baselines, "folder");
       write_png(baseline, img);
       o.passed = true;
     } else {

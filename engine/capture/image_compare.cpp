@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "capture/png_io.hpp"
+#include "core/atomic_file.hpp"
 
 namespace bs::capture {
 
@@ -64,7 +65,7 @@ CompareResult compare_and_report(const render::Image& actual, const std::string&
     r = compare_images(actual, base, tol);
   }
   if (!r.passed) {
-    std::filesystem::create_directories(out_dir);
+    make_dir(out_dir);
     write_png(out_dir + "/actual.png", actual);
     if (have && r.size_match) write_png(out_dir + "/diff.png", r.diff);
     if (have) write_png(out_dir + "/baseline.png", base);

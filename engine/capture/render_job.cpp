@@ -7,13 +7,13 @@
 #include <cstdio>
 #include <deque>
 #include <exception>
-#include <filesystem>
 #include <memory>
 #include <mutex>
 #include <thread>
 #include <vector>
 
 #include "capture/png_io.hpp"
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 
 namespace bs::capture {
@@ -134,10 +134,7 @@ RenderResult run_render_job(const RenderJob& job, const FrameSource& source,
                             render::FrameRenderer& renderer, const FrameDone& done) {
   RenderResult res;
   const double t0 = now();
-  std::error_code ec;
-  std::filesystem::create_directories(job.out_dir, ec);
-  if (ec || !std::filesystem::is_directory(job.out_dir))
-    throw InputError(job.out_dir + ": cannot create output folder (" + ec.message() + ")");
+  make_dir(job.out_dir);
   std::unique_ptr<VideoEncoder> video;
   if (!job.video.empty()) {
     VideoSettings vs = job.video_settings;

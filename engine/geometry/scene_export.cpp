@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 
 namespace bs::geom {
@@ -203,11 +204,9 @@ void export_meshes(const std::vector<ExportMesh>& meshes, const std::string& pat
   const fs::path target(path);
   const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
   std::error_code ec;
-  fs::create_directories(parent, ec);
   const fs::path tmp = parent / (".export-" + target.filename().string() + ".tmp");
   fs::remove_all(tmp, ec);
-  fs::create_directories(tmp, ec);
-  if (ec) throw InputError(tmp.string() + ": cannot create a temporary folder (" + ec.message() + ")");
+  make_dir(tmp.string(), "a temporary folder");  // and the parent
   Assimp::Exporter exporter;
   if (exporter.Export(scene.get(), id, (tmp / target.filename()).string()) != aiReturn_SUCCESS) {
     fs::remove_all(tmp, ec);

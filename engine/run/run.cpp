@@ -5,7 +5,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
@@ -21,13 +20,6 @@
 namespace bs::run {
 
 namespace {
-
-void make_dir(const std::string& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec || !std::filesystem::is_directory(dir))
-    throw InputError(dir + ": cannot create output folder (" + ec.message() + ")");
-}
 
 // The state is checked after every step (Simulation::step); this catches a derived quantity that
 // overflows from a finite state.

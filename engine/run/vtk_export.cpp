@@ -3,7 +3,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
@@ -214,10 +213,7 @@ std::vector<VtkSeries::Piece> VtkSeries::pieces(const FrameSnapshot& s) {
 }
 
 VtkSeries::VtkSeries(std::string dir) : dir_(std::move(dir)) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir_, ec);
-  if (ec || !std::filesystem::is_directory(dir_))
-    throw InputError(dir_ + ": cannot create the VTK folder (" + ec.message() + ")");
+  make_dir(dir_, "the VTK folder");
 }
 
 std::vector<std::string> VtkSeries::add(const FrameSnapshot& s) {

@@ -7,7 +7,6 @@
 
 #include <cerrno>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -17,8 +16,6 @@
 #include "run/summary.hpp"
 
 namespace bs::sweep {
-
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -38,19 +35,12 @@ std::string field(const std::vector<run::JsonScalar>& v, const std::string& key)
   return "";
 }
 
-void make_dirs(const std::string& dir) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir))
-    throw InputError(dir + ": cannot create folder (" + ec.message() + ")");
-}
-
 // An exclusive lock on OUT/.locks/<id>, released when destroyed (or when the process dies).
 class CaseLock {
  public:
   CaseLock(const Sweep& sweep, const Case& c) {
     const std::string dir = sweep.out_dir() + "/.locks";
-    make_dirs(dir);
+    make_dir(dir, "folder");
     const std::string path = dir + "/" + c.id;
     fd_ = ::open(path.c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0644);
     if (fd_ < 0) throw InputError(path + ": cannot open (" + std::strerror(errno) + ")");
@@ -116,7 +106,7 @@ CaseRecord read_case(const Sweep& sweep, const Case& c) {
 
 void record_failure(const Sweep& sweep, const Case& c, int exit_code, const std::string& error) {
   const std::string dir = sweep.case_dir(c);
-  make_dirs(dir);
+  make_dir(dir, "folder");
   write_file_atomic(dir + "/failed.json", "{\"case\": " + quote_string(c.id) +
                                               ", \"exit_code\": " + std::to_string(exit_code) +
                                               ", \"error\": " + quote_string(error) + "}\n");
@@ -124,7 +114,7 @@ void record_failure(const Sweep& sweep, const Case& c, int exit_code, const std:
 
 CaseRecord run_case(const Sweep& sweep, const Case& c, run::Format format) {
   const std::string dir = sweep.case_dir(c);
-  make_dirs(dir);
+  make_dir(dir, "folder");
   CaseLock lock(sweep, c);
   // A marker of an earlier run must not outlive the files this run replaces.
   std::remove((dir + "/done.json").c_str());

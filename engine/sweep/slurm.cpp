@@ -130,9 +130,7 @@ SlurmScripts slurm_scripts(const Sweep& sweep, const SlurmOptions& o) {
 
 SlurmScripts write_slurm_scripts(const Sweep& sweep, const SlurmOptions& o) {
   SlurmScripts s = slurm_scripts(sweep, o);
-  std::error_code ec;
-  fs::create_directories(sweep.out_dir() + "/slurm", ec);
-  if (ec) throw InputError(sweep.out_dir() + "/slurm: cannot create folder (" + ec.message() + ")");
+  make_dir(sweep.out_dir() + "/slurm", "folder");
   write_file_atomic(s.array_path, s.array_script);
   write_file_atomic(s.gather_path, s.gather_script);
   write_file_atomic(s.submit_path,

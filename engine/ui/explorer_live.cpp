@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "ui/explorer.hpp"
 #include "ui/save_run.hpp"
@@ -177,7 +177,6 @@ void toggle_video(Explorer& e, int fw, int fh) {
     e.st.recording = false;
     return;
   }
-  std::filesystem::create_directories(e.opt->out_dir);
   capture::VideoSettings vs;
   vs.width = fw & ~1;
   vs.height = fh & ~1;
@@ -185,6 +184,7 @@ void toggle_video(Explorer& e, int fw, int fh) {
   char name[64];
   std::snprintf(name, sizeof name, "/explore_%03d.mp4", e.png_count++);
   try {
+    make_dir(e.opt->out_dir);
     m.video = std::make_unique<capture::VideoEncoder>(e.opt->out_dir + name, vs);
     m.video_t0 = m.session->time();
     m.video_k = 0;

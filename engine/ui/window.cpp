@@ -10,9 +10,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
 
 #include "capture/png_io.hpp"
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "ui/explorer.hpp"
 
@@ -63,10 +63,10 @@ void advance(Explorer& e, double wall) {
 }
 
 void save_png(Explorer& e, const render::Image& img) {
-  std::filesystem::create_directories(e.opt->out_dir);
   char name[64];
   std::snprintf(name, sizeof name, "/explore_%03d.png", e.png_count++);
   try {
+    make_dir(e.opt->out_dir);
     capture::write_png(e.opt->out_dir + name, img);
     e.set_status("saved " + e.opt->out_dir + name, false);
   } catch (const InputError& err) {
