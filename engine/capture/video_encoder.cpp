@@ -11,17 +11,10 @@ extern "C" {
 #include <cmath>
 #include <stdexcept>
 
+#include "capture/av_error.hpp"
 #include "core/error.hpp"
 
 namespace bs::capture {
-
-namespace {
-std::string av_error(int err) {
-  char buf[AV_ERROR_MAX_STRING_SIZE] = {0};
-  av_strerror(err, buf, sizeof buf);
-  return buf;
-}
-}  // namespace
 
 struct VideoEncoder::Impl {
   AVFormatContext* fmt = nullptr;

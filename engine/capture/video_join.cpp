@@ -14,17 +14,12 @@ extern "C" {
 #include <memory>
 #include <system_error>
 
+#include "capture/av_error.hpp"
 #include "core/error.hpp"
 
 namespace bs::capture {
 
 namespace {
-
-std::string av_error(int err) {
-  char buf[AV_ERROR_MAX_STRING_SIZE] = {0};
-  av_strerror(err, buf, sizeof buf);
-  return buf;
-}
 
 struct InputDeleter {
   void operator()(AVFormatContext* f) const { avformat_close_input(&f); }
