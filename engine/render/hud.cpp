@@ -9,27 +9,18 @@
 #include <cmath>
 #include <cstdio>
 
+#include "render/imgui_context.hpp"
+
 namespace bs::render {
 
 Hud::Hud() {
-  IMGUI_CHECKVERSION();
   ImGuiContext* prev = ImGui::GetCurrentContext();
-  ctx_ = ImGui::CreateContext();
-  ImGui::SetCurrentContext(ctx_);
-  ImGuiIO& io = ImGui::GetIO();
-  io.IniFilename = nullptr;
-  io.LogFilename = nullptr;
-  ImGui::StyleColorsDark();
-  ImGui_ImplOpenGL3_Init("#version 330 core");
+  ctx_ = create_imgui_context();
   ImGui::SetCurrentContext(prev);
 }
 
 Hud::~Hud() {
-  ImGuiContext* prev = ImGui::GetCurrentContext();
-  ImGui::SetCurrentContext(ctx_);
-  ImGui_ImplOpenGL3_Shutdown();
-  ImGui::DestroyContext(ctx_);
-  if (prev != ctx_) ImGui::SetCurrentContext(prev);
+  destroy_imgui_context(ctx_);
 }
 
 namespace {

@@ -17,6 +17,7 @@
 
 #include "core/error.hpp"
 #include "render/gl_context.hpp"
+#include "render/imgui_context.hpp"
 #include "ui/explorer.hpp"
 
 namespace bs::ui {
@@ -147,19 +148,12 @@ GLFWwindow* open_window(const ExplorerOptions& o) {
 }
 
 ImGuiScope::ImGuiScope(GLFWwindow* win) {
-  IMGUI_CHECKVERSION();
-  ctx_ = ImGui::CreateContext();
-  ImGui::SetCurrentContext(ctx_);
-  ImGui::GetIO().IniFilename = nullptr;
-  ImGui::StyleColorsDark();
-  ImGui_ImplGlfw_InitForOpenGL(win, true);  // chains to the callbacks above
-  ImGui_ImplOpenGL3_Init("#version 330 core");
+  // The GLFW backend chains to the callbacks above.
+  ctx_ = render::create_imgui_context([win] { ImGui_ImplGlfw_InitForOpenGL(win, true); });
 }
 
 ImGuiScope::~ImGuiScope() {
-  ImGui_ImplOpenGL3_Shutdown();
-  ImGui_ImplGlfw_Shutdown();
-  ImGui::DestroyContext(ctx_);
+  render::destroy_imgui_context(ctx_, [] { ImGui_ImplGlfw_Shutdown(); });
 }
 
 void ImGuiScope::new_frame() {

@@ -5,6 +5,8 @@
 #include <imgui.h>
 #include <imgui_impl_opengl3.h>
 
+#include "render/imgui_context.hpp"
+
 namespace bs::ui {
 
 struct OffscreenFrames::Impl {
@@ -13,11 +15,7 @@ struct OffscreenFrames::Impl {
   ~Impl() {
     if (imgui) {
       frames.make_current();
-      ImGuiContext* prev = ImGui::GetCurrentContext();
-      ImGui::SetCurrentContext(imgui);
-      ImGui_ImplOpenGL3_Shutdown();
-      ImGui::DestroyContext(imgui);
-      ImGui::SetCurrentContext(prev == imgui ? nullptr : prev);
+      render::destroy_imgui_context(imgui);
     }
   }
 };
@@ -34,15 +32,7 @@ render::Image OffscreenFrames::render(const FrameSnapshot& snap, const render::R
   Impl& m = *impl_;
   auto draw = [&] {
     ImGuiContext* prev = ImGui::GetCurrentContext();
-    if (!m.imgui) {
-      m.imgui = ImGui::CreateContext();
-      ImGui::SetCurrentContext(m.imgui);
-      ImGuiIO& io = ImGui::GetIO();
-      io.IniFilename = nullptr;
-      io.LogFilename = nullptr;
-      ImGui::StyleColorsDark();
-      ImGui_ImplOpenGL3_Init("#version 330 core");
-    }
+    if (!m.imgui) m.imgui = render::create_imgui_context();
     ImGui::SetCurrentContext(m.imgui);
     UiState local;
     UiState& st = state ? *state : local;
