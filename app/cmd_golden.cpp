@@ -61,7 +61,7 @@ int run(Args& args) {
     std::cout << "look at every updated image before committing it\n";
   else
     std::cout << results.size() - failed << " of " << results.size() << " match\n";
-  return failed ? 1 : 0;
+  return failed ? kExitFailure : kExitOk;
 }
 
 Register reg({"golden",

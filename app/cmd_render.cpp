@@ -219,7 +219,7 @@ int run(Args& args) {
   if (res.interrupted) {
     std::cerr << "interrupted after " << res.frames << " of " << job.frame_count
               << " frames; the files written so far are complete\n";
-    return 130;
+    return kExitInterrupted;
   }
   return 0;
 }

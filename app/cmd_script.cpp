@@ -20,8 +20,10 @@ const char* kDescription =
     "`buoyscope` and `bs`; sys.argv = [FILE.py, ARGS...] (everything after FILE.py, --help\n"
     "included, goes to the script). The same module is importable from plain Python:\n"
     "PYTHONPATH=build/python /usr/bin/python3 FILE.py.\n\n"
-    "An uncaught exception prints the traceback (file and line) and exits 1 (2 for\n"
-    "buoyscope.InputError, e.g. a parameter out of range); sys.exit(N) exits N. Files the\n"
+    "An uncaught exception prints the traceback (file and line) and exits 1; a\n"
+    "buoyscope.InputError (e.g. a parameter out of range) prints FILE.py:LINE: error: MESSAGE\n"
+    "and exits 2, a buoyscope.ModelError (a model that cannot go on) FILE.py:LINE: model\n"
+    "error: MESSAGE and exits 3; sys.exit(N) exits N. Files the\n"
     "script wrote before the error are kept. Examples: assets/scripts/report_frames.py,\n"
     "assets/scripts/torque_sweep.py.\n";
 

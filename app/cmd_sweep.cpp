@@ -39,7 +39,8 @@ const char* kDescription =
     "others go on). A rerun skips the cases that are done and runs the others (resumable).\n"
     "Under mpirun the cases are shared among the ranks and rank 0 writes the table; --slurm\n"
     "writes a job array (DIR/slurm/) and prints the sbatch command. Exit status: 0 when every\n"
-    "case is done, else that of the first failed case (2 bad input, 3 model error, 4 crash).\n";
+    "case is done, else that of the first failed case (2 bad input, 3 model error, 4 crash),\n"
+    "1 when cases are still pending (--gather before the tasks ran), 130 when interrupted.\n";
 
 std::string self_exe() {
   const std::string p = executable_path();
@@ -277,9 +278,9 @@ int run_mpi(const Sweep& sw, const Plan& plan) {
     payload =
         "R" + pack(run_share(sw, share(sw, world.rank(), world.size()), plan, who, interrupted));
   } catch (const InputError& e) {
-    payload = "E2" + who + e.what();
+    payload = "E" + std::to_string(kExitInput) + who + e.what();
   } catch (const std::exception& e) {
-    payload = "E4" + who + "internal error: " + e.what();
+    payload = "E" + std::to_string(kExitInternal) + who + "internal error: " + e.what();
   }
   const std::vector<std::string> all = world.gather(payload);
   int code = 0;
@@ -300,7 +301,7 @@ int run_mpi(const Sweep& sw, const Plan& plan) {
     }
   }
   code = world.broadcast(code);
-  return interrupted ? 130 : code;
+  return interrupted ? kExitInterrupted : code;
 }
 
 int run(Args& args) {
@@ -354,7 +355,7 @@ int run(Args& args) {
         run_share(sw, share(sw, static_cast<int>(*task), static_cast<int>(*array_size)), plan, who,
                   interrupted);
     report(records, "");
-    return interrupted ? 130 : exit_status(records);
+    return interrupted ? kExitInterrupted : exit_status(records);
   }
   if (const int n = mpi_launch_size(); n > 0 && (mpi_built() || n > 1)) return run_mpi(sw, plan);
   make_dir(sw.out_dir());
@@ -364,7 +365,7 @@ int run(Args& args) {
   report(records, sw.out_dir());
   if (interrupted) {
     std::fprintf(stderr, "sweep: interrupted; run the same command again to resume\n");
-    return 130;
+    return kExitInterrupted;
   }
   return exit_status(records);
 }

@@ -1,6 +1,7 @@
 // buoyscope: command-line entry point. Dispatches to the registered commands and turns the three
 // kinds of failure (core/error.hpp) into one message and an exit code each: 2 for the user's
-// input, 3 for a model that cannot go on, 4 for an internal error. Never a crash.
+// input, 3 for a model that cannot go on, 4 for an internal error (the table of every exit code
+// is in core/error.hpp). Never a crash.
 #include <malloc.h>
 
 #include <cstdio>
@@ -82,11 +83,11 @@ int main(int argc, char** argv) {
   if (args.empty() || args[0] == "--help" || args[0] == "-h" ||
       (args[0] == "help" && args.size() == 1)) {
     usage();
-    return args.empty() ? bs::kExitInput : 0;
+    return args.empty() ? bs::kExitInput : bs::kExitOk;
   }
   if (args[0] == "--version") {
     std::cout << "buoyscope " BUOYSCOPE_VERSION "\n";
-    return 0;
+    return bs::kExitOk;
   }
   const bool help = args[0] == "help";
   const std::string name = help ? args[1] : args[0];
@@ -101,7 +102,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> rest(args.begin() + (help ? 2 : 1), args.end());
   if (help || wants_help(*c, rest)) {
     std::cout << c->help();
-    return 0;
+    return bs::kExitOk;
   }
   return run(*c, std::move(rest));
 }

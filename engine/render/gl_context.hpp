@@ -12,8 +12,9 @@ namespace bs::render {
 using GlProc = void (*)();
 using GlGetProc = GlProc (*)(const char* name);
 
-// Load the GL 3.3 core entry points from the current context. Throws std::runtime_error when the
-// context is older than 3.3 or a function is missing. Returns "GL_VERSION / GL_RENDERER".
+// Load the GL 3.3 core entry points from the current context. Throws InputError (the machine's
+// OpenGL: an environment error, exit 2) when the context is older than 3.3 or a function is
+// missing. Returns "GL_VERSION / GL_RENDERER".
 std::string load_gl(GlGetProc get_proc);
 
 class GlContext {
@@ -27,7 +28,7 @@ class GlContext {
 // (see OffscreenTarget); the context's own buffer is a tiny unused one.
 class OsMesaContext : public GlContext {
  public:
-  OsMesaContext();  // creates, makes current and loads GL; throws std::runtime_error on failure
+  OsMesaContext();  // creates, makes current and loads GL; throws InputError on failure
   ~OsMesaContext() override;
   OsMesaContext(const OsMesaContext&) = delete;
   OsMesaContext& operator=(const OsMesaContext&) = delete;

@@ -3,8 +3,7 @@
 // <GL/gl.h>, which must not meet glad's header in one translation unit.
 #include <GL/osmesa.h>
 
-#include <stdexcept>
-
+#include "core/error.hpp"
 #include "render/gl_context.hpp"
 
 namespace bs::render {
@@ -28,7 +27,11 @@ OsMesaContext::OsMesaContext() {
                          3,
                          0};
   OSMesaContext ctx = OSMesaCreateContextAttribs(attribs, nullptr);
-  if (!ctx) throw std::runtime_error("OSMesa: cannot create an OpenGL 3.3 core context");
+  // No context is the machine's OpenGL, not a bug: an environment error (exit 2, core/error.hpp).
+  if (!ctx)
+    throw InputError(
+        "OSMesa: cannot create an OpenGL 3.3 core context (headless rendering needs Mesa's "
+        "OSMesa with a 3.3 core driver such as llvmpipe: libosmesa6)");
   ctx_ = ctx;
   buffer_.reset(new unsigned char[kContextBufferSide * kContextBufferSide * 4]);
   make_current();
@@ -42,7 +45,7 @@ OsMesaContext::~OsMesaContext() {
 void OsMesaContext::make_current() {
   if (!OSMesaMakeCurrent(static_cast<OSMesaContext>(ctx_), buffer_.get(), GL_UNSIGNED_BYTE,
                          kContextBufferSide, kContextBufferSide))
-    throw std::runtime_error("OSMesa: OSMesaMakeCurrent failed");
+    throw InputError("OSMesa: OSMesaMakeCurrent failed");
 }
 
 }  // namespace bs::render

@@ -21,18 +21,22 @@ namespace bs::script {
 
 namespace {
 
-// Prints the active Python error; returns the exit code it stands for. Bad input (an InputError)
-// is the message and where it was raised; any other error its whole traceback.
+// Prints the active Python error; returns the exit code it stands for (core/error.hpp): bad input
+// (an InputError, 2) and a model that cannot go on (a ModelError, 3) are the message and where it
+// was raised, as the command line prints them; any other error its whole traceback (1, Python's
+// own code).
 int report(py::error_already_set& e) {
   if (e.matches(PyExc_SystemExit)) {
     py::object code = e.value().attr("code");
-    if (code.is_none()) return 0;
+    if (code.is_none()) return kExitOk;
     if (py::isinstance<py::int_>(code)) return code.cast<int>();
     std::cerr << std::string(py::str(code)) << "\n";
-    return 1;
+    return kExitFailure;
   }
   py::object mod = py::module_::import("buoyscope");
-  if (PyErr_GivenExceptionMatches(e.type().ptr(), mod.attr("InputError").ptr())) {
+  const bool input = PyErr_GivenExceptionMatches(e.type().ptr(), mod.attr("InputError").ptr());
+  const bool model = PyErr_GivenExceptionMatches(e.type().ptr(), mod.attr("ModelError").ptr());
+  if (input || model) {
     std::string where;
     try {
       py::list frames = py::module_::import("traceback").attr("extract_tb")(e.trace());
@@ -43,8 +47,9 @@ int report(py::error_already_set& e) {
       }
     } catch (...) {
     }
-    std::cerr << where << "error: " << std::string(py::str(e.value())) << "\n";
-    return 2;
+    std::cerr << where << (model ? "model error: " : "error: ") << std::string(py::str(e.value()))
+              << "\n";
+    return model ? kExitModel : kExitInput;
   }
   try {
     py::object tb = py::module_::import("traceback");
@@ -53,7 +58,7 @@ int report(py::error_already_set& e) {
   } catch (...) {
     std::cerr << e.what() << "\n";
   }
-  return 1;
+  return kExitFailure;
 }
 
 }  // namespace

@@ -19,7 +19,7 @@ std::vector<CaseRecord> unpack(const std::string& packed);  // std::runtime_erro
 
 // The exit status of a sweep with these records: 0 when every case is done, else the exit
 // status of the first failed case (2 bad input, 3 model error, 4 internal error or a crash), or
-// 2 when cases are pending (not run yet).
+// kExitFailure (1) when cases are pending (not run yet; core/error.hpp).
 int exit_status(const std::vector<CaseRecord>& records);
 
 }  // namespace bs::sweep

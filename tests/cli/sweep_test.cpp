@@ -324,9 +324,10 @@ TEST(Sweep, SlurmScriptRunByHandThenGatherEqualsLocal) {
     EXPECT_EQ(slurp(d + "/sw" + c + "/timeseries.csv"),
               slurp(d + "/local" + c + "/timeseries.csv"));
   }
-  // --gather before the tasks ran reports the pending cases and fails.
+  // --gather before the tasks ran reports the pending cases and fails: exit 1 (kExitFailure; the
+  // input is fine, the cases are not run yet).
   r = bs::test::shell("cd " + d + " && " + BUOYSCOPE_EXE + " sweep six.toml --out other --gather");
-  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_EQ(r.code, 1) << r.out;
   EXPECT_NE(r.out.find("6 cases: 0 done, 0 failed, 6 pending"), std::string::npos) << r.out;
   EXPECT_NE(slurp(d + "/other/sweep.csv").find("c0003,pending,"), std::string::npos);
 }

@@ -1,7 +1,9 @@
-"""`buoyscope script` error handling: a Python exception prints the traceback with the file
-and line and exits 1, files written before it are kept; an out-of-range parameter (bad input,
-an InputError) exits 2 with the parameter's message after the script's file and line
-(FILE:LINE: error: ...) and no traceback; sys.exit(N) exits N; arguments reach sys.argv."""
+"""`buoyscope script` error handling (the exit codes of core/error.hpp): a Python exception
+prints the traceback with the file and line and exits 1, files written before it are kept; an
+out-of-range parameter (bad input, an InputError) exits 2 with the parameter's message after the
+script's file and line (FILE:LINE: error: ...) and no traceback; a buoyscope.ModelError (a model
+that cannot go on) exits 3 as `simulate` does (FILE:LINE: model error: ...); sys.exit(N) exits
+N; arguments reach sys.argv."""
 import os
 import subprocess
 import sys
@@ -34,6 +36,13 @@ with tempfile.TemporaryDirectory() as tmp:
     r = run(p)
     check(r.returncode == 2 and "range.py:3: error: " in r.stderr and "[0, 1000000]" in r.stderr
           and "Traceback" not in r.stderr, "InputError exit 2", r)
+
+    p = os.path.join(tmp, "model.py")
+    with open(p, "w") as f:
+        f.write("x = 1\nraise bs.ModelError('at t = 2 s: diverged; lower solver.dt')\n")
+    r = run(p)
+    check(r.returncode == 3 and "model.py:2: model error: at t = 2 s: diverged" in r.stderr
+          and "Traceback" not in r.stderr, f"ModelError exit 3 (got {r.returncode})", r)
 
     p = os.path.join(tmp, "exit.py")
     with open(p, "w") as f:

@@ -13,6 +13,7 @@
 
 #include "common/errors.hpp"
 #include "common/files.hpp"
+#include "core/error.hpp"
 #include "sweep/distribute.hpp"
 
 namespace fs = std::filesystem;
@@ -131,7 +132,13 @@ TEST(SweepDistribute, PackUnpackAndExitStatus) {
     EXPECT_EQ(back[i].summary, rs[i].summary);
   }
   EXPECT_THROW(unpack("5:c00"), std::runtime_error);
-  EXPECT_EQ(exit_status(rs), 3);
-  EXPECT_EQ(exit_status({rs[0], rs[2]}), 2);
-  EXPECT_EQ(exit_status({rs[0]}), 0);
+  // The sweep's exit status (core/error.hpp): the first failed case's, else 1 (kExitFailure, not
+  // bad input) while cases are pending, else 0.
+  EXPECT_EQ(exit_status(rs), bs::kExitModel);
+  EXPECT_EQ(exit_status({rs[0], rs[2]}), bs::kExitFailure);
+  EXPECT_EQ(exit_status({rs[0], rs[2]}), 1);
+  EXPECT_EQ(exit_status({rs[0]}), bs::kExitOk);
+  CaseRecord unknown = rs[1];
+  unknown.exit_code = 0;  // a failure without a recorded code counts as internal
+  EXPECT_EQ(exit_status({rs[2], unknown}), bs::kExitInternal);
 }
