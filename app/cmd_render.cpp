@@ -12,6 +12,7 @@
 #include "capture/run_record.hpp"
 #include "capture/scene_source.hpp"
 #include "commands.hpp"
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/run_files.hpp"
 #include "render/renderer.hpp"
@@ -218,7 +219,7 @@ int run(Args& args) {
   if (res.interrupted) {
     std::cerr << "interrupted after " << res.frames << " of " << job.frame_count
               << " frames; the files written so far are complete\n";
-    return 130;
+    return kExitInterrupted;
   }
   return 0;
 }
