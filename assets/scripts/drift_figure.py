@@ -2,9 +2,10 @@
 `buoyscope sweep assets/sweeps/case3-frequency.toml`): drift speed over the Stokes drift, the
 encounter frequency and the pitch amplitude against the wave frequency, with what the
 dissertation's text states about the experiment beside them (its tables are lost; the numbers
-below are the ones the text gives: encounter frequency locked at about 0.76 Hz near the pitch
-resonance, pitch about 0.6 rad, drift an order of magnitude above the Stokes drift, about twice
-the Stokes drift at 0.65 Hz, no lock-in at 0.95-1.0 Hz).
+are the ones the text gives, from the report's table report/stated.py: the encounter frequency
+at the peak drift (lockin_fe, about 0.76 Hz near the pitch resonance), the pitch of the fast
+runs (fast_pitch, about 0.6 rad), the drift an order of magnitude above the Stokes drift
+(fast_ratio) and about twice it at 0.65 Hz (ratio_065); no lock-in at 0.95-1.0 Hz).
 
 usage: /usr/bin/python3 assets/scripts/drift_figure.py SWEEP_DIR [SWEEP_DIR ...] OUT.png [TITLE]
 The finished cases of every SWEEP_DIR are drawn as one curve (a study made in parts); two cases
@@ -18,6 +19,9 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+sys.dont_write_bytecode = True  # no __pycache__ in the shipped scripts folder
+from report.stated import value  # noqa: E402  (report/ beside this file)
 
 
 def read_sweep(sweep):
@@ -68,19 +72,23 @@ def main():
     fig, ax = plt.subplots(1, 3, figsize=(13, 4))
     ax[0].plot(f, ratio, "o-", label="buoyscope")
     ax[0].axhline(1, color="grey", lw=0.8, ls=":", label="Stokes drift")
-    ax[0].axhline(10, color="tab:red", lw=0.8, ls="--", label="experiment: ~10x near resonance")
-    ax[0].plot([0.65], [2], "r^", label="experiment: ~2x at 0.65 Hz")
+    ax[0].axhline(value("fast_ratio"), color="tab:red", lw=0.8, ls="--",
+                  label=f"experiment: ~{value('fast_ratio'):g}x near resonance")
+    ax[0].plot([0.65], [value("ratio_065")], "r^",
+               label=f"experiment: ~{value('ratio_065'):g}x at 0.65 Hz")
     ax[0].set_xlabel("wave frequency (Hz)")
     ax[0].set_ylabel("drift speed / Stokes drift")
     ax[0].set_title("Fig. 5.22: drift")
     ax[1].plot(f, fe, "o-", label="buoyscope")
     ax[1].plot(f, f, color="grey", lw=0.8, ls=":", label="no drift (f_e = f)")
-    ax[1].axhline(0.76, color="tab:red", lw=0.8, ls="--", label="experiment: lock-in ~0.76 Hz")
+    ax[1].axhline(value("lockin_fe"), color="tab:red", lw=0.8, ls="--",
+                  label=f"experiment: lock-in ~{value('lockin_fe'):g} Hz")
     ax[1].set_xlabel("wave frequency (Hz)")
     ax[1].set_ylabel("encounter frequency (Hz)")
     ax[1].set_title("Fig. 5.23: encounter frequency")
     ax[2].plot(f, pitch, "o-", label="buoyscope")
-    ax[2].axhline(0.6, color="tab:red", lw=0.8, ls="--", label="experiment: ~0.6 rad")
+    ax[2].axhline(value("fast_pitch"), color="tab:red", lw=0.8, ls="--",
+                  label=f"experiment: ~{value('fast_pitch'):g} rad")
     ax[2].set_xlabel("wave frequency (Hz)")
     ax[2].set_ylabel("pitch amplitude (rad)")
     ax[2].set_title("pitch")
