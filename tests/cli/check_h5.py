@@ -15,15 +15,14 @@ import sys
 import h5py
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+from checklib import Checks  # noqa: E402
+
 exe, src, work = sys.argv[1:4]
 shutil.rmtree(work, ignore_errors=True)
 os.makedirs(work)
-failures = []
-
-
-def check(cond, what):
-    if not cond:
-        failures.append(what)
+checks = Checks("check_h5")
+check = checks.check
 
 
 def run(*args):
@@ -191,7 +190,4 @@ for case in ("c0000", "c0002"):
     check_run(os.path.join(out, "cases", case))
 check_table(out)
 
-if failures:
-    print("\n".join(failures))
-    sys.exit(1)
-print("h5 checks passed")
+checks.finish()

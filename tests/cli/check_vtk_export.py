@@ -18,17 +18,15 @@ from vtk.util.numpy_support import vtk_to_numpy
 
 import buoyscope as bs
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+from checklib import Checks  # noqa: E402
+
 exe, root, out = sys.argv[1], sys.argv[2], sys.argv[3]
 scen = root + "/assets/scenarios/default.toml"
 shutil.rmtree(out, ignore_errors=True)
 os.makedirs(out)
-failures = []
-
-
-def check(cond, what):
-    print(("ok   " if cond else "FAIL ") + what)
-    if not cond:
-        failures.append(what)
+checks = Checks("check_vtk_export", verbose=True)
+check = checks.check
 
 
 def read(path):
@@ -163,5 +161,4 @@ try:
 except bs.InputError as e:
     check("before the last solver step" in str(e), f"VtkSeries earlier t: {e}")
 
-print("check_vtk_export:", "FAILED" if failures else "ok")
-sys.exit(1 if failures else 0)
+checks.finish()

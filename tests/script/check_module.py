@@ -11,14 +11,12 @@ import numpy as np
 
 import buoyscope as bs
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+from checklib import Checks  # noqa: E402
+
 ROOT = sys.argv[1]
-failures = []
-
-
-def check(cond, what):
-    if not cond:
-        failures.append(what)
-        print("FAIL:", what)
+checks = Checks("check_module")
+check = checks.check
 
 
 def raises(fn, needle):
@@ -162,5 +160,4 @@ if bs.can_render:
         check(np.array_equal(bs.read_png(tmp + "/a.png"), a), "PNG round trip")
         raises(lambda: bs.VideoWriter(tmp + "/odd.mp4", 321, 180), "even")
 
-print("check_module:", "FAILED" if failures else "ok", f"({len(failures)} failures)")
-sys.exit(1 if failures else 0)
+checks.finish()

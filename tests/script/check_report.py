@@ -21,17 +21,15 @@ import sys
 import matplotlib.image as mpimg
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+from checklib import Checks  # noqa: E402
+
 exe, root, work = sys.argv[1:4]
 shutil.rmtree(work, ignore_errors=True)
 os.makedirs(work)
 out = os.path.join(work, "report")
-fails = []
-
-
-def check(cond, what):
-    print(("ok   " if cond else "FAIL ") + what)
-    if not cond:
-        fails.append(what)
+checks = Checks("check_report", verbose=True)
+check = checks.check
 
 
 def build():
@@ -57,7 +55,7 @@ def lookup(report, path):
 
 
 if not build():
-    sys.exit(1)
+    checks.finish()
 report = json.load(open(os.path.join(out, "report.json")))
 page = open(os.path.join(out, "index.html")).read()
 check(report["tier"] == "smoke", "report.json: tier")
@@ -259,5 +257,4 @@ if chromium:
     check(os.path.exists(shot) and not_blank(shot), "Chromium screenshot is not blank")
 else:
     check(False, "chromium is not installed (Debian: chromium)")
-print("check_report:", "FAILED" if fails else "ok")
-sys.exit(1 if fails else 0)
+checks.finish()

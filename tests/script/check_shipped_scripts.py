@@ -10,17 +10,15 @@ import shutil
 import subprocess
 import sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+from checklib import Checks  # noqa: E402
+
 exe, root, out = sys.argv[1], sys.argv[2], sys.argv[3]
 scripts = root + "/assets/scripts"
 scenario = root + "/assets/scenarios/default.toml"
 shutil.rmtree(out, ignore_errors=True)
-failures = []
-
-
-def check(cond, what):
-    print(("ok   " if cond else "FAIL ") + what)
-    if not cond:
-        failures.append(what)
+checks = Checks("check_shipped_scripts", verbose=True)
+check = checks.check
 
 
 def run(*args):
@@ -52,5 +50,4 @@ for T, row in zip(torques, rows):
     check(row["mean_power_w"] == "%.9g" % s["mean_power_w"] and
           row["capture_width_ratio"] == "%.9g" % s["capture_width_ratio"],
           f"torque {T}: sweep {row['mean_power_w']} W = simulate {s['mean_power_w']:.9g} W")
-print("check_shipped_scripts:", "FAILED" if failures else "ok")
-sys.exit(1 if failures else 0)
+checks.finish()

@@ -10,15 +10,14 @@ import sys
 
 import buoyscope as bs
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+from checklib import Checks  # noqa: E402
+
 exe, src, work = sys.argv[1:4]
 shutil.rmtree(work, ignore_errors=True)
 os.makedirs(work)
-fails = []
-
-
-def check(cond, what):
-    if not cond:
-        fails.append(what)
+checks = Checks("check_sweep")
+check = checks.check
 
 
 def slurp(p):
@@ -111,7 +110,4 @@ try:
 except bs.InputError as e:
     check("cannot open sweep file" in str(e), str(e))
 
-if fails:
-    print("\n".join(fails))
-    sys.exit(1)
-print("sweep module checks passed")
+checks.finish()

@@ -20,17 +20,15 @@ import numpy as np
 
 import buoyscope as bs
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+from checklib import Checks  # noqa: E402
+
 exe, root, out = sys.argv[1], sys.argv[2], sys.argv[3]
 scen = root + "/assets/scenarios/default.toml"
 shutil.rmtree(out, ignore_errors=True)
 os.makedirs(out)
-failures = []
-
-
-def check(cond, what):
-    print(("ok   " if cond else "FAIL ") + what)
-    if not cond:
-        failures.append(what)
+checks = Checks("check_usability", verbose=True)
+check = checks.check
 
 
 # state()["state_vector"] vs the lateral position y.
@@ -153,5 +151,4 @@ cli = json.load(open(irr + "/summary.json"))
 check(cli["sea_state"] == summ["sea_state"] and cli["mean_power_w"] == summ["mean_power_w"],
       "irregular sea: module summary = simulate's")
 
-print("check_usability:", "FAILED" if failures else "ok")
-sys.exit(1 if failures else 0)
+checks.finish()

@@ -23,19 +23,17 @@ import numpy as np
 import buoyscope as bs
 from xwd import read_xwd
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+from checklib import Checks  # noqa: E402
+
 exe, root, out = sys.argv[1], sys.argv[2], sys.argv[3]
 here = os.path.dirname(os.path.abspath(__file__))
 W, H = 1280, 720
 FPS, T_END = 10, 2.0
 shutil.rmtree(out, ignore_errors=True)
 os.makedirs(out + "/fb")
-failures = []
-
-
-def check(cond, what):
-    print(("ok   " if cond else "FAIL ") + what)
-    if not cond:
-        failures.append(what)
+checks = Checks("check_explorer_runs", verbose=True)
+check = checks.check
 
 
 def run(*args, **kw):
@@ -306,5 +304,4 @@ finally:
         app.kill()
     xvfb.terminate()
     xvfb.wait()
-print("check_explorer_runs:", "FAILED" if failures else "ok")
-sys.exit(1 if failures else 0)
+checks.finish()

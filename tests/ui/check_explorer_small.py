@@ -13,17 +13,15 @@ import subprocess
 import sys
 import time
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+from checklib import Checks  # noqa: E402
+
 exe, root, out = sys.argv[1], sys.argv[2], sys.argv[3]
 W, H = 640, 360
 shutil.rmtree(out, ignore_errors=True)
 os.makedirs(out)
-failures = []
-
-
-def check(cond, what):
-    print(("ok   " if cond else "FAIL ") + what)
-    if not cond:
-        failures.append(what)
+checks = Checks("check_explorer_small", verbose=True)
+check = checks.check
 
 
 for tool in ("Xvfb", "xdotool"):
@@ -199,5 +197,4 @@ finally:
         app.kill()
     xvfb.terminate()
     xvfb.wait()
-print("check_explorer_small:", "FAILED" if failures else "ok")
-sys.exit(1 if failures else 0)
+checks.finish()

@@ -19,6 +19,9 @@ import numpy as np
 import buoyscope as bs
 from xwd import read_xwd
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+from checklib import Checks  # noqa: E402
+
 exe, root, out = sys.argv[1], sys.argv[2], sys.argv[3]
 here = os.path.dirname(os.path.abspath(__file__))
 W, H = 1280, 720
@@ -37,13 +40,8 @@ os.close(w_fd)
 display = ":" + os.read(r_fd, 16).decode().strip()
 env = dict(os.environ, DISPLAY=display)
 app = None
-failures = []
-
-
-def check(cond, what):
-    print(("ok   " if cond else "FAIL ") + what)
-    if not cond:
-        failures.append(what)
+checks = Checks("check_explorer_xvfb", verbose=True)
+check = checks.check
 
 
 def xdo(*args):
@@ -258,5 +256,4 @@ finally:
         app.kill()
     xvfb.terminate()
     xvfb.wait()
-print("check_explorer_xvfb:", "FAILED" if failures else "ok")
-sys.exit(1 if failures else 0)
+checks.finish()
