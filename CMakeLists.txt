@@ -48,7 +48,9 @@ install(TARGETS buoyscope RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(TARGET buoyscope_python)
   install(TARGETS buoyscope_python LIBRARY DESTINATION lib/python3/dist-packages)
 endif()
-install(DIRECTORY assets/scenarios assets/scripts assets/databases DESTINATION ${CMAKE_INSTALL_DATADIR}/buoyscope)
+# assets/scripts holds the report's package (scripts/report/); no bytecode caches.
+install(DIRECTORY assets/scenarios assets/scripts assets/databases DESTINATION ${CMAKE_INSTALL_DATADIR}/buoyscope
+        PATTERN __pycache__ EXCLUDE PATTERN *.pyc EXCLUDE)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/assets/sweeps)
   install(DIRECTORY assets/sweeps DESTINATION ${CMAKE_INSTALL_DATADIR}/buoyscope)
 endif()

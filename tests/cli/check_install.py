@@ -12,18 +12,16 @@ import shutil
 import subprocess
 import sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+from checklib import Checks  # noqa: E402
+
 build, out = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
 shutil.rmtree(out, ignore_errors=True)
 os.makedirs(out)
 prefix, work = out + "/prefix", out + "/work"
 os.makedirs(work)
-failures = []
-
-
-def check(cond, what):
-    print(("ok   " if cond else "FAIL ") + what)
-    if not cond:
-        failures.append(what)
+checks = Checks("check_install", verbose=True)
+check = checks.check
 
 
 def run(cmd, **kw):
@@ -42,11 +40,15 @@ py = prefix + "/lib/python3/dist-packages"
 for f in (exe, share + "/scenarios/default.toml", share + "/scenarios/prescribed-ch2.toml",
           share + "/scripts/plot_run.py", share + "/scripts/panel_default.py",
           share + "/shaders/water.frag", share + "/sweeps/case3-frequency.toml",
-          share + "/data/hulme-1982-hemisphere-heave.csv"):
+          share + "/data/hulme-1982-hemisphere-heave.csv",
+          share + "/scripts/report_dissertation.py", share + "/scripts/report/__init__.py",
+          share + "/scripts/report/stated.py", share + "/scripts/report/cli.py"):
     check(os.path.exists(f), f"installed {os.path.relpath(f, prefix)}")
 mods = [f for f in os.listdir(py) if f.startswith("buoyscope") and f.endswith(".so")] \
     if os.path.isdir(py) else []
 check(len(mods) == 1, f"Python module in lib/python3/dist-packages: {mods}")
+caches = [d for d, _, _ in os.walk(share) if os.path.basename(d) == "__pycache__"]
+check(not caches, f"no __pycache__ installed: {caches}")
 
 r = run([exe, "simulate", share + "/scenarios/default.toml", "--out", work + "/run",
          "--duration", "2", "--progress", "none"], env=env)
@@ -68,6 +70,15 @@ check(r.returncode == 0 and "c0007" in r.stdout and not os.path.exists(work + "/
 r = run([exe, "plot", work + "/run"], env=env)
 check(r.returncode == 0 and os.path.exists(work + "/run/plots/motions.png"),
       "installed plot finds its script")
+# The report's package imports under the installed program (a wrong --sections is refused after
+# every module is loaded) and its table of stated numbers under plain python3 (drift_figure.py).
+r = run([exe, "script", share + "/scripts/report_dissertation.py", "--out", work + "/report",
+         "--sections", "s9"], env=env)
+check(r.returncode == 2 and "s9 not a section" in r.stderr and "Traceback" not in r.stderr,
+      f"installed report script loads its package: exit {r.returncode} {r.stderr[-300:]}")
+r = run(["/usr/bin/python3", share + "/scripts/drift_figure.py"], env=env)
+check(r.returncode == 1 and "usage:" in r.stderr and "Traceback" not in r.stderr,
+      f"installed drift_figure.py imports report/stated.py: exit {r.returncode} {r.stderr[-300:]}")
 r = run(["/usr/bin/python3", "-c", "import buoyscope, sys; print(buoyscope.__file__); "
          "print(buoyscope.Simulation(sys.argv[1]).run(1.0)['duration_s'])",
          share + "/scenarios/default.toml"], env=dict(env, PYTHONPATH=py))
@@ -105,5 +116,4 @@ if debs:
               "./usr/lib/python3/dist-packages/buoyscope"):
         check(f in files, f"package has {f}")
 
-print("check_install:", "FAILED" if failures else "ok")
-sys.exit(1 if failures else 0)
+checks.finish()
