@@ -151,11 +151,14 @@ BimLoads WeakScatterer::body_loads(const BodyState& b, const double* eta, const 
     Vec6 cvec;
     cvec << b.W.cross(n), b.W.cross(r.cross(n)) + b.V.cross(n);
     L.coupling_reciprocal += rho * psi(p) * Ap * cvec;
+    const Vec3 Vp = b.V + b.W.cross(curved_wet_.collocation[p] - b.x);
+    L.impulsive_convective -= rho * Vp.dot(gP.row(p).transpose()) * Ap * gen;
     pressure_[p] = incident.total(c) + pmem;
     const Vec3 g1 = gM.row(p).transpose() + gP.row(p).transpose();
     L.velocity_squared += 0.5 * rho * g1.squaredNorm() * Ap * gen;
   }
   L.added_mass = 0.5 * (L.added_mass_raw + L.added_mass_raw.transpose());
+  if (opt_.impulsive_convective) L.coupling = L.impulsive_convective;
   if (opt_.memory_rate_reciprocal) {
     L.memory_hull = memory_hull_force(b, e, gM);
     L.memory += L.memory_hull;

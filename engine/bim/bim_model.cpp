@@ -62,6 +62,7 @@ class WeakScattererModel final : public HydroModel {
     o.added_mass_rate_current = p.text("hydro.bim.added_mass_rate_scheme") == "current";
     o.memory_rate_following = p.text("hydro.bim.memory_rate") == "following";
     o.memory_rate_reciprocal = p.text("hydro.bim.memory_rate") == "reciprocal";
+    o.impulsive_convective = p.text("hydro.bim.impulsive_velocity") == "convective";
     bim_ = std::make_unique<WeakScatterer>(o, m.waves, &hull);
     const double dt = m.dt;
     if (dt > bim_->max_time_step())

@@ -71,6 +71,11 @@ void declare_bim_params(ParamTable& t) {
          "problem and the dropped terms' force from the unit impulsive potentials by Green's "
          "reciprocity) or following (the rate of phi_M following each collocation point over "
          "the accepted steps, minus the point's velocity . grad phi_M; docs/physics.md)");
+  choice(t, "hydro.bim.impulsive_velocity", "kirchhoff", {"kirchhoff", "convective"},
+         "the velocity part of the impulsive pressure: kirchhoff (the rotational-coupling "
+         "problems' -(W x P, W x H + V x P), eq. 4.18) or convective (-rho int (V_p . grad psi) "
+         "N dS, with -d(m nu)/dt the whole -rho psi_t force with a free surface; "
+         "docs/physics.md)");
   flag(t, "hydro.bim.disturbance_quadratic", true,
        "apply the disturbance's own quadratic pressure: -rho/2 |grad phi1|^2 on the wetted "
        "surface and the pressure band between the incident and the disturbed waterline "

@@ -51,6 +51,7 @@ void apply_params(const Scenario& p, StudyConfig& c) {
   c.max_iterations = static_cast<int>(p.integer("hydro.bim.solver_max_iterations"));
   c.memory_rate_following = p.text("hydro.bim.memory_rate") == "following";
   c.memory_rate_reciprocal = p.text("hydro.bim.memory_rate") == "reciprocal";
+  c.impulsive_convective = p.text("hydro.bim.impulsive_velocity") == "convective";
 }
 
 BimOptions make_options(const StudyConfig& c, double omega) {
@@ -101,6 +102,7 @@ BimOptions make_options(const StudyConfig& c, double omega) {
   o.far_field_radius = c.far_field_radius;
   o.memory_rate_following = c.memory_rate_following;
   o.memory_rate_reciprocal = c.memory_rate_reciprocal;
+  o.impulsive_convective = c.impulsive_convective;
   return o;
 }
 

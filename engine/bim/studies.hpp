@@ -46,6 +46,7 @@ struct StudyConfig {
   double far_field_radius = 0;          // m; the far-field momentum-flux probe (0 = off)
   bool memory_rate_following = false;   // hydro.bim.memory_rate = "following"
   bool memory_rate_reciprocal = false;  // hydro.bim.memory_rate = "reciprocal"
+  bool impulsive_convective = false;    // hydro.bim.impulsive_velocity = "convective"
 };
 
 // The [hydro.bim] parameters (bim_params.cpp).

@@ -64,6 +64,12 @@ struct BimOptions {
   // D is moved onto first derivatives by the hull condition and one integration by parts
   // (psi_k = 0 on the waterline). docs/physics.md "Weak-scatterer BIM".
   bool memory_rate_reciprocal = false;
+  // The velocity part of the impulsive pressure -rho psi_t (hydro.bim.impulsive_velocity):
+  // false - the rotational-coupling problems' Kirchhoff term -(W x P, W x H + V x P) (eq. 4.18,
+  // exact with the -rho/2 |grad psi|^2 pressure for a body in unbounded fluid); true - the
+  // convective term -rho int (V_p . grad psi) N dS, which with -d(m nu)/dt is the whole
+  // -rho psi_t force of the wetted hull (psi = 0 on the waterline), free surface or not.
+  bool impulsive_convective = false;
   // Apply the disturbance's own quadratic pressure terms: -rho/2 |grad phi1|^2 on the wetted
   // surface and the waterline band of the disturbance elevation (docs/physics.md).
   bool disturbance_quadratic = false;
@@ -106,6 +112,9 @@ struct BimLoads {
   Vec6 drag = Vec6::Zero();
   Mat6 added_mass = Mat6::Zero();  // inertial axes about the origin (eq. 4.17, symmetrized)
   Mat6 added_mass_raw = Mat6::Zero();
+  // -rho int (V_p . grad psi) N dS: with -d(m nu)/dt, the whole -rho psi_t force (psi = 0 on the
+  // waterline); in `coupling` with BimOptions::impulsive_convective, else a diagnostic.
+  Vec6 impulsive_convective = Vec6::Zero();
   Vec6 coupling_reciprocal = Vec6::Zero();  // rho int psi c dS: same as `coupling` by Green
   // Diagnostics, not in total() (docs/physics.md "Weak-scatterer BIM: drift force budget"):
   //   waterline_disturbance  -1/2 rho g sum over the waterline of eta1^2 n dl / |n_h|: the

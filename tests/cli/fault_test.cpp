@@ -449,10 +449,12 @@ TEST(Faults, FlippedBitInARecordedRunIsReported) {
 
 TEST(Faults, NonFiniteStateStopsTheRunAndKeepsPartialOutputs) {
   // A 0.5 s step on the default buoy in 0.5 Hz waves (4 steps per wave period: allowed, with a
-  // warning) against its ~1 s natural periods: the explicit integration blows up.
+  // warning) against its ~1 s natural periods: the explicit integration blows up (at 18.5 s
+  // without the mean drift force; with it this run happens to stay finite to 30 s).
   const std::string d = tmpdir("nan");
   auto r = run("simulate " + kDefault + " --out " + d +
-               " --duration 30 --record --set solver.dt=0.5 --set waves.frequency_hz=0.5");
+               " --duration 30 --record --set solver.dt=0.5 --set waves.frequency_hz=0.5"
+               " --set hydro.cummins.drift=none");
   EXPECT_EQ(r.code, 3) << r.out;
   for (const char* what :
        {"model error: at t = ", "non-finite", "likely parameter: solver.dt", "marked partial"})

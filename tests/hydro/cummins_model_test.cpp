@@ -47,6 +47,7 @@ struct Rig {
     p.set("waves.type", std::string("none"));
     p.set("hydro.cummins.restoring", std::string("linear"));
     p.set("hydro.cummins.drag", false);
+    p.set("hydro.cummins.drift", std::string("none"));  // the triangle database has none
     p.set("hydro.cummins.irf_tolerance", 1e-4);
     p.set("solver.dt", 0.0025);  // the history is sized for this step; run() takes T/200 >= it
     model = std::make_shared<const Model>(Model::build(p, kCase3));
