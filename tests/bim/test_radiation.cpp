@@ -134,9 +134,12 @@ double window_mean(const std::vector<double>& t, const std::vector<double>& f) {
   for (size_t i = 0; i + 1 < f.size(); ++i) s += 0.5 * (f[i] + f[i + 1]) * (t[i + 1] - t[i]);
   return s / (t.back() - t.front());
 }
-NearFar surge_heave_mean_force(StudyConfig c, double ka, const std::string& memory_rate) {
+// heave leads surge by `lead` (rad); memory_rate and impulsive as the hydro.bim options.
+NearFar surge_heave_mean_force(StudyConfig c, double ka, const std::string& memory_rate,
+                               double lead = kPi / 2, bool convective = false) {
   c.memory_rate_following = memory_rate == "following";
   c.memory_rate_reciprocal = memory_rate == "reciprocal";
+  c.impulsive_convective = convective;
   const double w = std::sqrt(ka * c.g / c.radius), T = 2 * kPi / w, a = 0.02 * c.radius;
   const BimOptions o = make_options(c, w);
   const geom::PanelMesh hull =
@@ -147,10 +150,11 @@ NearFar surge_heave_mean_force(StudyConfig c, double ka, const std::string& memo
     m.body.t = t;
     double rd, rdd;
     const double r = start_ramp(t, 2 * T, &rd, &rdd), s = std::sin(w * t), co = std::cos(w * t);
-    m.body.x << a * r * s, 0, a * r * co;
-    m.body.V << a * (rd * s + r * w * co), 0, a * (rd * co - r * w * s);
+    const double s3 = std::sin(w * t + lead), c3 = std::cos(w * t + lead);
+    m.body.x << a * r * s, 0, a * r * s3;
+    m.body.V << a * (rd * s + r * w * co), 0, a * (rd * s3 + r * w * c3);
     m.accel.head<3>() << a * (rdd * s + 2 * rd * w * co - r * w * w * s), 0,
-        a * (rdd * co - 2 * rd * w * s - r * w * w * co);
+        a * (rdd * s3 + 2 * rd * w * c3 - r * w * w * s3);
     return m;
   };
   const int spp = time_steps(bim, c, T);
@@ -192,6 +196,37 @@ TEST(Radiation, MovingHullMeanForceKeepsTheMemoryRateHullTerms) {
   EXPECT_LT(std::abs(rc.near - rc.far), 0.5 * std::abs(bp.near - rc.far));
   EXPECT_NEAR(fo.near, rc.near, 0.05 * rc.near);
   EXPECT_NEAR(bp.far, rc.far, 1e-3 * rc.far);  // a property of the wave field
+}
+
+// The same hemisphere forced in surge and heave in phase: its radiated waves' mean force from
+// linear theory alone, by the Haskind relation (the radiated far field of mode j is the exciting
+// force X_j of the wave from the opposite direction, up to one complex factor) and the momentum
+// flux of their sum: F = B33 w^2 a^2 |X1| cos(phase X3 - phase X1) / (2 c |X3|), c = g / w, from
+// the same code's B33 and X. With the Kirchhoff coupling (the default) the impulsive pressure's
+// velocity part misses -rho int (V_p . grad psi) N dS, which in phase is the largest part
+// (+0.74 rho g a^2 R at ka 1.2): the near field comes out of the wrong sign. The complete form
+// (reciprocal memory rate, convective impulsive velocity) lands within 2 % here. The far-field
+// probe is not used: in phase it reads 0.31-0.35 against 0.48 (docs/validation.md).
+TEST(Radiation, InPhaseSurgeHeaveMeanForceMatchesHaskindKochin) {
+  StudyConfig c = coarse();
+  c.inner_radius = 0.6;
+  c.nodes_per_wavelength = 15;  // the complete near field: -1.8 % here, -21 % at 10
+  const double ka = 1.2, a = 0.02 * c.radius;
+  const RadiationResult heave = run_radiation(c, "heave", ka, a);
+  const DiffractionResult x = run_diffraction(c, ka, 0.01);
+  const double w = heave.omega, cph = c.g / w;
+  const double dphi = (x.heave_phase_deg - x.surge_phase_deg) * kPi / 180;
+  const double F = heave.B * w * w * a * a * x.surge_amp * std::cos(dphi) / (2 * cph * x.heave_amp);
+  const double ref = F / (c.rho * c.g * a * a * c.radius);
+  const NearFar kirchhoff = surge_heave_mean_force(c, ka, "boundary-problem", 0.0, false);
+  const NearFar complete = surge_heave_mean_force(c, ka, "reciprocal", 0.0, true);
+  std::printf(
+      "surge + heave in phase, ka 1.2, coarse: Haskind-Kochin %.4f; near field default %.4f, "
+      "reciprocal + convective %.4f (%+.1f %%)\n",
+      ref, kirchhoff.near, complete.near, 100 * (complete.near / ref - 1));
+  ASSERT_GT(ref, 0.2);
+  EXPECT_NEAR(complete.near, ref, 0.2 * ref);
+  EXPECT_GT(std::abs(kirchhoff.near - ref), 0.5 * ref);
 }
 
 }  // namespace
