@@ -31,6 +31,27 @@ TEST(ShippedDatabase, NaturalFrequenciesMatchTheWeakScattererDecay) {
   ASSERT_FALSE(db.drift_free_near.empty());
 }
 
+// Maruo: the mean force along the waves on a free body that dissipates nothing is >= 0 (the far
+// field's momentum flux). The file made before `bem`'s free-body impulsive force was put in
+// Kirchhoff's body-axes form had -434 N/m^2 at the 5.25 rad/s pitch resonance. Also: the
+// Froude-Krylov part of the drift, which cummins "wave" and froude-krylov take out, is there.
+TEST(ShippedDatabase, FreeBodyDriftIsDownWaveAtEveryFrequency) {
+  const hydrodb::HydroDatabase db = hydrodb::read_bemio(kRoot + "/assets/databases/case3-hull.h5");
+  ASSERT_FALSE(db.drift_free_near.empty());
+  ASSERT_EQ(db.drift_free_fk.size(), db.drift_free_near.size());
+  const double peak = [&] {
+    double m = 0;
+    for (const Vec6& c : db.drift_free_near[0]) m = std::max(m, c(0));
+    return m;
+  }();
+  for (int k = 0; k < db.nw(); ++k) {
+    std::printf("w %.2f rad/s: free-body drift %.1f N/m^2 (Froude-Krylov part %.1f)\n",
+                db.omega[k], db.drift_free_near[0][k](0), db.drift_free_fk[0][k](0));
+    // >= 0 to 0.1 % of the peak (the longest waves' coefficient is ~0 and may round below it)
+    EXPECT_GT(db.drift_free_near[0][k](0), -1e-3 * peak) << "w " << db.omega[k];
+  }
+}
+
 TEST(ShippedDatabase, RegeneratedCoarseAgrees) {
   const hydrodb::HydroDatabase db = hydrodb::read_bemio(kRoot + "/assets/databases/case3-hull.h5");
   const std::string path = kRoot + "/assets/scenarios/case3-no-pendulum.toml";
