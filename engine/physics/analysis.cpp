@@ -2,6 +2,7 @@
 #include "physics/analysis.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -225,6 +226,8 @@ std::string RunAnalysis::json() const {
     o << "  \"energy_warning\": " << quote_string(w) << ",\n";
   if (const std::string w = step_warning(); !w.empty())
     o << "  \"step_warning\": " << quote_string(w) << ",\n";
+  if (const std::string w = coefficient_warning(); !w.empty())
+    o << "  \"coefficient_warning\": " << quote_string(w) << ",\n";
   o << "  \"mean_power_w\": " << num(P) << ",\n";
   o << "  \"energy_absorbed_j\": " << num(have_ends_ ? s1_.energy_absorbed : energy_end_) << ",\n";
   o << "  \"drift_speed_m_s\": " << num(drift_speed()) << ",\n";
@@ -282,6 +285,24 @@ std::string RunAnalysis::step_warning() const {
                 "the time step %.4g s is only %.3g steps per wave period (%.4g s); means need 20 "
                 "or more: raise solver.steps_per_period (default 100) or lower solver.dt",
                 m.dt, steps, m.waves.period());
+  return buf;
+}
+
+std::string RunAnalysis::coefficient_warning() const {
+  const Model& m = *m_;
+  const std::string model = m.params.text("hydro.model");
+  if (!m.waves.enabled() || m.waves.irregular() || m.params.text("hydro.database").empty() ||
+      (model != "cummins" && model != "froude-krylov"))
+    return "";
+  const double f = m.wave_spec.frequency_hz, fe = encounter_frequency_hz();
+  if (!(f > 0) || !std::isfinite(fe) || !(std::abs(fe - f) > 0.05 * f)) return "";
+  char buf[400];
+  std::snprintf(buf, sizeof buf,
+                "the body meets the waves at %.4g Hz, %.3g %% off their %.4g Hz (drift %.3g m/s), "
+                "while the database's excitation, damping and drift coefficients are zero-speed "
+                "values read at the wave frequency: the means are the model's, not a forward-speed "
+                "theory's",
+                fe, 100 * std::abs(fe / f - 1), f, drift_speed());
   return buf;
 }
 

@@ -47,6 +47,10 @@ class RunAnalysis {
   // Why the time step is too coarse for means to trust (fewer than 20 steps per wave period),
   // "" otherwise (Model::build refuses fewer than 4).
   std::string step_warning() const;
+  // Non-empty when a model that reads a database's zero-speed coefficients (cummins,
+  // froude-krylov with hydro.database) drifts so fast in regular waves that it meets them more
+  // than 5 % off the wave frequency, where X(w), B(w) and the drift coefficient were read.
+  std::string coefficient_warning() const;
   // Feed every output sample (any order of calls within the run).
   void add(const Sample& s);
   // Exact states at the window ends (Simulation::sample_at(t0), sample_at(t1)).

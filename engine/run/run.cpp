@@ -166,6 +166,8 @@ RunResult run_scenario(const Scenario& params, const std::string& source,
   if (!win.warning.empty()) result.warnings.push_back(win.warning);
   if (const std::string w = analysis.energy_warning(); !w.empty()) result.warnings.push_back(w);
   if (const std::string w = analysis.step_warning(); !w.empty()) result.warnings.push_back(w);
+  if (const std::string w = analysis.coefficient_warning(); !w.empty())
+    result.warnings.push_back(w);
   commit(result.summary_json, "complete", "");
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   return result;
@@ -232,6 +234,8 @@ RunResult write_computed_run(const Scenario& params, const Model& model,
   if (!analysis.window().warning.empty()) result.warnings.push_back(analysis.window().warning);
   if (const std::string w = analysis.energy_warning(); !w.empty()) result.warnings.push_back(w);
   if (const std::string w = analysis.step_warning(); !w.empty()) result.warnings.push_back(w);
+  if (const std::string w = analysis.coefficient_warning(); !w.empty())
+    result.warnings.push_back(w);
   for (auto& k : sinks) {
     k->finish(model, analysis);
     for (const auto& f : k->files()) files.add(f);

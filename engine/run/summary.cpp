@@ -263,6 +263,9 @@ std::string summary_description(const std::string& raw) {
       {"energy_warning", "why the energy balance says the run's numbers are not to be trusted"},
       {"step_warning",
        "why the time step is too coarse for the means (< 20 steps per wave period)"},
+      {"coefficient_warning",
+       "why a database model's zero-speed coefficients do not describe the run (encounter "
+       "frequency > 5 % off the wave's)"},
       {"status", "partial or interrupted: the run stopped early (error, stopped_at_s)"},
       {"stopped_at_s", "simulated time at which the run stopped"},
       {"error", "why the run stopped"},

@@ -189,3 +189,21 @@ TEST(CumminsModel, WaveRestoringTakesOnlyTheDisturbancePartOfTheDrift) {
         << e.what();
   }
 }
+
+// A fast drift moves the encounter frequency off the wave frequency where the database's
+// zero-speed coefficients were read: Case III in 3.2 cm waves at 1.0 Hz drifts at ~0.2 m/s and
+// meets them at ~0.87 Hz (13 % off), which the summary says; at 0.6 Hz (0.1 % off) it says nothing.
+TEST(CumminsModel, FastDriftWarnsThatTheCoefficientsAreZeroSpeed) {
+  for (double f : {0.6, 1.0}) {
+    Scenario p = Scenario::load_file(kCase3);
+    p.set("waves.frequency_hz", f);
+    p.set("waves.amplitude", 0.032);
+    auto model = std::make_shared<const Model>(Model::build(p, kCase3));
+    const RunAnalysis a = bs::test::run_and_analyse(model);
+    const std::string w = a.coefficient_warning();
+    std::printf("%.1f Hz: encounter %.3f Hz; warning: %s\n", f, a.encounter_frequency_hz(),
+                w.empty() ? "(none)" : w.c_str());
+    EXPECT_EQ(w.empty(), f < 0.8) << w;
+    EXPECT_EQ(a.json().find("coefficient_warning") == std::string::npos, f < 0.8);
+  }
+}
