@@ -69,9 +69,9 @@ bool WeakScatterer::memory_rate_following(int p, double t, double phi, const Vec
 //   d2phi_M/dn2 = kappa q0 - Lap_s phi_M   (kappa = tr S; Laplace's equation in surface axes)
 //   int psi_k V_n Lap_s phi_M dS = -int grad_s(psi_k V_n) . grad_s phi_M dS   (psi_k = 0 at the
 //   waterline), grad_s V_n = P_t (n x W + S V_p).
-Vec6 WeakScatterer::memory_hull_force(const BodyState& b, const Eval& e, const MatX& gM) const {
+Vec6 WeakScatterer::memory_hull_force(const BodyState& b, const Eval& e, const MatX& gM,
+                                      const MatX& psiU) const {
   const MatX sigU = X_.middleCols(2, 6);
-  const MatX psiU = Pb_ * sigU;
   std::array<MatX, 3> gU;
   for (int c = 0; c < 3; ++c) gU[c] = Gb_[c] * sigU;
   Vec6 F = Vec6::Zero();
@@ -160,7 +160,7 @@ BimLoads WeakScatterer::body_loads(const BodyState& b, const double* eta, const 
   L.added_mass = 0.5 * (L.added_mass_raw + L.added_mass_raw.transpose());
   if (opt_.impulsive_convective) L.coupling = L.impulsive_convective;
   if (opt_.memory_rate_reciprocal) {
-    L.memory_hull = memory_hull_force(b, e, gM);
+    L.memory_hull = memory_hull_force(b, e, gM, psiU);
     L.memory += L.memory_hull;
   }
   const hydro::PressureLoads pl = hydro::incident_pressure_loads(wet_, waves_, t, b.x, io);

@@ -36,6 +36,12 @@ void ForcedRun::step() {
   bim_.accept(motion_(t_).body, y_.data());
 }
 
+double window_mean(const std::vector<double>& t, const std::vector<double>& f) {
+  double s = 0;
+  for (size_t i = 0; i + 1 < f.size(); ++i) s += 0.5 * (f[i] + f[i + 1]) * (t[i + 1] - t[i]);
+  return t.size() > 1 ? s / (t.back() - t.front()) : 0.0;
+}
+
 Vec2 fourier_fit(const std::vector<double>& t, const std::vector<double>& f, double omega) {
   const int n = static_cast<int>(t.size());
   MatX M(n, 3);

@@ -44,6 +44,10 @@ class ForcedRun {
   ForcedState m_loads_;
 };
 
+// Trapezoidal mean of f(t) over its samples (whole periods, samples at both ends); 0 for fewer
+// than two samples.
+double window_mean(const std::vector<double>& t, const std::vector<double>& f);
+
 // Least-squares fit of f(t) = c0 + a cos(w t) + b sin(w t) to samples; returns (a, b).
 Vec2 fourier_fit(const std::vector<double>& t, const std::vector<double>& f, double omega);
 

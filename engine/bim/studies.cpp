@@ -13,15 +13,6 @@
 
 namespace bs::bim {
 
-namespace {
-// Trapezoidal mean of f(t) over the samples (whole periods, samples at both ends).
-double window_mean(const std::vector<double>& t, const std::vector<double>& f) {
-  double s = 0;
-  for (size_t i = 0; i + 1 < f.size(); ++i) s += 0.5 * (f[i] + f[i + 1]) * (t[i + 1] - t[i]);
-  return t.size() > 1 ? s / (t.back() - t.front()) : 0.0;
-}
-}  // namespace
-
 void apply_params(const Scenario& p, StudyConfig& c) {
   c.radial = static_cast<int>(p.integer("hull.radial_sections"));
   c.vertical = static_cast<int>(p.integer("hull.vertical_sections"));

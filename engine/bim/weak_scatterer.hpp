@@ -251,7 +251,8 @@ class WeakScatterer {
                              double& rate) const;
   Vec6 waterline_force(const BodyState& b, const double* eta) const;
   // The force of the memory rate's moving-hull terms (BimOptions::memory_rate_reciprocal).
-  Vec6 memory_hull_force(const BodyState& b, const Eval& e, const MatX& gM) const;
+  // gM: grad phi_M, psiU: the unit impulsive potentials, at the wet panels' collocation points.
+  Vec6 memory_hull_force(const BodyState& b, const Eval& e, const MatX& gM, const MatX& psiU) const;
   double eta1_at(const Vec2& p, const double* eta) const;
   Vec3 far_field_force(const BodyState& b, const double* eta) const;
   // Gradient of the disturbance potential (memory + impulsive velocity parts) at x.

@@ -13,14 +13,8 @@
 namespace bs::studies {
 namespace {
 using Clock = std::chrono::steady_clock;
+using bim::window_mean;
 using hydrodb::Cplx;
-
-// Trapezoidal mean of f over the samples.
-double window_mean(const std::vector<double>& t, const std::vector<double>& f) {
-  double s = 0;
-  for (size_t i = 0; i + 1 < f.size(); ++i) s += 0.5 * (f[i] + f[i + 1]) * (t[i + 1] - t[i]);
-  return t.size() > 1 ? s / (t.back() - t.front()) : 0.0;
-}
 
 Mat3 skew(const Vec3& r) {
   Mat3 S;

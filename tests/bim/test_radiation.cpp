@@ -129,11 +129,6 @@ namespace {
 struct NearFar {
   double near = 0, far = 0;
 };
-double window_mean(const std::vector<double>& t, const std::vector<double>& f) {
-  double s = 0;
-  for (size_t i = 0; i + 1 < f.size(); ++i) s += 0.5 * (f[i] + f[i + 1]) * (t[i + 1] - t[i]);
-  return s / (t.back() - t.front());
-}
 // heave leads surge by `lead` (rad); memory_rate and impulsive as the hydro.bim options.
 NearFar surge_heave_mean_force(StudyConfig c, double ka, const std::string& memory_rate,
                                double lead = kPi / 2, bool convective = false) {
