@@ -56,6 +56,28 @@ foreach(layer render capture ui script)
   endif()
 endforeach()
 
+# The examples (examples/, label examples): each run at its short setting by
+# examples/check_examples.py, which checks the files it writes. Rendering needs the capture
+# layer, the panel capture the headless panel and the script layer, `plot` the script layer.
+set(examples)
+if(TARGET buoyscope_capture)
+  list(APPEND examples 01-render-video)
+endif()
+if(TARGET buoyscope_script AND TARGET buoyscope_ui_offscreen)
+  list(APPEND examples 02-panel-capture)
+endif()
+if(TARGET buoyscope_script)
+  list(APPEND examples 03-sweep-and-plot 04-irregular-sea)
+endif()
+list(APPEND examples 05-paraview-export 06-bem-database-cummins)
+foreach(example ${examples})
+  add_test(NAME examples.${example}
+    COMMAND /usr/bin/python3 ${BUOYSCOPE_SOURCE_DIR}/examples/check_examples.py ${example}
+            $<TARGET_FILE:buoyscope> ${BUOYSCOPE_SOURCE_DIR}
+            ${CMAKE_BINARY_DIR}/test-output/examples/${example})
+  set_tests_properties(examples.${example} PROPERTIES LABELS "examples" TIMEOUT 300)
+endforeach()
+
 # Fuzz targets with their seed corpora and regressions (fuzz/CMakeLists.txt): the recording and
 # golden-list targets and the seeds need the capture layer, the panel target the session.
 if(TARGET buoyscope_capture AND TARGET buoyscope_session)
