@@ -25,7 +25,10 @@ const char* kDescription =
     "(drift) force over the fit periods / (rho g H^2 R): drift_near (the pressure force the model\n"
     "applies), drift_waterline and drift_velocity_squared (terms it leaves out), drift_far (the\n"
     "momentum flux through a control circle; needs --set hydro.bim.far_field_radius=N hull "
-    "radii).\n";
+    "radii), drift_maruo (the far field from the linear wave field, Maruo's momentum\n"
+    "conservation: NaN when the inner region leaves no annulus beyond 2 R) with the scattered\n"
+    "waves' power and their interference with the incident wave's (W; they cancel for a body\n"
+    "that absorbs nothing).\n";
 
 int run(Args& args) {
   auto H = args.number("--wave-amplitude", 1e-9, 1e3);
@@ -35,18 +38,20 @@ int run(Args& args) {
   std::ostringstream csv;
   csv << "ka,heave_force,heave_phase_deg,surge_force,surge_phase_deg,heave_fk,surge_fk,"
          "heave_force_norm,omega,unknowns,wall_s,drift_near,drift_waterline,"
-         "drift_velocity_squared,drift_far\n";
+         "drift_velocity_squared,drift_far,drift_maruo,scattered_power_w,interference_power_w\n";
   char line[512];
   for (double ka : st.kas) {
     bim::DiffractionResult r = bim::run_diffraction(c, ka, h);
     const double norm = c.rho * c.g * kPi * c.radius * c.radius;
     const double dnorm = c.rho * c.g * h * h * c.radius;  // mean drift / (rho g H^2 R)
-    std::snprintf(line, sizeof line,
-                  "%.6g,%.8g,%.4f,%.8g,%.4f,%.8g,%.8g,%.6g,%.6g,%d,%.3f,%.6g,%.6g,%.6g,%.6g\n",
-                  r.ka, r.heave_amp, r.heave_phase_deg, r.surge_amp, r.surge_phase_deg,
-                  r.heave_fk_amp, r.surge_fk_amp, r.heave_amp / norm, r.omega, r.unknowns, r.wall_s,
-                  r.mean_force / dnorm, r.mean_waterline / dnorm, r.mean_velocity_squared / dnorm,
-                  r.mean_far_field / dnorm);
+    std::snprintf(
+        line, sizeof line,
+        "%.6g,%.8g,%.4f,%.8g,%.4f,%.8g,%.8g,%.6g,%.6g,%d,%.3f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,"
+        "%.6g\n",
+        r.ka, r.heave_amp, r.heave_phase_deg, r.surge_amp, r.surge_phase_deg, r.heave_fk_amp,
+        r.surge_fk_amp, r.heave_amp / norm, r.omega, r.unknowns, r.wall_s, r.mean_force / dnorm,
+        r.mean_waterline / dnorm, r.mean_velocity_squared / dnorm, r.mean_far_field / dnorm,
+        r.mean_maruo / dnorm, r.radiated_power, r.interference_power);
     csv << line;
     std::cerr << "diffraction ka " << ka << ": |X3| " << r.heave_amp << " N/m, |X1| " << r.surge_amp
               << " N/m (" << r.unknowns << " unknowns, " << r.wall_s << " s)\n";

@@ -24,6 +24,8 @@ const char* kDescription =
     "mean x force over the fit periods (N): the applied pressure force with -A accel, the\n"
     "waterline and disturbance-squared terms, and the far-field momentum flux (needs --set\n"
     "hydro.bim.far_field_radius=N hull radii); for surge and pitch all vanish by symmetry.\n"
+    "Then mean_maruo_x (the far field from the linear wave field, Maruo; NaN when the inner\n"
+    "region leaves no annulus beyond 2 R) and radiated_power_w (W, from the same fit).\n"
     "Discretization from [hull] and [hydro.bim] of SCENARIO (or the defaults) and --set.\n";
 
 int run(Args& args) {
@@ -36,14 +38,16 @@ int run(Args& args) {
   const double a = amp.value_or(*mode == "pitch" ? 0.02 : 0.02 * st.radius);
   std::ostringstream csv;
   csv << "ka,added_mass,damping,added_mass_inf,omega,A,B,unknowns,wall_s,mean_force_x,"
-         "mean_waterline_x,mean_velocity_squared_x,mean_far_field_x\n";
+         "mean_waterline_x,mean_velocity_squared_x,mean_far_field_x,mean_maruo_x,radiated_power_"
+         "w\n";
   char line[512];
   for (double ka : st.kas) {
     bim::RadiationResult r = bim::run_radiation(c, *mode, ka, a);
-    std::snprintf(
-        line, sizeof line, "%.6g,%.6g,%.6g,%.6g,%.6g,%.8g,%.8g,%d,%.3f,%.6g,%.6g,%.6g,%.6g\n", r.ka,
-        r.added_mass, r.damping, r.added_mass_inf, r.omega, r.A, r.B, r.unknowns, r.wall_s,
-        r.mean_force, r.mean_waterline, r.mean_velocity_squared, r.mean_far_field);
+    std::snprintf(line, sizeof line,
+                  "%.6g,%.6g,%.6g,%.6g,%.6g,%.8g,%.8g,%d,%.3f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n",
+                  r.ka, r.added_mass, r.damping, r.added_mass_inf, r.omega, r.A, r.B, r.unknowns,
+                  r.wall_s, r.mean_force, r.mean_waterline, r.mean_velocity_squared,
+                  r.mean_far_field, r.mean_maruo, r.radiated_power);
     csv << line;
     std::cerr << "radiation " << *mode << " ka " << ka << ": added_mass " << r.added_mass
               << " damping " << r.damping << " (" << r.unknowns << " unknowns, " << r.wall_s

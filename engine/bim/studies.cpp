@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "bim/forced.hpp"
+#include "bim/maruo.hpp"
 #include "core/error.hpp"
 #include "geometry/hull.hpp"
 
@@ -168,8 +169,10 @@ RadiationResult run_radiation(const StudyConfig& c, const std::string& mode, dou
   int ainf_n = 0;
   RadiationResult res;
   res.steps_per_period = spp;
+  MaruoRecorder maruo(bim, omega, Vec2::Zero(), c.radius);
   for (int n = 0; n <= steps; ++n) {
     run.step();
+    if (run.time() >= t_fit - 1e-9 * T) maruo.add(run.time(), run.state());
     const double t = run.loads_time();
     if (t >= t_fit - 1e-9 * T) {
       const BimLoads& L = run.loads();
@@ -195,6 +198,12 @@ RadiationResult run_radiation(const StudyConfig& c, const std::string& mode, dou
   res.mean_waterline = window_mean(ts, wl);
   res.mean_velocity_squared = window_mean(ts, v2);
   res.mean_far_field = window_mean(ts, ff);
+  try {
+    const MaruoDrift md = maruo.result();
+    res.mean_maruo = md.force.x();
+    res.radiated_power = md.radiated_power;
+  } catch (const std::invalid_argument&) {
+  }
   // F = A q w^2 sin - B q w cos.
   res.ka = ka;
   res.omega = omega;
@@ -236,8 +245,10 @@ DiffractionResult run_diffraction(const StudyConfig& c, double ka, double H) {
   std::vector<double> ts, f1, f3, k1, k3, wl, v2, ff;
   DiffractionResult res;
   res.steps_per_period = spp;
+  MaruoRecorder maruo(bim, omega, Vec2::Zero(), c.radius);
   for (int n = 0; n <= steps; ++n) {
     run.step();
+    if (run.time() >= t_fit - 1e-9 * T) maruo.add(run.time(), run.state());
     const double t = run.loads_time();
     if (n == 0) res.unknowns = bim.unknowns();
     if (t < t_fit - 1e-9 * T) continue;
@@ -257,6 +268,13 @@ DiffractionResult run_diffraction(const StudyConfig& c, double ka, double H) {
   res.mean_waterline = window_mean(ts, wl);
   res.mean_velocity_squared = window_mean(ts, v2);
   res.mean_far_field = window_mean(ts, ff);
+  try {
+    const MaruoDrift md = maruo.result();
+    res.mean_maruo = md.force.x();
+    res.radiated_power = md.radiated_power;
+    res.interference_power = md.interference_power;
+  } catch (const std::invalid_argument&) {
+  }
   auto amp_phase = [&](const std::vector<double>& f, double& amp, double& ph) {
     const Vec2 ab = fourier_fit(ts, f, omega);
     amp = std::hypot(ab(0), ab(1)) / H;

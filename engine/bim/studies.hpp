@@ -12,6 +12,7 @@
 #pragma once
 
 #include <complex>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -72,6 +73,9 @@ struct RadiationResult {
   // including -A accel (zero by symmetry for surge and pitch in calm water), the quadratic
   // terms it leaves out, and the far-field momentum flux (c.far_field_radius > 0).
   double mean_force = 0, mean_waterline = 0, mean_velocity_squared = 0, mean_far_field = 0;
+  // The far-field (Maruo) mean x force of the radiated waves and their power (bim/maruo.hpp;
+  // NaN when the inner region leaves no annulus beyond 2 R for the fit).
+  double mean_maruo = std::numeric_limits<double>::quiet_NaN(), radiated_power = 0;
   double wall_s = 0;
   BimTimings timings;
   SolveStats solver;
@@ -90,6 +94,11 @@ struct DiffractionResult {
   // model applies (near field), the diagnostics of BimLoads (waterline band, dropped
   // disturbance-squared pressure, far-field momentum flux when c.far_field_radius > 0).
   double mean_force = 0, mean_waterline = 0, mean_velocity_squared = 0, mean_far_field = 0;
+  // The far-field (Maruo) mean x force and the powers it is made of: the scattered waves' and
+  // their interference with the incident wave's (their sum is 0 for the fixed body, which
+  // absorbs nothing). NaN when the inner region leaves no annulus beyond 2 R for the fit.
+  double mean_maruo = std::numeric_limits<double>::quiet_NaN(), radiated_power = 0;
+  double interference_power = 0;
   int unknowns = 0;
   double wall_s = 0;
 };

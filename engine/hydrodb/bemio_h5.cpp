@@ -96,6 +96,10 @@ void write_excitation(H5Writer& f, const HydroDatabase& db, double rg) {
         "free body, near field (pressure integration with the quadratic terms)");
   drift(kCoeffs + "mean_drift/control_surface/val", db.drift_free_far,
         "free body, far field (momentum flux through a control circle; 0 when not computed)");
+  drift(kCoeffs + "mean_drift/momentum_conservation/val", db.drift_free_maruo,
+        "free body, far field (Maruo's momentum conservation from the linear wave field)");
+  drift("buoyscope/mean_drift_fixed/momentum_conservation", db.drift_fixed_maruo,
+        "fixed body, far field (Maruo's momentum conservation from the linear wave field)");
   drift("buoyscope/mean_drift_fixed/near", db.drift_fixed_near,
         "fixed body, near field (pressure integration with the quadratic terms)");
   drift("buoyscope/mean_drift_fixed/far", db.drift_fixed_far,
@@ -289,6 +293,8 @@ HydroDatabase read_bemio(const std::string& path) {
   };
   drift(kCoeffs + "mean_drift/pressure_integration/val", db.drift_free_near);
   drift(kCoeffs + "mean_drift/control_surface/val", db.drift_free_far);
+  drift(kCoeffs + "mean_drift/momentum_conservation/val", db.drift_free_maruo);
+  drift("buoyscope/mean_drift_fixed/momentum_conservation", db.drift_fixed_maruo);
   drift("buoyscope/mean_drift_fixed/near", db.drift_fixed_near);
   drift("buoyscope/mean_drift_fixed/far", db.drift_fixed_far);
   drift("buoyscope/mean_drift_fixed/froude_krylov", db.drift_fixed_fk);

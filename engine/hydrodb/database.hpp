@@ -55,6 +55,10 @@ struct HydroDatabase {
   // Froude-Krylov model integrates itself); near - fk is the part of the disturbance
   // (radiation and scattering). Empty when not known (an imported file).
   std::vector<std::vector<Vec6>> drift_fixed_fk, drift_free_fk;
+  // The far field from the linear wave field (Maruo's momentum conservation, WAMIT's and
+  // BEMIO's momentum_conservation; bim/maruo.hpp), surge and sway in entries 0 and 1; empty
+  // when not known (an imported file without it, a database of an older bem).
+  std::vector<std::vector<Vec6>> drift_fixed_maruo, drift_free_maruo;
   // Radiation impulse response K(t) (N s^-1 ... per unit velocity) on t = 0, dt, ...
   std::vector<double> irf_t;
   std::vector<Mat6> irf;

@@ -3,8 +3,11 @@
 
 #include <chrono>
 #include <cstdio>
+#include <limits>
+#include <stdexcept>
 
 #include "bim/forced.hpp"
+#include "bim/maruo.hpp"
 #include "bim/studies.hpp"
 #include "core/error.hpp"
 #include "hydro/clip.hpp"
@@ -54,6 +57,10 @@ struct Window {
   std::array<std::vector<double>, 2> far;
   // The body-exact Froude-Krylov part of the pressure force (hydrostatic + incident; x, y, yaw).
   std::array<std::vector<double>, 3> fk;
+  // The far-field (Maruo) mean force of the run's linear wave field (bim/maruo.hpp); NaN when
+  // the inner region leaves no annulus for it (`maruo_error` says why).
+  Vec2 maruo = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
+  std::string maruo_error;
   Mat6 ainf = Mat6::Zero();
   int n = 0;
 };
@@ -61,7 +68,7 @@ struct Window {
 // Runs `motion` on `bim` for c.periods periods of w and collects `force(loads, motion)` in the
 // last c.fit_periods.
 template <class Force>
-Window forced_window(bim::WeakScatterer& bim, const bim::StudyConfig& c, double w,
+Window forced_window(bim::WeakScatterer& bim, const bim::StudyConfig& c, double w, const Vec3& x0,
                      bim::Motion motion, Force force) {
   const double T = 2 * kPi / w;
   const int spp = bim::time_steps(bim, c, T);
@@ -69,8 +76,10 @@ Window forced_window(bim::WeakScatterer& bim, const bim::StudyConfig& c, double 
   const int steps = c.periods * spp;
   const double t_fit = (c.periods - c.fit_periods) * T;
   Window win;
+  bim::MaruoRecorder maruo(bim, w, x0.head<2>(), c.radius);
   for (int n = 0; n <= steps; ++n) {
     run.step();
+    if (run.time() >= t_fit - 1e-9 * T) maruo.add(run.time(), run.state());
     if (run.loads_time() < t_fit - 1e-9 * T) continue;
     const bim::BimLoads& L = run.loads();
     const Vec6 f = force(L, run.motion_at_loads());
@@ -90,6 +99,11 @@ Window forced_window(bim::WeakScatterer& bim, const bim::StudyConfig& c, double 
     ++win.n;
   }
   if (win.n) win.ainf /= win.n;
+  try {
+    win.maruo = maruo.result().force;
+  } catch (const std::invalid_argument& e) {
+    win.maruo_error = e.what();
+  }
   return win;
 }
 
@@ -174,15 +188,28 @@ void fill_body_properties(const Model& m, hydrodb::HydroDatabase& db) {
 
 namespace {
 // The mean drift parts of a window per H^2: near field (x, y, yaw: the applied force `f` plus
-// the quadratic terms), its Froude-Krylov part and far field (x, y; when the probe is on).
-void mean_drift(const Window& win, double H, bool far_on, Vec6& near, Vec6& fk, Vec6& far) {
+// the quadratic terms), its Froude-Krylov part, the momentum-flux probe (x, y; when it is on)
+// and the Maruo far field (x, y; a warning and 0 when the inner region has no annulus for it).
+struct DriftParts {
+  Vec6 &near, &fk, &far, &maruo;
+};
+void mean_drift(const Window& win, double H, bool far_on, double w, DriftParts out) {
   const int dof[3] = {0, 1, 5};
   for (int q = 0; q < 3; ++q) {
-    near(dof[q]) = (window_mean(win.t, win.f[dof[q]]) + window_mean(win.t, win.quad[q])) / (H * H);
-    fk(dof[q]) = window_mean(win.t, win.fk[q]) / (H * H);
+    out.near(dof[q]) =
+        (window_mean(win.t, win.f[dof[q]]) + window_mean(win.t, win.quad[q])) / (H * H);
+    out.fk(dof[q]) = window_mean(win.t, win.fk[q]) / (H * H);
   }
   if (far_on)
-    for (int q = 0; q < 2; ++q) far(q) = window_mean(win.t, win.far[q]) / (H * H);
+    for (int q = 0; q < 2; ++q) out.far(q) = window_mean(win.t, win.far[q]) / (H * H);
+  if (!win.maruo_error.empty()) {
+    std::fprintf(stderr,
+                 "bem: warning: no far-field (Maruo) drift at w = %.4g rad/s: %s; raise "
+                 "hydro.bim.inner_radius\n",
+                 w, win.maruo_error.c_str());
+    return;
+  }
+  out.maruo.head<2>() = win.maruo / (H * H);
 }
 
 Waves regular_waves(const Model& m, double w, double H, double beta, int ramp_periods) {
@@ -210,11 +237,11 @@ struct FrequencyJob {
 Mat6 radiation_column(const FrequencyJob& job, int j, hydrodb::HydroDatabase& db, int iw) {
   const double w = job.w, a = j < 3 ? job.req.amplitude * job.c.radius : job.req.rotation;
   bim::WeakScatterer bim(job.o, Waves(), &job.m.hull.geometry->mesh);
-  Window win =
-      forced_window(bim, job.c, w, mode_motion(job.x0, j, w, a, job.c.ramp_periods * 2 * kPi / w),
-                    [](const bim::BimLoads& L, const bim::ForcedState& s) {
-                      return Vec6(L.total() - L.hydrostatic - L.added_mass * s.accel);
-                    });
+  Window win = forced_window(bim, job.c, w, job.x0,
+                             mode_motion(job.x0, j, w, a, job.c.ramp_periods * 2 * kPi / w),
+                             [](const bim::BimLoads& L, const bim::ForcedState& s) {
+                               return Vec6(L.total() - L.hydrostatic - L.added_mass * s.accel);
+                             });
   for (int i = 0; i < 6; ++i) {
     const Vec2 ab = bim::fourier_fit(win.t, win.f[i], w);
     db.added_mass[iw](i, j) = ab(1) / (a * w * w);
@@ -236,12 +263,12 @@ void diffraction(const FrequencyJob& job, int ib, hydrodb::HydroDatabase& db, in
     return s;
   };
   std::array<std::vector<double>, 6> fk;
-  Window win =
-      forced_window(bim, job.c, w, fixed, [&fk](const bim::BimLoads& L, const bim::ForcedState&) {
-        const Vec6 f = L.hydrostatic + L.froude_krylov;
-        for (int i = 0; i < 6; ++i) fk[i].push_back(f(i));
-        return Vec6(f + L.memory + L.impulsive_incident + L.coupling);
-      });
+  Window win = forced_window(bim, job.c, w, x0, fixed,
+                             [&fk](const bim::BimLoads& L, const bim::ForcedState&) {
+                               const Vec6 f = L.hydrostatic + L.froude_krylov;
+                               for (int i = 0; i < 6; ++i) fk[i].push_back(f(i));
+                               return Vec6(f + L.memory + L.impulsive_incident + L.coupling);
+                             });
   const size_t skip = fk[0].size() - win.t.size();  // samples before the fit window
   for (int i = 0; i < 6; ++i) {
     const Vec2 ab = bim::fourier_fit(win.t, win.f[i], w);
@@ -250,8 +277,9 @@ void diffraction(const FrequencyJob& job, int ib, hydrodb::HydroDatabase& db, in
     const Vec2 kb = bim::fourier_fit(win.t, fki, w);
     db.excitation_fk[ib][iw](i) = Cplx(kb(0), -kb(1)) / H;
   }
-  mean_drift(win, H, job.o.far_field_radius > 0, db.drift_fixed_near[ib][iw],
-             db.drift_fixed_fk[ib][iw], db.drift_fixed_far[ib][iw]);
+  mean_drift(win, H, job.o.far_field_radius > 0, w,
+             {db.drift_fixed_near[ib][iw], db.drift_fixed_fk[ib][iw], db.drift_fixed_far[ib][iw],
+              db.drift_fixed_maruo[ib][iw]});
 }
 
 // SO(3)'s left Jacobian: the angular velocity of R = exp([th]x) is J(th) th'.
@@ -303,14 +331,15 @@ void free_body_drift(const FrequencyJob& job, int ib, hydrodb::HydroDatabase& db
   // -A nu_dot with nu_dot the body-axes rate of the body-axes velocities, turned to inertial
   // axes: (dV/dt - W x V, dW/dt). The coupling problems give -W x P only; with the inertial
   // dV/dt the mean force took an extra -A (W x V) (docs/physics.md "Hydrodynamic database").
-  Window win =
-      forced_window(bim, job.c, w, motion, [](const bim::BimLoads& L, const bim::ForcedState& s) {
-        Vec6 nu_dot = s.accel;
-        nu_dot.head<3>() -= s.body.W.cross(s.body.V);
-        return Vec6(L.total() - L.added_mass * nu_dot);
-      });
-  mean_drift(win, H, job.o.far_field_radius > 0, db.drift_free_near[ib][iw],
-             db.drift_free_fk[ib][iw], db.drift_free_far[ib][iw]);
+  Window win = forced_window(bim, job.c, w, x0, motion,
+                             [](const bim::BimLoads& L, const bim::ForcedState& s) {
+                               Vec6 nu_dot = s.accel;
+                               nu_dot.head<3>() -= s.body.W.cross(s.body.V);
+                               return Vec6(L.total() - L.added_mass * nu_dot);
+                             });
+  mean_drift(win, H, job.o.far_field_radius > 0, w,
+             {db.drift_free_near[ib][iw], db.drift_free_fk[ib][iw], db.drift_free_far[ib][iw],
+              db.drift_free_maruo[ib][iw]});
   // Maruo: the mean force along the waves on a body that dissipates (or does nothing) is >= 0.
   const double along = std::cos(db.beta[ib]) * db.drift_free_near[ib][iw](0) +
                        std::sin(db.beta[ib]) * db.drift_free_near[ib][iw](1);
@@ -318,9 +347,11 @@ void free_body_drift(const FrequencyJob& job, int ib, hydrodb::HydroDatabase& db
     std::fprintf(stderr,
                  "bem: warning: the free body's near-field mean drift at w = %.4g rad/s is %.4g "
                  "N/m^2 against the waves, which Maruo's far-field relation forbids: the "
-                 "pressure integral is not converged there (a lightly damped resonance?); check "
-                 "it with --set hydro.bim.far_field_radius=N\n",
-                 w, along);
+                 "pressure integral is not converged there (a lightly damped resonance?); compare "
+                 "the far-field (Maruo) coefficient %.4g N/m^2\n",
+                 w, along,
+                 std::cos(db.beta[ib]) * db.drift_free_maruo[ib][iw](0) +
+                     std::sin(db.beta[ib]) * db.drift_free_maruo[ib][iw](1));
 }
 
 // What an earlier database gives one frequency: nothing, the radiation columns, those and the
@@ -330,7 +361,8 @@ enum Kept { kNothing = 0, kRadiation = 1, kDiffraction = 2, kEverything = 3 };
 // Copies frequency iw's results from an earlier database of the same directions when it has
 // that frequency, as far as it has them: a file without the Froude-Krylov parts of the drift
 // (an older `bem`) gives only its radiation, one without the free-body part of the drift (or of
-// an older bem, whose free-body impulsive force was wrong: docs/physics.md) no free-body drift.
+// an older bem, whose free-body impulsive force was wrong: docs/physics.md) no free-body drift;
+// one without the Maruo far field (before it was computed) redoes the runs in waves.
 Kept copy_previous(const hydrodb::HydroDatabase& p, hydrodb::HydroDatabase& db, int iw) {
   const double w = db.omega[iw];
   int k = -1;
@@ -339,19 +371,21 @@ Kept copy_previous(const hydrodb::HydroDatabase& p, hydrodb::HydroDatabase& db, 
   if (k < 0 || p.beta != db.beta || p.excitation_fk.empty()) return kNothing;
   db.added_mass[iw] = p.added_mass[k];
   db.damping[iw] = p.damping[k];
-  if (p.drift_fixed_fk.empty()) return kRadiation;
+  if (p.drift_fixed_fk.empty() || p.drift_fixed_maruo.empty()) return kRadiation;
   for (int ib = 0; ib < db.nb(); ++ib) {
     db.excitation[ib][iw] = p.excitation[ib][k];
     db.excitation_fk[ib][iw] = p.excitation_fk[ib][k];
     db.drift_fixed_near[ib][iw] = p.drift_fixed_near[ib][k];
     db.drift_fixed_fk[ib][iw] = p.drift_fixed_fk[ib][k];
     if (!p.drift_fixed_far.empty()) db.drift_fixed_far[ib][iw] = p.drift_fixed_far[ib][k];
-    if (p.drift_free_fk.empty()) continue;
+    db.drift_fixed_maruo[ib][iw] = p.drift_fixed_maruo[ib][k];
+    if (p.drift_free_fk.empty() || p.drift_free_maruo.empty()) continue;
     db.drift_free_near[ib][iw] = p.drift_free_near[ib][k];
     db.drift_free_fk[ib][iw] = p.drift_free_fk[ib][k];
     if (!p.drift_free_far.empty()) db.drift_free_far[ib][iw] = p.drift_free_far[ib][k];
+    db.drift_free_maruo[ib][iw] = p.drift_free_maruo[ib][k];
   }
-  return p.drift_free_fk.empty() ? kDiffraction : kEverything;
+  return p.drift_free_fk.empty() || p.drift_free_maruo.empty() ? kDiffraction : kEverything;
 }
 
 void report(const std::function<void(const BemProgress&)>& progress, BemProgress& pr,
@@ -390,8 +424,9 @@ hydrodb::HydroDatabase compute_database(const Model& m, const BemRequest& req,
   db.damping.assign(nw, Mat6::Zero());
   db.excitation.assign(nb, std::vector<hydrodb::Vec6c>(nw, hydrodb::Vec6c::Zero()));
   db.excitation_fk = db.excitation;
-  for (auto* d : {&db.drift_fixed_near, &db.drift_fixed_far, &db.drift_fixed_fk,
-                  &db.drift_free_near, &db.drift_free_far, &db.drift_free_fk})
+  for (auto* d :
+       {&db.drift_fixed_near, &db.drift_fixed_far, &db.drift_fixed_fk, &db.drift_fixed_maruo,
+        &db.drift_free_near, &db.drift_free_far, &db.drift_free_fk, &db.drift_free_maruo})
     d->assign(nb, std::vector<Vec6>(nw, Vec6::Zero()));
   std::array<bool, 6> modes = req.modes;
   if (req.axisymmetric)
@@ -453,7 +488,8 @@ hydrodb::HydroDatabase compute_database(const Model& m, const BemRequest& req,
   }
   if (req.axisymmetric) fill_by_axisymmetry(db.added_mass_inf);
   if (!req.free_drift)
-    db.drift_free_near.clear(), db.drift_free_far.clear(), db.drift_free_fk.clear();
+    db.drift_free_near.clear(), db.drift_free_far.clear(), db.drift_free_fk.clear(),
+        db.drift_free_maruo.clear();
   const double dt = req.irf_dt > 0 ? req.irf_dt : kPi / (8 * db.omega.back());
   const double t_end = req.irf_t_end > 0 ? req.irf_t_end : 20 * 2 * kPi / db.omega.front();
   hydrodb::impulse_response(db, dt, t_end);

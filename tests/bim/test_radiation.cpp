@@ -14,6 +14,7 @@
 
 #include "bim/forced.hpp"
 #include "bim/hulme.hpp"
+#include "bim/maruo.hpp"
 #include "bim/studies.hpp"
 #include "core/error.hpp"
 #include "geometry/hull.hpp"
@@ -87,6 +88,16 @@ TEST(Diffraction, CoarseMeanDriftNearFieldMatchesFarField) {
       near, quad, near + quad, far, 100 * ((near + quad) / far - 1), d.wall_s);
   ASSERT_GT(far, 0.1);  // down-wave (0.49 on the finer grid of docs/validation.md)
   EXPECT_NEAR(near + quad, far, 0.10 * far);
+  // The same far field from the linear wave field alone (Maruo): the fixed body absorbs
+  // nothing, so the scattered waves' power and their interference with the incident wave's
+  // cancel, and the force is the near field's (on this coarse grid, 10 nodes per wavelength and
+  // two rings in the annulus: 0.481 against 0.516 near and 0.538 probe; docs/validation.md has
+  // the default grid).
+  const double maruo = d.mean_maruo / scale;
+  std::printf("coarse drift ka 1: Maruo %.4f; scattered power %.4g W, interference %.4g W\n", maruo,
+              d.radiated_power, d.interference_power);
+  EXPECT_NEAR(d.interference_power, -d.radiated_power, 0.05 * d.radiated_power);
+  EXPECT_NEAR(maruo, near + quad, 0.10 * (near + quad));
 }
 
 }  // namespace
@@ -127,7 +138,7 @@ namespace {
 // water (its radiated waves are stronger on one side), near field (pressure integral with the
 // quadratic terms) and far field (momentum flux through the circle).
 struct NearFar {
-  double near = 0, far = 0;
+  double near = 0, far = 0, maruo = 0;  // maruo: the far field from the linear wave field
 };
 // heave leads surge by `lead` (rad); memory_rate and impulsive as the hydro.bim options.
 NearFar surge_heave_mean_force(StudyConfig c, double ka, const std::string& memory_rate,
@@ -155,8 +166,11 @@ NearFar surge_heave_mean_force(StudyConfig c, double ka, const std::string& memo
   const int spp = time_steps(bim, c, T);
   ForcedRun run(bim, motion, T / spp);
   std::vector<double> ts, fn, ff;
+  MaruoRecorder maruo(bim, w, Vec2::Zero(), c.radius);
   for (int n = 0; n <= c.periods * spp; ++n) {
     run.step();
+    if (run.time() >= (c.periods - c.fit_periods) * T - 1e-9 * T)
+      maruo.add(run.time(), run.state());
     if (run.loads_time() < (c.periods - c.fit_periods) * T - 1e-9 * T) continue;
     const BimLoads& L = run.loads();
     ts.push_back(run.loads_time());
@@ -165,7 +179,8 @@ NearFar surge_heave_mean_force(StudyConfig c, double ka, const std::string& memo
     ff.push_back(L.far_field.x());
   }
   const double scale = c.rho * c.g * a * a * c.radius;
-  return {window_mean(ts, fn) / scale, window_mean(ts, ff) / scale};
+  return {window_mean(ts, fn) / scale, window_mean(ts, ff) / scale,
+          maruo.result().force.x() / scale};
 }
 
 // The memory-rate problem's hull condition drops the moving hull's (W x n) . grad phi_M +
@@ -200,8 +215,9 @@ TEST(Radiation, MovingHullMeanForceKeepsTheMemoryRateHullTerms) {
 // the same code's B33 and X. With the Kirchhoff coupling (the default) the impulsive pressure's
 // velocity part misses -rho int (V_p . grad psi) N dS, which in phase is the largest part
 // (+0.74 rho g a^2 R at ka 1.2): the near field comes out of the wrong sign. The complete form
-// (reciprocal memory rate, convective impulsive velocity) lands within 2 % here. The far-field
-// probe is not used: in phase it reads 0.31-0.35 against 0.48 (docs/validation.md).
+// (reciprocal memory rate, convective impulsive velocity) lands within 2 % here. The far field
+// from the linear wave field (Maruo, bim/maruo.hpp) agrees with it; the momentum-flux probe
+// reads 0.31-0.35 against 0.48 (docs/validation.md).
 TEST(Radiation, InPhaseSurgeHeaveMeanForceMatchesHaskindKochin) {
   StudyConfig c = coarse();
   c.inner_radius = 0.6;
@@ -217,10 +233,16 @@ TEST(Radiation, InPhaseSurgeHeaveMeanForceMatchesHaskindKochin) {
   const NearFar complete = surge_heave_mean_force(c, ka, "reciprocal", 0.0, true);
   std::printf(
       "surge + heave in phase, ka 1.2, coarse: Haskind-Kochin %.4f; near field default %.4f, "
-      "reciprocal + convective %.4f (%+.1f %%)\n",
-      ref, kirchhoff.near, complete.near, 100 * (complete.near / ref - 1));
+      "reciprocal + convective %.4f (%+.1f %%); far field: probe %.4f, Maruo %.4f (%+.1f %%)\n",
+      ref, kirchhoff.near, complete.near, 100 * (complete.near / ref - 1), complete.far,
+      complete.maruo, 100 * (complete.maruo / ref - 1));
   ASSERT_GT(ref, 0.2);
   EXPECT_NEAR(complete.near, ref, 0.2 * ref);
+  // The far field from the linear wave field is the same linear theory by another route (the
+  // waves on the free surface, not the body's X and B); the momentum-flux probe is not (it
+  // reads 0.31-0.35 here).
+  EXPECT_NEAR(complete.maruo, ref, 0.1 * ref);
+  EXPECT_NEAR(kirchhoff.maruo, complete.maruo, 0.02 * complete.maruo);  // the wave field's
   EXPECT_GT(std::abs(kirchhoff.near - ref), 0.5 * ref);
 }
 

@@ -54,6 +54,18 @@ for name in ["body1/properties/cg", "body1/properties/cb", "body1/properties/dis
     check(name in f, f"{name} present")
     if name in f:
         check("units" in f[name].attrs and "description" in f[name].attrs, f"{name} has units and description")
+# The mean drift coefficients: near field, and the far field from the linear wave field
+# (Maruo's momentum conservation), free and fixed body; along the waves they are >= 0 in the far
+# field (the body takes the momentum its scattering removes from the incident wave).
+for name in ["body1/hydro_coeffs/mean_drift/pressure_integration/val",
+             "body1/hydro_coeffs/mean_drift/momentum_conservation/val",
+             "buoyscope/mean_drift_fixed/momentum_conservation"]:
+    check(name in f and "units" in f[name].attrs, f"{name} present with units")
+    if name in f:
+        far = f[name][:]  # (6, Nb, Nf), / (rho g)
+        check(far.shape == (6, 1, 2), f"{name} shape {far.shape}")
+        if "momentum" in name:
+            check(bool(np.all(far[0, 0, :] > 0)), f"{name}: surge part > 0 ({far[0, 0, :]})")
 A = f["body1/hydro_coeffs/added_mass/all"][:] * rho                # (6, 6, Nf)
 B = f["body1/hydro_coeffs/radiation_damping/all"][:] * rho * w     # B / (rho w)
 X = (f["body1/hydro_coeffs/excitation/re"][:] + 1j * f["body1/hydro_coeffs/excitation/im"][:]) * rho * g

@@ -36,6 +36,8 @@ HydroDatabase random_database(int nw, int nb) {
   db.drift_fixed_far.assign(nb, std::vector<Vec6>(nw));
   db.drift_free_near.assign(nb, std::vector<Vec6>(nw));
   db.drift_free_far.assign(nb, std::vector<Vec6>(nw));
+  db.drift_fixed_maruo.assign(nb, std::vector<Vec6>(nw));
+  db.drift_free_maruo.assign(nb, std::vector<Vec6>(nw));
   for (int b = 0; b < nb; ++b)
     for (int k = 0; k < nw; ++k) {
       for (int i = 0; i < 6; ++i) db.excitation[b][k](i) = Cplx(1000 * u(gen), 1000 * u(gen));
@@ -43,6 +45,8 @@ HydroDatabase random_database(int nw, int nb) {
       db.drift_fixed_far[b][k] = 10 * Vec6::Random();
       db.drift_free_near[b][k] = 10 * Vec6::Random();
       db.drift_free_far[b][k] = 10 * Vec6::Random();
+      db.drift_fixed_maruo[b][k] = 10 * Vec6::Random();
+      db.drift_free_maruo[b][k] = 10 * Vec6::Random();
     }
   db.added_mass_inf = mat();
   db.stiffness = mat();
@@ -73,6 +77,8 @@ TEST(Bemio, WrittenAndReadBackTheSame) {
       EXPECT_LT((r.excitation[b][k] - db.excitation[b][k]).norm(), 1e-9);
       EXPECT_LT((r.drift_fixed_near[b][k] - db.drift_fixed_near[b][k]).norm(), 1e-9);
       EXPECT_LT((r.drift_free_far[b][k] - db.drift_free_far[b][k]).norm(), 1e-9);
+      EXPECT_LT((r.drift_fixed_maruo[b][k] - db.drift_fixed_maruo[b][k]).norm(), 1e-9);
+      EXPECT_LT((r.drift_free_maruo[b][k] - db.drift_free_maruo[b][k]).norm(), 1e-9);
     }
   }
   EXPECT_LT((r.stiffness - db.stiffness).norm(), 1e-9);
