@@ -139,10 +139,55 @@ void Simulation::normalize(VecX& y) const {
   y.segment<4>(L::Q).normalize();
 }
 
+namespace {
+// The generalized accelerations of the 7 DOF and the pendulum torque, from the assembled
+// M nu' = Q - h (docs/physics.md "Equations of motion", "Clutch stick/slip"): prescribed hull
+// motion (only the pendulum free), the pendulum locked or absent (6x6, then the torque that
+// holds it), or all seven free with the clutch's torque T.
+struct Accelerations {
+  Vec7 nud = Vec7::Zero();
+  double torque = 0;       // on the pendulum relative to the hull
+  double hold_torque = 0;  // the holding torque while locked (0 otherwise)
+};
+Accelerations solve_accelerations(const Mat7& M, const Vec7& Q, const Vec7& h, bool pend,
+                                  bool locked, double free_torque,
+                                  const PrescribedMotion* prescribed) {
+  Accelerations a;
+  double T = locked ? 0.0 : free_torque;
+  if (prescribed) {
+    a.nud.head<3>() = prescribed->v_dot;
+    a.nud.segment<3>(3) = prescribed->w_dot;
+    if (pend) {
+      const double rhs = Q(6) - h(6) - M.row(6).head<6>().dot(a.nud.head<6>());
+      if (locked) {
+        a.hold_torque = -rhs;
+        T = a.hold_torque;
+      } else {
+        a.nud(6) = (rhs + T) / M(6, 6);
+      }
+    }
+  } else if (!pend || locked) {
+    const Vec6 rhs = Q.head<6>() - h.head<6>();
+    a.nud.head<6>() = M.topLeftCorner<6, 6>().partialPivLu().solve(rhs);
+    if (pend) {
+      a.hold_torque = M.row(6).head<6>().dot(a.nud.head<6>()) + h(6) - Q(6);
+      T = a.hold_torque;
+    }
+  } else {
+    Vec7 rhs = Q - h;
+    rhs(6) += T;
+    a.nud = M.partialPivLu().solve(rhs);
+  }
+  a.torque = T;
+  return a;
+}
+}  // namespace
+
 Simulation::Eval Simulation::derivative(double t, const VecX& y, const ClutchState& c) {
   const Model& m = *model_;
   Eval e;
   e.f = VecX::Zero(n_);
+  // 1. The pose (a prescribed hull overrides the state's) and the hydro model's output.
   const bool prescribed = hydro_->prescribes_hull();
   PrescribedMotion pm;
   VecX yy;
@@ -164,6 +209,7 @@ Simulation::Eval Simulation::derivative(double t, const VecX& y, const ClutchSta
     ++counters_.evaluations;
   }
 
+  // 2. Assembly and the accelerations.
   Vec7 nu;
   nu << kin.v, kin.w, (*yp)[L::ETA_DOT];
   const double eta = (*yp)[L::ETA];
@@ -174,39 +220,16 @@ Simulation::Eval Simulation::derivative(double t, const VecX& y, const ClutchSta
   Vec7 Q = dyn_.gravity(kin.R, eta);
   const Vec6 fext = m.external.at(t, kin.position, kin.R, kin.v);
   Q.head<6>() += hy.wrench + fext;
-
-  Vec7 nud = Vec7::Zero();
-  const bool pend = dyn_.has_pendulum();
-  const ClutchMode mode = c.mode;
-  // PTO torque on the pendulum (relative to the hull); the holding torque while locked.
-  double T = mode == ClutchMode::Locked ? 0.0 : clutch_.free_torque(c, nu(6));
-  if (prescribed) {
-    nud.head<3>() = pm.v_dot;
-    nud.segment<3>(3) = pm.w_dot;
-    if (pend) {
-      const double rhs = Q(6) - h(6) - M.row(6).head<6>().dot(nud.head<6>());
-      if (mode == ClutchMode::Locked) {
-        e.hold_torque = -rhs;
-        T = e.hold_torque;
-      } else {
-        nud(6) = (rhs + T) / M(6, 6);
-      }
-    }
-  } else if (!pend || mode == ClutchMode::Locked) {
-    // Pendulum fixed relative to the hull: 6x6 system, then the torque that holds it.
-    const Vec6 rhs = Q.head<6>() - h.head<6>();
-    nud.head<6>() = M.topLeftCorner<6, 6>().partialPivLu().solve(rhs);
-    if (pend) {
-      e.hold_torque = M.row(6).head<6>().dot(nud.head<6>()) + h(6) - Q(6);
-      T = e.hold_torque;
-    }
-  } else {
-    Vec7 rhs = Q - h;
-    rhs(6) += T;
-    nud = M.partialPivLu().solve(rhs);
-  }
+  const bool pend = dyn_.has_pendulum(), locked = c.mode == ClutchMode::Locked;
+  const Accelerations acc =
+      solve_accelerations(M, Q, h, pend, locked, locked ? 0.0 : clutch_.free_torque(c, nu(6)),
+                          prescribed ? &pm : nullptr);
+  const Vec7& nud = acc.nud;
+  const double T = acc.torque;
+  e.hold_torque = acc.hold_torque;
   e.pto_torque = T;
 
+  // 3. The rates of the state: pose, velocities, energy integrals, markers, force budget.
   const Quat q = kin.orientation;
   const Quat qd_half(0, 0.5 * kin.w.x(), 0.5 * kin.w.y(), 0.5 * kin.w.z());
   const Quat qd = q * qd_half;  // qdot = 1/2 q (0, w_body)
