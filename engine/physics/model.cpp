@@ -179,7 +179,12 @@ Model Model::build(const Scenario& p, const std::string& source, const Model* pr
     throw InputError(source + ": solver.dt (" + std::to_string(m.dt) +
                      " s) is longer than solver.duration");
   m.integrator = p.text("solver.integrator") == "rk4" ? Integrator::RK4 : Integrator::AB4;
-  m.event_hydro = p.text("solver.event_hydro");
+  {
+    const std::string eh = p.text("solver.event_hydro");  // a declared choice: one of three
+    m.event_hydro = eh == "interpolated" ? Model::EventHydro::Interpolated
+                    : eh == "evaluated"  ? Model::EventHydro::Evaluated
+                                         : Model::EventHydro::Auto;
+  }
   m.output_dir = p.text("output.dir");
   m.output_rate = p.real("output.rate_hz");
 

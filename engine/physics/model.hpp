@@ -85,7 +85,10 @@ struct Model {
   // Solver and output.
   double duration = 0, dt = 0, output_rate = 20;
   Integrator integrator = Integrator::AB4;
-  std::string event_hydro = "auto";  // solver.event_hydro: auto | evaluated | interpolated
+  // solver.event_hydro: the loads inside event steps evaluated, interpolated, or interpolated
+  // only for an expensive model (auto).
+  enum class EventHydro { Auto, Evaluated, Interpolated };
+  EventHydro event_hydro = EventHydro::Auto;
   std::string output_dir;
   // Tracer markers.
   int marker_count = 0;

@@ -74,8 +74,8 @@ void Simulation::init() {
   state_.mode = c.mode;
   state_.slip_dir = c.dir;
   segments_.clear();
-  interpolate_events_ =
-      m.event_hydro == "interpolated" || (m.event_hydro == "auto" && hydro_->expensive());
+  interpolate_events_ = m.event_hydro == Model::EventHydro::Interpolated ||
+                        (m.event_hydro == Model::EventHydro::Auto && hydro_->expensive());
   const Eval e0 = derivative(0.0, state_.y, c);
   state_.pto_torque = e0.pto_torque;
   state_.hydro_now = e0.hydro;
