@@ -112,10 +112,11 @@ void RunAnalysis::add(const Sample& s) {
   have_samples_ = true;
 }
 
-void RunAnalysis::set_window_ends(const Sample& s0, const Sample& s1) {
+void RunAnalysis::set_window_ends(const Sample& s0, const Sample& s1, std::string how) {
   s0_ = s0;
   s1_ = s1;
   have_ends_ = true;
+  window_ends_how_ = std::move(how);
 }
 
 Vec3 RunAnalysis::load_mean(size_t k) const {
@@ -271,6 +272,7 @@ std::string RunAnalysis::json() const {
   o << load_means_json(num);
   // Last, so that the sweep table's leading columns stay as they were.
   o << ",\n  \"provenance\": " << provenance_json();
+  if (!window_ends_how_.empty()) o << ",\n  \"window_ends\": " << quote_string(window_ends_how_);
   o << "\n}\n";
   return o.str();
 }

@@ -53,8 +53,10 @@ class RunAnalysis {
   std::string coefficient_warning() const;
   // Feed every output sample (any order of calls within the run).
   void add(const Sample& s);
-  // Exact states at the window ends (Simulation::sample_at(t0), sample_at(t1)).
-  void set_window_ends(const Sample& s0, const Sample& s1);
+  // Exact states at the window ends (Simulation::sample_at(t0), sample_at(t1)). `how`, when not
+  // empty, is written as the JSON's last key "window_ends" (a recorded run's summary says
+  // whether its ends were exact or interpolated between recorded samples).
+  void set_window_ends(const Sample& s0, const Sample& s1, std::string how = "");
   // The force budget's parts (Simulation::load_parts()): their window means go into the JSON.
   void set_load_parts(std::vector<LoadPart> parts) { parts_ = std::move(parts); }
   // Window mean of part k's inertial force (N); zero without window ends.
@@ -73,6 +75,7 @@ class RunAnalysis {
   template <class Num>
   std::string load_means_json(const Num& num) const;
   const Model* m_;
+  std::string window_ends_how_;
   AnalysisWindow win_;
   Sample s0_, s1_;
   bool have_ends_ = false;

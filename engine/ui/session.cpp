@@ -272,21 +272,16 @@ std::string Session::summary_json() const {
   for (const auto& s : samples_) a.add(s);
   const bool exact = ends_.valid && std::abs(ends_.t1 - T) <= 1e-9 * std::max(1.0, T);
   const auto& w = a.window();
+  // The JSON says how the window ends were obtained (the CLI's summary has exact ends).
   if (exact) {
-    a.set_window_ends(ends_.s0, ends_.s1);
+    a.set_window_ends(ends_.s0, ends_.s1, "exact");
   } else {
     Sample s1 = sample_now();
     Sample s0 = interpolate_samples(samples_, w.t0);
     if (!samples_.empty() && w.t0 < samples_.front().t) s0 = samples_.front();
-    a.set_window_ends(s0, s1);
+    a.set_window_ends(s0, s1, "interpolated");
   }
-  std::string j = a.json();
-  // Say how the window ends were obtained (the CLI's summary has exact ends).
-  const size_t last = j.rfind('}');
-  const size_t prev = j.find_last_not_of(" \n", last - 1);
-  j.insert(prev + 1,
-           std::string(",\n  \"window_ends\": \"") + (exact ? "exact" : "interpolated") + "\"");
-  return j;
+  return a.json();
 }
 
 LiveSummary Session::live_summary(int max_periods) const {
