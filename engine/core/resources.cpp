@@ -26,16 +26,20 @@ std::vector<std::string> resource_dirs() {
   std::vector<std::string> out;
   if (const char* env = std::getenv("BUOYSCOPE_DATA_DIR"); env && *env) out.emplace_back(env);
   const std::string exe = executable_path();
+  // The Python module before the interpreter's folders (those are Python's, not buoyscope's): the
+  // pip-installed package's own copy (SITE/buoyscope/share/buoyscope), BUILD/python/.. or
+  // PREFIX/lib/python3/dist-packages/../../..
+  const std::string mod = module_path();
+  if (!mod.empty() && mod != exe) {
+    const fs::path dir = fs::path(mod).parent_path();
+    out.push_back((dir / "share" / "buoyscope").string());
+    out.push_back((dir.parent_path() / "share" / "buoyscope").string());
+    out.push_back((dir.parent_path().parent_path().parent_path() / "share" / "buoyscope").string());
+  }
   if (!exe.empty()) {
     const fs::path bin = fs::path(exe).parent_path();
     out.push_back((bin.parent_path() / "share" / "buoyscope").string());  // PREFIX/bin/..
     out.push_back((bin / "share" / "buoyscope").string());                // build tree
-  }
-  const std::string mod = module_path();
-  if (!mod.empty() && mod != exe) {  // the Python module: BUILD/python/ or PREFIX/lib/python3/..
-    const fs::path dir = fs::path(mod).parent_path();
-    out.push_back((dir.parent_path() / "share" / "buoyscope").string());
-    out.push_back((dir.parent_path().parent_path().parent_path() / "share" / "buoyscope").string());
   }
   return out;
 }

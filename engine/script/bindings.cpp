@@ -10,6 +10,7 @@
 #include <cctype>
 
 #include "core/error.hpp"
+#include "core/resources.hpp"
 #include "core/version.hpp"
 #include "registry.hpp"
 #include "script/bindings.hpp"
@@ -58,7 +59,7 @@ void bind_buoyscope(py::module_& m) {
       "quit()\n"
       "VideoWriter  MP4 writer; write_png, read_png, compare_images, camera_preset\n"
       "VtkSeries    frames for ParaView (VTK XML PolyData + run.pvd)\n"
-      "parameters(), columns(), apply_mode(key)\n\n"
+      "parameters(), columns(), apply_mode(key), data_dir() (the shipped scenarios)\n\n"
       "Attributes:\n"
       "  __version__  the buoyscope version\n"
       "  __commit__   the git commit it was built from (-dirty: with uncommitted changes)\n"
@@ -71,6 +72,11 @@ void bind_buoyscope(py::module_& m) {
   m.attr("__version__") = BUOYSCOPE_VERSION;
   m.attr("__commit__") = provenance().commit;
   m.attr("__provenance__") = provenance_line();
+  m.def("data_dir", &bs::resource_dir,
+        "data_dir() -> str\n\nThe folder of buoyscope's shipped files (scenarios/, sweeps/, "
+        "scripts/, databases/, shaders/) as the module finds it: BUOYSCOPE_DATA_DIR, else beside "
+        "the module (a pip-installed package's share/buoyscope, the build tree's share/buoyscope). "
+        "Raises InputError naming the places searched when there is none.");
   static py::exception<InputError> input_error(m, "InputError", PyExc_ValueError);
   static py::exception<ModelError> model_error(m, "ModelError", PyExc_RuntimeError);
   py::register_exception_translator([](std::exception_ptr p) {

@@ -16,6 +16,8 @@ BUOYSCOPE_PACKAGES=(
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev ffmpeg
   # scripting and plots
   pybind11-dev python3-dev python3-numpy python3-matplotlib
+  # the Python package (pip install --no-build-isolation .) and its type stubs (mypy's stubgen)
+  python3-setuptools python3-wheel python3-pip python3-venv mypy
   # real-window explorer test
   xvfb xdotool
   # HDF5 run files and sweep tables (h5py reads them in the tests); sweeps over MPI ranks; the

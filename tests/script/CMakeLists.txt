@@ -26,6 +26,13 @@ add_test(NAME script.sweep
           ${BUOYSCOPE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-output/check_sweep)
 set_tests_properties(script.sweep PROPERTIES LABELS "unit"
   ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
+# The Python package: pip install --no-build-isolation of the source tree into a fresh venv
+# (pyproject.toml, setup.py) reusing this build tree, then import buoyscope, a simulation from its
+# installed files and its type stubs (check_pip_install.py).
+add_test(NAME script.pip_install
+  COMMAND ${BUOYSCOPE_PYTHON} ${script_tests}/check_pip_install.py ${BUOYSCOPE_SOURCE_DIR}
+          ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/test-output/pip_install)
+set_tests_properties(script.pip_install PROPERTIES LABELS "unit" TIMEOUT 300)
 add_test(NAME script.usability
   COMMAND ${BUOYSCOPE_PYTHON} ${script_tests}/check_usability.py $<TARGET_FILE:buoyscope>
           ${BUOYSCOPE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-output/usability)
