@@ -34,10 +34,11 @@ env = {k: v for k, v in os.environ.items()
                     "PIP_EXTRA_INDEX_URL")}
 
 
-def run(cmd, **kw):
+def run(cmd, quiet=False, **kw):
+    """The command's result; its output printed when it fails (unless quiet: failing expected)."""
     r = subprocess.run(cmd, capture_output=True, text=True, cwd=kw.pop("cwd", work),
                        env=kw.pop("env", env), **kw)
-    if r.returncode != 0:
+    if r.returncode != 0 and not quiet:
         print("$ " + " ".join(cmd), r.stdout[-3000:], r.stderr[-3000:], sep="\n")
     return r
 
@@ -115,7 +116,7 @@ check(tree_names is not None and tree_names == got.get("names"),
       f"tree {tree_names}\npackage {got.get('names')}")
 
 # Type stubs.
-have_mypy = run([py, "-c", "import mypy.stubgenc"]).returncode == 0
+have_mypy = run([py, "-c", "import mypy.stubgenc"], quiet=True).returncode == 0
 pyi = os.path.join(pkg, "__init__.pyi")
 if not have_mypy:
     print("no mypy (Debian's mypy): type stubs not checked", flush=True)
@@ -178,7 +179,7 @@ print(json.dumps(names))
     cache = ["--cache-dir", os.path.join(out, "mypy-cache")]
     r = run([py, "-m", "mypy"] + cache + [good])
     check(r.returncode == 0, "mypy accepts a correct use of the stubs", r.stdout[-1500:])
-    r = run([py, "-m", "mypy"] + cache + [bad])
+    r = run([py, "-m", "mypy"] + cache + [bad], quiet=True)
     check(r.returncode == 1 and "use_bad.py:3:" in r.stdout and "use_bad.py:4:" in r.stdout,
           "mypy flags a wrong use through the stubs", r.stdout[-1500:])
 print(f"check_pip_install: {time.monotonic() - started:.1f} s", flush=True)
