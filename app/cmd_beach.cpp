@@ -32,17 +32,26 @@ int run(Args& args) {
   std::ostringstream csv;
   csv << "ka,omega,k,amplitude,r,re,im,steps_per_period,unknowns,wall_s\n";
   char line[512];
-  for (double ka : st.kas) {
-    bim::BeachRings b = bim::run_beach(st.config, ka, a);
+  RunsProgress progress(
+      "beach", st.kas.size(), st.progress,
+      "writes " + st.out + ", a row per ring for each of " + std::to_string(st.kas.size()) + " ka");
+  bim::StudyConfig c = st.config;
+  for (size_t i = 0; i < st.kas.size(); ++i) {
+    const double ka = st.kas[i];
+    c.progress = progress.run(i, "ka " + short_number(ka));
+    bim::BeachRings b = bim::run_beach(c, ka, a);
     for (size_t q = 0; q < b.radius.size(); ++q) {
       std::snprintf(line, sizeof line, "%.6g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%d,%d,%.3f\n", b.ka,
                     b.omega, b.k, b.amplitude, b.radius[q], b.ring_amplitude[q].real(),
                     b.ring_amplitude[q].imag(), b.steps_per_period, b.unknowns, b.wall_s);
       csv << line;
     }
-    std::cerr << "beach ka " << ka << ": " << b.radius.size() << " rings (" << b.unknowns
-              << " unknowns, " << b.wall_s << " s)\n";
+    std::ostringstream msg;
+    msg << "beach ka " << ka << ": " << b.radius.size() << " rings (" << b.unknowns << " unknowns, "
+        << b.wall_s << " s)";
+    progress.message(msg.str());
   }
+  progress.finish();
   write_file_atomic(st.out, csv.str());
   std::cerr << "wrote " << st.out << "\n";
   return 0;

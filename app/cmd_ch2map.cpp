@@ -5,9 +5,9 @@
 #include <sstream>
 
 #include "commands.hpp"
-#include "core/resources.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/resources.hpp"
 #include "physics/ch2_study.hpp"
 
 namespace bs::app {
@@ -64,6 +64,7 @@ int run(Args& args) {
   opt.bif_transient = static_cast<int>(args.integer("--bif-transient", 0, 100000).value_or(60));
   if (opt.bif_transient >= opt.bif_periods)
     throw InputError("--bif-transient must be smaller than --bif-periods");
+  const ProgressMode pmode = progress_mode(args);
   const auto given = args.optional_positional();
   const std::string scenario = given ? *given : resource_path("scenarios/prescribed-ch2.toml");
   args.finish();
@@ -74,6 +75,25 @@ int run(Args& args) {
 
   Scenario base = load_scenario(scenario, sets);
   make_dir(dir);
+  // One progress over both parts, each run weighing its simulated periods.
+  const std::size_t points = lags.size() * freqs.size(), runs = bfreqs.size() * bangles.size();
+  const std::size_t samples = runs * static_cast<std::size_t>(opt.bif_periods - opt.bif_transient);
+  const double map_work = static_cast<double>(points) * opt.periods;
+  const double work = map_work + static_cast<double>(runs) * opt.bif_periods;
+  Progress progress("ch2-map", work, pmode, "");
+  WallEstimate estimate(work);
+  auto part = [&](double offset, double per_run, const std::string& what, std::size_t n) {
+    return [&, offset, per_run, what, n](double done, double) {
+      const double w = offset + done * per_run;
+      if (estimate.update(w) && estimate.total_s() > kLongRunS)
+        progress.message("ch2-map: " + estimate.text() + "; writes " + dir + "/power_map.csv (" +
+                         count_text(points, "row") + ") and " + dir + "/bifurcation.csv (up to " +
+                         count_text(samples, "row") + ")");
+      progress.note(what + " " + short_number(done) + " of " + std::to_string(n) + " done");
+      progress.update(w);
+    };
+  };
+  opt.progress = part(0, opt.periods, "power map points", points);
   auto map = ch2_power_map(base, lags, freqs, opt);
   std::ostringstream pm;
   pm << "lag_deg,frequency_hz,mean_power_w\n";
@@ -83,9 +103,11 @@ int run(Args& args) {
     pm << line;
   }
   write_file_atomic(dir + "/power_map.csv", pm.str());
-  std::cerr << "wrote " << dir << "/power_map.csv (" << map.size() << " points)\n";
+  progress.message("wrote " + dir + "/power_map.csv (" + std::to_string(map.size()) + " points)");
 
+  opt.progress = part(map_work, opt.bif_periods, "bifurcation runs", runs);
   auto bif = ch2_bifurcation(base, bfreqs, bangles, opt);
+  progress.finish();
   std::ostringstream bf;
   bf << "frequency_hz,initial_angle,period_index,eta7_dot\n";
   for (const auto& p : bif) {
@@ -112,7 +134,11 @@ Register reg({"ch2-map",
                 "frequencies of the bifurcation diagram, Hz (default 0.5:1.5:0.02)"},
                {"--bif-angles", "A,B,...", "initial pendulum angles, rad (default 0.5,1.5,2.5)"},
                {"--bif-periods", "N", "periods per bifurcation run (default 120)"},
-               {"--bif-transient", "N", "periods left out before sampling (default 60)"}},
+               {"--bif-transient", "N", "periods left out before sampling (default 60)"},
+               {"--progress", "MODE",
+                "auto (default: a bar on a terminal, else a line every 10 %), bar, plain or none: "
+                "the progress over the map and the bifurcation runs (weighed by their periods); a "
+                "run estimated over 30 s prints its estimated wall time and outputs first"}},
               run});
 
 }  // namespace

@@ -23,11 +23,24 @@ nlohmann::json matrix(const Mat6& m) {
 }
 
 int run(Args& args) {
+  const ProgressMode pmode = progress_mode(args);
   const std::string path = args.positional("FILE");
   args.finish();
+  // The progress by steps (reading, the impulse response when the file has none, its
+  // back-transform check): the last two cost about the same per time and frequency sample.
+  Progress progress("database", 1.0, pmode, "");
+  progress.note("reading " + path);
+  progress.update(0);
   hydrodb::HydroDatabase db = hydrodb::read_database(path);
-  if (db.irf.empty())
+  const bool make_irf = db.irf.empty();
+  const double w_irf = make_irf ? 0.45 : 0.0, w_read = 0.1;
+  progress.note(make_irf ? "impulse response" : "back-transform check");
+  progress.update(w_read);
+  if (make_irf) {
     hydrodb::impulse_response(db, kPi / (8 * db.omega.back()), 20 * 2 * kPi / db.omega.front());
+    progress.note("back-transform check");
+    progress.update(w_read + w_irf);
+  }
   nlohmann::json j;
   j["file"] = path;
   j["rho"] = db.rho;
@@ -60,6 +73,8 @@ int run(Args& args) {
   for (int d = 0; d < 6; ++d) wn[d] = hydrodb::natural_frequency(db, d);
   j["natural_frequency_rad_s"] = wn;
   j["irf_back_transform_error"] = hydrodb::check_impulse_response(db).max_relative_error;
+  progress.note("");
+  progress.finish();
   std::cout << j.dump(1) << "\n";
   return 0;
 }
@@ -73,7 +88,10 @@ Register reg(Command{
     "t}, as JSON: omega_rad_s, wave_direction_deg, added_mass and damping [w][i][j], "
     "added_mass_inf, excitation_re/_im [beta][w][i], stiffness, mass_matrix, "
     "natural_frequency_rad_s, irf_back_transform_error.\n",
-    {},
+    {{"--progress", "MODE",
+      "auto (default: a bar on a terminal, else a line per step), bar, plain or none: the "
+      "progress by steps (reading, the impulse response when FILE has none, its back-transform "
+      "check), on stderr"}},
     run});
 
 }  // namespace

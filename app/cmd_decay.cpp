@@ -25,6 +25,7 @@ int run(Args& args) {
   auto amp = args.number("--amplitude", -10.0, 10.0);
   auto duration = args.number("--duration", 0.1, 1e5);
   auto csv = args.value("--csv");
+  const ProgressMode pmode = progress_mode(args);
   std::string scenario = args.positional("SCENARIO");
   args.finish();
   if (!mode_s) throw InputError("--mode is required: heave, pitch or roll");
@@ -49,7 +50,11 @@ int run(Args& args) {
                      "\" has no restoring force; use one of " + with +
                      ", e.g. --set hydro.model='\"froude-krylov\"'");
   }
-  hydro::DecayRun r = hydro::run_decay(params, scenario, mode, a, duration ? *duration : 15.0);
+  const double T = duration ? *duration : 15.0;
+  Progress progress("decay", T, pmode);
+  hydro::DecayRun r = hydro::run_decay(params, scenario, mode, a, T, hydro::kDecayRateHz,
+                                       [&](double t, double) { progress.update(t); });
+  progress.finish();
   const auto& d = r.result;
   if (csv) {
     std::ostringstream s;
@@ -86,7 +91,8 @@ Register reg({"decay",
                 "(default 0.1)"},
                {"--duration", "T", "simulated time in seconds (default 15)"},
                {"--csv", "FILE", "also write t,x of the analysed signal"},
-               set_option()},
+               set_option(),
+               progress_option()},
               run});
 
 }  // namespace

@@ -34,6 +34,7 @@ int run(Args& args) {
   const double spacing = args.number("--spacing", 0.02, 0.5).value_or(0.1);
   const auto probes = number_list("--probes", args.value("--probes").value_or("0,0.3,0.6"), 0, 1.5,
                                   false, "a comma-separated list of radii in [0, 1.5] m");
+  const ProgressMode pmode = progress_mode(args);
   args.finish();
   if (!out) throw InputError("hump: --out F.csv is required");
   Scenario p;
@@ -47,7 +48,11 @@ int run(Args& args) {
   gs.ld = p.real("hydro.bim.desing_ld");
   gs.alpha = p.real("hydro.bim.desing_alpha");
   gs.ref = p.real("hydro.bim.desing_ref");
-  const bim::HumpSamples h = bim::run_hump(gs, amp, width, dt, duration, probes);
+  Progress progress("hump", 1.0, pmode, "");
+  const bim::HumpSamples h = bim::run_hump(
+      gs, amp, width, dt, duration, probes,
+      [&](double done, double total) { progress.update(total > 0 ? done / total : 1.0); });
+  progress.finish();
   std::ostringstream csv;
   csv << "probe,r,t,eta\n";
   char line[128];
@@ -73,7 +78,8 @@ Register reg({"hump",
                {"--amplitude", "A", "hump height, m (default 0.01)"},
                {"--width", "S", "hump width s, m (default 0.4)"},
                {"--spacing", "H", "grid spacing of the inner region, m (default 0.1)"},
-               {"--probes", "R,R,...", "probe radii, m (default 0,0.3,0.6)"}},
+               {"--probes", "R,R,...", "probe radii, m (default 0,0.3,0.6)"},
+               progress_option()},
               run});
 
 }  // namespace

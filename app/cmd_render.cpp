@@ -38,7 +38,9 @@ const char* kDescription =
     "  buoyscope render S.toml --frames 0:900 --out part0 &\n"
     "  buoyscope render S.toml --frames 900:1800 --out part1\n"
     "  buoyscope join video.mp4 part0/video.mp4 part1/video.mp4\n"
-    "Every frame is the one the single render shows (each part simulates from t = 0).\n";
+    "Every frame is the one the single render shows (each part simulates from t = 0).\n"
+    "A render estimated over 30 s (timed on its first frames) prints first its estimated wall\n"
+    "time and outputs (frames, the PNGs' and the video's size measured on those written).\n";
 
 // A recorded run: its manifest lists frames.bsrec and every file matches (a folder a rerun left
 // half way, or a flipped bit, is refused); render.* keys only.
@@ -76,6 +78,41 @@ std::pair<long, long> frame_range(const std::string& text) {
   const long a = number(text.substr(0, colon)), b = number(text.substr(colon + 1));
   if (b <= a) throw bad();
   return {a, b};
+}
+
+// The line a render estimated over 30 s prints first: its wall time from the timing of its
+// first frames and its outputs, the PNGs' size measured on those written so far and the video's
+// from its file so far (the encoder writes it in bursts: not yet known early on).
+std::string estimate_line(const capture::RenderJob& job, const WallEstimate& e, long done) {
+  std::string l = "render: " + e.text() + " for " + count_text(job.frame_count, "frame") + " (" +
+                  std::to_string(job.view.width) + " x " + std::to_string(job.view.height) + ")";
+  const long first = job.first_frame, last = first + job.frame_count - 1;
+  if (!job.video.empty()) {
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(job.out_dir + "/" + job.video, ec);
+    l += "; " + job.video;
+    if (!ec && size > 4096 && done > 0)
+      l += " about " + byte_size_text(static_cast<double>(size) / done * job.frame_count) +
+           " at the rate so far";
+    else
+      l += " size not known yet";
+  }
+  if (job.png_every > 0) {
+    const long pe = job.png_every, pngs = last / pe - (first + pe - 1) / pe + 1;
+    double bytes = 0;
+    long seen = 0;
+    for (long k = (first + pe - 1) / pe * pe; k <= first + done - 3; k += pe) {  // written by now
+      std::error_code ec;
+      const auto size =
+          std::filesystem::file_size(job.out_dir + "/" + capture::frame_png_name(k), ec);
+      if (!ec && size > 0) bytes += static_cast<double>(size), ++seen;
+    }
+    l += "; " + count_text(static_cast<std::size_t>(std::max(0L, pngs)), "PNG");
+    if (seen > 0)
+      l += " x " + byte_size_text(bytes / seen) + " (about " + byte_size_text(bytes / seen * pngs) +
+           ")";
+  }
+  return l;
 }
 
 int run(Args& args) {
@@ -184,12 +221,15 @@ int run(Args& args) {
   files.add("render.resolved.toml");
   render::FrameRenderer renderer;
   Progress progress("render", static_cast<double>(job.frame_count), pmode, "frames");
+  WallEstimate estimate(static_cast<double>(job.frame_count));
   capture::InterruptGuard guard;
   capture::RenderResult res;
   std::vector<std::string> written;  // files of this render, also when it stops early
   job.written = &written;
   try {
     res = capture::run_render_job(job, source, renderer, [&](long done, long) {
+      if (estimate.update(static_cast<double>(done)) && estimate.total_s() > kLongRunS)
+        progress.message(estimate_line(job, estimate, done));
       progress.update(static_cast<double>(done));
     });
   } catch (const ModelError& e) {

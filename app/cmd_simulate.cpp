@@ -2,8 +2,11 @@
 // scenario.resolved.toml into the output folder.
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <functional>
 #include <iostream>
 #include <map>
+#include <memory>
 
 #include "commands.hpp"
 #include "core/error.hpp"
@@ -12,6 +15,7 @@
 #include "physics/columns.hpp"
 #include "physics/simulation.hpp"
 #include "run/run.hpp"
+#include "run/run_h5.hpp"
 #include "run/summary.hpp"
 #include "run/vtk_export.hpp"
 #ifdef HAVE_BUOYSCOPE_CAPTURE
@@ -54,9 +58,102 @@ std::string description() {
       "\"status\": \"interrupted\" with the time reached, the manifest last) and exits 130.\n"
       "wave_elevation is the incident sea at the hull's current x, y (it moves with the hull).\n"
       "A mesh hull starts at the calm-water equilibrium unless initial.position is given.\n"
-      "An analysis window too short to trust its mean is flagged (window_warning).\n";
+      "An analysis window too short to trust its mean is flagged (window_warning).\n"
+      "A run estimated over 30 s (timed on its first samples: 1 s of wall time or 5 % of the\n"
+      "run) and one with --record print first, on stderr, the estimated wall time and outputs:\n"
+      "timeseries rows x columns, timeseries.csv's size (bytes a row measured), the bytes of\n"
+      "run.h5's values before compression, frames.bsrec's frames x bytes a frame (measured).\n";
   return d;
 }
+
+// The line a long run (estimated over 30 s) or a recorded one prints first: its wall time from
+// the timing of its first samples (WallEstimate) and the size of its outputs, the CSV's bytes
+// per row measured on those samples (formatted as timeseries.csv does), the bytes of run.h5's
+// values before compression and frames.bsrec's bytes per frame from the file written so far.
+class RunEstimate {
+ public:
+  RunEstimate(run::Format format, bool record) : format_(format), record_(record) {}
+  // Once the model is built: what the run will write. `recorded` gives the frames recorded so
+  // far and the size of their file (empty without --record).
+  void start(const Model& m, Progress* progress, double fps,
+             std::function<std::pair<long, double>()> recorded = {}) {
+    model_ = &m;
+    progress_ = progress;
+    fps_ = fps;
+    recorded_ = std::move(recorded);
+    estimate_ = std::make_unique<WallEstimate>(m.duration);
+  }
+  void add(const Sample& s) {
+    if (done_ || !estimate_) return;
+    for (const auto& c : sample_columns()) {
+      char buf[40];
+      csv_bytes_ += std::snprintf(buf, sizeof buf, "%.9g", c.get(s) + 0.0) + 1;  // , or \n
+    }
+    ++rows_;
+    if (recorded_ && base_frames_ < 0) {  // the sizes after the first frame (it holds the mesh)
+      const auto [have, bytes] = recorded_();
+      if (have >= 2) base_frames_ = have, base_bytes_ = bytes;
+    }
+    if (!estimate_->update(s.t)) return;
+    done_ = true;
+    if (record_ || estimate_->total_s() > kLongRunS) progress_->message(line());
+  }
+  // The sink that hands it the samples (in RunOptions::sinks).
+  run::SinkFactory sink() {
+    struct Sink final : run::SampleSink {
+      RunEstimate* e;
+      explicit Sink(RunEstimate* est) : e(est) {}
+      void add(const Sample& s) override { e->add(s); }
+      void finish(const Model&, const RunAnalysis&) override {}
+      std::vector<std::string> files() const override { return {}; }
+    };
+    return [this](const Model&, const std::string&) { return std::make_unique<Sink>(this); };
+  }
+
+ private:
+  std::string line() const {
+    const Model& m = *model_;
+    const auto rows = static_cast<std::size_t>(std::floor(m.duration * m.output_rate + 1e-9)) + 1;
+    const std::size_t cols = sample_columns().size();
+    std::string l = "simulate: " + estimate_->text() + " for " + short_number(m.duration) +
+                    " s simulated; outputs: timeseries " + std::to_string(rows) + " rows x " +
+                    std::to_string(cols) + " columns (";
+    if (format_ != run::Format::hdf5)
+      l += "timeseries.csv about " + byte_size_text(csv_bytes_ / rows_ * rows) + " at " +
+           short_number(std::round(csv_bytes_ / rows_)) + " bytes a row";
+    if (format_ == run::Format::both) l += ", ";
+    if (format_ != run::Format::csv)
+      l += "run.h5 holding " +
+           byte_size_text(8.0 * rows * (cols + run::RunH5::energy_datasets().size() + 1)) +
+           " of values before compression";
+    l += ")";
+    if (recorded_) {
+      const auto frames = static_cast<long>(std::floor(m.duration * fps_ + 1e-9)) + 1;
+      const auto [have, bytes] = recorded_();
+      l += ", frames.bsrec " + std::to_string(frames) + " frames";
+      // Bytes a frame from the frames after the first (which holds the meshes) when there are
+      // enough, else from all.
+      const bool later = base_frames_ >= 2 && have - base_frames_ >= 2 && bytes > base_bytes_;
+      const double per = later ? (bytes - base_bytes_) / static_cast<double>(have - base_frames_)
+                               : bytes / std::max(1L, have);
+      if (have >= 2 && bytes > 0)
+        l += " x " + byte_size_text(per) + " (about " +
+             byte_size_text(bytes + per * static_cast<double>(frames - have)) + ")";
+    }
+    return l;
+  }
+
+  run::Format format_;
+  bool record_;
+  const Model* model_ = nullptr;
+  Progress* progress_ = nullptr;
+  double fps_ = 0;
+  std::function<std::pair<long, double>()> recorded_;
+  std::unique_ptr<WallEstimate> estimate_;
+  double csv_bytes_ = 0, base_bytes_ = 0;
+  long rows_ = 0, base_frames_ = -1;
+  bool done_ = false;
+};
 
 // A few lines of the summary for the terminal (the whole of it is summary.json, or stdout with
 // --json); its warnings go to stderr with the others.
@@ -112,6 +209,8 @@ int run(Args& args) {
   }
   if (export_rate && exports.empty()) throw InputError("--export-rate needs --export vtk");
   std::unique_ptr<Progress> progress;
+  RunEstimate estimate(format, record);
+  opt.sinks.push_back(estimate.sink());
   auto note_start = [](const Model& m) {
     if (m.init_at_equilibrium)
       std::cerr << "buoyscope simulate: initial.position: calm-water equilibrium, z = "
@@ -120,6 +219,7 @@ int run(Args& args) {
   opt.on_model = [&](const Model& m) {
     note_start(m);
     progress = std::make_unique<Progress>("simulate", m.duration, pmode);
+    estimate.start(m, progress.get(), 0);
   };
   opt.progress = [&](double t) { progress->update(t); };
   // --record (render layer): the recorder advances with the same steps and samples and stores
@@ -133,6 +233,11 @@ int run(Args& args) {
       note_start(m);
       progress = std::make_unique<Progress>("simulate", m.duration, pmode);
       recorder = std::make_unique<capture::RunRecorder>(m.output_dir, params.real("render.fps"));
+      estimate.start(m, progress.get(), recorder->fps(), [&] {
+        std::error_code ec;
+        const auto size = std::filesystem::file_size(recorder->path() + ".tmp", ec);
+        return std::pair<long, double>(recorder->frames(), ec ? 0.0 : static_cast<double>(size));
+      });
     };
     opt.advance = [&](Simulation& sim, double t_end, double rate,
                       const std::function<void(const Sample&)>& on_sample, bool include_start) {

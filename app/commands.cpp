@@ -3,6 +3,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -238,6 +239,14 @@ Progress::Progress(std::string label, double total, ProgressMode mode, std::stri
                 : mode),
       start_(now_s()) {}
 
+std::string Progress::counts() const {
+  std::string s;
+  if (!unit_.empty())
+    s = short_number(std::min(done_, total_)) + " of " + short_number(total_) + " " + unit_ + ", ";
+  if (!note_.empty()) s += note_ + ", ";
+  return s;
+}
+
 void Progress::update(double done) {
   if (mode_ == ProgressMode::None || total_ <= 0) return;
   done_ = done;
@@ -249,9 +258,8 @@ void Progress::update(double done) {
     const int decile = static_cast<int>(std::floor(f * 10 + 1e-9));
     if (decile <= printed_decile_) return;
     printed_decile_ = decile;
-    std::fprintf(stderr, "%s: %3d%% (%s of %s %s, elapsed %.1f s, ETA %.1f s)\n", label_.c_str(),
-                 10 * decile, short_number(std::min(done, total_)).c_str(),
-                 short_number(total_).c_str(), unit_.c_str(), el, eta);
+    std::fprintf(stderr, "%s: %3d%% (%selapsed %.1f s, ETA %.1f s)\n", label_.c_str(), 10 * decile,
+                 counts().c_str(), el, eta);
     std::fflush(stderr);
     return;
   }
@@ -260,24 +268,116 @@ void Progress::update(double done) {
   const int width = 30, fill = static_cast<int>(f * width);
   std::string bar(fill, '#');
   bar += std::string(width - fill, '.');
-  std::fprintf(stderr, "\r%s [%s] %5.1f%%  elapsed %5.1fs  ETA %5.1fs ", label_.c_str(),
-               bar.c_str(), 100 * f, el, eta);
+  char line[512];
+  int n = std::snprintf(line, sizeof line, "\r%s [%s] %5.1f%%  elapsed %5.1fs  ETA %5.1fs ",
+                        label_.c_str(), bar.c_str(), 100 * f, el, eta);
+  std::string text = n > 0 ? std::string(line, std::min<size_t>(n, sizeof line - 1)) : "\r";
+  if (!note_.empty()) text += " " + note_ + " ";
+  const int shown = static_cast<int>(text.size()) - 1;                   // without the \r
+  if (shown < bar_width_) text += std::string(bar_width_ - shown, ' ');  // a longer note before
+  bar_width_ = std::max(bar_width_, shown);
+  std::fputs(text.c_str(), stderr);
   std::fflush(stderr);
+}
+
+void Progress::message(const std::string& line) {
+  if (mode_ == ProgressMode::Bar && bar_width_ > 0) {
+    std::fprintf(stderr, "\r%s\r", std::string(bar_width_, ' ').c_str());
+    bar_width_ = 0;
+    last_ = -1;  // redrawn at the next update
+  }
+  std::fprintf(stderr, "%s\n", line.c_str());
+  std::fflush(stderr);
+}
+
+Progress::~Progress() {
+  if (mode_ == ProgressMode::Bar && bar_width_ > 0 && !ended_) std::fprintf(stderr, "\n");
 }
 
 void Progress::finish() {
   if (mode_ == ProgressMode::None) return;
+  ended_ = true;
+  // A bar at 100 % that a message then cleared stays cleared (the message said the end).
+  if (mode_ == ProgressMode::Bar && bar_width_ == 0 && last_ < 0 && done_ >= total_) return;
   update(total_);
   if (mode_ == ProgressMode::Bar) std::fprintf(stderr, "\n");
 }
 
 void Progress::stop() {
   if (mode_ == ProgressMode::None) return;
+  ended_ = true;
   if (mode_ == ProgressMode::Bar) std::fprintf(stderr, "\n");
-  std::fprintf(stderr, "%s: stopped at %s of %s %s (%.0f %%), elapsed %.1f s\n", label_.c_str(),
-               short_number(std::max(done_, 0.0)).c_str(), short_number(total_).c_str(),
-               unit_.c_str(), total_ > 0 ? 100 * std::clamp(done_ / total_, 0.0, 1.0) : 0.0,
-               now_s() - start_);
+  const double pct = total_ > 0 ? 100 * std::clamp(done_ / total_, 0.0, 1.0) : 0.0;
+  const std::string note = note_.empty() ? "" : " (" + note_ + ")";
+  if (unit_.empty())
+    std::fprintf(stderr, "%s: stopped at %.0f %%%s, elapsed %.1f s\n", label_.c_str(), pct,
+                 note.c_str(), now_s() - start_);
+  else
+    std::fprintf(stderr, "%s: stopped at %s of %s %s (%.0f %%), elapsed %.1f s\n", label_.c_str(),
+                 short_number(std::max(done_, 0.0)).c_str(), short_number(total_).c_str(),
+                 unit_.c_str(), pct, now_s() - start_);
+}
+
+std::string count_text(std::size_t n, const std::string& what) {
+  return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+}
+
+std::string wall_time_text(double s) {
+  char b[48];
+  if (!(s >= 0) || !std::isfinite(s)) return "?";
+  if (s < 10)
+    std::snprintf(b, sizeof b, "%.1f s", s);
+  else if (s < 60)
+    std::snprintf(b, sizeof b, "%.0f s", s);
+  else if (s < 3600) {
+    const long r = std::lround(s);
+    std::snprintf(b, sizeof b, "%ld min %02ld s", r / 60, r % 60);
+  } else if (s < 86400 * 3) {
+    const long r = std::lround(s / 60);
+    std::snprintf(b, sizeof b, "%ld h %02ld min", r / 60, r % 60);
+  } else {
+    std::snprintf(b, sizeof b, "%.1f days", s / 86400);
+  }
+  return b;
+}
+
+std::string byte_size_text(double bytes) {
+  char b[48];
+  const char* units[] = {"B", "kB", "MB", "GB", "TB", "PB"};
+  int u = 0;
+  while (bytes >= 999.5 && u < 5) bytes /= 1000, ++u;
+  if (u == 0)
+    std::snprintf(b, sizeof b, "%.0f B", bytes);
+  else
+    std::snprintf(b, sizeof b, "%.3g %s", bytes, units[u]);
+  return b;
+}
+
+WallEstimate::WallEstimate(double total, double min_wall_s, double min_fraction)
+    : total_(total), min_wall_(min_wall_s), min_fraction_(min_fraction), created_(now_s()) {}
+
+bool WallEstimate::update(double done) {
+  if (made_) return false;
+  const double t = now_s();
+  if (first_ < 0) {
+    first_ = t;
+    first_done_ = done;
+    return false;
+  }
+  const double did = done - first_done_, span = t - first_;
+  if (!(did > 0)) return false;
+  if (span < min_wall_ && did < min_fraction_ * (total_ - first_done_) && done < total_)
+    return false;
+  made_ = true;
+  measured_s_ = span;
+  done_at_ = done;
+  total_s_ = (t - created_) + span / did * std::max(0.0, total_ - done);
+  return true;
+}
+
+std::string WallEstimate::text() const {
+  return "estimated " + wall_time_text(total_s_) + " wall time (from the first " +
+         wall_time_text(measured_s_) + ")";
 }
 
 }  // namespace bs::app

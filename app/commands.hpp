@@ -88,19 +88,64 @@ ProgressMode progress_mode(Args& args);  // reads --progress (InputError for ano
 
 class Progress {
  public:
+  // unit "": the lines show the fraction alone (no "N of M unit"), e.g. the overall progress of
+  // several runs of unequal length as a fraction of 1.
   Progress(std::string label, double total, ProgressMode mode = ProgressMode::Auto,
            std::string unit = "s");
+  ~Progress();  // a bar left drawn (an exception) gets its newline
+  Progress(const Progress&) = delete;
+  Progress& operator=(const Progress&) = delete;
   void update(double done);
   void finish();  // complete: the bar at 100 %
   void stop();    // interrupted or failed: where it stopped, not 100 %
+  // What runs now ("ka 2 of 3"), shown in the lines from the next update on.
+  void note(std::string text) { note_ = std::move(text); }
+  // A line of its own on stderr that leaves the bar intact (it is redrawn at the next update).
+  void message(const std::string& line);
 
  private:
-  std::string label_, unit_;
+  std::string counts() const;  // "N of M unit, " ("" without a unit) and the note
+  std::string label_, unit_, note_;
   double total_;
   ProgressMode mode_;
   double start_;
   double last_ = -1, done_ = 0;
   int printed_decile_ = 0;
+  int bar_width_ = 0;  // characters of the bar on the terminal's line (0: none drawn)
+  bool ended_ = false;
+};
+
+// 0.4 -> "0.4 s", 312 -> "5 min 12 s", 7500 -> "2 h 05 min".
+std::string wall_time_text(double seconds);
+// Decimal units: 812 -> "812 B", 12300 -> "12.3 kB", 4.5e6 -> "4.5 MB", 2.1e9 -> "2.1 GB".
+std::string byte_size_text(double bytes);
+
+// "1 row", "3 rows": n and `what`, plural with an "s".
+std::string count_text(std::size_t n, const std::string& what);
+
+// A run estimated to take longer than this (s) prints its estimated wall time and outputs first.
+constexpr double kLongRunS = 30;
+
+// The wall time of a long run estimated from its first part (measured, not modelled): update()
+// with the work done so far (any unit, of `total`); once `min_wall_s` has passed since the first
+// call (the start of the timed part, after any setup) or `min_fraction` of the rest is done,
+// update() returns true, once: total_s() is then the time from construction to now plus the
+// rest at the rate measured since the first call.
+class WallEstimate {
+ public:
+  explicit WallEstimate(double total, double min_wall_s = 1.0, double min_fraction = 0.05);
+  bool update(double done);
+  double total_s() const { return total_s_; }
+  double measured_s() const { return measured_s_; }  // the timed part the estimate is made from
+  double done_at() const { return done_at_; }        // the work done when it was made
+  // "estimated 4 min 38 s wall time (from the first 1.0 s)"
+  std::string text() const;
+
+ private:
+  double total_, min_wall_, min_fraction_;
+  double created_, first_ = -1, first_done_ = 0;
+  double total_s_ = 0, measured_s_ = 0, done_at_ = 0;
+  bool made_ = false;
 };
 
 }  // namespace bs::app

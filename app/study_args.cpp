@@ -1,6 +1,7 @@
 // Shared argument parsing of the BIM study commands; see study_args.hpp.
 #include "study_args.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -32,7 +33,11 @@ std::vector<Option> study_options() {
           {"--steps-per-period", "N",
            "time steps per period (default 100, raised to the free-surface grid's stability "
            "limit when needed; an explicit value is used as given or refused)"},
-          set_option()};
+          set_option(),
+          {"--progress", "MODE",
+           "auto (default: a bar on a terminal, else a line every 10 %), bar, plain or none: "
+           "the progress over all the --ka values (each weighing the same), naming the one "
+           "running; a study estimated over 30 s prints its estimated wall time first"}};
 }
 
 Command with_study_options(Command c) {
@@ -49,6 +54,7 @@ StudyArgs parse_study_args(const std::string& command, Args& args) {
   const int fit = static_cast<int>(args.integer("--fit-periods", 1, 1000).value_or(3));
   const auto spp_opt = args.integer("--steps-per-period", 10, 100000);
   const int spp = static_cast<int>(spp_opt.value_or(100));
+  const ProgressMode progress = progress_mode(args);
   auto scenario = args.optional_positional();
   args.finish();
   if (!radius) throw InputError(command + ": --radius R is required (m, 0.001 to 1000)");
@@ -69,7 +75,23 @@ StudyArgs parse_study_args(const std::string& command, Args& args) {
   s.config.fit_periods = fit;
   s.config.steps_per_period = spp;
   s.config.auto_steps = !spp_opt;  // an explicit value is used as given (or refused)
+  s.progress = progress;
   return s;
+}
+
+bim::StudyProgress RunsProgress::run(std::size_t i, const std::string& what) {
+  std::string note = what;
+  if (runs_ > 1) note += ", run " + std::to_string(i + 1) + " of " + std::to_string(runs_);
+  progress_.note(note);
+  const double n = static_cast<double>(std::max<std::size_t>(runs_, 1));
+  return [this, i, n](double done, double total) {
+    const double f = total > 0 ? std::clamp(done / total, 0.0, 1.0) : 1.0;
+    const double overall = (static_cast<double>(i) + f) / n;
+    if (estimate_.update(overall) && estimate_.total_s() > kLongRunS)
+      progress_.message(label_ + ": " + estimate_.text() +
+                        (outputs_.empty() ? "" : "; " + outputs_));
+    progress_.update(overall);
+  };
 }
 
 }  // namespace bs::app

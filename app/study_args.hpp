@@ -15,10 +15,11 @@ struct StudyArgs {
   std::vector<double> kas;
   std::string out;
   bim::StudyConfig config;  // hemisphere of `radius`, topside 0.4 R, [hull]/[hydro.bim] applied
+  ProgressMode progress = ProgressMode::Auto;
 };
 
 // The options every study command declares: --radius, --ka, --out, --periods, --fit-periods,
-// --steps-per-period, --set (the positional SCENARIO.toml is optional).
+// --steps-per-period, --set, --progress (the positional SCENARIO.toml is optional).
 std::vector<Option> study_options();
 
 // The command with study_options() after its own options (for its Register).
@@ -32,5 +33,28 @@ std::vector<double> number_list(const std::string& opt, const std::string& s, do
 // Reads those options and the optional SCENARIO from `args` (the command's own options must be
 // read before) and checks them.
 StudyArgs parse_study_args(const std::string& command, Args& args);
+
+// The overall progress of a study's runs on one Progress (a fraction of 1, each run weighing the
+// same): the steps of run i move it from i / n to (i + 1) / n, and the lines name the run
+// ("ka 1, run 2 of 3").
+// A study estimated at more than 30 s says so first, with its outputs (`outputs`, e.g. "writes
+// F.csv, 3 rows"), from the time of its first steps.
+class RunsProgress {
+ public:
+  RunsProgress(const std::string& label, std::size_t runs, ProgressMode mode,
+               std::string outputs = "")
+      : label_(label), outputs_(std::move(outputs)), progress_(label, 1.0, mode, ""), runs_(runs) {}
+  // The callback of run i (0-based), `what` its name ("ka 1").
+  bim::StudyProgress run(std::size_t i, const std::string& what);
+  // A result line: on its own line, the bar kept.
+  void message(const std::string& line) { progress_.message(line); }
+  void finish() { progress_.finish(); }
+
+ private:
+  std::string label_, outputs_;
+  Progress progress_;
+  std::size_t runs_;
+  WallEstimate estimate_{1.0};
+};
 
 }  // namespace bs::app

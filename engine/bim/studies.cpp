@@ -120,6 +120,13 @@ namespace {
 geom::PanelMesh hull_of(const StudyConfig& c) {
   return geom::hemisphere_panels(c.radius, c.freeboard, c.radial, c.vertical, true);
 }
+
+// Step `done` of `total` finished: the progress callback at every 1 % and at the end.
+void report(const StudyProgress& progress, int done, int total) {
+  if (!progress) return;
+  const long d = done, t = std::max(total, 1);
+  if (done >= total || 100 * d / t != 100 * (d - 1) / t) progress(done, total);
+}
 }  // namespace
 
 RadiationResult run_radiation(const StudyConfig& c, const std::string& mode, double ka,
@@ -192,6 +199,7 @@ RadiationResult run_radiation(const StudyConfig& c, const std::string& mode, dou
       res.body_panels = bim.wet().count();
       res.fs_nodes = bim.active_nodes();
     }
+    report(c.progress, n + 1, steps + 1);
   }
   const Vec2 ab = fourier_fit(ts, fs, omega);
   res.mean_force = window_mean(ts, fx);
@@ -251,6 +259,7 @@ DiffractionResult run_diffraction(const StudyConfig& c, double ka, double H) {
     if (run.time() >= t_fit - 1e-9 * T) maruo.add(run.time(), run.state());
     const double t = run.loads_time();
     if (n == 0) res.unknowns = bim.unknowns();
+    report(c.progress, n + 1, steps + 1);
     if (t < t_fit - 1e-9 * T) continue;
     const BimLoads& L = run.loads();
     const Vec6 fk = L.hydrostatic + L.froude_krylov;
@@ -292,7 +301,7 @@ DiffractionResult run_diffraction(const StudyConfig& c, double ka, double H) {
 }
 
 HumpSamples run_hump(const GridSpec& gs, double A, double s, double dt, double t_end,
-                     const std::vector<double>& radii) {
+                     const std::vector<double>& radii, const StudyProgress& progress) {
   if (!(A > 0) || !(s > 0) || !(dt > 0) || !(t_end >= 0))
     throw InputError("hump: need amplitude, width and time step > 0 and a duration >= 0");
   BimOptions o;
@@ -321,8 +330,12 @@ HumpSamples run_hump(const GridSpec& gs, double A, double s, double dt, double t
   for (int n = 0; n <= steps; ++n) {
     out.t.push_back(run.time());
     for (size_t p = 0; p < probe.size(); ++p) out.eta[p].push_back(run.state()(probe[p]));
-    if (n < steps) run.step();
+    if (n < steps) {
+      run.step();
+      report(progress, n + 1, steps);
+    }
   }
+  if (steps == 0 && progress) progress(0, 0);  // nothing to step: done == total
   return out;
 }
 
@@ -372,6 +385,7 @@ BeachRings run_beach(const StudyConfig& c, double ka, double amplitude) {
         out.ring_amplitude[q] += mean / g.ny() * e * (2.0 / steps_per_period);
       }
     }
+    report(c.progress, n + 1, periods * steps_per_period);
   }
   out.unknowns = bim.unknowns();
   out.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();

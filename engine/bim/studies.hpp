@@ -12,6 +12,7 @@
 #pragma once
 
 #include <complex>
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -20,6 +21,9 @@
 #include "core/params.hpp"
 
 namespace bs::bim {
+
+// The progress callback of the study runs: time steps done of the run's total.
+using StudyProgress = std::function<void(double done, double total)>;
 
 struct StudyConfig {
   double radius = 1.0, freeboard = 0.4;
@@ -48,6 +52,9 @@ struct StudyConfig {
   bool memory_rate_following = false;   // hydro.bim.memory_rate = "following"
   bool memory_rate_reciprocal = false;  // hydro.bim.memory_rate = "reciprocal"
   bool impulsive_convective = false;    // hydro.bim.impulsive_velocity = "convective"
+  // Progress of a run (may be empty): time steps done of the run's total, every 1 % of them
+  // and at the end with done == total (run_radiation, run_diffraction, run_beach).
+  StudyProgress progress;
 };
 
 // The [hydro.bim] parameters (bim_params.cpp).
@@ -113,8 +120,9 @@ struct HumpSamples {
   std::vector<double> t;                 // s, every step from 0
   std::vector<std::vector<double>> eta;  // [probe][step], m
 };
+// `progress` (may be empty): steps done of the total, every 1 % and at the end (done == total).
 HumpSamples run_hump(const GridSpec& gs, double A, double s, double dt, double t_end,
-                     const std::vector<double>& radii);
+                     const std::vector<double>& radii, const StudyProgress& progress = {});
 
 // Numerical beach: the hemisphere of c heaving x3 = amplitude r(t) sin(w t) (r: the start ramp
 // over 2 periods) at ka for c.periods periods at T / c.steps_per_period (raised to the stability

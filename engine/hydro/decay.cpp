@@ -71,7 +71,8 @@ DecayResult analyze_decay(const std::vector<double>& t, const std::vector<double
 }
 
 DecayRun run_decay(const Scenario& scenario, const std::string& source, DecayMode mode,
-                   double amplitude, double duration, double rate_hz) {
+                   double amplitude, double duration, double rate_hz,
+                   const DecayProgress& progress) {
   Scenario p = scenario;
   p.set("waves.type", std::string("none"), "decay");
   p.set("solver.duration", duration, "decay");
@@ -105,13 +106,19 @@ DecayRun run_decay(const Scenario& scenario, const std::string& source, DecayMod
   p.set("initial.euler_deg", eul, "decay");
   auto model = std::make_shared<const Model>(Model::build(p, source, &model0));
   Simulation sim(model);
+  double next_report = 0;  // the progress every 1 % of the duration
   auto on = [&](const Sample& s) {
     run.t.push_back(s.t);
     run.x.push_back(mode == DecayMode::Heave   ? s.position.z()
                     : mode == DecayMode::Pitch ? s.euler.y()
                                                : s.euler.x());
+    if (progress && s.t >= next_report && s.t < duration) {
+      progress(s.t, duration);
+      next_report = s.t + 0.01 * duration;
+    }
   };
   sim.advance_to(duration, rate_hz, on, true);
+  if (progress) progress(duration, duration);
   for (double v : run.x)
     if (!std::isfinite(v))
       throw ModelError(source + ": the decay run diverged (non-finite " + run.mode +

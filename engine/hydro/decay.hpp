@@ -6,6 +6,7 @@
 // Checked against: synthetic damped sinusoids (tests/hydro/test_decay.cpp) and Case III.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -35,9 +36,17 @@ struct DecayRun {
   std::string mode;
 };
 
+// The sampling rate of the analysed signal.
+constexpr double kDecayRateHz = 400.0;
+
+// Progress of a decay run: simulated time done of the duration (s).
+using DecayProgress = std::function<void(double t, double duration)>;
+
 // Waves off, the hull displaced by `amplitude` (m for heave, rad for pitch/roll) from its
 // scenario initial pose (heave: from the calm-water equilibrium), simulated for `duration`.
+// `progress` (may be empty) is called every 1 % of the duration and at the end (t == duration).
 DecayRun run_decay(const Scenario& scenario, const std::string& source, DecayMode mode,
-                   double amplitude, double duration, double rate_hz = 400.0);
+                   double amplitude, double duration, double rate_hz = kDecayRateHz,
+                   const DecayProgress& progress = {});
 
 }  // namespace bs::hydro

@@ -1,6 +1,8 @@
 // Chapter 2 power map and bifurcation data; see ch2_study.hpp.
 #include "physics/ch2_study.hpp"
 
+#include <mutex>
+
 #include "core/parallel.hpp"
 #include "physics/simulation.hpp"
 
@@ -19,6 +21,22 @@ Scenario point_params(const Scenario& base, double lag_deg, double f_hz, int per
   return p;
 }
 
+// Counts the finished runs and calls opt.progress with them, one call at a time.
+class RunCounter {
+ public:
+  RunCounter(const Ch2Options& opt, std::size_t total) : opt_(opt), total_(total) {}
+  void done() {
+    if (!opt_.progress) return;
+    std::lock_guard<std::mutex> lock(m_);
+    opt_.progress(static_cast<double>(++done_), static_cast<double>(total_));
+  }
+
+ private:
+  const Ch2Options& opt_;
+  std::size_t total_, done_ = 0;
+  std::mutex m_;
+};
+
 }  // namespace
 
 double ch2_mean_power(const Scenario& base, double lag_deg, double f_hz, const Ch2Options& opt) {
@@ -33,9 +51,11 @@ double ch2_mean_power(const Scenario& base, double lag_deg, double f_hz, const C
 std::vector<Ch2PowerPoint> ch2_power_map(const Scenario& base, const std::vector<double>& lags,
                                          const std::vector<double>& freqs, const Ch2Options& opt) {
   std::vector<Ch2PowerPoint> out(lags.size() * freqs.size());
+  RunCounter counter(opt, out.size());
   parallel_for(static_cast<int>(out.size()), opt.threads, [&](int i) {
     const double lag = lags[i / freqs.size()], f = freqs[i % freqs.size()];
     out[i] = {lag, f, ch2_mean_power(base, lag, f, opt)};
+    counter.done();
   });
   return out;
 }
@@ -44,6 +64,7 @@ std::vector<Ch2BifPoint> ch2_bifurcation(const Scenario& base, const std::vector
                                          const std::vector<double>& angles, const Ch2Options& opt) {
   const int ns = opt.bif_periods - opt.bif_transient;
   std::vector<std::vector<Ch2BifPoint>> rows(freqs.size() * angles.size());
+  RunCounter counter(opt, rows.size());
   parallel_for(static_cast<int>(rows.size()), opt.threads, [&](int i) {
     const double f = freqs[i / angles.size()], a0 = angles[i % angles.size()];
     Scenario p = point_params(base, base.real("hydro.pitch_phase_lag_deg"), f, opt.bif_periods,
@@ -58,6 +79,7 @@ std::vector<Ch2BifPoint> ch2_bifurcation(const Scenario& base, const std::vector
       if (k > opt.bif_transient && static_cast<int>(row.size()) < ns)
         row.push_back({f, a0, k, s.eta7_dot});
     });
+    counter.done();
   });
   std::vector<Ch2BifPoint> out;
   for (auto& r : rows) out.insert(out.end(), r.begin(), r.end());

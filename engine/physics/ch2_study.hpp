@@ -3,6 +3,7 @@
 // period after transients) over frequency.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "core/params.hpp"
@@ -15,6 +16,10 @@ struct Ch2Options {
   int bif_periods = 120;        // simulated periods per bifurcation frequency
   int bif_transient = 60;       // periods discarded before sampling
   int threads = 2;
+  // Progress (may be empty): runs finished of the total, after every run (a map point, a
+  // bifurcation frequency and angle), from the worker threads one call at a time; the last call
+  // has done == total.
+  std::function<void(double done, double total)> progress;
 };
 
 struct Ch2PowerPoint {

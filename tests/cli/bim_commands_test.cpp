@@ -1,5 +1,6 @@
 // The `radiation`, `diffraction`, `hump` and `beach` commands: bad input exits 2 with a message
-// naming the option; a tiny run writes the documented CSV columns with finite numbers.
+// naming the option; a tiny run writes the documented CSV columns with finite numbers; the
+// progress over several ka values (--progress plain | none).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,6 +8,8 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 namespace {
 
@@ -151,3 +154,51 @@ TEST(BimCli, TinyHumpAndBeachRunsWriteCsv) {
 }
 
 }  // namespace
+
+namespace {
+
+// The CSV without its wall_s column (the only one that differs between runs).
+std::string without_wall_s(const std::string& path) {
+  std::ifstream in(path);
+  std::string line, out;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::istringstream s(line);
+    std::string cell;
+    while (std::getline(s, cell, ',')) cells.push_back(cell);
+    for (size_t i = 0; i < cells.size(); ++i)
+      if (i != 8) out += cells[i] + ",";  // wall_s is column 9
+    out += "\n";
+  }
+  return out;
+}
+
+}  // namespace
+
+// --progress plain: a line every 10 % of all the ka values, naming the one running, up to
+// 100 %, the per-ka result lines as before; --progress none: no progress line, the same CSV.
+TEST(BimCli, RadiationProgressPlainAndNone) {
+  const std::string dir = std::string(BUOYSCOPE_BINARY_DIR);
+  const std::string a = dir + "/bim_cli_progress_a.csv", b = dir + "/bim_cli_progress_b.csv";
+  const std::string cmd =
+      "radiation --radius 0.5 --mode heave --ka 1,1.5 --periods 3 --fit-periods 1"
+      " --steps-per-period 80 --set hydro.bim.nodes_per_wavelength=8 --set "
+      "hydro.bim.beach_width=0.5 --set hydro.bim.inner_radius=0.4 --set hull.radial_sections=8"
+      " --set hull.vertical_sections=4 --out ";
+  std::string err;
+  ASSERT_EQ(run(cmd + a + " --progress plain", &err), 0) << err;
+  for (int p = 10; p <= 100; p += 10) {
+    const std::string head = "radiation: " + std::string(p < 100 ? " " : "") + std::to_string(p) +
+                             "% (ka " + (p <= 50 ? "1, run 1" : "1.5, run 2") + " of 2, elapsed ";
+    EXPECT_NE(err.find(head), std::string::npos) << head << "\n" << err;
+  }
+  EXPECT_LT(err.find("radiation: 100%"), err.find("radiation heave ka 1.5: added_mass")) << err;
+  EXPECT_NE(err.find("radiation heave ka 1: added_mass"), std::string::npos) << err;
+  EXPECT_EQ(err.find('\r'), std::string::npos);
+  ASSERT_EQ(run(cmd + b + " --progress none", &err), 0) << err;
+  EXPECT_EQ(err.find("% ("), std::string::npos) << err;
+  EXPECT_NE(err.find("radiation heave ka 1.5: added_mass"), std::string::npos) << err;
+  EXPECT_EQ(without_wall_s(a), without_wall_s(b));
+  EXPECT_EQ(run(cmd + b + " --progress loud", &err), 2);
+  EXPECT_NE(err.find("auto, bar, plain or none"), std::string::npos) << err;
+}

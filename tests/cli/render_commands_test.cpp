@@ -279,3 +279,48 @@ TEST(GoldenCli, CheckFailsOnWrongBaselineAndWritesImages) {
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.out.find("unknown key 'colour'"), std::string::npos) << r.out;
 }
+
+// Long runs say first what they will take: a render of 10001 frames its estimated wall time
+// (timed on its first frames), frame count and size, the PNGs it will write with their measured
+// size; `simulate --record` (even a short one) the recording's frames x bytes a frame.
+TEST(RenderCli, LongRenderAndRecordingPrintTheirEstimateFirst) {
+  const std::string d = tmpdir("estimate");
+  std::vector<std::string> args = {BUOYSCOPE_EXE, "render",     kDefault,   "--out",       d,
+                                   "--width",     "160",        "--height", "90",          "--fps",
+                                   "10",          "--duration", "1000",     "--png-every", "50",
+                                   "--progress",  "plain"};
+  std::vector<char*> argv;
+  for (auto& s : args) argv.push_back(s.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 2, (d + "/stderr.txt").c_str(), O_WRONLY | O_CREAT, 0644);
+  ASSERT_EQ(posix_spawn(&pid, BUOYSCOPE_EXE, &fa, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&fa);
+  const auto t0 = std::chrono::steady_clock::now();
+  while (slurp(d + "/stderr.txt").find("render: estimated") == std::string::npos &&
+         std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  kill(pid, SIGINT);
+  int st = 0;
+  waitpid(pid, &st, 0);
+  const std::string err = slurp(d + "/stderr.txt");
+  ASSERT_TRUE(WIFEXITED(st)) << err;
+  EXPECT_EQ(WEXITSTATUS(st), 130) << err;
+  const std::string first = err.substr(0, err.find('\n'));
+  EXPECT_EQ(first.rfind("render: estimated ", 0), 0u) << err;
+  EXPECT_NE(first.find(" wall time (from the first "), std::string::npos) << first;
+  EXPECT_NE(first.find(" for 10001 frames (160 x 90); video.mp4 "), std::string::npos) << first;
+  EXPECT_NE(first.find("; 201 PNGs x "), std::string::npos) << first;
+
+  const Result r =
+      run("simulate " + kDefault + " --duration 3 --record --progress none --out " + d + "/rec");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const size_t at = r.out.find("simulate: estimated ");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  const std::string line = r.out.substr(at, r.out.find('\n', at) - at);
+  EXPECT_NE(line.find("for 3 s simulated; outputs: timeseries 61 rows x "), std::string::npos)
+      << line;
+  EXPECT_NE(line.find(", frames.bsrec 91 frames x "), std::string::npos) << line;
+}

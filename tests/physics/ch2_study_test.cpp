@@ -1,10 +1,15 @@
 // Tests of the Chapter 2 prescribed-motion model (engine/physics/hydro_basic, ch2_study):
 // prescribed kinematics are consistent (velocities = derivatives of positions), eq. 2.5 (zero
 // pitch lag cancels the surge and gravity excitation: far less power than with a 90 degree lag),
-// and the power-map CSV for the Ch. 2 parameters (1 kg, 0.25 m) is produced.
+// and the power-map CSV for the Ch. 2 parameters (1 kg, 0.25 m) is produced; the map and the
+// bifurcation runs report their progress.
 #include "physics/ch2_study.hpp"
 
 #include <gtest/gtest.h>
+
+#include <atomic>
+#include <utility>
+#include <vector>
 
 #include "physics/basic_models.hpp"
 #include "test_util.hpp"
@@ -108,4 +113,38 @@ TEST(Prescribed, BifurcationSamplesOncePerPeriod) {
   ASSERT_EQ(pts.size(), 20u);
   EXPECT_EQ(pts.front().period_index, 21);
   EXPECT_EQ(pts[9].period_index, 30);
+}
+
+// The progress of the map and the bifurcation runs (the `ch2-map` command's bar), from two
+// worker threads: one call per finished run, done counting up to the total, one call at a time;
+// the results are those without it.
+TEST(Prescribed, PowerMapAndBifurcationReportProgress) {
+  Scenario p = scenario("prescribed-ch2.toml");
+  Ch2Options opt;
+  opt.periods = 3;
+  opt.steps_per_period = 100;
+  opt.bif_periods = 6;
+  opt.bif_transient = 3;
+  opt.threads = 2;
+  const auto plain = ch2_power_map(p, {0, 90}, {0.8, 0.9, 1.0}, opt);
+  std::vector<std::pair<double, double>> calls;
+  std::atomic<int> inside{0}, overlapped{0};
+  opt.progress = [&](double done, double total) {
+    if (++inside > 1) ++overlapped;
+    calls.emplace_back(done, total);
+    --inside;
+  };
+  const auto map = ch2_power_map(p, {0, 90}, {0.8, 0.9, 1.0}, opt);
+  ASSERT_EQ(calls.size(), 6u);
+  for (size_t i = 0; i < calls.size(); ++i) {
+    EXPECT_EQ(calls[i].first, static_cast<double>(i + 1));
+    EXPECT_EQ(calls[i].second, 6.0);
+  }
+  for (size_t i = 0; i < map.size(); ++i) EXPECT_EQ(map[i].mean_power, plain[i].mean_power);
+  calls.clear();
+  const auto bif = ch2_bifurcation(p, {0.8, 1.0}, {0.5, 1.5}, opt);
+  ASSERT_EQ(calls.size(), 4u);
+  EXPECT_EQ(calls.back(), std::make_pair(4.0, 4.0));
+  EXPECT_EQ(overlapped, 0);
+  EXPECT_EQ(bif.size(), 12u);
 }
