@@ -97,10 +97,10 @@ void write_excitation(H5Writer& f, const HydroDatabase& db, double rg) {
   drift(kCoeffs + "mean_drift/control_surface/val", db.drift_free_far,
         "free body, far field (momentum flux through a control circle; 0 when not computed)");
   drift(kCoeffs + "mean_drift/momentum_conservation/val", db.drift_free_maruo,
-        "free body, far field (Maruo's momentum conservation from the linear wave field; 0 where "
-        "the free-surface grid's inner region left no annulus beyond 2 hull radii for it)");
+        "free body, far field (Maruo's momentum conservation from the linear wave field; NaN "
+        "where the free-surface grid's inner region left no annulus beyond 2 hull radii for it)");
   drift("buoyscope/mean_drift_fixed/momentum_conservation", db.drift_fixed_maruo,
-        "fixed body, far field (Maruo's momentum conservation from the linear wave field; 0 "
+        "fixed body, far field (Maruo's momentum conservation from the linear wave field; NaN "
         "where it was not computed)");
   drift("buoyscope/mean_drift_fixed/near", db.drift_fixed_near,
         "fixed body, near field (pressure integration with the quadratic terms)");

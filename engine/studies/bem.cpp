@@ -189,7 +189,7 @@ void fill_body_properties(const Model& m, hydrodb::HydroDatabase& db) {
 namespace {
 // The mean drift parts of a window per H^2: near field (x, y, yaw: the applied force `f` plus
 // the quadratic terms), its Froude-Krylov part, the momentum-flux probe (x, y; when it is on)
-// and the Maruo far field (x, y; a warning and 0 when the inner region has no annulus for it).
+// and the Maruo far field (x, y; a warning and NaN when the inner region has no annulus for it).
 struct DriftParts {
   Vec6 &near, &fk, &far, &maruo;
 };
@@ -207,6 +207,7 @@ void mean_drift(const Window& win, double H, bool far_on, double w, DriftParts o
                  "bem: warning: no far-field (Maruo) drift at w = %.4g rad/s: %s; raise "
                  "hydro.bim.inner_radius\n",
                  w, win.maruo_error.c_str());
+    out.maruo.head<2>().setConstant(std::numeric_limits<double>::quiet_NaN());  // not computed
     return;
   }
   out.maruo.head<2>() = win.maruo / (H * H);
