@@ -14,19 +14,8 @@
 # build/buoyscope of this checkout, or $BUOYSCOPE when set.
 set -euo pipefail
 
-here="$(cd "$(dirname "$0")" && pwd)"
-root="$(dirname "$here")"
-short="${BUOYSCOPE_EXAMPLE_SHORT:-0}"
-out=""
-for arg in "$@"; do
-  case "$arg" in
-    --short) short=1 ;;
-    -h|--help) sed -n '2,/^set -euo/{/^set/d;s/^# \{0,1\}//;p}' "$0"; exit 0 ;;
-    *) out="$arg" ;;
-  esac
-done
-out="${out:-$root/captures/examples/render}"
-bs="${BUOYSCOPE:-$root/build/buoyscope}"
+source "$(dirname "$0")/lib.sh"
+example_args render "$@"
 scenario="$root/assets/scenarios/default.toml"  # Case I: buoy, 1 kg pendulum, clutch, 0.9 Hz waves
 
 if [[ "$short" == 1 ]]; then

@@ -21,19 +21,8 @@
 # checkout, or $BUOYSCOPE when set.
 set -euo pipefail
 
-here="$(cd "$(dirname "$0")" && pwd)"
-root="$(dirname "$here")"
-short="${BUOYSCOPE_EXAMPLE_SHORT:-0}"
-out=""
-for arg in "$@"; do
-  case "$arg" in
-    --short) short=1 ;;
-    -h|--help) sed -n '2,/^set -euo/{/^set/d;s/^# \{0,1\}//;p}' "$0"; exit 0 ;;
-    *) out="$arg" ;;
-  esac
-done
-out="${out:-$root/captures/examples/irregular}"
-bs="${BUOYSCOPE:-$root/build/buoyscope}"
+source "$(dirname "$0")/lib.sh"
+example_args irregular "$@"
 scenario="$root/assets/scenarios/default.toml"
 
 if [[ "$short" == 1 ]]; then
