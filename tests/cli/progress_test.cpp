@@ -130,16 +130,8 @@ TEST(ProgressCli, LongSimulationPrintsItsEstimateFirst) {
   std::vector<std::string> args = {BUOYSCOPE_EXE, "simulate",   kAssets + "/scenarios/default.toml",
                                    "--duration",  "1000000",    "--out",
                                    d + "/run",    "--progress", "plain"};
-  std::vector<char*> argv;
-  for (auto& s : args) argv.push_back(s.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 2, (d + "/err.txt").c_str(), O_WRONLY | O_CREAT, 0644);
-  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
-  pid_t pid = 0;
-  ASSERT_EQ(posix_spawn(&pid, BUOYSCOPE_EXE, &fa, nullptr, argv.data(), environ), 0);
-  posix_spawn_file_actions_destroy(&fa);
+  const pid_t pid = bs::test::spawn(args, d + "/err.txt");
+  ASSERT_GT(pid, 0);
   const auto t0 = std::chrono::steady_clock::now();
   while (!has(slurp(d + "/err.txt"), "\n") &&
          std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))

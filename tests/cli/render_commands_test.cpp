@@ -157,15 +157,8 @@ TEST(RenderCli, InterruptLeavesDecodableVideoAndPngs) {
   std::vector<std::string> args = {BUOYSCOPE_EXE, "render",     kDefault,   "--out",       d,
                                    "--width",     "160",        "--height", "90",          "--fps",
                                    "10",          "--duration", "30",       "--png-every", "1"};
-  std::vector<char*> argv;
-  for (auto& s : args) argv.push_back(s.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 2, (d + "/stderr.txt").c_str(), O_WRONLY | O_CREAT, 0644);
-  ASSERT_EQ(posix_spawn(&pid, BUOYSCOPE_EXE, &fa, nullptr, argv.data(), environ), 0);
-  posix_spawn_file_actions_destroy(&fa);
+  const pid_t pid = bs::test::spawn(args, d + "/stderr.txt");
+  ASSERT_GT(pid, 0);
   // Wait until a dozen frames exist (well before the 301 frames of the whole render).
   const auto t0 = std::chrono::steady_clock::now();
   while (!fs::exists(d + "/frame_000012.png") &&
@@ -289,15 +282,8 @@ TEST(RenderCli, LongRenderAndRecordingPrintTheirEstimateFirst) {
                                    "--width",     "160",        "--height", "90",          "--fps",
                                    "10",          "--duration", "1000",     "--png-every", "50",
                                    "--progress",  "plain"};
-  std::vector<char*> argv;
-  for (auto& s : args) argv.push_back(s.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 2, (d + "/stderr.txt").c_str(), O_WRONLY | O_CREAT, 0644);
-  ASSERT_EQ(posix_spawn(&pid, BUOYSCOPE_EXE, &fa, nullptr, argv.data(), environ), 0);
-  posix_spawn_file_actions_destroy(&fa);
+  const pid_t pid = bs::test::spawn(args, d + "/stderr.txt");
+  ASSERT_GT(pid, 0);
   const auto t0 = std::chrono::steady_clock::now();
   while (slurp(d + "/stderr.txt").find("render: estimated") == std::string::npos &&
          std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))

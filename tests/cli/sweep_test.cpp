@@ -174,16 +174,8 @@ TEST(Sweep, KilledSweepResumesToTheSameTable) {
   // Start the same sweep, SIGKILL it once the first case is done (others mid-run).
   const std::string out = d + "/sw";
   std::vector<std::string> argv = {BUOYSCOPE_EXE, "sweep", spec, "--out", out, "-j", "2"};
-  std::vector<char*> args;
-  for (auto& a : argv) args.push_back(a.data());
-  args.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 2, (d + "/killed.log").c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  pid_t pid = -1;
-  ASSERT_EQ(posix_spawn(&pid, args[0], &fa, nullptr, args.data(), environ), 0);
-  posix_spawn_file_actions_destroy(&fa);
+  const pid_t pid = bs::test::spawn(argv, d + "/killed.log");
+  ASSERT_GT(pid, 0);
   auto done_cases = [&] {
     std::set<std::string> s;
     for (const char* id : {"c0000", "c0001", "c0002", "c0003"})
@@ -365,16 +357,8 @@ TEST(Sweep, CrashedWorkerFailsItsCaseOnly) {
                   "default.toml\"\n[set]\n\"solver.duration\" = 6.0\n"
                   "[[axis]]\nkey = \"pto.torque\"\nvalues = [0.05, 0.1, 0.15]\n");
   std::vector<std::string> argv = {BUOYSCOPE_EXE, "sweep", spec, "--out", d + "/sw", "-j", "1"};
-  std::vector<char*> args;
-  for (auto& a : argv) args.push_back(a.data());
-  args.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 2, (d + "/sweep.log").c_str(), O_WRONLY | O_CREAT | O_TRUNC,
-                                   0644);
-  pid_t pid = -1;
-  ASSERT_EQ(posix_spawn(&pid, args[0], &fa, nullptr, args.data(), environ), 0);
-  posix_spawn_file_actions_destroy(&fa);
+  const pid_t pid = bs::test::spawn(argv, d + "/sweep.log");
+  ASSERT_GT(pid, 0);
   // The first worker (case c0000) is the sweep's only child: kill it as a crash would.
   const std::string children =
       "/proc/" + std::to_string(pid) + "/task/" + std::to_string(pid) + "/children";
