@@ -9,8 +9,10 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 
 #include "bim/forced.hpp"
 #include "bim/hulme.hpp"
@@ -179,8 +181,12 @@ NearFar surge_heave_mean_force(StudyConfig c, double ka, const std::string& memo
     ff.push_back(L.far_field.x());
   }
   const double scale = c.rho * c.g * a * a * c.radius;
-  return {window_mean(ts, fn) / scale, window_mean(ts, ff) / scale,
-          maruo.result().force.x() / scale};
+  double far_maruo = std::numeric_limits<double>::quiet_NaN();  // no annulus on a small grid
+  try {
+    far_maruo = maruo.result().force.x() / scale;
+  } catch (const std::invalid_argument&) {
+  }
+  return {window_mean(ts, fn) / scale, window_mean(ts, ff) / scale, far_maruo};
 }
 
 // The memory-rate problem's hull condition drops the moving hull's (W x n) . grad phi_M +
