@@ -29,32 +29,24 @@ int run(Args& args) {
   auto amp = args.number("--amplitude", 1e-9, 1e3);
   StudyArgs st = parse_study_args("beach", args);
   const double a = amp.value_or(0.02 * st.radius);
-  std::ostringstream csv;
-  csv << "ka,omega,k,amplitude,r,re,im,steps_per_period,unknowns,wall_s\n";
-  char line[512];
-  RunsProgress progress(
-      "beach", st.kas.size(), st.progress,
-      "writes " + st.out + ", a row per ring for each of " + std::to_string(st.kas.size()) + " ka");
-  bim::StudyConfig c = st.config;
-  for (size_t i = 0; i < st.kas.size(); ++i) {
-    const double ka = st.kas[i];
-    c.progress = progress.run(i, "ka " + short_number(ka));
-    bim::BeachRings b = bim::run_beach(c, ka, a);
-    for (size_t q = 0; q < b.radius.size(); ++q) {
-      std::snprintf(line, sizeof line, "%.6g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%d,%d,%.3f\n", b.ka,
-                    b.omega, b.k, b.amplitude, b.radius[q], b.ring_amplitude[q].real(),
-                    b.ring_amplitude[q].imag(), b.steps_per_period, b.unknowns, b.wall_s);
-      csv << line;
-    }
-    std::ostringstream msg;
-    msg << "beach ka " << ka << ": " << b.radius.size() << " rings (" << b.unknowns << " unknowns, "
-        << b.wall_s << " s)";
-    progress.message(msg.str());
-  }
-  progress.finish();
-  write_file_atomic(st.out, csv.str());
-  std::cerr << "wrote " << st.out << "\n";
-  return 0;
+  const std::string header = "ka,omega,k,amplitude,r,re,im,steps_per_period,unknowns,wall_s\n";
+  return run_study_values(
+      "beach", st, header,
+      "writes " + st.out + ", a row per ring for each of " + std::to_string(st.kas.size()) + " ka",
+      [&](double ka, const bim::StudyConfig& c, std::string& rows) {
+        const bim::BeachRings b = bim::run_beach(c, ka, a);
+        char line[512];
+        for (size_t q = 0; q < b.radius.size(); ++q) {
+          std::snprintf(line, sizeof line, "%.6g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%d,%d,%.3f\n", b.ka,
+                        b.omega, b.k, b.amplitude, b.radius[q], b.ring_amplitude[q].real(),
+                        b.ring_amplitude[q].imag(), b.steps_per_period, b.unknowns, b.wall_s);
+          rows += line;
+        }
+        std::ostringstream msg;
+        msg << "beach ka " << ka << ": " << b.radius.size() << " rings (" << b.unknowns
+            << " unknowns, " << b.wall_s << " s)";
+        return msg.str();
+      });
 }
 
 Register reg(with_study_options(Command{

@@ -33,39 +33,32 @@ const char* kDescription =
 int run(Args& args) {
   auto H = args.number("--wave-amplitude", 1e-9, 1e3);
   StudyArgs st = parse_study_args("diffraction", args);
-  bim::StudyConfig c = st.config;
   const double h = H.value_or(0.01 * st.radius);
-  std::ostringstream csv;
-  csv << "ka,heave_force,heave_phase_deg,surge_force,surge_phase_deg,heave_fk,surge_fk,"
-         "heave_force_norm,omega,unknowns,wall_s,drift_near,drift_waterline,"
-         "drift_velocity_squared,drift_far,drift_maruo,scattered_power_w,interference_power_w\n";
-  char line[512];
-  RunsProgress progress("diffraction", st.kas.size(), st.progress,
-                        "writes " + st.out + ", " + count_text(st.kas.size(), "row"));
-  for (size_t i = 0; i < st.kas.size(); ++i) {
-    const double ka = st.kas[i];
-    c.progress = progress.run(i, "ka " + short_number(ka));
-    bim::DiffractionResult r = bim::run_diffraction(c, ka, h);
-    const double norm = c.rho * c.g * kPi * c.radius * c.radius;
-    const double dnorm = c.rho * c.g * h * h * c.radius;  // mean drift / (rho g H^2 R)
-    std::snprintf(
-        line, sizeof line,
-        "%.6g,%.8g,%.4f,%.8g,%.4f,%.8g,%.8g,%.6g,%.6g,%d,%.3f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,"
-        "%.6g\n",
-        r.ka, r.heave_amp, r.heave_phase_deg, r.surge_amp, r.surge_phase_deg, r.heave_fk_amp,
-        r.surge_fk_amp, r.heave_amp / norm, r.omega, r.unknowns, r.wall_s, r.mean_force / dnorm,
-        r.mean_waterline / dnorm, r.mean_velocity_squared / dnorm, r.mean_far_field / dnorm,
-        r.mean_maruo / dnorm, r.radiated_power, r.interference_power);
-    csv << line;
-    std::ostringstream msg;
-    msg << "diffraction ka " << ka << ": |X3| " << r.heave_amp << " N/m, |X1| " << r.surge_amp
-        << " N/m (" << r.unknowns << " unknowns, " << r.wall_s << " s)";
-    progress.message(msg.str());
-  }
-  progress.finish();
-  write_file_atomic(st.out, csv.str());
-  std::cerr << "wrote " << st.out << "\n";
-  return 0;
+  const std::string header =
+      "ka,heave_force,heave_phase_deg,surge_force,surge_phase_deg,heave_fk,surge_fk,"
+      "heave_force_norm,omega,unknowns,wall_s,drift_near,drift_waterline,"
+      "drift_velocity_squared,drift_far,drift_maruo,scattered_power_w,interference_power_w\n";
+  return run_study_values(
+      "diffraction", st, header, "writes " + st.out + ", " + count_text(st.kas.size(), "row"),
+      [&](double ka, const bim::StudyConfig& c, std::string& rows) {
+        const bim::DiffractionResult r = bim::run_diffraction(c, ka, h);
+        const double norm = c.rho * c.g * kPi * c.radius * c.radius;
+        const double dnorm = c.rho * c.g * h * h * c.radius;  // mean drift / (rho g H^2 R)
+        char line[512];
+        std::snprintf(
+            line, sizeof line,
+            "%.6g,%.8g,%.4f,%.8g,%.4f,%.8g,%.8g,%.6g,%.6g,%d,%.3f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,"
+            "%.6g\n",
+            r.ka, r.heave_amp, r.heave_phase_deg, r.surge_amp, r.surge_phase_deg, r.heave_fk_amp,
+            r.surge_fk_amp, r.heave_amp / norm, r.omega, r.unknowns, r.wall_s, r.mean_force / dnorm,
+            r.mean_waterline / dnorm, r.mean_velocity_squared / dnorm, r.mean_far_field / dnorm,
+            r.mean_maruo / dnorm, r.radiated_power, r.interference_power);
+        rows += line;
+        std::ostringstream msg;
+        msg << "diffraction ka " << ka << ": |X3| " << r.heave_amp << " N/m, |X1| " << r.surge_amp
+            << " N/m (" << r.unknowns << " unknowns, " << r.wall_s << " s)";
+        return msg.str();
+      });
 }
 
 Register reg(with_study_options(Command{

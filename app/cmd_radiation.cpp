@@ -34,34 +34,27 @@ int run(Args& args) {
   StudyArgs st = parse_study_args("radiation", args);
   if (!mode || (*mode != "heave" && *mode != "surge" && *mode != "pitch"))
     throw InputError("radiation: --mode must be heave, surge or pitch");
-  bim::StudyConfig c = st.config;
   const double a = amp.value_or(*mode == "pitch" ? 0.02 : 0.02 * st.radius);
-  std::ostringstream csv;
-  csv << "ka,added_mass,damping,added_mass_inf,omega,A,B,unknowns,wall_s,mean_force_x,"
-         "mean_waterline_x,mean_velocity_squared_x,mean_far_field_x,mean_maruo_x,radiated_power_"
-         "w\n";
-  char line[512];
-  RunsProgress progress("radiation", st.kas.size(), st.progress,
-                        "writes " + st.out + ", " + count_text(st.kas.size(), "row"));
-  for (size_t i = 0; i < st.kas.size(); ++i) {
-    const double ka = st.kas[i];
-    c.progress = progress.run(i, "ka " + short_number(ka));
-    bim::RadiationResult r = bim::run_radiation(c, *mode, ka, a);
-    std::snprintf(line, sizeof line,
-                  "%.6g,%.6g,%.6g,%.6g,%.6g,%.8g,%.8g,%d,%.3f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n",
-                  r.ka, r.added_mass, r.damping, r.added_mass_inf, r.omega, r.A, r.B, r.unknowns,
-                  r.wall_s, r.mean_force, r.mean_waterline, r.mean_velocity_squared,
-                  r.mean_far_field, r.mean_maruo, r.radiated_power);
-    csv << line;
-    std::ostringstream msg;
-    msg << "radiation " << *mode << " ka " << ka << ": added_mass " << r.added_mass << " damping "
-        << r.damping << " (" << r.unknowns << " unknowns, " << r.wall_s << " s)";
-    progress.message(msg.str());
-  }
-  progress.finish();
-  write_file_atomic(st.out, csv.str());
-  std::cerr << "wrote " << st.out << "\n";
-  return 0;
+  const std::string header =
+      "ka,added_mass,damping,added_mass_inf,omega,A,B,unknowns,wall_s,mean_force_x,"
+      "mean_waterline_x,mean_velocity_squared_x,mean_far_field_x,mean_maruo_x,radiated_power_w\n";
+  const std::string m = *mode;
+  return run_study_values(
+      "radiation", st, header, "writes " + st.out + ", " + count_text(st.kas.size(), "row"),
+      [&](double ka, const bim::StudyConfig& c, std::string& rows) {
+        const bim::RadiationResult r = bim::run_radiation(c, m, ka, a);
+        char line[512];
+        std::snprintf(line, sizeof line,
+                      "%.6g,%.6g,%.6g,%.6g,%.6g,%.8g,%.8g,%d,%.3f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n",
+                      r.ka, r.added_mass, r.damping, r.added_mass_inf, r.omega, r.A, r.B,
+                      r.unknowns, r.wall_s, r.mean_force, r.mean_waterline, r.mean_velocity_squared,
+                      r.mean_far_field, r.mean_maruo, r.radiated_power);
+        rows += line;
+        std::ostringstream msg;
+        msg << "radiation " << m << " ka " << ka << ": added_mass " << r.added_mass << " damping "
+            << r.damping << " (" << r.unknowns << " unknowns, " << r.wall_s << " s)";
+        return msg.str();
+      });
 }
 
 Register reg(with_study_options(Command{

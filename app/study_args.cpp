@@ -2,9 +2,12 @@
 #include "study_args.hpp"
 
 #include <algorithm>
+#include <iostream>
 #include <sstream>
 
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 
 namespace bs::app {
 
@@ -85,6 +88,7 @@ bim::StudyProgress RunsProgress::run(std::size_t i, const std::string& what) {
   progress_.note(note);
   const double n = static_cast<double>(std::max<std::size_t>(runs_, 1));
   return [this, i, n](double done, double total) {
+    if (interrupt_requested()) throw StudyInterrupted{};
     const double f = total > 0 ? std::clamp(done / total, 0.0, 1.0) : 1.0;
     const double overall = (static_cast<double>(i) + f) / n;
     if (estimate_.update(overall) && estimate_.total_s() > kLongRunS)
@@ -92,6 +96,36 @@ bim::StudyProgress RunsProgress::run(std::size_t i, const std::string& what) {
                         (outputs_.empty() ? "" : "; " + outputs_));
     progress_.update(overall);
   };
+}
+
+int run_study_values(const std::string& label, const StudyArgs& st, const std::string& header,
+                     const std::string& outputs, const StudyValue& one) {
+  InterruptGuard signals;
+  RunsProgress progress(label, st.kas.size(), st.progress, outputs);
+  std::string rows;
+  bim::StudyConfig c = st.config;
+  for (size_t i = 0; i < st.kas.size(); ++i) {
+    const double ka = st.kas[i];
+    c.progress = progress.run(i, "ka " + short_number(ka));
+    std::string mine;
+    try {
+      const std::string line = one(ka, c, mine);
+      rows += mine;
+      progress.message(line);
+    } catch (const StudyInterrupted&) {
+      progress.stop();
+      if (i > 0) write_file_atomic(st.out, header + rows);
+      std::cerr << label << ": interrupted during ka " << short_number(ka) << " (" << i << " of "
+                << st.kas.size() << " values finished"
+                << (i > 0 ? "; wrote " + st.out + " with their rows" : "; nothing written")
+                << ")\n";
+      return kExitInterrupted;
+    }
+  }
+  progress.finish();
+  write_file_atomic(st.out, header + rows);
+  std::cerr << "wrote " << st.out << "\n";
+  return 0;
 }
 
 }  // namespace bs::app

@@ -2,6 +2,7 @@
 // output file, period counts and the discretization from SCENARIO / --set.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,9 @@ StudyArgs parse_study_args(const std::string& command, Args& args);
 // ("ka 1, run 2 of 3").
 // A study estimated at more than 30 s says so first, with its outputs (`outputs`, e.g. "writes
 // F.csv, 3 rows"), from the time of its first steps.
+// Thrown by a RunsProgress callback when an interrupt was requested (run_study_values).
+struct StudyInterrupted {};
+
 class RunsProgress {
  public:
   RunsProgress(const std::string& label, std::size_t runs, ProgressMode mode,
@@ -49,6 +53,7 @@ class RunsProgress {
   // A result line: on its own line, the bar kept.
   void message(const std::string& line) { progress_.message(line); }
   void finish() { progress_.finish(); }
+  void stop() { progress_.stop(); }  // interrupted: where it stopped
 
  private:
   std::string label_, outputs_;
@@ -56,5 +61,17 @@ class RunsProgress {
   std::size_t runs_;
   WallEstimate estimate_{1.0};
 };
+
+// One --ka value of a study: runs it with config c (its progress callback set), appends its CSV
+// rows to `rows` and returns the result line printed after it.
+using StudyValue =
+    std::function<std::string(double ka, const bim::StudyConfig& c, std::string& rows)>;
+
+// The study commands' loop: every --ka value in turn on one RunsProgress (`outputs` as there),
+// then st.out (header + rows) written atomically. A SIGINT / SIGTERM stops the running value at
+// its next progress call: the finished values' rows are written (the running one's are
+// discarded), a line says how far it got, and the return is kExitInterrupted (130).
+int run_study_values(const std::string& label, const StudyArgs& st, const std::string& header,
+                     const std::string& outputs, const StudyValue& one);
 
 }  // namespace bs::app

@@ -2,14 +2,20 @@
 // naming the option; a tiny run writes the documented CSV columns with finite numbers; the
 // progress over several ka values (--progress plain | none).
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
+
+#include "common/shell.hpp"
 
 namespace {
 
@@ -201,4 +207,68 @@ TEST(BimCli, RadiationProgressPlainAndNone) {
   EXPECT_EQ(without_wall_s(a), without_wall_s(b));
   EXPECT_EQ(run(cmd + b + " --progress loud", &err), 2);
   EXPECT_NE(err.find("auto, bar, plain or none"), std::string::npos) << err;
+}
+
+// Ctrl-C during a study command keeps what it computed: the finished --ka values' rows are
+// written, the running value is discarded, a line says how far it got, exit 130.
+TEST(BimCli, InterruptedStudyKeepsTheFinishedValues) {
+  const std::string out = std::string(BUOYSCOPE_BINARY_DIR) + "/bim_cli_interrupted.csv";
+  const std::string log = std::string(BUOYSCOPE_BINARY_DIR) + "/bim_cli_interrupted.txt";
+  std::remove(out.c_str());
+  const std::vector<std::string> args = {exe(),
+                                         "radiation",
+                                         "--radius",
+                                         "0.5",
+                                         "--mode",
+                                         "heave",
+                                         "--ka",
+                                         "1,1.5,2",
+                                         "--periods",
+                                         "3",
+                                         "--fit-periods",
+                                         "1",
+                                         "--steps-per-period",
+                                         "80",
+                                         "--progress",
+                                         "plain",
+                                         "--out",
+                                         out,
+                                         "--set",
+                                         "hydro.bim.nodes_per_wavelength=8",
+                                         "--set",
+                                         "hydro.bim.beach_width=0.5",
+                                         "--set",
+                                         "hydro.bim.inner_radius=0.4",
+                                         "--set",
+                                         "hull.radial_sections=8",
+                                         "--set",
+                                         "hull.vertical_sections=4"};
+  const pid_t pid = bs::test::spawn(args, log);
+  ASSERT_GT(pid, 0);
+  auto text = [&] {
+    std::ifstream in(log);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  };
+  // Stop it once the first value is done and the second has started.
+  const auto t0 = std::chrono::steady_clock::now();
+  while (text().find("ka 1.5, run 2 of 3") == std::string::npos &&
+         std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  kill(pid, SIGINT);
+  int st = 0;
+  waitpid(pid, &st, 0);
+  const std::string err = text();
+  ASSERT_TRUE(WIFEXITED(st)) << err;
+  EXPECT_EQ(WEXITSTATUS(st), 130) << err;
+  EXPECT_NE(err.find("radiation: interrupted during ka 1.5 (1 of 3 values finished; wrote"),
+            std::string::npos)
+      << err;
+  std::ifstream in(out);
+  std::string line;
+  std::vector<std::string> lines;
+  while (std::getline(in, line)) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 2u) << err;  // the header and ka 1
+  EXPECT_EQ(lines[1].rfind("1,", 0), 0u) << lines[1];
 }
