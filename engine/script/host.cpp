@@ -3,6 +3,7 @@
 
 #include <pybind11/embed.h>
 
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -26,6 +27,22 @@ namespace {
 // was raised, as the command line prints them; any other error its whole traceback (1, Python's
 // own code).
 int report(py::error_already_set& e) {
+  if (e.matches(PyExc_KeyboardInterrupt)) {  // Ctrl-C / SIGTERM, not caught by the script
+    std::string where;
+    try {
+      py::list frames = py::module_::import("traceback").attr("extract_tb")(e.trace());
+      if (!frames.empty()) {
+        py::object last = frames[frames.size() - 1];
+        where = " at " + py::str(last.attr("filename")).cast<std::string>() + ":" +
+                py::str(last.attr("lineno")).cast<std::string>();
+      }
+    } catch (...) {
+    }
+    const std::string what = py::str(e.value());
+    std::cerr << "script: interrupted" << where << (what.empty() ? "" : " (" + what + ")")
+              << "; what the script wrote before is kept\n";
+    return kExitInterrupted;
+  }
   if (e.matches(PyExc_SystemExit)) {
     py::object code = e.value().attr("code");
     if (code.is_none()) return kExitOk;
@@ -64,7 +81,9 @@ int report(py::error_already_set& e) {
 }  // namespace
 
 struct Host::Impl {
-  py::scoped_interpreter interp{false};  // no Python signal handlers: Ctrl-C stops the app
+  // No Python signal handlers at start (the explorer's own loop); run_file installs them for a
+  // script.
+  py::scoped_interpreter interp{false};
   py::module_ mod;
 };
 
@@ -80,7 +99,25 @@ Host::~Host() {
   impl_->mod = py::module_();
 }
 
+namespace {
+// The process's SIGINT / SIGTERM dispositions, put back when the script is done (the explorer
+// runs its script first and then its own loop, where Ctrl-C must stop the app).
+struct SignalsBack {
+  struct sigaction i {
+  }, t{};
+  SignalsBack() {
+    sigaction(SIGINT, nullptr, &i);
+    sigaction(SIGTERM, nullptr, &t);
+  }
+  ~SignalsBack() {
+    sigaction(SIGINT, &i, nullptr);
+    sigaction(SIGTERM, &t, nullptr);
+  }
+};
+}  // namespace
+
 int Host::run_file(const std::string& path, const std::vector<std::string>& args) {
+  const SignalsBack signals_back;
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open script");
   std::string source((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -99,6 +136,16 @@ int Host::run_file(const std::string& path, const std::vector<std::string>& args
     g["buoyscope"] = impl_->mod;
     g["bs"] = impl_->mod;
     py::object builtins = py::module_::import("builtins");
+    // Ctrl-C and SIGTERM raise KeyboardInterrupt in the script (its long buoyscope calls stop
+    // at their next sample), so that it can keep what it computed (try / finally) and the
+    // command exits 130 with a message.
+    py::exec(
+        "import signal as _s\n"
+        "def _stop(signum, frame):\n"
+        "    raise KeyboardInterrupt('signal %d' % signum)\n"
+        "_s.signal(_s.SIGINT, _stop)\n"
+        "_s.signal(_s.SIGTERM, _stop)\n"
+        "del _s, _stop\n");
     py::object code = builtins.attr("compile")(py::bytes(source), path, "exec");
     builtins.attr("exec")(code, g);
     // Flush Python's buffered output before the C++ side writes more.

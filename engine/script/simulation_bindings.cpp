@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 #include "physics/analysis.hpp"
 #include "physics/columns.hpp"
 #include "script/bindings.hpp"
@@ -112,6 +113,35 @@ SessionPtr make_session(const py::object& scenario, const std::vector<std::strin
 
 // run(duration, progress): Session::run_to with a progress callback on the recorded samples
 // (the GIL is taken for each call; the previous on_sample hook keeps running).
+// Runs f, a long call of the session, with the GIL released and Ctrl-C / SIGTERM turned into
+// Python's KeyboardInterrupt at the next recorded sample: the run stops there with what it
+// recorded kept (summary(), timeseries()), and the script decides what to write (`buoyscope
+// script` exits 130 on an uncaught one). The interpreter's own handlers are back afterwards.
+template <class F>
+void interruptible(ui::Session& s, F f) {
+  struct Stop {};
+  InterruptGuard signals;
+  auto previous = s.on_sample;
+  struct Restore {
+    ui::Session& s;
+    std::function<void(const Sample&)> f;
+    ~Restore() { s.on_sample = f; }
+  } restore{s, previous};
+  s.on_sample = [previous](const Sample& smp) {
+    if (previous) previous(smp);
+    if (interrupt_requested()) throw Stop{};
+  };
+  try {
+    py::gil_scoped_release nogil;
+    f();
+  } catch (const Stop&) {
+    InterruptGuard::reset();
+    PyErr_SetString(PyExc_KeyboardInterrupt,
+                    ("stopped at t = " + std::to_string(s.time()) + " s").c_str());
+    throw py::error_already_set();
+  }
+}
+
 py::object run_with_progress(ui::Session& s, std::optional<double> duration,
                              const py::object& progress) {
   const double T = duration.value_or(s.model().duration);
@@ -134,10 +164,7 @@ py::object run_with_progress(ui::Session& s, std::optional<double> duration,
       progress(smp.t, T);
     };
   }
-  {
-    py::gil_scoped_release nogil;
-    s.run_to(T);
-  }
+  interruptible(s, [&] { s.run_to(T); });
   py::object summary = json_loads(s.summary_json());
   if (summary.contains("window_warning") &&
       PyErr_WarnEx(PyExc_UserWarning,
@@ -205,15 +232,21 @@ void bind_simulation(py::module_& m) {
           py::arg("key"), "get(key)\n\nThe current value of a parameter.")
       .def("reset", &ui::Session::reset,
            "Restart at t = 0 with the current parameters (clears the recorded samples).")
-      .def("step", &ui::Session::step, py::arg("n") = 1, py::call_guard<py::gil_scoped_release>(),
-           "step(n=1)\n\nAdvance n solver steps (samples on the way are recorded).")
-      .def("advance_to", &ui::Session::advance_to, py::arg("t"),
-           py::call_guard<py::gil_scoped_release>(),
-           "advance_to(t)\n\nAdvance to time t (samples at exact multiples of 1/output.rate_hz "
-           "are recorded).")
-      .def("run_to", &ui::Session::run_to, py::arg("t"), py::call_guard<py::gil_scoped_release>(),
-           "run_to(t)\n\nAdvance to t, keeping the exact states at the ends of the analysis "
-           "window, so that summary() equals the CLI's summary.json for a run of duration t.")
+      .def(
+          "step", [](ui::Session& s, int n) { interruptible(s, [&] { s.step(n); }); },
+          py::arg("n") = 1,
+          "step(n=1)\n\nAdvance n solver steps (samples on the way are recorded).")
+      .def(
+          "advance_to",
+          [](ui::Session& s, double t) { interruptible(s, [&] { s.advance_to(t); }); },
+          py::arg("t"),
+          "advance_to(t)\n\nAdvance to time t (samples at exact multiples of 1/output.rate_hz "
+          "are recorded).")
+      .def(
+          "run_to", [](ui::Session& s, double t) { interruptible(s, [&] { s.run_to(t); }); },
+          py::arg("t"),
+          "run_to(t)\n\nAdvance to t, keeping the exact states at the ends of the analysis "
+          "window, so that summary() equals the CLI's summary.json for a run of duration t.")
       .def("run", &run_with_progress, py::arg("duration") = py::none(),
            py::arg("progress") = py::none(),
            "run(duration=None, progress=None) -> dict\n\n"

@@ -14,7 +14,11 @@ add_test(NAME script.panel_equals_set
           ${CMAKE_BINARY_DIR}/test-output/panel_equals_set)
 add_test(NAME script.cli_errors
   COMMAND ${BUOYSCOPE_PYTHON} ${script_tests}/check_script_cli.py $<TARGET_FILE:buoyscope>)
-set_tests_properties(script.panel_equals_set script.cli_errors PROPERTIES LABELS "unit")
+add_test(NAME script.interrupt
+  COMMAND ${BUOYSCOPE_PYTHON} ${script_tests}/check_script_interrupt.py $<TARGET_FILE:buoyscope>
+          ${CMAKE_BINARY_DIR}/test-output/script_interrupt)
+set_tests_properties(script.panel_equals_set script.cli_errors script.interrupt
+  PROPERTIES LABELS "unit")
 if(TARGET buoyscope_ui_offscreen)
   add_test(NAME script.shipped_scripts
     COMMAND ${BUOYSCOPE_PYTHON} ${script_tests}/check_shipped_scripts.py $<TARGET_FILE:buoyscope>
