@@ -111,8 +111,13 @@ SessionPtr make_session(const py::object& scenario, const std::vector<std::strin
   return std::make_shared<ui::Session>(load(path, sets), path);
 }
 
-// run(duration, progress): Session::run_to with a progress callback on the recorded samples
-// (the GIL is taken for each call; the previous on_sample hook keeps running).
+// Puts a session's on_sample hook back when it ends.
+struct HookBack {
+  ui::Session& s;
+  std::function<void(const Sample&)> f;
+  ~HookBack() { s.on_sample = f; }
+};
+
 // Runs f, a long call of the session, with the GIL released and Ctrl-C / SIGTERM turned into
 // Python's KeyboardInterrupt at the next recorded sample: the run stops there with what it
 // recorded kept (summary(), timeseries()), and the script decides what to write (`buoyscope
@@ -122,11 +127,7 @@ void interruptible(ui::Session& s, F f) {
   struct Stop {};
   InterruptGuard signals;
   auto previous = s.on_sample;
-  struct Restore {
-    ui::Session& s;
-    std::function<void(const Sample&)> f;
-    ~Restore() { s.on_sample = f; }
-  } restore{s, previous};
+  const HookBack back{s, previous};
   s.on_sample = [previous](const Sample& smp) {
     if (previous) previous(smp);
     if (interrupt_requested()) throw Stop{};
@@ -142,15 +143,13 @@ void interruptible(ui::Session& s, F f) {
   }
 }
 
+// run(duration, progress): Session::run_to with a progress callback on the recorded samples
+// (the GIL is taken for each call; the previous on_sample hook keeps running).
 py::object run_with_progress(ui::Session& s, std::optional<double> duration,
                              const py::object& progress) {
   const double T = duration.value_or(s.model().duration);
   auto previous = s.on_sample;
-  struct Restore {
-    ui::Session& s;
-    std::function<void(const Sample&)> f;
-    ~Restore() { s.on_sample = f; }
-  } restore{s, previous};
+  const HookBack back{s, previous};
   if (!progress.is_none()) {
     if (!PyCallable_Check(progress.ptr()))
       throw InputError("run(progress=...): expected a callable progress(t, duration)");
