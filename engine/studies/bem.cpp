@@ -67,9 +67,11 @@ struct Window {
 
 // Runs `motion` on `bim` for c.periods periods of w and collects `force(loads, motion)` in the
 // last c.fit_periods.
+// `far_field`: also record the free surface for the Maruo far field (the runs in waves; the
+// radiation columns do not use it).
 template <class Force>
 Window forced_window(bim::WeakScatterer& bim, const bim::StudyConfig& c, double w, const Vec3& x0,
-                     bim::Motion motion, Force force) {
+                     bim::Motion motion, Force force, bool far_field = true) {
   const double T = 2 * kPi / w;
   const int spp = bim::time_steps(bim, c, T);
   bim::ForcedRun run(bim, std::move(motion), T / spp);
@@ -79,7 +81,7 @@ Window forced_window(bim::WeakScatterer& bim, const bim::StudyConfig& c, double 
   bim::MaruoRecorder maruo(bim, w, x0.head<2>(), c.radius);
   for (int n = 0; n <= steps; ++n) {
     run.step();
-    if (run.time() >= t_fit - 1e-9 * T) maruo.add(run.time(), run.state());
+    if (far_field && run.time() >= t_fit - 1e-9 * T) maruo.add(run.time(), run.state());
     if (run.loads_time() < t_fit - 1e-9 * T) continue;
     const bim::BimLoads& L = run.loads();
     const Vec6 f = force(L, run.motion_at_loads());
@@ -99,10 +101,12 @@ Window forced_window(bim::WeakScatterer& bim, const bim::StudyConfig& c, double 
     ++win.n;
   }
   if (win.n) win.ainf /= win.n;
-  try {
-    win.maruo = maruo.result().force;
-  } catch (const std::invalid_argument& e) {
-    win.maruo_error = e.what();
+  if (far_field) {
+    try {
+      win.maruo = maruo.result().force;
+    } catch (const std::invalid_argument& e) {
+      win.maruo_error = e.what();
+    }
   }
   return win;
 }
@@ -238,11 +242,12 @@ struct FrequencyJob {
 Mat6 radiation_column(const FrequencyJob& job, int j, hydrodb::HydroDatabase& db, int iw) {
   const double w = job.w, a = j < 3 ? job.req.amplitude * job.c.radius : job.req.rotation;
   bim::WeakScatterer bim(job.o, Waves(), &job.m.hull.geometry->mesh);
-  Window win = forced_window(bim, job.c, w, job.x0,
-                             mode_motion(job.x0, j, w, a, job.c.ramp_periods * 2 * kPi / w),
-                             [](const bim::BimLoads& L, const bim::ForcedState& s) {
-                               return Vec6(L.total() - L.hydrostatic - L.added_mass * s.accel);
-                             });
+  Window win = forced_window(
+      bim, job.c, w, job.x0, mode_motion(job.x0, j, w, a, job.c.ramp_periods * 2 * kPi / w),
+      [](const bim::BimLoads& L, const bim::ForcedState& s) {
+        return Vec6(L.total() - L.hydrostatic - L.added_mass * s.accel);
+      },
+      false);
   for (int i = 0; i < 6; ++i) {
     const Vec2 ab = bim::fourier_fit(win.t, win.f[i], w);
     db.added_mass[iw](i, j) = ab(1) / (a * w * w);
