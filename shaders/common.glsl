@@ -71,7 +71,11 @@ bool inside_hull(vec3 p) { return inside_hull_body(hull_body(p)); }
 // (engine/render/post_process.cpp): a change here goes there too (a test compares the two).
 vec3 sky_color(vec3 dir) {
   float r = sqrt(abs(dir.z));
-  vec3 c = dir.z >= 0.0 ? mix(kHorizon, kZenith, r) : mix(kHorizon, kDeep, sqrt(r));
+  // Below the horizon the deep colour sets in over the first 0.6 deg only: the sea there is
+  // fogged to the horizon colour, and the last far-field ring, ~3000 m out, ends a fraction of
+  // a pixel short of the horizon (a dark line when the deep colour began at once).
+  vec3 c = dir.z >= 0.0 ? mix(kHorizon, kZenith, r)
+                        : mix(kHorizon, kDeep, sqrt(r) * smoothstep(0.0, 0.01, -dir.z));
   float s = max(dot(dir, u_sun_dir), 0.0);
   float s4 = (s * s) * (s * s);
   c += kSun * (0.9 * smoothstep(0.9990, 0.9997, s) + 0.05 * s4 * s4 * s4);

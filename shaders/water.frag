@@ -35,12 +35,16 @@ void main() {
   n = vec3(0.0, 0.0, 1.0);
 #elif defined(ANALYTIC)
   // Per-fragment normal of the incident wave, faded where a pixel spans a large phase range.
-  float aa = clamp(1.0 - fwidth(v_phase) / 2.0, 0.0, 1.0);
+  // The pixel's footprint is measured where its ray meets the mean level z = 0, which depends
+  // on the pixel alone: measured on the displaced triangles, it jumps from quad to quad on the
+  // nearly edge-on back slopes behind distant crests (a dashed line along the crest).
+  vec3 ray = v_world - u_eye;
+  vec2 q = ray.z < -1e-6 && u_eye.z > 0.0 ? u_eye.xy - ray.xy * (u_eye.z / ray.z) : v_world.xy;
+  vec2 dx = dFdx(q), dy = dFdy(q);
+  float dph = abs(dot(u_wave_dir, dx)) + abs(dot(u_wave_dir, dy));
+  float aa = clamp(1.0 - u_wave_k * dph / 2.0, 0.0, 1.0);
   vec3 nv = vec3(u_wave_amp * u_wave_k * sin(v_phase) * u_wave_dir * v_amp * aa, 1.0);
-  if (u_wave_n > 0) {
-    vec2 dx = dFdx(v_world.xy), dy = dFdy(v_world.xy);
-    nv.xy -= wave_grad_more(v_world.xy, dx, dy) * v_amp;
-  }
+  if (u_wave_n > 0) nv.xy -= wave_grad_more(v_world.xy, dx, dy) * v_amp;
   n = normalize(nv);
 #else
   n = normalize(v_normal);
@@ -59,7 +63,10 @@ void main() {
   vec3 base = ramp(clamp(e / u_elev_scale, -1.0, 1.0));
   float diff = max(dot(n, u_sun_dir), 0.0);
   vec3 body = base * (0.55 * ambient(n) + 0.45 * kSun * diff);
-  vec3 refl = sky_color(reflect(-v, n));
+  // A reflected ray that leaves below the horizon (the back slopes of distant crests, seen at
+  // grazing angles) meets the sea behind, not the dark lower sky dome: it sees the horizon.
+  vec3 r = reflect(-v, n);
+  vec3 refl = sky_color(vec3(r.xy, max(r.z, 0.0)));
   vec3 h = normalize(v + u_sun_dir);
   // pow(x, 2500) as exp(-2500 (1 - x)): one transcendental; equal to 0.5 % where it is visible.
   vec3 glint = kSun * exp(min(-2500.0 * (1.0 - dot(n, h)), 0.0)) * 1.5;

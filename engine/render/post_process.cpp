@@ -33,7 +33,9 @@ Vec3f mix(const Vec3f& a, const Vec3f& b, float t) {
 // sky_color(dir) then finish(c, 1).rgb of shaders/common.glsl.
 Vec3f finished_sky(const Vec3f& dir, const Vec3f& sun) {
   const float r = std::sqrt(std::abs(dir.z()));
-  Vec3f c = dir.z() >= 0.0f ? mix(kHorizon, kZenith, r) : mix(kHorizon, kDeep, std::sqrt(r));
+  Vec3f c = dir.z() >= 0.0f
+                ? mix(kHorizon, kZenith, r)
+                : mix(kHorizon, kDeep, std::sqrt(r) * smoothstep(0.0f, 0.01f, -dir.z()));
   const float s = std::max(dir.dot(sun), 0.0f);
   const float s4 = (s * s) * (s * s);
   c += kSun * (0.9f * smoothstep(0.9990f, 0.9997f, s) + 0.05f * s4 * s4 * s4);

@@ -150,6 +150,35 @@ TEST(Render, RowsTopDownSkyAboveWater) {
   EXPECT_EQ(top[3], 255);
 }
 
+// The far sea of a regular wave seen from a low camera (the three-quarter view of the default
+// scenario's wave: A = 0.032 m at 0.9 Hz) has no thin dark lines: no pixel of the upper part of
+// the frame is darker than both the pixel above and the pixel below it by more than 5 levels.
+// Such lines were the back slopes of distant crests (a dashed seam: the normal's wave fade
+// measured on nearly edge-on triangles, and reflections into the dark lower sky) and the last
+// sub-pixel gap between the far field's end and the horizon (a dark row).
+TEST(Render, FarSeaHasNoThinDarkLines) {
+  FrameSnapshot s = empty_scene();
+  const double w = 2 * kPi * 0.9;
+  s.waves.amplitude = 0.032;
+  s.waves.k = w * w / 9.80665;
+  s.waves.omega = w;
+  s.waves.t = 5.0;
+  s.waves.components.push_back({0.032, s.waves.k, w, Vec2(1, 0), 0.0});
+  s.wave_amplitude = 0.032;
+  const auto o = orbit(-125, 8, 1.75, Vec3::Zero(), 1280, 720);
+  const Image img = renderer().render(s, o);
+  auto luma = [&](int x, int y) {
+    const auto* p = img.pixel(x, y);
+    return 0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2];
+  };
+  long dark = 0;
+  for (int y = 1; y < o.height * 2 / 5; ++y)
+    for (int x = 0; x < o.width; ++x)
+      dark += std::min(luma(x, y - 1), luma(x, y + 1)) - luma(x, y) > 5;
+  if (dark > 20) dump("far_sea_lines", img);
+  EXPECT_LE(dark, 20);
+}
+
 TEST(Render, TopViewAxes) {
   // Looking straight down with azimuth -90 deg: +x to the right, +y up the image.
   FrameSnapshot s = empty_scene();
