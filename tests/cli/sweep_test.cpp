@@ -214,6 +214,46 @@ TEST(Sweep, KilledSweepResumesToTheSameTable) {
   }
 }
 
+// Ctrl-C (SIGINT) once a case is done: the sweep stops its workers, writes the table with the
+// finished cases done and the others pending, exits 130 and says how to resume; the same
+// command then runs only the pending cases and gives the uninterrupted table.
+TEST(Sweep, InterruptedSweepKeepsItsDoneCasesAndResumes) {
+  const std::string d = tmpdir("sweep-int");
+  const std::string spec = d + "/four.toml";
+  write(spec, "base = \"" + kScen +
+                  "default.toml\"\n[set]\n\"solver.duration\" = 8.0\n"
+                  "[[axis]]\nkey = \"pto.torque\"\nvalues = [0.05, 0.1, 0.15, 0.2]\n");
+  Result r = run("sweep " + spec + " --out " + d + "/ref -j 2");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::string out = d + "/sw";
+  const pid_t pid = bs::test::spawn({BUOYSCOPE_EXE, "sweep", spec, "--out", out, "-j", "1"},
+                                    d + "/interrupted.log");
+  ASSERT_GT(pid, 0);
+  const auto t0 = std::chrono::steady_clock::now();
+  while (!fs::exists(out + "/cases/c0000/done.json") &&
+         std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_EQ(::kill(pid, SIGINT), 0);
+  int st = 0;
+  ::waitpid(pid, &st, 0);
+  ASSERT_TRUE(WIFEXITED(st));
+  EXPECT_EQ(WEXITSTATUS(st), 130);
+  const std::string log = slurp(d + "/interrupted.log");
+  EXPECT_NE(log.find("sweep: interrupted; run the same command again to resume"), std::string::npos)
+      << log;
+  const std::string table = slurp(out + "/sweep.csv");
+  EXPECT_NE(table.find("c0000,done,0.05,"), std::string::npos) << table;
+  EXPECT_NE(table.find("c0003,pending,0.2,"), std::string::npos) << table;
+  for (const char* id : {"c0000", "c0001", "c0002", "c0003"}) {
+    EXPECT_FALSE(fs::exists(out + "/cases/" + id + "/timeseries.csv.tmp")) << id;
+    EXPECT_FALSE(fs::exists(out + "/cases/" + id + "/run.h5.tmp")) << id;
+  }
+  r = run("sweep " + spec + " --out " + out + " -j 2");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(r.out.find("0 already done"), std::string::npos) << r.out;
+  EXPECT_EQ(slurp(out + "/sweep.csv"), slurp(d + "/ref/sweep.csv"));
+}
+
 TEST(Sweep, InvalidValueFailsItsCaseOnly) {
   const std::string d = tmpdir("sweep-invalid");
   const std::string spec = d + "/bad.toml";
