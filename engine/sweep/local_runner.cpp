@@ -97,7 +97,9 @@ bool no_space_left(const std::string& dir) {
 CaseRecord reap(const Sweep& sweep, const Case& c, const ExitStatus& st, bool stopping) {
   const std::string log = sweep.case_dir(c) + "/worker.log";
   CaseRecord r = read_case(sweep, c);
-  if (st.ok() && r.status == Status::done) {
+  // A worker stopped by the interrupt after its done.json (written last, atomically) has
+  // finished its case: it is done, not pending.
+  if ((st.ok() || (st.signaled() && stopping)) && r.status == Status::done) {
     std::remove(log.c_str());
     return r;
   }
