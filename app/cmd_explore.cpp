@@ -10,6 +10,7 @@
 
 #include "commands.hpp"
 #include "core/error.hpp"
+#include "render_launcher.hpp"
 
 #if defined(HAVE_BUOYSCOPE_UI)
 #include "ui/recorded_run.hpp"
@@ -130,6 +131,7 @@ int run_recorded(const std::vector<std::string>& dirs, const std::vector<std::st
                  const std::vector<std::string>& script_args, ui::ExplorerOptions& o) {
   auto runs = prepare_runs(dirs, sets);
   o.reopen = [sets](const std::vector<std::string>& d) { return prepare_runs(d, sets); };
+  o.render_launcher = render_launcher();  // Save MP4: `buoyscope render` children
   // A script drives the timeline, the layout and the runs drawn (buoyscope.explorer()).
   o.replay_control = std::make_shared<ui::ReplayControl>();
   ui::fill_replay_control(*o.replay_control, runs, o.overlay);

@@ -1,6 +1,6 @@
 // Child processes, written once for every command that starts one: sweep workers
 // (sweep/local_runner), `bem -j` workers, the explorer's `buoyscope render` child
-// (ui/render_child), the Python of `plot` in a build without scripting, and the mesh reader that
+// (app/render_launcher), the Python of `plot` in a build without scripting, and the mesh reader that
 // parses a file in a forked child (geometry/mesh_io). A child starts with an argv, the environment
 // of this process plus additions, stdin/stdout/stderr each inherited, on /dev/null, in a file, on a
 // descriptor or captured through a pipe; SIGINT and SIGTERM at their default action and no signal

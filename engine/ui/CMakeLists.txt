@@ -28,6 +28,6 @@ endif()
 # window: the frame loop; explorer_window: GLFW and ImGui set-up and input; explorer_live and
 # explorer_replay: the two modes; save_run: Save recording's run folder.
 add_library(buoyscope_ui STATIC window.cpp explorer_window.cpp explorer_live.cpp
-  explorer_replay.cpp save_run.cpp recorded_run.cpp render_child.cpp)
+  explorer_replay.cpp save_run.cpp recorded_run.cpp)
 target_link_libraries(buoyscope_ui PUBLIC buoyscope_ui_offscreen buoyscope_capture buoyscope_run
   PRIVATE buoyscope_imgui_gl3 PkgConfig::UI_IMGUI glfw buoyscope_warnings)

@@ -14,8 +14,8 @@
 #include "render/image.hpp"
 #include "render/renderer.hpp"
 #include "ui/panel_view.hpp"
+#include "ui/range_render.hpp"
 #include "ui/recorded_run.hpp"
-#include "ui/render_child.hpp"
 #include "ui/replay_view.hpp"
 #include "ui/session.hpp"
 #include "ui/timeline.hpp"
@@ -68,13 +68,14 @@ struct ReplayMode {
   std::vector<std::unique_ptr<render::Renderer>> renderers;
   std::vector<std::unique_ptr<render::OffscreenTarget>> views;
   std::vector<float> split;  // x of each run's view (window pixels)
-  // Save MP4 of a range: one `buoyscope render` child per run, one after the other.
+  // Save MP4 of a range: one render per run (ExplorerOptions::render_launcher), one after the
+  // other.
   RangeExport range;
-  std::vector<std::vector<std::string>> export_jobs;  // argv of the renders still to start
+  std::vector<RangeRender> export_jobs;  // the renders still to start
   std::vector<std::string> export_written;
   size_t export_total = 0;
   bool export_failed = false;
-  std::unique_ptr<RenderChild> export_child;
+  std::unique_ptr<RenderTask> export_child;
   bool want_export = false;
 };
 

@@ -9,7 +9,6 @@
 #include <stdexcept>
 
 #include "core/error.hpp"
-#include "core/process.hpp"
 #include "ui/explorer.hpp"
 
 namespace bs::ui {
@@ -38,33 +37,34 @@ bool handle_replay_key(Explorer& e, const std::string& k) {
 
 namespace {
 
-// Save MP4 of [in, out] for each run: `buoyscope render RUN_DIR --start IN --duration D` into
+// Save MP4 of [in, out] for each run: a render of RUN_DIR from IN for the range into
 // OUT/<run>_<in>-<out>s, with the run's render overrides and the window's camera preset.
 void start_export(Explorer& e) {
   ReplayMode& m = *e.replay_mode;
   if (m.export_child || !m.export_jobs.empty()) return;
-  const double end = m.range.t_out < 0 ? m.timeline->end() : m.range.t_out;
-  const double t_in = std::min(m.range.t_in, end), t_out = std::max(m.range.t_in, end);
-  char span[64], num[2][32];
-  std::snprintf(span, sizeof span, "_%.3f-%.3fs", t_in, t_out);
-  std::snprintf(num[0], sizeof num[0], "%.17g", t_in);
-  std::snprintf(num[1], sizeof num[1], "%.17g", t_out - t_in + 0.5 / m.runs.front()->fps());
-  const std::string exe = executable_path();
-  if (exe.empty()) {
+  if (!e.opt->render_launcher) {
     m.export_failed = true;
-    e.set_status("Save MP4: cannot find the buoyscope executable (/proc/self/exe)", true);
+    e.set_status("Save MP4: this program gives the window no way to render", true);
     return;
   }
+  const double end = m.range.t_out < 0 ? m.timeline->end() : m.range.t_out;
+  const double t_in = std::min(m.range.t_in, end), t_out = std::max(m.range.t_in, end);
+  char span[64];
+  std::snprintf(span, sizeof span, "_%.3f-%.3fs", t_in, t_out);
+  const std::vector<std::string>& presets = render::camera_presets();
+  const bool preset = e.st.camera != "orbit" &&
+                      std::find(presets.begin(), presets.end(), e.st.camera) != presets.end();
   m.export_written.clear();
   for (RecordedRun* r : m.runs) {
-    const std::string out = e.opt->out_dir + "/" + r->trace().name + span;
-    std::vector<std::string> argv{exe,    "render",     r->dir(), "--out",      out,  "--start",
-                                  num[0], "--duration", num[1],   "--progress", "bar"};
-    for (const auto& a : r->render_sets()) argv.insert(argv.end(), {"--set", a});
-    for (const char* p : {"three-quarter", "side", "top", "follow"})
-      if (e.st.camera == p) argv.insert(argv.end(), {"--camera", p});
-    m.export_jobs.push_back(argv);
-    m.export_written.push_back(out + "/video.mp4");
+    RangeRender job;
+    job.run_dir = r->dir();
+    job.out_dir = e.opt->out_dir + "/" + r->trace().name + span;
+    job.start = t_in;
+    job.duration = t_out - t_in + 0.5 / m.runs.front()->fps();
+    job.render_sets = r->render_sets();
+    if (preset) job.camera = e.st.camera;
+    m.export_jobs.push_back(job);
+    m.export_written.push_back(job.out_dir + "/video.mp4");
   }
   m.export_total = m.export_jobs.size();
   m.export_failed = false;
@@ -77,7 +77,7 @@ void poll_export(Explorer& e) {
   ReplayMode& m = *e.replay_mode;
   if (m.export_child && m.export_child->poll()) {
     const int rc = m.export_child->exit_code();
-    const std::string msg = m.export_child->last_message();
+    const std::string msg = m.export_child->message();
     m.export_child.reset();
     if (rc != 0) {
       m.export_failed = true;
@@ -87,7 +87,7 @@ void poll_export(Explorer& e) {
   }
   if (!m.export_child && !m.export_jobs.empty()) {
     try {
-      m.export_child = std::make_unique<RenderChild>(m.export_jobs.front());
+      m.export_child = e.opt->render_launcher(m.export_jobs.front());
       m.export_jobs.erase(m.export_jobs.begin());
     } catch (const InputError& err) {
       m.export_failed = true;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "ui/panel.hpp"
+#include "ui/range_render.hpp"
 #include "ui/replay_control.hpp"
 #include "ui/session.hpp"
 
@@ -37,6 +38,8 @@ struct ExplorerOptions {
   std::function<std::optional<int>()> on_frame;
   std::function<bool(const std::string& key)> on_key;  // script key bindings
   std::vector<std::pair<std::string, std::string>> key_help;
+  // Recorded runs: starts the renders of Save MP4 (none: Save MP4 reports it unavailable).
+  RenderLauncher render_launcher;
 };
 
 // Runs until the window closes; returns the exit code. Throws InputError when no window can be
