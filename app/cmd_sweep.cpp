@@ -40,7 +40,7 @@ const char* kDescription =
     "Under mpirun the cases are shared among the ranks and rank 0 writes the table; --slurm\n"
     "writes a job array (DIR/slurm/) and prints the sbatch command. Exit status: 0 when every\n"
     "case is done, else that of the first failed case (2 bad input, 3 model error, 4 crash),\n"
-    "1 when cases are still pending (--gather before the tasks ran), 130 when interrupted.\n";
+    "5 when cases are still pending (--gather before the tasks ran), 130 when interrupted.\n";
 
 std::string self_exe() {
   const std::string p = executable_path();

@@ -28,6 +28,9 @@ void usage() {
   std::cout << "\nhydro models (hydro.model):\n";
   for (const auto& m : bs::hydro_models())
     std::printf("  %-14s %s\n", m.name.c_str(), m.summary.c_str());
+  std::cout << "\nexit codes:\n";
+  for (const auto& e : bs::kExitCodes)
+    std::printf("  %-4d %s\n", e.code, bs::app::wrap(e.meaning, 100, 7).c_str());
   std::cout << "\nbuoyscope --version prints the version.\n";
 }
 

@@ -36,19 +36,35 @@ class ModelError : public std::runtime_error {
   }
 };
 
-// The exit codes of the command-line program, every command (README.md "Exit codes"):
-//   0    kExitOk           done
-//   1    kExitFailure      finished, but did not succeed, with no error in the input or the
-//                          model: a sweep with cases still pending (`--gather` before the tasks
-//                          ran), golden images that differ, a script's uncaught Python exception
-//                          (other than buoyscope.InputError and ModelError: Python's own code)
-//   2    kExitInput        an InputError: the user's input or environment
-//   3    kExitModel        a ModelError: the model cannot go on
-//   4    kExitInternal     an internal error (a bug), a crashed sweep worker
-//   130  kExitInterrupted  stopped by SIGINT or SIGTERM, what was done kept (core/interrupt.hpp)
-// A sweep exits with its first failed case's code (2, 3 or 4), else 1 with pending cases; a
-// script's sys.exit(N) exits N. A script's buoyscope.InputError exits 2, a ModelError 3.
+// The exit codes of the command-line program, every command: kExitCodes below is the one
+// table (`buoyscope --help` prints it; README.md "Exit codes" repeats it, checked by
+// tests/cli/exit_codes_test.cpp). A sweep exits with its first failed case's code (2, 3 or 4),
+// else 5 with pending cases; a script's sys.exit(N) exits N, its buoyscope.InputError 2 and
+// ModelError 3.
 inline constexpr int kExitOk = 0, kExitFailure = 1, kExitInput = 2, kExitModel = 3,
-                     kExitInternal = 4, kExitInterrupted = 130;
+                     kExitInternal = 4, kExitPending = 5, kExitInterrupted = 130;
+
+struct ExitCode {
+  int code;
+  const char* meaning;
+};
+inline constexpr ExitCode kExitCodes[] = {
+    {kExitOk, "done"},
+    {kExitFailure,
+     "finished, but not a success, with nothing wrong in the input or the model: a `golden "
+     "check` with images that differ, a script's uncaught Python exception (Python's own code)"},
+    {kExitInput,
+     "bad input or environment (InputError): scenario, mesh, script, option, a missing or "
+     "corrupt file, an unwritable or full folder, a program that cannot be started (`plot`'s "
+     "python3), no display, no OpenGL 3.3 context (OSMesa or GLFW)"},
+    {kExitModel,
+     "the model cannot go on (ModelError): a run that diverges, a method outside its range; the "
+     "message names the time, the quantity and the parameter to change"},
+    {kExitInternal, "internal error (a bug), or a sweep worker that crashed"},
+    {kExitPending,
+     "a sweep that ended with cases still to run (`--gather` before the tasks ran): run the "
+     "same command again, or gather once the tasks are done"},
+    {kExitInterrupted, "interrupted (SIGINT, SIGTERM) with the work done kept"},
+};
 
 }  // namespace bs

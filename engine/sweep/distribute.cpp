@@ -69,7 +69,7 @@ int exit_status(const std::vector<CaseRecord>& records) {
     if (r.status == Status::failed) return r.exit_code ? r.exit_code : kExitInternal;
     pending = pending || r.status == Status::pending;
   }
-  return pending ? kExitFailure : kExitOk;
+  return pending ? kExitPending : kExitOk;
 }
 
 }  // namespace bs::sweep

@@ -356,10 +356,10 @@ TEST(Sweep, SlurmScriptRunByHandThenGatherEqualsLocal) {
     EXPECT_EQ(slurp(d + "/sw" + c + "/timeseries.csv"),
               slurp(d + "/local" + c + "/timeseries.csv"));
   }
-  // --gather before the tasks ran reports the pending cases and fails: exit 1 (kExitFailure; the
+  // --gather before the tasks ran reports the pending cases and fails: exit 5 (kExitPending; the
   // input is fine, the cases are not run yet).
   r = bs::test::shell("cd " + d + " && " + BUOYSCOPE_EXE + " sweep six.toml --out other --gather");
-  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_EQ(r.code, 5) << r.out;
   EXPECT_NE(r.out.find("6 cases: 0 done, 0 failed, 6 pending"), std::string::npos) << r.out;
   EXPECT_NE(slurp(d + "/other/sweep.csv").find("c0003,pending,"), std::string::npos);
 }
@@ -400,14 +400,7 @@ TEST(Sweep, CrashedWorkerFailsItsCaseOnly) {
   const pid_t pid = bs::test::spawn(argv, d + "/sweep.log");
   ASSERT_GT(pid, 0);
   // The first worker (case c0000) is the sweep's only child: kill it as a crash would.
-  const std::string children =
-      "/proc/" + std::to_string(pid) + "/task/" + std::to_string(pid) + "/children";
-  pid_t worker = 0;
-  const auto t0 = std::chrono::steady_clock::now();
-  while (!worker && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(30)) {
-    std::istringstream(slurp(children)) >> worker;
-    if (!worker) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
+  const pid_t worker = bs::test::first_child(pid, 30);
   ASSERT_GT(worker, 0);
   ASSERT_EQ(::kill(worker, SIGKILL), 0);
   int st = 0;
