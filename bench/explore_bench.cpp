@@ -2,7 +2,7 @@
 // thread (ui/live_run.hpp; scripts/bench): per displayed frame the session shows the next frame
 // time (play at 1x, 30 frames/s), takes the snapshot and draws scene + panel at 640x360 into an
 // offscreen target with readback (ui/offscreen.hpp: the window's renderer and panel layout,
-// OSMesa instead of the GLFW window). Target: < 100 ms per frame (docs/validation.md "Speed").
+// OSMesa instead of the GLFW window). Target: < 100 ms per frame (docs/validation.md "Renderer speed").
 // bench_explore [FRAMES]   (default 60)
 #include <algorithm>
 #include <chrono>
