@@ -13,7 +13,7 @@
 // desingularization height L_d = l_d h_ref (D_m / h_ref)^alpha.
 // Nodes inside the body's waterline (or closer than margin x D_m to it) are inactive.
 // Checked against: spacing and symmetry, finite-difference derivatives of polynomials on both
-// layouts, the waterline mask of a circle (tests/bim/test_grid.cpp).
+// layouts, the waterline mask of a circle (tests/bim/grid_test.cpp).
 #pragma once
 
 #include <array>

@@ -2,7 +2,7 @@
 // polygons, closed-mesh checks (closed, consistently oriented, no degenerate faces) and volume
 // properties by the divergence theorem. The shared geometry layer of every hydro model and of
 // the BIM (docs/physics.md "Panels"). Checked against: analytic areas, volumes and moments of
-// boxes, spheres and polygons (tests/geometry/test_panels.cpp).
+// boxes, spheres and polygons (tests/geometry/panels_test.cpp).
 #pragma once
 
 #include <string>

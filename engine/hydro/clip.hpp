@@ -4,7 +4,7 @@
 // wave z = eta0(x, y, t)), so the wet polygons stay on their flat panels and the cut is a chord
 // of the true waterline. The waterline segments are returned as well (the BIM needs the
 // waterplane). Checked against: analytic wetted areas of cut boxes/spheres, volumes below planes
-// and waves, and segment closure (tests/hydro/test_clip.cpp).
+// and waves, and segment closure (tests/hydro/clip_test.cpp).
 #pragma once
 
 #include <array>

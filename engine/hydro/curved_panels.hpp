@@ -14,8 +14,8 @@
 // to leading order on a sphere) of crease-aware corner normals:
 //   x*(p) = p + alpha sum_k lambda_k(p) [ (v_k - p) . n_k ] n_k,   w(p) = (x*(p) - p) . nu
 // lambda_k = mean-value coordinates of p in the face polygon. docs/physics.md "Curved panels".
-// Checked against: the floating hemisphere's heave A(inf) (tests/hydro/test_added_mass.cpp),
-// zero bulge on flat faces, the exact sphere offset (tests/hydro/test_curved_panels.cpp).
+// Checked against: the floating hemisphere's heave A(inf) (tests/hydro/added_mass_test.cpp),
+// zero bulge on flat faces, the exact sphere offset (tests/hydro/curved_panels_test.cpp).
 #pragma once
 
 #include <vector>

@@ -3,7 +3,7 @@
 // (parabolic interpolation), damping ratio zeta = delta / sqrt(4 pi^2 + delta^2) and undamped
 // natural frequency f_n = f_d / sqrt(1 - zeta^2). run_decay() releases the hull from an initial
 // heave / pitch / roll offset in calm water and analyses the response.
-// Checked against: synthetic damped sinusoids (tests/hydro/test_decay.cpp) and Case III.
+// Checked against: synthetic damped sinusoids (tests/hydro/decay_test.cpp) and Case III.
 #pragma once
 
 #include <functional>

@@ -23,7 +23,7 @@
 // The rotational term M = -1/2 rho C_rot R_w^5 |w| w is added in both forms.
 // Checked against: projected areas of a hemisphere bowl and a box, the formulas evaluated by hand,
 // the two forms equal in translation and the panel form free of drag for a sphere turning about
-// its centre (tests/hydro/test_drag.cpp).
+// its centre (tests/hydro/drag_test.cpp).
 #pragma once
 
 #include "core/types.hpp"

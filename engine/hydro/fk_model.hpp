@@ -10,7 +10,7 @@
 // excitation at the wave frequency (FkOptions). Wave memory is the cummins and BIM models'.
 // docs/physics.md "Froude-Krylov model"; registered by hydro/register.cpp. Checked against:
 // hydrostatics, added mass and FK tests (tests/hydro), Case III free decay and regular-wave
-// response (tests/hydro/test_fk_model.cpp).
+// response (tests/hydro/fk_model_test.cpp).
 #pragma once
 
 #include <memory>

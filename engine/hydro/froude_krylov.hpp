@@ -3,7 +3,7 @@
 // integrated over the wet polygons (clipped at z = eta0(x, y, t)) with a triangle rule:
 //   F = -int p n dS,  M = -int p (x - origin) x n dS   (n out of the body).
 // Checked against: Archimedes (closed wet volume), the linear heave Froude-Krylov force on the
-// fixed hemisphere by independent axisymmetric quadrature (tests/hydro/test_froude_krylov.cpp).
+// fixed hemisphere by independent axisymmetric quadrature (tests/hydro/froude_krylov_test.cpp).
 #pragma once
 
 #include <functional>
@@ -31,7 +31,7 @@ struct IncidentPressureOptions {
 // The incident field's pressure at one time: the one place where p_HS and p_FK are written down
 // (the loads below, the wetted-panel pressures of every model's snapshot). The terms that do not
 // depend on the point are computed once (Waves::at, specialised to phi_t and |grad phi0|^2;
-// tests/hydro/test_froude_krylov.cpp compares the two). One component (a regular wave) is
+// tests/hydro/froude_krylov_test.cpp compares the two). One component (a regular wave) is
 // evaluated as a regular wave always was; an irregular sea sums phi_t and grad phi0 over its
 // components before squaring.
 class IncidentPressure {

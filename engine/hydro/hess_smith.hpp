@@ -9,7 +9,7 @@
 // from x (positive on the side n points to). Points on the panel plane count as on the +n side
 // (n . grad I -> -2 pi there). docs/physics.md "Source panels".
 // Checked against: brute-force quadrature, finite differences of I, the -2 pi jump, Gauss
-// flux theorem and the far-field limit (tests/hydro/test_hess_smith.cpp).
+// flux theorem and the far-field limit (tests/hydro/hess_smith_test.cpp).
 #pragma once
 
 #include "core/types.hpp"

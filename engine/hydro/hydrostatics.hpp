@@ -6,7 +6,7 @@
 //   C33 = rho g A_wp, C34 = rho g int y' dA, C35 = -rho g int x' dA,
 //   C44 = rho g (int y'^2 dA + V z'_B) - m g z'_G, C55 = rho g (int x'^2 dA + V z'_B) - m g z'_G,
 //   C45 = -rho g int x' y' dA, C46 = -rho g V x'_B + m g x'_G, C56 = -rho g V y'_B + m g y'_G.
-// Checked against: hemisphere and box values in closed form (tests/hydro/test_hydrostatics.cpp).
+// Checked against: hemisphere and box values in closed form (tests/hydro/hydrostatics_test.cpp).
 #pragma once
 
 #include "core/types.hpp"

@@ -1,7 +1,9 @@
 """The include rule of docs/architecture.md, checked over the source tree: a file in engine/LAYER
 includes only headers of LAYER itself and of the layers below it (the table here mirrors the
 CMake link graph), no engine file includes a header of app/, and the explorer's GL-free session
-files include no GL, GLFW, ImGui, render or capture header. Run with --self-test it also shows
+files include no GL, GLFW, ImGui, render or capture header; and the tests' one naming scheme (a
+test file NAME_test.cpp beside the others of its layer; fuzz targets NAME_fuzz.cpp). Run with
+--self-test it also shows
 that it fails: it copies engine/ into a temporary tree, adds one upward include (physics ->
 run) and expects the check to report it.
     check_layers.py SOURCE_DIR [--self-test]"""
@@ -32,7 +34,7 @@ BELOW = {
                "render", "capture", "ui", "studies"},
 }
 # The GL-free part of engine/ui (the buoyscope_session library).
-SESSION = {"panel", "session", "timeline", "compare", "live_run", "replay_control"}
+SESSION = {"panel", "session", "timeline", "compare", "live_run", "replay_control", "range_render"}
 GL_HEADERS = re.compile(r'#include\s*[<"](GL/|GLFW/|imgui|glad|EGL/|render/|capture/)')
 INCLUDE = re.compile(r'^\s*#\s*include\s*"([^"]+)"', re.M)
 
@@ -69,11 +71,34 @@ def check(src):
     return problems
 
 
+# C++ files under tests/ that are not tests of their own (helpers, programs, fuzz harness parts).
+NOT_TESTS = {"fuzz/make_seeds.cpp", "fuzz/replay_main.cpp", "cli/toy_model/toy_model.cpp",
+             "bim/validate/validate_bim.cpp"}
+
+
+def check_test_names(src):
+    tests = os.path.join(src, "tests")
+    problems = []
+    for root, _, files in os.walk(tests):
+        for name in sorted(files):
+            rel = os.path.relpath(os.path.join(root, name), tests)
+            if not name.endswith(".cpp") or rel in NOT_TESTS:
+                continue
+            want = "_fuzz.cpp" if rel.startswith("fuzz/") else "_test.cpp"
+            if not name.endswith(want):
+                problems.append(f"tests/{rel}: test files are named NAME{want}")
+    return problems
+
+
 def main():
     src = sys.argv[1]
     problems = check(src)
     for p in problems:
         print("upward include:", p)
+    names = check_test_names(src)
+    for p in names:
+        print("test name:", p)
+    problems += names
     ok = not problems
     if "--self-test" in sys.argv:
         tmp = tempfile.mkdtemp()

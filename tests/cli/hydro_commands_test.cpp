@@ -70,7 +70,7 @@ TEST(Commands, DecayArgumentsAndOutput) {
   ASSERT_EQ(r.code, 0) << r.out;
   const double f = number(r.out, "damped_frequency_hz");
   // The shipped model (cummins with the hull's database): measured 1.031 Hz; the
-  // weak-scatterer's decay 1.024 Hz, froude-krylov's 0.99 (test_fk_model.cpp).
+  // weak-scatterer's decay 1.024 Hz, froude-krylov's 0.99 (fk_model_test.cpp).
   EXPECT_NEAR(f, 1.03, 0.02);
   r = run("decay " + kCase3 + " --mode surge");
   EXPECT_EQ(r.code, 2);

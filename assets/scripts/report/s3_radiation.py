@@ -14,7 +14,7 @@ from report.runs import ASSETS, SCENARIOS, reference_row, render_once, run_jobs
 
 # The radiation discretizations: "tiny" the grid of tests/cli/bim_commands_test.cpp (8 x 4 body
 # panels, 8 nodes per wavelength; the smoke tier), "coarse" the unit-tier grid of
-# tests/bim/test_radiation.cpp
+# tests/bim/radiation_test.cpp
 # (12 x 6 body panels, 10 nodes per wavelength, inner region 0.5 and beach 1.0 wavelengths),
 # "default" the dissertation's (Sec. 4.6: 16 x 9, 30 nodes per wavelength, T/100).
 S3_GRIDS = {"tiny": ["hull.radial_sections=8", "hull.vertical_sections=4",
@@ -143,7 +143,7 @@ def convergence_rows(conv_jobs, walls, rows):
 
 def hump_result(hump_csv, wall, compare, rows):
     """Cauchy-Poisson: the free surface alone, a Gaussian hump (`buoyscope hump`, the grid of
-    tests/bim/test_free_surface.cpp), against the quadrature of the linear solution here."""
+    tests/bim/free_surface_test.cpp), against the quadrature of the linear solution here."""
     A0, s0 = HUMP_HEIGHT, HUMP_WIDTH
     hd = np.genfromtxt(hump_csv, delimiter=",", names=True)
     probes = []
@@ -166,7 +166,7 @@ def hump_result(hump_csv, wall, compare, rows):
 
 def beach_result(beach_csv, wall, tables, compare, rows):
     """The beach: the heaving hemisphere's ring wave (`buoyscope beach`, the grid of
-    tests/bim/test_beach.cpp) fitted here as C_out H0(1)(kr) + C_in H0(2)(kr)."""
+    tests/bim/beach_test.cpp) fitted here as C_out H0(1)(kr) + C_in H0(2)(kr)."""
     bd = np.genfromtxt(beach_csv, delimiter=",", names=True)
     k, w, amp = float(bd["k"][0]), float(bd["omega"][0]), float(bd["amplitude"][0])
     z = bd["re"] + 1j * bd["im"]
