@@ -33,7 +33,8 @@ function(buoyscope_add_test_dir name dir)
   buoyscope_test_target(${name} unit SOURCES ${srcs} LIBS ${ARGN})
 endfunction()
 
-buoyscope_add_test_dir(test_core core buoyscope::core)
+find_package(ZLIB REQUIRED)  # crc32_test: zlib's crc32 as the independent reference
+buoyscope_add_test_dir(test_core core buoyscope::core ZLIB::ZLIB)
 buoyscope_add_test_dir(test_geometry geometry buoyscope::geometry buoyscope::hydro assimp::assimp)
 add_subdirectory(physics)
 buoyscope_add_test_dir(test_hydro hydro buoyscope::hydro)

@@ -67,7 +67,8 @@ class RunFiles {
   // for a new simulation.
   void also_stale(const std::string& manifest_name);
   // Removes the stale files (earlier run's files not written now, leftover NAME.tmp of a killed
-  // run), then writes the manifest with each added file's size and CRC. Returns the names removed.
+  // run), then writes the manifest with each added file's size and CRC. Returns the names of the
+  // earlier run's files removed (the .tmp leftovers go silently).
   // Throws InputError naming the manifest when it cannot be written.
   std::vector<std::string> commit(const std::string& status = "complete",
                                   const std::string& stopped = "");
