@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -18,7 +19,47 @@ TEST(Params, DefaultsForEveryKey) {
   EXPECT_DOUBLE_EQ(p.real("waves.frequency_hz"), 0.9);
   EXPECT_EQ(p.text("pto.type"), "hysteresis");
   EXPECT_TRUE(std::isinf(p.real("environment.depth")));
-  EXPECT_TRUE(p.is_default("hull.radius"));
+  // Every key of the table: an empty scenario holds its declared default, marked default; the
+  // default has the kind's type and lies in its range or among its choices; written in TOML
+  // (Scenario::format_value) and loaded back it is the same value, now from the file.
+  const auto& all = ParamTable::global().all();
+  ASSERT_GT(all.size(), 50u);
+  for (const ParamSpec& s : all) {
+    SCOPED_TRACE(s.key);
+    EXPECT_TRUE(p.is_default(s.key));
+    EXPECT_EQ(p.value(s.key), s.def);
+    EXPECT_FALSE(s.help.empty());
+    auto in_range = [&](double v) { return v >= s.min && v <= s.max; };
+    switch (s.kind) {
+      case ParamKind::Real:
+        EXPECT_TRUE(in_range(std::get<double>(s.def)));
+        break;
+      case ParamKind::Int:
+        EXPECT_TRUE(in_range(static_cast<double>(std::get<std::int64_t>(s.def))));
+        break;
+      case ParamKind::Depth: {
+        const double d = std::get<double>(s.def);
+        EXPECT_TRUE(std::isinf(d) || in_range(d));
+        break;
+      }
+      case ParamKind::Vec:
+        EXPECT_EQ(std::get<std::vector<double>>(s.def).size(), static_cast<size_t>(s.length));
+        for (double v : std::get<std::vector<double>>(s.def)) EXPECT_TRUE(in_range(v));
+        break;
+      case ParamKind::Choice: {
+        const std::string& c = std::get<std::string>(s.def);
+        EXPECT_NE(std::find(s.choices.begin(), s.choices.end(), c), s.choices.end()) << c;
+        break;
+      }
+      default:
+        break;
+    }
+    const std::string text =
+        "[" + s.section() + "]\n" + s.name() + " = " + Scenario::format_value(s, s.def) + "\n";
+    const Scenario back = Scenario::load_string(text, "one.toml");
+    EXPECT_EQ(back.value(s.key), s.def) << text;
+    EXPECT_EQ(back.origin(s.key), "one.toml:2") << text;
+  }
 }
 
 TEST(Params, LoadsValuesAndNestedSections) {
