@@ -35,13 +35,19 @@ TEST(Timeline, PlaysAtSpeedAndStopsAtTheEnd) {
 }
 
 TEST(Timeline, SpeedIsClamped) {
+  // The documented playback range of `explore --speed` and the panel: 0.1 to 10.
   Timeline tl(1.0, 0.1);
   tl.set_speed(100);
-  EXPECT_EQ(tl.speed(), Timeline::kMaxSpeed);
+  EXPECT_EQ(tl.speed(), 10.0);
   tl.set_speed(0.001);
-  EXPECT_EQ(tl.speed(), Timeline::kMinSpeed);
+  EXPECT_EQ(tl.speed(), 0.1);
   tl.set_speed(-1);
-  EXPECT_EQ(tl.speed(), Timeline::kMinSpeed);
+  EXPECT_EQ(tl.speed(), 0.1);
+  tl.set_speed(3.5);  // inside: kept
+  EXPECT_EQ(tl.speed(), 3.5);
+  tl.play();
+  tl.advance(0.2);
+  EXPECT_DOUBLE_EQ(tl.time(), 0.7);
 }
 
 TEST(Timeline, SeekSnapsToFramesAndStepPauses) {
