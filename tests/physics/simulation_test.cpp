@@ -38,7 +38,13 @@ void expect_restore_bit_for_bit(const Scenario& p, double t1, double t2) {
   Simulation a(model);
   a.advance_to(t1, 0, nullptr);
   const State saved = a.state();
+  const long events_at_save = a.counters().events;
   a.advance_to(t2, 0, nullptr);
+  // The restored run must meet a clutch event of its own (slip or lock) after the save; with no
+  // water ("none": vacuum and gravity) nothing swings the pendulum.
+  if (p.text("hydro.model") != "none")
+    EXPECT_GT(a.counters().events, events_at_save)
+        << p.text("hydro.model") << ": no clutch event between " << t1 << " and " << t2 << " s";
   Simulation b(model);
   b.set_state(saved);
   b.advance_to(t2, 0, nullptr);
@@ -58,14 +64,14 @@ TEST(Simulation, SavedStateReproducesRunBitForBitForEveryHydroModel) {
   for (const auto& info : hydro_models()) {
     SCOPED_TRACE(info.name);
     const bool slow = info.name == "weak-scatterer";
-    expect_restore_bit_for_bit(coarse(info.name), slow ? 0.6 : 2.0, slow ? 1.0 : 4.0);
+    expect_restore_bit_for_bit(coarse(info.name), slow ? 1.2 : 2.0, slow ? 2.4 : 4.0);
   }
 }
 
 TEST(Simulation, SavedStateReproducesRunWithTheReuseSolver) {
   Scenario p = coarse("weak-scatterer");
   p.apply_override("hydro.bim.solver=\"reuse\"");
-  expect_restore_bit_for_bit(p, 0.6, 1.0);
+  expect_restore_bit_for_bit(p, 1.2, 2.4);
 }
 
 TEST(Simulation, SavedStateReproducesTheDefaultScenario) {
@@ -81,7 +87,7 @@ TEST(Simulation, SavedStateReproducesRunWithInterpolatedEventLoads) {
 TEST(Simulation, SavedStateReproducesRunWithTheMixedPrecisionSolver) {
   Scenario p = coarse("weak-scatterer");
   p.apply_override("hydro.bim.solver=\"mixed\"");
-  expect_restore_bit_for_bit(p, 0.6, 1.0);
+  expect_restore_bit_for_bit(p, 1.2, 2.4);
 }
 
 // Clutch events with the hydro loads interpolated between the step's own evaluations
