@@ -11,7 +11,9 @@ namespace bs::app {
 namespace {
 
 const char* kDescription =
-    "Renders every case of LIST.toml (scenario, times, cameras, size, --set overrides) and\n"
+    "Renders every case of LIST.toml (scenario, times, cameras, size, set overrides, then the\n"
+    "command's --set overrides: e.g. --set render.backend=egl checks the same baselines with\n"
+    "another renderer) and\n"
     "  check:  compares each image with <baselines>/<name>.png: RMS over RGB (0-255) <= 2.0 and\n"
     "          at most 0.2 % of the pixels off by more than 32 levels (per-case 'tolerance');\n"
     "          a failing case writes actual.png, diff.png (|difference| x 10, magenta = off\n"
@@ -32,12 +34,15 @@ const char* kDescription =
 int run(Args& args) {
   auto only = args.values("--only");
   auto out = args.value("--out");
+  const auto sets = args.values("--set");
   std::string mode = args.positional("check|update");
   std::string list_path = args.positional("LIST.toml");
   args.finish();
   if (mode != "check" && mode != "update")
     throw InputError("first argument must be check or update, got '" + mode + "'");
-  const auto list = capture::load_golden_list(list_path);
+  auto list = capture::load_golden_list(list_path);
+  // --set applies to every case, after the case's own overrides.
+  for (auto& shot : list.shots) shot.sets.insert(shot.sets.end(), sets.begin(), sets.end());
   const auto results =
       capture::run_golden(list, mode, only, out ? *out : std::string("captures/test-output"));
   int failed = 0;
@@ -52,8 +57,8 @@ int run(Args& args) {
     else if (r.passed)
       std::cout << "ok      " << r.name << ": " << r.result.summary() << "\n";
     else
-      std::cout << "FAILED  " << r.name << ": " << r.result.summary() << "; images: "
-                << r.images_dir << "/" << (r.result.size_match ? "diff.png, " : "")
+      std::cout << "FAILED  " << r.name << ": " << r.result.summary()
+                << "; images: " << r.images_dir << "/" << (r.result.size_match ? "diff.png, " : "")
                 << "actual.png, baseline.png\n";
     if (!r.passed) ++failed;
   }
@@ -69,7 +74,8 @@ Register reg({"golden",
               "check|update LIST.toml",
               kDescription,
               {{"--only", "NAME", "only the case NAME", true},
-               {"--out", "DIR", "where failing cases write their images (captures/test-output)"}},
+               {"--out", "DIR", "where failing cases write their images (captures/test-output)"},
+               set_option()},
               run});
 
 }  // namespace

@@ -219,7 +219,7 @@ int run(Args& args) {
   RunFiles files(job.out_dir, kRenderManifest, "render", {"render.resolved.toml", "frame_*.png"});
   params.write_file(job.out_dir + "/render.resolved.toml");
   files.add("render.resolved.toml");
-  render::FrameRenderer renderer;
+  render::FrameRenderer renderer(job.view.backend);
   Progress progress("render", static_cast<double>(job.frame_count), pmode, "frames");
   WallEstimate estimate(static_cast<double>(job.frame_count));
   capture::InterruptGuard guard;

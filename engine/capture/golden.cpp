@@ -167,7 +167,15 @@ std::vector<GoldenOutcome> run_golden(const GoldenList& list, const std::string&
     if (std::none_of(list.shots.begin(), list.shots.end(),
                      [&](const GoldenShot& s) { return s.name == n; }))
       throw InputError(list.path + ": no case named '" + n + "'");
-  render::FrameRenderer fr;
+  // One renderer for the list, with the backend of its first case (render.backend, e.g. through
+  // `golden check LIST --set render.backend=egl`).
+  render::GlBackend backend = render::GlBackend::Auto;
+  if (!list.shots.empty()) {
+    Scenario p = Scenario::load_file(list.shots.front().scenario);
+    for (const auto& s : list.shots.front().sets) p.apply_override(s);
+    backend = render::gl_backend_from_name(p.text("render.backend"));
+  }
+  render::FrameRenderer fr(backend);
   std::vector<GoldenOutcome> out;
   for (const auto& shot : list.shots) {
     if (!only.empty() && std::find(only.begin(), only.end(), shot.name) == only.end()) continue;

@@ -33,6 +33,10 @@ void declare_render_params(ParamTable& t) {
   integer(t, "render.video_crf", 20, 0, 51, "x264 constant rate factor (0 = lossless, 51 = worst)");
   integer(t, "render.png_every", 0, 0, 100000000,
           "write every N-th frame as PNG (0 = none; the CLI's --png-every overrides)");
+  choice(t, "render.backend", "auto", {"auto", "osmesa", "egl"},
+         "headless OpenGL: osmesa (Mesa on the CPU), egl (a GPU through EGL's device platform, "
+         "else Mesa's surfaceless EGL on the CPU) or auto (egl where EGL offers a GPU, else "
+         "osmesa); the same frames either way (within the golden images' tolerance)");
 
   choice(t, "render.camera.preset", "three-quarter",
          {"three-quarter", "side", "top", "follow", "orbit"},

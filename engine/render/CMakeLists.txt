@@ -7,6 +7,7 @@ if(NOT BUOYSCOPE_BUILD_RENDER)
 endif()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)  # render.backend = "egl" (libegl-dev)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 find_program(BUOYSCOPE_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 execute_process(COMMAND ${BUOYSCOPE_SYSTEM_PYTHON} -c "import glad"
@@ -55,7 +56,7 @@ add_library(buoyscope::render ALIAS buoyscope_render)
 target_include_directories(buoyscope_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(buoyscope_render
   PUBLIC buoyscope_scene buoyscope_core buoyscope_glad
-  PRIVATE buoyscope_imgui_gl3 PkgConfig::OSMESA buoyscope_warnings)
+  PRIVATE buoyscope_imgui_gl3 PkgConfig::OSMESA PkgConfig::EGL buoyscope_warnings)
 # The CPU post-process's loops select with comparisons; without trapping math the compiler may
 # turn those into SIMD blends (no floating-point exceptions are used anywhere).
 set_source_files_properties(post_process.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)

@@ -1,5 +1,5 @@
-// The headless renderer: OSMesa context, Renderer, offscreen target, CPU post-process (see
-// renderer.hpp).
+// The headless renderer: its context (render.backend: OSMesa or EGL), Renderer, offscreen
+// target, CPU post-process (see renderer.hpp).
 #include <glad/gl.h>
 
 #include <memory>
@@ -12,7 +12,9 @@
 namespace bs::render {
 
 struct FrameRenderer::Impl {
-  OsMesaContext ctx;
+  explicit Impl(GlBackend backend) : ctx_owner(make_headless_context(backend)) {}
+  std::unique_ptr<GlContext> ctx_owner;  // made current before the Renderer's GL objects
+  GlContext& ctx = *ctx_owner;
   Renderer renderer;
   std::unique_ptr<OffscreenTarget> target;
   PassTimes* profile = nullptr;
@@ -30,7 +32,7 @@ void FrameRenderer::set_profile(PassTimes* p) {
   impl_->renderer.set_profile(p);
 }
 
-FrameRenderer::FrameRenderer() : impl_(std::make_unique<Impl>()) {}
+FrameRenderer::FrameRenderer(GlBackend backend) : impl_(std::make_unique<Impl>(backend)) {}
 FrameRenderer::~FrameRenderer() = default;
 
 std::string FrameRenderer::context_description() const {

@@ -6,6 +6,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace bs::render {
 
@@ -40,5 +41,32 @@ class OsMesaContext : public GlContext {
   std::unique_ptr<unsigned char[]> buffer_;
   std::string description_;
 };
+
+// Headless OpenGL through EGL with no window system: on a GPU (EGL_EXT_platform_device, a
+// device that is not Mesa's software one) when there is one, else Mesa's surfaceless platform
+// (llvmpipe, the same rasterizer as OSMesa). Drawing goes to framebuffer objects.
+class EglContext : public GlContext {
+ public:
+  EglContext();  // creates, makes current and loads GL; throws InputError on failure
+  ~EglContext() override;
+  EglContext(const EglContext&) = delete;
+  EglContext& operator=(const EglContext&) = delete;
+  void make_current() override;
+  std::string description() const override { return description_; }
+  // Whether EGL offers a GPU device (what "auto" picks EGL for).
+  static bool gpu_present();
+
+ private:
+  void* dpy_ = nullptr;  // EGLDisplay
+  void* ctx_ = nullptr;  // EGLContext
+  std::string description_;
+};
+
+// The headless context of render.backend (MuJoCo's MUJOCO_GL idea): "osmesa", "egl", or "auto"
+// (EGL when it offers a GPU device, else OSMesa).
+enum class GlBackend { Auto, OsMesa, Egl };
+const std::vector<std::string>& gl_backend_names();       // "auto", "osmesa", "egl"
+GlBackend gl_backend_from_name(const std::string& name);  // InputError for another name
+std::unique_ptr<GlContext> make_headless_context(GlBackend backend);
 
 }  // namespace bs::render

@@ -26,6 +26,7 @@ const char* hull_style_name(HullStyle style) {
 
 RenderOptions RenderOptions::from_params(const Scenario& p, double hull_radius) {
   RenderOptions o;
+  o.backend = gl_backend_from_name(p.text("render.backend"));
   o.width = static_cast<int>(p.integer("render.width"));
   o.height = static_cast<int>(p.integer("render.height"));
   o.msaa = static_cast<int>(p.integer("render.msaa"));

@@ -22,6 +22,7 @@
 
 #include "core/params.hpp"
 #include "render/camera.hpp"
+#include "render/gl_context.hpp"
 #include "render/image.hpp"
 #include "render/post_process.hpp"
 #include "scene/snapshot.hpp"
@@ -36,6 +37,8 @@ HullStyle hull_style_from_name(const std::string& name);
 const char* hull_style_name(HullStyle style);
 
 struct RenderOptions {
+  // The headless context a FrameRenderer for these options is made with (render.backend).
+  GlBackend backend = GlBackend::Auto;
   int width = 1280, height = 720;
   int msaa = 1;      // multisample count of the target (OffscreenTarget); > 1 turns fxaa off
   bool fxaa = true;  // post-process anti-aliasing of the scene (not the HUD) when msaa == 1
@@ -135,10 +138,11 @@ class OffscreenTarget {
   int w_, h_, samples_, requested_;
 };
 
-// Headless renderer: an OSMesa context, the Renderer and an offscreen target sized on demand.
+// Headless renderer: a context of its own (OSMesa or EGL, render.backend; fixed for its life),
+// the Renderer and an offscreen target sized on demand.
 class FrameRenderer {
  public:
-  FrameRenderer();
+  explicit FrameRenderer(GlBackend backend = GlBackend::Auto);
   ~FrameRenderer();
   // Render one frame at o.width x o.height. `overlay` (optional) draws more GL over the frame
   // after the HUD (the scripted capture's panel), the target bound, ImGui-style "over" blending.
@@ -150,7 +154,7 @@ class FrameRenderer {
   // both). The frame owns its pixels; its sky is shared between frames of one camera orientation.
   void render_raw(const FrameSnapshot& s, const RenderOptions& o, RawFrame& out,
                   const Overlay& overlay = {});
-  void make_current();  // its OSMesa context (for GL objects made by the overlay's owner)
+  void make_current();  // its context (for GL objects made by the overlay's owner)
   // The post-process anti-aliasing on the CPU (default) or in a GL pass (the explorer window's
   // way; for the tests and the benchmark that compare the two).
   void set_cpu_post(bool on);

@@ -12,7 +12,7 @@ BUOYSCOPE_PACKAGES=(
   # dense linear algebra baseline (BIM benchmark)
   liblapacke-dev libopenblas-dev
   # renderer and capture
-  libosmesa6-dev libglfw3-dev libimgui-dev libstb-dev python3-glad libpng-dev
+  libosmesa6-dev libegl-dev libegl-mesa0 libglfw3-dev libimgui-dev libstb-dev python3-glad libpng-dev
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev ffmpeg
   # scripting and plots
   pybind11-dev python3-dev python3-numpy python3-matplotlib

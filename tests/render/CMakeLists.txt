@@ -1,4 +1,4 @@
-# Renderer tests: synthetic snapshots drawn headless (OSMesa) and checked against an independent
+# Renderer tests: synthetic snapshots drawn headless (OSMesa; EGL in one) and checked against an independent
 # pinhole-camera projection and simple colour facts; CLI tests of `buoyscope render` (ffprobe,
 # determinism, recorded runs, SIGINT); the golden images of tests/golden/.
 buoyscope_add_test_dir(test_render render buoyscope::render buoyscope::capture)
@@ -16,3 +16,9 @@ foreach(line ${golden_lines})
                    --only ${gname} --out ${BUOYSCOPE_SOURCE_DIR}/captures/test-output)
   set_tests_properties(golden.${gname} PROPERTIES LABELS "unit;golden")
 endforeach()
+# The same baselines drawn through EGL (render.backend = "egl": a GPU's device platform where
+# there is one, Mesa's surfaceless EGL here), all cases in one run.
+add_test(NAME golden.egl
+         COMMAND buoyscope golden check ${BUOYSCOPE_SOURCE_DIR}/tests/golden/golden.toml
+                 --set render.backend=egl --out ${BUOYSCOPE_SOURCE_DIR}/captures/test-output/egl)
+set_tests_properties(golden.egl PROPERTIES LABELS "unit;golden")

@@ -179,6 +179,32 @@ TEST(Render, FarSeaHasNoThinDarkLines) {
   EXPECT_LE(dark, 20);
 }
 
+// render.backend: an EGL renderer (surfaceless Mesa here; a GPU where EGL offers one) says
+// what it runs on and draws the frames of the OSMesa one (byte for byte on the same llvmpipe,
+// within the golden tolerance on a GPU).
+TEST(Render, EglBackendDrawsTheSameFrames) {
+  render::FrameRenderer egl(render::GlBackend::Egl);
+  EXPECT_EQ(egl.context_description().rfind("EGL ", 0), 0u) << egl.context_description();
+  FrameSnapshot s = empty_scene();
+  add_pendulum(s, Vec3(0, 0, 0.1), Vec3(0.05, 0, -0.1));
+  s.waves.amplitude = 0.02;
+  s.waves.components.push_back({0.02, 3.0, 5.4, Vec2(1, 0), 0.0});
+  s.wave_amplitude = 0.02;
+  const auto o = orbit(-125, 12, 1.5, Vec3::Zero());
+  const Image a = renderer().render(s, o), b = egl.render(s, o);
+  ASSERT_EQ(a.rgba.size(), b.rgba.size());
+  double sq = 0;
+  for (size_t i = 0; i < a.rgba.size(); ++i) sq += std::pow(double(a.rgba[i]) - b.rgba[i], 2);
+  const double rms = std::sqrt(sq / static_cast<double>(a.rgba.size()));
+  const bool same_rasterizer =
+      egl.context_description().find("llvmpipe") != std::string::npos &&
+      renderer().context_description().find("llvmpipe") != std::string::npos;
+  if (same_rasterizer)
+    EXPECT_EQ(rms, 0.0);
+  else
+    EXPECT_LE(rms, 2.0) << egl.context_description();
+}
+
 TEST(Render, TopViewAxes) {
   // Looking straight down with azimuth -90 deg: +x to the right, +y up the image.
   FrameSnapshot s = empty_scene();
