@@ -8,7 +8,7 @@ target_include_directories(buoyscope_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(buoyscope_cli PUBLIC buoyscope_run buoyscope_sweep buoyscope_studies
                       PRIVATE buoyscope_warnings)
 # Optional layers link in when they are built.
-foreach(lib buoyscope_render buoyscope_capture buoyscope_ui buoyscope_script)
+foreach(lib buoyscope_render buoyscope_capture buoyscope_explorer buoyscope_script)
   if(TARGET ${lib})
     target_link_libraries(buoyscope_cli PUBLIC ${lib})
     string(TOUPPER ${lib} def)

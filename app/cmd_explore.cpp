@@ -12,10 +12,10 @@
 #include "core/error.hpp"
 #include "render_launcher.hpp"
 
-#if defined(HAVE_BUOYSCOPE_UI)
-#include "ui/recorded_run.hpp"
-#include "ui/timeline.hpp"
-#include "ui/window.hpp"
+#if defined(HAVE_BUOYSCOPE_EXPLORER)
+#include "explorer/recorded_run.hpp"
+#include "explorer/window.hpp"
+#include "session/timeline.hpp"
 #endif
 #if defined(HAVE_BUOYSCOPE_SCRIPT)
 #include "script/host.hpp"
@@ -24,7 +24,7 @@
 namespace bs::app {
 namespace {
 
-#if defined(HAVE_BUOYSCOPE_UI)
+#if defined(HAVE_BUOYSCOPE_EXPLORER)
 constexpr double kSpeedMin = ui::Timeline::kMinSpeed, kSpeedMax = ui::Timeline::kMaxSpeed;
 #else
 constexpr double kSpeedMin = 0, kSpeedMax = 1e9;  // no window: explore stops anyway
@@ -84,7 +84,7 @@ const char* kDescription =
     "scenarios.\n\n"
     "Needs a display; headless: `buoyscope render`, `buoyscope script`, or xvfb-run -a.\n";
 
-#if defined(HAVE_BUOYSCOPE_UI)
+#if defined(HAVE_BUOYSCOPE_EXPLORER)
 #if defined(HAVE_BUOYSCOPE_SCRIPT)
 // Runs the --script file; a non-zero exit status means the window is not opened.
 int run_script(script::Host& host, const std::string& script,
@@ -197,7 +197,7 @@ int run(Args& args) {
     throw InputError(
         "--overlay: overlays recorded runs (explore RUN_DIR RUN_DIR ...); a live "
         "scenario is one run");
-#if defined(HAVE_BUOYSCOPE_UI)
+#if defined(HAVE_BUOYSCOPE_EXPLORER)
   ui::ExplorerOptions o;
   if (size) {
     int w = 0, h = 0;
@@ -277,7 +277,8 @@ Register reg(
        "live scenario: how far the worker computes ahead of the display, in simulated seconds "
        "(default 10)"},
       {"--print-layout", "",
-       "print the controls' window rectangles and every applied change on stdout (tests/ui)"}},
+       "print the controls' window rectangles and every applied change on stdout "
+       "(tests/explorer)"}},
      run});
 
 }  // namespace

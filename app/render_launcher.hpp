@@ -6,7 +6,7 @@
 // (SIGTERM: render finalizes the video) when the task is destroyed (the window closes).
 #pragma once
 
-#include "ui/range_render.hpp"
+#include "session/range_render.hpp"
 
 namespace bs::app {
 

@@ -1,9 +1,9 @@
 // Benchmark of the explorer's frame loop while a live weak-scatterer run computes on its worker
-// thread (ui/live_run.hpp; scripts/bench): per displayed frame the session shows the next frame
-// time (play at 1x, 30 frames/s), takes the snapshot and draws scene + panel at 640x360 into an
-// offscreen target with readback (ui/offscreen.hpp: the window's renderer and panel layout,
-// OSMesa instead of the GLFW window). Target: < 100 ms per frame (docs/validation.md "Renderer speed").
-// bench_explore [FRAMES]   (default 60)
+// thread (session/live_run.hpp; scripts/bench): per displayed frame the session shows the next
+// frame time (play at 1x, 30 frames/s), takes the snapshot and draws scene + panel at 640x360 into
+// an offscreen target with readback (explorer/offscreen.hpp: the window's renderer and panel
+// layout, OSMesa instead of the GLFW window). Target: < 100 ms per frame (docs/validation.md
+// "Renderer speed"). bench_explore [FRAMES]   (default 60)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -11,10 +11,10 @@
 #include <ctime>
 #include <vector>
 
+#include "explorer/offscreen.hpp"
 #include "render/renderer.hpp"
-#include "ui/offscreen.hpp"
-#include "ui/panel.hpp"
-#include "ui/session.hpp"
+#include "session/panel.hpp"
+#include "session/session.hpp"
 
 using namespace bs;
 

@@ -12,7 +12,8 @@
 #   buoyscope_models    every hydro model of this build (what programs link)
 #   buoyscope_run       one run of a scenario into a run directory and its output sinks (HDF5)
 #   buoyscope_sweep     parameter sweeps: spec, cases, local/MPI/Slurm runners, tables
-#   render, capture, ui, script: the graphical and scripting layers, in their own folders.
+#   session             the explorer's GL-free core (Session, LiveRun, Timeline, panel, compare)
+#   render, capture, explorer, script: the graphical and scripting layers, in their own folders.
 include(${BUOYSCOPE_SOURCE_DIR}/cmake/registrations.cmake)
 
 function(buoyscope_layer name dir)
@@ -127,7 +128,7 @@ if(BUOYSCOPE_HAVE_MPI)
 endif()
 
 # Optional layers: each folder with a CMakeLists.txt of its own.
-foreach(layer render capture ui script)
+foreach(layer session render capture explorer script)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()

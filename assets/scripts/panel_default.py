@@ -4,7 +4,7 @@ Each control is bound to a parameter of the scenario table; min/max/step/value a
 control's display unit (a unit other than the parameter's must be a known conversion, e.g.
 rad -> deg, m -> cm). What a change does is fixed per parameter (buoyscope.apply_mode): the
 clutch torque applies at once (live), the others restart the run at t = 0 (reset).
-Generated from the C++ default panel (engine/ui/panel.cpp); tests/ui keeps them equal."""
+Generated from the C++ default panel (engine/session/panel.cpp); tests/session keeps them equal."""
 panel = bs.panel
 panel.section("Waves")
 panel.slider("waves.frequency_hz", label="wave frequency", unit="Hz",

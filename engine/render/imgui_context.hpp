@@ -1,8 +1,8 @@
 // One Dear ImGui set-up for every overlay drawn with ImGui's OpenGL 3 backend: the render HUD
-// (render/hud.hpp), the explorer's panel in offscreen frames (ui/offscreen.hpp) and in its window
-// (ui/explorer.hpp, with the GLFW backend as well). A context has no imgui.ini or log file (runs
-// are reproducible and write nothing beside them), the dark style, and the OpenGL 3 backend for
-// GLSL "#version 330 core" on the GL context current when it is made.
+// (render/hud.hpp), the explorer's panel in offscreen frames (explorer/offscreen.hpp) and in its
+// window (explorer/explorer.hpp, with the GLFW backend as well). A context has no imgui.ini or log
+// file (runs are reproducible and write nothing beside them), the dark style, and the OpenGL 3
+// backend for GLSL "#version 330 core" on the GL context current when it is made.
 #pragma once
 
 #include <functional>

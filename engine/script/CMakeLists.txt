@@ -19,9 +19,9 @@ set(BUOYSCOPE_PYTHON ${PYTHON_EXECUTABLE} CACHE INTERNAL "")
 # (CMAKE_POSITION_INDEPENDENT_CODE in the top CMakeLists.txt).
 set(script_render_src ${CMAKE_CURRENT_SOURCE_DIR}/render_bindings_none.cpp)
 set(script_render_libs)
-if(TARGET buoyscope_render AND TARGET buoyscope_capture AND TARGET buoyscope_ui_offscreen)
+if(TARGET buoyscope_render AND TARGET buoyscope_capture AND TARGET buoyscope_explorer_offscreen)
   set(script_render_src ${CMAKE_CURRENT_SOURCE_DIR}/render_bindings.cpp)
-  set(script_render_libs buoyscope_ui_offscreen buoyscope_capture buoyscope_render)
+  set(script_render_libs buoyscope_explorer_offscreen buoyscope_capture buoyscope_render)
 endif()
 
 add_library(buoyscope_script_bindings OBJECT bindings.cpp convert.cpp scenario_bindings.cpp

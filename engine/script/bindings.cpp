@@ -27,8 +27,8 @@ Registry& registry() {
 }
 
 const std::vector<std::string>& reserved_keys() {
-  // The explorer's own keys (engine/ui/window.cpp handle_key and its live-mode keys): a script
-  // cannot take them, in either mode.
+  // The explorer's own keys (engine/explorer/window.cpp handle_key and its live-mode keys): a
+  // script cannot take them, in either mode.
   static const std::vector<std::string> k = {"space", "r", "n", "h", "1", "2",     "3",
                                              "4",     "f", "i", "o", "m", "escape"};
   return k;

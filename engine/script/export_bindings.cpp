@@ -7,7 +7,7 @@
 #include "core/error.hpp"
 #include "run/vtk_export.hpp"
 #include "script/bindings.hpp"
-#include "ui/session.hpp"
+#include "session/session.hpp"
 
 namespace py = pybind11;
 

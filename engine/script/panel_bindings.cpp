@@ -8,8 +8,8 @@
 #include "script/bindings.hpp"
 #include "script/convert.hpp"
 #include "script/registry.hpp"
-#include "ui/panel.hpp"
-#include "ui/session.hpp"
+#include "session/panel.hpp"
+#include "session/session.hpp"
 
 namespace py = pybind11;
 

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "ui/panel.hpp"
-#include "ui/replay_control.hpp"
-#include "ui/session.hpp"
+#include "session/panel.hpp"
+#include "session/replay_control.hpp"
+#include "session/session.hpp"
 
 namespace bs::script {
 

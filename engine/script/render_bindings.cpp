@@ -12,10 +12,10 @@
 #include "capture/png_io.hpp"
 #include "capture/video_encoder.hpp"
 #include "core/error.hpp"
+#include "explorer/offscreen.hpp"
 #include "registry.hpp"
 #include "render/camera.hpp"
 #include "script/bindings.hpp"
-#include "ui/offscreen.hpp"
 
 namespace py = pybind11;
 

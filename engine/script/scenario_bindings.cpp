@@ -5,7 +5,7 @@
 #include "core/error.hpp"
 #include "script/bindings.hpp"
 #include "script/convert.hpp"
-#include "ui/session.hpp"
+#include "session/session.hpp"
 
 namespace py = pybind11;
 

@@ -13,7 +13,7 @@
 #include "physics/columns.hpp"
 #include "script/bindings.hpp"
 #include "script/convert.hpp"
-#include "ui/session.hpp"
+#include "session/session.hpp"
 
 namespace py = pybind11;
 

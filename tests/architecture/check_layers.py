@@ -28,13 +28,12 @@ BELOW = {
     "sweep": {"core", "scene", "geometry", "physics", "hydrodb", "hydro", "bim", "run"},
     "render": {"core", "scene"},
     "capture": {"core", "scene", "geometry", "physics", "hydrodb", "hydro", "bim", "render"},
-    "ui": {"core", "scene", "geometry", "physics", "hydrodb", "hydro", "bim", "run", "sweep",
-           "render", "capture"},
+    "session": {"core", "scene", "geometry", "physics", "hydrodb", "hydro", "bim", "run"},
+    "explorer": {"core", "scene", "geometry", "physics", "hydrodb", "hydro", "bim", "run", "sweep",
+                 "render", "capture", "session"},
     "script": {"core", "scene", "geometry", "physics", "hydrodb", "hydro", "bim", "run", "sweep",
-               "render", "capture", "ui", "studies"},
+               "render", "capture", "session", "explorer", "studies"},
 }
-# The GL-free part of engine/ui (the buoyscope_session library).
-SESSION = {"panel", "session", "timeline", "compare", "live_run", "replay_control", "range_render"}
 GL_HEADERS = re.compile(r'#include\s*[<"](GL/|GLFW/|imgui|glad|EGL/|render/|capture/)')
 INCLUDE = re.compile(r'^\s*#\s*include\s*"([^"]+)"', re.M)
 
@@ -64,8 +63,7 @@ def check(src):
                     continue
                 if top != layer and top in BELOW and top not in BELOW[layer]:
                     problems.append(f"{rel}: includes {inc} ({top} is not below {layer})")
-            stem = os.path.splitext(name)[0]
-            if layer == "ui" and stem in SESSION:
+            if layer == "session":  # the explorer's GL-free core
                 for m in GL_HEADERS.finditer(text):
                     problems.append(f"{rel}: the GL-free session includes {m.group(0)}")
     return problems

@@ -29,7 +29,7 @@
 #include "geometry/mesh_io.hpp"
 #include "physics/model.hpp"
 #include "physics/simulation.hpp"
-#include "ui/panel.hpp"
+#include "session/panel.hpp"
 
 namespace fs = std::filesystem;
 using bs::geom::PanelMesh;

@@ -17,7 +17,7 @@
 #include <cstdint>
 
 #include "fuzz.hpp"
-#include "ui/panel.hpp"
+#include "session/panel.hpp"
 
 namespace {
 

@@ -19,7 +19,7 @@ add_test(NAME script.interrupt
           ${CMAKE_BINARY_DIR}/test-output/script_interrupt)
 set_tests_properties(script.panel_equals_set script.cli_errors script.interrupt
   PROPERTIES LABELS "unit")
-if(TARGET buoyscope_ui_offscreen)
+if(TARGET buoyscope_explorer_offscreen)
   add_test(NAME script.shipped_scripts
     COMMAND ${BUOYSCOPE_PYTHON} ${script_tests}/check_shipped_scripts.py $<TARGET_FILE:buoyscope>
             ${BUOYSCOPE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-output/shipped_scripts)
@@ -42,7 +42,7 @@ add_test(NAME script.usability
           ${BUOYSCOPE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-output/usability)
 set_tests_properties(script.usability PROPERTIES LABELS "unit"
   ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
-if(TARGET buoyscope_ui_offscreen)
+if(TARGET buoyscope_explorer_offscreen)
   # The dissertation report at --tier smoke (builds it twice, opens it in headless Chromium).
   add_test(NAME script.report_dissertation
     COMMAND ${BUOYSCOPE_PYTHON} ${script_tests}/check_report.py $<TARGET_FILE:buoyscope>
