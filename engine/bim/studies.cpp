@@ -300,8 +300,8 @@ DiffractionResult run_diffraction(const StudyConfig& c, double ka, double H) {
   return res;
 }
 
-HumpSamples run_hump(const GridSpec& gs, double A, double s, double dt, double t_end,
-                     const std::vector<double>& radii, const StudyProgress& progress) {
+void run_hump(HumpSamples& out, const GridSpec& gs, double A, double s, double dt, double t_end,
+              const std::vector<double>& radii, const StudyProgress& progress) {
   if (!(A > 0) || !(s > 0) || !(dt > 0) || !(t_end >= 0))
     throw InputError("hump: need amplitude, width and time step > 0 and a duration >= 0");
   BimOptions o;
@@ -316,7 +316,7 @@ HumpSamples run_hump(const GridSpec& gs, double A, double s, double dt, double t
   const FreeSurfaceGrid& g = bim.grid();
   for (int k = 0; k < g.size(); ++k)
     run.state()(k) = A * std::exp(-g.offset(k).squaredNorm() / (s * s));
-  HumpSamples out;
+  out = HumpSamples();
   std::vector<int> probe;
   for (double r : radii) {
     int best = 0;
@@ -326,16 +326,24 @@ HumpSamples run_hump(const GridSpec& gs, double A, double s, double dt, double t
     out.radius.push_back(g.offset(best).norm());
   }
   out.eta.assign(probe.size(), {});
-  const int steps = static_cast<int>(std::round(t_end / dt));
-  for (int n = 0; n <= steps; ++n) {
-    out.t.push_back(run.time());
+  out.steps = static_cast<int>(std::round(t_end / dt));
+  auto record = [&] {
     for (size_t p = 0; p < probe.size(); ++p) out.eta[p].push_back(run.state()(probe[p]));
-    if (n < steps) {
-      run.step();
-      report(progress, n + 1, steps);
-    }
+    out.t.push_back(run.time());
+  };
+  record();
+  for (int n = 1; n <= out.steps; ++n) {
+    run.step();
+    record();
+    report(progress, n, out.steps);
   }
-  if (steps == 0 && progress) progress(0, 0);  // nothing to step: done == total
+  if (out.steps == 0 && progress) progress(0, 0);  // nothing to step: done == total
+}
+
+HumpSamples run_hump(const GridSpec& gs, double A, double s, double dt, double t_end,
+                     const std::vector<double>& radii, const StudyProgress& progress) {
+  HumpSamples out;
+  run_hump(out, gs, A, s, dt, t_end, radii, progress);
   return out;
 }
 

@@ -119,8 +119,14 @@ struct HumpSamples {
   std::vector<double> radius;            // per probe: the node's distance from the centre, m
   std::vector<double> t;                 // s, every step from 0
   std::vector<std::vector<double>> eta;  // [probe][step], m
+  int steps = 0;                         // of the whole run (t has steps + 1 once it is done)
 };
 // `progress` (may be empty): steps done of the total, every 1 % and at the end (done == total).
+// `out` is filled step by step: when `progress` throws (an interrupt), it holds every step done
+// up to the throw (t.size() - 1 of them, the same values as a shorter run) and the exception
+// propagates.
+void run_hump(HumpSamples& out, const GridSpec& gs, double A, double s, double dt, double t_end,
+              const std::vector<double>& radii, const StudyProgress& progress = {});
 HumpSamples run_hump(const GridSpec& gs, double A, double s, double dt, double t_end,
                      const std::vector<double>& radii, const StudyProgress& progress = {});
 

@@ -70,9 +70,8 @@ DecayResult analyze_decay(const std::vector<double>& t, const std::vector<double
   return r;
 }
 
-DecayRun run_decay(const Scenario& scenario, const std::string& source, DecayMode mode,
-                   double amplitude, double duration, double rate_hz,
-                   const DecayProgress& progress) {
+void run_decay(DecayRun& run, const Scenario& scenario, const std::string& source, DecayMode mode,
+               double amplitude, double duration, double rate_hz, const DecayProgress& progress) {
   Scenario p = scenario;
   p.set("waves.type", std::string("none"), "decay");
   p.set("solver.duration", duration, "decay");
@@ -83,7 +82,7 @@ DecayRun run_decay(const Scenario& scenario, const std::string& source, DecayMod
   }
   p.set("pendulum.initial_rate", 0.0, "decay");
   auto eul = p.vec("initial.euler_deg");
-  DecayRun run;
+  run = DecayRun();
   double eq = 0;
   auto model0 = Model::build(p, source);
   // The resolved start (initial.position may be "auto" or "equilibrium").
@@ -102,6 +101,7 @@ DecayRun run_decay(const Scenario& scenario, const std::string& source, DecayMod
     eq = 0;
     run.mode = mode == DecayMode::Pitch ? "pitch" : "roll";
   }
+  run.equilibrium = eq;
   p.set("initial.position", pos, "decay");
   p.set("initial.euler_deg", eul, "decay");
   auto model = std::make_shared<const Model>(Model::build(p, source, &model0));
@@ -119,12 +119,23 @@ DecayRun run_decay(const Scenario& scenario, const std::string& source, DecayMod
   };
   sim.advance_to(duration, rate_hz, on, true);
   if (progress) progress(duration, duration);
+  analyze_decay_run(run, source);
+}
+
+DecayRun run_decay(const Scenario& scenario, const std::string& source, DecayMode mode,
+                   double amplitude, double duration, double rate_hz,
+                   const DecayProgress& progress) {
+  DecayRun run;
+  run_decay(run, scenario, source, mode, amplitude, duration, rate_hz, progress);
+  return run;
+}
+
+void analyze_decay_run(DecayRun& run, const std::string& source) {
   for (double v : run.x)
     if (!std::isfinite(v))
       throw ModelError(source + ": the decay run diverged (non-finite " + run.mode +
                        "); try a smaller solver.dt or a smaller --amplitude");
-  run.result = analyze_decay(run.t, run.x, eq);
-  return run;
+  run.result = analyze_decay(run.t, run.x, run.equilibrium);
 }
 
 }  // namespace bs::hydro

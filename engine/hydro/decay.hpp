@@ -34,6 +34,7 @@ struct DecayRun {
   DecayResult result;
   std::vector<double> t, x;  // the analysed signal (m or rad)
   std::string mode;
+  double equilibrium = 0;  // x at rest
 };
 
 // The sampling rate of the analysed signal.
@@ -45,8 +46,18 @@ using DecayProgress = std::function<void(double t, double duration)>;
 // Waves off, the hull displaced by `amplitude` (m for heave, rad for pitch/roll) from its
 // scenario initial pose (heave: from the calm-water equilibrium), simulated for `duration`.
 // `progress` (may be empty) is called every 1 % of the duration and at the end (t == duration).
+// `run` is filled sample by sample: when `progress` throws (an interrupt), it holds the samples up
+// to the throw (the same as a shorter run's; mode and equilibrium set, result not yet analysed:
+// analyze_decay_run) and the exception propagates.
+void run_decay(DecayRun& run, const Scenario& scenario, const std::string& source, DecayMode mode,
+               double amplitude, double duration, double rate_hz = kDecayRateHz,
+               const DecayProgress& progress = {});
 DecayRun run_decay(const Scenario& scenario, const std::string& source, DecayMode mode,
                    double amplitude, double duration, double rate_hz = kDecayRateHz,
                    const DecayProgress& progress = {});
+
+// run.result from run.t, run.x about run.equilibrium; a ModelError naming `source` when a sample
+// is not finite (the run diverged).
+void analyze_decay_run(DecayRun& run, const std::string& source);
 
 }  // namespace bs::hydro

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cmath>
 #include <utility>
 #include <vector>
 
@@ -147,4 +148,61 @@ TEST(Prescribed, PowerMapAndBifurcationReportProgress) {
   EXPECT_EQ(calls.back(), std::make_pair(4.0, 4.0));
   EXPECT_EQ(overlapped, 0);
   EXPECT_EQ(bif.size(), 12u);
+}
+
+// A progress callback that throws (the `ch2-map` command's on an interrupt) from a worker thread:
+// no run starts after it, the exception reaches the caller (no std::terminate), and the results
+// keep every run that finished - the values of an uninterrupted map, the others NaN and not done.
+TEST(Prescribed, ThrowingProgressKeepsTheFinishedRuns) {
+  struct Stop {};
+  Scenario p = scenario("prescribed-ch2.toml");
+  Ch2Options opt;
+  opt.periods = 3;
+  opt.steps_per_period = 100;
+  opt.bif_periods = 6;
+  opt.bif_transient = 3;
+  opt.threads = 2;
+  const std::vector<double> lags = {0, 30, 60, 90}, freqs = {0.8, 0.9, 1.0};
+  const auto plain = ch2_power_map(p, lags, freqs, opt);
+  const auto plain_bif = ch2_bifurcation(p, {0.8, 1.0}, {0.5, 1.5}, opt);
+  int calls = 0;
+  opt.progress = [&](double, double) {
+    if (++calls >= 3) throw Stop{};
+  };
+  std::vector<Ch2PowerPoint> map;
+  EXPECT_THROW(ch2_power_map(map, p, lags, freqs, opt), Stop);
+  ASSERT_EQ(map.size(), plain.size());
+  int done = 0;
+  for (size_t i = 0; i < map.size(); ++i) {
+    EXPECT_EQ(map[i].lag_deg, plain[i].lag_deg);
+    EXPECT_EQ(map[i].frequency_hz, plain[i].frequency_hz);
+    if (map[i].done) {
+      ++done;
+      EXPECT_EQ(map[i].mean_power, plain[i].mean_power) << i;
+    } else {
+      EXPECT_TRUE(std::isnan(map[i].mean_power)) << i;
+    }
+  }
+  EXPECT_EQ(done, calls);  // each finished run reported once, the one that threw included
+  EXPECT_GE(done, 3);
+  EXPECT_LE(done, 4);  // the other worker's run under way, no more
+  calls = 0;
+  std::vector<Ch2BifRun> runs;
+  EXPECT_THROW(ch2_bifurcation(runs, p, {0.8, 1.0}, {0.5, 1.5}, opt), Stop);
+  ASSERT_EQ(runs.size(), 4u);
+  std::vector<Ch2BifPoint> expected;
+  size_t k = 0;
+  for (const auto& r : runs) {
+    if (r.done) expected.insert(expected.end(), plain_bif.begin() + k, plain_bif.begin() + k + 3);
+    k += 3;
+  }
+  const auto kept = ch2_bifurcation_samples(runs);
+  ASSERT_EQ(kept.size(), expected.size());
+  ASSERT_GE(kept.size(), 9u);
+  for (size_t i = 0; i < kept.size(); ++i) {
+    EXPECT_EQ(kept[i].frequency_hz, expected[i].frequency_hz);
+    EXPECT_EQ(kept[i].initial_angle, expected[i].initial_angle);
+    EXPECT_EQ(kept[i].period_index, expected[i].period_index);
+    EXPECT_EQ(kept[i].eta7_dot, expected[i].eta7_dot);
+  }
 }
