@@ -82,13 +82,27 @@ StudyArgs parse_study_args(const std::string& command, Args& args) {
   return s;
 }
 
+void stop_if_interrupted() {
+  if (interrupt_requested()) throw StudyInterrupted{};
+}
+
+void report_interrupted(const std::string& label, const std::string& where, const std::string& done,
+                        const std::string& wrote) {
+  std::cerr << label << ": interrupted " << where << " (" << done << " finished; "
+            << (wrote.empty() ? "nothing written" : wrote) << ")\n";
+}
+
+std::string of_text(std::size_t done, std::size_t total, const std::string& what) {
+  return std::to_string(done) + " of " + std::to_string(total) + " " + what;
+}
+
 bim::StudyProgress RunsProgress::run(std::size_t i, const std::string& what) {
   std::string note = what;
   if (runs_ > 1) note += ", run " + std::to_string(i + 1) + " of " + std::to_string(runs_);
   progress_.note(note);
   const double n = static_cast<double>(std::max<std::size_t>(runs_, 1));
   return [this, i, n](double done, double total) {
-    if (interrupt_requested()) throw StudyInterrupted{};
+    stop_if_interrupted();
     const double f = total > 0 ? std::clamp(done / total, 0.0, 1.0) : 1.0;
     const double overall = (static_cast<double>(i) + f) / n;
     if (estimate_.update(overall) && estimate_.total_s() > kLongRunS)
@@ -115,10 +129,9 @@ int run_study_values(const std::string& label, const StudyArgs& st, const std::s
     } catch (const StudyInterrupted&) {
       progress.stop();
       if (i > 0) write_file_atomic(st.out, header + rows);
-      std::cerr << label << ": interrupted during ka " << short_number(ka) << " (" << i << " of "
-                << st.kas.size() << " values finished"
-                << (i > 0 ? "; wrote " + st.out + " with their rows" : "; nothing written")
-                << ")\n";
+      report_interrupted(label, "during ka " + short_number(ka),
+                         of_text(i, st.kas.size(), "values"),
+                         i > 0 ? "wrote " + st.out + " with their rows" : "");
       return kExitInterrupted;
     }
   }

@@ -1,5 +1,6 @@
-// Arguments shared by the BIM study commands (`radiation`, `diffraction`): radius, ka list,
-// output file, period counts and the discretization from SCENARIO / --set.
+// Arguments shared by the BIM study commands (`radiation`, `diffraction`, `beach`): radius, ka
+// list, output file, period counts and the discretization from SCENARIO / --set; and how the
+// study commands (those and `hump`, `decay`, `ch2-map`) stop on an interrupt.
 #pragma once
 
 #include <functional>
@@ -35,14 +36,27 @@ std::vector<double> number_list(const std::string& opt, const std::string& s, do
 // read before) and checks them.
 StudyArgs parse_study_args(const std::string& command, Args& args);
 
+// Thrown by the progress callbacks of the study commands (a RunsProgress's among them) when an
+// interrupt was requested (stop_if_interrupted() in them). The engine's study runs keep what they
+// finished when their progress callback throws (bim/studies.hpp, hydro/decay.hpp,
+// physics/ch2_study.hpp).
+struct StudyInterrupted {};
+void stop_if_interrupted();
+
+// The line on stderr of a study stopped by an interrupt: "LABEL: interrupted WHERE (DONE
+// finished; WROTE)", "nothing written" for an empty WROTE, e.g. "radiation: interrupted during
+// ka 1.5 (1 of 3 values finished; wrote F.csv with their rows)". The command exits
+// kExitInterrupted (130).
+void report_interrupted(const std::string& label, const std::string& where, const std::string& done,
+                        const std::string& wrote);
+// "1 of 3 values"
+std::string of_text(std::size_t done, std::size_t total, const std::string& what);
+
 // The overall progress of a study's runs on one Progress (a fraction of 1, each run weighing the
 // same): the steps of run i move it from i / n to (i + 1) / n, and the lines name the run
 // ("ka 1, run 2 of 3").
 // A study estimated at more than 30 s says so first, with its outputs (`outputs`, e.g. "writes
 // F.csv, 3 rows"), from the time of its first steps.
-// Thrown by a RunsProgress callback when an interrupt was requested (run_study_values).
-struct StudyInterrupted {};
-
 class RunsProgress {
  public:
   RunsProgress(const std::string& label, std::size_t runs, ProgressMode mode,
