@@ -1,5 +1,6 @@
 // `buoyscope ch2-map`: the Chapter 2 study with the prescribed hull motion - mean power over a
 // grid of pitch phase lag and wave frequency, and bifurcation data over frequency, as CSV.
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -7,8 +8,10 @@
 #include "commands.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 #include "core/resources.hpp"
 #include "physics/ch2_study.hpp"
+#include "study_args.hpp"
 
 namespace bs::app {
 namespace {
@@ -20,7 +23,67 @@ const char* kDescription =
     "(lag_deg,frequency_hz,mean_power_w; mean power = energy absorbed over the simulated N "
     "periods\n"
     "/ time) and DIR/bifurcation.csv (frequency_hz,initial_angle,period_index,eta7_dot: pendulum\n"
-    "rate sampled once per forcing period after the transient periods).\n";
+    "rate sampled once per forcing period after the transient periods).\n"
+    "Ctrl-C (or SIGTERM) lets the runs under way finish and starts no other: during the map,\n"
+    "power_map.csv is written with every point of the grid, mean_power_w nan where its run was\n"
+    "not done (bifurcation.csv not written); during the bifurcation runs, bifurcation.csv holds\n"
+    "the samples of the finished runs. A line says how many finished, exit status 130; nothing\n"
+    "is written for a part of which no run finished.\n";
+
+std::string power_map_csv(const std::vector<Ch2PowerPoint>& map) {
+  std::ostringstream pm;
+  pm << "lag_deg,frequency_hz,mean_power_w\n";
+  char line[128];
+  for (const auto& p : map) {
+    std::snprintf(line, sizeof line, "%.6g,%.6g,%.9g\n", p.lag_deg, p.frequency_hz, p.mean_power);
+    pm << line;
+  }
+  return pm.str();
+}
+
+std::string bifurcation_csv(const std::vector<Ch2BifPoint>& bif) {
+  std::ostringstream bf;
+  bf << "frequency_hz,initial_angle,period_index,eta7_dot\n";
+  char line[128];
+  for (const auto& p : bif) {
+    std::snprintf(line, sizeof line, "%.6g,%.6g,%d,%.9g\n", p.frequency_hz, p.initial_angle,
+                  p.period_index, p.eta7_dot);
+    bf << line;
+  }
+  return bf.str();
+}
+
+template <class Run>
+std::size_t finished(const std::vector<Run>& runs) {
+  return static_cast<std::size_t>(
+      std::count_if(runs.begin(), runs.end(), [](const Run& r) { return r.done; }));
+}
+
+// An interrupt during the map: the grid written whole (nan where not done) once a point is.
+int map_interrupted(const std::string& dir, const std::vector<Ch2PowerPoint>& map) {
+  const std::size_t done = finished(map);
+  const std::string file = dir + "/power_map.csv";
+  if (done > 0) write_file_atomic(file, power_map_csv(map));
+  std::string wrote;
+  if (done > 0)
+    wrote = "wrote " + file +
+            (done < map.size() ? " with the other " + std::to_string(map.size() - done) + " as nan"
+                               : std::string()) +
+            "; the bifurcation runs not started, " + dir + "/bifurcation.csv not written";
+  report_interrupted("ch2-map", "during the power map", of_text(done, map.size(), "points"), wrote);
+  return kExitInterrupted;
+}
+
+// An interrupt during the bifurcation runs: the finished runs' samples (the map is complete).
+int bifurcation_interrupted(const std::string& dir, const std::vector<Ch2BifRun>& runs) {
+  const std::size_t done = finished(runs);
+  const std::string file = dir + "/bifurcation.csv";
+  if (done > 0) write_file_atomic(file, bifurcation_csv(ch2_bifurcation_samples(runs)));
+  report_interrupted("ch2-map", "during the bifurcation runs", of_text(done, runs.size(), "runs"),
+                     (done > 0 ? "wrote " + file + " with their samples" : file + " not written") +
+                         "; " + dir + "/power_map.csv complete");
+  return kExitInterrupted;
+}
 
 std::vector<double> range_list(const std::string& opt, const std::string& s) {
   std::vector<double> out;
@@ -80,6 +143,7 @@ int run(Args& args) {
   const std::size_t samples = runs * static_cast<std::size_t>(opt.bif_periods - opt.bif_transient);
   const double map_work = static_cast<double>(points) * opt.periods;
   const double work = map_work + static_cast<double>(runs) * opt.bif_periods;
+  InterruptGuard signals;  // Ctrl-C: the runs under way finish, the finished ones are written
   Progress progress("ch2-map", work, pmode, "");
   WallEstimate estimate(work);
   auto part = [&](double offset, double per_run, const std::string& what, std::size_t n) {
@@ -91,31 +155,31 @@ int run(Args& args) {
                          count_text(samples, "row") + ")");
       progress.note(what + " " + short_number(done) + " of " + std::to_string(n) + " done");
       progress.update(w);
+      stop_if_interrupted();  // after a run (kept), on its worker: no other run starts
     };
   };
   opt.progress = part(0, opt.periods, "power map points", points);
-  auto map = ch2_power_map(base, lags, freqs, opt);
-  std::ostringstream pm;
-  pm << "lag_deg,frequency_hz,mean_power_w\n";
-  char line[128];
-  for (const auto& p : map) {
-    std::snprintf(line, sizeof line, "%.6g,%.6g,%.9g\n", p.lag_deg, p.frequency_hz, p.mean_power);
-    pm << line;
+  std::vector<Ch2PowerPoint> map;
+  try {
+    ch2_power_map(map, base, lags, freqs, opt);
+  } catch (const StudyInterrupted&) {
+    progress.stop();
+    return map_interrupted(dir, map);
   }
-  write_file_atomic(dir + "/power_map.csv", pm.str());
+  write_file_atomic(dir + "/power_map.csv", power_map_csv(map));
   progress.message("wrote " + dir + "/power_map.csv (" + std::to_string(map.size()) + " points)");
 
   opt.progress = part(map_work, opt.bif_periods, "bifurcation runs", runs);
-  auto bif = ch2_bifurcation(base, bfreqs, bangles, opt);
-  progress.finish();
-  std::ostringstream bf;
-  bf << "frequency_hz,initial_angle,period_index,eta7_dot\n";
-  for (const auto& p : bif) {
-    std::snprintf(line, sizeof line, "%.6g,%.6g,%d,%.9g\n", p.frequency_hz, p.initial_angle,
-                  p.period_index, p.eta7_dot);
-    bf << line;
+  std::vector<Ch2BifRun> bif_runs;
+  try {
+    ch2_bifurcation(bif_runs, base, bfreqs, bangles, opt);
+  } catch (const StudyInterrupted&) {
+    progress.stop();
+    return bifurcation_interrupted(dir, bif_runs);
   }
-  write_file_atomic(dir + "/bifurcation.csv", bf.str());
+  progress.finish();
+  const auto bif = ch2_bifurcation_samples(bif_runs);
+  write_file_atomic(dir + "/bifurcation.csv", bifurcation_csv(bif));
   std::cerr << "wrote " << dir << "/bifurcation.csv (" << bif.size() << " samples)\n";
   return 0;
 }

@@ -2,13 +2,16 @@
 // damping ratio from zero crossings and the logarithmic decrement, as JSON.
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "commands.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 #include "hydro/decay.hpp"
 #include "physics/hydro_registry.hpp"
+#include "study_args.hpp"
 
 namespace bs::app {
 namespace {
@@ -17,7 +20,64 @@ const char* kDescription =
     "Releases the hull in calm water (waves off) from its equilibrium displaced by A and prints\n"
     "JSON: damped and undamped natural frequency (Hz), damping ratio, logarithmic decrement, the\n"
     "zero crossings and peaks used. Needs a hydro model with a restoring force (see --help's list\n"
-    "of models), e.g. hydro.model = \"froude-krylov\".\n";
+    "of models), e.g. hydro.model = \"froude-krylov\".\n"
+    "Ctrl-C (or SIGTERM) stops the run within 1 % of the duration: the samples up to then are\n"
+    "analysed and written as a run of that duration would (the JSON when they hold 3 zero\n"
+    "crossings, --csv in any case), a line says how far it got, exit status 130.\n";
+
+// t,MODE: the analysed signal.
+std::string decay_csv(const hydro::DecayRun& r) {
+  std::ostringstream s;
+  s.precision(10);
+  s << "t," << r.mode << "\n";
+  for (size_t i = 0; i < r.t.size(); ++i) s << r.t[i] << "," << r.x[i] << "\n";
+  return s.str();
+}
+
+// What the command prints: the analysis of r as JSON.
+std::string decay_json(const hydro::DecayRun& r, const std::string& model) {
+  const auto& d = r.result;
+  std::ostringstream o;
+  o.precision(6);
+  o << "{\n  \"mode\": \"" << r.mode << "\",\n  \"hydro_model\": \"" << model
+    << "\",\n  \"initial_offset\": " << d.initial_offset
+    << ",\n  \"equilibrium\": " << d.equilibrium
+    << ",\n  \"damped_frequency_hz\": " << d.damped_frequency_hz
+    << ",\n  \"natural_frequency_hz\": " << d.natural_frequency_hz
+    << ",\n  \"damping_ratio\": " << d.damping_ratio
+    << ",\n  \"log_decrement\": " << d.log_decrement
+    << ",\n  \"zero_crossings\": " << d.zero_crossings << ",\n  \"peaks\": " << d.peaks << "\n}\n";
+  return o.str();
+}
+
+// An interrupted run: the samples up to the stop analysed and written as a run of that duration
+// would (nothing when no step was done), the line that says how far it got.
+int stop_early(hydro::DecayRun& r, double duration, const std::optional<std::string>& csv,
+               const std::string& model, const std::string& scenario) {
+  const double reached = r.t.empty() ? 0 : r.t.back();
+  char where[64], done[96];
+  std::snprintf(where, sizeof where, "at t %.6g s", reached);
+  std::snprintf(done, sizeof done, "%.6g of %.6g s", reached, duration);
+  if (r.t.size() < 2) {
+    report_interrupted("decay", where, done, "");
+    return kExitInterrupted;
+  }
+  hydro::analyze_decay_run(r, scenario);
+  std::string wrote;
+  if (csv) {
+    write_file_atomic(*csv, decay_csv(r));
+    wrote = "wrote " + *csv + " with the samples up to then; ";
+  }
+  const int n = r.result.zero_crossings;
+  if (n >= 3) {
+    std::cout << decay_json(r, model);
+    wrote += "printed the analysis of " + std::string(csv ? "them" : "the samples up to then");
+  } else {
+    wrote += std::to_string(n) + " zero crossings are too few to analyse, no JSON";
+  }
+  report_interrupted("decay", where, done, wrote);
+  return kExitInterrupted;
+}
 
 int run(Args& args) {
   auto sets = args.values("--set");
@@ -51,33 +111,26 @@ int run(Args& args) {
                      ", e.g. --set hydro.model='\"froude-krylov\"'");
   }
   const double T = duration ? *duration : 15.0;
+  const std::string model = params.text("hydro.model");
+  InterruptGuard signals;  // Ctrl-C: stop at the next progress call, keep the samples up to it
   Progress progress("decay", T, pmode);
-  hydro::DecayRun r = hydro::run_decay(params, scenario, mode, a, T, hydro::kDecayRateHz,
-                                       [&](double t, double) { progress.update(t); });
-  progress.finish();
-  const auto& d = r.result;
-  if (csv) {
-    std::ostringstream s;
-    s.precision(10);
-    s << "t," << r.mode << "\n";
-    for (size_t i = 0; i < r.t.size(); ++i) s << r.t[i] << "," << r.x[i] << "\n";
-    write_file_atomic(*csv, s.str());
+  hydro::DecayRun r;
+  try {
+    hydro::run_decay(r, params, scenario, mode, a, T, hydro::kDecayRateHz, [&](double t, double) {
+      progress.update(t);
+      stop_if_interrupted();  // after the sample at t (kept)
+    });
+  } catch (const StudyInterrupted&) {
+    progress.stop();
+    return stop_early(r, T, csv, model, scenario);
   }
-  std::ostringstream o;
-  o.precision(6);
-  o << "{\n  \"mode\": \"" << r.mode << "\",\n  \"hydro_model\": \"" << params.text("hydro.model")
-    << "\",\n  \"initial_offset\": " << d.initial_offset
-    << ",\n  \"equilibrium\": " << d.equilibrium
-    << ",\n  \"damped_frequency_hz\": " << d.damped_frequency_hz
-    << ",\n  \"natural_frequency_hz\": " << d.natural_frequency_hz
-    << ",\n  \"damping_ratio\": " << d.damping_ratio
-    << ",\n  \"log_decrement\": " << d.log_decrement
-    << ",\n  \"zero_crossings\": " << d.zero_crossings << ",\n  \"peaks\": " << d.peaks << "\n}\n";
-  if (d.zero_crossings < 3)
+  progress.finish();
+  if (csv) write_file_atomic(*csv, decay_csv(r));
+  if (r.result.zero_crossings < 3)
     throw InputError(scenario + ": fewer than 3 zero crossings in " +
                      std::to_string(duration ? *duration : 15.0) +
                      " s (overdamped or too short); try a longer --duration");
-  std::cout << o.str();
+  std::cout << decay_json(r, model);
   return 0;
 }
 

@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 #include "core/params.hpp"
 #include "study_args.hpp"
 
@@ -22,7 +23,23 @@ const char* kDescription =
     "probe,r,t,eta: the elevation at the grid nodes nearest to the points (r, 0) of --probes\n"
     "(r: the node's distance from the centre, m) at every step. The linear reference is the\n"
     "Cauchy-Poisson integral eta = A s^2 / 2 int k exp(-k^2 s^2 / 4) J0(k r) cos(sqrt(g k) t) "
-    "dk.\n";
+    "dk.\n"
+    "Ctrl-C (or SIGTERM) stops the run within 1 % of its steps: the CSV holds the steps done\n"
+    "(the rows a shorter --duration writes; nothing is written before the first step), a line\n"
+    "says how far it got, exit status 130.\n";
+
+// probe,r,t,eta: every probe at every sampled step.
+std::string hump_csv(const bim::HumpSamples& h) {
+  std::ostringstream csv;
+  csv << "probe,r,t,eta\n";
+  char line[128];
+  for (size_t q = 0; q < h.radius.size(); ++q)
+    for (size_t n = 0; n < h.t.size(); ++n) {
+      std::snprintf(line, sizeof line, "%zu,%.9g,%.9g,%.9g\n", q, h.radius[q], h.t[n], h.eta[q][n]);
+      csv << line;
+    }
+  return csv.str();
+}
 
 int run(Args& args) {
   auto sets = args.values("--set");
@@ -48,20 +65,26 @@ int run(Args& args) {
   gs.ld = p.real("hydro.bim.desing_ld");
   gs.alpha = p.real("hydro.bim.desing_alpha");
   gs.ref = p.real("hydro.bim.desing_ref");
+  InterruptGuard signals;  // Ctrl-C: stop at the next progress call, keep the steps done
   Progress progress("hump", 1.0, pmode, "");
-  const bim::HumpSamples h = bim::run_hump(
-      gs, amp, width, dt, duration, probes,
-      [&](double done, double total) { progress.update(total > 0 ? done / total : 1.0); });
+  bim::HumpSamples h;
+  try {
+    bim::run_hump(h, gs, amp, width, dt, duration, probes, [&](double done, double total) {
+      progress.update(total > 0 ? done / total : 1.0);
+      stop_if_interrupted();  // after the step done (kept)
+    });
+  } catch (const StudyInterrupted&) {
+    progress.stop();
+    const std::size_t done = h.t.empty() ? 0 : h.t.size() - 1;  // t = 0, then one per step
+    char at[64];
+    std::snprintf(at, sizeof at, "at t %.6g s", h.t.empty() ? 0.0 : h.t.back());
+    if (done > 0) write_file_atomic(*out, hump_csv(h));
+    report_interrupted("hump", at, of_text(done, static_cast<std::size_t>(h.steps), "steps"),
+                       done > 0 ? "wrote " + *out + " with their rows" : "");
+    return kExitInterrupted;
+  }
   progress.finish();
-  std::ostringstream csv;
-  csv << "probe,r,t,eta\n";
-  char line[128];
-  for (size_t q = 0; q < h.radius.size(); ++q)
-    for (size_t n = 0; n < h.t.size(); ++n) {
-      std::snprintf(line, sizeof line, "%zu,%.9g,%.9g,%.9g\n", q, h.radius[q], h.t[n], h.eta[q][n]);
-      csv << line;
-    }
-  write_file_atomic(*out, csv.str());
+  write_file_atomic(*out, hump_csv(h));
   std::cerr << "wrote " << *out << " (" << h.radius.size() << " probes, " << h.t.size()
             << " steps)\n";
   return 0;
