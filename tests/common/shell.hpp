@@ -32,17 +32,19 @@ inline ShellResult shell(const std::string& cmd) {
   return r;
 }
 
-// Starts args[0] with args (no shell) in the background, stdout to /dev/null and stderr to
-// the file stderr_path (truncated); returns its pid, -1 when it could not start. For tests that
-// signal or watch a running command (waitpid it afterwards).
-inline pid_t spawn(const std::vector<std::string>& args, const std::string& stderr_path) {
+// Starts args[0] with args (no shell) in the background, stdout to the file stdout_path
+// (/dev/null unless given) and stderr to the file stderr_path (both truncated); returns its pid,
+// -1 when it could not start. For tests that signal or watch a running command (waitpid it
+// afterwards).
+inline pid_t spawn(const std::vector<std::string>& args, const std::string& stderr_path,
+                   const std::string& stdout_path = "/dev/null") {
   std::vector<std::string> a = args;
   std::vector<char*> argv;
   for (auto& s : a) argv.push_back(s.data());
   argv.push_back(nullptr);
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, 1, stdout_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_addopen(&fa, 2, stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   pid_t pid = 0;
   const int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
