@@ -3,6 +3,7 @@
 #pragma once
 
 #include <fcntl.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 
@@ -35,7 +36,8 @@ inline ShellResult shell(const std::string& cmd) {
 // Starts args[0] with args (no shell) in the background, stdout to the file stdout_path
 // (/dev/null unless given) and stderr to the file stderr_path (both truncated); returns its pid,
 // -1 when it could not start. For tests that signal or watch a running command (waitpid it
-// afterwards).
+// afterwards): SIGINT and SIGTERM start at their default actions, also when the tests run
+// ignoring them (a non-interactive shell's background job ignores SIGINT).
 inline pid_t spawn(const std::vector<std::string>& args, const std::string& stderr_path,
                    const std::string& stdout_path = "/dev/null") {
   std::vector<std::string> a = args;
@@ -46,8 +48,17 @@ inline pid_t spawn(const std::vector<std::string>& args, const std::string& stde
   posix_spawn_file_actions_init(&fa);
   posix_spawn_file_actions_addopen(&fa, 1, stdout_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_addopen(&fa, 2, stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawnattr_t at;
+  posix_spawnattr_init(&at);
+  sigset_t def;
+  sigemptyset(&def);
+  sigaddset(&def, SIGINT);
+  sigaddset(&def, SIGTERM);
+  posix_spawnattr_setsigdefault(&at, &def);
+  posix_spawnattr_setflags(&at, POSIX_SPAWN_SETSIGDEF);
   pid_t pid = 0;
-  const int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
+  const int rc = posix_spawn(&pid, argv[0], &fa, &at, argv.data(), environ);
+  posix_spawnattr_destroy(&at);
   posix_spawn_file_actions_destroy(&fa);
   return rc == 0 ? pid : -1;
 }
