@@ -44,6 +44,15 @@ void write(const std::string& p, const std::string& text) {
 
 const std::string kScen = std::string(BUOYSCOPE_SOURCE_DIR) + "/assets/scenarios/";
 
+// A sweep of four 8 s cases of the default scenario (about a second each), written into d.
+std::string four_case_sweep(const std::string& d) {
+  const std::string spec = d + "/four.toml";
+  write(spec, "base = \"" + kScen +
+                  "default.toml\"\n[set]\n\"solver.duration\" = 8.0\n"
+                  "[[axis]]\nkey = \"pto.torque\"\nvalues = [0.05, 0.1, 0.15, 0.2]\n");
+  return spec;
+}
+
 // The 6-case sweep: 2 frequencies x 3 clutch torques, 2 s froude-krylov runs.
 std::string six_case_spec(const std::string& dir, double duration = 2.0) {
   const std::string p = dir + "/six.toml";
@@ -164,10 +173,7 @@ TEST(Sweep, MpiRanksGiveTheLocalResultsByteForByte) {
 
 TEST(Sweep, KilledSweepResumesToTheSameTable) {
   const std::string d = tmpdir("sweep-kill");
-  const std::string spec = d + "/four.toml";
-  write(spec, "base = \"" + kScen +
-                  "default.toml\"\n[set]\n\"solver.duration\" = 8.0\n"
-                  "[[axis]]\nkey = \"pto.torque\"\nvalues = [0.05, 0.1, 0.15, 0.2]\n");
+  const std::string spec = four_case_sweep(d);
   Result r = run("sweep " + spec + " --out " + d + "/ref -j 2");
   ASSERT_EQ(r.code, 0) << r.out;
 
@@ -219,10 +225,7 @@ TEST(Sweep, KilledSweepResumesToTheSameTable) {
 // command then runs only the pending cases and gives the uninterrupted table.
 TEST(Sweep, InterruptedSweepKeepsItsDoneCasesAndResumes) {
   const std::string d = tmpdir("sweep-int");
-  const std::string spec = d + "/four.toml";
-  write(spec, "base = \"" + kScen +
-                  "default.toml\"\n[set]\n\"solver.duration\" = 8.0\n"
-                  "[[axis]]\nkey = \"pto.torque\"\nvalues = [0.05, 0.1, 0.15, 0.2]\n");
+  const std::string spec = four_case_sweep(d);
   Result r = run("sweep " + spec + " --out " + d + "/ref -j 2");
   ASSERT_EQ(r.code, 0) << r.out;
   const std::string out = d + "/sw";
