@@ -78,3 +78,9 @@ add_test(NAME cli.install
   COMMAND ${BUOYSCOPE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_install.py ${CMAKE_BINARY_DIR}
           ${CMAKE_BINARY_DIR}/test-output/install)
 set_tests_properties(cli.install PROPERTIES LABELS "unit" TIMEOUT 300 RUN_SERIAL TRUE)
+# README "Getting started" as written, in a fresh folder (about a minute).
+add_test(NAME cli.readme_getting_started
+  COMMAND ${BUOYSCOPE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_getting_started.py
+          ${BUOYSCOPE_SOURCE_DIR} ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/test-output/getting_started)
+set_tests_properties(cli.readme_getting_started PROPERTIES LABELS "unit" TIMEOUT 900
+  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
