@@ -1,6 +1,7 @@
 # Engine libraries, one per layer (docs/architecture.md has the picture). A layer links only the
 # layers below it, and its headers include only theirs:
-#   buoyscope_core      parameter table and groups, errors, atomic files, math types (Eigen, toml++)
+#   buoyscope_core      parameter table and groups, errors, atomic files, math types, JSON files
+#                       (Eigen, toml++, nlohmann-json)
 #   buoyscope_scene     the GL-free frame snapshot the renderer reads (header-only)
 #   buoyscope_geometry  panels, mesh files, the procedural hull, the hull of a scenario (assimp)
 #   buoyscope_physics   waves, model, dynamics, clutch, integrator, simulation, analysis, the hydro
@@ -35,7 +36,10 @@ add_custom_target(buoyscope_provenance
   COMMENT "provenance: version, commit, build type")
 add_dependencies(buoyscope_core buoyscope_provenance)
 target_include_directories(buoyscope_core PRIVATE ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(buoyscope_core PUBLIC Eigen3::Eigen PRIVATE tomlplusplus::tomlplusplus)
+# JSON files (summary.json, the sweep's markers) are nlohmann values (core/json.hpp).
+find_package(nlohmann_json 3.10 REQUIRED)
+target_link_libraries(buoyscope_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+                      PRIVATE tomlplusplus::tomlplusplus)
 
 add_library(buoyscope_scene INTERFACE)
 add_library(buoyscope::scene ALIAS buoyscope_scene)

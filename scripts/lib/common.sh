@@ -23,7 +23,8 @@ BUOYSCOPE_PACKAGES=(
   # HDF5 run files and sweep tables (h5py reads them in the tests); sweeps over MPI ranks; the
   # validate tier's single-node Slurm
   libhdf5-dev python3-h5py libopenmpi-dev openmpi-bin slurm-wlm munge
-  # JSON (nlohmann); the database import test writes Capytaine's NetCDF layout with xarray
+  # JSON files (nlohmann: summary.json, the sweep's markers, `database --json`); the database
+  # import test writes Capytaine's NetCDF layout with xarray
   nlohmann-json3-dev python3-xarray python3-netcdf4 python3-h5netcdf
   # ParaView export test (VTK's reader), docs screenshot; Debian package (cpack: dpkg-shlibdeps)
   python3-vtk9 dpkg-dev
