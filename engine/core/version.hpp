@@ -14,8 +14,6 @@ struct Provenance {
 };
 
 const Provenance& provenance();
-// {"program": "buoyscope", "version": "...", "commit": "...", "build_type": "..."}
-std::string provenance_json();
 // "buoyscope 0.9.0 (commit 1a2b3c4d5e6f, Release)"
 std::string provenance_line();
 

@@ -4,10 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <sstream>
 
-#include "core/quote.hpp"
-#include "core/version.hpp"
+#include "core/json.hpp"
+#include "physics/summary_keys.hpp"
 
 namespace bs {
 
@@ -58,43 +57,6 @@ AnalysisWindow AnalysisWindow::for_model(const Model& m, double duration) {
         w.warning = buf;
   }
   return w;
-}
-
-// The incident sea of an irregular run: what it was built from and what the components give.
-template <class Num>
-static std::string sea_state_json(const Model& m, Num num) {
-  const Waves& w = m.waves;
-  const SeaStateInfo& s = m.sea;
-  const double m0 = w.moment(0), mm1 = w.moment(-1);
-  // Peak: the largest spectral density a^2 / (2 df) of the components grouped by frequency.
-  std::vector<std::pair<double, double>> byf;  // (f, energy density)
-  for (const auto& c : w.components()) {
-    const double e = 0.5 * c.amplitude * c.amplitude / (c.bandwidth_hz > 0 ? c.bandwidth_hz : 1);
-    auto it = std::find_if(byf.begin(), byf.end(),
-                           [&](const auto& p) { return p.first == c.frequency_hz(); });
-    if (it == byf.end())
-      byf.emplace_back(c.frequency_hz(), e);
-    else
-      it->second += e;
-  }
-  double fp = 0, best = -1;
-  for (const auto& [f, e] : byf)
-    if (e > best) best = e, fp = f;
-  std::ostringstream o;
-  o << "  \"sea_state\": {\"type\": \"" << s.type << "\", \"discretization\": \""
-    << s.discretization << "\", \"components\": " << w.components().size()
-    << ", \"hs_m\": " << num(4 * std::sqrt(m0)) << ", \"tp_s\": " << num(fp > 0 ? 1 / fp : 0.0)
-    << ", \"te_s\": " << num(m0 > 0 ? mm1 / m0 : 0.0)
-    << ", \"wave_power_per_metre_w_m\": " << num(w.power_per_metre(m.rho))
-    << ", \"repeat_period_s\": " << (s.repeat_period > 0 ? num(s.repeat_period) : "null");
-  if (s.type != "spectrum-file")
-    o << ", \"target_hs_m\": " << num(s.target_hs) << ", \"target_tp_s\": " << num(s.target_tp)
-      << ", \"gamma\": " << num(s.gamma) << ", \"seed\": " << s.seed << ", \"spreading\": \""
-      << s.spreading << "\", \"spreading_s\": " << num(s.spreading_s);
-  else
-    o << ", \"file\": " << quote_string(s.file);
-  o << "},\n";
-  return o.str();
 }
 
 RunAnalysis::RunAnalysis(const Model& m, double duration)
@@ -188,93 +150,40 @@ EnergyBalance energy_balance(const Sample& a, const Sample& b) {
   return e;
 }
 
-std::string RunAnalysis::json() const {
-  const Model& m = *m_;
-  const double pw = m.waves.power_per_metre(m.rho);
-  const double P = mean_power();
-  const double diameter = 2 * m.hull.radius;
-  auto num = [](double x) {
-    if (!std::isfinite(x)) return std::string("null");
-    x += 0.0;  // -0 -> 0
-    char b[64];
-    std::snprintf(b, sizeof b, "%.10g", x);
-    return std::string(b);
-  };
-  // Measured pitch frequency from mean up-crossings in the window.
-  double f_pitch = 0;
-  if (pitch_.size() > 4) {
-    double mean = 0;
-    for (double p : pitch_) mean += p;
-    mean /= static_cast<double>(pitch_.size());
-    std::vector<double> ups;
-    for (size_t i = 1; i < pitch_.size(); ++i)
-      if (pitch_[i - 1] < mean && pitch_[i] >= mean) {
-        const double f = (mean - pitch_[i - 1]) / (pitch_[i] - pitch_[i - 1]);
-        ups.push_back(times_[i - 1] + f * (times_[i] - times_[i - 1]));
-      }
-    if (ups.size() >= 2) f_pitch = (ups.size() - 1) / (ups.back() - ups.front());
-  }
-  std::ostringstream o;
-  o << "{\n";
-  o << "  \"hydro_model\": \"" << m.hydro_model << "\",\n";
-  o << "  \"duration_s\": " << num(duration_) << ",\n";
-  o << "  \"window\": {\"t0_s\": " << num(win_.t0) << ", \"t1_s\": " << num(win_.t1)
-    << ", \"wave_periods\": " << win_.periods;
-  if (m.waves.irregular()) o << ", \"repeat_periods\": " << win_.repeat_periods;
-  o << "},\n";
-  if (!win_.warning.empty()) o << "  \"window_warning\": \"" << win_.warning << "\",\n";
-  if (const std::string w = energy_warning(); !w.empty())
-    o << "  \"energy_warning\": " << quote_string(w) << ",\n";
-  if (const std::string w = step_warning(); !w.empty())
-    o << "  \"step_warning\": " << quote_string(w) << ",\n";
-  if (const std::string w = coefficient_warning(); !w.empty())
-    o << "  \"coefficient_warning\": " << quote_string(w) << ",\n";
-  o << "  \"mean_power_w\": " << num(P) << ",\n";
-  o << "  \"energy_absorbed_j\": " << num(have_ends_ ? s1_.energy_absorbed : energy_end_) << ",\n";
-  o << "  \"drift_speed_m_s\": " << num(drift_speed()) << ",\n";
-  o << "  \"pitch_amplitude_rad\": " << num(pitch_amplitude()) << ",\n";
-  o << "  \"heave_amplitude_m\": " << num(heave_amplitude()) << ",\n";
-  // A motion amplitude over the wave's has a meaning for one frequency only (null otherwise).
-  const bool rao = m.waves.enabled() && !m.waves.irregular();
-  o << "  \"pitch_rao_rad_per_rad\": "
-    << (m.waves.irregular()
-            ? std::string("null")
-            : num(rao ? pitch_amplitude() / (m.waves.k() * m.waves.amplitude()) : 0.0))
-    << ",\n";
-  o << "  \"heave_rao_m_per_m\": "
-    << (m.waves.irregular() ? std::string("null")
-                            : num(rao ? heave_amplitude() / m.waves.amplitude() : 0.0))
-    << ",\n";
-  o << "  \"wave_frequency_hz\": " << num(m.wave_spec.frequency_hz) << ",\n";
-  o << "  \"wavelength_m\": " << num(m.waves.wavelength()) << ",\n";
-  o << "  \"encounter_frequency_hz\": " << num(encounter_frequency_hz()) << ",\n";
-  o << "  \"pitch_frequency_measured_hz\": " << num(f_pitch) << ",\n";
-  o << "  \"stokes_drift_m_s\": " << num(m.waves.stokes_drift(0.0)) << ",\n";
-  if (m.marker_count > 0) o << "  \"tracer_drift_m_s\": " << num(tracer_drift()) << ",\n";
-  o << "  \"wave_power_per_metre_w_m\": " << num(pw) << ",\n";
-  o << "  \"capture_width_ratio\": " << num(pw > 0 ? P / (pw * diameter) : 0.0) << ",\n";
-  o << "  \"capture_width_m\": " << num(pw > 0 ? P / pw : 0.0) << ",\n";
-  if (m.waves.irregular()) o << sea_state_json(m, num);
-  o << "  \"hull_diameter_m\": " << num(diameter) << ",\n";
-  o << "  \"initial_position_m\": [" << num(m.init_position.x()) << ", " << num(m.init_position.y())
-    << ", " << num(m.init_position.z())
-    << "], \"initial_position_is_equilibrium\": " << (m.init_at_equilibrium ? "true" : "false")
-    << ",\n";
-  // Over the whole run (energy_balance: dE_mech = W_hydro + W_ext - E_pto).
-  const EnergyBalance e = energy_balance(first_, last_);
-  o << "  \"energy_balance\": {\"t0_s\": " << num(first_.t) << ", \"t1_s\": " << num(last_.t)
-    << ", \"pressure_work_j\": " << num(e.pressure_work)
-    << ", \"damping_dissipated_j\": " << num(e.damping_dissipated)
-    << ", \"pto_absorbed_j\": " << num(e.pto_absorbed)
-    << ", \"external_work_j\": " << num(e.external_work)
-    << ", \"mechanical_energy_change_j\": " << num(e.mechanical_energy_change)
-    << ", \"balance_error_j\": " << num(e.error) << "}";
-  o << load_means_json(num);
-  // Last, so that the sweep table's leading columns stay as they were.
-  o << ",\n  \"provenance\": " << provenance_json();
-  if (!window_ends_how_.empty()) o << ",\n  \"window_ends\": " << quote_string(window_ends_how_);
-  o << "\n}\n";
-  return o.str();
+double RunAnalysis::pitch_frequency_measured_hz() const {
+  if (pitch_.size() <= 4) return 0;
+  double mean = 0;
+  for (double p : pitch_) mean += p;
+  mean /= static_cast<double>(pitch_.size());
+  std::vector<double> ups;
+  for (size_t i = 1; i < pitch_.size(); ++i)
+    if (pitch_[i - 1] < mean && pitch_[i] >= mean) {
+      const double f = (mean - pitch_[i - 1]) / (pitch_[i] - pitch_[i - 1]);
+      ups.push_back(times_[i - 1] + f * (times_[i] - times_[i - 1]));
+    }
+  return ups.size() >= 2 ? (ups.size() - 1) / (ups.back() - ups.front()) : 0.0;
+}
+
+double RunAnalysis::energy_absorbed() const {
+  return have_ends_ ? s1_.energy_absorbed : energy_end_;
+}
+
+const std::vector<LoadPart>& RunAnalysis::mean_load_parts() const {
+  static const std::vector<LoadPart> none;
+  return have_ends_ ? parts_ : none;
+}
+
+Vec3 RunAnalysis::momentum_rate() const {
+  const double dt = s1_.t - s0_.t;
+  return have_ends_ && dt > 0 ? Vec3((s1_.momentum - s0_.momentum) / dt) : Vec3::Zero();
+}
+
+Json RunAnalysis::summary(const RunStop* stop) const {
+  return make_summary(*this, stop);
+}
+
+std::string RunAnalysis::json(const RunStop* stop) const {
+  return json_document(summary(stop));
 }
 
 std::string RunAnalysis::step_warning() const {
@@ -321,34 +230,6 @@ std::string RunAnalysis::energy_warning() const {
                 "this motion or the model is wrong here; do not trust the means",
                 e.error, flow > 0 ? 100 * std::abs(e.error) / flow : 0.0, flow);
   return buf;
-}
-
-// Force budget over the analysis window: the mean inertial force of every load part (applied
-// ones add up to the rate of change of momentum; diagnostics are computed, not applied), each
-// also along the wave direction, and the closure of the applied ones against dP/dt.
-template <class Num>
-std::string RunAnalysis::load_means_json(const Num& num) const {
-  if (parts_.empty() || !have_ends_) return "";
-  const Vec2 d = m_->waves.direction();
-  const Vec3 along(d.x(), d.y(), 0);
-  std::ostringstream o;
-  o << ",\n  \"load_means\": {\"window_t0_s\": " << num(s0_.t)
-    << ", \"window_t1_s\": " << num(s1_.t) << ", \"parts\": {";
-  Vec3 applied = Vec3::Zero();
-  for (size_t k = 0; k < parts_.size(); ++k) {
-    const Vec3 f = load_mean(k);
-    if (parts_[k].applied) applied += f;
-    o << (k ? ",\n" : "\n") << "    \"" << parts_[k].name
-      << "\": {\"applied\": " << (parts_[k].applied ? "true" : "false")
-      << ", \"x_n\": " << num(f.x()) << ", \"y_n\": " << num(f.y()) << ", \"z_n\": " << num(f.z())
-      << ", \"along_waves_n\": " << num(f.dot(along)) << "}";
-  }
-  const double dt = s1_.t - s0_.t;
-  const Vec3 dp = dt > 0 ? Vec3((s1_.momentum - s0_.momentum) / dt) : Vec3::Zero();
-  o << "},\n    \"applied_sum_along_waves_n\": " << num(applied.dot(along))
-    << ", \"momentum_rate_along_waves_n\": " << num(dp.dot(along))
-    << ", \"closure_error_n\": " << num((applied - dp).norm()) << "}";
-  return o.str();
 }
 
 }  // namespace bs

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/json_fwd.hpp"
 #include "physics/model.hpp"
 #include "physics/simulation.hpp"
 
@@ -36,6 +37,16 @@ struct EnergyBalance {
 };
 EnergyBalance energy_balance(const Sample& a, const Sample& b);
 
+// How a run that stopped early stopped (run/run.hpp): its summary says why and when instead of
+// giving the means.
+struct RunStop {
+  std::string status;  // "partial" (a ModelError) or "interrupted"
+  std::string error;   // why
+  double t = 0;        // simulated time reached
+  long samples = 0;    // time-series samples written
+  double last_sample = 0;
+};
+
 class RunAnalysis {
  public:
   RunAnalysis(const Model& m, double duration);
@@ -54,15 +65,18 @@ class RunAnalysis {
   // Feed every output sample (any order of calls within the run).
   void add(const Sample& s);
   // Exact states at the window ends (Simulation::sample_at(t0), sample_at(t1)). `how`, when not
-  // empty, is written as the JSON's last key "window_ends" (a recorded run's summary says
-  // whether its ends were exact or interpolated between recorded samples).
+  // empty, is the summary's last key "window_ends" (whether the ends were exact or interpolated
+  // between recorded samples).
   void set_window_ends(const Sample& s0, const Sample& s1, std::string how = "");
-  // The force budget's parts (Simulation::load_parts()): their window means go into the JSON.
+  // The force budget's parts (Simulation::load_parts()): their window means go into the summary.
   void set_load_parts(std::vector<LoadPart> parts) { parts_ = std::move(parts); }
   // Window mean of part k's inertial force (N); zero without window ends.
   Vec3 load_mean(size_t k) const;
-  // Summary as a JSON object text.
-  std::string json() const;
+  // The summary (physics/summary_keys.hpp: its keys and how each is obtained), of the complete
+  // run or, with `stop`, of a run that stopped early.
+  Json summary(const RunStop* stop = nullptr) const;
+  // Its text: summary.json.
+  std::string json(const RunStop* stop = nullptr) const;
 
   double mean_power() const;
   double drift_speed() const;  // along the wave direction
@@ -70,10 +84,27 @@ class RunAnalysis {
   double heave_amplitude() const;
   double tracer_drift() const;
   double encounter_frequency_hz() const;
+  // Pitch frequency from the mean up-crossings of the pitch in the window (0 with fewer than 2).
+  double pitch_frequency_measured_hz() const;
+  // Energy absorbed by the PTO at the window end (without ends: the most of any sample fed).
+  double energy_absorbed() const;
+
+  // What the summary reads besides.
+  const Model& model() const { return *m_; }
+  double duration() const { return duration_; }
+  const Sample& window_start() const { return s0_; }
+  const Sample& window_end() const { return s1_; }
+  const std::string& window_ends_how() const { return window_ends_how_; }
+  // The earliest and latest samples fed, and the energy balance between them.
+  const Sample& first_sample() const { return first_; }
+  const Sample& last_sample() const { return last_; }
+  EnergyBalance run_energy_balance() const { return energy_balance(first_, last_); }
+  // The load parts with a window mean: all of them once the window ends are set, none before.
+  const std::vector<LoadPart>& mean_load_parts() const;
+  // Rate of change of the momentum between the window ends (N); zero without them.
+  Vec3 momentum_rate() const;
 
  private:
-  template <class Num>
-  std::string load_means_json(const Num& num) const;
   const Model* m_;
   std::string window_ends_how_;
   AnalysisWindow win_;

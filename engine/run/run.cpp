@@ -9,9 +9,7 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
-#include "core/quote.hpp"
 #include "core/run_files.hpp"
-#include "core/version.hpp"
 #include "physics/columns.hpp"
 #include "run/run_h5.hpp"
 #include "run/timeseries_csv.hpp"
@@ -45,18 +43,6 @@ std::string num(double x) {
 
 // Thrown from the sample callback when an interrupt asked the run to stop.
 struct Interrupted {};
-
-// summary.json of a run that stopped early: why and when, and how far the outputs go.
-std::string partial_summary(const Model& m, const std::string& error, double t_stop, long samples,
-                            double last_sample, const std::string& status = "partial") {
-  return "{\n  \"status\": " + quote_string(status) + ",\n  \"stopped_at_s\": " + num(t_stop) +
-         ",\n  \"error\": " + quote_string(error) +
-         ",\n  \"hydro_model\": " + quote_string(m.hydro_model) +
-         ",\n  \"duration_s\": " + num(m.duration) +
-         ",\n  \"samples\": " + std::to_string(samples) +
-         ",\n  \"last_sample_s\": " + num(last_sample) +
-         ",\n  \"provenance\": " + provenance_json() + "\n}\n";
-}
 
 }  // namespace
 
@@ -140,8 +126,8 @@ RunResult run_scenario(const Scenario& params, const std::string& source,
     if (options.on_partial) options.on_partial();
     const std::string why =
         "interrupted at t = " + num(sim.time()) + " s of " + num(model->duration) + " s";
-    commit(partial_summary(*model, why, sim.time(), samples, last_sample, "interrupted"), "partial",
-           why);
+    const RunStop stop{"interrupted", why, sim.time(), samples, last_sample};
+    commit(analysis.json(&stop), "partial", why);
     result.interrupted = true;
     result.stopped_at_s = sim.time();
     result.wall_s =
@@ -151,8 +137,8 @@ RunResult run_scenario(const Scenario& params, const std::string& source,
     // Keep the outputs up to the stop, marked partial; the error stays the ModelError.
     try {
       if (options.on_partial) options.on_partial();
-      commit(partial_summary(*model, e.what(), sim.time(), samples, last_sample), "partial",
-             e.what());
+      const RunStop stop{"partial", e.what(), sim.time(), samples, last_sample};
+      commit(analysis.json(&stop), "partial", e.what());
     } catch (const InputError& w) {
       throw ModelError(std::string(e.what()) +
                        "; the outputs up to then could not be kept: " + w.what());
