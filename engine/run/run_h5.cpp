@@ -4,9 +4,11 @@
 #include <filesystem>
 #include <set>
 
+#include "core/json.hpp"
 #include "core/version.hpp"
 #include "physics/analysis.hpp"
 #include "physics/columns.hpp"
+#include "physics/summary_keys.hpp"
 #include "run/summary.hpp"
 
 namespace bs::run {
@@ -109,7 +111,7 @@ void RunH5::finish(const Model&, const RunAnalysis& analysis) {
     file_.attach_scale("/energy_balance/" + name, "/time");
   file_.group("/summary");
   std::set<std::string> groups;
-  for (const auto& v : json_scalars(analysis.json(), file_.path() + " summary")) {
+  for (const auto& v : summary_scalars(analysis.summary(), file_.path() + " summary")) {
     std::string path = "/summary";
     // Nested objects of summary.json become groups.
     size_t start = 0;

@@ -3,8 +3,8 @@
 //                            names), attributes units and description
 //   /energy_balance/<name>   float64 per sample: the energy balance from the first sample to this
 //                            one (physics/analysis.hpp energy_balance), J
-//   /summary/<key>           the scalars of summary.json (nested objects as groups), units from
-//                            the key (run/summary.hpp)
+//   /summary/<key>           the scalars of summary.json (nested objects as groups), units and
+//                            description from the summary table (physics/summary_keys.hpp)
 //   attributes of /          format ("buoyscope-run 1"), scenario (scenario.resolved.toml's text)
 // Samples are buffered one chunk per dataset and appended as the run goes (memory independent of
 // the run's length); the file is renamed into place when the run completes.

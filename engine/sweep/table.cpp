@@ -8,6 +8,7 @@
 #include "core/atomic_file.hpp"
 #include "core/params.hpp"
 #include "core/version.hpp"
+#include "physics/summary_keys.hpp"
 #include "run/h5_file.hpp"
 #include "run/summary.hpp"
 
@@ -44,8 +45,8 @@ void add_summary_columns(const std::vector<CaseRecord>& records, Table& t) {
          run::json_scalars(records[row].summary, records[row].id + "/summary.json")) {
       auto it = index.find(v.key);
       if (it == index.end()) {
-        TableColumn c = text_column(v.key, run::summary_description(v.key), records.size());
-        c.units = run::summary_unit(v.key);
+        TableColumn c = text_column(v.key, summary_description(v.key), records.size());
+        c.units = summary_unit(v.key);
         c.numeric = true;
         c.number.assign(records.size(), kNaN);
         it = index.emplace(v.key, cols.size()).first;

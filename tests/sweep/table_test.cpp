@@ -8,6 +8,7 @@
 
 #include "common/errors.hpp"
 #include "core/quote.hpp"
+#include "physics/summary_keys.hpp"
 #include "run/summary.hpp"
 
 using namespace bs::sweep;
@@ -75,7 +76,7 @@ TEST(RunSummary, ScalarsUnitsAndErrors) {
       "t.json");
   ASSERT_EQ(v.size(), 5u);
   EXPECT_EQ(v[0].key, "a_w");
-  EXPECT_EQ(v[0].text, "-1.5e-3");
+  EXPECT_EQ(v[0].text, "-0.0015");  // as the program writes the number (core/json.hpp)
   EXPECT_EQ(v[0].number, -1.5e-3);
   EXPECT_EQ(v[1].text, "x\"y\xc3\xa9");
   EXPECT_EQ(v[2].key, "o.t_s");
@@ -86,14 +87,14 @@ TEST(RunSummary, ScalarsUnitsAndErrors) {
   ASSERT_EQ(arr.size(), 2u);
   EXPECT_EQ(arr[1].key, "p_m[1]");
   EXPECT_EQ(arr[1].number, 2.5);
-  EXPECT_EQ(bs::run::summary_unit("p_m[1]"), "m");
+  EXPECT_EQ(bs::summary_unit("initial_position_m[1]"), "m");
   EXPECT_NE(bs::test::error_of([] {
               bs::run::json_scalars("{\"a\": [[1]]}", "t.json");
             }).find("t.json: not a valid summary (nested arrays are not read"),
             std::string::npos);
   EXPECT_NE(bs::test::error_of([] { bs::run::json_scalars("{\"a\": 1", "t.json"); }).find("t.json"),
             std::string::npos);
-  using bs::run::summary_unit;
+  using bs::summary_unit;
   EXPECT_EQ(summary_unit("mean_power_w"), "W");
   EXPECT_EQ(summary_unit("drift_speed_m_s"), "m/s");
   EXPECT_EQ(summary_unit("wave_power_per_metre_w_m"), "W/m");
@@ -109,7 +110,7 @@ TEST(RunSummary, ScalarsUnitsAndErrors) {
   EXPECT_EQ(summary_unit("load_means.parts.drag.applied"), "");
   EXPECT_EQ(summary_unit("sea_state.te_s"), "s");
   EXPECT_EQ(summary_unit("sea_state.spreading_s"), "");  // the cos-2s exponent, not seconds
-  EXPECT_EQ(bs::run::summary_description("sea_state.spreading_s").rfind("summary.json", 0),
+  EXPECT_EQ(bs::summary_description("sea_state.spreading_s").rfind("summary.json", 0),
             std::string::npos);
   EXPECT_EQ(bs::quote_string("a\"b\\\n\x01"), "\"a\\\"b\\\\\\n\\u0001\"");
 }
