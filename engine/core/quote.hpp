@@ -1,6 +1,6 @@
-// One string quoting for the project's text outputs: a double-quoted string with backslash
-// escapes (\" \\ \n \t \r, other control characters as \u00XX), valid as a JSON string and as a
-// TOML basic string (summary.json, run.manifest, sweep tables).
+// String quoting for the TOML the program writes (run.manifest, render.manifest): a
+// double-quoted string with backslash escapes (\" \\ \n \t \r, other control characters as
+// \u00XX), a TOML basic string. JSON strings are nlohmann's (core/json.hpp).
 #pragma once
 
 #include <string>

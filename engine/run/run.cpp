@@ -9,6 +9,7 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
+#include "core/json.hpp"
 #include "core/run_files.hpp"
 #include "physics/columns.hpp"
 #include "run/run_h5.hpp"
@@ -162,7 +163,7 @@ RunResult run_scenario(const Scenario& params, const std::string& source,
 RunResult write_computed_run(const Scenario& params, const Model& model,
                              const std::vector<Sample>& samples,
                              const std::vector<LoadPart>& load_parts, const std::string& dir,
-                             const std::string& producer, const std::string& extra_json,
+                             const std::string& producer, const Json& extra,
                              const RunOptions& options) {
   if (samples.empty()) throw InputError(dir + ": nothing computed yet to save");
   const auto t_start = std::chrono::steady_clock::now();
@@ -209,14 +210,11 @@ RunResult write_computed_run(const Scenario& params, const Model& model,
     for (size_t i = 0; i < s0.impulse.size() && i < it->impulse.size(); ++i)
       s0.impulse[i] = (1 - u) * a.impulse[i] + u * it->impulse[i];
   }
-  analysis.set_window_ends(s0, samples.back());
+  analysis.set_window_ends(s0, samples.back(), "interpolated");
   if (options.on_complete) options.on_complete();
-  std::string j = analysis.json();
-  const size_t last = j.rfind('}');
-  const size_t prev = j.find_last_not_of(" \n", last - 1);
-  j.insert(prev + 1, ",\n  \"window_ends\": \"interpolated\"" +
-                         (extra_json.empty() ? std::string() : ",\n  " + extra_json));
-  result.summary_json = j;
+  Json summary = analysis.summary();
+  for (const auto& [key, value] : extra.items()) summary[key] = value;
+  result.summary_json = json_document(summary);
   if (!analysis.window().warning.empty()) result.warnings.push_back(analysis.window().warning);
   if (const std::string w = analysis.energy_warning(); !w.empty()) result.warnings.push_back(w);
   if (const std::string w = analysis.step_warning(); !w.empty()) result.warnings.push_back(w);
@@ -227,7 +225,7 @@ RunResult write_computed_run(const Scenario& params, const Model& model,
     for (const auto& f : k->files()) files.add(f);
   }
   for (const auto& f : options.outputs) files.add(f);
-  write_file_atomic(dir + "/summary.json", j);
+  write_file_atomic(dir + "/summary.json", result.summary_json);
   files.add("summary.json");
   params.write_file(dir + "/scenario.resolved.toml");
   files.add("scenario.resolved.toml");

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "core/json_fwd.hpp"
 #include "core/params.hpp"
 #include "physics/analysis.hpp"
 #include "physics/simulation.hpp"
@@ -89,14 +90,14 @@ RunResult run_scenario(const Scenario& params, const std::string& source,
 // A run computed elsewhere (the explorer's live run, on its worker) written as a run directory
 // like run_scenario writes one: `samples` (in time order from t = 0, what the run emitted)
 // through the same sinks into `dir`, then summary.json (the analysis over [0, last sample]; the
-// window ends interpolated between the samples, "window_ends": "interpolated", and the members
-// in `extra_json`, e.g. "explorer_changes"), scenario.resolved.toml (`params`) and run.manifest
-// (producer `producer`); options.on_complete writes the hooks' files (options.outputs, e.g.
-// frames.bsrec). An earlier run in `dir` is replaced as by a rerun. InputError when no sample.
+// window ends interpolated between the samples, "window_ends": "interpolated", then the members
+// of the object `extra`, e.g. "explorer_changes"), scenario.resolved.toml (`params`) and
+// run.manifest (producer `producer`); options.on_complete writes the hooks' files (options.outputs,
+// e.g. frames.bsrec). An earlier run in `dir` is replaced as by a rerun. InputError when no sample.
 RunResult write_computed_run(const Scenario& params, const Model& model,
                              const std::vector<Sample>& samples,
                              const std::vector<LoadPart>& load_parts, const std::string& dir,
-                             const std::string& producer, const std::string& extra_json,
+                             const std::string& producer, const Json& extra,
                              const RunOptions& options = {});
 
 }  // namespace bs::run

@@ -12,7 +12,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
-#include "core/quote.hpp"
+#include "core/json.hpp"
 #include "run/summary.hpp"
 
 namespace bs::sweep {
@@ -107,9 +107,8 @@ CaseRecord read_case(const Sweep& sweep, const Case& c) {
 void record_failure(const Sweep& sweep, const Case& c, int exit_code, const std::string& error) {
   const std::string dir = sweep.case_dir(c);
   make_dir(dir, "folder");
-  write_file_atomic(dir + "/failed.json", "{\"case\": " + quote_string(c.id) +
-                                              ", \"exit_code\": " + std::to_string(exit_code) +
-                                              ", \"error\": " + quote_string(error) + "}\n");
+  const Json marker = {{"case", c.id}, {"exit_code", exit_code}, {"error", error}};
+  write_file_atomic(dir + "/failed.json", json_line(marker) + "\n");
 }
 
 CaseRecord run_case(const Sweep& sweep, const Case& c, run::Format format) {
@@ -126,9 +125,8 @@ CaseRecord run_case(const Sweep& sweep, const Case& c, run::Format format) {
     run::RunOptions opt;
     opt.format = format;
     const run::RunResult res = run::run_scenario(s, sweep.spec().base, opt);
-    write_file_atomic(dir + "/done.json", "{\"case\": " + quote_string(c.id) +
-                                              ", \"scenario_digest\": \"" +
-                                              digest(s.to_toml(false)) + "\"}\n");
+    const Json marker = {{"case", c.id}, {"scenario_digest", digest(s.to_toml(false))}};
+    write_file_atomic(dir + "/done.json", json_line(marker) + "\n");
     r.status = Status::done;
     r.summary = res.summary_json;
     return r;

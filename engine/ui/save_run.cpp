@@ -6,28 +6,21 @@
 
 #include "capture/run_record.hpp"
 #include "core/error.hpp"
-#include "core/quote.hpp"
+#include "core/json.hpp"
 #include "run/run.hpp"
 
 namespace bs::ui {
 
-std::string changes_json(const Session& s) {
+Json explorer_changes(const Session& s) {
   const auto& ch = s.changes();
   size_t first = 0;
   for (size_t i = 0; i < ch.size(); ++i)
     if (ch[i].apply == Apply::Reset) first = i + 1;
-  std::string j = "\"explorer_changes\": [";
-  bool any = false;
-  for (size_t i = first; i < ch.size(); ++i) {
-    if (ch[i].apply != Apply::Live) continue;
-    char t[32];
-    std::snprintf(t, sizeof t, "%.17g", ch[i].t);
-    // key and value as JSON strings, escaped (a string value arrives in TOML quotes: "linear").
-    j += std::string(any ? ", " : "") + "{\"t\": " + t + ", \"key\": " + quote_string(ch[i].key) +
-         ", \"value\": " + quote_string(ch[i].value) + "}";
-    any = true;
-  }
-  return j + "]";
+  Json changes = Json::array();
+  for (size_t i = first; i < ch.size(); ++i)
+    if (ch[i].apply == Apply::Live)
+      changes.push_back({{"t", ch[i].t}, {"key", ch[i].key}, {"value", ch[i].value}});
+  return changes;
 }
 
 std::string save_live_run(const Session& s, const std::string& dir) {
@@ -46,8 +39,8 @@ std::string save_live_run(const Session& s, const std::string& dir) {
     for (const auto& f : frames) rec.add(f);
     rec.finish(partial);
   };
-  run::write_computed_run(p, s.model(), samples, live.load_parts(), dir, "explore", changes_json(s),
-                          o);
+  run::write_computed_run(p, s.model(), samples, live.load_parts(), dir, "explore",
+                          {{"explorer_changes", explorer_changes(s)}}, o);
   char what[128];
   std::snprintf(what, sizeof what, " (t = 0 - %.3f s, %zu frames)", frames.back().t, frames.size());
   return "saved the run to " + dir + what;

@@ -5,13 +5,15 @@
 
 #include <string>
 
+#include "core/json_fwd.hpp"
 #include "ui/session.hpp"
 
 namespace bs::ui {
 
-// The live changes since the last reset (the run restarted then) as summary.json's member
-// "explorer_changes": each applied at its time t, so the saved run is described exactly.
-std::string changes_json(const Session& s);
+// The live changes since the last reset (the run restarted then), summary.json's member
+// "explorer_changes": an array of {"t", "key", "value"}, each applied at its time t, so the saved
+// run is described exactly (the value as the scenario file writes it: "linear" in TOML quotes).
+Json explorer_changes(const Session& s);
 
 // Writes the computed run of s (on its worker) into `dir`, each file through core/atomic_file;
 // returns the status line ("saved the run to DIR (t = 0 - T s, N frames)"). Throws InputError

@@ -10,6 +10,7 @@
 
 #include "common/files.hpp"
 #include "core/error.hpp"
+#include "core/json.hpp"
 #include "physics/simulation.hpp"
 #include "run/run.hpp"
 
@@ -39,8 +40,8 @@ TEST(ComputedRun, SameTimeSeriesAsSimulate) {
   sim.advance_to(
       2.0, model->output_rate, [&](const Sample& s) { samples.push_back(s); }, true);
   p.set("output.dir", b);
-  const run::RunResult r = run::write_computed_run(p, *model, samples, sim.load_parts(), b,
-                                                   "explore", "\"explorer_changes\": []");
+  const run::RunResult r = run::write_computed_run(
+      p, *model, samples, sim.load_parts(), b, "explore", {{"explorer_changes", Json::array()}});
   EXPECT_EQ(slurp(a + "/timeseries.csv"), slurp(b + "/timeseries.csv"));
   std::string resolved = slurp(b + "/scenario.resolved.toml");
   resolved.replace(resolved.find(b), b.size(), a);  // output.dir is the only difference
@@ -53,7 +54,8 @@ TEST(ComputedRun, SameTimeSeriesAsSimulate) {
   EXPECT_NE(manifest.find("producer = \"explore\""), std::string::npos);
   for (const char* f : {"timeseries.csv", "summary.json", "scenario.resolved.toml", "run.h5"})
     EXPECT_NE(manifest.find(f), std::string::npos) << f;
-  EXPECT_THROW(run::write_computed_run(p, *model, {}, sim.load_parts(), b, "explore", ""),
-               InputError);
+  EXPECT_THROW(
+      run::write_computed_run(p, *model, {}, sim.load_parts(), b, "explore", Json::object()),
+      InputError);
   EXPECT_EQ(slurp(b + "/summary.json"), summary);  // the refused save left the folder as it was
 }

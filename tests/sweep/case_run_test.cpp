@@ -1,5 +1,6 @@
 // One case in its folder (engine/sweep/case_run): completion marker written last and checked
-// against the scenario, failures recorded, the lock, and the records' travel (distribute).
+// against the scenario, failures recorded (as JSON that parses and round-trips, whatever the
+// error says), the lock, and the records' travel (distribute).
 #include "sweep/case_run.hpp"
 
 #include <fcntl.h>
@@ -13,6 +14,7 @@
 
 #include "common/errors.hpp"
 #include "common/files.hpp"
+#include "common/json_check.hpp"
 #include "core/error.hpp"
 #include "sweep/distribute.hpp"
 
@@ -83,6 +85,24 @@ TEST(SweepCaseRun, MarkerFailureAndStaleness) {
   EXPECT_EQ(run_case(sw, good, bs::run::Format::csv).status, Status::done);
   EXPECT_FALSE(fs::exists(dir + "/failed.json"));
   EXPECT_EQ(read_case(sw, good).status, Status::done);
+}
+
+TEST(SweepCaseRun, MarkersAreJsonWhateverTheErrorSays) {
+  const std::string out = tmpdir("sweep-case-json");
+  const Sweep sw = make(out);
+  const Case& c = sw.cases()[0];
+  const std::string error = "at t = 1 s: " + bs::test::kAwkwardText + " in /tmp/caf\xe9";
+  record_failure(sw, c, 3, error);
+  const auto failed = bs::test::expect_json_file(sw.case_dir(c) + "/failed.json");
+  EXPECT_EQ(failed["case"], "c0000");
+  EXPECT_EQ(failed["exit_code"], 3);
+  // Read back: the error as written, the byte that is not UTF-8 as U+FFFD.
+  const CaseRecord back = read_case(sw, c);
+  EXPECT_EQ(back.status, Status::failed);
+  EXPECT_EQ(back.exit_code, 3);
+  EXPECT_EQ(back.error, "at t = 1 s: " + bs::test::kAwkwardText + " in /tmp/caf\xef\xbf\xbd");
+  ASSERT_EQ(run_case(sw, c, bs::run::Format::csv).status, Status::done);
+  EXPECT_EQ(bs::test::expect_json_files(sw.case_dir(c)), 2);  // done.json, summary.json
 }
 
 TEST(SweepCaseRun, LockedCaseIsNotRunTwice) {

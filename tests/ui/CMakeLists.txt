@@ -1,5 +1,11 @@
-# Explorer tests: panel declarations and session apply rules (GL-free, always built).
-buoyscope_add_test_dir(test_ui ui buoyscope_session)
+# Explorer tests: panel declarations and session apply rules (GL-free, always built); Save
+# recording (ui/save_run, in the window's library) when the window is built.
+file(GLOB ui_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER ui_tests EXCLUDE REGEX "/save_run_test\\.cpp$")
+buoyscope_test_target(test_ui unit SOURCES ${ui_tests} LIBS buoyscope_session)
+if(TARGET buoyscope_ui)
+  buoyscope_test_target(test_ui_save_run unit SOURCES save_run_test.cpp LIBS buoyscope_ui)
+endif()
 
 # The real window under Xvfb (xdotool drags a slider; the screen is compared with the headless
 # frame of the same state) and the no-display message. Need the window, the Python module and
