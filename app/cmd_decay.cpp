@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/json.hpp"
 #include "hydro/decay.hpp"
 #include "physics/hydro_registry.hpp"
 
@@ -63,21 +64,23 @@ int run(Args& args) {
     for (size_t i = 0; i < r.t.size(); ++i) s << r.t[i] << "," << r.x[i] << "\n";
     write_file_atomic(*csv, s.str());
   }
-  std::ostringstream o;
-  o.precision(6);
-  o << "{\n  \"mode\": \"" << r.mode << "\",\n  \"hydro_model\": \"" << params.text("hydro.model")
-    << "\",\n  \"initial_offset\": " << d.initial_offset
-    << ",\n  \"equilibrium\": " << d.equilibrium
-    << ",\n  \"damped_frequency_hz\": " << d.damped_frequency_hz
-    << ",\n  \"natural_frequency_hz\": " << d.natural_frequency_hz
-    << ",\n  \"damping_ratio\": " << d.damping_ratio
-    << ",\n  \"log_decrement\": " << d.log_decrement
-    << ",\n  \"zero_crossings\": " << d.zero_crossings << ",\n  \"peaks\": " << d.peaks << "\n}\n";
+  constexpr int kDigits = 6;  // the numbers as printed
+  auto num = [](double x) { return json_number(x, kDigits); };
+  const Json j = {{"mode", r.mode},
+                  {"hydro_model", params.text("hydro.model")},
+                  {"initial_offset", num(d.initial_offset)},
+                  {"equilibrium", num(d.equilibrium)},
+                  {"damped_frequency_hz", num(d.damped_frequency_hz)},
+                  {"natural_frequency_hz", num(d.natural_frequency_hz)},
+                  {"damping_ratio", num(d.damping_ratio)},
+                  {"log_decrement", num(d.log_decrement)},
+                  {"zero_crossings", d.zero_crossings},
+                  {"peaks", d.peaks}};
   if (d.zero_crossings < 3)
     throw InputError(scenario + ": fewer than 3 zero crossings in " +
                      std::to_string(duration ? *duration : 15.0) +
                      " s (overdamped or too short); try a longer --duration");
-  std::cout << o.str();
+  std::cout << json_document(j, kDigits);
   return 0;
 }
 

@@ -2,10 +2,10 @@
 // JSON: volume, centre of buoyancy, waterplane, restoring coefficients, equilibrium draft for the
 // total mass, the hull mesh report and the infinite-frequency added mass (source panels).
 #include <iostream>
-#include <sstream>
 
 #include "commands.hpp"
 #include "core/error.hpp"
+#include "core/json.hpp"
 #include "geometry/hull.hpp"
 #include "hydro/added_mass.hpp"
 #include "hydro/fk_model.hpp"
@@ -25,23 +25,22 @@ const char* kDescription =
     "  added_mass_inf: 6x6 infinite-frequency added mass (body frame, about the body origin,\n"
     "  phi = 0 on z = 0), with its raw asymmetry.\n";
 
-std::string vec(const Vec3& v) {
-  std::ostringstream o;
-  o.precision(8);
-  o << "[" << v.x() << ", " << v.y() << ", " << v.z() << "]";
-  return o.str();
+// The numbers as printed: 8 significant digits.
+constexpr int kDigits = 8;
+Json num(double x) {
+  return json_number(x, kDigits);
 }
-std::string mat(const Mat6& m) {
-  std::ostringstream o;
-  o.precision(8);
-  o << "[";
+Json vec(const Vec3& v) {
+  return Json::array({num(v.x()), num(v.y()), num(v.z())});
+}
+Json mat(const Mat6& m) {
+  Json rows = Json::array();
   for (int i = 0; i < 6; ++i) {
-    o << (i ? ",\n    [" : "\n    [");
-    for (int j = 0; j < 6; ++j) o << (j ? ", " : "") << m(i, j);
-    o << "]";
+    Json row = Json::array();
+    for (int j = 0; j < 6; ++j) row.push_back(num(m(i, j)));
+    rows.push_back(row);
   }
-  o << "]";
-  return o.str();
+  return rows;
 }
 
 int run(Args& args) {
@@ -76,31 +75,37 @@ int run(Args& args) {
   hydro::AddedMassResult am = hydro::added_mass(wet, X, m.rho, io);
   const Mat6 A = hydro::to_body_axes(am.matrix, R);
 
-  std::ostringstream o;
-  o.precision(8);
-  o << "{\n  \"hull\": {\"source\": \""
-    << (hull.from_file ? hull.file : std::string("procedural hemisphere"))
-    << "\", \"faces\": " << hull.mesh.faces.size()
-    << ", \"vertices\": " << hull.mesh.vertices.size()
-    << ", \"flipped\": " << (hull.flipped ? "true" : "false")
-    << ", \"closed_volume\": " << hull.props.volume
-    << ", \"centre_of_volume_body\": " << vec(hull.props.centroid)
-    << ", \"surface_area\": " << hull.props.surface_area << "},\n";
-  o << "  \"mass\": " << m.total_mass() << ",\n  \"centre_of_gravity\": " << vec(cg_in) << ",\n";
-  o << "  \"displaced_volume\": " << h.volume << ",\n  \"displaced_mass\": " << m.rho * h.volume
-    << ",\n  \"centre_of_buoyancy\": " << vec(h.buoyancy_centre)
-    << ",\n  \"wetted_area\": " << h.wetted_area << ",\n  \"wetted_panels\": " << wet.count()
-    << ",\n  \"waterplane_area\": " << h.waterplane_area << ",\n  \"waterplane_centroid\": ["
-    << h.waterplane_centroid.x() << ", " << h.waterplane_centroid.y()
-    << "],\n  \"waterplane_moments\": {\"int_y2\": " << h.wp_ixx << ", \"int_x2\": " << h.wp_iyy
-    << ", \"int_xy\": " << h.wp_ixy << "},\n";
-  o << "  \"C33\": " << h.stiffness(2, 2) << ",\n  \"C44\": " << h.stiffness(3, 3)
-    << ",\n  \"C55\": " << h.stiffness(4, 4) << ",\n  \"stiffness\": " << mat(h.stiffness) << ",\n";
-  o << "  \"equilibrium\": {\"heave\": " << eq.heave << ", \"draft\": " << eq.draft
-    << ", \"offset_from_initial\": " << eq.heave - X.z() << "},\n";
-  o << "  \"added_mass_inf\": " << mat(A) << ",\n  \"added_mass_asymmetry\": " << am.asymmetry
-    << "\n}\n";
-  std::cout << o.str();
+  const Json j = {
+      {"hull",
+       {{"source", hull.from_file ? hull.file : std::string("procedural hemisphere")},
+        {"faces", hull.mesh.faces.size()},
+        {"vertices", hull.mesh.vertices.size()},
+        {"flipped", hull.flipped},
+        {"closed_volume", num(hull.props.volume)},
+        {"centre_of_volume_body", vec(hull.props.centroid)},
+        {"surface_area", num(hull.props.surface_area)}}},
+      {"mass", num(m.total_mass())},
+      {"centre_of_gravity", vec(cg_in)},
+      {"displaced_volume", num(h.volume)},
+      {"displaced_mass", num(m.rho * h.volume)},
+      {"centre_of_buoyancy", vec(h.buoyancy_centre)},
+      {"wetted_area", num(h.wetted_area)},
+      {"wetted_panels", wet.count()},
+      {"waterplane_area", num(h.waterplane_area)},
+      {"waterplane_centroid", {num(h.waterplane_centroid.x()), num(h.waterplane_centroid.y())}},
+      {"waterplane_moments",
+       {{"int_y2", num(h.wp_ixx)}, {"int_x2", num(h.wp_iyy)}, {"int_xy", num(h.wp_ixy)}}},
+      {"C33", num(h.stiffness(2, 2))},
+      {"C44", num(h.stiffness(3, 3))},
+      {"C55", num(h.stiffness(4, 4))},
+      {"stiffness", mat(h.stiffness)},
+      {"equilibrium",
+       {{"heave", num(eq.heave)},
+        {"draft", num(eq.draft)},
+        {"offset_from_initial", num(eq.heave - X.z())}}},
+      {"added_mass_inf", mat(A)},
+      {"added_mass_asymmetry", num(am.asymmetry)}};
+  std::cout << json_document(j, kDigits);
   return 0;
 }
 

@@ -11,47 +11,44 @@ namespace bs {
 
 namespace {
 
-// "%.Ng" with the fewest N in [10, 17] that reads back as x; -0 as -0.0 (read back as a float).
-std::string float_text(double x) {
+// "%.Ng" with the fewest N in [digits, 17] that reads back as x; -0 as -0.0 (read back as a
+// float).
+std::string float_text(double x, int digits) {
   if (x == 0 && std::signbit(x)) return "-0.0";
   char b[40];
-  for (int digits = 10; digits <= 17; ++digits) {
+  for (; digits <= 17; ++digits) {
     std::snprintf(b, sizeof b, "%.*g", digits, x);
     if (std::strtod(b, nullptr) == x) break;
   }
   return b;
 }
 
-// A table of rows: a non-empty object whose members are all non-empty objects.
+// A table: a non-empty object of non-empty objects or array of non-empty arrays.
 bool is_table(const Json& v) {
-  if (!v.is_object() || v.empty()) return false;
-  for (const auto& [key, row] : v.items())
-    if (!row.is_object() || row.empty()) return false;
+  if (v.empty() || !(v.is_object() || v.is_array())) return false;
+  for (const auto& row : v)
+    if (row.type() != v.type() || row.empty()) return false;
   return true;
 }
 
 constexpr const char* kBreak = "\n    ";  // a line break inside a nested value
 
-std::string inline_text(const Json& v) {
-  if (v.is_array()) {
-    std::string out = "[";
-    for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + inline_text(v[i]);
-    return out + "]";
-  }
-  if (!v.is_object()) return json_scalar_text(v);
+std::string inline_text(const Json& v, int digits) {
+  if (!v.is_object() && !v.is_array()) return json_scalar_text(v, digits);
   const bool table = is_table(v);
-  std::string out = "{";
+  std::string out = v.is_object() ? "{" : "[";
   bool first = true, after_table = false;
-  for (const auto& [key, member] : v.items()) {
+  for (auto it = v.begin(); it != v.end(); ++it) {
     if (table)
       out += std::string(first ? "" : ",") + kBreak;
     else if (!first)
       out += after_table ? std::string(",") + kBreak : std::string(", ");
-    out += json_scalar_text(Json(key)) + ": " + inline_text(member);
-    after_table = is_table(member);
+    if (v.is_object()) out += json_scalar_text(Json(it.key())) + ": ";
+    out += inline_text(*it, digits);
+    after_table = is_table(*it);
     first = false;
   }
-  return out + "}";
+  return out + (v.is_object() ? "}" : "]");
 }
 
 }  // namespace
@@ -63,27 +60,24 @@ Json json_number(double x, int digits) {
   return std::strtod(b, nullptr);
 }
 
-std::string json_scalar_text(const Json& v) {
+std::string json_scalar_text(const Json& v, int digits) {
   if (v.is_number_float()) {
     const double x = v.get<double>();
-    return std::isfinite(x) ? float_text(x) : "null";
+    return std::isfinite(x) ? float_text(x, digits) : "null";
   }
   return v.dump(-1, ' ', false, Json::error_handler_t::replace);
 }
 
-std::string json_line(const Json& v) {
-  return inline_text(v);
+std::string json_line(const Json& v, int digits) {
+  return inline_text(v, digits);
 }
 
-std::string json_document(const Json& object) {
-  if (!object.is_object() || object.empty()) return inline_text(object) + "\n";
+std::string json_document(const Json& object, int digits) {
+  if (!object.is_object() || object.empty()) return inline_text(object, digits) + "\n";
   std::string out = "{";
-  bool first = true;
-  for (const auto& [key, member] : object.items()) {
-    out += std::string(first ? "\n" : ",\n") + "  " + json_scalar_text(Json(key)) + ": " +
-           inline_text(member);
-    first = false;
-  }
+  for (auto it = object.begin(); it != object.end(); ++it)
+    out += std::string(it == object.begin() ? "\n" : ",\n") + "  " +
+           json_scalar_text(Json(it.key())) + ": " + inline_text(*it, digits);
   return out + "\n}\n";
 }
 

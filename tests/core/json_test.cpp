@@ -24,6 +24,7 @@ TEST(Json, DocumentLayout) {
                     {"window", {{"t0_s", 30}, {"p", {1, 2.5, nullptr}}}},
                     {"load_means", {{"t_s", 1}, {"parts", parts}, {"sum_n", 2}, {"e_n", 3}}},
                     {"empty", Json::array()},
+                    {"matrix", {{1, 2}, {3, 4}}},
                     {"last", "caf\xc3\xa9"}};
   EXPECT_EQ(json_document(doc),
             "{\n"
@@ -34,6 +35,9 @@ TEST(Json, DocumentLayout) {
             "    \"fk\": {\"applied\": false, \"x_n\": -1}},\n"
             "    \"sum_n\": 2, \"e_n\": 3},\n"
             "  \"empty\": [],\n"
+            "  \"matrix\": [\n"
+            "    [1, 2],\n"
+            "    [3, 4]],\n"
             "  \"last\": \"caf\xc3\xa9\"\n"
             "}\n");
   EXPECT_EQ(json_line({{"case", "c0000"}, {"exit_code", 2}}),
@@ -48,6 +52,14 @@ TEST(Json, Numbers) {
     EXPECT_EQ(json_scalar_text(json_number(x)), want) << x;
   }
   EXPECT_EQ(json_scalar_text(json_number(-0.0)), "0");
+  // Another count of digits (the commands that print 8 or 6): as %.8g or %.6g writes them.
+  for (double x : {123456789.0, 56548668.4, 0.25, 1.0 / 3, -2.0074822e-08})
+    for (int digits : {6, 8}) {
+      char want[40];
+      std::snprintf(want, sizeof want, "%.*g", digits, x);
+      EXPECT_EQ(json_scalar_text(json_number(x, digits), digits), want) << x;
+    }
+  EXPECT_EQ(json_line({{"a", json_number(1.0 / 3, 6)}}, 6), "{\"a\": 0.333333}");
   EXPECT_TRUE(json_number(std::nan("")).is_null());
   EXPECT_TRUE(json_number(-INFINITY).is_null());
   EXPECT_EQ(json_scalar_text(Json(INFINITY)), "null");
