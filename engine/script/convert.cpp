@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "core/error.hpp"
+#include "core/json.hpp"
 
 namespace py = pybind11;
 
@@ -143,8 +144,7 @@ py::dict spec_dict(const ParamSpec& s) {
   d["unit"] = s.unit;
   d["default"] = to_py(s, s.def);
   if (s.kind == ParamKind::Real || s.kind == ParamKind::Int || s.kind == ParamKind::Vec ||
-      s.kind == ParamKind::Mat3 || s.kind == ParamKind::Depth ||
-      s.kind == ParamKind::VecOrWord) {
+      s.kind == ParamKind::Mat3 || s.kind == ParamKind::Depth || s.kind == ParamKind::VecOrWord) {
     d["min"] = s.min;
     d["max"] = s.max;
   }
@@ -160,8 +160,39 @@ Scenario load(const std::string& path, const std::vector<std::string>& sets) {
   return p;
 }
 
+namespace {
+
+py::object json_to_py(const Json& v) {
+  switch (v.type()) {
+    case Json::value_t::object: {
+      py::dict d;
+      for (auto it = v.begin(); it != v.end(); ++it) d[py::str(it.key())] = json_to_py(*it);
+      return d;
+    }
+    case Json::value_t::array: {
+      py::list l;
+      for (const auto& e : v) l.append(json_to_py(e));
+      return l;
+    }
+    case Json::value_t::string:
+      return py::str(v.get_ref<const std::string&>());
+    case Json::value_t::boolean:
+      return py::bool_(v.get<bool>());
+    case Json::value_t::number_integer:
+      return py::int_(v.get<std::int64_t>());
+    case Json::value_t::number_unsigned:
+      return py::int_(v.get<std::uint64_t>());
+    case Json::value_t::number_float:
+      return py::float_(v.get<double>());
+    default:
+      return py::none();
+  }
+}
+
+}  // namespace
+
 py::object json_loads(const std::string& s) {
-  return py::module_::import("json").attr("loads")(s);
+  return json_to_py(parse_json(s, "summary"));
 }
 
 }  // namespace bs::script

@@ -19,6 +19,8 @@ ParamValue from_py(const ParamSpec& s, const pybind11::handle& o);
 const ParamSpec& spec_of(const Scenario& p, const std::string& key);
 pybind11::dict spec_dict(const ParamSpec& s);
 Scenario load(const std::string& path, const std::vector<std::string>& sets);
+// A JSON text (a summary.json) as Python values, read by nlohmann's parser: dict (in the file's
+// order), list, str, int (a number written without a fraction or exponent), float, bool, None.
 pybind11::object json_loads(const std::string& s);
 
 }  // namespace bs::script
