@@ -1,7 +1,7 @@
 // The run summary's keys, written down once (docs/architecture.md "Adding a summary key"): key,
 // unit, meaning and how the value is obtained, in file order. summary.json
-// (RunAnalysis::summary), the HDF5 run file's /summary, the sweep table's units and descriptions
-// and the docs all read this table.
+// (RunAnalysis::summary), the HDF5 run file's /summary and the sweep table's units and
+// descriptions all read this table.
 #pragma once
 
 #include <cstddef>
