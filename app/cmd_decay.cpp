@@ -9,6 +9,7 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
+#include "core/json.hpp"
 #include "hydro/decay.hpp"
 #include "physics/hydro_registry.hpp"
 #include "study_args.hpp"
@@ -37,17 +38,19 @@ std::string decay_csv(const hydro::DecayRun& r) {
 // What the command prints: the analysis of r as JSON.
 std::string decay_json(const hydro::DecayRun& r, const std::string& model) {
   const auto& d = r.result;
-  std::ostringstream o;
-  o.precision(6);
-  o << "{\n  \"mode\": \"" << r.mode << "\",\n  \"hydro_model\": \"" << model
-    << "\",\n  \"initial_offset\": " << d.initial_offset
-    << ",\n  \"equilibrium\": " << d.equilibrium
-    << ",\n  \"damped_frequency_hz\": " << d.damped_frequency_hz
-    << ",\n  \"natural_frequency_hz\": " << d.natural_frequency_hz
-    << ",\n  \"damping_ratio\": " << d.damping_ratio
-    << ",\n  \"log_decrement\": " << d.log_decrement
-    << ",\n  \"zero_crossings\": " << d.zero_crossings << ",\n  \"peaks\": " << d.peaks << "\n}\n";
-  return o.str();
+  constexpr int kDigits = 6;  // the numbers as printed
+  auto num = [](double x) { return json_number(x, kDigits); };
+  const Json j = {{"mode", r.mode},
+                  {"hydro_model", model},
+                  {"initial_offset", num(d.initial_offset)},
+                  {"equilibrium", num(d.equilibrium)},
+                  {"damped_frequency_hz", num(d.damped_frequency_hz)},
+                  {"natural_frequency_hz", num(d.natural_frequency_hz)},
+                  {"damping_ratio", num(d.damping_ratio)},
+                  {"log_decrement", num(d.log_decrement)},
+                  {"zero_crossings", d.zero_crossings},
+                  {"peaks", d.peaks}};
+  return json_document(j, kDigits);
 }
 
 // An interrupted run: the samples up to the stop analysed and written as a run of that duration

@@ -9,9 +9,8 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
-#include "core/quote.hpp"
+#include "core/json.hpp"
 #include "core/run_files.hpp"
-#include "core/version.hpp"
 #include "physics/columns.hpp"
 #include "run/run_h5.hpp"
 #include "run/timeseries_csv.hpp"
@@ -45,18 +44,6 @@ std::string num(double x) {
 
 // Thrown from the sample callback when an interrupt asked the run to stop.
 struct Interrupted {};
-
-// summary.json of a run that stopped early: why and when, and how far the outputs go.
-std::string partial_summary(const Model& m, const std::string& error, double t_stop, long samples,
-                            double last_sample, const std::string& status = "partial") {
-  return "{\n  \"status\": " + quote_string(status) + ",\n  \"stopped_at_s\": " + num(t_stop) +
-         ",\n  \"error\": " + quote_string(error) +
-         ",\n  \"hydro_model\": " + quote_string(m.hydro_model) +
-         ",\n  \"duration_s\": " + num(m.duration) +
-         ",\n  \"samples\": " + std::to_string(samples) +
-         ",\n  \"last_sample_s\": " + num(last_sample) +
-         ",\n  \"provenance\": " + provenance_json() + "\n}\n";
-}
 
 }  // namespace
 
@@ -140,8 +127,8 @@ RunResult run_scenario(const Scenario& params, const std::string& source,
     if (options.on_partial) options.on_partial();
     const std::string why =
         "interrupted at t = " + num(sim.time()) + " s of " + num(model->duration) + " s";
-    commit(partial_summary(*model, why, sim.time(), samples, last_sample, "interrupted"), "partial",
-           why);
+    const RunStop stop{"interrupted", why, sim.time(), samples, last_sample};
+    commit(analysis.json(&stop), "partial", why);
     result.interrupted = true;
     result.stopped_at_s = sim.time();
     result.wall_s =
@@ -151,8 +138,8 @@ RunResult run_scenario(const Scenario& params, const std::string& source,
     // Keep the outputs up to the stop, marked partial; the error stays the ModelError.
     try {
       if (options.on_partial) options.on_partial();
-      commit(partial_summary(*model, e.what(), sim.time(), samples, last_sample), "partial",
-             e.what());
+      const RunStop stop{"partial", e.what(), sim.time(), samples, last_sample};
+      commit(analysis.json(&stop), "partial", e.what());
     } catch (const InputError& w) {
       throw ModelError(std::string(e.what()) +
                        "; the outputs up to then could not be kept: " + w.what());
@@ -176,7 +163,7 @@ RunResult run_scenario(const Scenario& params, const std::string& source,
 RunResult write_computed_run(const Scenario& params, const Model& model,
                              const std::vector<Sample>& samples,
                              const std::vector<LoadPart>& load_parts, const std::string& dir,
-                             const std::string& producer, const std::string& extra_json,
+                             const std::string& producer, const Json& extra,
                              const RunOptions& options) {
   if (samples.empty()) throw InputError(dir + ": nothing computed yet to save");
   const auto t_start = std::chrono::steady_clock::now();
@@ -223,14 +210,11 @@ RunResult write_computed_run(const Scenario& params, const Model& model,
     for (size_t i = 0; i < s0.impulse.size() && i < it->impulse.size(); ++i)
       s0.impulse[i] = (1 - u) * a.impulse[i] + u * it->impulse[i];
   }
-  analysis.set_window_ends(s0, samples.back());
+  analysis.set_window_ends(s0, samples.back(), "interpolated");
   if (options.on_complete) options.on_complete();
-  std::string j = analysis.json();
-  const size_t last = j.rfind('}');
-  const size_t prev = j.find_last_not_of(" \n", last - 1);
-  j.insert(prev + 1, ",\n  \"window_ends\": \"interpolated\"" +
-                         (extra_json.empty() ? std::string() : ",\n  " + extra_json));
-  result.summary_json = j;
+  Json summary = analysis.summary();
+  for (const auto& [key, value] : extra.items()) summary[key] = value;
+  result.summary_json = json_document(summary);
   if (!analysis.window().warning.empty()) result.warnings.push_back(analysis.window().warning);
   if (const std::string w = analysis.energy_warning(); !w.empty()) result.warnings.push_back(w);
   if (const std::string w = analysis.step_warning(); !w.empty()) result.warnings.push_back(w);
@@ -241,7 +225,7 @@ RunResult write_computed_run(const Scenario& params, const Model& model,
     for (const auto& f : k->files()) files.add(f);
   }
   for (const auto& f : options.outputs) files.add(f);
-  write_file_atomic(dir + "/summary.json", j);
+  write_file_atomic(dir + "/summary.json", result.summary_json);
   files.add("summary.json");
   params.write_file(dir + "/scenario.resolved.toml");
   files.add("scenario.resolved.toml");

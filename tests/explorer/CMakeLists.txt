@@ -1,5 +1,10 @@
-# Explorer tests: the real window under Xvfb and the no-display message (the GL-free session's
-# tests are tests/session).
+# Explorer tests: Save recording (explorer/save_run, in the window's library) when the window is
+# built; the real window under Xvfb and the no-display message (the GL-free session's tests are
+# tests/session).
+if(TARGET buoyscope_explorer)
+  buoyscope_test_target(test_explorer unit SOURCES save_run_test.cpp LIBS buoyscope_explorer)
+endif()
+
 # The real window under Xvfb (xdotool drags a slider; the screen is compared with the headless
 # frame of the same state) and the no-display message. Need the window, the Python module and
 # Debian's xvfb + xdotool.
