@@ -152,11 +152,11 @@ TEST(SweepDistribute, PackUnpackAndExitStatus) {
     EXPECT_EQ(back[i].summary, rs[i].summary);
   }
   EXPECT_THROW(unpack("5:c00"), std::runtime_error);
-  // The sweep's exit status (core/error.hpp): the first failed case's, else 1 (kExitFailure, not
-  // bad input) while cases are pending, else 0.
+  // The sweep's exit status (core/error.hpp): the first failed case's, else 5 (kExitPending: cases
+  // left, not bad input) while cases are pending, else 0.
   EXPECT_EQ(exit_status(rs), bs::kExitModel);
-  EXPECT_EQ(exit_status({rs[0], rs[2]}), bs::kExitFailure);
-  EXPECT_EQ(exit_status({rs[0], rs[2]}), 1);
+  EXPECT_EQ(exit_status({rs[0], rs[2]}), bs::kExitPending);
+  EXPECT_EQ(exit_status({rs[0], rs[2]}), 5);
   EXPECT_EQ(exit_status({rs[0]}), bs::kExitOk);
   CaseRecord unknown = rs[1];
   unknown.exit_code = 0;  // a failure without a recorded code counts as internal
