@@ -55,6 +55,14 @@ struct Sample {
   Vec3 momentum = Vec3::Zero();  // linear momentum of hull + pendulum (inertial, kg m/s)
 };
 
+// The one interpolation of recorded samples, every field linear in time (the orientation by
+// slerp) - the window ends of a summary from recorded samples (a saved explorer run, a
+// session's summary) come from it (sample.cpp; its test sets every column of the column table).
+Sample interpolate_sample(const Sample& a, const Sample& b, double t);
+// The samples (by time) at t: interpolated between the two around it; the first or the last
+// outside them; an empty Sample when there are none.
+Sample interpolate_samples(const std::vector<Sample>& s, double t);
+
 class Simulation {
  public:
   explicit Simulation(std::shared_ptr<const Model> model);

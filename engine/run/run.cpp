@@ -192,24 +192,7 @@ RunResult write_computed_run(const Scenario& params, const Model& model,
   }
   // Window ends between the recorded samples (a computed run keeps no solver state).
   const double t0 = analysis.window().t0;
-  auto it = std::lower_bound(samples.begin(), samples.end(), t0,
-                             [](const Sample& a, double t) { return a.t < t; });
-  Sample s0 = it == samples.end() ? samples.back() : *it;
-  if (it != samples.begin() && it != samples.end() && it->t > t0) {
-    const Sample& a = *(it - 1);
-    const double u = (t0 - a.t) / (it->t - a.t);
-    s0 = a;
-    s0.t = t0;
-    s0.position = (1 - u) * a.position + u * it->position;
-    s0.energy_absorbed = (1 - u) * a.energy_absorbed + u * it->energy_absorbed;
-    s0.work_external = (1 - u) * a.work_external + u * it->work_external;
-    s0.work_hydro = (1 - u) * a.work_hydro + u * it->work_hydro;
-    s0.work_damping = (1 - u) * a.work_damping + u * it->work_damping;
-    s0.mechanical_energy = (1 - u) * a.mechanical_energy + u * it->mechanical_energy;
-    s0.momentum = (1 - u) * a.momentum + u * it->momentum;
-    for (size_t i = 0; i < s0.impulse.size() && i < it->impulse.size(); ++i)
-      s0.impulse[i] = (1 - u) * a.impulse[i] + u * it->impulse[i];
-  }
+  const Sample s0 = interpolate_samples(samples, t0);
   analysis.set_window_ends(s0, samples.back(), "interpolated");
   if (options.on_complete) options.on_complete();
   Json summary = analysis.summary();

@@ -247,24 +247,6 @@ Sample Session::sample_now() const {
   return f.sample;
 }
 
-Sample interpolate_samples(const std::vector<Sample>& s, double t) {
-  if (s.empty()) return Sample{};
-  if (t <= s.front().t) return s.front();
-  if (t >= s.back().t) return s.back();
-  auto it =
-      std::lower_bound(s.begin(), s.end(), t, [](const Sample& a, double x) { return a.t < x; });
-  const Sample& b = *it;
-  const Sample& a = *(it - 1);
-  const double u = (t - a.t) / (b.t - a.t);
-  Sample r = a;
-  r.t = t;
-  r.position = (1 - u) * a.position + u * b.position;
-  r.energy_absorbed = (1 - u) * a.energy_absorbed + u * b.energy_absorbed;
-  for (size_t i = 0; i < r.markers.size() && i < b.markers.size(); ++i)
-    r.markers[i] = (1 - u) * a.markers[i] + u * b.markers[i];
-  return r;
-}
-
 std::string Session::summary_json() const {
   const double T = time();
   RunAnalysis a(*model_, T);

@@ -138,7 +138,4 @@ class Session {
   } ends_;
 };
 
-// Sample linearly interpolated between recorded samples (clamped to the ends).
-Sample interpolate_samples(const std::vector<Sample>& s, double t);
-
 }  // namespace bs::ui

@@ -34,3 +34,33 @@ TEST(SaveRun, LiveChangeOfAChoiceWritesValidJson) {
   EXPECT_EQ(summary["window_ends"], "interpolated");
   EXPECT_EQ(test::expect_json_files(dir), 1);
 }
+
+// A session's own summary (`sim.summary()` in Python) and the summary.json of Save recording
+// of the same run agree: the same window ends (interpolated from the recorded samples in both, by
+// the one interpolation of every sample field), the same window means of every load part and the
+// same tracer drift. (They differed: the two interpolations had different fields.)
+TEST(SaveRun, SavedRecordingHasTheSessionsSummary) {
+  Scenario p =
+      Scenario::load_file(std::string(BUOYSCOPE_SOURCE_DIR) + "/assets/scenarios/default.toml");
+  p.apply_override("markers.count=3");
+  Session s(p);
+  s.run_on_worker(0.2);  // the worker stays within 0.2 s of the display
+  s.advance_to(12.0);
+  const std::string dir = test::fresh_tmpdir("save_run_summary") + "/run";
+  save_live_run(s, dir);  // every frame computed so far: to 12 s or a little beyond
+  const auto saved = test::expect_json_file(dir + "/summary.json");
+  const double end = saved["load_means"]["window_t1_s"].get<double>();
+  ASSERT_GE(end, 12.0);
+  // The same run in a session of its own (synchronous: the worker's samples are its samples
+  // bit for bit, tests/session/live_run_test.cpp), shown at the saved run's end.
+  Session sync(p);
+  sync.advance_to(end);
+  ASSERT_NEAR(sync.time(), end, 1e-9);  // end as the JSON prints it (10 digits)
+  const auto live = nlohmann::ordered_json::parse(sync.summary_json());
+  ASSERT_TRUE(live.contains("load_means") && saved.contains("load_means"));
+  EXPECT_EQ(saved["load_means"], live["load_means"]);
+  ASSERT_TRUE(live.contains("tracer_drift_m_s"));
+  EXPECT_EQ(saved["tracer_drift_m_s"], live["tracer_drift_m_s"]);
+  EXPECT_EQ(saved["window_ends"], live["window_ends"]);
+  EXPECT_EQ(saved["mean_power_w"], live["mean_power_w"]);
+}
