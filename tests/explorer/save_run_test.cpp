@@ -6,6 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <thread>
+
 #include "common/files.hpp"
 #include "common/json_check.hpp"
 
@@ -44,19 +47,19 @@ TEST(SaveRun, SavedRecordingHasTheSessionsSummary) {
       Scenario::load_file(std::string(BUOYSCOPE_SOURCE_DIR) + "/assets/scenarios/default.toml");
   p.apply_override("markers.count=3");
   Session s(p);
-  s.run_on_worker(0.2);  // the worker stays within 0.2 s of the display
+  s.run_on_worker(0.2);  // the worker computes up to 0.2 s past the display
   s.advance_to(12.0);
+  // Let it reach 12.2 s (a time of both the frame and the sample grid), then save: the saved run
+  // ends there, and the session is then shown there.
+  for (int i = 0; i < 3000 && s.live()->computed() < 12.2 - 1e-9; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
   const std::string dir = test::fresh_tmpdir("save_run_summary") + "/run";
-  save_live_run(s, dir);  // every frame computed so far: to 12 s or a little beyond
+  save_live_run(s, dir);
   const auto saved = test::expect_json_file(dir + "/summary.json");
-  const double end = saved["load_means"]["window_t1_s"].get<double>();
-  ASSERT_GE(end, 12.0);
-  // The same run in a session of its own (synchronous: the worker's samples are its samples
-  // bit for bit, tests/session/live_run_test.cpp), shown at the saved run's end.
-  Session sync(p);
-  sync.advance_to(end);
-  ASSERT_NEAR(sync.time(), end, 1e-9);  // end as the JSON prints it (10 digits)
-  const auto live = nlohmann::ordered_json::parse(sync.summary_json());
+  ASSERT_NEAR(saved["load_means"]["window_t1_s"].get<double>(), 12.2, 1e-9);
+  s.advance_to(12.2);
+  ASSERT_NEAR(s.time(), 12.2, 1e-9);
+  const auto live = nlohmann::ordered_json::parse(s.summary_json());
   ASSERT_TRUE(live.contains("load_means") && saved.contains("load_means"));
   EXPECT_EQ(saved["load_means"], live["load_means"]);
   ASSERT_TRUE(live.contains("tracer_drift_m_s"));
