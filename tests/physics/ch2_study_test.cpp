@@ -116,17 +116,23 @@ TEST(Prescribed, BifurcationSamplesOncePerPeriod) {
   EXPECT_EQ(pts[9].period_index, 30);
 }
 
-// The progress of the map and the bifurcation runs (the `ch2-map` command's bar), from two
-// worker threads: one call per finished run, done counting up to the total, one call at a time;
-// the results are those without it.
-TEST(Prescribed, PowerMapAndBifurcationReportProgress) {
-  Scenario p = scenario("prescribed-ch2.toml");
+// Short map and bifurcation runs (3 and 6 periods at 100 steps) on two worker threads.
+Ch2Options short_runs_on_two_workers() {
   Ch2Options opt;
   opt.periods = 3;
   opt.steps_per_period = 100;
   opt.bif_periods = 6;
   opt.bif_transient = 3;
   opt.threads = 2;
+  return opt;
+}
+
+// The progress of the map and the bifurcation runs (the `ch2-map` command's bar), from two
+// worker threads: one call per finished run, done counting up to the total, one call at a time;
+// the results are those without it.
+TEST(Prescribed, PowerMapAndBifurcationReportProgress) {
+  Scenario p = scenario("prescribed-ch2.toml");
+  Ch2Options opt = short_runs_on_two_workers();
   const auto plain = ch2_power_map(p, {0, 90}, {0.8, 0.9, 1.0}, opt);
   std::vector<std::pair<double, double>> calls;
   std::atomic<int> inside{0}, overlapped{0};
@@ -156,12 +162,7 @@ TEST(Prescribed, PowerMapAndBifurcationReportProgress) {
 TEST(Prescribed, ThrowingProgressKeepsTheFinishedRuns) {
   struct Stop {};
   Scenario p = scenario("prescribed-ch2.toml");
-  Ch2Options opt;
-  opt.periods = 3;
-  opt.steps_per_period = 100;
-  opt.bif_periods = 6;
-  opt.bif_transient = 3;
-  opt.threads = 2;
+  Ch2Options opt = short_runs_on_two_workers();
   const std::vector<double> lags = {0, 30, 60, 90}, freqs = {0.8, 0.9, 1.0};
   const auto plain = ch2_power_map(p, lags, freqs, opt);
   const auto plain_bif = ch2_bifurcation(p, {0.8, 1.0}, {0.5, 1.5}, opt);
