@@ -146,9 +146,17 @@ GoldenList load_golden_list(const std::string& path) {
   return list;
 }
 
-render::Image render_golden_shot(const GoldenShot& shot, render::FrameRenderer& fr) {
+namespace {
+// The shot's scenario with its overrides.
+Scenario shot_scenario(const GoldenShot& shot) {
   Scenario p = Scenario::load_file(shot.scenario);
   for (const auto& s : shot.sets) p.apply_override(s);
+  return p;
+}
+}  // namespace
+
+render::Image render_golden_shot(const GoldenShot& shot, render::FrameRenderer& fr) {
+  Scenario p = shot_scenario(shot);
   if (!shot.camera.empty()) p.set("render.camera.preset", shot.camera, "golden list");
   if (shot.width) p.set("render.width", static_cast<std::int64_t>(shot.width), "golden list");
   if (shot.height) p.set("render.height", static_cast<std::int64_t>(shot.height), "golden list");
@@ -170,11 +178,9 @@ std::vector<GoldenOutcome> run_golden(const GoldenList& list, const std::string&
   // One renderer for the list, with the backend of its first case (render.backend, e.g. through
   // `golden check LIST --set render.backend=egl`).
   render::GlBackend backend = render::GlBackend::Auto;
-  if (!list.shots.empty()) {
-    Scenario p = Scenario::load_file(list.shots.front().scenario);
-    for (const auto& s : list.shots.front().sets) p.apply_override(s);
-    backend = render::gl_backend_from_name(p.text("render.backend"));
-  }
+  if (!list.shots.empty())
+    backend =
+        render::gl_backend_from_name(shot_scenario(list.shots.front()).text("render.backend"));
   render::FrameRenderer fr(backend);
   std::vector<GoldenOutcome> out;
   for (const auto& shot : list.shots) {

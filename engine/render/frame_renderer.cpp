@@ -12,9 +12,8 @@
 namespace bs::render {
 
 struct FrameRenderer::Impl {
-  explicit Impl(GlBackend backend) : ctx_owner(make_headless_context(backend)) {}
-  std::unique_ptr<GlContext> ctx_owner;  // made current before the Renderer's GL objects
-  GlContext& ctx = *ctx_owner;
+  explicit Impl(GlBackend backend) : ctx(make_headless_context(backend)) {}
+  std::unique_ptr<GlContext> ctx;  // made current before the Renderer's GL objects
   Renderer renderer;
   std::unique_ptr<OffscreenTarget> target;
   PassTimes* profile = nullptr;
@@ -36,17 +35,17 @@ FrameRenderer::FrameRenderer(GlBackend backend) : impl_(std::make_unique<Impl>(b
 FrameRenderer::~FrameRenderer() = default;
 
 std::string FrameRenderer::context_description() const {
-  return impl_->ctx.description();
+  return impl_->ctx->description();
 }
 
 void FrameRenderer::make_current() {
-  impl_->ctx.make_current();
+  impl_->ctx->make_current();
 }
 
 void FrameRenderer::render_raw(const FrameSnapshot& s, const RenderOptions& o, RawFrame& out,
                                const Overlay& overlay) {
   Impl& d = *impl_;
-  d.ctx.make_current();
+  d.ctx->make_current();
   auto& t = d.target;
   if (!t || t->width() != o.width || t->height() != o.height || t->requested_samples() != o.msaa)
     t = std::make_unique<OffscreenTarget>(o.width, o.height, o.msaa);
